@@ -1,0 +1,366 @@
+//! `versor convert`: one rotation, or a stream of rows, from one representation to
+//! another. Built on [`crate::math`] only; the CLI wraps it in flags and files.
+
+use crate::math::euler::{self, EulerSequence};
+use crate::math::{quat, so3};
+use glam::{DMat3, DQuat, DVec3};
+use std::io::{BufRead, Write};
+use std::str::FromStr;
+
+/// How far from orthogonal (max |MᵀM − I|) an input matrix may be and still be
+/// projected onto SO(3).
+pub const MATRIX_TOLERANCE: f64 = 1e-6;
+
+/// A rotation representation at the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `quat`: w, x, y, z (Hamilton, scalar first); normalized on input.
+    Quat,
+    /// `matrix`: 9 numbers, row-major.
+    Matrix,
+    /// `axis-angle`: x, y, z, angle (angle in `[0, π]` on output).
+    AxisAngle,
+    /// `rotvec`: θ n, norm ≤ π on output.
+    Rotvec,
+    /// `mrp`: modified Rodrigues parameters n tan(θ/4), norm ≤ 1 on output.
+    Mrp,
+    /// `euler:SEQ`: three angles in the scipy sequence SEQ.
+    Euler(EulerSequence),
+}
+
+/// An unknown representation name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum KindError {
+    /// Not one of the names.
+    #[error("unknown rotation kind {0:?}: expected quat, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)")]
+    Unknown(String),
+    /// `euler:` with a bad sequence.
+    #[error(transparent)]
+    Sequence(#[from] euler::InvalidSequence),
+}
+
+impl FromStr for Kind {
+    type Err = KindError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "quat" => Ok(Self::Quat),
+            "matrix" => Ok(Self::Matrix),
+            "axis-angle" => Ok(Self::AxisAngle),
+            "rotvec" => Ok(Self::Rotvec),
+            "mrp" => Ok(Self::Mrp),
+            _ => match s.strip_prefix("euler:") {
+                Some(seq) => Ok(Self::Euler(seq.parse()?)),
+                None => Err(KindError::Unknown(s.to_owned())),
+            },
+        }
+    }
+}
+
+impl Kind {
+    /// How many numbers one rotation takes in this representation.
+    ///
+    /// ```
+    /// # use versor::convert::Kind;
+    /// assert_eq!("matrix".parse::<Kind>().unwrap().arity(), 9);
+    /// assert_eq!("euler:zxz".parse::<Kind>().unwrap().arity(), 3);
+    /// ```
+    #[must_use]
+    pub fn arity(&self) -> usize {
+        match self {
+            Self::Quat | Self::AxisAngle => 4,
+            Self::Matrix => 9,
+            Self::Rotvec | Self::Mrp | Self::Euler(_) => 3,
+        }
+    }
+}
+
+/// What is wrong with one rotation's numbers.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ValueError {
+    /// A token that is not a number.
+    #[error("{0:?} is not a number")]
+    NotANumber(String),
+    /// Wrong count of numbers.
+    #[error("expected {expected} numbers for {kind}, got {got}")]
+    Count {
+        /// Numbers the kind takes.
+        expected: usize,
+        /// Numbers found.
+        got: usize,
+        /// The kind's name.
+        kind: &'static str,
+    },
+    /// NaN or infinity.
+    #[error("value {index} is not finite")]
+    NonFinite {
+        /// 1-based position.
+        index: usize,
+    },
+    /// A zero quaternion.
+    #[error("the quaternion is zero and cannot be normalized")]
+    ZeroQuaternion,
+    /// A zero rotation axis.
+    #[error("the rotation axis is zero")]
+    ZeroAxis,
+    /// A matrix that is not (close to) a rotation.
+    #[error(transparent)]
+    Matrix(#[from] so3::NotARotation),
+}
+
+fn kind_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Quat => "quat (w x y z)",
+        Kind::Matrix => "matrix (row-major 3x3)",
+        Kind::AxisAngle => "axis-angle (x y z angle)",
+        Kind::Rotvec => "rotvec",
+        Kind::Mrp => "mrp",
+        Kind::Euler(_) => "euler angles",
+    }
+}
+
+/// Converts rotations between two representations.
+#[derive(Debug, Clone, Copy)]
+pub struct Converter {
+    /// Input representation.
+    pub from: Kind,
+    /// Output representation.
+    pub to: Kind,
+    /// Angles (Euler, axis-angle angle, rotation vector) in degrees on both sides.
+    pub degrees: bool,
+}
+
+/// One converted rotation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Converted {
+    /// The output numbers; the first `len` are used.
+    pub values: [f64; 9],
+    /// How many numbers.
+    pub len: usize,
+    /// Euler output at gimbal lock (third angle set to 0).
+    pub gimbal_lock: bool,
+}
+
+impl Converted {
+    /// The used numbers.
+    #[must_use]
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+}
+
+/// Splits a row at commas and whitespace and parses each token.
+///
+/// ```
+/// # use versor::convert::parse_numbers;
+/// let mut out = Vec::new();
+/// parse_numbers("1, 2 3,-4e-1", &mut out).unwrap();
+/// assert_eq!(out, [1.0, 2.0, 3.0, -0.4]);
+/// ```
+pub fn parse_numbers(row: &str, out: &mut Vec<f64>) -> Result<(), ValueError> {
+    out.clear();
+    for token in row.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
+        let x: f64 = token.parse().map_err(|_| ValueError::NotANumber(token.to_owned()))?;
+        out.push(x);
+    }
+    Ok(())
+}
+
+impl Converter {
+    /// Reads one rotation in the `from` representation (angles as configured).
+    ///
+    /// ```
+    /// # use versor::convert::Converter;
+    /// let c = Converter { from: "quat".parse().unwrap(), to: "rotvec".parse().unwrap(), degrees: false };
+    /// let q = c.read(&[2.0, 0.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(q, glam::DQuat::IDENTITY);
+    /// ```
+    pub fn read(&self, v: &[f64]) -> Result<DQuat, ValueError> {
+        let expected = self.from.arity();
+        if v.len() != expected {
+            return Err(ValueError::Count { expected, got: v.len(), kind: kind_name(self.from) });
+        }
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(ValueError::NonFinite { index: i + 1 });
+        }
+        let angle = |a: f64| if self.degrees { a.to_radians() } else { a };
+        let v3 = DVec3::new(v[0], v[1], v[2]);
+        Ok(match self.from {
+            Kind::Quat => {
+                let q = quat::from_wxyz([v[0], v[1], v[2], v[3]]);
+                quat::normalize(q).ok_or(ValueError::ZeroQuaternion)?
+            }
+            Kind::Matrix => {
+                let m = DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]]);
+                quat::from_matrix(so3::nearest_rotation(m, MATRIX_TOLERANCE)?)
+            }
+            Kind::AxisAngle => {
+                let n = v3.length();
+                if n == 0.0 {
+                    return Err(ValueError::ZeroAxis);
+                }
+                quat::from_axis_angle(v3 / n, angle(v[3]))
+            }
+            Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
+            Kind::Mrp => quat::from_mrp(v3),
+            Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),
+        })
+    }
+
+    /// Writes the rotation `q` in the `to` representation.
+    ///
+    /// ```
+    /// # use versor::convert::Converter;
+    /// let c = Converter { from: "quat".parse().unwrap(), to: "euler:ZYX".parse().unwrap(), degrees: true };
+    /// let out = c.write(glam::DQuat::from_rotation_z(0.5f64.to_radians()));
+    /// assert!((out.as_slice()[0] - 0.5).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn write(&self, q: DQuat) -> Converted {
+        let deg = |a: f64| if self.degrees { a.to_degrees() } else { a };
+        let mut values = [0.0; 9];
+        let mut gimbal_lock = false;
+        let len = self.to.arity();
+        match self.to {
+            Kind::Quat => {
+                let q = if self.from == Kind::Quat { q } else { quat::canonical(q) };
+                values[..4].copy_from_slice(&quat::to_wxyz(q));
+            }
+            Kind::Matrix => {
+                let m = quat::to_matrix(q).transpose(); // columns of Mᵀ = rows of M
+                values.copy_from_slice(&m.to_cols_array());
+            }
+            Kind::AxisAngle => {
+                let (axis, angle) = quat::to_axis_angle(q);
+                values[..4].copy_from_slice(&[axis.x, axis.y, axis.z, deg(angle)]);
+            }
+            Kind::Rotvec => {
+                let r = quat::to_rotvec(q);
+                let r = if self.degrees { r * 1f64.to_degrees() } else { r };
+                values[..3].copy_from_slice(&r.to_array());
+            }
+            Kind::Mrp => values[..3].copy_from_slice(&quat::to_mrp(q).to_array()),
+            Kind::Euler(seq) => {
+                let e = euler::to_euler(seq, q);
+                gimbal_lock = e.gimbal_lock;
+                values[..3].copy_from_slice(&e.angles.map(deg));
+            }
+        }
+        Converted { values, len, gimbal_lock }
+    }
+
+    /// Converts one rotation's numbers.
+    ///
+    /// ```
+    /// # use versor::convert::Converter;
+    /// let c = Converter { from: "rotvec".parse().unwrap(), to: "quat".parse().unwrap(), degrees: false };
+    /// let out = c.convert(&[0.0, 0.0, std::f64::consts::PI]).unwrap();
+    /// assert!((out.as_slice()[3] - 1.0).abs() < 1e-15);
+    /// ```
+    pub fn convert(&self, values: &[f64]) -> Result<Converted, ValueError> {
+        Ok(self.write(self.read(values)?))
+    }
+}
+
+/// Appends numbers separated by `sep`, each with the shortest digits that
+/// round-trip the f64 exactly.
+///
+/// ```
+/// # use versor::convert::format_row;
+/// let mut s = Vec::new();
+/// format_row(&[0.1, -2.0, 1e-300], b',', &mut s);
+/// assert_eq!(s, b"0.1,-2.0,1e-300\n");
+/// ```
+pub fn format_row(values: &[f64], sep: u8, out: &mut Vec<u8>) {
+    let mut buf = ryu::Buffer::new();
+    for (i, x) in values.iter().enumerate() {
+        if i > 0 {
+            out.push(sep);
+        }
+        // −0 prints as "-0.0": keep it, it is what the computation gave.
+        out.extend_from_slice(buf.format_finite(*x).as_bytes());
+    }
+    out.push(b'\n');
+}
+
+/// A row that could not be converted.
+#[derive(Debug, thiserror::Error)]
+pub enum StreamError {
+    /// Bad numbers on a row (1-based).
+    #[error("row {row}: {error}")]
+    Row {
+        /// 1-based row (line) number.
+        row: u64,
+        /// What is wrong.
+        error: ValueError,
+    },
+    /// A row that is not UTF-8 text.
+    #[error("row {row}: not UTF-8 text")]
+    Utf8 {
+        /// 1-based row number.
+        row: u64,
+    },
+    /// Reading or writing failed.
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+}
+
+/// What a stream conversion saw.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StreamSummary {
+    /// Rows converted.
+    pub rows: u64,
+    /// Rows whose Euler output was at gimbal lock.
+    pub locked_rows: u64,
+    /// The first such row (1-based).
+    pub first_locked_row: Option<u64>,
+}
+
+/// Converts every row of `input` and writes one row per input row to `output`, in
+/// order. Blank rows are errors (so that output row N is always input row N). The
+/// separator of each output row follows its input row: a comma if it had one, else
+/// a space. Stops at the first bad row.
+///
+/// ```
+/// # use versor::convert::{convert_stream, Converter};
+/// let c = Converter { from: "quat".parse().unwrap(), to: "rotvec".parse().unwrap(), degrees: false };
+/// let mut out = Vec::new();
+/// let s = convert_stream(&b"1,0,0,0\n1 0 0 0\n"[..], &mut out, &c).unwrap();
+/// assert_eq!(s.rows, 2);
+/// assert_eq!(String::from_utf8(out).unwrap(), "0.0,0.0,0.0\n0.0 0.0 0.0\n");
+/// ```
+pub fn convert_stream<R: BufRead, W: Write>(
+    mut input: R,
+    mut output: W,
+    converter: &Converter,
+) -> Result<StreamSummary, StreamError> {
+    let mut line = Vec::with_capacity(256);
+    let mut numbers = Vec::with_capacity(9);
+    let mut out = Vec::with_capacity(1 << 16);
+    let mut summary = StreamSummary::default();
+    let mut row = 0u64;
+    loop {
+        line.clear();
+        if input.read_until(b'\n', &mut line)? == 0 {
+            break;
+        }
+        row += 1;
+        let text = std::str::from_utf8(&line).map_err(|_| StreamError::Utf8 { row })?;
+        parse_numbers(text, &mut numbers).map_err(|error| StreamError::Row { row, error })?;
+        let converted = converter.convert(&numbers).map_err(|error| StreamError::Row { row, error })?;
+        if converted.gimbal_lock {
+            summary.locked_rows += 1;
+            summary.first_locked_row.get_or_insert(row);
+        }
+        let sep = if text.contains(',') { b',' } else { b' ' };
+        format_row(converted.as_slice(), sep, &mut out);
+        if out.len() >= 1 << 16 {
+            output.write_all(&out)?;
+            out.clear();
+        }
+        summary.rows += 1;
+    }
+    output.write_all(&out)?;
+    output.flush()?;
+    Ok(summary)
+}

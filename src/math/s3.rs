@@ -1,0 +1,310 @@
+//! The 3-sphere S³ of unit quaternions and its pictures in R³.
+//!
+//! Points of S³ are [`DQuat`]s. Stereographic projection from the pole −1,
+//! `P(q) = (x, y, z)/(1 + w)`, puts the identity at the origin, sends `q` and `−q`
+//! inside and outside the unit ball (`P(−q) = −P(q)/|P(q)|²`), equals the modified
+//! Rodrigues parameters `n tan(θ/4)`, and maps every circle of S³ to a circle of R³,
+//! or to a line when the circle passes through the pole. A movable pole `N` is
+//! handled by first rotating S³ with `q ↦ −N* q`, which sends `N` to −1.
+
+use super::quat;
+use glam::{DQuat, DVec3};
+
+/// The default projection pole, −1.
+pub const DEFAULT_POLE: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0);
+
+/// The rotation of S³ that sends `pole` to −1 (and −pole to +1): `q ↦ −pole* q`.
+fn to_default_pole(pole: DQuat, q: DQuat) -> DQuat {
+    -(quat::conjugate(pole) * q)
+}
+
+/// Stereographic projection of `q ∈ S³` from `pole`:
+/// `P_N(q) = v/(1 + w)` where `(w, v) = −N* q`. For `N = −1` this is
+/// `(x, y, z)/(1 + w)`.
+///
+/// Domain: `q ≠ pole` (the pole itself goes to infinity: non-finite components).
+///
+/// ```
+/// # use versor::math::s3::{project, DEFAULT_POLE};
+/// # use glam::{DQuat, DVec3};
+/// assert_eq!(project(DQuat::IDENTITY, DEFAULT_POLE), DVec3::ZERO);
+/// let i = DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0);
+/// assert_eq!(project(i, DEFAULT_POLE), DVec3::X); // the equator S² stays put
+/// ```
+#[must_use]
+pub fn project(q: DQuat, pole: DQuat) -> DVec3 {
+    let m = to_default_pole(pole, q);
+    m.xyz() / (1.0 + m.w)
+}
+
+/// Inverse stereographic projection onto S³ from `pole`:
+/// for `N = −1`, `P⁻¹(p) = ((1 − |p|²), 2p)/(1 + |p|²)`.
+///
+/// ```
+/// # use versor::math::s3::{project, unproject, DEFAULT_POLE};
+/// # use glam::DVec3;
+/// let p = DVec3::new(0.5, -2.0, 3.0);
+/// assert!((project(unproject(p, DEFAULT_POLE), DEFAULT_POLE) - p).length() < 1e-14);
+/// ```
+#[must_use]
+pub fn unproject(p: DVec3, pole: DQuat) -> DQuat {
+    let s = p.length_squared();
+    let v = 2.0 * p / (1.0 + s);
+    let m = DQuat::from_xyzw(v.x, v.y, v.z, (1.0 - s) / (1.0 + s));
+    // inverse of q ↦ −N* q is m ↦ −N m
+    -(pole * m)
+}
+
+/// A point of S³ from hyperspherical coordinates (radians):
+/// `q = (cos ψ, sin ψ cos θ, sin ψ sin θ cos φ, sin ψ sin θ sin φ)` (w, x, y, z), with
+/// ψ ∈ [0, π] the angle from the identity, θ ∈ [0, π], φ ∈ [0, 2π).
+///
+/// ```
+/// # use versor::math::s3::from_hyperspherical;
+/// # use glam::DQuat;
+/// assert_eq!(from_hyperspherical(0.0, 0.3, 0.2), DQuat::IDENTITY);
+/// ```
+#[must_use]
+pub fn from_hyperspherical(psi: f64, theta: f64, phi: f64) -> DQuat {
+    let (sp, cp) = psi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (sf, cf) = phi.sin_cos();
+    DQuat::from_xyzw(sp * ct, sp * st * cf, sp * st * sf, cp)
+}
+
+/// Hyperspherical coordinates `(ψ, θ, φ)` of a unit quaternion, inverse of
+/// [`from_hyperspherical`], computed with `atan2` (ψ, θ ∈ [0, π], φ ∈ (−π, π]).
+/// Where an angle is undefined (ψ ∈ {0, π}, θ ∈ {0, π}) the later ones are 0.
+///
+/// ```
+/// # use versor::math::s3::{from_hyperspherical, to_hyperspherical};
+/// let (psi, theta, phi) = to_hyperspherical(from_hyperspherical(1.0, 2.0, -0.5));
+/// assert!((psi - 1.0).abs() < 1e-15 && (theta - 2.0).abs() < 1e-15 && (phi + 0.5).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn to_hyperspherical(q: DQuat) -> (f64, f64, f64) {
+    let yz = q.y.hypot(q.z);
+    let xyz = q.x.hypot(yz);
+    (xyz.atan2(q.w), yz.atan2(q.x), q.z.atan2(q.y))
+}
+
+/// A circle in R⁴, lying on S³: the points `c + r (u cos t + v sin t)`, t ∈ [0, 2π),
+/// with `u`, `v` orthonormal and orthogonal to `c`, and `|c|² + r² = 1`.
+/// (4-vectors are stored as quaternions.)
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct S3Circle {
+    /// Centre (inside the ball; 0 for a great circle).
+    pub center: DQuat,
+    /// Radius (1 for a great circle).
+    pub radius: f64,
+    /// First unit direction of the circle's plane.
+    pub u: DQuat,
+    /// Second unit direction, orthogonal to `u`.
+    pub v: DQuat,
+}
+
+impl S3Circle {
+    /// The point at parameter `t` (radians).
+    ///
+    /// ```
+    /// # use versor::math::s3::S3Circle;
+    /// # use glam::DQuat;
+    /// let c = S3Circle { center: DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), radius: 1.0,
+    ///     u: DQuat::IDENTITY, v: DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0) };
+    /// assert_eq!(c.point(0.0), DQuat::IDENTITY);
+    /// ```
+    #[must_use]
+    pub fn point(&self, t: f64) -> DQuat {
+        let (s, c) = t.sin_cos();
+        self.center + (self.u * c + self.v * s) * self.radius
+    }
+
+    /// A parallel of hyperspherical coordinates: ψ, θ fixed, φ varies.
+    /// Centre `(cos ψ, sin ψ cos θ, 0, 0)`, radius `sin ψ sin θ`.
+    ///
+    /// ```
+    /// # use versor::math::s3::{S3Circle, from_hyperspherical};
+    /// let c = S3Circle::parallel(1.0, 0.5);
+    /// assert!((c.point(0.7) - from_hyperspherical(1.0, 0.5, 0.7)).length() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn parallel(psi: f64, theta: f64) -> Self {
+        let (sp, cp) = psi.sin_cos();
+        let (st, ct) = theta.sin_cos();
+        Self {
+            center: DQuat::from_xyzw(sp * ct, 0.0, 0.0, cp),
+            radius: sp * st,
+            u: DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0),
+            v: DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0),
+        }
+    }
+
+    /// A meridian: ψ, φ fixed, θ runs once around (θ ∈ [0, 2π) covers the whole
+    /// circle, both halves θ and −θ). Centre `(cos ψ, 0, 0, 0)`, radius `sin ψ`.
+    ///
+    /// ```
+    /// # use versor::math::s3::{S3Circle, from_hyperspherical};
+    /// let c = S3Circle::meridian(1.0, 0.5);
+    /// assert!((c.point(0.7) - from_hyperspherical(1.0, 0.7, 0.5)).length() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn meridian(psi: f64, phi: f64) -> Self {
+        let (sp, cp) = psi.sin_cos();
+        let (sf, cf) = phi.sin_cos();
+        Self {
+            center: DQuat::from_xyzw(0.0, 0.0, 0.0, cp),
+            radius: sp,
+            u: DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
+            v: DQuat::from_xyzw(0.0, cf, sf, 0.0),
+        }
+    }
+
+    /// A hypermeridian: θ, φ fixed, ψ runs once around: the great circle through
+    /// ±1 in the direction `(cos θ, sin θ cos φ, sin θ sin φ)`. It passes through the
+    /// default pole, so it projects to a line through the origin.
+    ///
+    /// ```
+    /// # use versor::math::s3::{S3Circle, from_hyperspherical};
+    /// let c = S3Circle::hypermeridian(0.5, 2.0);
+    /// assert!((c.point(0.7) - from_hyperspherical(0.7, 0.5, 2.0)).length() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn hypermeridian(theta: f64, phi: f64) -> Self {
+        let (st, ct) = theta.sin_cos();
+        let (sf, cf) = phi.sin_cos();
+        Self {
+            center: DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+            radius: 1.0,
+            u: DQuat::IDENTITY,
+            v: DQuat::from_xyzw(ct, st * cf, st * sf, 0.0),
+        }
+    }
+
+    /// The great circle through the orthonormal `a` and `b`: `a cos t + b sin t`.
+    ///
+    /// ```
+    /// # use versor::math::s3::S3Circle;
+    /// # use glam::DQuat;
+    /// let c = S3Circle::great(DQuat::IDENTITY, DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0));
+    /// assert_eq!(c.radius, 1.0);
+    /// ```
+    #[must_use]
+    pub fn great(a: DQuat, b: DQuat) -> Self {
+        Self { center: DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), radius: 1.0, u: a, v: b }
+    }
+
+    /// The circle moved by the rotation `q ↦ l q r` of R⁴.
+    ///
+    /// ```
+    /// # use versor::math::s3::S3Circle;
+    /// # use glam::DQuat;
+    /// let c = S3Circle::parallel(1.0, 1.0).rotated(DQuat::IDENTITY, DQuat::IDENTITY);
+    /// assert_eq!(c, S3Circle::parallel(1.0, 1.0));
+    /// ```
+    #[must_use]
+    pub fn rotated(&self, l: DQuat, r: DQuat) -> Self {
+        Self {
+            center: l * self.center * r,
+            radius: self.radius,
+            u: l * self.u * r,
+            v: l * self.v * r,
+        }
+    }
+}
+
+/// A circle in R³: centre, unit normal of its plane, radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Circle3 {
+    /// Centre.
+    pub center: DVec3,
+    /// Unit normal of the circle's plane (orientation follows the parametrization).
+    pub normal: DVec3,
+    /// Radius (> 0).
+    pub radius: f64,
+}
+
+/// The stereographic image of a circle of S³: a circle, or a line when the circle
+/// passes through the pole.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ProjectedCircle {
+    /// A circle of R³.
+    Circle(Circle3),
+    /// A line of R³ through `point` with unit `direction`.
+    Line {
+        /// A point of the line: the image of the circle's point farthest from the pole.
+        point: DVec3,
+        /// Unit direction.
+        direction: DVec3,
+    },
+}
+
+/// A circle of S³ whose distance to the pole (in R⁴) is below this is treated as
+/// passing through it.
+pub const THROUGH_POLE_TOLERANCE: f64 = 1e-12;
+
+/// The exact stereographic image (from `pole`) of a circle of S³.
+///
+/// Method: the image circle is the circumcircle of the images of three points of
+/// the circle, chosen as the point farthest from the pole and the two a quarter
+/// turn either side, so that no image point is near infinity. A circle within
+/// [`THROUGH_POLE_TOLERANCE`] of the pole gives a [`ProjectedCircle::Line`].
+///
+/// ```
+/// # use versor::math::s3::{project_circle, ProjectedCircle, S3Circle, DEFAULT_POLE};
+/// # use glam::{DQuat, DVec3};
+/// // the great circle through 1 and j: passes through −1, so a line (the y axis)
+/// let c = S3Circle::great(DQuat::IDENTITY, DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
+/// let ProjectedCircle::Line { direction, .. } = project_circle(&c, DEFAULT_POLE) else { panic!() };
+/// assert!(direction.cross(DVec3::Y).length() < 1e-15);
+/// ```
+#[must_use]
+pub fn project_circle(circle: &S3Circle, pole: DQuat) -> ProjectedCircle {
+    let to_pole = pole - circle.center;
+    let (mu, mv) = (to_pole.dot(circle.u), to_pole.dot(circle.v));
+    let far = if mu.hypot(mv) > 0.0 { (-mv).atan2(-mu) } else { 0.0 };
+    // Distance from the pole to the nearest point of the circle (at far + π).
+    let nearest = circle.point(far + std::f64::consts::PI);
+    let through_pole = (nearest - pole).length() < THROUGH_POLE_TOLERANCE;
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let a = project(circle.point(far), pole);
+    let b = project(circle.point(far + quarter), pole);
+    let c = project(circle.point(far - quarter), pole);
+    if through_pole {
+        let d = b - c;
+        return ProjectedCircle::Line { point: a, direction: d / d.length() };
+    }
+    ProjectedCircle::Circle(circumcircle(a, b, c))
+}
+
+/// The circle through three non-collinear points (orientation `a → b → c`).
+///
+/// ```
+/// # use versor::math::s3::circumcircle;
+/// # use glam::DVec3;
+/// let c = circumcircle(DVec3::X, DVec3::Y, -DVec3::X);
+/// assert!(c.center.length() < 1e-15 && (c.radius - 1.0).abs() < 1e-15 && c.normal == DVec3::Z);
+/// ```
+#[must_use]
+pub fn circumcircle(a: DVec3, b: DVec3, c: DVec3) -> Circle3 {
+    let (u, v) = (b - a, c - a);
+    let n = u.cross(v);
+    let n2 = n.length_squared();
+    let offset = (u.length_squared() * v - v.length_squared() * u).cross(n) / (2.0 * n2);
+    let center = a + offset;
+    Circle3 { center, normal: n / n2.sqrt(), radius: offset.length() }
+}
+
+/// The rotation of R⁴ (an element of SO(4)) given by a pair of unit quaternions:
+/// `q ↦ l q r`. Left and right multiplications are the two isoclinic families;
+/// every rotation of S³ is one of these, and `(l, r)`, `(−l, −r)` give the same one.
+///
+/// ```
+/// # use versor::math::s3::rotate4;
+/// # use glam::DQuat;
+/// let l = DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0);
+/// assert_eq!(rotate4(l, DQuat::IDENTITY, DQuat::IDENTITY), l);
+/// ```
+#[must_use]
+pub fn rotate4(l: DQuat, q: DQuat, r: DQuat) -> DQuat {
+    l * q * r
+}

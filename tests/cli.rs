@@ -1,0 +1,156 @@
+//! The `versor` command line, run as a user would run it.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn versor(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run versor");
+    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn numbers(s: &str) -> Vec<f64> {
+    s.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()).map(|t| t.parse().unwrap()).collect()
+}
+
+fn assert_user_error(o: &Output, needle: &str) {
+    assert_eq!(o.status.code(), Some(2), "stderr: {}", stderr(o));
+    let err = stderr(o);
+    assert!(err.contains(needle), "expected {needle:?} in {err:?}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.trim().lines().count() <= 3, "one clear line, got {err:?}");
+}
+
+#[test]
+fn converts_one_rotation() {
+    // 90° yaw: q = (cos 45°, 0, 0, sin 45°)
+    let o = versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees", "90", "0", "0"], "");
+    assert!(o.status.success());
+    let q = numbers(&stdout(&o));
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert!((q[0] - h).abs() < 1e-15 && q[1] == 0.0 && q[2] == 0.0 && (q[3] - h).abs() < 1e-15, "{q:?}");
+    // negative numbers are values, not flags; a comma-separated argument works too
+    let o = versor(&["convert", "--from", "rotvec", "--to", "axis-angle", "0,0,-1.5"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(numbers(&stdout(&o)), [0.0, 0.0, -1.0, 1.5]);
+    assert!(stdout(&o).contains(','));
+}
+
+#[test]
+fn streams_rows_in_order_with_round_trip_digits() {
+    let input = "1,0,0,0\n0.5 0.5 0.5 0.5\n0, 0, 0, 2\n";
+    let o = versor(&["convert", "--from", "quat", "--to", "matrix"], input);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let rows: Vec<&str> = out.lines().collect();
+    assert_eq!(rows.len(), 3);
+    assert_eq!(numbers(rows[0]), [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    // (0.5, 0.5, 0.5, 0.5) is the 120° turn about (1,1,1): x→y→z→x
+    assert_eq!(numbers(rows[1]), [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    // z half turn after normalizing (0,0,0,2)
+    assert_eq!(numbers(rows[2]), [-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0]);
+    assert!(!rows[1].contains(','), "space-separated in, space-separated out");
+    // every printed number round-trips: convert back and compare bit for bit
+    let o2 = versor(&["convert", "--from", "matrix", "--to", "quat"], &out);
+    let q: Vec<f64> = numbers(&stdout(&o2));
+    assert_eq!(q[4..8], [0.5, 0.5, 0.5, 0.5]);
+}
+
+#[test]
+fn all_24_conventions_round_trip_through_the_cli() {
+    let matrix = "0.36,0.48,-0.8,-0.8,0.6,0.0,0.48,0.64,0.6\n"; // a rotation (det 1)
+    for seq in versor::math::euler::EulerSequence::all() {
+        let kind = format!("euler:{seq}");
+        let angles = stdout(&versor(&["convert", "--from", "matrix", "--to", &kind], matrix));
+        let back = stdout(&versor(&["convert", "--from", &kind, "--to", "matrix"], &angles));
+        let (a, b) = (numbers(matrix), numbers(&back));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-15, "{seq}: {a:?} vs {b:?}");
+        }
+    }
+}
+
+#[test]
+fn gimbal_lock_warns_once_and_still_reproduces() {
+    let rows = "0 90 10\n5 5 5\n20 90 0\n-30 -90 40\n";
+    let o = versor(&["convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--degrees"], rows);
+    assert!(o.status.success());
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("gimbal lock in 3 of 4 rows") && err.contains("first: row 1"), "{err}");
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    // ZYX at pitch 90°: only yaw − roll is determined; roll set to 0
+    assert_eq!(numbers(lines[0])[2], 0.0);
+    assert!((numbers(lines[0])[0] + 10.0).abs() < 1e-9, "{}", lines[0]);
+    let back = stdout(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees"], &out));
+    let orig = stdout(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees"], rows));
+    for (a, b) in back.lines().zip(orig.lines()) {
+        let (a, b) = (numbers(a), numbers(b));
+        let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+        assert!((dot.abs() - 1.0).abs() < 1e-12, "{a:?} vs {b:?}");
+    }
+}
+
+#[test]
+fn matrices_near_a_rotation_are_projected_and_others_refused() {
+    let near = "1.0000004 0 0 0 1 0 0 0 0.9999996";
+    let o = versor(&["convert", "--from", "matrix", "--to", "quat", near], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(numbers(&stdout(&o)), [1.0, 0.0, 0.0, 0.0]);
+    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat", "1 0 0 0 1 0 0 0 -1"], ""), "reflection");
+    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat", "1.01 0 0 0 1 0 0 0 1"], ""), "not orthogonal");
+    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat"], "1 0 0 0 1 0 0 0 1\n0 0 0 0 0 0 0 0 0\n"), "row 2: the matrix is a reflection");
+}
+
+#[test]
+fn bad_input_names_the_row_or_flag() {
+    let q = ["convert", "--from", "quat", "--to", "rotvec"];
+    assert_user_error(&versor(&q, "1,0,0,0\n1,0,0\n"), "row 2: expected 4 numbers");
+    assert_user_error(&versor(&q, "1,0,0,0\n\n"), "row 2: expected 4 numbers");
+    assert_user_error(&versor(&q, "0,0,0,0\n"), "row 1: the quaternion is zero");
+    assert_user_error(&versor(&q, "1,nan,0,0\n"), "row 1: value 2 is not finite");
+    assert_user_error(&versor(&q, "1,0,inf,0\n"), "row 1: value 3 is not finite");
+    assert_user_error(&versor(&q, "w,x,y,z\n"), "row 1: \"w\" is not a number");
+    assert_user_error(&versor(&["convert", "--from", "euler:XXY", "--to", "quat", "1", "2", "3"], ""), "invalid Euler sequence");
+    assert_user_error(&versor(&["convert", "--from", "euler:Zyx", "--to", "quat", "1", "2", "3"], ""), "invalid Euler sequence");
+    assert_user_error(&versor(&["convert", "--from", "quaternion", "--to", "quat"], ""), "unknown rotation kind");
+    assert_user_error(&versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""), "axis is zero");
+    // clap's own usage errors: exit 2, the flag named on the first line
+    let o = versor(&["convert", "--to", "quat"], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--from <KIND>"));
+}
+
+#[test]
+fn output_file_is_complete_or_absent() {
+    let dir = std::env::temp_dir().join(format!("versor-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.csv");
+    let o = versor(&["convert", "--from", "quat", "--to", "mrp", "-o", good.to_str().unwrap()], "1,0,0,0\n0,1,0,0\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&good).unwrap(), "0.0,0.0,0.0\n1.0,0.0,0.0\n");
+    let bad = dir.join("bad.csv");
+    let o = versor(&["convert", "--from", "quat", "--to", "mrp", "-o", bad.to_str().unwrap()], "1,0,0,0\n0,0,0,0\n");
+    assert_user_error(&o, "row 2");
+    assert!(!bad.exists());
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).map(|e| e.file_name()).collect();
+    assert_eq!(leftovers.len(), 1, "no temporary files left: {leftovers:?}");
+    let missing = dir.join("no/such/folder/out.csv");
+    assert_user_error(&versor(&["convert", "--from", "quat", "--to", "mrp", "-o", missing.to_str().unwrap()], "1,0,0,0\n"), "does not exist");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,4 +1,5 @@
 //! Criterion benches for the hot conversions and the `convert` row pipeline.
+#![allow(missing_docs)] // criterion_group! generates undocumented items
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

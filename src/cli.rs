@@ -118,10 +118,7 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
 
 /// Runs `body` against stdout, or against a temporary file beside `path` that is
 /// renamed onto `path` only when `body` succeeds (so a failure leaves no half file).
-fn write_output<T>(
-    path: Option<&Path>,
-    body: impl FnOnce(&mut dyn Write) -> anyhow::Result<T>,
-) -> anyhow::Result<T> {
+fn write_output<T>(path: Option<&Path>, body: impl FnOnce(&mut dyn Write) -> anyhow::Result<T>) -> anyhow::Result<T> {
     match path {
         None => {
             let stdout = io::stdout().lock();
@@ -158,7 +155,11 @@ impl AtomicFile {
             _ => PathBuf::from("."),
         };
         if !dir.is_dir() {
-            return Err(user_error(format!("{}: the output folder {} does not exist", target.display(), dir.display())));
+            return Err(user_error(format!(
+                "{}: the output folder {} does not exist",
+                target.display(),
+                dir.display()
+            )));
         }
         if target.is_dir() {
             return Err(user_error(format!("{}: is a folder, not a file", target.display())));

@@ -32,7 +32,9 @@ pub enum Kind {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum KindError {
     /// Not one of the names.
-    #[error("unknown rotation kind {0:?}: expected quat, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)")]
+    #[error(
+        "unknown rotation kind {0:?}: expected quat, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)"
+    )]
     Unknown(String),
     /// `euler:` with a bad sequence.
     #[error(transparent)]

@@ -112,9 +112,18 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
     let o = versor(&["convert", "--from", "matrix", "--to", "quat", near], "");
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(numbers(&stdout(&o)), [1.0, 0.0, 0.0, 0.0]);
-    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat", "1 0 0 0 1 0 0 0 -1"], ""), "reflection");
-    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat", "1.01 0 0 0 1 0 0 0 1"], ""), "not orthogonal");
-    assert_user_error(&versor(&["convert", "--from", "matrix", "--to", "quat"], "1 0 0 0 1 0 0 0 1\n0 0 0 0 0 0 0 0 0\n"), "row 2: the matrix is a reflection");
+    assert_user_error(
+        &versor(&["convert", "--from", "matrix", "--to", "quat", "1 0 0 0 1 0 0 0 -1"], ""),
+        "reflection",
+    );
+    assert_user_error(
+        &versor(&["convert", "--from", "matrix", "--to", "quat", "1.01 0 0 0 1 0 0 0 1"], ""),
+        "not orthogonal",
+    );
+    assert_user_error(
+        &versor(&["convert", "--from", "matrix", "--to", "quat"], "1 0 0 0 1 0 0 0 1\n0 0 0 0 0 0 0 0 0\n"),
+        "row 2: the matrix is a reflection",
+    );
 }
 
 #[test]
@@ -126,10 +135,19 @@ fn bad_input_names_the_row_or_flag() {
     assert_user_error(&versor(&q, "1,nan,0,0\n"), "row 1: value 2 is not finite");
     assert_user_error(&versor(&q, "1,0,inf,0\n"), "row 1: value 3 is not finite");
     assert_user_error(&versor(&q, "w,x,y,z\n"), "row 1: \"w\" is not a number");
-    assert_user_error(&versor(&["convert", "--from", "euler:XXY", "--to", "quat", "1", "2", "3"], ""), "invalid Euler sequence");
-    assert_user_error(&versor(&["convert", "--from", "euler:Zyx", "--to", "quat", "1", "2", "3"], ""), "invalid Euler sequence");
+    assert_user_error(
+        &versor(&["convert", "--from", "euler:XXY", "--to", "quat", "1", "2", "3"], ""),
+        "invalid Euler sequence",
+    );
+    assert_user_error(
+        &versor(&["convert", "--from", "euler:Zyx", "--to", "quat", "1", "2", "3"], ""),
+        "invalid Euler sequence",
+    );
     assert_user_error(&versor(&["convert", "--from", "quaternion", "--to", "quat"], ""), "unknown rotation kind");
-    assert_user_error(&versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""), "axis is zero");
+    assert_user_error(
+        &versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""),
+        "axis is zero",
+    );
     // clap's own usage errors: exit 2, the flag named on the first line
     let o = versor(&["convert", "--to", "quat"], "");
     assert_eq!(o.status.code(), Some(2));
@@ -151,6 +169,9 @@ fn output_file_is_complete_or_absent() {
     let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).map(|e| e.file_name()).collect();
     assert_eq!(leftovers.len(), 1, "no temporary files left: {leftovers:?}");
     let missing = dir.join("no/such/folder/out.csv");
-    assert_user_error(&versor(&["convert", "--from", "quat", "--to", "mrp", "-o", missing.to_str().unwrap()], "1,0,0,0\n"), "does not exist");
+    assert_user_error(
+        &versor(&["convert", "--from", "quat", "--to", "mrp", "-o", missing.to_str().unwrap()], "1,0,0,0\n"),
+        "does not exist",
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

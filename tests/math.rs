@@ -135,7 +135,8 @@ fn lie_suite<G: Sample>() {
         let ab = a.compose(&b).adjoint_apply(small);
         assert!(tangent_close::<G>(ab, a.adjoint_apply(b.adjoint_apply(small)), 1e-12), "{}: Ad_ab", G::NAME);
         // Jacobi identity of the bracket
-        let (x, y, z) = (G::sample_tangent(&mut r, 2.0), G::sample_tangent(&mut r, 2.0), G::sample_tangent(&mut r, 2.0));
+        let (x, y, z) =
+            (G::sample_tangent(&mut r, 2.0), G::sample_tangent(&mut r, 2.0), G::sample_tangent(&mut r, 2.0));
         let j1 = G::bracket(x, G::bracket(y, z));
         let j2 = G::bracket(y, G::bracket(z, x));
         let j3 = G::bracket(z, G::bracket(x, y));
@@ -273,7 +274,12 @@ fn rotate_jacobian_matches_finite_differences() {
             (q * pq * quat::conjugate(q)).xyz()
         };
         let h = 1e-6;
-        let dirs = [DQuat::from_xyzw(0.0, 0.0, 0.0, 1.0), DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0)];
+        let dirs = [
+            DQuat::from_xyzw(0.0, 0.0, 0.0, 1.0),
+            DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
+            DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0),
+            DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0),
+        ];
         for (col, d) in jac.iter().zip(dirs) {
             let fd = (f(q + d * h) - f(q - d * h)) / (2.0 * h);
             assert!((fd - *col).length() < 1e-8, "column {col:?} vs {fd:?}");
@@ -398,7 +404,11 @@ fn subgroups_have_their_defining_properties() {
         let pri = Se3::from_prismatic(axis, a);
         assert_eq!(pri.rotation, DMat3::IDENTITY);
         assert!(pri.translation.cross(axis).length() < 1e-14);
-        assert!(Se3::from_prismatic(axis, a).compose(&Se3::from_prismatic(axis, b)).abs_diff_eq(&Se3::from_prismatic(axis, a + b), 1e-13));
+        assert!(
+            Se3::from_prismatic(axis, a)
+                .compose(&Se3::from_prismatic(axis, b))
+                .abs_diff_eq(&Se3::from_prismatic(axis, a + b), 1e-13)
+        );
         // T(2): translations within a plane, commutative
         let e1 = axis.any_orthonormal_vector();
         let e2 = axis.cross(e1);
@@ -529,9 +539,14 @@ fn euler_rate_matrix_matches_finite_differences() {
     let h = 1e-6;
     for seq in seqs() {
         for _ in 0..20 {
-            let a = [r.random_range(-PI..PI), r.random_range(-1.2..1.2) + if seq.is_proper() { FRAC_PI_2 } else { 0.0 }, r.random_range(-PI..PI)];
+            let a = [
+                r.random_range(-PI..PI),
+                r.random_range(-1.2..1.2) + if seq.is_proper() { FRAC_PI_2 } else { 0.0 },
+                r.random_range(-PI..PI),
+            ];
             let rates = DVec3::new(r.random_range(-1.0..1.0), r.random_range(-1.0..1.0), r.random_range(-1.0..1.0));
-            let at = |t: f64| euler::matrix_from_euler(seq, [a[0] + t * rates.x, a[1] + t * rates.y, a[2] + t * rates.z]);
+            let at =
+                |t: f64| euler::matrix_from_euler(seq, [a[0] + t * rates.x, a[1] + t * rates.y, a[2] + t * rates.z]);
             let rdot = (at(h) - at(-h)) * (1.0 / (2.0 * h));
             let omega_world = so3::vee(rdot * at(0.0).transpose());
             let omega_body = so3::vee(at(0.0).transpose() * rdot);
@@ -544,7 +559,8 @@ fn euler_rate_matrix_matches_finite_differences() {
         }
         // condition number: ∞ at lock, large near it, finite away
         let lock = seq.lock_angles()[1];
-        assert_eq!(euler::rates_condition_number(seq, [0.2, lock, 0.1]).is_infinite() || euler::rates_condition_number(seq, [0.2, lock, 0.1]) > 1e15, true);
+        let at_lock = euler::rates_condition_number(seq, [0.2, lock, 0.1]);
+        assert!(at_lock > 1e15, "{seq}: {at_lock}");
         let near = euler::rates_condition_number(seq, [0.2, lock - 1e-3, 0.1]);
         assert!(near > 1e3 && near.is_finite(), "{seq}: {near}");
         let far = euler::rates_condition_number(seq, [0.2, lock - FRAC_PI_2, 0.1]);
@@ -612,7 +628,8 @@ fn scipy_reference_euler_all_24_conventions() {
             assert_eq!(e.angles[2], 0.0);
             assert_eq!(expected[2], 0.0, "scipy also zeroes the third angle");
             // the rotation is reproduced within the distance to lock
-            let err = quat::angle_between(euler::from_euler(seq, e.angles), q); let dist = euler::distance_to_lock(seq, e.angles[1]);
+            let err = quat::angle_between(euler::from_euler(seq, e.angles), q);
+            let dist = euler::distance_to_lock(seq, e.angles[1]);
             assert!(err < 2.0 * dist + 1e-14, "{seq} {q:?} {err} ours {:?} scipy {expected:?}", e.angles);
             assert!((e.angles[1] - expected[1]).abs() < 1e-8);
         } else {
@@ -854,7 +871,11 @@ fn two_fibers_link_once() {
     let mut r = rng();
     for _ in 0..5 {
         let (p, q) = (random_unit(&mut r), random_unit(&mut r));
-        let sample = |b: DVec3| (0..400).map(|k| s3::project(hopf::fiber_point(b, k as f64 * 2.0 * PI / 400.0), s3::DEFAULT_POLE)).collect::<Vec<_>>();
+        let sample = |b: DVec3| {
+            (0..400)
+                .map(|k| s3::project(hopf::fiber_point(b, k as f64 * 2.0 * PI / 400.0), s3::DEFAULT_POLE))
+                .collect::<Vec<_>>()
+        };
         let lk = linking_number(&sample(p), &sample(q));
         assert!((lk.abs() - 1.0).abs() < 0.02, "linking number {lk}");
     }

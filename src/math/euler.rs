@@ -140,8 +140,7 @@ impl EulerSequence {
     /// ```
     #[must_use]
     pub fn all() -> Vec<Self> {
-        const NAMES: [&str; 12] =
-            ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
+        const NAMES: [&str; 12] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
         let intrinsic = NAMES.iter().map(|s| s.parse().expect("valid sequence"));
         let extrinsic = NAMES.iter().map(|s| s.to_ascii_lowercase().parse().expect("valid sequence"));
         intrinsic.chain(extrinsic).collect()
@@ -286,11 +285,7 @@ pub fn to_euler(seq: EulerSequence, q: DQuat) -> EulerAngles {
     }
     let second = wrap_pi(second);
     let lock = distance_to_lock(seq, second) <= LOCK_TOLERANCE_RAD;
-    let mut angles = if extrinsic {
-        [first_ext, second, third_ext]
-    } else {
-        [third_ext, second, first_ext]
-    };
+    let mut angles = if extrinsic { [first_ext, second, third_ext] } else { [third_ext, second, first_ext] };
     if lock {
         // Third angle 0; the first absorbs everything, solved from the residual
         // rotation so that it reproduces q exactly at lock.
@@ -335,11 +330,7 @@ pub fn matrix_to_euler(seq: EulerSequence, r: DMat3) -> EulerAngles {
 /// ```
 #[must_use]
 pub fn distance_to_lock(seq: EulerSequence, second: f64) -> f64 {
-    if seq.is_proper() {
-        second.abs().min((PI - second).abs())
-    } else {
-        (FRAC_PI_2 - second.abs()).abs()
-    }
+    if seq.is_proper() { second.abs().min((PI - second).abs()) } else { (FRAC_PI_2 - second.abs()).abs() }
 }
 
 /// The matrix `E` with `ω = E (α̇, β̇, γ̇)`: the angular velocity in the **world**

@@ -87,12 +87,7 @@ fn from_rows(r: [[f64; 4]; 4]) -> DMat4 {
 #[must_use]
 pub fn left_matrix(p: DQuat) -> DMat4 {
     let DQuat { x, y, z, w } = p;
-    from_rows([
-        [w, -x, -y, -z],
-        [x, w, -z, y],
-        [y, z, w, -x],
-        [z, -y, x, w],
-    ])
+    from_rows([[w, -x, -y, -z], [x, w, -z, y], [y, z, w, -x], [z, -y, x, w]])
 }
 
 /// The right-multiplication matrix `q^R`, so that `p ⊙ q = q^R p` on scalar-first
@@ -115,12 +110,7 @@ pub fn left_matrix(p: DQuat) -> DMat4 {
 #[must_use]
 pub fn right_matrix(q: DQuat) -> DMat4 {
     let DQuat { x, y, z, w } = q;
-    from_rows([
-        [w, -x, -y, -z],
-        [x, w, z, -y],
-        [y, -z, w, x],
-        [z, y, -x, w],
-    ])
+    from_rows([[w, -x, -y, -z], [x, w, z, -y], [y, -z, w, x], [z, y, -x, w]])
 }
 
 /// Hamilton product `p ⊙ q = (p_w q_w − p_v·q_v, p_w q_v + q_w p_v + p_v × q_v)`.
@@ -270,11 +260,7 @@ pub fn log(q: DQuat) -> DVec3 {
     let v = q.xyz();
     let n = v.length();
     if n == 0.0 {
-        return if q.w >= 0.0 {
-            DVec3::ZERO
-        } else {
-            DVec3::new(std::f64::consts::PI, 0.0, 0.0)
-        };
+        return if q.w >= 0.0 { DVec3::ZERO } else { DVec3::new(std::f64::consts::PI, 0.0, 0.0) };
     }
     let theta = n.atan2(q.w);
     // For tiny |v| with w > 0, atan2(n, w)/n → 1/w (1 − n²/(3w²)); both branches
@@ -387,12 +373,7 @@ pub fn rotate_jacobian_wrt_q(q: DQuat, p: DVec3) -> [DVec3; 4] {
     let v = q.xyz();
     let w = q.w;
     let col = |e: DVec3, vj: f64, pj: f64| 2.0 * (v.dot(p) * e + v * pj - p * vj - w * p.cross(e));
-    [
-        2.0 * (w * p + v.cross(p)),
-        col(DVec3::X, v.x, p.x),
-        col(DVec3::Y, v.y, p.y),
-        col(DVec3::Z, v.z, p.z),
-    ]
+    [2.0 * (w * p + v.cross(p)), col(DVec3::X, v.x, p.x), col(DVec3::Y, v.y, p.y), col(DVec3::Z, v.z, p.z)]
 }
 
 /// Rotation by `angle` (radians, any real) about the unit `axis`:
@@ -534,36 +515,16 @@ pub fn from_matrix(r: glam::DMat3) -> DQuat {
     let tr = m00 + m11 + m22;
     let q = if tr >= m00 && tr >= m11 && tr >= m22 {
         let w4 = 2.0 * (1.0 + tr).sqrt();
-        DQuat::from_xyzw(
-            (m(2, 1) - m(1, 2)) / w4,
-            (m(0, 2) - m(2, 0)) / w4,
-            (m(1, 0) - m(0, 1)) / w4,
-            0.25 * w4,
-        )
+        DQuat::from_xyzw((m(2, 1) - m(1, 2)) / w4, (m(0, 2) - m(2, 0)) / w4, (m(1, 0) - m(0, 1)) / w4, 0.25 * w4)
     } else if m00 >= m11 && m00 >= m22 {
         let x4 = 2.0 * (1.0 + m00 - m11 - m22).sqrt();
-        DQuat::from_xyzw(
-            0.25 * x4,
-            (m(0, 1) + m(1, 0)) / x4,
-            (m(0, 2) + m(2, 0)) / x4,
-            (m(2, 1) - m(1, 2)) / x4,
-        )
+        DQuat::from_xyzw(0.25 * x4, (m(0, 1) + m(1, 0)) / x4, (m(0, 2) + m(2, 0)) / x4, (m(2, 1) - m(1, 2)) / x4)
     } else if m11 >= m22 {
         let y4 = 2.0 * (1.0 - m00 + m11 - m22).sqrt();
-        DQuat::from_xyzw(
-            (m(0, 1) + m(1, 0)) / y4,
-            0.25 * y4,
-            (m(1, 2) + m(2, 1)) / y4,
-            (m(0, 2) - m(2, 0)) / y4,
-        )
+        DQuat::from_xyzw((m(0, 1) + m(1, 0)) / y4, 0.25 * y4, (m(1, 2) + m(2, 1)) / y4, (m(0, 2) - m(2, 0)) / y4)
     } else {
         let z4 = 2.0 * (1.0 - m00 - m11 + m22).sqrt();
-        DQuat::from_xyzw(
-            (m(0, 2) + m(2, 0)) / z4,
-            (m(1, 2) + m(2, 1)) / z4,
-            0.25 * z4,
-            (m(1, 0) - m(0, 1)) / z4,
-        )
+        DQuat::from_xyzw((m(0, 2) + m(2, 0)) / z4, (m(1, 2) + m(2, 1)) / z4, 0.25 * z4, (m(1, 0) - m(0, 1)) / z4)
     };
     canonical(q.normalize())
 }

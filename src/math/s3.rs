@@ -203,12 +203,7 @@ impl S3Circle {
     /// ```
     #[must_use]
     pub fn rotated(&self, l: DQuat, r: DQuat) -> Self {
-        Self {
-            center: l * self.center * r,
-            radius: self.radius,
-            u: l * self.u * r,
-            v: l * self.v * r,
-        }
+        Self { center: l * self.center * r, radius: self.radius, u: l * self.u * r, v: l * self.v * r }
     }
 }
 

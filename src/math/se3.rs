@@ -72,10 +72,7 @@ impl Twist {
     /// ```
     #[must_use]
     pub fn bracket(self, other: Self) -> Self {
-        Self::new(
-            self.omega.cross(other.v) - other.omega.cross(self.v),
-            self.omega.cross(other.omega),
-        )
+        Self::new(self.omega.cross(other.v) - other.omega.cross(self.v), self.omega.cross(other.omega))
     }
 }
 
@@ -390,12 +387,7 @@ impl Se3 {
             return Screw::Translation { direction, distance: d };
         }
         let axis = xi.omega / theta;
-        Screw::Rotation {
-            axis,
-            point: axis.cross(xi.v) / theta,
-            pitch: axis.dot(xi.v) / theta,
-            angle: theta,
-        }
+        Screw::Rotation { axis, point: axis.cross(xi.v) / theta, pitch: axis.dot(xi.v) / theta, angle: theta }
     }
 
     /// Whether the two motions agree within `tol` in every entry.

@@ -25,11 +25,7 @@ use std::f64::consts::PI;
 /// ```
 #[must_use]
 pub fn hat(w: DVec3) -> DMat3 {
-    DMat3::from_cols(
-        DVec3::new(0.0, w.z, -w.y),
-        DVec3::new(-w.z, 0.0, w.x),
-        DVec3::new(w.y, -w.x, 0.0),
-    )
+    DMat3::from_cols(DVec3::new(0.0, w.z, -w.y), DVec3::new(-w.z, 0.0, w.x), DVec3::new(w.y, -w.x, 0.0))
 }
 
 /// The inverse of [`hat`]: `vee([ω]×) = ω`. Reads the skew part
@@ -52,11 +48,7 @@ pub fn vee(m: DMat3) -> DVec3 {
 fn rodrigues_coefficients(theta: f64) -> (f64, f64, f64) {
     if theta < SMALL_ANGLE {
         let t2 = theta * theta;
-        (
-            1.0 - t2 / 6.0 + t2 * t2 / 120.0,
-            0.5 - t2 / 24.0 + t2 * t2 / 720.0,
-            1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0,
-        )
+        (1.0 - t2 / 6.0 + t2 * t2 / 120.0, 0.5 - t2 / 24.0 + t2 * t2 / 720.0, 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0)
     } else {
         let s = theta.sin();
         // 1 − cos θ = 2 sin²(θ/2): no cancellation for small θ

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""versor convert vs numpy + scipy, end to end, in one run.
+
+Converts the same 1,000,000-row CSV of rotation matrices to ZYX Euler angles with
+`versor convert --from matrix --to euler:ZYX` and with a numpy + scipy script
+(loadtxt, Rotation.from_matrix, as_euler, savetxt), both as whole processes reading
+and writing files, and prints the times and the ratio.
+
+    cargo build --release
+    python3 benches/compare_convert.py [--rows N] [--versor target/release/versor]
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+PEER = r"""
+import sys
+import numpy as np
+from scipy.spatial.transform import Rotation
+m = np.loadtxt(sys.argv[1], delimiter=",").reshape(-1, 3, 3)
+angles = Rotation.from_matrix(m).as_euler("ZYX")
+np.savetxt(sys.argv[2], angles, delimiter=",", fmt="%.17g")
+"""
+
+
+def best_of(n, cmd, **kw):
+    times = []
+    for _ in range(n):
+        t = time.perf_counter()
+        subprocess.run(cmd, check=True, **kw)
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rows", type=int, default=1_000_000)
+    ap.add_argument("--versor", default="target/release/versor")
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as d:
+        src = os.path.join(d, "matrices.csv")
+        m = Rotation.random(args.rows, random_state=1).as_matrix().reshape(-1, 9)
+        np.savetxt(src, m, delimiter=",", fmt="%.17g")
+        ours, theirs = os.path.join(d, "versor.csv"), os.path.join(d, "scipy.csv")
+        peer = os.path.join(d, "peer.py")
+        with open(peer, "w") as f:
+            f.write(PEER)
+
+        def run_versor():
+            with open(src) as i, open(ours, "w") as o:
+                subprocess.run([args.versor, "convert", "--from", "matrix", "--to", "euler:ZYX"], stdin=i, stdout=o, check=True)
+
+        t_versor = min(timed(run_versor) for _ in range(args.repeat))
+        t_scipy = best_of(args.repeat, [sys.executable, peer, src, theirs])
+        a = np.loadtxt(ours, delimiter=",")
+        b = np.loadtxt(theirs, delimiter=",")
+        agree = np.max((Rotation.from_euler("ZYX", a).inv() * Rotation.from_euler("ZYX", b)).magnitude())
+        print(f"rows: {args.rows}")
+        print(f"versor convert:  {t_versor:.3f} s")
+        print(f"numpy + scipy:   {t_scipy:.3f} s")
+        print(f"ratio (scipy / versor): {t_scipy / t_versor:.1f}x")
+        print(f"largest rotation difference between the outputs: {agree:.2e} rad")
+
+
+def timed(f):
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
+
+
+if __name__ == "__main__":
+    main()

@@ -37,7 +37,83 @@ pub enum Command {
     /// stdin (comma- or space-separated) and writes one row per input row.
     #[command(after_help = CONVERT_HELP)]
     Convert(ConvertArgs),
+    /// List the scenes, their parameters with defaults, and the lecture presets.
+    Scenes,
+    /// Record a scene to Rerun: an .rrd file, a spawned or running viewer, or a gRPC server.
+    #[command(after_help = RECORD_HELP)]
+    Record(RecordArgs),
 }
+
+const RECORD_HELP: &str = "\
+Examples:
+  versor record --scene hopf -o hopf.rrd
+  versor record --scene hopf --set hopf.pattern=random --set hopf.count=1000 --set hopf.spin_deg_per_s=30 -o spin.rrd --duration 4
+  versor record --scene gimbal-lock-ypr --spawn
+  versor record --scene assets/belt-trick.toml --connect rerun+http://127.0.0.1:9876/proxy
+  versor record --scene s3-grid --serve --port 9877";
+
+/// Which scene, and parameter overrides.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SceneArgs {
+    /// A built-in scene (hopf, s3-grid, gimbal, double-cover, subgroups, gyro), a preset
+    /// (see `versor scenes`), or a scene file (TOML).
+    #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
+    pub scene: String,
+    /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
+    #[arg(long = "set", value_name = "SCENE.KEY=VALUE")]
+    pub sets: Vec<String>,
+}
+
+impl SceneArgs {
+    /// Loads the scene and applies the `--set`s; errors are [`UserError`]s.
+    pub fn load(&self) -> anyhow::Result<crate::scene::SceneDoc> {
+        let mut doc = crate::scene::SceneDoc::load(&self.scene).map_err(|e| user_error(e.0))?;
+        for s in &self.sets {
+            doc.set(s).map_err(|e| user_error(e.0))?;
+        }
+        Ok(doc)
+    }
+}
+
+/// The default address of a running Rerun viewer.
+pub const DEFAULT_CONNECT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+
+/// Arguments of `versor record`.
+#[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("sink").required(true).args(["output", "spawn", "connect", "serve"])))]
+pub struct RecordArgs {
+    /// The scene.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Write an .rrd file (complete, or not at all).
+    #[arg(short, long, value_name = "OUT.rrd")]
+    pub output: Option<PathBuf>,
+    /// Start a Rerun viewer and stream to it.
+    #[arg(long)]
+    pub spawn: bool,
+    /// Stream to a running Rerun viewer.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_CONNECT_URL)]
+    pub connect: Option<String>,
+    /// Serve the recording over gRPC until interrupted; viewers connect with
+    /// `rerun --connect rerun+http://ADDR:PORT/proxy`.
+    #[arg(long)]
+    pub serve: bool,
+    /// Address to bind with --serve.
+    #[arg(long, value_name = "ADDR", default_value = "127.0.0.1", requires = "serve")]
+    pub bind: String,
+    /// Port for --serve.
+    #[arg(long, value_name = "N", default_value_t = 9876, requires = "serve")]
+    pub port: u16,
+    /// Length in seconds (default: the scene's natural period; a still scene is one frame).
+    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Frames per second.
+    #[arg(long, value_name = "N", default_value_t = 30.0, allow_negative_numbers = true)]
+    pub fps: f64,
+}
+
+/// Most frames one recording or animation may have.
+pub const MAX_FRAMES: u64 = 100_000;
 
 const CONVERT_HELP: &str = "\
 KIND: quat (w x y z), matrix (9 numbers, row-major), axis-angle (x y z angle),
@@ -77,6 +153,11 @@ fn parse_kind(s: &str) -> Result<Kind, String> {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Convert(args) => run_convert(&args),
+        Command::Scenes => {
+            print!("{}", scenes_listing());
+            Ok(())
+        }
+        Command::Record(args) => run_record(&args),
     }
 }
 
@@ -112,6 +193,107 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
             "warning: gimbal lock in {} of {} rows (first: row {first}): the third angle was set to 0; the angles still reproduce the rotation",
             summary.locked_rows, summary.rows
         );
+    }
+    Ok(())
+}
+
+/// The text of `versor scenes`.
+#[must_use]
+pub fn scenes_listing() -> String {
+    use crate::scene::{SceneDoc, SceneName, params::PRESETS};
+    let mut s = String::from("Scenes (--scene NAME; parameters with --set NAME.KEY=VALUE, defaults shown):\n");
+    for name in SceneName::ALL {
+        s.push_str(&format!("\n{name}\n  {}\n", name.description()));
+        for (k, v) in SceneDoc::new(name).parameters() {
+            s.push_str(&format!("    {name}.{k} = {v}\n"));
+        }
+    }
+    s.push_str("\nPresets (--scene NAME, or the file in assets/):\n");
+    for p in PRESETS {
+        let doc = SceneDoc::from_toml(p.text, p.name).expect("shipped presets are valid");
+        let title = doc.title.clone().unwrap_or_default();
+        s.push_str(&format!("  {:<18} {:<14} {title}   (assets/{}.toml)\n", p.name, doc.scene.as_str(), p.name));
+    }
+    s
+}
+
+/// Checks `--fps` and `--duration` and returns the timing to record.
+pub fn timing(fps: f64, duration: Option<f64>, natural_secs: f64) -> anyhow::Result<crate::rerun_sink::Timing> {
+    if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
+        return Err(user_error(format!("--fps {fps}: must be in (0, 1000]")));
+    }
+    let duration_secs = duration.unwrap_or(natural_secs);
+    if !(duration_secs.is_finite() && duration_secs >= 0.0) {
+        return Err(user_error(format!("--duration {duration_secs}: must be a number of seconds ≥ 0")));
+    }
+    let t = crate::rerun_sink::Timing { duration_secs, fps };
+    if t.frames() > MAX_FRAMES {
+        return Err(user_error(format!(
+            "--duration {duration_secs} at --fps {fps} is {} frames, above the bound of {MAX_FRAMES}",
+            t.frames()
+        )));
+    }
+    Ok(t)
+}
+
+/// Whether an executable named `name` is on PATH.
+fn on_path(name: &str) -> bool {
+    std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join(name).is_file()))
+}
+
+fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
+    use crate::rerun_sink;
+    let doc = args.scene.load()?;
+    let natural = crate::scene::build(&doc, 0.0);
+    let timing = timing(args.fps, args.duration, if natural.animated { natural.period_secs } else { 0.0 })?;
+    let builder = rerun::RecordingStreamBuilder::new("versor");
+    let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
+    if let Some(path) = &args.output {
+        let tmp = AtomicFile::create(path)?;
+        let rec = builder.save(tmp.path()).map_err(|e| user_error(format!("{}: cannot write: {e}", path.display())))?;
+        let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
+        rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: flushing {}: {e}", path.display()))?;
+        drop(rec); // writes the footer
+        tmp.commit()?;
+        eprintln!(
+            "wrote {}: scene {}, {} frame{} ({:.2} s at {} fps), {} strips per frame",
+            path.display(),
+            doc.scene,
+            stats.frames,
+            if stats.frames == 1 { "" } else { "s" },
+            timing.duration_secs,
+            timing.fps,
+            stats.strips
+        );
+        return Ok(());
+    }
+    let rec = if args.spawn {
+        if !on_path("rerun") {
+            return Err(user_error(
+                "--spawn: no Rerun viewer (`rerun`) on PATH; install one with `pip install rerun-sdk==0.36.3`, \
+                 or write a file with -o OUT.rrd and open it later",
+            ));
+        }
+        builder.spawn().map_err(|e| user_error(format!("--spawn: {e}")))?
+    } else if let Some(url) = &args.connect {
+        builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?
+    } else {
+        let addr = args.bind.parse::<std::net::IpAddr>().map_err(|_| user_error(format!("--bind {}: not an IP address", args.bind)))?;
+        builder
+            .serve_grpc_opts(addr.to_string(), args.port, Default::default())
+            .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
+    };
+    let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
+    rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: {e}"))?;
+    eprintln!("sent {} frames of {}", stats.frames, doc.scene);
+    if args.serve {
+        eprintln!(
+            "serving on rerun+http://{}:{}/proxy — connect with `rerun --connect rerun+http://{}:{}/proxy`; Ctrl-C to stop",
+            args.bind, args.port, args.bind, args.port
+        );
+        loop {
+            std::thread::park();
+        }
     }
     Ok(())
 }

@@ -14,3 +14,5 @@
 pub mod cli;
 pub mod convert;
 pub mod math;
+pub mod rerun_sink;
+pub mod scene;

@@ -1,0 +1,175 @@
+//! Scene → Rerun: turns [`Scene`] frames into Rerun archetypes on a recording
+//! stream, with a blueprint that lays out the views.
+//!
+//! Entity paths are `{view}/{layer path}` (`world/fibers/circles`, `s2/base_points`),
+//! plots are under `plots/…`, the description is `description`. Static layers are
+//! logged once as static; animated ones on the `time` timeline (seconds) and the
+//! `frame` sequence.
+
+use crate::scene::{self, Color, Content, Layer, Scene, SceneDoc};
+use rerun::RecordingStream;
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, TextDocumentView, TimeSeriesView,
+    Vertical,
+};
+
+/// How many frames a recording takes and how fast.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Length in seconds (0 = the single frame at t = 0).
+    pub duration_secs: f64,
+    /// Frames per second (> 0).
+    pub fps: f64,
+}
+
+impl Timing {
+    /// Number of frames: `floor(duration · fps) + 1` (both ends included).
+    #[must_use]
+    pub fn frames(&self) -> u64 {
+        (self.duration_secs * self.fps + 1e-9).floor() as u64 + 1
+    }
+}
+
+/// What a recording wrote.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RecordStats {
+    /// Frames logged on the timeline (1 for a still scene).
+    pub frames: u64,
+    /// Line strips logged in the first frame (one per fiber or circle).
+    pub strips: usize,
+}
+
+fn color(c: Color) -> rerun::Color {
+    rerun::Color::from_unmultiplied_rgba(c.0[0], c.0[1], c.0[2], c.0[3])
+}
+
+fn v3(v: glam::DVec3) -> [f32; 3] {
+    v.as_vec3().to_array()
+}
+
+/// Points per circle for the line strip of `c` in `scene`.
+fn samples_for(scene: &Scene, c: &scene::Circle) -> usize {
+    scene.samples.unwrap_or_else(|| c.adaptive_samples())
+}
+
+/// Logs one layer at `{view}/{path}`, static or at the current time.
+fn log_layer(rec: &RecordingStream, scene: &Scene, layer: &Layer, as_static: bool) -> rerun::RecordingStreamResult<usize> {
+    let path = format!("{}/{}", layer.view, layer.path);
+    let log = |archetype: &dyn rerun::AsComponents| {
+        if as_static { rec.log_static(path.as_str(), archetype) } else { rec.log(path.as_str(), archetype) }
+    };
+    let mut strips = 0;
+    match &layer.content {
+        Content::Circles(circles) => {
+            let pts: Vec<Vec<[f32; 3]>> =
+                circles.iter().map(|c| c.sample(samples_for(scene, c)).into_iter().map(v3).collect()).collect();
+            strips = pts.len();
+            log(&rerun::LineStrips3D::new(pts)
+                .with_radii(circles.iter().map(|c| c.tube_radius as f32))
+                .with_colors(circles.iter().map(|c| color(c.color))))?;
+        }
+        Content::Polylines(lines) => {
+            strips = lines.len();
+            log(&rerun::LineStrips3D::new(lines.iter().map(|l| l.points.iter().map(|p| v3(*p)).collect::<Vec<_>>()))
+                .with_radii(lines.iter().map(|l| l.tube_radius as f32))
+                .with_colors(lines.iter().map(|l| color(l.color))))?;
+        }
+        Content::Points(points) => {
+            log(&rerun::Points3D::new(points.iter().map(|p| v3(p.position)))
+                .with_radii(points.iter().map(|p| p.radius as f32))
+                .with_colors(points.iter().map(|p| color(p.color))))?;
+        }
+        Content::Arrows(arrows) => {
+            log(&rerun::Arrows3D::from_vectors(arrows.iter().map(|a| v3(a.vector)))
+                .with_origins(arrows.iter().map(|a| v3(a.origin)))
+                .with_radii(arrows.iter().map(|a| a.tube_radius as f32))
+                .with_colors(arrows.iter().map(|a| color(a.color))))?;
+        }
+        Content::Mesh(mesh) => {
+            log(&rerun::Mesh3D::new(mesh.world_positions().into_iter().map(v3))
+                .with_vertex_normals(mesh.world_normals().into_iter().map(v3))
+                .with_triangle_indices(mesh.triangles.iter().map(|t| rerun::TriangleIndices::from(*t)))
+                .with_albedo_factor(color(mesh.color).0))?;
+        }
+        Content::Labels(labels) => {
+            log(&rerun::Points3D::new(labels.iter().map(|l| v3(l.position)))
+                .with_radii([0.01f32])
+                .with_colors(labels.iter().map(|l| color(l.color)))
+                .with_labels(labels.iter().map(|l| l.text.clone()))
+                .with_show_labels(true))?;
+        }
+    }
+    Ok(strips)
+}
+
+/// The description document: title, text, and the scene's parameters.
+fn description(doc: &SceneDoc, scene: &Scene) -> String {
+    let mut s = format!("# {}\n\n{}\n\n## Parameters (`{}`)\n\n", scene.title, scene.description, scene.name);
+    for (k, v) in doc.parameters() {
+        s.push_str(&format!("- `{k}` = `{v}`\n"));
+    }
+    s.push_str("\nConventions: Hamilton quaternions written w, x, y, z; active rotations; ");
+    s.push_str("stereographic projection from −1, P(q) = (x, y, z)/(1 + w); Hopf map h(q) = q k q*.\n");
+    s
+}
+
+/// The layout: the main 3D view large on the left; the other 3D views, the plots and
+/// the description stacked on the right.
+#[must_use]
+pub fn blueprint(scene: &Scene) -> Blueprint {
+    let mut side: Vec<ContainerLike> = Vec::new();
+    let mut main: Option<ContainerLike> = None;
+    for v in &scene.views {
+        let view = Spatial3DView::new(v.title.clone()).with_origin(v.name);
+        if v.main {
+            main = Some(view.into());
+        } else {
+            side.push(view.into());
+        }
+    }
+    if !scene.scalars.is_empty() {
+        side.push(TimeSeriesView::new("Plots").with_origin("plots").into());
+    }
+    side.push(TextDocumentView::new("About").with_origin("description").into());
+    let main = main.unwrap_or_else(|| Spatial3DView::new("World").with_origin("world").into());
+    Blueprint::new(Horizontal::new([main, Vertical::new(side).into()]).with_column_shares([2.2, 1.0]))
+        .with_auto_views(false)
+        .with_auto_layout(false)
+}
+
+/// Records `doc` to `rec`: description, view coordinates, static layers once, then
+/// every frame of `timing` (a still scene is logged once, all static). Sends the
+/// blueprint first.
+pub fn record(rec: &RecordingStream, doc: &SceneDoc, timing: Timing) -> rerun::RecordingStreamResult<RecordStats> {
+    let first = scene::build(doc, 0.0);
+    blueprint(&first).send(rec, BlueprintActivation { make_active: true, make_default: true })?;
+    rec.log_static("description", &rerun::TextDocument::from_markdown(description(doc, &first)))?;
+    for v in &first.views {
+        rec.log_static(v.name, &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())?;
+    }
+    let mut stats = RecordStats::default();
+    let animated = first.animated;
+    for layer in first.layers.iter().filter(|l| !l.animated || !animated) {
+        stats.strips += log_layer(rec, &first, layer, true)?;
+    }
+    let frames = if animated { timing.frames() } else { 1 };
+    for i in 0..frames {
+        let t = i as f64 / timing.fps;
+        let scene = if i == 0 { first.clone() } else { scene::build(doc, t) };
+        rec.set_time_sequence("frame", i as i64);
+        rec.set_duration_secs("time", t);
+        if animated {
+            for layer in scene.layers.iter().filter(|l| l.animated) {
+                let n = log_layer(rec, &scene, layer, false)?;
+                if i == 0 {
+                    stats.strips += n;
+                }
+            }
+        }
+        for s in &scene.scalars {
+            rec.log(format!("plots/{}", s.name), &rerun::Scalars::new([s.value]))?;
+        }
+    }
+    stats.frames = frames;
+    Ok(stats)
+}

@@ -1,0 +1,107 @@
+//! The double cover S³ → SO(3): a 720° turn.
+
+use super::params::{DoubleCoverParams, unit3};
+use super::shapes::{MeshBuilder, aircraft, body_axes};
+use super::{
+    Color, Content, Label, Point, Scene, SceneName, View, clip_projected, main_view, sphere_wire,
+};
+use crate::math::{quat, s3};
+use glam::{DQuat, DVec3};
+use std::f64::consts::TAU;
+
+const DESCRIPTION: &str = "A body turns steadily about one axis through 720°. Its quaternion \
+q(t) = (cos(θ/2), sin(θ/2) n) moves along a great circle of S³ (right: stereographic projection, \
+where rotations about one axis are a line through the origin). After 360° the body is back where it \
+started but q has become −q: it sits at the projection pole, infinitely far out, and comes back from \
+the other side. Only after 720° is q back. The belt from the wall to the body shows the same thing: \
+after one turn its twist cannot be undone without turning the body; after two it can (Dirac's belt \
+trick).";
+
+pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
+    let mut scene = Scene::new(
+        SceneName::DoubleCover,
+        "The double cover: 720°",
+        DESCRIPTION,
+        vec![
+            main_view("The body", DVec3::new(0.6, -1.8, 0.9), 7.0),
+            View {
+                name: "s3",
+                title: "q(t) and −q(t) on S³".to_owned(),
+                eye_direction: DVec3::new(1.0, -1.3, 0.8),
+                eye_distance: 7.0,
+                main: false,
+            },
+        ],
+    );
+    scene.animated = true;
+    scene.period_secs = p.period_s;
+    let n = unit3(p.axis);
+    let theta = 2.0 * TAU * (time_secs / p.period_s).rem_euclid(1.0);
+    // no canonical sign here: the sign is the point of the picture
+    let q = quat::from_axis_angle(n, theta);
+    scene.add("world", "body/mesh", true, Content::Mesh(aircraft(1.0, Color::rgb(210, 210, 220), q, DVec3::ZERO)));
+    scene.add("world", "body/axes", true, Content::Arrows(body_axes(q, DVec3::ZERO, 1.3, 0.02)));
+    if p.belt {
+        scene.add("world", "belt", true, Content::Mesh(belt(n, theta)));
+    }
+    // S³ picture: the path is the great circle through ±1 in direction n
+    let path = s3::S3Circle::great(DQuat::IDENTITY, DQuat::from_xyzw(n.x, n.y, n.z, 0.0));
+    if let Some(shape) = clip_projected(&s3::project_circle(&path, s3::DEFAULT_POLE), Color::rgb(120, 120, 130), 0.015)
+    {
+        match shape {
+            Ok(c) => scene.add("s3", "path", false, Content::Circles(vec![c])),
+            Err(l) => scene.add("s3", "path", false, Content::Polylines(vec![l])),
+        }
+    }
+    sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(120));
+    let mut points = Vec::new();
+    let mut labels = Vec::new();
+    for (sign, color, name) in [(1.0, Color::rgb(60, 190, 100), "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
+        let x = s3::project(q * sign, s3::DEFAULT_POLE);
+        if x.is_finite() && x.length() < 40.0 {
+            points.push(Point { position: x, color, radius: 0.12 });
+            labels.push(Label { position: x + DVec3::new(0.0, 0.0, 0.3), text: name.to_owned(), color });
+        }
+    }
+    scene.add("s3", "q", true, Content::Points(points));
+    scene.add("s3", "labels", true, Content::Labels(labels));
+    let deg = theta.to_degrees();
+    scene.scalar("turn/angle_deg", deg);
+    scene.scalar("turn/q_w", q.w);
+    scene.scalar("turn/s3_distance_from_start_deg", quat::s3_distance(DQuat::IDENTITY, q).to_degrees());
+    scene.scalar("turn/so3_distance_from_start_deg", quat::angle_between(DQuat::IDENTITY, q).to_degrees());
+    scene.notes.push(format!(
+        "turned {deg:.0}°: q = ({:.3}, {:.3}, {:.3}, {:.3}){}",
+        q.w,
+        q.x,
+        q.y,
+        q.z,
+        if (deg - 360.0).abs() < 20.0 { " — the body is back, but q = −q₀" } else { "" }
+    ));
+    scene
+}
+
+/// A ribbon along −n from a wall to the body, twisted uniformly by θ along its length.
+fn belt(n: DVec3, theta: f64) -> super::Mesh {
+    let mut m = MeshBuilder::default();
+    let (start, end) = (-3.4, -0.85);
+    let side = n.any_orthonormal_vector();
+    let steps = 64;
+    let at = |k: usize| {
+        let s = k as f64 / steps as f64;
+        let c = n * (start + (end - start) * s);
+        let w = quat::from_axis_angle(n, theta * s) * side * 0.22;
+        (c - w, c + w)
+    };
+    for k in 0..steps {
+        let (a0, a1) = at(k);
+        let (b0, b1) = at(k + 1);
+        m.quad(a0, b0, b1, a1);
+        m.quad(a1, b1, b0, a0); // both faces
+    }
+    // the wall
+    let wall = n * start;
+    let (u, v) = (side, n.cross(side));
+    m.quad(wall + (u + v) * 0.8, wall + (v - u) * 0.8, wall - (u + v) * 0.8, wall + (u - v) * 0.8);
+    m.build(Color::rgb(232, 160, 60), DQuat::IDENTITY, DVec3::ZERO)
+}

@@ -1,0 +1,273 @@
+//! The three-gimbal rig, gimbal lock, and the orientation's other pictures.
+
+use super::params::{GimbalDemo, GimbalParams};
+use super::shapes::{AXIS_COLORS, aircraft, body_axes};
+use super::{
+    Arrow, Circle, Color, Content, Label, Point, Polyline, Scene, SceneName, View, clip_projected, main_view, s2_view,
+    sphere_wire,
+};
+use crate::math::euler::{self, Axis, EulerSequence, Frame};
+use crate::math::{hopf, quat, s3};
+use glam::{DQuat, DVec3};
+use std::f64::consts::TAU;
+
+const DESCRIPTION: &str = "Three nested gimbals realise an Euler-angle sequence: the outer ring turns \
+about its fixed axis by the first angle, the middle ring about the outer ring's second axis, the inner \
+ring about the middle ring's third axis, and the body rides on the inner ring. When the middle angle \
+brings the inner axis into line with the outer one (±90° for Tait–Bryan sequences, 0° or 180° for \
+proper Euler ones), two rings turn about the same line: one degree of freedom is lost and only the \
+sum or difference of the outer angles is determined. That is gimbal lock — of the angles, not of the \
+rotation, which is still perfectly good: the right-hand views show the same orientation as ±q on S³, \
+its Hopf fiber, and where the body's z axis points on S².";
+
+/// Outer, middle, inner ring radii.
+const RING_RADII: [f64; 3] = [2.0, 1.72, 1.44];
+/// Within this distance (degrees) the rig shows the lock warning colours.
+pub const LOCK_WARNING_DEG: f64 = 2.0;
+/// Within this distance (degrees) the rig starts to blend toward the warning.
+pub const LOCK_NEAR_DEG: f64 = 20.0;
+const WARNING: Color = Color::rgb(240, 90, 40);
+
+/// The angles (radians) the rig shows at time t, for the chosen demonstration.
+#[must_use]
+pub fn angles_at(p: &GimbalParams, seq: EulerSequence, time_secs: f64) -> [f64; 3] {
+    let base = p.angles_deg.map(f64::to_radians);
+    let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos()); // 0 → 1 → 0
+    match p.demo {
+        GimbalDemo::None => base,
+        GimbalDemo::IntoLock => {
+            // swing the middle angle from its value through lock, 25° beyond, and back
+            let target = if seq.is_proper() { -25f64.to_radians() } else { (90.0f64 + 25.0).to_radians() };
+            [base[0], base[1] + (target - base[1]) * u, base[2]]
+        }
+        GimbalDemo::Interpolate => {
+            let (a, b) = (p.from_deg.map(f64::to_radians), p.to_deg.map(f64::to_radians));
+            std::array::from_fn(|k| a[k] + (b[k] - a[k]) * u)
+        }
+    }
+}
+
+/// The rig in gimbal order (outer first) for any sequence: intrinsic `ABC` is outer
+/// A, middle B, inner C with angles (α, β, γ); extrinsic `abc` is the intrinsic
+/// `CBA` with the angles reversed.
+#[must_use]
+pub fn rig_order(seq: EulerSequence, angles: [f64; 3]) -> ([Axis; 3], [f64; 3]) {
+    match seq.frame {
+        Frame::Intrinsic => (seq.axes, angles),
+        Frame::Extrinsic => ([seq.axes[2], seq.axes[1], seq.axes[0]], [angles[2], angles[1], angles[0]]),
+    }
+}
+
+/// The angle (radians) between the inner ring's pivot axis and the outer ring's
+/// axis, folded to [0, π/2]: 0 exactly at gimbal lock. Computed from the geometry,
+/// so it holds for any angle values, not only the principal ranges.
+#[must_use]
+pub fn lock_distance(seq: EulerSequence, angles: [f64; 3]) -> f64 {
+    let (axes, ang) = rig_order(seq, angles);
+    let r12 = quat::from_axis_angle(axes[0].unit(), ang[0]) * quat::from_axis_angle(axes[1].unit(), ang[1]);
+    let inner = r12 * axes[2].unit();
+    let outer = axes[0].unit();
+    inner.cross(outer).length().atan2(inner.dot(outer).abs())
+}
+
+fn angle_names(seq: EulerSequence) -> [String; 3] {
+    let s = seq.to_string();
+    if s == "ZYX" || s == "xyz" {
+        let n = ["yaw", "pitch", "roll"];
+        return if s == "ZYX" { n.map(str::to_owned) } else { [n[2], n[1], n[0]].map(str::to_owned) };
+    }
+    let letters: Vec<char> = s.chars().collect();
+    [0, 1, 2].map(|k| format!("{}{}", ["α", "β", "γ"][k], letters[k]))
+}
+
+fn blend(a: Color, b: Color, t: f64) -> Color {
+    let t = t.clamp(0.0, 1.0);
+    let mix = |x: u8, y: u8| (f64::from(x) + (f64::from(y) - f64::from(x)) * t).round() as u8;
+    Color([mix(a.0[0], b.0[0]), mix(a.0[1], b.0[1]), mix(a.0[2], b.0[2]), mix(a.0[3], b.0[3])])
+}
+
+pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
+    let seq: EulerSequence = p.sequence.parse().expect("validated sequence");
+    let mut views = vec![main_view("Gimbal rig", DVec3::new(1.4, -1.9, 1.0), 7.5)];
+    if p.linked_views {
+        views.push(View {
+            name: "s3",
+            title: "±q on S³ and its Hopf fiber".to_owned(),
+            eye_direction: DVec3::new(1.0, -1.4, 0.9),
+            eye_distance: 6.5,
+            main: false,
+        });
+        views.push(s2_view());
+    }
+    let mut scene = Scene::new(SceneName::Gimbal, &format!("Gimbal lock ({seq})"), DESCRIPTION, views);
+    scene.animated = p.demo != GimbalDemo::None;
+    scene.period_secs = p.period_s;
+    let anim = scene.animated;
+    let angles = angles_at(p, seq, time_secs);
+    let q = euler::from_euler(seq, angles);
+    let (axes, ang) = rig_order(seq, angles);
+    let r1 = quat::from_axis_angle(axes[0].unit(), ang[0]);
+    let r12 = r1 * quat::from_axis_angle(axes[1].unit(), ang[1]);
+    let r123 = r12 * quat::from_axis_angle(axes[2].unit(), ang[2]);
+    let dist = lock_distance(seq, angles);
+    let dist_deg = dist.to_degrees();
+    let warn = 1.0 - ((dist_deg - LOCK_WARNING_DEG) / (LOCK_NEAR_DEG - LOCK_WARNING_DEG)).clamp(0.0, 1.0);
+    let locked = dist_deg <= LOCK_WARNING_DEG;
+
+    // rings: outer in span{A, B}, middle in span{B, C}, inner holds the body
+    let unit = |a: Axis| a.unit();
+    let d = [DVec3::X, DVec3::Y, DVec3::Z][3 - axes[1] as usize - axes[2] as usize];
+    let normals = [
+        r1 * unit(axes[0]).cross(unit(axes[1])),
+        r12 * unit(axes[1]).cross(unit(axes[2])),
+        r123 * unit(axes[2]).cross(d),
+    ];
+    let base_colors = [AXIS_COLORS[axes[0] as usize], AXIS_COLORS[axes[1] as usize], AXIS_COLORS[axes[2] as usize]];
+    // the outer and inner rings are the two whose axes line up at lock
+    let colors = [blend(base_colors[0], WARNING, warn), base_colors[1], blend(base_colors[2], WARNING, warn)];
+    let rings = (0..3)
+        .map(|k| Circle {
+            center: DVec3::ZERO,
+            normal: normals[k].normalize(),
+            radius: RING_RADII[k],
+            color: colors[k],
+            tube_radius: 0.055,
+        })
+        .collect();
+    scene.add("world", "rig/rings", anim, Content::Circles(rings));
+    // pivot axles: outer axis through the stand, middle and inner pivots
+    let pivots = [
+        (unit(axes[0]), RING_RADII[0] + 0.45),
+        (r1 * unit(axes[1]), RING_RADII[0]),
+        (r12 * unit(axes[2]), RING_RADII[1]),
+    ];
+    let axles = (0..3)
+        .map(|k| Polyline {
+            points: vec![-pivots[k].0 * pivots[k].1, pivots[k].0 * pivots[k].1],
+            color: colors[k].with_alpha(200),
+            tube_radius: if k == 0 { 0.03 } else { 0.022 },
+        })
+        .collect();
+    scene.add("world", "rig/axles", anim, Content::Polylines(axles));
+    scene.add("world", "body/mesh", anim, Content::Mesh(aircraft(0.95, Color::rgb(214, 214, 224), r123, DVec3::ZERO)));
+    scene.add("world", "body/axes", anim, Content::Arrows(body_axes(q, DVec3::ZERO, 1.15, 0.018)));
+
+    let names = angle_names(seq);
+    let mut labels: Vec<Label> = (0..3)
+        .map(|k| {
+            // label each ring at its angle, in rig order
+            let (name, value) = match seq.frame {
+                Frame::Intrinsic => (&names[k], angles[k]),
+                Frame::Extrinsic => (&names[2 - k], angles[2 - k]),
+            };
+            Label {
+                position: pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64,
+                text: format!("{name} {:.1}°", value.to_degrees()),
+                color: colors[k],
+            }
+        })
+        .collect();
+    if locked {
+        labels.push(Label {
+            position: DVec3::new(0.0, 0.0, RING_RADII[0] + 0.9),
+            text: format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
+            color: WARNING,
+        });
+        scene.notes.push(format!(
+            "gimbal lock: the outer ({:?}) and inner ({:?}) axes are aligned; only a combination of the first and third angles is determined",
+            axes[0], axes[2]
+        ));
+    }
+    scene.add("world", "labels", anim, Content::Labels(labels));
+
+    if p.demo == GimbalDemo::Interpolate {
+        add_interpolation(&mut scene, p, seq, time_secs);
+    }
+
+    if p.linked_views {
+        add_linked_views(&mut scene, q, anim);
+    }
+
+    for k in 0..3 {
+        scene.scalar(&format!("euler/{}_deg", names[k]), angles[k].to_degrees());
+    }
+    scene.scalar("lock/distance_deg", dist_deg);
+    let cond = euler::rates_condition_number(seq, angles);
+    scene.scalar("lock/rate_condition_number", cond.min(1e4));
+    scene
+}
+
+/// Euler-angle interpolation against slerp: the nose paths of both and a ghost body
+/// following slerp.
+fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, time_secs: f64) {
+    let (a, b) = (p.from_deg.map(f64::to_radians), p.to_deg.map(f64::to_radians));
+    let (qa, qb) = (euler::from_euler(seq, a), euler::from_euler(seq, b));
+    let steps = 120;
+    let euler_at = |u: f64| euler::from_euler(seq, std::array::from_fn(|k| a[k] + (b[k] - a[k]) * u));
+    let slerp_at = |u: f64| quat::slerp(qa, qb, u);
+    let nose = DVec3::X * 1.05;
+    let path = |f: &dyn Fn(f64) -> DQuat| (0..=steps).map(|k| f(k as f64 / steps as f64) * nose).collect::<Vec<_>>();
+    let euler_color = Color::rgb(240, 150, 40);
+    let slerp_color = Color::rgb(40, 190, 210);
+    scene.add(
+        "world",
+        "interpolation/paths",
+        false,
+        Content::Polylines(vec![
+            Polyline { points: path(&euler_at), color: euler_color, tube_radius: 0.02 },
+            Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02 },
+        ]),
+    );
+    let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos());
+    let qs = slerp_at(u);
+    scene.add(
+        "world",
+        "interpolation/slerp_body",
+        true,
+        Content::Mesh(aircraft(0.95, slerp_color.with_alpha(110), qs, DVec3::ZERO)),
+    );
+    scene.add(
+        "world",
+        "interpolation/noses",
+        true,
+        Content::Points(vec![
+            Point { position: euler_at(u) * nose, color: euler_color, radius: 0.06 },
+            Point { position: qs * nose, color: slerp_color, radius: 0.06 },
+        ]),
+    );
+    scene.scalar("interpolation/euler_vs_slerp_deg", quat::angle_between(euler_at(u), qs).to_degrees());
+}
+
+/// ±q on S³ (stereographic), the fiber through q, and h(q) on S².
+fn add_linked_views(scene: &mut Scene, q: DQuat, anim: bool) {
+    let plus = Color::rgb(60, 190, 100);
+    let minus = Color::rgb(220, 70, 190);
+    let mut pts = Vec::new();
+    let mut labels = Vec::new();
+    for (sign, color, name) in [(1.0, plus, "q"), (-1.0, minus, "−q")] {
+        let x = s3::project(q * sign, s3::DEFAULT_POLE);
+        if x.is_finite() && x.length() < 40.0 {
+            pts.push(Point { position: x, color, radius: 0.09 });
+            labels.push(Label { position: x + DVec3::Z * 0.25, text: name.to_owned(), color });
+        }
+    }
+    scene.add("s3", "q", anim, Content::Points(pts));
+    scene.add("s3", "labels", anim, Content::Labels(labels));
+    let fiber = s3::project_circle(&hopf::fiber_through(q), s3::DEFAULT_POLE);
+    let fiber_color = super::base_point_color(hopf::hopf(q));
+    match clip_projected(&fiber, fiber_color, 0.03) {
+        Some(Ok(c)) => scene.add("s3", "fiber", anim, Content::Circles(vec![c])),
+        Some(Err(l)) => scene.add("s3", "fiber", anim, Content::Polylines(vec![l])),
+        None => {}
+    }
+    sphere_wire(scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(110));
+    let dir = hopf::hopf(q);
+    scene.add("s2", "pointing", anim, Content::Points(vec![Point { position: dir, color: fiber_color, radius: 0.07 }]));
+    scene.add(
+        "s2",
+        "body_z",
+        anim,
+        Content::Arrows(vec![Arrow { origin: DVec3::ZERO, vector: dir, color: AXIS_COLORS[2], tube_radius: 0.015 }]),
+    );
+    sphere_wire(scene, "s2", "sphere", Color::rgb(150, 150, 160).with_alpha(160));
+}

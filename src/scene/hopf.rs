@@ -1,0 +1,85 @@
+//! The Hopf fibration scene.
+
+use super::params::{HopfParams, HopfPattern, unit_quat};
+use super::{Content, Point, Scene, SceneName, base_point_color, main_view, s2_view, sphere_wire, split_projected};
+use crate::math::{hopf, quat};
+use glam::{DQuat, DVec3};
+use rand::{Rng, SeedableRng};
+
+const DESCRIPTION: &str = "The Hopf fibration S¹ → S³ → S². Each point p of the sphere on the right is \
+the direction the body's z axis points in; every orientation that points it there, h(q) = q k q* = p, \
+forms a great circle of S³ (the fiber over p). Stereographic projection from −1 draws these circles in \
+space: any two fibers link exactly once, and the fibers over a circle of latitude fill a torus, so \
+latitudes give nested tori. The fiber over the north pole passes through the projection pole and is \
+the vertical line.";
+
+/// The base points of the pattern (unit vectors, before any spin).
+#[must_use]
+pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
+    match p.pattern {
+        HopfPattern::Latitudes => {
+            let mut out = Vec::new();
+            for (ring, lat) in p.latitudes_deg.iter().enumerate() {
+                for k in 0..p.per_ring {
+                    // stagger alternate rings so fibers of neighbouring tori interleave
+                    let lon = (f64::from(k) + 0.5 * (ring % 2) as f64) * std::f64::consts::TAU / f64::from(p.per_ring);
+                    out.push(hopf::from_lat_lon(lat.to_radians(), lon));
+                }
+            }
+            out
+        }
+        HopfPattern::GreatCircle => {
+            // a great circle tilted 35° from the equator
+            let tilt = quat::from_axis_angle(DVec3::X, 35f64.to_radians());
+            (0..p.count)
+                .map(|k| tilt * hopf::from_lat_lon(0.0, f64::from(k) * std::f64::consts::TAU / f64::from(p.count.max(1))))
+                .collect()
+        }
+        HopfPattern::Random => {
+            let mut rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
+            (0..p.count)
+                .map(|_| {
+                    let z: f64 = rng.random_range(-1.0..=1.0);
+                    let lon: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                    let r = (1.0 - z * z).max(0.0).sqrt();
+                    DVec3::new(r * lon.cos(), r * lon.sin(), z)
+                })
+                .collect()
+        }
+        HopfPattern::Points => p.points.iter().map(|v| DVec3::from_array(*v).normalize()).collect(),
+    }
+}
+
+/// The spin of S³ at time t: base points turn about x (a rotation q ↦ l q of S³).
+fn spin(p: &HopfParams, time_secs: f64) -> DQuat {
+    quat::from_axis_angle(DVec3::X, (p.spin_deg_per_s * time_secs).to_radians())
+}
+
+pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
+    let mut scene = Scene::new(
+        SceneName::Hopf,
+        "The Hopf fibration",
+        DESCRIPTION,
+        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.7, 0.9), 9.0), s2_view()],
+    );
+    let animated = p.spin_deg_per_s != 0.0;
+    scene.animated = animated;
+    scene.samples = (p.samples > 0).then_some(p.samples as usize);
+    let pole = unit_quat(p.pole);
+    let turn = spin(p, time_secs);
+    let bases = base_points(p);
+    let items = bases.iter().map(|b| {
+        let moved = turn * *b;
+        (hopf::projected_fiber(moved, pole), base_point_color(*b), p.tube_radius)
+    });
+    let (circles, lines) = split_projected(items);
+    scene.add("world", "fibers/circles", animated, Content::Circles(circles));
+    if !lines.is_empty() {
+        scene.add("world", "fibers/lines", animated, Content::Polylines(lines));
+    }
+    let radius = if bases.len() > 2000 { 0.012 } else { 0.035 };
+    let points = bases.iter().map(|b| Point { position: turn * *b, color: base_point_color(*b), radius }).collect();
+    scene.add("s2", "base_points", animated, Content::Points(points));
+    sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
+    scene
+}

@@ -1,0 +1,449 @@
+//! Scenes as plain data.
+//!
+//! A scene is `build(&params, time_secs) -> Scene`: pure and deterministic, with no
+//! rendering or recording types. Time is an argument, never read from a clock, so a
+//! frame at t = 2.5 s is the same in a window, a PNG and a recording.
+//!
+//! Circles are the atoms (stereographic projection maps circles of S³ to circles of
+//! R³): most geometry is described analytically as [`Circle`]s (centre, normal,
+//! radius) and drawn or sampled by the consumer. A circle through the projection pole
+//! becomes a line, clipped here to the view volume ([`VIEW_RADIUS`]), so no huge
+//! radius ever leaves this layer.
+
+mod double_cover;
+mod gimbal;
+mod grid;
+mod gyro;
+mod hopf;
+pub mod params;
+pub mod shapes;
+mod subgroups;
+
+pub use hopf::base_points as hopf_base_points;
+pub use gimbal::lock_distance as gimbal_lock_distance;
+pub use params::{SceneDoc, SceneName};
+
+use crate::math::s3::ProjectedCircle;
+use glam::{DQuat, DVec3};
+
+/// Half-size of the region a 3D view shows: lines and huge circles are clipped to
+/// a ball of this radius about the origin.
+pub const VIEW_RADIUS: f64 = 6.0;
+
+/// A circle with more radius than this is drawn as its arc inside the view ball.
+pub const MAX_CIRCLE_RADIUS: f64 = 40.0;
+
+/// An sRGB colour with alpha, 0–255 per channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub struct Color(pub [u8; 4]);
+
+impl Color {
+    /// An opaque colour.
+    #[must_use]
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Self([r, g, b, 255])
+    }
+
+    /// From HSL (hue in turns, saturation and lightness in [0, 1]).
+    ///
+    /// ```
+    /// # use versor::scene::Color;
+    /// assert_eq!(Color::from_hsl(0.0, 1.0, 0.5), Color::rgb(255, 0, 0));
+    /// ```
+    #[must_use]
+    pub fn from_hsl(h: f64, s: f64, l: f64) -> Self {
+        let h = h.rem_euclid(1.0) * 6.0;
+        let c = (1.0 - (2.0 * l - 1.0).abs()) * s;
+        let x = c * (1.0 - (h % 2.0 - 1.0).abs());
+        let (r, g, b) = match h as u32 {
+            0 => (c, x, 0.0),
+            1 => (x, c, 0.0),
+            2 => (0.0, c, x),
+            3 => (0.0, x, c),
+            4 => (x, 0.0, c),
+            _ => (c, 0.0, x),
+        };
+        let m = l - c / 2.0;
+        let to = |v: f64| ((v + m).clamp(0.0, 1.0) * 255.0).round() as u8;
+        Self::rgb(to(r), to(g), to(b))
+    }
+
+    /// The same colour with another alpha.
+    #[must_use]
+    pub const fn with_alpha(self, a: u8) -> Self {
+        Self([self.0[0], self.0[1], self.0[2], a])
+    }
+}
+
+/// A circle drawn as a tube: centre, unit normal, radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Circle {
+    /// Centre.
+    pub center: DVec3,
+    /// Unit normal of the circle's plane.
+    pub normal: DVec3,
+    /// Radius.
+    pub radius: f64,
+    /// Colour.
+    pub color: Color,
+    /// Radius of the tube drawn around it.
+    pub tube_radius: f64,
+}
+
+impl Circle {
+    /// The point at angle `t` (radians), measured from a fixed in-plane direction.
+    #[must_use]
+    pub fn point(&self, t: f64) -> DVec3 {
+        let u = self.normal.any_orthonormal_vector();
+        let v = self.normal.cross(u);
+        self.center + self.radius * (u * t.cos() + v * t.sin())
+    }
+
+    /// How many points a closed line strip needs so that its chord error (sagitta)
+    /// stays below a tenth of the tube radius: `r (1 − cos(π/n)) ≤ tube/10`.
+    #[must_use]
+    pub fn adaptive_samples(&self) -> usize {
+        let tol = (self.tube_radius * 0.1).max(1e-6);
+        let n = std::f64::consts::PI / (1.0 - tol / self.radius).clamp(-1.0, 1.0).acos().max(1e-9);
+        (n.ceil() as usize).clamp(24, 2048)
+    }
+
+    /// `n` points around the circle, the first repeated at the end (a closed strip).
+    #[must_use]
+    pub fn sample(&self, n: usize) -> Vec<DVec3> {
+        let n = n.max(3);
+        (0..=n).map(|k| self.point(k as f64 * std::f64::consts::TAU / n as f64)).collect()
+    }
+}
+
+/// An open or closed polyline drawn as a tube.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polyline {
+    /// The points in order.
+    pub points: Vec<DVec3>,
+    /// Colour.
+    pub color: Color,
+    /// Tube radius.
+    pub tube_radius: f64,
+}
+
+/// A point drawn as a sphere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// Position.
+    pub position: DVec3,
+    /// Colour.
+    pub color: Color,
+    /// Sphere radius.
+    pub radius: f64,
+}
+
+/// An arrow from `origin` along `vector`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arrow {
+    /// Tail.
+    pub origin: DVec3,
+    /// Direction and length.
+    pub vector: DVec3,
+    /// Colour.
+    pub color: Color,
+    /// Shaft radius.
+    pub tube_radius: f64,
+}
+
+/// A triangle mesh with per-vertex normals, placed by `world_from_body`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    /// Vertex positions in the body frame.
+    pub positions: Vec<DVec3>,
+    /// Unit vertex normals in the body frame.
+    pub normals: Vec<DVec3>,
+    /// Triangles (counter-clockwise seen from outside).
+    pub triangles: Vec<[u32; 3]>,
+    /// Colour.
+    pub color: Color,
+    /// Rotation of the body.
+    pub world_from_body_rotation: DQuat,
+    /// Translation of the body.
+    pub world_from_body_translation: DVec3,
+}
+
+impl Mesh {
+    /// Vertex positions in the world frame.
+    #[must_use]
+    pub fn world_positions(&self) -> Vec<DVec3> {
+        self.positions.iter().map(|p| self.world_from_body_rotation * *p + self.world_from_body_translation).collect()
+    }
+
+    /// Vertex normals in the world frame.
+    #[must_use]
+    pub fn world_normals(&self) -> Vec<DVec3> {
+        self.normals.iter().map(|n| self.world_from_body_rotation * *n).collect()
+    }
+}
+
+/// A text label anchored at a point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    /// Anchor.
+    pub position: DVec3,
+    /// Text.
+    pub text: String,
+    /// Colour.
+    pub color: Color,
+}
+
+/// What a layer holds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Content {
+    /// Circles (exact).
+    Circles(Vec<Circle>),
+    /// Polylines (including clipped lines).
+    Polylines(Vec<Polyline>),
+    /// Points.
+    Points(Vec<Point>),
+    /// Arrows.
+    Arrows(Vec<Arrow>),
+    /// One mesh.
+    Mesh(Mesh),
+    /// Labels.
+    Labels(Vec<Label>),
+}
+
+/// A named group of primitives in one view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layer {
+    /// Path within the view, `/`-separated (e.g. `fibers`, `rig/outer`).
+    pub path: String,
+    /// The name of the [`View`] it belongs to.
+    pub view: &'static str,
+    /// Whether it changes with time (static layers are logged once).
+    pub animated: bool,
+    /// The primitives.
+    pub content: Content,
+}
+
+/// A 3D view of a scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct View {
+    /// Short name, used in entity paths: `world`, `s2`, `s3`.
+    pub name: &'static str,
+    /// Title shown to the viewer.
+    pub title: String,
+    /// Where the camera looks from (direction from the target, any length).
+    pub eye_direction: DVec3,
+    /// Distance of the camera from the target.
+    pub eye_distance: f64,
+    /// Whether the view is the main picture (the others are insets).
+    pub main: bool,
+}
+
+/// A named number at this time, plotted over time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scalar {
+    /// Plot name, `/`-separated (e.g. `euler/pitch_deg`).
+    pub name: String,
+    /// Value.
+    pub value: f64,
+}
+
+/// One frame of a scene: everything it shows at one time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// The scene's name.
+    pub name: SceneName,
+    /// Title.
+    pub title: String,
+    /// A paragraph about what it shows.
+    pub description: String,
+    /// Its views, the main one first.
+    pub views: Vec<View>,
+    /// Layers sorted by (view, path).
+    pub layers: Vec<Layer>,
+    /// Plotted values, sorted by name.
+    pub scalars: Vec<Scalar>,
+    /// Whether anything changes with time.
+    pub animated: bool,
+    /// A natural length for an animation of it (seconds).
+    pub period_secs: f64,
+    /// Status lines (e.g. the gimbal lock warning), for readouts.
+    pub notes: Vec<String>,
+    /// Points per circle in exports; `None` = adaptive ([`Circle::adaptive_samples`]).
+    pub samples: Option<usize>,
+}
+
+impl Scene {
+    fn new(name: SceneName, title: &str, description: &str, views: Vec<View>) -> Self {
+        Self {
+            name,
+            title: title.to_owned(),
+            description: description.to_owned(),
+            views,
+            layers: Vec::new(),
+            scalars: Vec::new(),
+            animated: false,
+            period_secs: 8.0,
+            notes: Vec::new(),
+            samples: None,
+        }
+    }
+
+    fn add(&mut self, view: &'static str, path: &str, animated: bool, content: Content) {
+        self.layers.push(Layer { path: path.to_owned(), view, animated, content });
+    }
+
+    fn scalar(&mut self, name: &str, value: f64) {
+        self.scalars.push(Scalar { name: name.to_owned(), value });
+    }
+
+    fn finish(mut self) -> Self {
+        let order = |v: &str| self.views.iter().position(|x| x.name == v).unwrap_or(usize::MAX);
+        let mut layers = std::mem::take(&mut self.layers);
+        layers.sort_by(|a, b| (order(a.view), &a.path).cmp(&(order(b.view), &b.path)));
+        self.layers = layers;
+        self.scalars.sort_by(|a, b| a.name.cmp(&b.name));
+        self.animated |= self.layers.iter().any(|l| l.animated);
+        self
+    }
+
+    /// The layer at `view/path`, if any.
+    #[must_use]
+    pub fn layer(&self, view: &str, path: &str) -> Option<&Layer> {
+        self.layers.iter().find(|l| l.view == view && l.path == path)
+    }
+
+    /// Number of circles in all layers.
+    #[must_use]
+    pub fn circle_count(&self) -> usize {
+        self.layers.iter().map(|l| if let Content::Circles(c) = &l.content { c.len() } else { 0 }).sum()
+    }
+}
+
+/// Builds the frame of `doc`'s scene at `time_secs`. Pure and deterministic;
+/// `doc` must have passed [`SceneDoc::validate`].
+#[must_use]
+pub fn build(doc: &SceneDoc, time_secs: f64) -> Scene {
+    let scene = match doc.scene {
+        SceneName::Hopf => hopf::build(&doc.hopf, time_secs),
+        SceneName::S3Grid => grid::build(&doc.s3_grid, time_secs),
+        SceneName::Gimbal => gimbal::build(&doc.gimbal, time_secs),
+        SceneName::DoubleCover => double_cover::build(&doc.double_cover, time_secs),
+        SceneName::Subgroups => subgroups::build(&doc.subgroups, time_secs),
+        SceneName::Gyro => gyro::build(&doc.gyro, time_secs),
+    };
+    let mut scene = scene.finish();
+    if let Some(t) = &doc.title {
+        scene.title.clone_from(t);
+    }
+    if let Some(d) = &doc.description {
+        scene.description.clone_from(d);
+    }
+    scene
+}
+
+/// Turns a projected circle into drawable geometry: a [`Circle`] when its radius is
+/// moderate, otherwise (a line, or a huge circle) the part of it inside the view
+/// ball as a [`Polyline`]. Returns `None` when nothing of it is in view.
+#[must_use]
+pub fn clip_projected(pc: &ProjectedCircle, color: Color, tube_radius: f64) -> Option<Result<Circle, Polyline>> {
+    let r_view = VIEW_RADIUS * 1.5;
+    match *pc {
+        ProjectedCircle::Circle(c) if c.radius <= MAX_CIRCLE_RADIUS => {
+            Some(Ok(Circle { center: c.center, normal: c.normal, radius: c.radius, color, tube_radius }))
+        }
+        ProjectedCircle::Circle(c) => {
+            // The arc of a huge circle within the ball: around the point nearest the
+            // origin, where it is nearly straight.
+            let to_origin = -c.center;
+            let in_plane = to_origin - c.normal * to_origin.dot(c.normal);
+            if in_plane.length() == 0.0 {
+                return None;
+            }
+            let u = in_plane.normalize();
+            let v = c.normal.cross(u);
+            let nearest = c.center + u * c.radius;
+            if nearest.length() > r_view {
+                return None;
+            }
+            let half = (2.0 * r_view / c.radius).min(std::f64::consts::PI);
+            let n = 96;
+            let points = (0..=n)
+                .map(|k| {
+                    let t = -half + 2.0 * half * k as f64 / n as f64;
+                    c.center + c.radius * (u * t.cos() + v * t.sin())
+                })
+                .filter(|p| p.length() <= r_view * 1.05)
+                .collect::<Vec<_>>();
+            (points.len() >= 2).then(|| Err(Polyline { points, color, tube_radius }))
+        }
+        ProjectedCircle::Line { point, direction } => {
+            // The chord of the line inside the ball of radius r_view.
+            let closest = point - direction * point.dot(direction);
+            let d2 = closest.length_squared();
+            if d2 >= r_view * r_view {
+                return None;
+            }
+            let half = (r_view * r_view - d2).sqrt();
+            let points = vec![closest - direction * half, closest + direction * half];
+            Some(Err(Polyline { points, color, tube_radius }))
+        }
+    }
+}
+
+/// Splits projected circles into the circles and the clipped polylines.
+fn split_projected(items: impl IntoIterator<Item = (ProjectedCircle, Color, f64)>) -> (Vec<Circle>, Vec<Polyline>) {
+    let mut circles = Vec::new();
+    let mut lines = Vec::new();
+    for (pc, color, tube) in items {
+        match clip_projected(&pc, color, tube) {
+            Some(Ok(c)) => circles.push(c),
+            Some(Err(l)) => lines.push(l),
+            None => {}
+        }
+    }
+    (circles, lines)
+}
+
+fn main_view(title: &str, eye: DVec3, distance: f64) -> View {
+    View { name: "world", title: title.to_owned(), eye_direction: eye, eye_distance: distance, main: true }
+}
+
+fn s2_view() -> View {
+    View {
+        name: "s2",
+        title: "S² (pointing directions)".to_owned(),
+        eye_direction: DVec3::new(1.0, 0.8, 0.6),
+        eye_distance: 3.6,
+        main: false,
+    }
+}
+
+/// The unit sphere as a light wire frame (latitude and longitude circles) for the S²
+/// view.
+fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) {
+    let mut circles = Vec::new();
+    for k in -2..=2 {
+        let lat = k as f64 * std::f64::consts::PI / 6.0;
+        circles.push(Circle { center: DVec3::Z * lat.sin(), normal: DVec3::Z, radius: lat.cos(), color, tube_radius: 0.006 });
+    }
+    for k in 0..6 {
+        let lon = k as f64 * std::f64::consts::PI / 6.0;
+        circles.push(Circle {
+            center: DVec3::ZERO,
+            normal: DVec3::new(-lon.sin(), lon.cos(), 0.0),
+            radius: 1.0,
+            color,
+            tube_radius: 0.006,
+        });
+    }
+    scene.add(view, path, false, Content::Circles(circles));
+}
+
+/// Colour of a base point of S²: hue from longitude, lightness from latitude
+/// (the usual colouring of Hopf fibration pictures).
+#[must_use]
+pub fn base_point_color(p: DVec3) -> Color {
+    let lon = p.y.atan2(p.x) / std::f64::consts::TAU;
+    let lat = p.z.clamp(-1.0, 1.0).asin() / std::f64::consts::PI; // [-0.5, 0.5]
+    Color::from_hsl(lon, 0.75, 0.52 + 0.3 * lat)
+}

@@ -1,0 +1,564 @@
+//! Scene parameters: serde structs with defaults, loadable from scene files (TOML)
+//! and editable with `--set SCENE.KEY=VALUE`. Unknown keys are errors; every count
+//! has a named bound.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::path::Path;
+
+/// The built-in scenes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SceneName {
+    /// The Hopf fibration.
+    Hopf,
+    /// Coordinate circles of S³.
+    S3Grid,
+    /// The gimbal rig and gimbal lock.
+    Gimbal,
+    /// The 720° belt trick and q → −q.
+    DoubleCover,
+    /// Subgroups of SE(3) as joints.
+    Subgroups,
+    /// Gyro integration drift.
+    Gyro,
+}
+
+impl SceneName {
+    /// All scenes, in the order they are listed.
+    pub const ALL: [Self; 6] = [Self::Hopf, Self::S3Grid, Self::Gimbal, Self::DoubleCover, Self::Subgroups, Self::Gyro];
+
+    /// The name as typed (`hopf`, `s3-grid`, …).
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Hopf => "hopf",
+            Self::S3Grid => "s3-grid",
+            Self::Gimbal => "gimbal",
+            Self::DoubleCover => "double-cover",
+            Self::Subgroups => "subgroups",
+            Self::Gyro => "gyro",
+        }
+    }
+
+    /// One line saying what the scene shows.
+    #[must_use]
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Hopf => "Hopf fibration: great-circle fibers of S³ over points of S², stereographically projected",
+            Self::S3Grid => "S³'s parallels, meridians and hypermeridians under stereographic projection",
+            Self::Gimbal => "three-gimbal rig for any Euler sequence, gimbal lock, and the same orientation on S³ and S²",
+            Self::DoubleCover => "a body turning 720°: after 360° it is back but q has become −q",
+            Self::Subgroups => "the subgroups of SE(3) as joints: revolute, prismatic, cylindrical, helical, planar, spherical",
+            Self::Gyro => "integrating a biased, noisy gyroscope: the estimate drifts from the true orientation",
+        }
+    }
+
+    /// Parses a scene name.
+    #[must_use]
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|n| n.as_str() == s)
+    }
+}
+
+impl fmt::Display for SceneName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// How the Hopf scene picks its base points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum HopfPattern {
+    /// `per_ring` points on each latitude in `latitudes_deg`: nested tori.
+    Latitudes,
+    /// `count` points on one great circle of S² (tilted): a Hopf band.
+    GreatCircle,
+    /// `count` uniformly random points (seeded).
+    Random,
+    /// The listed `points`.
+    Points,
+}
+
+/// Parameters of the `hopf` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HopfParams {
+    /// How base points are chosen.
+    pub pattern: HopfPattern,
+    /// Number of fibers for `great-circle` and `random`.
+    pub count: u32,
+    /// Latitudes (degrees) for `latitudes`.
+    pub latitudes_deg: Vec<f64>,
+    /// Fibers per latitude.
+    pub per_ring: u32,
+    /// Base points for `points` (normalized; need not be unit).
+    pub points: Vec<[f64; 3]>,
+    /// Seed for `random`.
+    pub seed: u64,
+    /// Rotate S³ (base points about x) at this rate; 0 = still.
+    pub spin_deg_per_s: f64,
+    /// Projection pole, w x y z (normalized).
+    pub pole: [f64; 4],
+    /// Points per fiber in exports; 0 = adaptive (chord error < tube radius / 10).
+    pub samples: u32,
+    /// Tube radius of the fibers.
+    pub tube_radius: f64,
+}
+
+impl Default for HopfParams {
+    fn default() -> Self {
+        Self {
+            pattern: HopfPattern::Latitudes,
+            count: 64,
+            latitudes_deg: vec![-50.0, -15.0, 20.0, 55.0],
+            per_ring: 18,
+            points: vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            seed: 1,
+            spin_deg_per_s: 0.0,
+            pole: [-1.0, 0.0, 0.0, 0.0],
+            samples: 0,
+            tube_radius: 0.025,
+        }
+    }
+}
+
+/// Parameters of the `s3-grid` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GridParams {
+    /// Coordinate values per family (circles per family = density²).
+    pub density: u32,
+    /// Show parallels (red).
+    pub parallels: bool,
+    /// Show meridians (blue).
+    pub meridians: bool,
+    /// Show hypermeridians (green).
+    pub hypermeridians: bool,
+    /// Show the crossing points (yellow).
+    pub crossings: bool,
+    /// 4D rotation q ↦ l q r: axis of l.
+    pub left_axis: [f64; 3],
+    /// Angle of l (degrees; l = exp(θ n / 2)).
+    pub left_deg: f64,
+    /// Axis of r.
+    pub right_axis: [f64; 3],
+    /// Angle of r (degrees).
+    pub right_deg: f64,
+    /// Added to `left_deg` per second; 0 = still.
+    pub spin_deg_per_s: f64,
+    /// Projection pole, w x y z.
+    pub pole: [f64; 4],
+    /// Tube radius.
+    pub tube_radius: f64,
+}
+
+impl Default for GridParams {
+    fn default() -> Self {
+        Self {
+            density: 4,
+            parallels: true,
+            meridians: true,
+            hypermeridians: true,
+            crossings: true,
+            left_axis: [1.0, 0.0, 0.0],
+            left_deg: 0.0,
+            right_axis: [0.0, 0.0, 1.0],
+            right_deg: 0.0,
+            spin_deg_per_s: 0.0,
+            pole: [-1.0, 0.0, 0.0, 0.0],
+            tube_radius: 0.02,
+        }
+    }
+}
+
+/// Which classic demonstration the gimbal scene plays over time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GimbalDemo {
+    /// Still, at `angles_deg`.
+    None,
+    /// The middle angle swings from `angles_deg` into and through lock and back.
+    IntoLock,
+    /// Euler-angle interpolation against slerp, from `from_deg` to `to_deg`.
+    Interpolate,
+}
+
+/// Parameters of the `gimbal` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GimbalParams {
+    /// Euler sequence as in scipy (`ZYX` intrinsic, `zyx` extrinsic).
+    pub sequence: String,
+    /// The three angles, degrees.
+    pub angles_deg: [f64; 3],
+    /// The demonstration played over time.
+    pub demo: GimbalDemo,
+    /// Start of the interpolation (degrees).
+    pub from_deg: [f64; 3],
+    /// End of the interpolation (degrees).
+    pub to_deg: [f64; 3],
+    /// Length of one demonstration cycle (seconds).
+    pub period_s: f64,
+    /// Show ±q, its fiber and its pointing direction in the S³ and S² views.
+    pub linked_views: bool,
+}
+
+impl Default for GimbalParams {
+    fn default() -> Self {
+        Self {
+            sequence: "ZYX".to_owned(),
+            angles_deg: [30.0, 25.0, 15.0],
+            demo: GimbalDemo::None,
+            from_deg: [0.0, 0.0, 0.0],
+            to_deg: [120.0, 80.0, 60.0],
+            period_s: 8.0,
+            linked_views: true,
+        }
+    }
+}
+
+/// Parameters of the `double-cover` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DoubleCoverParams {
+    /// Axis of the turn (normalized).
+    pub axis: [f64; 3],
+    /// Time for the full 720° (seconds).
+    pub period_s: f64,
+    /// Show the belt: a ribbon from the fixed frame to the body.
+    pub belt: bool,
+}
+
+impl Default for DoubleCoverParams {
+    fn default() -> Self {
+        Self { axis: [0.0, 0.0, 1.0], period_s: 8.0, belt: true }
+    }
+}
+
+/// Parameters of the `subgroups` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SubgroupParams {
+    /// Pitch of the helical joint (length per radian).
+    pub pitch: f64,
+    /// Length of one motion cycle (seconds).
+    pub period_s: f64,
+}
+
+impl Default for SubgroupParams {
+    fn default() -> Self {
+        Self { pitch: 0.12, period_s: 6.0 }
+    }
+}
+
+/// Parameters of the `gyro` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GyroParams {
+    /// Gyro bias (deg/s), body frame.
+    pub bias_deg_per_s: [f64; 3],
+    /// White noise σ per sample (deg/s).
+    pub noise_deg_per_s: f64,
+    /// Sample rate (Hz).
+    pub rate_hz: f64,
+    /// Seed of the noise.
+    pub seed: u64,
+    /// Length of the run (seconds); the scene shows [0, t].
+    pub duration_s: f64,
+}
+
+impl Default for GyroParams {
+    fn default() -> Self {
+        Self { bias_deg_per_s: [1.5, -1.0, 0.8], noise_deg_per_s: 2.0, rate_hz: 100.0, seed: 7, duration_s: 20.0 }
+    }
+}
+
+/// A whole scene description: which scene, plus every scene's table (only the
+/// chosen scene's is used). This is the format of scene files:
+///
+/// ```toml
+/// scene = "hopf"
+/// [hopf]
+/// pattern = "points"
+/// points = [[1, 0, 0], [0, 1, 0]]
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDoc {
+    /// The scene.
+    pub scene: SceneName,
+    /// A title replacing the scene's own (presets use it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub title: Option<String>,
+    /// A description replacing the scene's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// `[hopf]`
+    #[serde(default)]
+    pub hopf: HopfParams,
+    /// `[s3-grid]`
+    #[serde(default, rename = "s3-grid")]
+    pub s3_grid: GridParams,
+    /// `[gimbal]`
+    #[serde(default)]
+    pub gimbal: GimbalParams,
+    /// `[double-cover]`
+    #[serde(default, rename = "double-cover")]
+    pub double_cover: DoubleCoverParams,
+    /// `[subgroups]`
+    #[serde(default)]
+    pub subgroups: SubgroupParams,
+    /// `[gyro]`
+    #[serde(default)]
+    pub gyro: GyroParams,
+}
+
+/// Bounds on counts, named in errors.
+pub mod bounds {
+    /// Most fibers the Hopf scene builds.
+    pub const MAX_FIBERS: u64 = 200_000;
+    /// Most latitudes.
+    pub const MAX_LATITUDES: usize = 64;
+    /// Most explicit points.
+    pub const MAX_POINTS: usize = 10_000;
+    /// Most samples per fiber in exports.
+    pub const MAX_SAMPLES: u32 = 4096;
+    /// Most coordinate values per family in `s3-grid`.
+    pub const MAX_DENSITY: u32 = 24;
+    /// Most gyro samples in one run (rate × duration).
+    pub const MAX_GYRO_SAMPLES: f64 = 1_000_000.0;
+}
+
+/// A scene that could not be loaded or is out of bounds: one line naming the place.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParamError(pub String);
+
+fn err(msg: impl Into<String>) -> ParamError {
+    ParamError(msg.into())
+}
+
+/// A preset shipped with versor (the files in `assets/`).
+#[derive(Debug, Clone, Copy)]
+pub struct Preset {
+    /// Name (the file stem).
+    pub name: &'static str,
+    /// The file's text.
+    pub text: &'static str,
+}
+
+/// The lecture presets, in the order of the lecture (keys 1–9 in the viewer).
+pub const PRESETS: [Preset; 9] = [
+    Preset { name: "nested-tori", text: include_str!("../../assets/nested-tori.toml") },
+    Preset { name: "hopf-link", text: include_str!("../../assets/hopf-link.toml") },
+    Preset { name: "clifford-torus", text: include_str!("../../assets/clifford-torus.toml") },
+    Preset { name: "hopf-band", text: include_str!("../../assets/hopf-band.toml") },
+    Preset { name: "s3-grid", text: include_str!("../../assets/s3-grid.toml") },
+    Preset { name: "gimbal-lock-ypr", text: include_str!("../../assets/gimbal-lock-ypr.toml") },
+    Preset { name: "euler-vs-slerp", text: include_str!("../../assets/euler-vs-slerp.toml") },
+    Preset { name: "belt-trick", text: include_str!("../../assets/belt-trick.toml") },
+    Preset { name: "gyro-drift", text: include_str!("../../assets/gyro-drift.toml") },
+];
+
+/// `line:column` (1-based) of a byte offset in `text`.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+/// The first line of a toml error message, without its own location prefix.
+fn toml_message(e: &toml::de::Error) -> String {
+    e.message().lines().next().unwrap_or("invalid scene file").trim().to_owned()
+}
+
+impl SceneDoc {
+    /// The defaults of one scene.
+    #[must_use]
+    pub fn new(scene: SceneName) -> Self {
+        Self {
+            scene,
+            title: None,
+            description: None,
+            hopf: HopfParams::default(),
+            s3_grid: GridParams::default(),
+            gimbal: GimbalParams::default(),
+            double_cover: DoubleCoverParams::default(),
+            subgroups: SubgroupParams::default(),
+            gyro: GyroParams::default(),
+        }
+    }
+
+    /// Parses a scene file's text; `origin` names it in errors (`FILE:LINE:COL: …`).
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self, ParamError> {
+        let doc: Self = toml::from_str(text).map_err(|e| match e.span() {
+            Some(span) => {
+                let (l, c) = line_col(text, span.start);
+                err(format!("{origin}:{l}:{c}: {}", toml_message(&e)))
+            }
+            None => err(format!("{origin}: {}", toml_message(&e))),
+        })?;
+        doc.validate().map_err(|e| err(format!("{origin}: {}", e.0)))?;
+        Ok(doc)
+    }
+
+    /// Resolves `--scene`: a built-in scene name, a preset name, or a path to a scene
+    /// file.
+    pub fn load(scene: &str) -> Result<Self, ParamError> {
+        if let Some(name) = SceneName::parse(scene) {
+            return Ok(Self::new(name));
+        }
+        if let Some(p) = PRESETS.iter().find(|p| p.name == scene) {
+            return Self::from_toml(p.text, &format!("assets/{}.toml", p.name));
+        }
+        let path = Path::new(scene);
+        if path.is_file() {
+            let text = std::fs::read_to_string(path).map_err(|e| err(format!("{scene}: cannot read: {e}")))?;
+            return Self::from_toml(&text, scene);
+        }
+        let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
+        let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
+        Err(err(format!(
+            "unknown scene {scene:?} (and no such file): scenes are {}; presets are {}",
+            names.join(", "),
+            presets.join(", ")
+        )))
+    }
+
+    /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,
+    /// `"text"`); a bare word that is not TOML is taken as a string (`pattern=random`).
+    pub fn set(&mut self, assignment: &str) -> Result<(), ParamError> {
+        let fail = |m: String| err(format!("--set {assignment}: {m}"));
+        let (key, value) =
+            assignment.split_once('=').ok_or_else(|| fail("expected SCENE.KEY=VALUE, e.g. hopf.count=100".into()))?;
+        let (table, field) =
+            key.trim().split_once('.').ok_or_else(|| fail("expected SCENE.KEY=VALUE, e.g. hopf.count=100".into()))?;
+        let value_text = value.trim();
+        let value: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {value_text}")) {
+            Ok(mut t) => t.remove("v").expect("parsed key"),
+            Err(_) => toml::Value::String(value_text.to_owned()),
+        };
+        let mut whole = toml::Table::try_from(&*self).map_err(|e| fail(e.to_string()))?;
+        let Some(toml::Value::Table(section)) = whole.get_mut(table) else {
+            let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
+            return Err(fail(format!("unknown scene {table:?}: expected one of {}", names.join(", "))));
+        };
+        if !section.contains_key(field) {
+            let mut keys: Vec<&String> = section.keys().collect();
+            keys.sort();
+            let keys: Vec<&str> = keys.into_iter().map(String::as_str).collect();
+            return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
+        }
+        section.insert(field.to_owned(), value);
+        let doc: Self = whole.try_into().map_err(|e: toml::de::Error| fail(toml_message(&e)))?;
+        doc.validate().map_err(|e| fail(e.0))?;
+        *self = doc;
+        Ok(())
+    }
+
+    /// Checks every bound and domain; the message names the key.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use bounds::*;
+        let finite = |name: &str, v: &[f64]| -> Result<(), ParamError> {
+            if v.iter().all(|x| x.is_finite()) { Ok(()) } else { Err(err(format!("{name} must be finite"))) }
+        };
+        let nonzero = |name: &str, v: &[f64]| -> Result<(), ParamError> {
+            finite(name, v)?;
+            if v.iter().any(|x| *x != 0.0) { Ok(()) } else { Err(err(format!("{name} must not be zero"))) }
+        };
+        let positive = |name: &str, v: f64| -> Result<(), ParamError> {
+            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(err(format!("{name} = {v} must be positive"))) }
+        };
+        let h = &self.hopf;
+        let fibers = match h.pattern {
+            HopfPattern::Latitudes => h.latitudes_deg.len() as u64 * u64::from(h.per_ring),
+            HopfPattern::GreatCircle | HopfPattern::Random => u64::from(h.count),
+            HopfPattern::Points => h.points.len() as u64,
+        };
+        if fibers > MAX_FIBERS {
+            return Err(err(format!("hopf: {fibers} fibers is above the bound of {MAX_FIBERS}")));
+        }
+        if h.latitudes_deg.len() > MAX_LATITUDES {
+            return Err(err(format!("hopf.latitudes_deg has {} entries, above the bound of {MAX_LATITUDES}", h.latitudes_deg.len())));
+        }
+        finite("hopf.latitudes_deg", &h.latitudes_deg)?;
+        if let Some(l) = h.latitudes_deg.iter().find(|l| l.abs() > 90.0) {
+            return Err(err(format!("hopf.latitudes_deg: {l} is outside [-90, 90]")));
+        }
+        if h.points.len() > MAX_POINTS {
+            return Err(err(format!("hopf.points has {} entries, above the bound of {MAX_POINTS}", h.points.len())));
+        }
+        for (i, p) in h.points.iter().enumerate() {
+            nonzero(&format!("hopf.points[{i}]"), p)?;
+        }
+        if h.samples > MAX_SAMPLES || (h.samples != 0 && h.samples < 3) {
+            return Err(err(format!("hopf.samples = {} must be 0 (adaptive) or in 3..={MAX_SAMPLES}", h.samples)));
+        }
+        finite("hopf.spin_deg_per_s", &[h.spin_deg_per_s])?;
+        nonzero("hopf.pole", &h.pole)?;
+        positive("hopf.tube_radius", h.tube_radius)?;
+        let g = &self.s3_grid;
+        if g.density == 0 || g.density > MAX_DENSITY {
+            return Err(err(format!("s3-grid.density = {} must be in 1..={MAX_DENSITY}", g.density)));
+        }
+        nonzero("s3-grid.left_axis", &g.left_axis)?;
+        nonzero("s3-grid.right_axis", &g.right_axis)?;
+        finite("s3-grid angles", &[g.left_deg, g.right_deg, g.spin_deg_per_s])?;
+        nonzero("s3-grid.pole", &g.pole)?;
+        positive("s3-grid.tube_radius", g.tube_radius)?;
+        let gb = &self.gimbal;
+        gb.sequence.parse::<crate::math::euler::EulerSequence>().map_err(|e| err(format!("gimbal.sequence: {e}")))?;
+        finite("gimbal.angles_deg", &gb.angles_deg)?;
+        finite("gimbal.from_deg", &gb.from_deg)?;
+        finite("gimbal.to_deg", &gb.to_deg)?;
+        positive("gimbal.period_s", gb.period_s)?;
+        nonzero("double-cover.axis", &self.double_cover.axis)?;
+        positive("double-cover.period_s", self.double_cover.period_s)?;
+        finite("subgroups.pitch", &[self.subgroups.pitch])?;
+        positive("subgroups.period_s", self.subgroups.period_s)?;
+        let y = &self.gyro;
+        finite("gyro.bias_deg_per_s", &y.bias_deg_per_s)?;
+        if !(y.noise_deg_per_s.is_finite() && y.noise_deg_per_s >= 0.0) {
+            return Err(err(format!("gyro.noise_deg_per_s = {} must be ≥ 0", y.noise_deg_per_s)));
+        }
+        positive("gyro.rate_hz", y.rate_hz)?;
+        positive("gyro.duration_s", y.duration_s)?;
+        if y.rate_hz * y.duration_s > MAX_GYRO_SAMPLES {
+            return Err(err(format!(
+                "gyro: rate_hz × duration_s = {} samples is above the bound of {MAX_GYRO_SAMPLES}",
+                y.rate_hz * y.duration_s
+            )));
+        }
+        Ok(())
+    }
+
+    /// The chosen scene's parameters as `(key, value)` pairs in TOML syntax, sorted
+    /// by key (for `versor scenes` and readouts).
+    #[must_use]
+    pub fn parameters(&self) -> Vec<(String, String)> {
+        let whole = toml::Table::try_from(self).unwrap_or_default();
+        let mut out = Vec::new();
+        if let Some(toml::Value::Table(t)) = whole.get(self.scene.as_str()) {
+            for (k, v) in t {
+                out.push((k.clone(), v.to_string()));
+            }
+        }
+        out.sort();
+        out
+    }
+}
+
+/// Fixes up a 3-vector parameter to a unit `DVec3` (validated non-zero).
+#[must_use]
+pub fn unit3(v: [f64; 3]) -> glam::DVec3 {
+    glam::DVec3::from_array(v).normalize()
+}
+
+/// A `[w, x, y, z]` parameter as a unit quaternion (validated non-zero).
+#[must_use]
+pub fn unit_quat(v: [f64; 4]) -> glam::DQuat {
+    crate::math::quat::from_wxyz(v).normalize()
+}

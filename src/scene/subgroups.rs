@@ -1,0 +1,106 @@
+//! The subgroups of SE(3) as animated joints.
+
+use super::params::SubgroupParams;
+use super::shapes::{AXIS_COLORS, MeshBuilder, body_axes};
+use super::{Color, Content, Label, Polyline, Scene, SceneName, main_view};
+use crate::math::se3::Se3;
+use crate::math::{quat, so3};
+use glam::{DMat3, DQuat, DVec3};
+use std::f64::consts::TAU;
+
+const DESCRIPTION: &str = "Every lower-pair joint of a mechanism is a subgroup of the rigid motions \
+SE(3): revolute SO(2) (turn about a line), prismatic T(1) (slide along a line), cylindrical \
+SO(2)×T(1) (turn and slide independently), helical H(1) (turn and slide locked together by the pitch \
+h: A(θ₁)A(θ₂) = A(θ₁+θ₂)), planar SE(2) (move in a plane), and spherical SO(3) (turn about a point).";
+
+struct Joint {
+    name: &'static str,
+    origin: DVec3,
+    motion: Se3,
+    axis: Option<DVec3>,
+}
+
+pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
+    let mut scene = Scene::new(
+        SceneName::Subgroups,
+        "Subgroups of SE(3)",
+        DESCRIPTION,
+        vec![main_view("Joints", DVec3::new(0.2, -1.6, 1.1), 12.0)],
+    );
+    scene.animated = true;
+    scene.period_secs = p.period_s;
+    let phase = TAU * time_secs / p.period_s;
+    let s = phase.sin();
+    let slots = |i: usize| DVec3::new(-4.0 + 4.0 * (i % 3) as f64, if i < 3 { 2.2 } else { -2.2 }, 0.0);
+    let z = DVec3::Z;
+    let helix_angle = TAU * 0.5 * (1.0 - phase.cos());
+    let joints = [
+        Joint { name: "revolute SO(2)", origin: slots(0), motion: Se3::from_revolute(DVec3::ZERO, z, 1.3 * s), axis: Some(z) },
+        Joint { name: "prismatic T(1)", origin: slots(1), motion: Se3::from_prismatic(DVec3::X, 0.8 * s), axis: Some(DVec3::X) },
+        Joint {
+            name: "cylindrical SO(2)×T(1)",
+            origin: slots(2),
+            motion: Se3::from_cylindrical(DVec3::ZERO, z, 1.5 * s, 0.6 * (2.0 * phase).sin()),
+            axis: Some(z),
+        },
+        Joint {
+            name: "helical H(1)",
+            origin: slots(3),
+            motion: Se3::from_helical(DVec3::ZERO, z, p.pitch, helix_angle),
+            axis: Some(z),
+        },
+        Joint {
+            name: "planar SE(2)",
+            origin: slots(4),
+            motion: Se3::from_planar(DVec3::ZERO, z, DVec3::X, 0.9 * s, 0.7 * phase.sin(), 0.5 * (2.0 * phase).sin()),
+            axis: None,
+        },
+        Joint {
+            name: "spherical SO(3)",
+            origin: slots(5),
+            motion: Se3::from_rotation(so3::exp(DVec3::new(0.5 * s, 0.5 * (phase + 1.0).cos(), 0.8 * (0.5 * phase).sin()))),
+            axis: None,
+        },
+    ];
+    let link_color = Color::rgb(200, 205, 220);
+    let base_color = Color::rgb(120, 124, 138);
+    let mut axles = Vec::new();
+    let mut labels = Vec::new();
+    let mut arrows = Vec::new();
+    for (i, j) in joints.iter().enumerate() {
+        let rot = quat::from_matrix(j.motion.rotation);
+        let at = j.origin + j.motion.translation;
+        let mut link = MeshBuilder::default();
+        link.cuboid(DVec3::new(0.45, 0.0, 0.0), DVec3::new(0.55, 0.14, 0.14));
+        link.cuboid(DVec3::ZERO, DVec3::splat(0.2));
+        scene.add("world", &format!("joints/{i}_link"), true, Content::Mesh(link.build(link_color, rot, at)));
+        let mut base = MeshBuilder::default();
+        match i {
+            4 => base.cuboid(DVec3::new(0.0, 0.0, -0.25), DVec3::new(1.4, 1.1, 0.04)),
+            _ => base.cuboid(DVec3::new(0.0, 0.0, -0.9), DVec3::new(0.5, 0.5, 0.08)),
+        }
+        scene.add("world", &format!("joints/{i}_base"), false, Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)));
+        if let Some(a) = j.axis {
+            axles.push(Polyline { points: vec![j.origin - a * 1.0, j.origin + a * 1.4], color: Color::rgb(90, 90, 100), tube_radius: 0.03 });
+        }
+        arrows.extend(body_axes(rot, at, 0.6, 0.018));
+        labels.push(Label { position: j.origin + DVec3::new(0.0, 0.0, -1.3), text: j.name.to_owned(), color: Color::rgb(40, 40, 50) });
+    }
+    // the helix traced by the helical joint's link tip over one cycle
+    let tip = DVec3::new(1.0, 0.0, 0.0);
+    let helix: Vec<DVec3> = (0..=160)
+        .map(|k| {
+            let t = TAU * k as f64 / 160.0;
+            slots(3) + Se3::from_helical(DVec3::ZERO, z, p.pitch, t).transform_point(tip)
+        })
+        .collect();
+    axles.push(Polyline { points: helix, color: AXIS_COLORS[2].with_alpha(200), tube_radius: 0.015 });
+    scene.add("world", "axes", false, Content::Polylines(axles));
+    scene.add("world", "frames", true, Content::Arrows(arrows));
+    scene.add("world", "labels", false, Content::Labels(labels));
+    let helical = joints[3].motion;
+    scene.scalar("helical/angle_deg", helix_angle.to_degrees());
+    scene.scalar("helical/rise", helical.translation.z);
+    let _ = DMat3::IDENTITY;
+    scene
+}

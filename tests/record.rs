@@ -1,0 +1,175 @@
+//! Rerun output: what the sink logs, checked through the SDK's memory sink, and
+//! `.rrd` files written by `versor record` read back.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::process::Command;
+use versor::rerun_sink::{self, Timing};
+use versor::scene::SceneDoc;
+
+/// Entity path → (archetypes seen, static?, timelines seen).
+type Summary = BTreeMap<String, (BTreeSet<String>, bool, BTreeSet<String>)>;
+
+fn summarize(msgs: &[rerun::log::LogMsg]) -> (Summary, bool) {
+    let mut out = Summary::new();
+    let mut blueprint = false;
+    for msg in msgs {
+        match msg {
+            rerun::log::LogMsg::ArrowMsg(store, arrow) => {
+                if store.kind() == rerun::StoreKind::Blueprint {
+                    blueprint = true;
+                    continue;
+                }
+                let chunk = rerun::log::Chunk::from_arrow_msg(arrow).expect("chunk");
+                let e = out.entry(chunk.entity_path().to_string()).or_default();
+                for d in chunk.component_descriptors() {
+                    if let Some(a) = d.archetype {
+                        e.0.insert(a.short_name().to_owned());
+                    }
+                }
+                e.1 |= chunk.is_static();
+                for t in chunk.timelines().keys() {
+                    e.2.insert(t.to_string());
+                }
+            }
+            rerun::log::LogMsg::BlueprintActivationCommand(_) => blueprint = true,
+            _ => {}
+        }
+    }
+    (out, blueprint)
+}
+
+fn record_memory(doc: &SceneDoc, timing: Timing) -> (Summary, bool, rerun_sink::RecordStats) {
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
+    let stats = rerun_sink::record(&rec, doc, timing).unwrap();
+    rec.flush_blocking().unwrap();
+    let (s, bp) = summarize(&storage.take());
+    (s, bp, stats)
+}
+
+fn has(s: &Summary, path: &str, archetype: &str) -> bool {
+    s.get(path).is_some_and(|e| e.0.contains(archetype))
+}
+
+#[test]
+fn still_hopf_scene_is_static_with_fibers_as_line_strips() {
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.pattern=random").unwrap();
+    doc.set("hopf.count=50").unwrap();
+    let (s, blueprint, stats) = record_memory(&doc, Timing { duration_secs: 4.0, fps: 30.0 });
+    assert!(blueprint, "a blueprint is sent");
+    assert_eq!(stats.frames, 1, "a still scene is one frame");
+    assert_eq!(stats.strips, 50 + 11, "one strip per fiber, and the 11 circles of the S² wire frame");
+    assert!(has(&s, "/world/fibers/circles", "LineStrips3D"), "{s:#?}");
+    assert!(s["/world/fibers/circles"].1, "static");
+    assert!(has(&s, "/s2/base_points", "Points3D"));
+    assert!(has(&s, "/description", "TextDocument"));
+    assert!(has(&s, "/world", "ViewCoordinates"));
+    assert!(has(&s, "/s2", "ViewCoordinates"));
+}
+
+#[test]
+fn animated_scenes_use_the_time_and_frame_timelines() {
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.spin_deg_per_s=30").unwrap();
+    let (s, _, stats) = record_memory(&doc, Timing { duration_secs: 1.0, fps: 10.0 });
+    assert_eq!(stats.frames, 11);
+    let fibers = &s["/world/fibers/circles"];
+    assert!(!fibers.1 && fibers.2.contains("time") && fibers.2.contains("frame"), "{fibers:?}");
+    // the S² wire frame does not move: static
+    assert!(s["/s2/sphere"].1);
+
+    let doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
+    let (s, _, _) = record_memory(&doc, Timing { duration_secs: 0.5, fps: 10.0 });
+    for plot in ["/plots/euler/yaw_deg", "/plots/euler/pitch_deg", "/plots/lock/distance_deg"] {
+        assert!(has(&s, plot, "Scalars"), "{plot}: {:?}", s.keys().collect::<Vec<_>>());
+    }
+    assert!(has(&s, "/world/body/mesh", "Mesh3D"));
+    assert!(has(&s, "/world/body/axes", "Arrows3D"));
+    assert!(has(&s, "/s3/fiber", "LineStrips3D"));
+    assert!(has(&s, "/s2/pointing", "Points3D"));
+}
+
+#[test]
+fn every_scene_records() {
+    for name in ["hopf", "s3-grid", "gimbal", "double-cover", "subgroups", "gyro"] {
+        let doc = SceneDoc::load(name).unwrap();
+        let (s, bp, stats) = record_memory(&doc, Timing { duration_secs: 0.2, fps: 10.0 });
+        assert!(bp && stats.frames >= 1 && s.len() > 3, "{name}");
+    }
+}
+
+fn versor(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
+}
+
+fn read_rrd(path: &std::path::Path) -> (Summary, bool) {
+    let f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let msgs: Vec<_> = rerun::external::re_log_encoding::rrd::DecoderApp::decode_eager(f)
+        .expect("an rrd file")
+        .map(|m| m.expect("a message"))
+        .collect();
+    summarize(&msgs)
+}
+
+#[test]
+fn record_writes_a_complete_rrd_that_reads_back() {
+    let dir = std::env::temp_dir().join(format!("versor-record-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("spin.rrd");
+    let o = versor(&[
+        "record", "--scene", "hopf", "--set", "hopf.pattern=random", "--set", "hopf.count=20", "--set",
+        "hopf.spin_deg_per_s=30", "-o", out.to_str().unwrap(), "--duration", "0.5", "--fps", "10",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (s, blueprint) = read_rrd(&out);
+    assert!(blueprint);
+    assert!(s["/world/fibers/circles"].2.contains("time"));
+    assert!(has(&s, "/world/fibers/circles", "LineStrips3D"));
+    // nothing but the file is left behind
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn record_refuses_bad_input_without_leaving_a_file() {
+    let dir = std::env::temp_dir().join(format!("versor-record-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("x.rrd");
+    let o = out.to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
+        (&["record", "--scene", "hopf", "--set", "hopf.cont=3", "-o", o], "unknown key \"cont\""),
+        (&["record", "--scene", "hopf", "--set", "hopf.count=abc", "-o", o], "hopf.count=abc"),
+        (&["record", "--scene", "hopf", "--set", "hopf.count=999999", "--set", "hopf.pattern=random", "-o", o], "200000"),
+        (&["record", "--scene", "gimbal", "--fps", "0", "-o", o], "--fps 0"),
+        (&["record", "--scene", "gimbal", "--duration", "-1", "-o", o], "--duration -1"),
+        (&["record", "--scene", "gimbal", "--duration", "nan", "-o", o], "--duration NaN"),
+        (&["record", "--scene", "hopf", "-o", "/no/such/folder/x.rrd"], "does not exist"),
+    ];
+    for (args, needle) in cases {
+        let r = versor(args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"));
+        assert!(!out.exists());
+    }
+    let bad_file = dir.join("bad.toml");
+    std::fs::write(&bad_file, "scene = \"hopf\"\n[hopf]\ncount = 5\nwat = 2\n").unwrap();
+    let r = versor(&["record", "--scene", bad_file.to_str().unwrap(), "-o", o]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(err.contains("bad.toml:4:1:"), "{err}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn scenes_lists_names_parameters_and_presets() {
+    let o = versor(&["scenes"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    for needle in ["hopf", "s3-grid", "gimbal", "double-cover", "subgroups", "gyro", "hopf.count = 64", "belt-trick", "assets/hopf-link.toml"] {
+        assert!(text.contains(needle), "{needle} missing from:\n{text}");
+    }
+}

@@ -1,0 +1,322 @@
+//! Scene invariants on the plain data: fibers on S³ over their base points, exact
+//! circles, linking, torus radii, grid orthogonality, gimbal lock flags, parameters.
+
+use glam::{DQuat, DVec3};
+use std::f64::consts::PI;
+use versor::math::euler::{self, EulerSequence};
+use versor::math::{hopf, s3};
+use versor::scene::{self, Circle, Content, Polyline, Scene, SceneDoc, SceneName};
+
+fn circles<'a>(scene: &'a Scene, view: &str, path: &str) -> &'a [Circle] {
+    match scene.layer(view, path).map(|l| &l.content) {
+        Some(Content::Circles(c)) => c,
+        other => panic!("{view}/{path}: expected circles, got {other:?}"),
+    }
+}
+
+fn doc(name: &str, sets: &[&str]) -> SceneDoc {
+    let mut d = SceneDoc::load(name).unwrap();
+    for s in sets {
+        d.set(s).unwrap();
+    }
+    d
+}
+
+#[test]
+fn every_scene_and_preset_builds_deterministically() {
+    let mut names: Vec<String> = SceneName::ALL.iter().map(|n| n.as_str().to_owned()).collect();
+    names.extend(scene::params::PRESETS.iter().map(|p| p.name.to_owned()));
+    for name in names {
+        let d = doc(&name, &[]);
+        for t in [0.0, 1.3, 7.9] {
+            let a = scene::build(&d, t);
+            let b = scene::build(&d, t);
+            assert_eq!(a, b, "{name} at t = {t}");
+            assert!(!a.layers.is_empty() && !a.description.is_empty() && !a.title.is_empty());
+            // sorted output: layers by (view, path), scalars by name
+            let mut scalars = a.scalars.clone();
+            scalars.sort_by(|x, y| x.name.cmp(&y.name));
+            assert_eq!(scalars, a.scalars);
+            // nothing huge reaches a consumer
+            for l in &a.layers {
+                match &l.content {
+                    Content::Circles(cs) => {
+                        for c in cs {
+                            assert!(c.radius.is_finite() && c.radius <= scene::MAX_CIRCLE_RADIUS, "{name}: {c:?}");
+                            assert!((c.normal.length() - 1.0).abs() < 1e-9);
+                        }
+                    }
+                    Content::Polylines(ls) => {
+                        for p in ls.iter().flat_map(|l| &l.points) {
+                            assert!(p.is_finite() && p.length() < 100.0, "{name}/{}: {p:?}", l.path);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+    }
+}
+
+/// Inverse stereographic projection of a scene point back to S³.
+fn lift(x: DVec3) -> DQuat {
+    s3::unproject(x, s3::DEFAULT_POLE)
+}
+
+#[test]
+fn hopf_fibers_lie_over_their_base_points() {
+    for pattern in ["latitudes", "random", "great-circle"] {
+        let d = doc("hopf", &[&format!("hopf.pattern={pattern}"), "hopf.count=200"]);
+        let s = scene::build(&d, 0.0);
+        let bases = scene::hopf_base_points(&d.hopf);
+        let cs = circles(&s, "world", "fibers/circles");
+        let lines = match s.layer("world", "fibers/lines").map(|l| &l.content) {
+            Some(Content::Polylines(l)) => l.len(),
+            _ => 0,
+        };
+        assert_eq!(cs.len() + lines, bases.len());
+        // map each circle back to S³: every point is a unit quaternion whose Hopf image
+        // is one base point, the same all the way round
+        for c in cs {
+            let first = hopf::hopf(lift(c.point(0.0)));
+            assert!(bases.iter().any(|b| (*b - first).length() < 1e-9), "{pattern}: {first:?} is no base point");
+            for k in 0..12 {
+                let q = lift(c.point(k as f64 * 0.5236));
+                assert!((q.length() - 1.0).abs() < 1e-12);
+                assert!((hopf::hopf(q) - first).length() < 1e-9, "{pattern}: h is not constant on a fiber");
+            }
+            // a projected great circle: plane through the origin, r² = 1 + |c|²
+            assert!(c.center.dot(c.normal).abs() < 1e-9);
+            assert!((c.radius * c.radius - 1.0 - c.center.length_squared()).abs() < 1e-8 * c.radius * c.radius);
+        }
+    }
+}
+
+#[test]
+fn fiber_samples_keep_the_chord_error_under_the_tube() {
+    let d = doc("hopf", &["hopf.pattern=random", "hopf.count=300"]);
+    let s = scene::build(&d, 0.0);
+    for c in circles(&s, "world", "fibers/circles") {
+        let n = c.adaptive_samples();
+        let pts = c.sample(n);
+        assert_eq!(pts.len(), n + 1);
+        assert!((pts[0] - pts[n]).length() < 1e-12, "closed strip");
+        for w in pts.windows(2) {
+            let mid = (w[0] + w[1]) * 0.5;
+            let sagitta = c.radius - (mid - c.center).length();
+            assert!(sagitta <= c.tube_radius * 0.1 + 1e-12, "chord error {sagitta} vs tube {}", c.tube_radius);
+        }
+    }
+}
+
+#[test]
+fn fibers_over_a_latitude_form_the_predicted_torus() {
+    // For h(q) = q k q*, the z component of h is w² + z² − x² − y², so the fibers over
+    // latitude z = c are |(w, z)|² = a² = (1 + c)/2, |(x, y)|² = b² = (1 − c)/2.
+    // Projected from −1: a torus about the z axis with R = 1/b = √(2/(1 − c)) and
+    // r = a/b = √((1 + c)/(1 − c)).
+    for lat_deg in [-60.0_f64, -20.0, 0.0, 35.0, 70.0] {
+        let d = doc("hopf", &["hopf.pattern=latitudes", &format!("hopf.latitudes_deg=[{lat_deg}]"), "hopf.per_ring=12"]);
+        let s = scene::build(&d, 0.0);
+        let c = lat_deg.to_radians().sin();
+        let big_r = (2.0 / (1.0 - c)).sqrt();
+        let small_r = ((1.0 + c) / (1.0 - c)).sqrt();
+        for circle in circles(&s, "world", "fibers/circles") {
+            for k in 0..16 {
+                let x = circle.point(k as f64 * 0.3927);
+                let rho = x.x.hypot(x.y);
+                let off = ((rho - big_r).powi(2) + x.z * x.z).sqrt() - small_r;
+                assert!(off.abs() < 1e-9, "lat {lat_deg}: off the torus by {off}");
+            }
+        }
+    }
+}
+
+fn linking(a: &[DVec3], b: &[DVec3]) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..a.len() - 1 {
+        for j in 0..b.len() - 1 {
+            let (da, db) = (a[i + 1] - a[i], b[j + 1] - b[j]);
+            let r = (a[i] + a[i + 1]) * 0.5 - (b[j] + b[j + 1]) * 0.5;
+            sum += da.cross(db).dot(r) / r.length().powi(3);
+        }
+    }
+    sum / (4.0 * PI)
+}
+
+#[test]
+fn the_hopf_link_preset_links_once() {
+    let s = scene::build(&doc("hopf-link", &[]), 0.0);
+    let cs = circles(&s, "world", "fibers/circles");
+    assert_eq!(cs.len(), 2);
+    let lk = linking(&cs[0].sample(600), &cs[1].sample(600));
+    assert!((lk.abs() - 1.0).abs() < 0.01, "linking number {lk}");
+    // and two concentric unlinked circles give 0: the integral can fail
+    let far = Circle { center: DVec3::new(10.0, 0.0, 0.0), ..cs[0] };
+    assert!(linking(&cs[0].sample(300), &far.sample(300)).abs() < 0.01);
+}
+
+#[test]
+fn spin_moves_fibers_and_keeps_them_fibers() {
+    let d = doc("hopf", &["hopf.spin_deg_per_s=30"]);
+    let (a, b) = (scene::build(&d, 0.0), scene::build(&d, 1.0));
+    assert!(a.animated);
+    assert_ne!(circles(&a, "world", "fibers/circles"), circles(&b, "world", "fibers/circles"));
+    for c in circles(&b, "world", "fibers/circles") {
+        let h0 = hopf::hopf(lift(c.point(0.0)));
+        assert!((hopf::hopf(lift(c.point(2.0))) - h0).length() < 1e-9);
+    }
+    assert!(!scene::build(&doc("hopf", &[]), 0.0).animated);
+}
+
+/// Distance from x to a circle, and the circle's unit tangent nearest x.
+fn near(c: &Circle, x: DVec3) -> (f64, DVec3) {
+    let d = x - c.center;
+    let in_plane = d - c.normal * d.dot(c.normal);
+    let radial = in_plane.normalize();
+    ((c.center + radial * c.radius - x).length(), c.normal.cross(radial))
+}
+
+#[test]
+fn grid_families_cross_at_right_angles() {
+    let s = scene::build(&doc("s3-grid", &["s3-grid.density=3"]), 0.0);
+    let fams = [
+        circles(&s, "world", "parallels/circles"),
+        circles(&s, "world", "meridians/circles"),
+    ];
+    let lines: &[Polyline] = match s.layer("world", "hypermeridians/lines").map(|l| &l.content) {
+        Some(Content::Polylines(l)) => l,
+        other => panic!("hypermeridians should be lines through the origin: {other:?}"),
+    };
+    for l in lines {
+        let dir = (l.points[1] - l.points[0]).normalize();
+        assert!(l.points[0].cross(dir).length() < 1e-9, "through the origin");
+    }
+    let Some(Content::Points(points)) = s.layer("world", "crossings").map(|l| &l.content) else { panic!() };
+    assert!(!points.is_empty());
+    for p in points {
+        let x = p.position;
+        let mut tangents = Vec::new();
+        for fam in fams {
+            let (d, t) = fam.iter().map(|c| near(c, x)).min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+            assert!(d < 1e-9, "crossing {x:?} is {d} from the nearest circle");
+            tangents.push(t);
+        }
+        let hyper = lines
+            .iter()
+            .map(|l| {
+                let dir = (l.points[1] - l.points[0]).normalize();
+                ((x - l.points[0]).cross(dir).length(), dir)
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .unwrap();
+        assert!(hyper.0 < 1e-9);
+        tangents.push(hyper.1);
+        for i in 0..3 {
+            for j in i + 1..3 {
+                assert!(tangents[i].dot(tangents[j]).abs() < 1e-9, "families {i} and {j} not orthogonal at {x:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn gimbal_lock_is_flagged_exactly_where_it_belongs() {
+    for seq in EulerSequence::all() {
+        let lock: f64 = if seq.is_proper() { 0.0 } else { 90.0 };
+        for (middle, locked) in [(lock, true), (lock + 1.0, true), (lock + 5.0, false), (lock - 30.0, false)] {
+            let d = doc("gimbal", &[&format!("gimbal.sequence={seq}"), &format!("gimbal.angles_deg=[40, {middle}, -25]")]);
+            let s = scene::build(&d, 0.0);
+            let flagged = s.notes.iter().any(|n| n.contains("gimbal lock"));
+            assert_eq!(flagged, locked, "{seq} middle {middle}");
+            let dist = s.scalars.iter().find(|x| x.name == "lock/distance_deg").unwrap().value;
+            assert!((dist - (middle - lock).abs()).abs() < 1e-9, "{seq}: distance {dist} at {middle}");
+        }
+        // the rig's geometric distance agrees with the Euler definition in range
+        let a = [0.4, if seq.is_proper() { 1.1 } else { 0.7 }, -0.2];
+        let geo = scene::gimbal_lock_distance(seq, a);
+        assert!((geo - euler::distance_to_lock(seq, a[1])).abs() < 1e-12, "{seq}");
+    }
+}
+
+#[test]
+fn the_lock_demo_passes_through_lock() {
+    let d = doc("gimbal-lock-ypr", &[]);
+    let period = d.gimbal.period_s;
+    let dists: Vec<f64> = (0..=200)
+        .map(|k| {
+            let s = scene::build(&d, k as f64 * period / 200.0);
+            s.scalars.iter().find(|x| x.name == "lock/distance_deg").unwrap().value
+        })
+        .collect();
+    assert!(dists.iter().cloned().fold(f64::INFINITY, f64::min) < 1.0);
+    assert!(dists[0] > 60.0);
+}
+
+#[test]
+fn double_cover_turns_q_into_minus_q() {
+    let d = doc("double-cover", &[]);
+    let t = d.double_cover.period_s;
+    let w = |time: f64| scene::build(&d, time).scalars.iter().find(|s| s.name == "turn/q_w").unwrap().value;
+    assert!((w(0.0) - 1.0).abs() < 1e-12);
+    assert!((w(t / 2.0) + 1.0).abs() < 1e-12, "after 360°, q = −1");
+    assert!((w(t * 0.999_999) - 1.0).abs() < 1e-9, "after 720°, q is back");
+}
+
+#[test]
+fn subgroups_scene_obeys_the_helical_law() {
+    let d = doc("subgroups", &["subgroups.pitch=0.2"]);
+    for k in 0..10 {
+        let s = scene::build(&d, k as f64 * 0.37);
+        let get = |n: &str| s.scalars.iter().find(|x| x.name == n).unwrap().value;
+        assert!((get("helical/rise") - 0.2 * get("helical/angle_deg").to_radians()).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn gyro_error_grows() {
+    let d = doc("gyro", &[]);
+    let err = |t: f64| scene::build(&d, t).scalars.iter().find(|x| x.name == "gyro/error_deg").unwrap().value;
+    assert_eq!(err(0.0), 0.0);
+    let e: Vec<f64> = (0..=20).map(|k| err(k as f64)).collect();
+    assert!(e[0] == 0.0 && e[5] > 0.0 && e[10] > e[5] && e[20] > e[10], "{e:?}");
+    let quiet = doc("gyro", &["gyro.noise_deg_per_s=0", "gyro.bias_deg_per_s=[0, 0, 0]"]);
+    assert!(scene::build(&quiet, 20.0).scalars.iter().find(|x| x.name == "gyro/error_deg").unwrap().value < 1e-9);
+}
+
+#[test]
+fn parameters_refuse_bad_input_with_the_place_named() {
+    let mut d = SceneDoc::load("hopf").unwrap();
+    let e = d.set("hopf.cont=5").unwrap_err().0;
+    assert!(e.contains("--set hopf.cont=5") && e.contains("unknown key \"cont\"") && e.contains("count"), "{e}");
+    let e = d.set("hopf.count=lots").unwrap_err().0;
+    assert!(e.contains("hopf.count=lots"), "{e}");
+    d.set("hopf.pattern=random").unwrap();
+    let e = d.set("hopf.count=300000").unwrap_err().0;
+    assert!(e.contains("200000"), "{e}");
+    let e = d.set("hopf.pattern=spiral").unwrap_err().0;
+    assert!(e.contains("spiral"), "{e}");
+    let e = d.set("nope.x=1").unwrap_err().0;
+    assert!(e.contains("unknown scene"), "{e}");
+    let e = d.set("count=3").unwrap_err().0;
+    assert!(e.contains("SCENE.KEY=VALUE"), "{e}");
+    let e = d.set("gimbal.sequence=ZZY").unwrap_err().0;
+    assert!(e.contains("invalid Euler sequence"), "{e}");
+    let e = d.set("hopf.pole=[0,0,0,0]").unwrap_err().0;
+    assert!(e.contains("hopf.pole"), "{e}");
+    // values that parse change the document
+    d.set("hopf.pattern=random").unwrap();
+    d.set("hopf.points=[[0, 0, 1]]").unwrap();
+    assert_eq!(d.hopf.points, vec![[0.0, 0.0, 1.0]]);
+    // scene files: line and column
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 3\nbogus = 1\n", "x.toml").unwrap_err().0;
+    assert!(e.starts_with("x.toml:4:1:"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = \"three\"\n", "y.toml").unwrap_err().0;
+    assert!(e.starts_with("y.toml:3:9:"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"torus\"\n", "z.toml").unwrap_err().0;
+    assert!(e.starts_with("z.toml:1:9:"), "{e}");
+    let e = SceneDoc::from_toml("scene = [\n", "w.toml").unwrap_err().0;
+    assert!(e.starts_with("w.toml:"), "{e}");
+    let e = SceneDoc::load("torus").unwrap_err().0;
+    assert!(e.contains("hopf") && e.contains("belt-trick"), "{e}");
+}

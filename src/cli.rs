@@ -42,6 +42,61 @@ pub enum Command {
     /// Record a scene to Rerun: an .rrd file, a spawned or running viewer, or a gRPC server.
     #[command(after_help = RECORD_HELP)]
     Record(RecordArgs),
+    /// Render a scene to a PNG, an animated GIF or numbered PNGs, with no window.
+    #[command(after_help = RENDER_HELP)]
+    Render(RenderArgs),
+}
+
+const RENDER_HELP: &str = "\
+Examples:
+  versor render --scene hopf -o hopf.png
+  versor render --scene gimbal-lock-ypr --time 2.5 --width 1280 --height 720 -o lock.png
+  versor render --scene hopf --camera 30,20,10 -o side.png        (azimuth°, elevation°, distance)
+  versor render --scene belt-trick --frames 60 --fps 12 --width 640 --height 360 -o belt.gif
+  versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)";
+
+/// Arguments of `versor render`.
+#[derive(Debug, clap::Args)]
+pub struct RenderArgs {
+    /// The scene.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// OUT.png (one frame), OUT.gif (animation), or DIR/ (numbered PNGs).
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1920, value_parser = clap::value_parser!(u32).range(1..))]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 1080, value_parser = clap::value_parser!(u32).range(1..))]
+    pub height: u32,
+    /// Scene time of the (first) frame, seconds.
+    #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub time: f64,
+    /// Camera as AZ,EL[,DIST]: azimuth and elevation in degrees, distance in scene units.
+    #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
+    pub camera: Option<String>,
+    /// Number of frames of an animation (GIF or DIR/).
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u64>,
+    /// Frames per second of an animation.
+    #[arg(long, value_name = "F", default_value_t = 30.0, allow_negative_numbers = true)]
+    pub fps: f64,
+    /// Say which graphics adapter is used.
+    #[arg(long)]
+    pub verbose: bool,
+    /// Also render the first frame N more times and print the frame time and peak
+    /// memory (a benchmark; the image written is unchanged).
+    #[arg(long, value_name = "N")]
+    pub bench: Option<u32>,
+}
+
+/// Peak resident memory of this process in MiB (Linux), if known.
+fn peak_rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
 }
 
 const RECORD_HELP: &str = "\
@@ -158,6 +213,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             Ok(())
         }
         Command::Record(args) => run_record(&args),
+        Command::Render(args) => run_render(&args),
     }
 }
 
@@ -293,6 +349,159 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         );
         loop {
             std::thread::park();
+        }
+    }
+    Ok(())
+}
+
+/// Parses `--camera AZ,EL[,DIST]` against the main view's default camera.
+pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Result<crate::render::Camera> {
+    let default = crate::render::Camera::for_view(view);
+    let Some(spec) = spec else { return Ok(default) };
+    let bad = || user_error(format!("--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees, distance > 0)"));
+    let parts: Vec<f64> = spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+    let (_, _, dist0) = default.to_orbit();
+    let (az, el, dist) = match parts[..] {
+        [a, e] => (a, e, dist0),
+        [a, e, d] => (a, e, d),
+        _ => return Err(bad()),
+    };
+    if !(az.is_finite() && el.is_finite() && dist.is_finite() && dist > 0.0 && el.abs() <= 90.0) {
+        return Err(bad());
+    }
+    Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist))
+}
+
+enum RenderOutput {
+    Png(PathBuf),
+    Gif(PathBuf),
+    Dir(PathBuf),
+}
+
+fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
+    use crate::render::{Gpu, Renderer, offscreen};
+    let doc = args.scene.load()?;
+    let first = crate::scene::build(&doc, args.time);
+    let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
+    if !args.time.is_finite() {
+        return Err(user_error(format!("--time {}: must be a finite number of seconds", args.time)));
+    }
+    let text = args.output.to_string_lossy();
+    let out = if text.ends_with('/') || args.output.is_dir() {
+        RenderOutput::Dir(args.output.clone())
+    } else {
+        match args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+            Some("png") => RenderOutput::Png(args.output.clone()),
+            Some("gif") => RenderOutput::Gif(args.output.clone()),
+            _ => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),
+        }
+    };
+    let frames = match (&out, args.frames) {
+        (_, Some(0)) => return Err(user_error("--frames 0: must be at least 1")),
+        (RenderOutput::Png(_), Some(n)) if n > 1 => {
+            return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
+        }
+        (RenderOutput::Png(_), _) => 1,
+        (_, Some(n)) => n,
+        (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
+    };
+    if frames > MAX_FRAMES {
+        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
+    }
+    if !(args.fps.is_finite() && args.fps > 0.0 && args.fps <= 1000.0) {
+        return Err(user_error(format!("--fps {}: must be in (0, 1000]", args.fps)));
+    }
+    // check the destination before any GPU work
+    let dest = match &out {
+        RenderOutput::Png(p) | RenderOutput::Gif(p) => AtomicFile::create(p)?,
+        RenderOutput::Dir(d) => {
+            if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
+                return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
+            }
+            let parent = d.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+            AtomicFile::create(&parent.join(d.file_name().unwrap_or_default()))?
+        }
+    };
+    let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
+    let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let target = offscreen::Target::new(&gpu, args.width, args.height).map_err(|e| user_error(format!("--width/--height: {e}")))?;
+    let (w, h) = (args.width, args.height);
+    let bar = if frames > 1 && io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(frames).with_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed} (eta {eta})")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        )
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
+        let t = args.time + i as f64 / args.fps;
+        let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
+        let pixels = target.render(&gpu, &renderer, &scene, &camera)?;
+        image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| anyhow::anyhow!("image size mismatch"))
+    };
+    if let Some(n) = args.bench {
+        let mut times = Vec::new();
+        for _ in 0..n.max(1) {
+            let t0 = std::time::Instant::now();
+            target.render(&gpu, &renderer, &first, &camera)?;
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
+        times.sort_by(f64::total_cmp);
+        let mean = times.iter().sum::<f64>() / times.len() as f64;
+        eprintln!(
+            "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles) on {}",
+            times.len(),
+            times[times.len() / 2],
+            times[0],
+            first.circle_count(),
+            crate::render::gpu::describe(&gpu.adapter.get_info())
+        );
+        if let Some(rss) = peak_rss_mib() {
+            eprintln!("peak resident memory: {rss:.0} MiB");
+        }
+    }
+    match &out {
+        RenderOutput::Png(p) => {
+            let img = frame_at(0)?;
+            img.save_with_format(dest.path(), image::ImageFormat::Png).with_context(|| format!("writing {}", p.display()))?;
+            dest.commit()?;
+            eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), args.time);
+        }
+        RenderOutput::Gif(p) => {
+            let file = dest.file()?;
+            let mut enc = image::codecs::gif::GifEncoder::new_with_speed(io::BufWriter::new(file), 10);
+            enc.set_repeat(image::codecs::gif::Repeat::Infinite).context("gif")?;
+            let delay = image::Delay::from_numer_denom_ms(1000, args.fps.round().max(1.0) as u32);
+            for i in 0..frames {
+                enc.encode_frame(image::Frame::from_parts(frame_at(i)?, 0, 0, delay)).context("encoding the gif")?;
+                bar.inc(1);
+            }
+            drop(enc);
+            dest.commit()?;
+            bar.finish_and_clear();
+            eprintln!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), args.fps);
+        }
+        RenderOutput::Dir(d) => {
+            let tmp = dest.path().to_path_buf();
+            std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", d.display())))?;
+            let result = (|| -> anyhow::Result<()> {
+                for i in 0..frames {
+                    frame_at(i)?.save_with_format(tmp.join(format!("frame_{i:04}.png")), image::ImageFormat::Png)?;
+                    bar.inc(1);
+                }
+                if d.exists() {
+                    std::fs::remove_dir(d)?;
+                }
+                std::fs::rename(&tmp, d)?;
+                Ok(())
+            })();
+            if result.is_err() {
+                let _ = std::fs::remove_dir_all(&tmp);
+            }
+            result?;
+            bar.finish_and_clear();
+            eprintln!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), args.fps);
         }
     }
     Ok(())

@@ -14,5 +14,6 @@
 pub mod cli;
 pub mod convert;
 pub mod math;
+pub mod render;
 pub mod rerun_sink;
 pub mod scene;

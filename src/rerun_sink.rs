@@ -127,8 +127,12 @@ pub fn blueprint(scene: &Scene) -> Blueprint {
             side.push(view.into());
         }
     }
-    if !scene.scalars.is_empty() {
-        side.push(TimeSeriesView::new("Plots").with_origin("plots").into());
+    // one plot per group (`euler/…`, `lock/…`) so that quantities of different
+    // scales do not share an axis
+    let mut groups: Vec<&str> = scene.scalars.iter().map(|s| s.name.split('/').next().unwrap_or("plots")).collect();
+    groups.dedup();
+    for g in groups {
+        side.push(TimeSeriesView::new(g.to_owned()).with_origin(format!("plots/{g}")).into());
     }
     side.push(TextDocumentView::new("About").with_origin("description").into());
     let main = main.unwrap_or_else(|| Spatial3DView::new("World").with_origin("world").into());

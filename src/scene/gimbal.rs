@@ -193,7 +193,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     }
     scene.scalar("lock/distance_deg", dist_deg);
     let cond = euler::rates_condition_number(seq, angles);
-    scene.scalar("lock/rate_condition_number", cond.min(1e4));
+    scene.scalar("condition/euler_rate_matrix", cond.min(1e3));
     scene
 }
 

@@ -60,7 +60,7 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
         SceneName::Hopf,
         "The Hopf fibration",
         DESCRIPTION,
-        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.7, 0.9), 9.0), s2_view()],
+        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.6, 1.1), 6.5), s2_view()],
     );
     let animated = p.spin_deg_per_s != 0.0;
     scene.animated = animated;

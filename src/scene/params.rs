@@ -112,7 +112,7 @@ impl Default for HopfParams {
         Self {
             pattern: HopfPattern::Latitudes,
             count: 64,
-            latitudes_deg: vec![-50.0, -15.0, 20.0, 55.0],
+            latitudes_deg: vec![-70.0, -45.0, -20.0, 5.0],
             per_ring: 18,
             points: vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             seed: 1,
@@ -233,7 +233,7 @@ pub struct DoubleCoverParams {
 
 impl Default for DoubleCoverParams {
     fn default() -> Self {
-        Self { axis: [0.0, 0.0, 1.0], period_s: 8.0, belt: true }
+        Self { axis: [1.0, 0.0, 0.0], period_s: 8.0, belt: true }
     }
 }
 

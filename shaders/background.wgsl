@@ -1,0 +1,22 @@
+// Background: a full-viewport triangle with a vertical gradient, written at the far
+// plane so that it also clears the depth of an inset view.
+
+struct BgOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) t: f32,
+};
+
+@vertex
+fn vs_main(@builtin(vertex_index) vi: u32) -> BgOut {
+    let x = f32(i32(vi & 1u) * 4 - 1);
+    let y = f32(i32(vi >> 1u) * 4 - 1);
+    var out: BgOut;
+    out.pos = vec4<f32>(x, y, 1.0, 1.0);
+    out.t = clamp(y * 0.5 + 0.5, 0.0, 1.0);
+    return out;
+}
+
+@fragment
+fn fs_main(in: BgOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(mix(globals.bg_bottom.rgb, globals.bg_top.rgb, in.t), 1.0);
+}

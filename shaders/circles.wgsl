@@ -1,0 +1,68 @@
+// Circles as lit tubes, generated on the GPU from one record per circle:
+// centre + radius, unit normal + tube radius, colour, and a level of detail
+// (segments along the circle | segments around the tube << 16) chosen on the CPU
+// from the circle's size on screen. The CPU never builds per-vertex geometry.
+//
+// Records live in a storage buffer sorted by level of detail; each level is one
+// non-instanced draw whose instance index carries the level, so vertex_index / V
+// is the circle and vertex_index % V the vertex of its (circle × tube) grid
+// (software rasterizers pay per instance; this way they pay per draw).
+
+struct CircleRec {
+    center_radius: vec4<f32>,
+    normal_tube: vec4<f32>,
+    color: u32,
+    lod: u32,
+    pad0: u32,
+    pad1: u32,
+};
+
+@group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
+
+struct VsOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+// A unit vector orthogonal to n.
+fn orthogonal(n: vec3<f32>) -> vec3<f32> {
+    let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
+    return normalize(cross(n, a));
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) -> VsOut {
+    let major = lod & 0xffffu;
+    let minor = lod >> 16u;
+    let per = major * minor * 6u;
+    let c = circles[vi / per];
+    let local = vi % per;
+    let quad = local / 6u;
+    let k = local % 6u;
+    var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
+    var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
+    let i = quad % major + di[k];
+    let j = quad / major + dj[k];
+    let u = TAU * f32(i) / f32(major);
+    let w = TAU * f32(j) / f32(minor);
+    let n = normalize(c.normal_tube.xyz);
+    let e1 = orthogonal(n);
+    let e2 = cross(n, e1);
+    let radial = e1 * cos(u) + e2 * sin(u);
+    let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
+    let tube_normal = radial * cos(w) + n * sin(w);
+    let world = on_circle + c.normal_tube.w * tube_normal;
+    var out: VsOut;
+    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.normal = tube_normal;
+    out.color = unpack_color(c.color);
+    return out;
+}
+
+@fragment
+fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+}

@@ -1,0 +1,45 @@
+// Shared by every pipeline: the per-view uniforms and the lighting model.
+// (Prepended to each pipeline's shader when the module is built.)
+
+struct Globals {
+    view_proj: mat4x4<f32>,
+    // xyz: camera position
+    eye: vec4<f32>,
+    // xyz: direction towards the key light (unit)
+    light_dir: vec4<f32>,
+    // x: segments around a circle, y: segments around a tube, z: sphere rings, w: sphere segments
+    segments: vec4<f32>,
+    // background gradient, top and bottom (linear RGB)
+    bg_top: vec4<f32>,
+    bg_bottom: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+
+const TAU: f32 = 6.283185307179586;
+
+// sRGB-encoded 8-bit colour to linear RGB (alpha unchanged).
+fn srgb_to_linear(c: vec4<f32>) -> vec4<f32> {
+    let lo = c.rgb / 12.92;
+    let hi = pow((c.rgb + 0.055) / 1.055, vec3<f32>(2.4));
+    return vec4<f32>(select(hi, lo, c.rgb <= vec3<f32>(0.04045)), c.a);
+}
+
+fn unpack_color(packed: u32) -> vec4<f32> {
+    return srgb_to_linear(unpack4x8unorm(packed));
+}
+
+// Soft studio lighting that survives a projector: a key light, a cool fill from
+// the other side, a sky/ground ambient, a gentle specular and a rim.
+fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f32> {
+    let n = normalize(normal_in);
+    let v = normalize(globals.eye.xyz - world_pos);
+    let l = globals.light_dir.xyz;
+    let key = max(dot(n, l), 0.0);
+    let fill = max(dot(n, normalize(vec3<f32>(-l.x, -l.y, 0.3))), 0.0) * 0.28;
+    let sky = mix(0.32, 0.55, n.z * 0.5 + 0.5);
+    let h = normalize(l + v);
+    let spec = pow(max(dot(n, h), 0.0), 48.0) * 0.28;
+    let rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.18;
+    return base * (sky + 0.75 * key + fill) + vec3<f32>(spec + rim);
+}

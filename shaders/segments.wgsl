@@ -1,0 +1,54 @@
+// Line segments as lit cylinders (or cones, for arrow heads): one record per
+// segment, end points with a radius at each end, colour.
+
+struct SegIn {
+    @location(0) a_r0: vec4<f32>,
+    @location(1) b_r1: vec4<f32>,
+    @location(2) color: u32,
+};
+
+struct VsOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+fn orthogonal(n: vec3<f32>) -> vec3<f32> {
+    let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
+    return normalize(cross(n, a));
+}
+
+@vertex
+fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> VsOut {
+    let sides = u32(globals.segments.y);
+    let quad = vi / 6u;
+    let k = vi % 6u;
+    // (along, around) corners of the quad's two triangles
+    var along = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
+    var around = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
+    let t = f32(along[k]);
+    let w = TAU * f32(quad + around[k]) / f32(sides);
+    let axis_full = s.b_r1.xyz - s.a_r0.xyz;
+    let len = max(length(axis_full), 1e-9);
+    let axis = axis_full / len;
+    let e1 = orthogonal(axis);
+    let e2 = cross(axis, e1);
+    let radial = e1 * cos(w) + e2 * sin(w);
+    let r = mix(s.a_r0.w, s.b_r1.w, t);
+    // normal of a cone: tilt the radial direction by the slope
+    let slope = (s.a_r0.w - s.b_r1.w) / len;
+    let normal = normalize(radial + axis * slope);
+    let world = mix(s.a_r0.xyz, s.b_r1.xyz, t) + r * radial;
+    var out: VsOut;
+    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.normal = normal;
+    out.color = unpack_color(s.color);
+    return out;
+}
+
+@fragment
+fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+}

@@ -1,0 +1,41 @@
+// Points as lit spheres: one record per point (centre, radius, colour); the
+// latitude-longitude grid is generated from vertex_index.
+
+struct SphereIn {
+    @location(0) center_radius: vec4<f32>,
+    @location(1) color: u32,
+};
+
+struct VsOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+@vertex
+fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> VsOut {
+    let rings = u32(globals.segments.z);
+    let segs = u32(globals.segments.w);
+    let quad = vi / 6u;
+    let k = vi % 6u;
+    var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
+    var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
+    let i = quad % segs + di[k];
+    let j = quad / segs + dj[k];
+    let lon = TAU * f32(i) / f32(segs);
+    let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
+    let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
+    let world = s.center_radius.xyz + s.center_radius.w * n;
+    var out: VsOut;
+    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.normal = n;
+    out.color = unpack_color(s.color);
+    return out;
+}
+
+@fragment
+fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+}

@@ -1,0 +1,58 @@
+//! A look-at perspective camera.
+
+use glam::{DVec3, Mat4, Vec3};
+
+/// A perspective camera looking at `target` from `eye`, z up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    /// Camera position.
+    pub eye: DVec3,
+    /// The point looked at.
+    pub target: DVec3,
+    /// Vertical field of view (radians).
+    pub fov_y_rad: f64,
+}
+
+impl Camera {
+    /// A camera at `distance` from `target` in the direction of azimuth and elevation
+    /// (radians; azimuth from +x toward +y, elevation from the xy plane).
+    #[must_use]
+    pub fn orbit(target: DVec3, azimuth_rad: f64, elevation_rad: f64, distance: f64) -> Self {
+        let dir = DVec3::new(
+            elevation_rad.cos() * azimuth_rad.cos(),
+            elevation_rad.cos() * azimuth_rad.sin(),
+            elevation_rad.sin(),
+        );
+        Self { eye: target + dir * distance, target, fov_y_rad: 35f64.to_radians() }
+    }
+
+    /// Azimuth, elevation (radians) and distance of the eye about the target.
+    #[must_use]
+    pub fn to_orbit(&self) -> (f64, f64, f64) {
+        let d = self.eye - self.target;
+        let dist = d.length();
+        (d.y.atan2(d.x), (d.z / dist).clamp(-1.0, 1.0).asin(), dist)
+    }
+
+    /// The camera a scene view asks for.
+    #[must_use]
+    pub fn for_view(view: &crate::scene::View) -> Self {
+        let d = view.eye_direction.normalize();
+        Self { eye: d * view.eye_distance, target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() }
+    }
+
+    /// The view-projection matrix for an aspect ratio (width / height), depth in
+    /// [0, 1] (wgpu convention).
+    #[must_use]
+    pub fn view_proj(&self, aspect: f64) -> Mat4 {
+        let eye = self.eye.as_vec3();
+        let target = self.target.as_vec3();
+        let forward = (target - eye).normalize_or_zero();
+        // near-vertical views: pick another up so that look_at stays defined
+        let up = if forward.cross(Vec3::Z).length() < 1e-4 { Vec3::Y } else { Vec3::Z };
+        let view = Mat4::look_at_rh(eye, target, up);
+        let dist = (self.eye - self.target).length() as f32;
+        let proj = Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, (dist * 0.02).max(1e-3), dist * 20.0 + 50.0);
+        proj * view
+    }
+}

@@ -1,0 +1,91 @@
+//! Adapter and device: a hardware adapter when there is one, else a software one
+//! (Mesa's lavapipe). `WGPU_BACKEND` and `WGPU_ADAPTER_NAME` are honoured.
+
+use super::RenderError;
+
+/// A device and queue on a chosen adapter.
+pub struct Gpu {
+    /// The wgpu instance.
+    pub instance: wgpu::Instance,
+    /// The adapter in use.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+}
+
+fn rank(info: &wgpu::AdapterInfo) -> (u8, u8) {
+    let kind = match info.device_type {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Cpu => 3,
+        wgpu::DeviceType::Other => 4,
+    };
+    let backend = match info.backend {
+        wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12 => 0,
+        _ => 1,
+    };
+    (kind, backend)
+}
+
+/// One line describing an adapter.
+#[must_use]
+pub fn describe(info: &wgpu::AdapterInfo) -> String {
+    format!("{} ({:?}, {:?}, driver {} {})", info.name, info.backend, info.device_type, info.driver, info.driver_info)
+}
+
+impl Gpu {
+    /// Picks an adapter and opens a device. With `verbose`, says which on stderr.
+    pub fn new(verbose: bool) -> Result<Self, RenderError> {
+        // Without WGPU_BACKEND, try the native APIs first and GL only if they have
+        // nothing (probing GL without a display prints driver noise).
+        let open = |backends: wgpu::Backends| {
+            let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+            desc.backends = backends;
+            let instance = wgpu::Instance::new(desc);
+            let adapters = pollster::block_on(instance.enumerate_adapters(backends));
+            (instance, adapters)
+        };
+        let (instance, adapters) = match wgpu::Backends::from_env() {
+            Some(b) => open(b),
+            None => {
+                let native = open(wgpu::Backends::PRIMARY);
+                if native.1.is_empty() { open(wgpu::Backends::GL) } else { native }
+            }
+        };
+        if adapters.is_empty() {
+            return Err(RenderError::NoAdapter);
+        }
+        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
+        let mut candidates: Vec<wgpu::Adapter> = match &wanted {
+            Some(name) => adapters.into_iter().filter(|a| a.get_info().name.to_lowercase().contains(name)).collect(),
+            None => adapters,
+        };
+        if candidates.is_empty() {
+            return Err(RenderError::NoMatchingAdapter(wanted.unwrap_or_default()));
+        }
+        candidates.sort_by_key(|a| rank(&a.get_info()));
+        let adapter = candidates.remove(0);
+        if verbose {
+            eprintln!("adapter: {}", describe(&adapter.get_info()));
+        }
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("versor"),
+            required_features: wgpu::Features::empty(),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        Ok(Self { instance, adapter, device, queue })
+    }
+
+    /// The largest texture side this device accepts.
+    #[must_use]
+    pub fn max_texture_side(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+}

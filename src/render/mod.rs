@@ -1,0 +1,62 @@
+//! The wgpu renderer: draws a [`Scene`](crate::scene::Scene) with a camera, knowing
+//! nothing of egui or Rerun. Long-lived pipelines ([`Renderer`]), per-frame buffers
+//! ([`Frame`]), and an offscreen target that reads back an image ([`offscreen`]).
+//!
+//! Circles are lit tubes generated on the GPU from one 40-byte record per circle;
+//! polylines and arrows are cylinder records, points are sphere records, meshes are
+//! plain triangles. 4× MSAA, 32-bit depth, sRGB output.
+
+pub mod camera;
+pub mod gpu;
+pub mod offscreen;
+mod renderer;
+
+pub use camera::Camera;
+pub use gpu::Gpu;
+pub use renderer::{Frame, Layout, Renderer, ViewRect, circle_lod};
+
+/// Why rendering could not happen.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// No adapter at all.
+    #[error(
+        "no GPU or software graphics adapter found (install Mesa's Vulkan driver, Debian package mesa-vulkan-drivers); `versor record` needs no GPU"
+    )]
+    NoAdapter,
+    /// `WGPU_ADAPTER_NAME` matched nothing.
+    #[error("no graphics adapter matches WGPU_ADAPTER_NAME={0:?}")]
+    NoMatchingAdapter(String),
+    /// The device could not be opened.
+    #[error("could not open the graphics device: {0}")]
+    Device(String),
+    /// The requested image is larger than the device allows.
+    #[error("{width}x{height} is above this adapter's limit of {max} pixels a side")]
+    TooLarge {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The limit.
+        max: u32,
+    },
+    /// Reading the image back failed.
+    #[error("reading the image back from the GPU failed: {0}")]
+    Readback(String),
+}
+
+/// The shader source of one pipeline with the shared helpers prepended.
+#[must_use]
+pub fn shader_source(pipeline: &str) -> String {
+    let body = match pipeline {
+        "background" => include_str!("../../shaders/background.wgsl"),
+        "circles" => include_str!("../../shaders/circles.wgsl"),
+        "segments" => include_str!("../../shaders/segments.wgsl"),
+        "spheres" => include_str!("../../shaders/spheres.wgsl"),
+        "mesh" => include_str!("../../shaders/mesh.wgsl"),
+        other => panic!("unknown pipeline {other}"),
+    };
+    format!("{}\n{}", include_str!("../../shaders/common.wgsl"), body)
+}
+
+/// The names of the pipelines, one shader file each.
+pub const PIPELINES: [&str; 5] = ["background", "circles", "segments", "spheres", "mesh"];

@@ -1,0 +1,507 @@
+//! Pipelines (long-lived) and per-frame buffers.
+
+use super::camera::Camera;
+use super::shader_source;
+use crate::scene::{Color, Content, Scene};
+use bytemuck::{Pod, Zeroable};
+use glam::{DVec3, Vec4};
+use wgpu::util::DeviceExt;
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct Globals {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light_dir: [f32; 4],
+    segments: [f32; 4],
+    bg_top: [f32; 4],
+    bg_bottom: [f32; 4],
+}
+
+/// One circle: 48 bytes (40 used), all the GPU needs to build its tube.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable, Debug, PartialEq)]
+pub struct CircleRecord {
+    center_radius: [f32; 4],
+    normal_tube: [f32; 4],
+    color: u32,
+    lod: u32,
+    pad: [u32; 2],
+}
+
+/// The segment counts [`circle_lod`] chooses from.
+pub const LOD_MAJOR: [u32; 5] = [16, 32, 64, 128, 256];
+/// Segments around a tube that [`circle_lod`] chooses from.
+pub const LOD_MINOR: [u32; 4] = [3, 5, 7, 10];
+
+/// Segments along a circle and around its tube for a circle of `radius_px` and a
+/// tube of `tube_px` pixels on screen: enough that the polygon stays within half a
+/// pixel of the true circle.
+#[must_use]
+pub fn circle_lod(radius_px: f64, tube_px: f64) -> (u32, u32) {
+    let r = radius_px.max(1.0);
+    let need = std::f64::consts::PI / (1.0 - 0.5 / r).clamp(-1.0, 1.0).acos();
+    let major = LOD_MAJOR.into_iter().find(|m| f64::from(*m) >= need).unwrap_or(256);
+    let minor = match tube_px {
+        t if t < 2.0 => LOD_MINOR[0],
+        t if t < 5.0 => LOD_MINOR[1],
+        t if t < 12.0 => LOD_MINOR[2],
+        _ => LOD_MINOR[3],
+    };
+    (major, minor)
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct SegmentRecord {
+    a_r0: [f32; 4],
+    b_r1: [f32; 4],
+    color: u32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct SphereRecord {
+    center_radius: [f32; 4],
+    color: u32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct MeshVertex {
+    position: [f32; 3],
+    normal: [f32; 3],
+    color: u32,
+}
+
+fn pack(c: Color) -> u32 {
+    u32::from_le_bytes(c.0)
+}
+
+fn f3(v: DVec3) -> [f32; 3] {
+    v.as_vec3().to_array()
+}
+
+fn f4(v: DVec3, w: f64) -> [f32; 4] {
+    let a = v.as_vec3();
+    [a.x, a.y, a.z, w as f32]
+}
+
+/// A rectangle of the target in pixels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewRect {
+    /// Left.
+    pub x: f32,
+    /// Top.
+    pub y: f32,
+    /// Width.
+    pub w: f32,
+    /// Height.
+    pub h: f32,
+}
+
+/// Where each view of a scene goes: the main view fills the target, the others are
+/// insets stacked down the right-hand side.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    /// One rectangle per scene view, in the scene's order.
+    pub rects: Vec<ViewRect>,
+}
+
+impl Layout {
+    /// The layout for `views` views on a `width` × `height` target.
+    #[must_use]
+    pub fn new(views: usize, width: u32, height: u32) -> Self {
+        let (w, h) = (width as f32, height as f32);
+        let mut rects = vec![ViewRect { x: 0.0, y: 0.0, w, h }];
+        let insets = views.saturating_sub(1);
+        if insets > 0 {
+            let margin = (h * 0.02).round().max(2.0);
+            let iw = (w * 0.27).round();
+            let ih = ((h - margin * (insets as f32 + 1.0)) / insets as f32).min(iw * 0.8).round();
+            for k in 0..insets {
+                rects.push(ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih });
+            }
+        }
+        Self { rects }
+    }
+}
+
+struct Pipelines {
+    opaque: wgpu::RenderPipeline,
+    translucent: wgpu::RenderPipeline,
+}
+
+/// The long-lived GPU state: one pipeline per shader (opaque and translucent
+/// variants), for one target format and sample count.
+pub struct Renderer {
+    layout: wgpu::BindGroupLayout,
+    background: wgpu::RenderPipeline,
+    circles: Pipelines,
+    segments: Pipelines,
+    spheres: Pipelines,
+    mesh: Pipelines,
+    circle_layout: wgpu::BindGroupLayout,
+    /// Target colour format.
+    pub format: wgpu::TextureFormat,
+    /// MSAA sample count.
+    pub samples: u32,
+}
+
+/// Depth format of every pass.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+struct ViewBuffers {
+    rect: ViewRect,
+    bind: wgpu::BindGroup,
+    // per variant: (start, end, lod) ranges of the circle buffer
+    circle_draws: [Vec<(u32, u32, u32)>; 2],
+    // (buffer, instance or vertex count, vertices per instance) for opaque, translucent
+    circles: [Option<wgpu::BindGroup>; 2],
+    segments: [Option<(wgpu::Buffer, u32)>; 2],
+    spheres: [Option<(wgpu::Buffer, u32)>; 2],
+    mesh: [Option<(wgpu::Buffer, u32)>; 2],
+    per_segment: u32,
+    per_sphere: u32,
+}
+
+/// The buffers of one frame, ready to draw.
+pub struct Frame {
+    views: Vec<ViewBuffers>,
+    /// Circle records uploaded this frame.
+    pub circle_count: usize,
+}
+
+fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout { array_stride: stride as u64, step_mode: wgpu::VertexStepMode::Instance, attributes: attrs }
+}
+
+impl Renderer {
+    /// Builds every pipeline for `format` with `samples` MSAA samples.
+    #[must_use]
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let circle_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("circles"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: true },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("versor"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let circle_pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("circles"),
+            bind_group_layouts: &[Some(&layout), Some(&circle_layout)],
+            immediate_size: 0,
+        });
+        let module = |name: &str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(name),
+                source: wgpu::ShaderSource::Wgsl(shader_source(name).into()),
+            })
+        };
+        let make = |name: &str,
+                    pl: &wgpu::PipelineLayout,
+                    buffers: &[wgpu::VertexBufferLayout<'_>],
+                    blend: bool,
+                    depth_write: bool,
+                    depth_compare: wgpu::CompareFunction,
+                    cull: Option<wgpu::Face>| {
+            let m = module(name);
+            let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = buffers.iter().cloned().map(Some).collect();
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(name),
+                layout: Some(pl),
+                vertex: wgpu::VertexState {
+                    module: &m,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &buffers,
+                },
+                primitive: wgpu::PrimitiveState { cull_mode: cull, ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: samples, mask: !0, alpha_to_coverage_enabled: false },
+                fragment: Some(wgpu::FragmentState {
+                    module: &m,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
+        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32];
+        let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
+        let segment_buf = [instance_layout(36, &segment_attrs)];
+        let sphere_buf = [instance_layout(20, &sphere_attrs)];
+        let mesh_buf = [wgpu::VertexBufferLayout {
+            array_stride: 28,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &mesh_attrs,
+        }];
+        let less = wgpu::CompareFunction::Less;
+        let pair = |name: &str, pl: &wgpu::PipelineLayout, b: &[wgpu::VertexBufferLayout<'_>]| Pipelines {
+            opaque: make(name, pl, b, false, true, less, None),
+            translucent: make(name, pl, b, true, false, less, None),
+        };
+        Self {
+            background: make("background", &pl, &[], false, true, wgpu::CompareFunction::Always, None),
+            circles: pair("circles", &circle_pl, &[]),
+            segments: pair("segments", &pl, &segment_buf),
+            spheres: pair("spheres", &pl, &sphere_buf),
+            mesh: pair("mesh", &pl, &mesh_buf),
+            circle_layout,
+            layout,
+            format,
+            samples,
+        }
+    }
+
+    /// Uploads one frame of `scene`: the main view seen by `camera`, every other view
+    /// by its own default camera, laid out by [`Layout`] on a `width` × `height`
+    /// target.
+    #[must_use]
+    pub fn prepare(&self, device: &wgpu::Device, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Frame {
+        let layout = Layout::new(scene.views.len(), width, height);
+        let mut views = Vec::new();
+        let mut circle_count = 0;
+        for (k, view) in scene.views.iter().enumerate() {
+            let rect = layout.rects[k];
+            let cam = if k == 0 { *camera } else { Camera::for_view(view) };
+            let mut circles: [Vec<CircleRecord>; 2] = Default::default();
+            let mut segments: [Vec<SegmentRecord>; 2] = Default::default();
+            let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
+            let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
+            let slot = |c: Color| usize::from(c.0[3] < 255);
+            for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+                match &layer.content {
+                    Content::Circles(cs) => {
+                        for c in cs {
+                            // pixels per scene unit at the circle's distance
+                            let dist = (c.center - cam.eye).length().max(c.radius).max(1e-6);
+                            let px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() / dist;
+                            let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
+                            circles[slot(c.color)].push(CircleRecord {
+                                center_radius: f4(c.center, c.radius),
+                                normal_tube: f4(c.normal, c.tube_radius),
+                                color: pack(c.color),
+                                lod: major | (minor << 16),
+                                pad: [0; 2],
+                            });
+                        }
+                    }
+                    Content::Polylines(ls) => {
+                        for l in ls {
+                            let s = slot(l.color);
+                            for w in l.points.windows(2) {
+                                segments[s].push(SegmentRecord {
+                                    a_r0: f4(w[0], l.tube_radius),
+                                    b_r1: f4(w[1], l.tube_radius),
+                                    color: pack(l.color),
+                                });
+                            }
+                            if l.points.len() > 2 {
+                                for p in &l.points[1..l.points.len() - 1] {
+                                    spheres[s].push(SphereRecord { center_radius: f4(*p, l.tube_radius), color: pack(l.color) });
+                                }
+                            }
+                        }
+                    }
+                    Content::Points(ps) => {
+                        for p in ps {
+                            spheres[slot(p.color)].push(SphereRecord {
+                                center_radius: f4(p.position, p.radius),
+                                color: pack(p.color),
+                            });
+                        }
+                    }
+                    Content::Arrows(arrows) => {
+                        for a in arrows {
+                            let len = a.vector.length();
+                            if len == 0.0 {
+                                continue;
+                            }
+                            let head = (len * 0.25).min(a.tube_radius * 9.0);
+                            let neck = a.origin + a.vector * ((len - head) / len);
+                            let s = slot(a.color);
+                            segments[s].push(SegmentRecord {
+                                a_r0: f4(a.origin, a.tube_radius),
+                                b_r1: f4(neck, a.tube_radius),
+                                color: pack(a.color),
+                            });
+                            segments[s].push(SegmentRecord {
+                                a_r0: f4(neck, a.tube_radius * 2.6),
+                                b_r1: f4(a.origin + a.vector, 0.0),
+                                color: pack(a.color),
+                            });
+                        }
+                    }
+                    Content::Mesh(m) => {
+                        let (pos, nrm) = (m.world_positions(), m.world_normals());
+                        let s = slot(m.color);
+                        for t in &m.triangles {
+                            for &i in t {
+                                let i = i as usize;
+                                mesh[s].push(MeshVertex { position: f3(pos[i]), normal: f3(nrm[i]), color: pack(m.color) });
+                            }
+                        }
+                    }
+                    Content::Labels(_) => {} // text is drawn by the caller's overlay
+                }
+            }
+            let n = circles[0].len() + circles[1].len();
+            circle_count += n;
+            // group circles by level of detail: one draw per group
+            let mut circle_draws: [Vec<(u32, u32, u32)>; 2] = Default::default();
+            for (variant, list) in circles.iter_mut().enumerate() {
+                list.sort_by_key(|c| c.lod);
+                let mut start = 0;
+                while start < list.len() {
+                    let lod = list[start].lod;
+                    let end = start + list[start..].iter().take_while(|c| c.lod == lod).count();
+                    circle_draws[variant].push((start as u32, end as u32, lod));
+                    start = end;
+                }
+            }
+            let (major, minor) = (64u32, 8u32);
+            let (rings, segs) = (10u32, 16u32);
+            let vp = cam.view_proj(f64::from(rect.w / rect.h));
+            let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
+            let bg = |main: bool| {
+                if main {
+                    ([0.055, 0.062, 0.082, 1.0], [0.012, 0.013, 0.018, 1.0])
+                } else {
+                    ([0.085, 0.092, 0.115, 1.0], [0.035, 0.038, 0.048, 1.0])
+                }
+            };
+            let (top, bottom) = bg(k == 0);
+            let globals = Globals {
+                view_proj: vp.to_cols_array_2d(),
+                eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
+                light_dir: light.to_array(),
+                segments: [major as f32, minor as f32, rings as f32, segs as f32],
+                bg_top: top,
+                bg_bottom: bottom,
+            };
+            let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("globals"),
+                contents: bytemuck::bytes_of(&globals),
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+            let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("globals"),
+                layout: &self.layout,
+                entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
+            });
+            fn upload<T: Pod>(device: &wgpu::Device, data: &[T]) -> Option<(wgpu::Buffer, u32)> {
+                (!data.is_empty()).then(|| {
+                    let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("instances"),
+                        contents: bytemuck::cast_slice(data),
+                        usage: wgpu::BufferUsages::VERTEX,
+                    });
+                    (b, data.len() as u32)
+                })
+            }
+            views.push(ViewBuffers {
+                rect,
+                bind,
+                circle_draws,
+                circles: [0, 1].map(|k| {
+                    (!circles[k].is_empty()).then(|| {
+                        let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("circles"),
+                            contents: bytemuck::cast_slice(&circles[k]),
+                            usage: wgpu::BufferUsages::STORAGE,
+                        });
+                        device.create_bind_group(&wgpu::BindGroupDescriptor {
+                            label: Some("circles"),
+                            layout: &self.circle_layout,
+                            entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
+                        })
+                    })
+                }),
+                segments: [upload(device, &segments[0]), upload(device, &segments[1])],
+                spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
+                mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
+                per_segment: minor * 6,
+                per_sphere: rings * segs * 6,
+            });
+        }
+        Frame { views, circle_count }
+    }
+
+    /// Records the draws of `frame` into a render pass (already cleared).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame) {
+        for v in &frame.views {
+            let r = v.rect;
+            pass.set_viewport(r.x, r.y, r.w, r.h, 0.0, 1.0);
+            pass.set_scissor_rect(r.x as u32, r.y as u32, r.w.max(1.0) as u32, r.h.max(1.0) as u32);
+            pass.set_bind_group(0, &v.bind, &[]);
+            pass.set_pipeline(&self.background);
+            pass.draw(0..3, 0..1);
+            for variant in 0..2 {
+                fn pick(p: &Pipelines, variant: usize) -> &wgpu::RenderPipeline {
+                    if variant == 0 { &p.opaque } else { &p.translucent }
+                }
+                if let Some((buf, n)) = &v.mesh[variant] {
+                    pass.set_pipeline(pick(&self.mesh, variant));
+                    pass.set_vertex_buffer(0, buf.slice(..));
+                    pass.draw(0..*n, 0..1);
+                }
+                if let Some(bind) = &v.circles[variant] {
+                    pass.set_pipeline(pick(&self.circles, variant));
+                    pass.set_bind_group(1, bind, &[]);
+                    for (start, end, lod) in &v.circle_draws[variant] {
+                        let per = (lod & 0xffff) * (lod >> 16) * 6;
+                        pass.draw(start * per..end * per, *lod..*lod + 1);
+                    }
+                }
+                for (pipes, slot, per) in [
+                    (&self.segments, &v.segments[variant], v.per_segment),
+                    (&self.spheres, &v.spheres[variant], v.per_sphere),
+                ] {
+                    if let Some((buf, n)) = slot {
+                        pass.set_pipeline(pick(pipes, variant));
+                        pass.set_vertex_buffer(0, buf.slice(..));
+                        pass.draw(0..per, 0..*n);
+                    }
+                }
+            }
+        }
+    }
+}

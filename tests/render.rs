@@ -1,0 +1,177 @@
+//! The renderer: every shader validated by naga with no GPU; golden images on the
+//! software adapter; `versor render` on good and bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use versor::render::{self, Gpu, Renderer, offscreen};
+use versor::scene::{self, SceneDoc};
+
+#[test]
+fn every_shader_parses_and_validates() {
+    for name in render::PIPELINES {
+        let src = render::shader_source(name);
+        let module = naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&src)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}.wgsl: {e:?}"));
+        for entry in ["vs_main", "fs_main"] {
+            assert!(module.entry_points.iter().any(|e| e.name == entry), "{name}: no {entry}");
+        }
+    }
+    // one shader file per pipeline, plus the shared helpers
+    let mut files: Vec<String> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let mut expected: Vec<String> = render::PIPELINES.iter().map(|p| format!("{p}.wgsl")).collect();
+    expected.push("common.wgsl".into());
+    expected.sort();
+    assert_eq!(files, expected);
+}
+
+/// The adapter for golden tests, or `None` with a one-line reason. Where
+/// `VERSOR_REQUIRE_ADAPTER` is set (CI), no adapter is a failure, not a skip.
+fn gpu() -> Option<Gpu> {
+    match Gpu::new(false) {
+        Ok(g) => Some(g),
+        Err(e) if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() => panic!("no adapter in CI: {e}"),
+        Err(e) => {
+            eprintln!("skipping the golden images: {e}");
+            None
+        }
+    }
+}
+
+const W: u32 = 320;
+const H: u32 = 180;
+
+fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {
+    let s = scene::build(doc, t);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let target = offscreen::Target::new(gpu, W, H).unwrap();
+    image::RgbaImage::from_raw(W, H, target.render(gpu, r, &s, &cam).unwrap()).unwrap()
+}
+
+/// Tolerance: mean absolute difference per channel ≤ 2 (of 255), and at most 1 % of
+/// pixels off by more than 40 in any channel (edges may move by a pixel between
+/// rasterizers).
+fn compare(name: &str, got: &image::RgbaImage, want: &image::RgbaImage) {
+    assert_eq!(got.dimensions(), want.dimensions(), "{name}: size");
+    let mut total = 0u64;
+    let mut bad = 0usize;
+    for (a, b) in got.pixels().zip(want.pixels()) {
+        let d: Vec<u32> = (0..4).map(|k| u32::from(a.0[k].abs_diff(b.0[k]))).collect();
+        total += u64::from(d.iter().sum::<u32>());
+        if d.iter().any(|x| *x > 40) {
+            bad += 1;
+        }
+    }
+    let n = (W * H) as f64;
+    let mean = total as f64 / (n * 4.0);
+    let frac = bad as f64 / n;
+    assert!(mean <= 2.0 && frac <= 0.01, "{name}: mean diff {mean:.2}, {:.2}% pixels off", frac * 100.0);
+}
+
+#[test]
+fn golden_images_on_the_software_adapter() {
+    let Some(gpu) = gpu() else { return };
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/golden");
+    let update = std::env::var_os("VERSOR_UPDATE_GOLDEN").is_some();
+    let cases = [
+        ("hopf", 0.0),
+        ("s3-grid", 0.0),
+        ("gimbal", 0.0),
+        ("gimbal-lock-ypr", 5.0),
+        ("double-cover", 2.0),
+        ("subgroups", 1.0),
+        ("gyro", 10.0),
+        ("hopf-link", 0.0),
+    ];
+    for (name, t) in cases {
+        let doc = SceneDoc::load(name).unwrap();
+        let img = render(&gpu, &r, &doc, t);
+        // not blank: the picture has structure beyond the background gradient
+        let distinct: std::collections::BTreeSet<[u8; 4]> = img.pixels().map(|p| p.0).collect();
+        assert!(distinct.len() > 200, "{name}: only {} colours", distinct.len());
+        let path = dir.join(format!("{name}.png"));
+        if update || !path.exists() {
+            std::fs::create_dir_all(&dir).unwrap();
+            img.save(&path).unwrap();
+            eprintln!("wrote golden image {}", path.display());
+            continue;
+        }
+        compare(name, &img, &image::open(&path).unwrap().to_rgba8());
+    }
+    // determinism: the same frame twice gives the same bytes
+    let doc = SceneDoc::load("gimbal").unwrap();
+    assert_eq!(render(&gpu, &r, &doc, 0.0), render(&gpu, &r, &doc, 0.0));
+    // and the comparison can fail
+    let a = render(&gpu, &r, &SceneDoc::load("hopf").unwrap(), 0.0);
+    let b = render(&gpu, &r, &SceneDoc::load("subgroups").unwrap(), 0.0);
+    assert!(std::panic::catch_unwind(|| compare("different scenes", &a, &b)).is_err());
+}
+
+fn versor(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
+}
+
+#[test]
+fn render_refuses_bad_input_without_leaving_a_file() {
+    let dir = std::env::temp_dir().join(format!("versor-render-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("x.png");
+    let p = png.to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (&["render", "--scene", "torus", "-o", p], "unknown scene"),
+        (&["render", "--scene", "hopf", "--set", "hopf.bogus=1", "-o", p], "unknown key"),
+        (&["render", "--scene", "hopf", "--width", "0", "-o", p], "--width"),
+        (&["render", "--scene", "hopf", "--height", "0", "-o", p], "--height"),
+        (&["render", "--scene", "hopf", "--frames", "0", "-o", p], "--frames 0"),
+        (&["render", "--scene", "hopf", "--frames", "5", "-o", p], "OUT.gif"),
+        (&["render", "--scene", "hopf", "--camera", "10", "-o", p], "--camera"),
+        (&["render", "--scene", "hopf", "--camera", "10,95,3", "-o", p], "--camera"),
+        (&["render", "--scene", "hopf", "-o", "/no/such/folder/x.png"], "does not exist"),
+        (&["render", "--scene", "hopf", "-o", "x.jpeg"], "OUT.png, OUT.gif or DIR/"),
+        (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),
+    ];
+    for (args, needle) in cases {
+        let r = versor(args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing left behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn render_writes_png_gif_and_frames() {
+    if gpu().is_none() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("versor-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("a.png");
+    let o = versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = image::open(&png).unwrap();
+    assert_eq!((img.width(), img.height()), (160, 90));
+    // deterministic: the same command gives the same bytes
+    let png2 = dir.join("b.png");
+    versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png2.to_str().unwrap()]);
+    assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&png2).unwrap());
+    let gif = dir.join("c.gif");
+    let o = versor(&["render", "--scene", "double-cover", "--width", "96", "--height", "54", "--frames", "3", "-o", gif.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));
+    let frames = dir.join("frames");
+    let o = versor(&["render", "--scene", "s3-grid", "--width", "96", "--height", "54", "--frames", "2", "-o", &format!("{}/", frames.display())]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut names: Vec<_> = std::fs::read_dir(&frames).unwrap().map(|e| e.unwrap().file_name()).collect();
+    names.sort();
+    assert_eq!(names, ["frame_0000.png", "frame_0001.png"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -334,7 +334,10 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     } else if let Some(url) = &args.connect {
         builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?
     } else {
-        let addr = args.bind.parse::<std::net::IpAddr>().map_err(|_| user_error(format!("--bind {}: not an IP address", args.bind)))?;
+        let addr = args
+            .bind
+            .parse::<std::net::IpAddr>()
+            .map_err(|_| user_error(format!("--bind {}: not an IP address", args.bind)))?;
         builder
             .serve_grpc_opts(addr.to_string(), args.port, Default::default())
             .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
@@ -359,7 +362,8 @@ pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Re
     let default = crate::render::Camera::for_view(view);
     let Some(spec) = spec else { return Ok(default) };
     let bad = || user_error(format!("--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees, distance > 0)"));
-    let parts: Vec<f64> = spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+    let parts: Vec<f64> =
+        spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
     let (_, _, dist0) = default.to_orbit();
     let (az, el, dist) = match parts[..] {
         [a, e] => (a, e, dist0),
@@ -424,7 +428,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
     let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let target = offscreen::Target::new(&gpu, args.width, args.height).map_err(|e| user_error(format!("--width/--height: {e}")))?;
+    let target = offscreen::Target::new(&gpu, args.width, args.height)
+        .map_err(|e| user_error(format!("--width/--height: {e}")))?;
     let (w, h) = (args.width, args.height);
     let bar = if frames > 1 && io::stderr().is_terminal() {
         indicatif::ProgressBar::new(frames).with_style(
@@ -464,7 +469,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     match &out {
         RenderOutput::Png(p) => {
             let img = frame_at(0)?;
-            img.save_with_format(dest.path(), image::ImageFormat::Png).with_context(|| format!("writing {}", p.display()))?;
+            img.save_with_format(dest.path(), image::ImageFormat::Png)
+                .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
             eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), args.time);
         }

@@ -53,7 +53,12 @@ fn samples_for(scene: &Scene, c: &scene::Circle) -> usize {
 }
 
 /// Logs one layer at `{view}/{path}`, static or at the current time.
-fn log_layer(rec: &RecordingStream, scene: &Scene, layer: &Layer, as_static: bool) -> rerun::RecordingStreamResult<usize> {
+fn log_layer(
+    rec: &RecordingStream,
+    scene: &Scene,
+    layer: &Layer,
+    as_static: bool,
+) -> rerun::RecordingStreamResult<usize> {
     let path = format!("{}/{}", layer.view, layer.path);
     let log = |archetype: &dyn rerun::AsComponents| {
         if as_static { rec.log_static(path.as_str(), archetype) } else { rec.log(path.as_str(), archetype) }

@@ -117,8 +117,21 @@ fn record_writes_a_complete_rrd_that_reads_back() {
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("spin.rrd");
     let o = versor(&[
-        "record", "--scene", "hopf", "--set", "hopf.pattern=random", "--set", "hopf.count=20", "--set",
-        "hopf.spin_deg_per_s=30", "-o", out.to_str().unwrap(), "--duration", "0.5", "--fps", "10",
+        "record",
+        "--scene",
+        "hopf",
+        "--set",
+        "hopf.pattern=random",
+        "--set",
+        "hopf.count=20",
+        "--set",
+        "hopf.spin_deg_per_s=30",
+        "-o",
+        out.to_str().unwrap(),
+        "--duration",
+        "0.5",
+        "--fps",
+        "10",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (s, blueprint) = read_rrd(&out);
@@ -141,7 +154,10 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
         (&["record", "--scene", "hopf", "--set", "hopf.cont=3", "-o", o], "unknown key \"cont\""),
         (&["record", "--scene", "hopf", "--set", "hopf.count=abc", "-o", o], "hopf.count=abc"),
-        (&["record", "--scene", "hopf", "--set", "hopf.count=999999", "--set", "hopf.pattern=random", "-o", o], "200000"),
+        (
+            &["record", "--scene", "hopf", "--set", "hopf.count=999999", "--set", "hopf.pattern=random", "-o", o],
+            "200000",
+        ),
         (&["record", "--scene", "gimbal", "--fps", "0", "-o", o], "--fps 0"),
         (&["record", "--scene", "gimbal", "--duration", "-1", "-o", o], "--duration -1"),
         (&["record", "--scene", "gimbal", "--duration", "nan", "-o", o], "--duration NaN"),
@@ -169,7 +185,17 @@ fn record_refuses_bad_input_without_leaving_a_file() {
 fn scenes_lists_names_parameters_and_presets() {
     let o = versor(&["scenes"]);
     let text = String::from_utf8(o.stdout).unwrap();
-    for needle in ["hopf", "s3-grid", "gimbal", "double-cover", "subgroups", "gyro", "hopf.count = 64", "belt-trick", "assets/hopf-link.toml"] {
+    for needle in [
+        "hopf",
+        "s3-grid",
+        "gimbal",
+        "double-cover",
+        "subgroups",
+        "gyro",
+        "hopf.count = 64",
+        "belt-trick",
+        "assets/hopf-link.toml",
+    ] {
         assert!(text.contains(needle), "{needle} missing from:\n{text}");
     }
 }

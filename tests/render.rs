@@ -10,7 +10,8 @@ use versor::scene::{self, SceneDoc};
 fn every_shader_parses_and_validates() {
     for name in render::PIPELINES {
         let src = render::shader_source(name);
-        let module = naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&src)));
+        let module =
+            naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&src)));
         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
             .validate(&module)
             .unwrap_or_else(|e| panic!("{name}.wgsl: {e:?}"));
@@ -164,11 +165,35 @@ fn render_writes_png_gif_and_frames() {
     versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png2.to_str().unwrap()]);
     assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&png2).unwrap());
     let gif = dir.join("c.gif");
-    let o = versor(&["render", "--scene", "double-cover", "--width", "96", "--height", "54", "--frames", "3", "-o", gif.to_str().unwrap()]);
+    let o = versor(&[
+        "render",
+        "--scene",
+        "double-cover",
+        "--width",
+        "96",
+        "--height",
+        "54",
+        "--frames",
+        "3",
+        "-o",
+        gif.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));
     let frames = dir.join("frames");
-    let o = versor(&["render", "--scene", "s3-grid", "--width", "96", "--height", "54", "--frames", "2", "-o", &format!("{}/", frames.display())]);
+    let o = versor(&[
+        "render",
+        "--scene",
+        "s3-grid",
+        "--width",
+        "96",
+        "--height",
+        "54",
+        "--frames",
+        "2",
+        "-o",
+        &format!("{}/", frames.display()),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut names: Vec<_> = std::fs::read_dir(&frames).unwrap().map(|e| e.unwrap().file_name()).collect();
     names.sort();

@@ -81,7 +81,7 @@ fn hopf_fibers_lie_over_their_base_points() {
             let first = hopf::hopf(lift(c.point(0.0)));
             assert!(bases.iter().any(|b| (*b - first).length() < 1e-9), "{pattern}: {first:?} is no base point");
             for k in 0..12 {
-                let q = lift(c.point(k as f64 * 0.5236));
+                let q = lift(c.point(k as f64 * 0.52));
                 assert!((q.length() - 1.0).abs() < 1e-12);
                 assert!((hopf::hopf(q) - first).length() < 1e-9, "{pattern}: h is not constant on a fiber");
             }
@@ -116,14 +116,15 @@ fn fibers_over_a_latitude_form_the_predicted_torus() {
     // Projected from −1: a torus about the z axis with R = 1/b = √(2/(1 − c)) and
     // r = a/b = √((1 + c)/(1 − c)).
     for lat_deg in [-60.0_f64, -20.0, 0.0, 35.0, 70.0] {
-        let d = doc("hopf", &["hopf.pattern=latitudes", &format!("hopf.latitudes_deg=[{lat_deg}]"), "hopf.per_ring=12"]);
+        let d =
+            doc("hopf", &["hopf.pattern=latitudes", &format!("hopf.latitudes_deg=[{lat_deg}]"), "hopf.per_ring=12"]);
         let s = scene::build(&d, 0.0);
         let c = lat_deg.to_radians().sin();
         let big_r = (2.0 / (1.0 - c)).sqrt();
         let small_r = ((1.0 + c) / (1.0 - c)).sqrt();
         for circle in circles(&s, "world", "fibers/circles") {
             for k in 0..16 {
-                let x = circle.point(k as f64 * 0.3927);
+                let x = circle.point(k as f64 * 0.39);
                 let rho = x.x.hypot(x.y);
                 let off = ((rho - big_r).powi(2) + x.z * x.z).sqrt() - small_r;
                 assert!(off.abs() < 1e-9, "lat {lat_deg}: off the torus by {off}");
@@ -180,10 +181,7 @@ fn near(c: &Circle, x: DVec3) -> (f64, DVec3) {
 #[test]
 fn grid_families_cross_at_right_angles() {
     let s = scene::build(&doc("s3-grid", &["s3-grid.density=3"]), 0.0);
-    let fams = [
-        circles(&s, "world", "parallels/circles"),
-        circles(&s, "world", "meridians/circles"),
-    ];
+    let fams = [circles(&s, "world", "parallels/circles"), circles(&s, "world", "meridians/circles")];
     let lines: &[Polyline] = match s.layer("world", "hypermeridians/lines").map(|l| &l.content) {
         Some(Content::Polylines(l)) => l,
         other => panic!("hypermeridians should be lines through the origin: {other:?}"),
@@ -225,7 +223,8 @@ fn gimbal_lock_is_flagged_exactly_where_it_belongs() {
     for seq in EulerSequence::all() {
         let lock: f64 = if seq.is_proper() { 0.0 } else { 90.0 };
         for (middle, locked) in [(lock, true), (lock + 1.0, true), (lock + 5.0, false), (lock - 30.0, false)] {
-            let d = doc("gimbal", &[&format!("gimbal.sequence={seq}"), &format!("gimbal.angles_deg=[40, {middle}, -25]")]);
+            let d =
+                doc("gimbal", &[&format!("gimbal.sequence={seq}"), &format!("gimbal.angles_deg=[40, {middle}, -25]")]);
             let s = scene::build(&d, 0.0);
             let flagged = s.notes.iter().any(|n| n.contains("gimbal lock"));
             assert_eq!(flagged, locked, "{seq} middle {middle}");

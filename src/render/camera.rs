@@ -52,7 +52,8 @@ impl Camera {
         let up = if forward.cross(Vec3::Z).length() < 1e-4 { Vec3::Y } else { Vec3::Z };
         let view = Mat4::look_at_rh(eye, target, up);
         let dist = (self.eye - self.target).length() as f32;
-        let proj = Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, (dist * 0.02).max(1e-3), dist * 20.0 + 50.0);
+        let proj =
+            Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, (dist * 0.02).max(1e-3), dist * 20.0 + 50.0);
         proj * view
     }
 }

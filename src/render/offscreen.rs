@@ -40,9 +40,10 @@ impl Target {
                 view_formats: &[],
             })
         };
-        let msaa = tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
-        let depth =
-            tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+        let msaa =
+            tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+        let depth = tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT)
+            .create_view(&Default::default());
         let resolved =
             tex("resolved", FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
         let padded_row = (width * 4).div_ceil(256) * 256;
@@ -57,7 +58,13 @@ impl Target {
 
     /// Renders `scene` through `camera` and returns the RGBA8 (sRGB) pixels, row by
     /// row from the top.
-    pub fn render(&self, gpu: &Gpu, renderer: &Renderer, scene: &Scene, camera: &Camera) -> Result<Vec<u8>, RenderError> {
+    pub fn render(
+        &self,
+        gpu: &Gpu,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+    ) -> Result<Vec<u8>, RenderError> {
         let frame = renderer.prepare(&gpu.device, scene, camera, self.width, self.height);
         let view = self.resolved.create_view(&Default::default());
         let mut enc = gpu.device.create_command_encoder(&Default::default());
@@ -68,7 +75,10 @@ impl Target {
                     view: &self.msaa,
                     depth_slice: None,
                     resolve_target: Some(&view),
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Discard },
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Discard,
+                    },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &self.depth,

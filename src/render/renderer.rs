@@ -173,7 +173,11 @@ pub struct Frame {
 }
 
 fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
-    wgpu::VertexBufferLayout { array_stride: stride as u64, step_mode: wgpu::VertexStepMode::Instance, attributes: attrs }
+    wgpu::VertexBufferLayout {
+        array_stride: stride as u64,
+        step_mode: wgpu::VertexStepMode::Instance,
+        attributes: attrs,
+    }
 }
 
 impl Renderer {
@@ -336,17 +340,18 @@ impl Renderer {
                             }
                             if l.points.len() > 2 {
                                 for p in &l.points[1..l.points.len() - 1] {
-                                    spheres[s].push(SphereRecord { center_radius: f4(*p, l.tube_radius), color: pack(l.color) });
+                                    spheres[s].push(SphereRecord {
+                                        center_radius: f4(*p, l.tube_radius),
+                                        color: pack(l.color),
+                                    });
                                 }
                             }
                         }
                     }
                     Content::Points(ps) => {
                         for p in ps {
-                            spheres[slot(p.color)].push(SphereRecord {
-                                center_radius: f4(p.position, p.radius),
-                                color: pack(p.color),
-                            });
+                            spheres[slot(p.color)]
+                                .push(SphereRecord { center_radius: f4(p.position, p.radius), color: pack(p.color) });
                         }
                     }
                     Content::Arrows(arrows) => {
@@ -376,7 +381,11 @@ impl Renderer {
                         for t in &m.triangles {
                             for &i in t {
                                 let i = i as usize;
-                                mesh[s].push(MeshVertex { position: f3(pos[i]), normal: f3(nrm[i]), color: pack(m.color) });
+                                mesh[s].push(MeshVertex {
+                                    position: f3(pos[i]),
+                                    normal: f3(nrm[i]),
+                                    color: pack(m.color),
+                                });
                             }
                         }
                     }

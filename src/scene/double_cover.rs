@@ -2,9 +2,7 @@
 
 use super::params::{DoubleCoverParams, unit3};
 use super::shapes::{MeshBuilder, aircraft, body_axes};
-use super::{
-    Color, Content, Label, Point, Scene, SceneName, View, clip_projected, main_view, sphere_wire,
-};
+use super::{Color, Content, Label, Point, Scene, SceneName, View, clip_projected, main_view, sphere_wire};
 use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;

@@ -41,7 +41,8 @@ pub(super) fn build(p: &GridParams, time_secs: f64) -> Scene {
         if !enabled {
             return;
         }
-        let (c, lines) = split_projected(circles.iter().map(|c| (s3::project_circle(&c.rotated(l, r), pole), color, tube)));
+        let (c, lines) =
+            split_projected(circles.iter().map(|c| (s3::project_circle(&c.rotated(l, r), pole), color, tube)));
         scene.add("world", &format!("{path}/circles"), animated, Content::Circles(c));
         if !lines.is_empty() {
             scene.add("world", &format!("{path}/lines"), animated, Content::Polylines(lines));

@@ -35,8 +35,8 @@ pub fn run(p: &GyroParams, time_secs: f64) -> (Vec<DMat3>, Vec<DMat3>) {
     let mut out_e = Vec::with_capacity(steps);
     for k in 0..steps {
         let w = true_rate((k as f64 + 0.5) * dt);
-        truth = truth * so3::exp(w * dt);
-        est = est * so3::exp(model.measure(w) * dt);
+        truth *= so3::exp(w * dt);
+        est *= so3::exp(model.measure(w) * dt);
         out_t.push(truth);
         out_e.push(est);
     }
@@ -75,7 +75,11 @@ pub(super) fn build(p: &GyroParams, time_secs: f64) -> Scene {
         "world",
         "truth/trail",
         true,
-        Content::Polylines(vec![Polyline { points: trail(&truth), color: Color::rgb(70, 120, 225), tube_radius: 0.012 }]),
+        Content::Polylines(vec![Polyline {
+            points: trail(&truth),
+            color: Color::rgb(70, 120, 225),
+            tube_radius: 0.012,
+        }]),
     );
     scene.add(
         "world",

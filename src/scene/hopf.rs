@@ -32,7 +32,9 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
             // a great circle tilted 35° from the equator
             let tilt = quat::from_axis_angle(DVec3::X, 35f64.to_radians());
             (0..p.count)
-                .map(|k| tilt * hopf::from_lat_lon(0.0, f64::from(k) * std::f64::consts::TAU / f64::from(p.count.max(1))))
+                .map(|k| {
+                    tilt * hopf::from_lat_lon(0.0, f64::from(k) * std::f64::consts::TAU / f64::from(p.count.max(1)))
+                })
                 .collect()
         }
         HopfPattern::Random => {

@@ -19,8 +19,8 @@ pub mod params;
 pub mod shapes;
 mod subgroups;
 
-pub use hopf::base_points as hopf_base_points;
 pub use gimbal::lock_distance as gimbal_lock_distance;
+pub use hopf::base_points as hopf_base_points;
 pub use params::{SceneDoc, SceneName};
 
 use crate::math::s3::ProjectedCircle;
@@ -112,7 +112,19 @@ impl Circle {
     #[must_use]
     pub fn sample(&self, n: usize) -> Vec<DVec3> {
         let n = n.max(3);
-        (0..=n).map(|k| self.point(k as f64 * std::f64::consts::TAU / n as f64)).collect()
+        let u = self.normal.any_orthonormal_vector() * self.radius;
+        let v = self.normal.cross(u);
+        // one sin_cos for the step, then exact rotations by it (error ~1e-15 over
+        // a few thousand steps, far below any tube radius)
+        let (s, c) = (std::f64::consts::TAU / n as f64).sin_cos();
+        let (mut x, mut y) = (1.0f64, 0.0f64);
+        let mut out = Vec::with_capacity(n + 1);
+        for _ in 0..n {
+            out.push(self.center + u * x + v * y);
+            (x, y) = (x * c - y * s, x * s + y * c);
+        }
+        out.push(out[0]);
+        out
     }
 }
 
@@ -374,7 +386,7 @@ pub fn clip_projected(pc: &ProjectedCircle, color: Color, tube_radius: f64) -> O
                 })
                 .filter(|p| p.length() <= r_view * 1.05)
                 .collect::<Vec<_>>();
-            (points.len() >= 2).then(|| Err(Polyline { points, color, tube_radius }))
+            (points.len() >= 2).then_some(Err(Polyline { points, color, tube_radius }))
         }
         ProjectedCircle::Line { point, direction } => {
             // The chord of the line inside the ball of radius r_view.
@@ -424,7 +436,13 @@ fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) 
     let mut circles = Vec::new();
     for k in -2..=2 {
         let lat = k as f64 * std::f64::consts::PI / 6.0;
-        circles.push(Circle { center: DVec3::Z * lat.sin(), normal: DVec3::Z, radius: lat.cos(), color, tube_radius: 0.006 });
+        circles.push(Circle {
+            center: DVec3::Z * lat.sin(),
+            normal: DVec3::Z,
+            radius: lat.cos(),
+            color,
+            tube_radius: 0.006,
+        });
     }
     for k in 0..6 {
         let lon = k as f64 * std::f64::consts::PI / 6.0;

@@ -47,9 +47,13 @@ impl SceneName {
         match self {
             Self::Hopf => "Hopf fibration: great-circle fibers of S³ over points of S², stereographically projected",
             Self::S3Grid => "S³'s parallels, meridians and hypermeridians under stereographic projection",
-            Self::Gimbal => "three-gimbal rig for any Euler sequence, gimbal lock, and the same orientation on S³ and S²",
+            Self::Gimbal => {
+                "three-gimbal rig for any Euler sequence, gimbal lock, and the same orientation on S³ and S²"
+            }
             Self::DoubleCover => "a body turning 720°: after 360° it is back but q has become −q",
-            Self::Subgroups => "the subgroups of SE(3) as joints: revolute, prismatic, cylindrical, helical, planar, spherical",
+            Self::Subgroups => {
+                "the subgroups of SE(3) as joints: revolute, prismatic, cylindrical, helical, planar, spherical"
+            }
             Self::Gyro => "integrating a biased, noisy gyroscope: the estimate drifts from the true orientation",
         }
     }
@@ -482,7 +486,10 @@ impl SceneDoc {
             return Err(err(format!("hopf: {fibers} fibers is above the bound of {MAX_FIBERS}")));
         }
         if h.latitudes_deg.len() > MAX_LATITUDES {
-            return Err(err(format!("hopf.latitudes_deg has {} entries, above the bound of {MAX_LATITUDES}", h.latitudes_deg.len())));
+            return Err(err(format!(
+                "hopf.latitudes_deg has {} entries, above the bound of {MAX_LATITUDES}",
+                h.latitudes_deg.len()
+            )));
         }
         finite("hopf.latitudes_deg", &h.latitudes_deg)?;
         if let Some(l) = h.latitudes_deg.iter().find(|l| l.abs() > 90.0) {

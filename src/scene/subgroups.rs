@@ -35,8 +35,18 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
     let z = DVec3::Z;
     let helix_angle = TAU * 0.5 * (1.0 - phase.cos());
     let joints = [
-        Joint { name: "revolute SO(2)", origin: slots(0), motion: Se3::from_revolute(DVec3::ZERO, z, 1.3 * s), axis: Some(z) },
-        Joint { name: "prismatic T(1)", origin: slots(1), motion: Se3::from_prismatic(DVec3::X, 0.8 * s), axis: Some(DVec3::X) },
+        Joint {
+            name: "revolute SO(2)",
+            origin: slots(0),
+            motion: Se3::from_revolute(DVec3::ZERO, z, 1.3 * s),
+            axis: Some(z),
+        },
+        Joint {
+            name: "prismatic T(1)",
+            origin: slots(1),
+            motion: Se3::from_prismatic(DVec3::X, 0.8 * s),
+            axis: Some(DVec3::X),
+        },
         Joint {
             name: "cylindrical SO(2)×T(1)",
             origin: slots(2),
@@ -58,7 +68,11 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         Joint {
             name: "spherical SO(3)",
             origin: slots(5),
-            motion: Se3::from_rotation(so3::exp(DVec3::new(0.5 * s, 0.5 * (phase + 1.0).cos(), 0.8 * (0.5 * phase).sin()))),
+            motion: Se3::from_rotation(so3::exp(DVec3::new(
+                0.5 * s,
+                0.5 * (phase + 1.0).cos(),
+                0.8 * (0.5 * phase).sin(),
+            ))),
             axis: None,
         },
     ];
@@ -79,12 +93,25 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             4 => base.cuboid(DVec3::new(0.0, 0.0, -0.25), DVec3::new(1.4, 1.1, 0.04)),
             _ => base.cuboid(DVec3::new(0.0, 0.0, -0.9), DVec3::new(0.5, 0.5, 0.08)),
         }
-        scene.add("world", &format!("joints/{i}_base"), false, Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)));
+        scene.add(
+            "world",
+            &format!("joints/{i}_base"),
+            false,
+            Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)),
+        );
         if let Some(a) = j.axis {
-            axles.push(Polyline { points: vec![j.origin - a * 1.0, j.origin + a * 1.4], color: Color::rgb(90, 90, 100), tube_radius: 0.03 });
+            axles.push(Polyline {
+                points: vec![j.origin - a * 1.0, j.origin + a * 1.4],
+                color: Color::rgb(90, 90, 100),
+                tube_radius: 0.03,
+            });
         }
         arrows.extend(body_axes(rot, at, 0.6, 0.018));
-        labels.push(Label { position: j.origin + DVec3::new(0.0, 0.0, -1.3), text: j.name.to_owned(), color: Color::rgb(40, 40, 50) });
+        labels.push(Label {
+            position: j.origin + DVec3::new(0.0, 0.0, -1.3),
+            text: j.name.to_owned(),
+            color: Color::rgb(40, 40, 50),
+        });
     }
     // the helix traced by the helical joint's link tip over one cycle
     let tip = DVec3::new(1.0, 0.0, 0.0);

@@ -343,8 +343,13 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
     };
     let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
-    rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: {e}"))?;
-    eprintln!("sent {} frames of {}", stats.frames, doc.scene);
+    rec.flush_blocking().map_err(|e| match &args.connect {
+        Some(url) => {
+            user_error(format!("--connect {url}: {e}; is a Rerun viewer running there? (start one with `rerun`)"))
+        }
+        None => anyhow::anyhow!("rerun: {e}"),
+    })?;
+    eprintln!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
     if args.serve {
         eprintln!(
             "serving on rerun+http://{}:{}/proxy — connect with `rerun --connect rerun+http://{}:{}/proxy`; Ctrl-C to stop",

@@ -765,6 +765,21 @@ fn projected_circles_are_exact() {
             assert_image_is_circle(&hopf::fiber(p), pole, 1e-9);
         }
     }
+    // the closed form for great circles agrees with the three-point construction
+    for pole in [s3::DEFAULT_POLE, random_quat(&mut r)] {
+        for _ in 0..200 {
+            let p = random_unit(&mut r);
+            let c = hopf::fiber(p);
+            match (s3::project_great_circle(c.u, c.v, pole), s3::project_circle(&c, pole)) {
+                (s3::ProjectedCircle::Circle(x), s3::ProjectedCircle::Circle(y)) => {
+                    let tol = 1e-9 * (1.0 + y.radius * y.radius);
+                    assert!((x.center - y.center).length() < tol && (x.radius - y.radius).abs() < tol);
+                    assert!((x.normal - y.normal).length() < 1e-9, "same orientation");
+                }
+                (a, b) => panic!("closed form {a:?} vs three points {b:?}"),
+            }
+        }
+    }
     // hypermeridians pass through −1: lines through the origin
     for _ in 0..20 {
         let c = s3::S3Circle::hypermeridian(r.random_range(0.0..3.0), r.random_range(0.0..6.0));

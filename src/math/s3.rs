@@ -271,6 +271,42 @@ pub fn project_circle(circle: &S3Circle, pole: DQuat) -> ProjectedCircle {
     ProjectedCircle::Circle(circumcircle(a, b, c))
 }
 
+/// The exact stereographic image (from `pole`) of the great circle
+/// `a cos t + b sin t` (`a`, `b` orthonormal), in closed form — the fast path for
+/// Hopf fibers. Rotate the basis so that `a''` has the largest w = m ≥ 0 (after moving
+/// the pole to −1) and `b''` has w = 0; with `s = √(1 − m²)` and `u = a''_v / s` the image
+/// has centre `−u m/s`, radius `1/s` (so r² = 1 + |c|², the plane through the origin),
+/// normal `a''_v × b''_v`. When the circle passes through the pole (m = 1) it is the line
+/// through the origin along `b''_v`. Agrees with [`project_circle`] to rounding.
+///
+/// ```
+/// # use versor::math::s3::{project_great_circle, project_circle, ProjectedCircle, S3Circle, DEFAULT_POLE};
+/// # use glam::DQuat;
+/// let (a, b) = (DQuat::from_xyzw(0.6, 0.0, 0.0, 0.8), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
+/// let (ProjectedCircle::Circle(x), ProjectedCircle::Circle(y)) =
+///     (project_great_circle(a, b, DEFAULT_POLE), project_circle(&S3Circle::great(a, b), DEFAULT_POLE)) else { panic!() };
+/// assert!((x.center - y.center).length() < 1e-12 && (x.radius - y.radius).abs() < 1e-12);
+/// ```
+#[must_use]
+pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle {
+    let (a, b) = (to_default_pole(pole, a), to_default_pole(pole, b));
+    let m = a.w.hypot(b.w);
+    let (a2, b2) = if m > 0.0 {
+        let (c, s) = (a.w / m, b.w / m);
+        (a * c + b * s, b * c - a * s)
+    } else {
+        (a, b)
+    };
+    let (av, bv) = (a2.xyz(), b2.xyz());
+    if 2.0 * (1.0 - m) < THROUGH_POLE_TOLERANCE * THROUGH_POLE_TOLERANCE {
+        return ProjectedCircle::Line { point: DVec3::ZERO, direction: bv.normalize() };
+    }
+    let s = av.length();
+    let u = av / s;
+    let n = av.cross(bv);
+    ProjectedCircle::Circle(Circle3 { center: -u * (m / s), normal: n / n.length(), radius: 1.0 / s })
+}
+
 /// The circle through three non-collinear points (orientation `a → b → c`).
 ///
 /// ```

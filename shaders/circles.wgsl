@@ -19,21 +19,8 @@ struct CircleRec {
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 
-struct VsOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-};
-
-// A unit vector orthogonal to n.
-fn orthogonal(n: vec3<f32>) -> vec3<f32> {
-    let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
-    return normalize(cross(n, a));
-}
-
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) -> VsOut {
+fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) -> LitOut {
     let major = lod & 0xffffu;
     let minor = lod >> 16u;
     let per = major * minor * 6u;
@@ -54,7 +41,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) ->
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
     let tube_normal = radial * cos(w) + n * sin(w);
     let world = on_circle + c.normal_tube.w * tube_normal;
-    var out: VsOut;
+    var out: LitOut;
     out.pos = globals.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.normal = tube_normal;
@@ -63,6 +50,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) ->
 }
 
 @fragment
-fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
     return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
 }

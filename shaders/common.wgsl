@@ -43,3 +43,17 @@ fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f3
     let rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.18;
     return base * (sky + 0.75 * key + fill) + vec3<f32>(spec + rim);
 }
+
+// What the lit pipelines (circles, segments, spheres, mesh) pass to their fragment stage.
+struct LitOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+// A unit vector orthogonal to the unit vector n.
+fn orthogonal(n: vec3<f32>) -> vec3<f32> {
+    let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
+    return normalize(cross(n, a));
+}

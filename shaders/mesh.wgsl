@@ -6,16 +6,9 @@ struct MeshIn {
     @location(2) color: u32,
 };
 
-struct VsOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-};
-
 @vertex
-fn vs_main(v: MeshIn) -> VsOut {
-    var out: VsOut;
+fn vs_main(v: MeshIn) -> LitOut {
+    var out: LitOut;
     out.pos = globals.view_proj * vec4<f32>(v.position, 1.0);
     out.world = v.position;
     out.normal = v.normal;
@@ -24,7 +17,7 @@ fn vs_main(v: MeshIn) -> VsOut {
 }
 
 @fragment
-fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+fn fs_main(in: LitOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let n = select(-in.normal, in.normal, front);
     return vec4<f32>(shade(in.color.rgb, n, in.world), in.color.a);
 }

@@ -7,20 +7,8 @@ struct SegIn {
     @location(2) color: u32,
 };
 
-struct VsOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-};
-
-fn orthogonal(n: vec3<f32>) -> vec3<f32> {
-    let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
-    return normalize(cross(n, a));
-}
-
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> VsOut {
+fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> LitOut {
     let sides = u32(globals.segments.y);
     let quad = vi / 6u;
     let k = vi % 6u;
@@ -40,7 +28,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> VsOut {
     let slope = (s.a_r0.w - s.b_r1.w) / len;
     let normal = normalize(radial + axis * slope);
     let world = mix(s.a_r0.xyz, s.b_r1.xyz, t) + r * radial;
-    var out: VsOut;
+    var out: LitOut;
     out.pos = globals.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.normal = normal;
@@ -49,6 +37,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> VsOut {
 }
 
 @fragment
-fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
     return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
 }

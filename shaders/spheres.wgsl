@@ -6,15 +6,8 @@ struct SphereIn {
     @location(1) color: u32,
 };
 
-struct VsOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-};
-
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> VsOut {
+fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> LitOut {
     let rings = u32(globals.segments.z);
     let segs = u32(globals.segments.w);
     let quad = vi / 6u;
@@ -27,7 +20,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> VsOut {
     let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
     let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
     let world = s.center_radius.xyz + s.center_radius.w * n;
-    var out: VsOut;
+    var out: LitOut;
     out.pos = globals.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.normal = n;
@@ -36,6 +29,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> VsOut {
 }
 
 @fragment
-fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
     return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
 }

@@ -70,17 +70,15 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     let pole = unit_quat(p.pole);
     let turn = spin(p, time_secs);
     let bases = base_points(p);
-    let items = bases.iter().map(|b| {
-        let moved = turn * *b;
-        (hopf::projected_fiber(moved, pole), base_point_color(*b), p.tube_radius)
-    });
-    let (circles, lines) = split_projected(items);
+    let colors: Vec<super::Color> = bases.iter().map(|b| base_point_color(*b)).collect();
+    let projected = (0..bases.len()).map(|k| (hopf::projected_fiber(turn * bases[k], pole), colors[k], p.tube_radius));
+    let (circles, lines) = split_projected(projected);
     scene.add("world", "fibers/circles", animated, Content::Circles(circles));
     if !lines.is_empty() {
         scene.add("world", "fibers/lines", animated, Content::Polylines(lines));
     }
     let radius = if bases.len() > 2000 { 0.012 } else { 0.035 };
-    let points = bases.iter().map(|b| Point { position: turn * *b, color: base_point_color(*b), radius }).collect();
+    let points = bases.iter().zip(&colors).map(|(b, c)| Point { position: turn * *b, color: *c, radius }).collect();
     scene.add("s2", "base_points", animated, Content::Points(points));
     sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
     scene

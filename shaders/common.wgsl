@@ -7,7 +7,8 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: direction towards the key light (unit)
     light_dir: vec4<f32>,
-    // x: segments around a circle, y: segments around a tube, z: sphere rings, w: sphere segments
+    // x: unused (circles carry their own level of detail), y: sides of a segment
+    // cylinder, z: sphere rings, w: sphere segments
     segments: vec4<f32>,
     // background gradient, top and bottom (linear RGB)
     bg_top: vec4<f32>,

@@ -273,11 +273,18 @@ pub fn scenes_listing() -> String {
     s
 }
 
+/// Checks `--fps`.
+fn check_fps(fps: f64) -> anyhow::Result<()> {
+    if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
+        Ok(())
+    } else {
+        Err(user_error(format!("--fps {fps}: must be in (0, 1000]")))
+    }
+}
+
 /// Checks `--fps` and `--duration` and returns the timing to record.
 pub fn timing(fps: f64, duration: Option<f64>, natural_secs: f64) -> anyhow::Result<crate::rerun_sink::Timing> {
-    if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
-        return Err(user_error(format!("--fps {fps}: must be in (0, 1000]")));
-    }
+    check_fps(fps)?;
     let duration_secs = duration.unwrap_or(natural_secs);
     if !(duration_secs.is_finite() && duration_secs >= 0.0) {
         return Err(user_error(format!("--duration {duration_secs}: must be a number of seconds ≥ 0")));
@@ -417,9 +424,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     if frames > MAX_FRAMES {
         return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
     }
-    if !(args.fps.is_finite() && args.fps > 0.0 && args.fps <= 1000.0) {
-        return Err(user_error(format!("--fps {}: must be in (0, 1000]", args.fps)));
-    }
+    check_fps(args.fps)?;
     // check the destination before any GPU work
     let dest = match &out {
         RenderOutput::Png(p) | RenderOutput::Gif(p) => AtomicFile::create(p)?,

@@ -277,7 +277,7 @@ pub fn to_euler(seq: EulerSequence, q: DQuat) -> EulerAngles {
     let mut second = 2.0 * c.hypot(d).atan2(a.hypot(b));
     let half_sum = b.atan2(a);
     let half_diff = d.atan2(c);
-    let mut first_ext = half_sum - half_diff;
+    let first_ext = half_sum - half_diff;
     let mut third_ext = half_sum + half_diff;
     if !proper {
         third_ext *= sign;
@@ -297,8 +297,7 @@ pub fn to_euler(seq: EulerSequence, q: DQuat) -> EulerAngles {
             Frame::Extrinsic => quat::conjugate(q2) * q,
         };
         let along = [residual.x, residual.y, residual.z][seq.axes[0].index()];
-        first_ext = 2.0 * along.atan2(residual.w);
-        angles = [first_ext, second, 0.0];
+        angles = [2.0 * along.atan2(residual.w), second, 0.0];
     }
     angles[0] = wrap_pi(angles[0]);
     angles[2] = wrap_pi(angles[2]);

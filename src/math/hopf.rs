@@ -111,8 +111,8 @@ pub fn fiber_through(q: DQuat) -> s3::S3Circle {
 /// ```
 #[must_use]
 pub fn projected_fiber(p: DVec3, pole: DQuat) -> s3::ProjectedCircle {
-    let a = section(p);
-    s3::project_great_circle(a, a * DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0), pole)
+    let c = fiber(p);
+    s3::project_great_circle(c.u, c.v, pole)
 }
 
 /// Unit point of S² from latitude and longitude (radians):

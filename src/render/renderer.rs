@@ -406,7 +406,7 @@ impl Renderer {
                     start = end;
                 }
             }
-            let (major, minor) = (64u32, 8u32);
+            let minor = 8u32; // sides of segment cylinders
             let (rings, segs) = (10u32, 16u32);
             let vp = cam.view_proj(f64::from(rect.w / rect.h));
             let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
@@ -422,7 +422,7 @@ impl Renderer {
                 view_proj: vp.to_cols_array_2d(),
                 eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
                 light_dir: light.to_array(),
-                segments: [major as f32, minor as f32, rings as f32, segs as f32],
+                segments: [0.0, minor as f32, rings as f32, segs as f32],
                 bg_top: top,
                 bg_bottom: bottom,
             };

@@ -2,7 +2,7 @@
 
 use super::params::{DoubleCoverParams, unit3};
 use super::shapes::{MeshBuilder, aircraft, body_axes};
-use super::{Color, Content, Label, Point, Scene, SceneName, View, clip_projected, main_view, sphere_wire};
+use super::{Color, Content, Scene, SceneName, View, add_plus_minus_q, add_projected, main_view, sphere_wire};
 use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
@@ -44,25 +44,10 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
     }
     // S³ picture: the path is the great circle through ±1 in direction n
     let path = s3::S3Circle::great(DQuat::IDENTITY, DQuat::from_xyzw(n.x, n.y, n.z, 0.0));
-    if let Some(shape) = clip_projected(&s3::project_circle(&path, s3::DEFAULT_POLE), Color::rgb(120, 120, 130), 0.015)
-    {
-        match shape {
-            Ok(c) => scene.add("s3", "path", false, Content::Circles(vec![c])),
-            Err(l) => scene.add("s3", "path", false, Content::Polylines(vec![l])),
-        }
-    }
+    let projected = s3::project_circle(&path, s3::DEFAULT_POLE);
+    add_projected(&mut scene, "s3", "path", false, &projected, Color::rgb(120, 120, 130), 0.015);
     sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(120));
-    let mut points = Vec::new();
-    let mut labels = Vec::new();
-    for (sign, color, name) in [(1.0, Color::rgb(60, 190, 100), "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
-        let x = s3::project(q * sign, s3::DEFAULT_POLE);
-        if x.is_finite() && x.length() < 40.0 {
-            points.push(Point { position: x, color, radius: 0.12 });
-            labels.push(Label { position: x + DVec3::new(0.0, 0.0, 0.3), text: name.to_owned(), color });
-        }
-    }
-    scene.add("s3", "q", true, Content::Points(points));
-    scene.add("s3", "labels", true, Content::Labels(labels));
+    add_plus_minus_q(&mut scene, q, true, 0.12, 0.3);
     let deg = theta.to_degrees();
     scene.scalar("turn/angle_deg", deg);
     scene.scalar("turn/q_w", q.w);

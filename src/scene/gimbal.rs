@@ -3,8 +3,8 @@
 use super::params::{GimbalDemo, GimbalParams};
 use super::shapes::{AXIS_COLORS, aircraft, body_axes};
 use super::{
-    Arrow, Circle, Color, Content, Label, Point, Polyline, Scene, SceneName, View, clip_projected, main_view, s2_view,
-    sphere_wire,
+    Arrow, Circle, Color, Content, Label, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected,
+    main_view, s2_view, sphere_wire,
 };
 use crate::math::euler::{self, Axis, EulerSequence, Frame};
 use crate::math::{hopf, quat, s3};
@@ -240,26 +240,10 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
 
 /// ±q on S³ (stereographic), the fiber through q, and h(q) on S².
 fn add_linked_views(scene: &mut Scene, q: DQuat, anim: bool) {
-    let plus = Color::rgb(60, 190, 100);
-    let minus = Color::rgb(220, 70, 190);
-    let mut pts = Vec::new();
-    let mut labels = Vec::new();
-    for (sign, color, name) in [(1.0, plus, "q"), (-1.0, minus, "−q")] {
-        let x = s3::project(q * sign, s3::DEFAULT_POLE);
-        if x.is_finite() && x.length() < 40.0 {
-            pts.push(Point { position: x, color, radius: 0.09 });
-            labels.push(Label { position: x + DVec3::Z * 0.25, text: name.to_owned(), color });
-        }
-    }
-    scene.add("s3", "q", anim, Content::Points(pts));
-    scene.add("s3", "labels", anim, Content::Labels(labels));
+    add_plus_minus_q(scene, q, anim, 0.09, 0.25);
     let fiber = s3::project_circle(&hopf::fiber_through(q), s3::DEFAULT_POLE);
     let fiber_color = super::base_point_color(hopf::hopf(q));
-    match clip_projected(&fiber, fiber_color, 0.03) {
-        Some(Ok(c)) => scene.add("s3", "fiber", anim, Content::Circles(vec![c])),
-        Some(Err(l)) => scene.add("s3", "fiber", anim, Content::Polylines(vec![l])),
-        None => {}
-    }
+    add_projected(scene, "s3", "fiber", anim, &fiber, fiber_color, 0.03);
     sphere_wire(scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(110));
     let dir = hopf::hopf(q);
     scene.add("s2", "pointing", anim, Content::Points(vec![Point { position: dir, color: fiber_color, radius: 0.07 }]));

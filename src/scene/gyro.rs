@@ -5,7 +5,7 @@ use super::shapes::aircraft;
 use super::{Color, Content, Polyline, Scene, SceneName, main_view};
 use crate::math::gyro::GyroModel;
 use crate::math::{quat, so3};
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DMat3, DVec3};
 
 const DESCRIPTION: &str = "A strapdown gyro measures the body's angular velocity and the attitude is \
 integrated step by step, C(t+Δt) = C(t) exp([ω Δt]×). The true motion (grey body, blue nose trail) \
@@ -92,6 +92,5 @@ pub(super) fn build(p: &GyroParams, time_secs: f64) -> Scene {
     let bias = DVec3::from_array(p.bias_deg_per_s).length();
     scene.scalar("gyro/bias_only_bound_deg", bias * time_secs.clamp(0.0, p.duration_s));
     scene.notes.push(format!("t = {:.1} s: attitude error {err:.2}°", time_secs.clamp(0.0, p.duration_s)));
-    let _ = DQuat::IDENTITY;
     scene
 }

@@ -94,9 +94,15 @@ impl Circle {
     /// The point at angle `t` (radians), measured from a fixed in-plane direction.
     #[must_use]
     pub fn point(&self, t: f64) -> DVec3 {
-        let u = self.normal.any_orthonormal_vector();
-        let v = self.normal.cross(u);
-        self.center + self.radius * (u * t.cos() + v * t.sin())
+        let (u, v) = self.basis();
+        self.center + u * t.cos() + v * t.sin()
+    }
+
+    /// The in-plane directions `point` and `sample` measure angles from, scaled by
+    /// the radius.
+    fn basis(&self) -> (DVec3, DVec3) {
+        let u = self.normal.any_orthonormal_vector() * self.radius;
+        (u, self.normal.cross(u))
     }
 
     /// How many points a closed line strip needs so that its chord error (sagitta)
@@ -112,8 +118,7 @@ impl Circle {
     #[must_use]
     pub fn sample(&self, n: usize) -> Vec<DVec3> {
         let n = n.max(3);
-        let u = self.normal.any_orthonormal_vector() * self.radius;
-        let v = self.normal.cross(u);
+        let (u, v) = self.basis();
         // one sin_cos for the step, then exact rotations by it (error ~1e-15 over
         // a few thousand steps, far below any tube radius)
         let (s, c) = (std::f64::consts::TAU / n as f64).sin_cos();
@@ -400,6 +405,41 @@ pub fn clip_projected(pc: &ProjectedCircle, color: Color, tube_radius: f64) -> O
             Some(Err(Polyline { points, color, tube_radius }))
         }
     }
+}
+
+/// Adds one projected circle at `view/path`: as a circle, or as its clipped line;
+/// nothing when none of it is in view.
+fn add_projected(
+    scene: &mut Scene,
+    view: &'static str,
+    path: &str,
+    animated: bool,
+    pc: &ProjectedCircle,
+    color: Color,
+    tube_radius: f64,
+) {
+    match clip_projected(pc, color, tube_radius) {
+        Some(Ok(c)) => scene.add(view, path, animated, Content::Circles(vec![c])),
+        Some(Err(l)) => scene.add(view, path, animated, Content::Polylines(vec![l])),
+        None => {}
+    }
+}
+
+/// Adds `q` (green) and `−q` (magenta) in stereographic projection from −1 to the
+/// `s3` view, as points of `radius` labelled `label_lift` above them (`s3/q`,
+/// `s3/labels`); a point near the pole, out at infinity, is left out.
+fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, label_lift: f64) {
+    let mut points = Vec::new();
+    let mut labels = Vec::new();
+    for (sign, color, name) in [(1.0, Color::rgb(60, 190, 100), "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
+        let x = crate::math::s3::project(q * sign, crate::math::s3::DEFAULT_POLE);
+        if x.is_finite() && x.length() < 40.0 {
+            points.push(Point { position: x, color, radius });
+            labels.push(Label { position: x + DVec3::Z * label_lift, text: name.to_owned(), color });
+        }
+    }
+    scene.add("s3", "q", animated, Content::Points(points));
+    scene.add("s3", "labels", animated, Content::Labels(labels));
 }
 
 /// Splits projected circles into the circles and the clipped polylines.

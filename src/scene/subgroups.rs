@@ -5,7 +5,7 @@ use super::shapes::{AXIS_COLORS, MeshBuilder, body_axes};
 use super::{Color, Content, Label, Polyline, Scene, SceneName, main_view};
 use crate::math::se3::Se3;
 use crate::math::{quat, so3};
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
 
 const DESCRIPTION: &str = "Every lower-pair joint of a mechanism is a subgroup of the rigid motions \
@@ -128,6 +128,5 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
     let helical = joints[3].motion;
     scene.scalar("helical/angle_deg", helix_angle.to_degrees());
     scene.scalar("helical/rise", helical.translation.z);
-    let _ = DMat3::IDENTITY;
     scene
 }

@@ -1,4 +1,5 @@
-//! The command line: `versor convert` (and the scene commands as they arrive).
+//! The command line: `versor` (the window), `view`, `convert`, `scenes`, `record`
+//! and `render`.
 //!
 //! Errors a person can fix (a bad flag, a bad row, a missing folder) are
 //! [`UserError`]s: one line on stderr and exit code 2. Anything else is exit 1.
@@ -19,18 +20,21 @@ pub fn user_error(msg: impl Into<String>) -> anyhow::Error {
     UserError(msg.into()).into()
 }
 
-/// versor: make 3D rotations visible.
+/// versor: make 3D rotations visible. With no command, opens the window.
 #[derive(Debug, Parser)]
 #[command(name = "versor", version, about, long_about = None)]
 pub struct Cli {
-    /// What to do.
+    /// What to do (default: open the window on the last or the default scene).
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Open the interactive window on a scene (what `versor` alone does).
+    #[command(after_help = VIEW_HELP)]
+    View(ViewArgs),
     /// Convert rotations between quat, matrix, axis-angle, rotvec, mrp and euler:SEQ.
     ///
     /// With VALUES, converts one rotation. Without, reads one rotation per row from
@@ -45,6 +49,43 @@ pub enum Command {
     /// Render a scene to a PNG, an animated GIF or numbered PNGs, with no window.
     #[command(after_help = RENDER_HELP)]
     Render(RenderArgs),
+}
+
+const VIEW_HELP: &str = "\
+Examples:
+  versor view                                   (the last scene, or the nested tori)
+  versor view --scene gimbal-lock-ypr --fullscreen
+  versor view --scene hopf --set hopf.pattern=random --set hopf.count=10000
+  versor view --scene s3-grid --exit-after-frames 300 --screenshot window.png --frame-stats
+
+Keys: 1-9 presets, Space play/pause, R reset camera, H hide panels, +/- UI scale,
+F11 fullscreen, F12 save the picture, ? list the keys.";
+
+/// Arguments of `versor view`.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct ViewArgs {
+    /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML);
+    /// default: the last scene shown.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub scene: Option<String>,
+    /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
+    #[arg(long = "set", value_name = "SCENE.KEY=VALUE", requires = "scene")]
+    pub sets: Vec<String>,
+    /// Open fullscreen.
+    #[arg(long)]
+    pub fullscreen: bool,
+    /// Close after N frames (scripted runs, CI).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub exit_after_frames: Option<u64>,
+    /// With --exit-after-frames, save a screenshot of the whole window to FILE.png.
+    #[arg(long, value_name = "FILE.png", requires = "exit_after_frames")]
+    pub screenshot: Option<PathBuf>,
+    /// Print frame times and resident memory when the window closes.
+    #[arg(long)]
+    pub frame_stats: bool,
+    /// Forget the saved settings (last scene, UI scale).
+    #[arg(long)]
+    pub reset_settings: bool,
 }
 
 const RENDER_HELP: &str = "\
@@ -207,14 +248,43 @@ fn parse_kind(s: &str) -> Result<Kind, String> {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Convert(args) => run_convert(&args),
-        Command::Scenes => {
+        None => run_view(&ViewArgs::default()),
+        Some(Command::View(args)) => run_view(&args),
+        Some(Command::Convert(args)) => run_convert(&args),
+        Some(Command::Scenes) => {
             print!("{}", scenes_listing());
             Ok(())
         }
-        Command::Record(args) => run_record(&args),
-        Command::Render(args) => run_render(&args),
+        Some(Command::Record(args)) => run_record(&args),
+        Some(Command::Render(args)) => run_render(&args),
     }
+}
+
+fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
+    let doc = match &args.scene {
+        Some(name) => Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?),
+        None => None,
+    };
+    if let Some(p) = &args.screenshot {
+        if p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() != Some("png") {
+            return Err(user_error(format!("--screenshot {}: expected a .png file", p.display())));
+        }
+        // fail before opening a window, not after
+        drop(AtomicFile::create(p)?);
+    }
+    let options = crate::app::ViewOptions {
+        doc,
+        source: args.scene.clone().unwrap_or_default(),
+        fullscreen: args.fullscreen,
+        exit_after_frames: args.exit_after_frames,
+        screenshot: args.screenshot.clone(),
+        frame_stats: args.frame_stats,
+        reset_settings: args.reset_settings,
+    };
+    crate::app::run(options).map_err(|e| match e {
+        crate::app::AppError::NoWindow(_) => user_error(e.to_string()),
+        crate::app::AppError::Screenshot(_) => anyhow::Error::from(e),
+    })
 }
 
 fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
@@ -438,7 +508,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
     let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let target = offscreen::Target::new(&gpu, args.width, args.height)
+    let target = offscreen::Target::new(&gpu.device, args.width, args.height)
         .map_err(|e| user_error(format!("--width/--height: {e}")))?;
     let (w, h) = (args.width, args.height);
     let bar = if frames > 1 && io::stderr().is_terminal() {
@@ -452,14 +522,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
-        let pixels = target.render(&gpu, &renderer, &scene, &camera)?;
+        let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera)?;
         image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| anyhow::anyhow!("image size mismatch"))
     };
     if let Some(n) = args.bench {
         let mut times = Vec::new();
         for _ in 0..n.max(1) {
             let t0 = std::time::Instant::now();
-            target.render(&gpu, &renderer, &first, &camera)?;
+            target.render(&gpu.device, &gpu.queue, &renderer, &first, &camera)?;
             times.push(t0.elapsed().as_secs_f64() * 1e3);
         }
         times.sort_by(f64::total_cmp);

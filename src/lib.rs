@@ -11,6 +11,7 @@
 //! - Active rotations acting on column vectors: `v' = R v = q v q*`.
 //! - Radians inside; degrees only where a person reads or types them.
 
+pub mod app;
 pub mod cli;
 pub mod convert;
 pub mod math;

@@ -30,6 +30,25 @@ fn rank(info: &wgpu::AdapterInfo) -> (u8, u8) {
     (kind, backend)
 }
 
+/// The preferred adapter: a hardware one before a software one, native APIs before
+/// GL, among those whose name contains `WGPU_ADAPTER_NAME` (case-insensitive) when
+/// it is set.
+pub fn choose(adapters: Vec<wgpu::Adapter>) -> Result<wgpu::Adapter, RenderError> {
+    if adapters.is_empty() {
+        return Err(RenderError::NoAdapter);
+    }
+    let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
+    let mut candidates: Vec<wgpu::Adapter> = match &wanted {
+        Some(name) => adapters.into_iter().filter(|a| a.get_info().name.to_lowercase().contains(name)).collect(),
+        None => adapters,
+    };
+    if candidates.is_empty() {
+        return Err(RenderError::NoMatchingAdapter(wanted.unwrap_or_default()));
+    }
+    candidates.sort_by_key(|a| rank(&a.get_info()));
+    Ok(candidates.remove(0))
+}
+
 /// One line describing an adapter.
 #[must_use]
 pub fn describe(info: &wgpu::AdapterInfo) -> String {
@@ -58,16 +77,7 @@ impl Gpu {
         if adapters.is_empty() {
             return Err(RenderError::NoAdapter);
         }
-        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
-        let mut candidates: Vec<wgpu::Adapter> = match &wanted {
-            Some(name) => adapters.into_iter().filter(|a| a.get_info().name.to_lowercase().contains(name)).collect(),
-            None => adapters,
-        };
-        if candidates.is_empty() {
-            return Err(RenderError::NoMatchingAdapter(wanted.unwrap_or_default()));
-        }
-        candidates.sort_by_key(|a| rank(&a.get_info()));
-        let adapter = candidates.remove(0);
+        let adapter = choose(adapters)?;
         if verbose {
             eprintln!("adapter: {}", describe(&adapter.get_info()));
         }

@@ -1,6 +1,6 @@
 //! Rendering to an image with no window.
 
-use super::{Camera, Gpu, RenderError, Renderer, renderer::DEPTH_FORMAT};
+use super::{Camera, RenderError, Renderer, renderer::DEPTH_FORMAT};
 use crate::scene::Scene;
 
 /// Colour format of offscreen targets (sRGB: the shaders write linear light).
@@ -9,7 +9,9 @@ pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 pub const SAMPLES: u32 = 4;
 
 /// An offscreen target of one size: MSAA colour, depth, the resolved image and a
-/// read-back buffer. Reused across frames of an animation.
+/// read-back buffer. Reused across frames of an animation; the window draws into
+/// one too and shows its resolved texture, so a screenshot and `versor render`
+/// take the same path.
 pub struct Target {
     width: u32,
     height: u32,
@@ -22,14 +24,14 @@ pub struct Target {
 
 impl Target {
     /// Allocates a `width` × `height` target; refuses sizes above the device limit.
-    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
-        let max = gpu.max_texture_side();
+    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Result<Self, RenderError> {
+        let max = device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
         }
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
         let tex = |label, format, samples, usage| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
+            device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size,
                 mip_level_count: 1,
@@ -44,10 +46,16 @@ impl Target {
             tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
         let depth = tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT)
             .create_view(&Default::default());
-        let resolved =
-            tex("resolved", FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+        let resolved = tex(
+            "resolved",
+            FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
         let padded_row = (width * 4).div_ceil(256) * 256;
-        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: u64::from(padded_row) * u64::from(height),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
@@ -56,18 +64,30 @@ impl Target {
         Ok(Self { width, height, msaa, depth, resolved, readback, padded_row })
     }
 
-    /// Renders `scene` through `camera` and returns the RGBA8 (sRGB) pixels, row by
-    /// row from the top.
-    pub fn render(
+    /// Width and height in pixels.
+    #[must_use]
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// The resolved (single-sample, sRGB) image the last [`Target::draw`] made.
+    #[must_use]
+    pub fn texture(&self) -> &wgpu::Texture {
+        &self.resolved
+    }
+
+    /// Draws `scene` through `camera` into the resolved texture and submits the work.
+    pub fn draw(
         &self,
-        gpu: &Gpu,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
         renderer: &Renderer,
         scene: &Scene,
         camera: &Camera,
-    ) -> Result<Vec<u8>, RenderError> {
-        let frame = renderer.prepare(&gpu.device, scene, camera, self.width, self.height);
+    ) {
+        let frame = renderer.prepare(device, scene, camera, self.width, self.height);
         let view = self.resolved.create_view(&Default::default());
-        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        let mut enc = device.create_command_encoder(&Default::default());
         {
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
@@ -91,6 +111,26 @@ impl Target {
             });
             renderer.draw(&mut pass, &frame);
         }
+        queue.submit([enc.finish()]);
+    }
+
+    /// Renders `scene` through `camera` and returns the RGBA8 (sRGB) pixels, row by
+    /// row from the top.
+    pub fn render(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+    ) -> Result<Vec<u8>, RenderError> {
+        self.draw(device, queue, renderer, scene, camera);
+        self.read(device, queue)
+    }
+
+    /// Reads the resolved texture back: RGBA8 (sRGB) pixels, row by row from the top.
+    pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
+        let mut enc = device.create_command_encoder(&Default::default());
         enc.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.resolved,
@@ -108,13 +148,13 @@ impl Target {
             },
             wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
-        gpu.queue.submit([enc.finish()]);
+        queue.submit([enc.finish()]);
         let slice = self.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
         rx.recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;

@@ -70,7 +70,16 @@ pub fn lock_distance(seq: EulerSequence, angles: [f64; 3]) -> f64 {
     inner.cross(outer).length().atan2(inner.dot(outer).abs())
 }
 
-fn angle_names(seq: EulerSequence) -> [String; 3] {
+/// The names of a sequence's three angles as the rig and the plots show them:
+/// yaw, pitch, roll for `ZYX` (and reversed for `xyz`), else αA, βB, γC.
+///
+/// ```
+/// # use versor::scene::gimbal_angle_names;
+/// assert_eq!(gimbal_angle_names("ZYX".parse().unwrap()), ["yaw", "pitch", "roll"]);
+/// assert_eq!(gimbal_angle_names("ZXZ".parse().unwrap())[1], "βX");
+/// ```
+#[must_use]
+pub fn angle_names(seq: EulerSequence) -> [String; 3] {
     let s = seq.to_string();
     if s == "ZYX" || s == "xyz" {
         let n = ["yaw", "pitch", "roll"];

@@ -53,7 +53,14 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
 }
 
 /// The spin of S³ at time t: base points turn about x (a rotation q ↦ l q of S³).
-fn spin(p: &HopfParams, time_secs: f64) -> DQuat {
+///
+/// ```
+/// # use versor::scene::{hopf_spin, params::HopfParams};
+/// let p = HopfParams { spin_deg_per_s: 90.0, ..Default::default() };
+/// assert!((hopf_spin(&p, 1.0).angle_between(glam::DQuat::IDENTITY) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+#[must_use]
+pub fn spin(p: &HopfParams, time_secs: f64) -> DQuat {
     quat::from_axis_angle(DVec3::X, (p.spin_deg_per_s * time_secs).to_radians())
 }
 
@@ -82,4 +89,27 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     scene.add("s2", "base_points", animated, Content::Points(points));
     sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
     scene
+}
+
+/// Adds a highlight of the fiber over `base` (a base point of the pattern, before
+/// spin) to a built hopf scene: the fiber drawn thicker and lighter at
+/// `fibers/highlight`, its base point larger at `base_points/highlight`.
+pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DVec3) {
+    let turn = spin(p, time_secs);
+    let b = turn * base.normalize();
+    let color = base_point_color(base.normalize());
+    let light =
+        super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
+    let pc = hopf::projected_fiber(b, unit_quat(p.pole));
+    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 2.2)]);
+    scene.add("world", "fibers/highlight", true, Content::Circles(circles));
+    if !lines.is_empty() {
+        scene.add("world", "fibers/highlight_line", true, Content::Polylines(lines));
+    }
+    scene.add(
+        "s2",
+        "base_points/highlight",
+        true,
+        Content::Points(vec![Point { position: b, color: light, radius: 0.08 }]),
+    );
 }

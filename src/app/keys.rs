@@ -1,0 +1,110 @@
+//! Lecture mode: the keys, and the `?` overlay that lists them.
+
+use super::VersorApp;
+use crate::scene::params::PRESETS;
+
+/// The keys and what they do, as the overlay and README list them.
+pub const KEYS: [(&str, &str); 12] = [
+    ("1 – 9", "load the lecture presets in order"),
+    ("Space", "play / pause"),
+    ("R", "reset the camera"),
+    ("H", "hide / show every panel"),
+    ("+ / −", "scale the UI up / down (for a projector)"),
+    ("F11", "fullscreen on / off"),
+    ("F12", "save the picture as versor-SCENE-N.png (as `versor render` draws it)"),
+    ("?", "show / hide this list"),
+    ("Esc", "close this list"),
+    ("drag", "orbit; scroll or pinch: zoom; right- or shift-drag: pan"),
+    ("double-click", "reset the camera"),
+    ("click on S²", "(hopf) add a fiber there; drag a base point to move it"),
+];
+
+/// Handles the lecture keys (not while a text field has the keyboard). Returns
+/// whether a picture should be saved this frame.
+pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
+    if ctx.egui_wants_keyboard_input() {
+        return false;
+    }
+    use egui::Key;
+    let digits = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5, Key::Num6, Key::Num7, Key::Num8, Key::Num9];
+    let (pressed, text): (Vec<Key>, String) = ctx.input(|i| {
+        let keys = i
+            .events
+            .iter()
+            .filter_map(|e| match e {
+                egui::Event::Key { key, pressed: true, repeat: false, .. } => Some(*key),
+                _ => None,
+            })
+            .collect();
+        let text = i
+            .events
+            .iter()
+            .filter_map(|e| match e {
+                egui::Event::Text(t) => Some(t.as_str()),
+                _ => None,
+            })
+            .collect();
+        (keys, text)
+    });
+    let mut save = false;
+    for key in pressed {
+        if let Some(k) = digits.iter().position(|d| *d == key) {
+            if let Some(p) = PRESETS.get(k) {
+                let _ = app.load(p.name);
+            }
+            continue;
+        }
+        match key {
+            Key::Space => app.playing = !app.playing,
+            Key::R => app.reset_camera(),
+            Key::H => app.panels = !app.panels,
+            Key::F11 => {
+                let full = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+                ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!full));
+            }
+            Key::F12 => save = true,
+            Key::Escape => app.help = false,
+            _ => {}
+        }
+    }
+    // +, − and ? arrive as text on every layout (shifted or not), so read the text
+    for c in text.chars() {
+        let step = match c {
+            '+' | '=' => 1.1,
+            '-' | '−' => 1.0 / 1.1,
+            '?' => {
+                app.help = !app.help;
+                continue;
+            }
+            _ => continue,
+        };
+        app.ui_scale = (app.ui_scale * step).clamp(0.5, 3.0);
+        ctx.set_zoom_factor(app.ui_scale);
+    }
+    save
+}
+
+/// The `?` overlay.
+pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
+    let mut open = app.help;
+    egui::Window::new("Keys")
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
+        .show(ctx, |ui| {
+            egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+                for (k, what) in KEYS {
+                    ui.strong(k);
+                    ui.label(what);
+                    ui.end_row();
+                }
+                for (n, p) in PRESETS.iter().enumerate() {
+                    ui.label(format!("{}", n + 1));
+                    ui.label(p.name);
+                    ui.end_row();
+                }
+            });
+        });
+    app.help = open && app.help;
+}

@@ -1,0 +1,523 @@
+//! The interactive viewer: an eframe (winit + egui) window whose central picture is
+//! drawn by the issue-4 renderer ([`crate::render`]) and whose panels edit the scene
+//! parameters ([`crate::scene::SceneDoc`]). The UI edits state; the picture is
+//! rebuilt from that state only when something it depends on changed.
+
+mod keys;
+pub mod orbit;
+pub mod orientation;
+mod panels;
+mod pick;
+mod viewport;
+
+pub use keys::KEYS;
+pub use orbit::OrbitCamera;
+
+use crate::scene::{self, Scene, SceneDoc};
+use std::path::PathBuf;
+use std::sync::{Arc, mpsc};
+use std::time::Instant;
+
+/// How the window is opened.
+#[derive(Debug, Clone, Default)]
+pub struct ViewOptions {
+    /// The scene to open; `None` reopens the last one (or the default scene).
+    pub doc: Option<SceneDoc>,
+    /// What `doc` was loaded from (a scene name, a preset, a file), for the title.
+    pub source: String,
+    /// Start in fullscreen.
+    pub fullscreen: bool,
+    /// Close after this many frames (for scripted runs and CI).
+    pub exit_after_frames: Option<u64>,
+    /// With `exit_after_frames`, save a screenshot of the whole window here first.
+    pub screenshot: Option<PathBuf>,
+    /// Print frame times and memory on exit.
+    pub frame_stats: bool,
+    /// Ignore and overwrite the saved settings.
+    pub reset_settings: bool,
+}
+
+/// Why the window could not be opened.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// No display, or no graphics adapter for it.
+    #[error(
+        "cannot open a window: {0}; `versor render` draws pictures with no window and `versor record` needs no GPU"
+    )]
+    NoWindow(String),
+    /// Saving the window screenshot failed.
+    #[error("{0}")]
+    Screenshot(String),
+}
+
+/// What persists between runs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Settings {
+    /// The last scene as a scene file (TOML).
+    scene_toml: Option<String>,
+    /// The UI scale.
+    ui_scale: f32,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { scene_toml: None, ui_scale: 1.0 }
+    }
+}
+
+const SETTINGS_KEY: &str = "versor-settings";
+
+/// Frame timing for `--frame-stats`.
+#[derive(Debug, Default)]
+struct Stats {
+    last: Option<Instant>,
+    frame_ms: Vec<f64>,
+    rss_start_mib: Option<f64>,
+}
+
+/// The viewer's state. The panels edit it; [`VersorApp::ui`] turns it into a picture.
+pub struct VersorApp {
+    /// The scene parameters being shown.
+    pub doc: SceneDoc,
+    /// What the scene was loaded from.
+    pub source: String,
+    scene: Scene,
+    built: Option<(SceneDoc, f64, Option<usize>)>,
+    generation: u64,
+    content_generation: u64,
+    /// Why the last edit could not be shown, if it could not.
+    pub param_error: Option<String>,
+    /// Scene time (seconds).
+    pub time: f64,
+    /// Whether time runs.
+    pub playing: bool,
+    /// Playback speed.
+    pub speed: f64,
+    /// Wrap at the end of the scene's period instead of stopping.
+    pub looping: bool,
+    /// The main view's camera.
+    pub orbit: OrbitCamera,
+    /// Panels shown (H hides them).
+    pub panels: bool,
+    /// The key overlay (?).
+    pub help: bool,
+    /// UI scale (+ and −).
+    pub ui_scale: f32,
+    typed_quat: String,
+    typed_matrix: String,
+    /// What the last typed rotation did (or why it was refused).
+    pub typed_message: Option<String>,
+    /// The hopf base point whose fiber is highlighted.
+    pub hover: Option<usize>,
+    dragging_point: Option<usize>,
+    viewport: Option<viewport::Viewport>,
+    render_error: Option<String>,
+    /// The last status line (screenshots saved, presets loaded).
+    pub status: Option<String>,
+    options: ViewOptions,
+    frames: u64,
+    stats: Stats,
+    screenshot_rx: Option<mpsc::Receiver<Arc<egui::ColorImage>>>,
+    exit_error: Option<String>,
+    fullscreen: bool,
+    pick_cache: pick::Cache,
+}
+
+impl VersorApp {
+    /// The app with `options`, on eframe's wgpu device when there is one (there is
+    /// none under a test harness without a renderer: the picture then says so).
+    pub fn new(cc: &eframe::CreationContext<'_>, options: ViewOptions) -> Self {
+        let saved: Settings = if options.reset_settings {
+            Settings::default()
+        } else {
+            cc.storage.and_then(|s| eframe::get_value(s, SETTINGS_KEY)).unwrap_or_default()
+        };
+        let (doc, source) = match &options.doc {
+            Some(d) => (d.clone(), options.source.clone()),
+            None => saved
+                .scene_toml
+                .as_deref()
+                .and_then(|t| SceneDoc::from_toml(t, "settings").ok())
+                .map(|d| {
+                    let s = d.scene.as_str().to_owned();
+                    (d, s)
+                })
+                .unwrap_or_else(|| (default_doc(), "nested-tori".to_owned())),
+        };
+        let viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
+        let mut stats = Stats::default();
+        if options.frame_stats {
+            stats.rss_start_mib = rss_mib();
+        }
+        let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
+        cc.egui_ctx.set_zoom_factor(ui_scale);
+        let scene = scene::build(&doc, 0.0);
+        let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
+        let fullscreen = options.fullscreen;
+        Self {
+            doc,
+            source,
+            scene,
+            built: None,
+            generation: 0,
+            content_generation: 0,
+            param_error: None,
+            time: 0.0,
+            playing: true,
+            speed: 1.0,
+            looping: true,
+            orbit,
+            panels: true,
+            help: false,
+            ui_scale,
+            typed_quat: String::new(),
+            typed_matrix: String::new(),
+            typed_message: None,
+            hover: None,
+            dragging_point: None,
+            viewport,
+            render_error: None,
+            status: None,
+            options,
+            frames: 0,
+            stats,
+            screenshot_rx: None,
+            exit_error: None,
+            fullscreen,
+            pick_cache: pick::Cache::default(),
+        }
+    }
+
+    /// The scene as last built.
+    #[must_use]
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// Loads a scene by name, preset or file (as `--scene` takes it), resetting time
+    /// and the camera.
+    pub fn load(&mut self, name: &str) -> Result<(), String> {
+        let doc = SceneDoc::load(name).map_err(|e| e.0)?;
+        self.set_doc(doc, name);
+        Ok(())
+    }
+
+    /// Shows `doc`, resetting time and the camera.
+    pub fn set_doc(&mut self, doc: SceneDoc, source: &str) {
+        self.doc = doc;
+        self.source = source.to_owned();
+        self.time = 0.0;
+        self.playing = true;
+        self.hover = None;
+        self.param_error = None;
+        self.rebuild();
+        self.reset_camera();
+        self.status = Some(format!("loaded {source}"));
+    }
+
+    /// Puts the camera back where the scene's main view asks for it.
+    pub fn reset_camera(&mut self) {
+        self.orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
+    }
+
+    /// Rebuilds the scene if its parameters, its time (for an animated scene) or the
+    /// highlight changed since the last build. Invalid parameters keep the last
+    /// good picture and say why.
+    fn rebuild(&mut self) {
+        if let Err(e) = self.doc.validate() {
+            self.param_error = Some(e.0);
+            return;
+        }
+        self.param_error = None;
+        let (content_changed, hover_changed) = match &self.built {
+            None => (true, true),
+            Some((doc, t, hover)) => {
+                (*doc != self.doc || (self.scene.animated && *t != self.time), *hover != self.hover)
+            }
+        };
+        if !content_changed && !hover_changed {
+            return;
+        }
+        if content_changed {
+            self.content_generation += 1;
+        }
+        let mut scene = scene::build(&self.doc, self.time);
+        if let (Some(k), scene::SceneName::Hopf) = (self.hover, self.doc.scene) {
+            let bases = scene::hopf_base_points(&self.doc.hopf);
+            if let Some(b) = bases.get(k) {
+                scene::add_hopf_highlight(&mut scene, &self.doc.hopf, self.time, *b);
+            }
+        }
+        self.scene = scene;
+        self.built = Some((self.doc.clone(), self.time, self.hover));
+        self.generation += 1;
+    }
+
+    fn advance_time(&mut self, dt: f64) {
+        if !self.playing || !self.scene.animated {
+            return;
+        }
+        self.time += dt * self.speed;
+        let period = self.scene.period_secs;
+        if period > 0.0 && self.time > period {
+            if self.looping {
+                self.time = self.time.rem_euclid(period);
+            } else {
+                self.time = period;
+                self.playing = false;
+            }
+        }
+    }
+
+    fn settings(&self) -> Settings {
+        Settings { scene_toml: toml::to_string(&self.doc).ok(), ui_scale: self.ui_scale }
+    }
+
+    /// Forgets the saved settings: default scene and UI scale.
+    pub fn reset_settings(&mut self, ctx: &egui::Context) {
+        self.ui_scale = 1.0;
+        ctx.set_zoom_factor(1.0);
+        self.set_doc(default_doc(), "nested-tori");
+        self.status = Some("settings reset".to_owned());
+    }
+
+    /// Saves what the main view shows through the same path as `versor render`, as
+    /// `versor-SCENE-N.png` in the current folder, and says where.
+    fn save_picture(&mut self, frame: &eframe::Frame, size: (u32, u32)) {
+        let (Some(rs), Some(vp)) = (frame.wgpu_render_state(), &self.viewport) else {
+            self.status = Some("no GPU: use `versor render` to make pictures".to_owned());
+            return;
+        };
+        let path = (1..10_000)
+            .map(|n| PathBuf::from(format!("versor-{}-{n:03}.png", self.doc.scene.as_str())))
+            .find(|p| !p.exists())
+            .unwrap_or_else(|| PathBuf::from("versor-screenshot.png"));
+        let result = vp
+            .render_image(rs, &self.scene, &self.orbit.to_camera(), size.0.max(1), size.1.max(1))
+            .map_err(|e| e.to_string())
+            .and_then(|img| save_png_atomically(&path, &img));
+        self.status = Some(match result {
+            Ok(()) => {
+                eprintln!("saved {}", path.display());
+                format!("saved {}", path.display())
+            }
+            Err(e) => format!("screenshot failed: {e}"),
+        });
+    }
+
+    fn finish_scripted_run(&mut self, ctx: &egui::Context) {
+        let Some(n) = self.options.exit_after_frames else { return };
+        if let Some(rx) = &self.screenshot_rx {
+            if let Ok(img) = rx.try_recv() {
+                if let Some(path) = &self.options.screenshot {
+                    let rgba = image::RgbaImage::from_raw(
+                        img.size[0] as u32,
+                        img.size[1] as u32,
+                        img.pixels.iter().flat_map(|c| c.to_array()).collect(),
+                    );
+                    match rgba
+                        .ok_or_else(|| "bad screenshot size".to_owned())
+                        .and_then(|i| save_png_atomically(path, &i))
+                    {
+                        Ok(()) => eprintln!("saved {}", path.display()),
+                        Err(e) => self.exit_error = Some(format!("{}: {e}", path.display())),
+                    }
+                }
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+            return;
+        }
+        if self.frames >= n {
+            if self.options.screenshot.is_some() {
+                let (tx, rx) = mpsc::channel();
+                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(egui::ScreenshotCallback::new(move |img| {
+                    let _ = tx.send(img);
+                })));
+                self.screenshot_rx = Some(rx);
+            } else {
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
+    }
+
+    fn print_stats(&self) {
+        let mut ms = self.stats.frame_ms.clone();
+        if ms.is_empty() {
+            return;
+        }
+        ms.sort_by(f64::total_cmp);
+        let mean = ms.iter().sum::<f64>() / ms.len() as f64;
+        let adapter = self.viewport.as_ref().map(|_| "wgpu".to_owned()).unwrap_or_else(|| "no renderer".to_owned());
+        eprintln!(
+            "frames: {} ({} drawn), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles ({adapter})",
+            ms.len(),
+            self.viewport.as_ref().map_or(0, |v| v.draws),
+            1000.0 / mean,
+            ms[ms.len() / 2],
+            ms[(ms.len() * 95 / 100).min(ms.len() - 1)],
+            self.scene.circle_count(),
+        );
+        if let (Some(a), Some(b)) = (self.stats.rss_start_mib, rss_mib()) {
+            eprintln!("resident memory: {a:.0} MiB at start, {b:.0} MiB at exit");
+        }
+    }
+}
+
+/// The default scene: the nested tori of the Hopf fibration.
+fn default_doc() -> SceneDoc {
+    SceneDoc::load("nested-tori").unwrap_or_else(|_| SceneDoc::new(scene::SceneName::Hopf))
+}
+
+/// Resident memory of this process in MiB (Linux), if known.
+fn rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmRSS:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+/// Writes a PNG under a temporary name beside `path` and renames it into place.
+fn save_png_atomically(path: &std::path::Path, img: &image::RgbaImage) -> Result<(), String> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(format!("the folder {} does not exist", dir.display()));
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = img
+        .save_with_format(&tmp, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+impl eframe::App for VersorApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        if std::mem::take(&mut self.fullscreen) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
+        }
+        let now = Instant::now();
+        if let Some(last) = self.stats.last {
+            self.stats.frame_ms.push((now - last).as_secs_f64() * 1e3);
+        }
+        self.stats.last = Some(now);
+        let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
+        self.advance_time(dt);
+        let screenshot_size = keys::handle(self, &ctx);
+        self.rebuild();
+        if self.panels {
+            panels::top_bar(self, ui);
+            panels::time_bar(self, ui);
+            panels::side_panel(self, ui);
+        }
+        let size = self.central(ui, frame);
+        if screenshot_size {
+            self.save_picture(frame, size);
+        }
+        if self.help {
+            keys::overlay(self, &ctx);
+        }
+        self.frames += 1;
+        self.finish_scripted_run(&ctx);
+        if (self.playing && self.scene.animated) || self.options.exit_after_frames.is_some() || self.options.frame_stats
+        {
+            ctx.request_repaint();
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, SETTINGS_KEY, &self.settings());
+    }
+
+    fn on_exit(&mut self) {
+        if self.options.frame_stats {
+            self.print_stats();
+        }
+        if let Some(e) = &self.exit_error {
+            eprintln!("error: {e}");
+        }
+    }
+}
+
+impl VersorApp {
+    /// The picture: draws the scene into the central panel and handles the mouse.
+    /// Returns the picture's size in pixels.
+    fn central(&mut self, ui: &mut egui::Ui, frame: &eframe::Frame) -> (u32, u32) {
+        let mut size_px = (1, 1);
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let rect = ui.max_rect();
+            let ppp = ui.ctx().pixels_per_point();
+            size_px = ((rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32);
+            let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+            let camera = self.orbit.to_camera();
+            match (frame.wgpu_render_state(), &mut self.viewport) {
+                (Some(rs), Some(vp)) => match vp.texture(rs, size_px, &self.scene, self.generation, &camera) {
+                    Ok(id) => {
+                        self.render_error = None;
+                        ui.painter().image(
+                            id,
+                            rect,
+                            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                            egui::Color32::WHITE,
+                        );
+                    }
+                    Err(e) => self.render_error = Some(e.to_string()),
+                },
+                _ => self.render_error = Some("no GPU renderer in this window".to_owned()),
+            }
+            if let Some(e) = &self.render_error {
+                ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(40));
+                ui.painter().text(
+                    rect.center(),
+                    egui::Align2::CENTER_CENTER,
+                    e,
+                    egui::FontId::proportional(16.0),
+                    egui::Color32::LIGHT_RED,
+                );
+            }
+            let layout = crate::render::Layout::new(self.scene.views.len(), size_px.0, size_px.1);
+            panels::overlay_labels(self, ui, rect, &layout, ppp);
+            pick::interact(self, ui, &response, rect, &layout, ppp);
+        });
+        size_px
+    }
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(options: ViewOptions) -> Result<(), AppError> {
+    #[cfg(target_os = "linux")]
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        return Err(AppError::NoWindow("no display (neither DISPLAY nor WAYLAND_DISPLAY is set)".to_owned()));
+    }
+    let mut wgpu_options = eframe::egui_wgpu::WgpuConfiguration::default();
+    if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut wgpu_options.wgpu_setup {
+        setup.native_adapter_selector = Some(Arc::new(|adapters, surface| {
+            let usable: Vec<wgpu::Adapter> =
+                adapters.iter().filter(|a| surface.is_none_or(|s| a.is_surface_supported(s))).cloned().collect();
+            crate::render::gpu::choose(usable).map_err(|e| e.to_string())
+        }));
+    }
+    let native = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("versor")
+            .with_app_id("versor")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([640.0, 400.0]),
+        renderer: eframe::Renderer::Wgpu,
+        wgpu_options,
+        ..Default::default()
+    };
+    let screenshot = options.screenshot.clone();
+    let result = eframe::run_native("versor", native, Box::new(move |cc| Ok(Box::new(VersorApp::new(cc, options)))));
+    result.map_err(|e| AppError::NoWindow(e.to_string()))?;
+    if let Some(p) = screenshot
+        && !p.is_file()
+    {
+        return Err(AppError::Screenshot(format!("{}: the window closed before a screenshot was taken", p.display())));
+    }
+    Ok(())
+}

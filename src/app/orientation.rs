@@ -1,0 +1,115 @@
+//! The orientation panel's model: one rotation given by three Euler angles in a
+//! sequence, its readouts in every representation, and the rotation typed as a
+//! quaternion or a matrix. Plain data; the panel only edits and shows it.
+
+use crate::convert::{Converter, Kind, parse_numbers};
+use crate::math::euler::{self, EulerSequence, Frame};
+use crate::math::quat;
+use glam::{DMat3, DQuat, DVec3};
+
+/// The twelve axis orders; each is intrinsic (upper case) or extrinsic (lower case).
+pub const AXIS_ORDERS: [&str; 12] =
+    ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
+
+/// The sequence for an axis order (upper case, from [`AXIS_ORDERS`]) and a frame.
+///
+/// ```
+/// # use versor::app::orientation::sequence;
+/// # use versor::math::euler::Frame;
+/// assert_eq!(sequence("ZYX", Frame::Extrinsic).unwrap().to_string(), "zyx");
+/// ```
+pub fn sequence(order: &str, frame: Frame) -> Result<EulerSequence, euler::InvalidSequence> {
+    match frame {
+        Frame::Intrinsic => order.to_ascii_uppercase().parse(),
+        Frame::Extrinsic => order.to_ascii_lowercase().parse(),
+    }
+}
+
+/// The same rotation in every representation, and how close its angles are to lock.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Readouts {
+    /// `q` as the product of the three elementary turns gives it.
+    pub q: DQuat,
+    /// The rotation matrix.
+    pub matrix: DMat3,
+    /// Unit axis and angle in degrees, angle in [0, 180].
+    pub axis: DVec3,
+    /// The angle of the axis-angle form (degrees).
+    pub angle_deg: f64,
+    /// Rotation vector θ n (radians), |θ| ≤ π.
+    pub rotvec: DVec3,
+    /// Modified Rodrigues parameters n tan(θ/4).
+    pub mrp: DVec3,
+    /// Angle between the inner pivot and the outer axis (degrees): 0 at lock.
+    pub lock_distance_deg: f64,
+    /// Condition number of the Euler-rate matrix (∞ at lock).
+    pub condition: f64,
+}
+
+impl Readouts {
+    /// The readouts of angles (degrees) in `seq`.
+    ///
+    /// ```
+    /// # use versor::app::orientation::Readouts;
+    /// let r = Readouts::new("ZYX".parse().unwrap(), [0.0, 90.0, 0.0]);
+    /// assert!(r.lock_distance_deg < 1e-9 && r.is_locked());
+    /// ```
+    #[must_use]
+    pub fn new(seq: EulerSequence, angles_deg: [f64; 3]) -> Self {
+        let rad = angles_deg.map(f64::to_radians);
+        let q = euler::from_euler(seq, rad);
+        let (axis, angle) = quat::to_axis_angle(q);
+        Self {
+            q,
+            matrix: quat::to_matrix(q),
+            axis,
+            angle_deg: angle.to_degrees(),
+            rotvec: quat::to_rotvec(q),
+            mrp: quat::to_mrp(q),
+            lock_distance_deg: crate::scene::gimbal_lock_distance(seq, rad).to_degrees(),
+            condition: euler::rates_condition_number(seq, rad),
+        }
+    }
+
+    /// Within the rig's warning distance of lock ([`crate::scene::GIMBAL_LOCK_WARNING_DEG`]).
+    #[must_use]
+    pub fn is_locked(&self) -> bool {
+        self.lock_distance_deg < crate::scene::GIMBAL_LOCK_WARNING_DEG
+    }
+}
+
+/// Which representation a typed rotation is in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Typed {
+    /// `w x y z`, normalized.
+    Quat,
+    /// Nine numbers, row-major; must be a rotation within 1e-6.
+    Matrix,
+}
+
+/// Parses a typed rotation (numbers separated by spaces or commas).
+///
+/// ```
+/// # use versor::app::orientation::{parse_rotation, Typed};
+/// let q = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
+/// assert!((q.z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+/// assert!(parse_rotation(Typed::Matrix, "1 0 0 0 1 0 0 0 2").is_err());
+/// ```
+pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
+    let from = match kind {
+        Typed::Quat => Kind::Quat,
+        Typed::Matrix => Kind::Matrix,
+    };
+    let mut values = Vec::new();
+    parse_numbers(text.trim(), &mut values).map_err(|e| e.to_string())?;
+    Converter { from, to: Kind::Quat, degrees: true }.read(&values).map_err(|e| e.to_string())
+}
+
+/// The Euler angles (degrees) of `q` in `seq`, and whether they were at lock, where
+/// the third angle is set to 0 and the first carries the whole turn about the
+/// aligned axes.
+#[must_use]
+pub fn angles_of(seq: EulerSequence, q: DQuat) -> ([f64; 3], bool) {
+    let e = euler::to_euler(seq, q);
+    (e.angles.map(f64::to_degrees), e.gimbal_lock)
+}

@@ -1,0 +1,505 @@
+//! The panels: scene and presets (top), time (bottom), parameters, orientation,
+//! demonstrations and settings (left), and the labels drawn over the picture.
+
+use super::VersorApp;
+use super::orientation::{self, AXIS_ORDERS, Readouts, Typed};
+use crate::math::euler::{EulerSequence, Frame};
+use crate::render::{Camera, Layout};
+use crate::scene::params::{GimbalDemo, HopfPattern, PRESETS, bounds};
+use crate::scene::{self, Content, SceneDoc, SceneName};
+use egui::{Color32, RichText};
+
+const WARNING: Color32 = Color32::from_rgb(240, 90, 40);
+
+pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
+    egui::Panel::top("top").show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            ui.strong("versor");
+            ui.separator();
+            let current = app.doc.scene;
+            egui::ComboBox::from_label("Scene").selected_text(current.as_str()).show_ui(ui, |ui| {
+                for name in SceneName::ALL {
+                    if ui.selectable_label(current == name, name.as_str()).on_hover_text(name.description()).clicked()
+                        && name != current
+                    {
+                        app.set_doc(SceneDoc::new(name), name.as_str());
+                    }
+                }
+            });
+            egui::ComboBox::from_label("Preset").selected_text(preset_label(&app.source)).show_ui(ui, |ui| {
+                for (k, p) in PRESETS.iter().enumerate() {
+                    if ui.selectable_label(app.source == p.name, format!("{}  {}", k + 1, p.name)).clicked() {
+                        let _ = app.load(p.name);
+                    }
+                }
+            });
+            ui.separator();
+            if ui.button("Reset camera").on_hover_text("R, or double-click the picture").clicked() {
+                app.reset_camera();
+            }
+            if ui.button("Keys").on_hover_text("?").clicked() {
+                app.help = !app.help;
+            }
+            if ui.button("Hide panels").on_hover_text("H brings them back").clicked() {
+                app.panels = false;
+            }
+            if let Some(s) = &app.status {
+                ui.separator();
+                ui.label(RichText::new(s).weak());
+            }
+        });
+    });
+}
+
+fn preset_label(source: &str) -> String {
+    if PRESETS.iter().any(|p| p.name == source) { source.to_owned() } else { "—".to_owned() }
+}
+
+pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
+    egui::Panel::bottom("time").show(ui, |ui| {
+        ui.horizontal(|ui| {
+            let label = if app.playing { "Pause" } else { "Play" };
+            if ui.button(label).on_hover_text("Space").clicked() {
+                app.playing = !app.playing;
+            }
+            let period = app.scene().period_secs;
+            if app.scene().animated && period > 0.0 {
+                ui.add(egui::Slider::new(&mut app.time, 0.0..=period).text("time").suffix(" s").fixed_decimals(2));
+            } else if app.scene().animated {
+                ui.add(egui::DragValue::new(&mut app.time).speed(0.05).range(0.0..=1e6).suffix(" s"))
+                    .accessible_name("time");
+                ui.label("time");
+            } else {
+                ui.label(RichText::new("a still scene").weak());
+            }
+            ui.add(egui::Slider::new(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"));
+            ui.checkbox(&mut app.looping, "loop");
+        });
+    });
+}
+
+pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
+    egui::Panel::left("controls").default_size(340.0).show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.heading(app.scene().title.clone());
+            egui::CollapsingHeader::new("About this scene").default_open(false).show(ui, |ui| {
+                ui.label(app.scene().description.clone());
+            });
+            egui::CollapsingHeader::new("Parameters").default_open(true).show(ui, |ui| parameters(app, ui));
+            if let Some(e) = &app.param_error {
+                ui.colored_label(WARNING, format!("not shown: {e}"));
+            }
+            egui::CollapsingHeader::new("Orientation").default_open(true).show(ui, |ui| orientation_panel(app, ui));
+            egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
+            egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
+                let mut scale = app.ui_scale;
+                if ui.add(egui::Slider::new(&mut scale, 0.5..=3.0).text("UI scale")).changed() {
+                    app.ui_scale = scale;
+                    ui.ctx().set_zoom_factor(scale);
+                }
+                if ui.button("Reset settings").on_hover_text("default scene and UI scale").clicked() {
+                    let ctx = ui.ctx().clone();
+                    app.reset_settings(&ctx);
+                }
+            });
+        });
+    });
+}
+
+fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64) {
+    ui.horizontal(|ui| {
+        for (x, c) in v.iter_mut().zip(["x", "y", "z"]) {
+            ui.add(egui::DragValue::new(x).speed(speed).max_decimals(3)).accessible_name(format!("{label} {c}"));
+        }
+        ui.label(label);
+    });
+}
+
+fn pole(ui: &mut egui::Ui, pole: &mut [f64; 4]) {
+    ui.horizontal(|ui| {
+        for (x, c) in pole.iter_mut().zip(["w", "x", "y", "z"]) {
+            ui.add(egui::DragValue::new(x).speed(0.01).range(-1.0..=1.0).max_decimals(3))
+                .accessible_name(format!("pole {c}"));
+        }
+        ui.label("pole (w x y z)");
+    })
+    .response
+    .on_hover_text("The point of S³ the projection is taken from (normalized)");
+}
+
+fn spin(ui: &mut egui::Ui, deg_per_s: &mut f64) {
+    ui.horizontal(|ui| {
+        let mut on = *deg_per_s != 0.0;
+        if ui.checkbox(&mut on, "spin S³").changed() {
+            *deg_per_s = if on { 20.0 } else { 0.0 };
+        }
+        if on {
+            ui.add(egui::Slider::new(deg_per_s, -90.0..=90.0).text("°/s"));
+        }
+    });
+}
+
+fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
+    let doc = &mut app.doc;
+    match doc.scene {
+        SceneName::Hopf => {
+            let h = &mut doc.hopf;
+            egui::ComboBox::from_label("pattern").selected_text(format!("{:?}", h.pattern)).show_ui(ui, |ui| {
+                for (p, name) in [
+                    (HopfPattern::Latitudes, "latitudes (nested tori)"),
+                    (HopfPattern::GreatCircle, "great circle (a Hopf band)"),
+                    (HopfPattern::Random, "random"),
+                    (HopfPattern::Points, "points (click on S²)"),
+                ] {
+                    ui.selectable_value(&mut h.pattern, p, name);
+                }
+            });
+            match h.pattern {
+                HopfPattern::Latitudes => {
+                    ui.label("latitudes (°)");
+                    ui.horizontal_wrapped(|ui| {
+                        for (k, lat) in h.latitudes_deg.iter_mut().enumerate() {
+                            ui.add(egui::DragValue::new(lat).speed(0.5).range(-90.0..=90.0).suffix("°"))
+                                .accessible_name(format!("latitude {}", k + 1));
+                        }
+                        if h.latitudes_deg.len() < bounds::MAX_LATITUDES
+                            && ui.small_button("+").on_hover_text("add a latitude").clicked()
+                        {
+                            h.latitudes_deg.push(h.latitudes_deg.last().map_or(0.0, |l| (l + 20.0).min(85.0)));
+                        }
+                        if h.latitudes_deg.len() > 1 && ui.small_button("−").on_hover_text("remove the last").clicked()
+                        {
+                            h.latitudes_deg.pop();
+                        }
+                    });
+                    ui.add(egui::Slider::new(&mut h.per_ring, 1..=360).text("fibers per ring"));
+                }
+                HopfPattern::GreatCircle | HopfPattern::Random => {
+                    ui.add(
+                        egui::Slider::new(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true).text("fibers"),
+                    );
+                    if h.pattern == HopfPattern::Random {
+                        ui.add(egui::DragValue::new(&mut h.seed).prefix("seed ")).accessible_name("seed");
+                    }
+                }
+                HopfPattern::Points => {
+                    ui.horizontal(|ui| {
+                        ui.label(format!("{} points", h.points.len()));
+                        if ui.button("Clear points").clicked() {
+                            h.points.truncate(1);
+                        }
+                    });
+                }
+            }
+            ui.label(RichText::new("Click on the S² view to add a fiber; drag a base point to move it.").weak());
+            spin(ui, &mut h.spin_deg_per_s);
+            pole(ui, &mut h.pole);
+            ui.add(egui::Slider::new(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"));
+        }
+        SceneName::S3Grid => {
+            let g = &mut doc.s3_grid;
+            ui.add(egui::Slider::new(&mut g.density, 1..=bounds::MAX_DENSITY).text("density"));
+            ui.horizontal_wrapped(|ui| {
+                ui.checkbox(&mut g.parallels, "parallels");
+                ui.checkbox(&mut g.meridians, "meridians");
+                ui.checkbox(&mut g.hypermeridians, "hypermeridians");
+                ui.checkbox(&mut g.crossings, "crossings");
+            });
+            vec3(ui, "left axis", &mut g.left_axis, 0.01);
+            ui.add(egui::Slider::new(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"));
+            vec3(ui, "right axis", &mut g.right_axis, 0.01);
+            ui.add(egui::Slider::new(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"));
+            spin(ui, &mut g.spin_deg_per_s);
+            pole(ui, &mut g.pole);
+            ui.add(egui::Slider::new(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"));
+        }
+        SceneName::Gimbal => {
+            let g = &mut doc.gimbal;
+            ui.horizontal(|ui| {
+                ui.label("plays");
+                ui.selectable_value(&mut g.demo, GimbalDemo::None, "nothing");
+                ui.selectable_value(&mut g.demo, GimbalDemo::IntoLock, "into lock");
+                ui.selectable_value(&mut g.demo, GimbalDemo::Interpolate, "Euler vs slerp");
+            });
+            if g.demo == GimbalDemo::Interpolate {
+                vec3(ui, "from (°)", &mut g.from_deg, 0.5);
+                vec3(ui, "to (°)", &mut g.to_deg, 0.5);
+            }
+            ui.add(egui::Slider::new(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s"));
+            ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)");
+            ui.label(RichText::new("Angles and sequence: see Orientation.").weak());
+        }
+        SceneName::DoubleCover => {
+            let d = &mut doc.double_cover;
+            vec3(ui, "axis", &mut d.axis, 0.01);
+            ui.add(egui::Slider::new(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"));
+            ui.checkbox(&mut d.belt, "belt");
+        }
+        SceneName::Subgroups => {
+            let s = &mut doc.subgroups;
+            ui.add(egui::Slider::new(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)"));
+            ui.add(egui::Slider::new(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s"));
+        }
+        SceneName::Gyro => {
+            let g = &mut doc.gyro;
+            vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05);
+            ui.add(egui::Slider::new(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"));
+            ui.add(egui::Slider::new(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"));
+            ui.add(egui::DragValue::new(&mut g.seed).prefix("seed ")).accessible_name("seed");
+            ui.add(egui::Slider::new(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"));
+        }
+    }
+}
+
+/// The angles (degrees) the rig shows now: its own, or the demonstration's at this time.
+fn current_angles(app: &VersorApp, seq: EulerSequence) -> [f64; 3] {
+    let g = &app.doc.gimbal;
+    if app.doc.scene == SceneName::Gimbal {
+        scene::gimbal_angles_at(g, seq, app.time).map(f64::to_degrees)
+    } else {
+        g.angles_deg
+    }
+}
+
+fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
+    let Ok(seq) = app.doc.gimbal.sequence.parse::<EulerSequence>() else {
+        ui.colored_label(WARNING, format!("invalid sequence {:?}", app.doc.gimbal.sequence));
+        return;
+    };
+    let mut order = seq.to_string().to_ascii_uppercase();
+    let mut frame = seq.frame;
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("sequence").selected_text(order.clone()).show_ui(ui, |ui| {
+            for o in AXIS_ORDERS {
+                ui.selectable_value(&mut order, o.to_owned(), o);
+            }
+        });
+        ui.radio_value(&mut frame, Frame::Intrinsic, "intrinsic");
+        ui.radio_value(&mut frame, Frame::Extrinsic, "extrinsic");
+    });
+    let seq = orientation::sequence(&order, frame).unwrap_or(seq);
+    if seq.to_string() != app.doc.gimbal.sequence {
+        app.doc.gimbal.sequence = seq.to_string();
+    }
+    let mut angles = current_angles(app, seq);
+    let names = scene::gimbal_angle_names(seq);
+    let before = angles;
+    let mut moved = false;
+    for k in 0..3 {
+        let axis = seq.to_string().chars().nth(k).unwrap_or('?');
+        moved |= ui
+            .add(
+                egui::Slider::new(&mut angles[k], -180.0..=180.0)
+                    .text(format!("{} (about {axis})", names[k]))
+                    .suffix("°")
+                    .fixed_decimals(1),
+            )
+            .changed();
+    }
+    // a slider rounds what it shows to its 0.1° and reports that as a change; while
+    // a demonstration plays, only a real move (more than the rounding) takes over
+    if app.doc.gimbal.demo != GimbalDemo::None {
+        moved &= (0..3).any(|k| (angles[k] - before[k]).abs() > 0.051);
+    }
+    if moved {
+        app.doc.gimbal.angles_deg = angles;
+        app.doc.gimbal.demo = GimbalDemo::None;
+    }
+    let r = Readouts::new(seq, angles);
+    lock_meter(ui, &r, seq);
+    readouts(ui, &r);
+    typed_rotation(app, ui, seq);
+    if app.doc.scene != SceneName::Gimbal && ui.button("Show on the gimbal rig").clicked() {
+        let mut doc = SceneDoc::new(SceneName::Gimbal);
+        doc.gimbal = app.doc.gimbal.clone();
+        app.set_doc(doc, "gimbal");
+    }
+}
+
+fn lock_meter(ui: &mut egui::Ui, r: &Readouts, seq: EulerSequence) {
+    let closeness = (1.0 - r.lock_distance_deg / 90.0).clamp(0.0, 1.0) as f32;
+    let fill = if r.is_locked() {
+        WARNING
+    } else if r.lock_distance_deg < 20.0 {
+        Color32::from_rgb(230, 180, 60)
+    } else {
+        Color32::from_rgb(80, 160, 110)
+    };
+    ui.add(egui::ProgressBar::new(closeness).fill(fill).text(format!("{:.1}° from gimbal lock", r.lock_distance_deg)));
+    let cond =
+        if r.condition.is_finite() && r.condition < 1e12 { format!("{:.2}", r.condition) } else { "∞".to_owned() };
+    ui.label(format!("condition number of the Euler-rate matrix: {cond}"));
+    if r.is_locked() {
+        let s = seq.to_string();
+        let (outer, inner) = match seq.frame {
+            Frame::Intrinsic => (&s[0..1], &s[2..3]),
+            Frame::Extrinsic => (&s[2..3], &s[0..1]),
+        };
+        ui.colored_label(
+            WARNING,
+            RichText::new(format!(
+                "GIMBAL LOCK: the outer ({outer}) and inner ({inner}) gimbal axes are aligned. Turning either \
+                 does the same thing, and no angle rate turns the body about the lost axis."
+            ))
+            .strong(),
+        );
+    }
+}
+
+fn readouts(ui: &mut egui::Ui, r: &Readouts) {
+    let q = crate::math::quat::to_wxyz(r.q);
+    let m = r.matrix;
+    let mono = |s: String| RichText::new(s).monospace();
+    egui::Grid::new("readouts").num_columns(2).show(ui, |ui| {
+        ui.label("quaternion");
+        ui.label(mono(format!("q = ({:+.4}, {:+.4}, {:+.4}, {:+.4})", q[0], q[1], q[2], q[3])));
+        ui.end_row();
+        ui.label("antipode");
+        ui.label(mono(format!("−q = ({:+.4}, {:+.4}, {:+.4}, {:+.4})", -q[0], -q[1], -q[2], -q[3])));
+        ui.end_row();
+        ui.label("matrix");
+        ui.label(mono(
+            (0..3)
+                .map(|i| format!("{:+.4} {:+.4} {:+.4}", m.row(i).x, m.row(i).y, m.row(i).z))
+                .collect::<Vec<_>>()
+                .join("\n"),
+        ));
+        ui.end_row();
+        ui.label("axis, angle");
+        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4}), {:.2}°", r.axis.x, r.axis.y, r.axis.z, r.angle_deg)));
+        ui.end_row();
+        ui.label("rotation vector");
+        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4}) rad", r.rotvec.x, r.rotvec.y, r.rotvec.z)));
+        ui.end_row();
+        ui.label("MRP");
+        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4})", r.mrp.x, r.mrp.y, r.mrp.z)));
+        ui.end_row();
+    });
+}
+
+fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
+    let mut apply: Option<(Typed, String)> = None;
+    for (kind, label, hint) in [
+        (Typed::Quat, "quaternion (w x y z)", "0.7071 0 0 0.7071"),
+        (Typed::Matrix, "matrix (9 numbers, row-major)", "1 0 0  0 0 -1  0 1 0"),
+    ] {
+        ui.horizontal(|ui| {
+            let text = match kind {
+                Typed::Quat => &mut app.typed_quat,
+                Typed::Matrix => &mut app.typed_matrix,
+            };
+            let l = ui.label(label);
+            let edit = ui.add(egui::TextEdit::singleline(text).hint_text(hint).desired_width(150.0)).labelled_by(l.id);
+            let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button(format!("Set {}", if kind == Typed::Quat { "quaternion" } else { "matrix" })).clicked()
+                || enter
+            {
+                apply = Some((kind, text.clone()));
+            }
+        });
+    }
+    if let Some((kind, text)) = apply {
+        app.typed_message = Some(match orientation::parse_rotation(kind, &text) {
+            Ok(q) => {
+                let (angles, lock) = orientation::angles_of(seq, q);
+                app.doc.gimbal.angles_deg = angles;
+                app.doc.gimbal.demo = GimbalDemo::None;
+                let range = if seq.is_proper() { "[0°, 180°]" } else { "[−90°, 90°]" };
+                if lock {
+                    format!(
+                        "at gimbal lock: only the sum (or difference) of the outer and inner angles is defined; \
+                         picked the inner angle 0 and put the whole turn in the first: ({:.2}°, {:.2}°, {:.2}°)",
+                        angles[0], angles[1], angles[2]
+                    )
+                } else {
+                    format!(
+                        "angles ({:.2}°, {:.2}°, {:.2}°): the solution with the middle angle in {range}",
+                        angles[0], angles[1], angles[2]
+                    )
+                }
+            }
+            // the default fonts have no superscript T
+            Err(e) => format!("not a rotation: {e}").replace('ᵀ', "^T"),
+        });
+    }
+    if let Some(m) = &app.typed_message {
+        ui.label(RichText::new(m).italics());
+    }
+}
+
+fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
+    for (label, preset, what) in [
+        (
+            "Drive into gimbal lock",
+            "gimbal-lock-ypr",
+            "pitch swings through 90°: yaw and roll turn about the same axis",
+        ),
+        ("Euler angles vs slerp", "euler-vs-slerp", "linear Euler angles wander; slerp takes the great circle"),
+        ("Belt trick: 720°", "belt-trick", "after 360° the body is back but q is −q; after 720° q is back"),
+        ("Hopf link", "hopf-link", "two fibers link once"),
+        ("Clifford torus", "clifford-torus", "the fibers over the equator: Villarceau circles"),
+    ] {
+        if ui.button(label).on_hover_text(what).clicked() {
+            let _ = app.load(preset);
+        }
+    }
+}
+
+/// The scene's labels, the view titles and the frames of the insets, drawn by egui
+/// over the picture (the picture itself has no text).
+pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, layout: &Layout, ppp: f32) {
+    let painter = ui.painter_at(rect);
+    let scene = app.scene();
+    let font = egui::FontId::proportional(14.0);
+    for (k, view) in scene.views.iter().enumerate() {
+        let Some(r) = layout.rects.get(k) else { continue };
+        let vr =
+            egui::Rect::from_min_size(rect.min + egui::vec2(r.x / ppp, r.y / ppp), egui::vec2(r.w / ppp, r.h / ppp));
+        if k > 0 {
+            painter.rect_stroke(vr, 4.0, egui::Stroke::new(1.0, Color32::from_gray(110)), egui::StrokeKind::Inside);
+        }
+        let title_at =
+            if k == 0 { vr.left_top() + egui::vec2(12.0, 10.0) } else { vr.left_top() + egui::vec2(6.0, 4.0) };
+        painter.text(title_at, egui::Align2::LEFT_TOP, &view.title, font.clone(), Color32::from_gray(225));
+        let cam = if k == 0 { app.orbit.to_camera() } else { Camera::for_view(view) };
+        let vp = cam.view_proj(f64::from(r.w / r.h));
+        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+            let Content::Labels(labels) = &layer.content else { continue };
+            for l in labels {
+                let c = vp * glam::Vec4::new(l.position.x as f32, l.position.y as f32, l.position.z as f32, 1.0);
+                if c.w <= 1e-6 {
+                    continue;
+                }
+                let px = egui::pos2(r.x + (c.x / c.w * 0.5 + 0.5) * r.w, r.y + (0.5 - c.y / c.w * 0.5) * r.h);
+                let pos = rect.min + px.to_vec2() / ppp;
+                if vr.contains(pos) {
+                    let col = Color32::from_rgba_unmultiplied(l.color.0[0], l.color.0[1], l.color.0[2], 255);
+                    painter.text(pos, egui::Align2::CENTER_CENTER, &l.text, font.clone(), col);
+                }
+            }
+        }
+    }
+    if app.doc.scene == SceneName::Gimbal
+        && let Ok(seq) = app.doc.gimbal.sequence.parse::<EulerSequence>()
+        && Readouts::new(seq, current_angles(app, seq)).is_locked()
+    {
+        painter.text(
+            rect.center_top() + egui::vec2(0.0, 40.0),
+            egui::Align2::CENTER_TOP,
+            "GIMBAL LOCK",
+            egui::FontId::proportional(28.0),
+            WARNING,
+        );
+    }
+    if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
+        && let Some(b) = scene::hopf_base_points(&app.doc.hopf).get(k)
+    {
+        painter.text(
+            rect.left_bottom() + egui::vec2(12.0, -10.0),
+            egui::Align2::LEFT_BOTTOM,
+            format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z),
+            font,
+            Color32::from_gray(235),
+        );
+    }
+}

@@ -1,0 +1,264 @@
+//! The mouse on the picture: orbit, zoom, pan and reset the camera; in the hopf
+//! scene, click on the S² view to add a fiber, drag a base point to move it, and
+//! hover a fiber or a base point to highlight the pair.
+
+use super::VersorApp;
+use crate::math::hopf;
+use crate::render::{Camera, Layout, ViewRect};
+use crate::scene::{self, Color, SceneName, params::HopfPattern, params::unit_quat};
+use glam::{DVec3, Mat4, Vec4};
+
+/// Above this many fibers, hovering does not search them.
+const MAX_HOVER_FIBERS: usize = 3000;
+
+/// Screen positions of the fibers and base points, kept while the picture is the same.
+#[derive(Default)]
+pub(super) struct Cache {
+    key: Option<(u64, [f64; 7], (u32, u32))>,
+    fibers: Vec<Vec<[f32; 2]>>,
+    bases: Vec<Option<[f32; 2]>>,
+}
+
+/// A point of the scene in target pixels through a view's matrix, if in front.
+fn project(vp: &Mat4, rect: &ViewRect, p: DVec3) -> Option<[f32; 2]> {
+    let c = *vp * Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0);
+    if c.w <= 1e-6 {
+        return None;
+    }
+    let (x, y) = (c.x / c.w, c.y / c.w);
+    Some([rect.x + (x * 0.5 + 0.5) * rect.w, rect.y + (0.5 - y * 0.5) * rect.h])
+}
+
+/// Where the ray through target pixel `px` meets the unit sphere (nearest hit).
+fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
+    let vp = cam.view_proj(f64::from(rect.w / rect.h));
+    let inv = vp.inverse();
+    let nx = (px[0] - rect.x) / rect.w * 2.0 - 1.0;
+    let ny = 1.0 - (px[1] - rect.y) / rect.h * 2.0;
+    let unproject = |z: f32| {
+        let v = inv * Vec4::new(nx, ny, z, 1.0);
+        (v.truncate() / v.w).as_dvec3()
+    };
+    let (a, b) = (unproject(0.0), unproject(1.0));
+    let d = (b - a).normalize();
+    // |a + t d|² = 1
+    let bq = a.dot(d);
+    let disc = bq * bq - (a.length_squared() - 1.0);
+    if disc < 0.0 {
+        return None;
+    }
+    let t = -bq - disc.sqrt();
+    (t > 0.0).then(|| (a + d * t).normalize())
+}
+
+fn contains(r: &ViewRect, px: [f32; 2]) -> bool {
+    px[0] >= r.x && px[0] <= r.x + r.w && px[1] >= r.y && px[1] <= r.y + r.h
+}
+
+fn dist2(a: [f32; 2], b: [f32; 2]) -> f32 {
+    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+}
+
+impl Cache {
+    fn update(&mut self, app: &VersorApp, layout: &Layout, s2: Option<usize>, size: (u32, u32)) {
+        let o = &app.orbit;
+        let cam_key = [o.target.x, o.target.y, o.target.z, o.azimuth_rad, o.elevation_rad, o.distance, app.time];
+        let key = (app.content_generation, cam_key, size);
+        if self.key == Some(key) {
+            return;
+        }
+        self.key = Some(key);
+        let p = &app.doc.hopf;
+        let bases = scene::hopf_base_points(p);
+        let turn = scene::hopf_spin(p, app.time);
+        let main = &layout.rects[0];
+        let vp = o.to_camera().view_proj(f64::from(main.w / main.h));
+        self.fibers.clear();
+        if bases.len() <= MAX_HOVER_FIBERS {
+            let pole = unit_quat(p.pole);
+            for b in &bases {
+                let pc = hopf::projected_fiber(turn * *b, pole);
+                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius) {
+                    Some(Ok(c)) => c.sample(48),
+                    Some(Err(l)) => l.points,
+                    None => Vec::new(),
+                };
+                self.fibers.push(pts.into_iter().filter_map(|x| project(&vp, main, x)).collect());
+            }
+        }
+        self.bases = match s2 {
+            Some(k) => {
+                let r = &layout.rects[k];
+                let cam = Camera::for_view(&app.scene.views[k]);
+                let vp = cam.view_proj(f64::from(r.w / r.h));
+                // only the front half of the sphere can be pointed at
+                let eye = cam.eye;
+                bases
+                    .iter()
+                    .map(|b| {
+                        let x = turn * *b;
+                        if (eye - x).dot(x) > 0.0 { project(&vp, r, x) } else { None }
+                    })
+                    .collect()
+            }
+            None => Vec::new(),
+        };
+    }
+
+    fn nearest_base(&self, px: [f32; 2], within: f32) -> Option<usize> {
+        self.bases
+            .iter()
+            .enumerate()
+            .filter_map(|(i, b)| b.map(|b| (i, dist2(b, px))))
+            .filter(|(_, d)| *d <= within * within)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    }
+
+    fn nearest_fiber(&self, px: [f32; 2], within: f32) -> Option<usize> {
+        let mut best: Option<(usize, f32)> = None;
+        for (i, pts) in self.fibers.iter().enumerate() {
+            for w in pts.windows(2) {
+                let d = segment_dist2(px, w[0], w[1]);
+                if d <= within * within && best.is_none_or(|b| d < b.1) {
+                    best = Some((i, d));
+                }
+            }
+        }
+        best.map(|b| b.0)
+    }
+}
+
+fn segment_dist2(p: [f32; 2], a: [f32; 2], b: [f32; 2]) -> f32 {
+    let ab = [b[0] - a[0], b[1] - a[1]];
+    let len2 = ab[0] * ab[0] + ab[1] * ab[1];
+    let t = if len2 > 0.0 { (((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    dist2(p, [a[0] + t * ab[0], a[1] + t * ab[1]])
+}
+
+/// Makes the hopf pattern an explicit list of points (so that one can be added or
+/// moved), keeping the fibers that are shown.
+fn explicit_points(app: &mut VersorApp) {
+    if app.doc.hopf.pattern != HopfPattern::Points {
+        let bases = scene::hopf_base_points(&app.doc.hopf);
+        app.doc.hopf.points =
+            bases.into_iter().take(scene::params::bounds::MAX_POINTS - 1).map(|b| b.to_array()).collect();
+        app.doc.hopf.pattern = HopfPattern::Points;
+    }
+}
+
+pub(super) fn interact(
+    app: &mut VersorApp,
+    ui: &egui::Ui,
+    response: &egui::Response,
+    rect: egui::Rect,
+    layout: &Layout,
+    ppp: f32,
+) {
+    let to_px = |p: egui::Pos2| [(p.x - rect.min.x) * ppp, (p.y - rect.min.y) * ppp];
+    let size = ((rect.width() * ppp).round() as u32, (rect.height() * ppp).round() as u32);
+    let hopf_scene = app.doc.scene == SceneName::Hopf;
+    let s2 = if hopf_scene { app.scene.views.iter().position(|v| v.name == "s2") } else { None };
+    let mut cache = std::mem::take(&mut app.pick_cache);
+    if hopf_scene {
+        cache.update(app, layout, s2, size);
+    }
+    let pointer = response.interact_pointer_pos().or(response.hover_pos()).map(to_px);
+    let in_s2 = |px: [f32; 2]| s2.is_some_and(|k| contains(&layout.rects[k], px));
+    let s2_point = |app: &VersorApp, px: [f32; 2]| -> Option<DVec3> {
+        let k = s2?;
+        let hit = sphere_hit(&Camera::for_view(&app.scene.views[k]), &layout.rects[k], px)?;
+        // undo the spin so the point stays where it was put
+        Some(scene::hopf_spin(&app.doc.hopf, app.time).inverse() * hit)
+    };
+    let shift = ui.input(|i| i.modifiers.shift);
+    if response.drag_started_by(egui::PointerButton::Primary)
+        && !shift
+        && let Some(px) = pointer
+        && in_s2(px)
+    {
+        app.dragging_point = cache.nearest_base(px, 14.0 * ppp);
+        if app.dragging_point.is_some() {
+            explicit_points(app);
+        }
+    }
+    if let Some(i) = app.dragging_point {
+        if let Some(px) = pointer
+            && let Some(p) = s2_point(app, px)
+            && let Some(slot) = app.doc.hopf.points.get_mut(i)
+        {
+            *slot = p.to_array();
+            app.hover = Some(i);
+        }
+        if !response.dragged() {
+            app.dragging_point = None;
+        }
+    } else if response.clicked()
+        && let Some(px) = pointer
+        && in_s2(px)
+    {
+        if let Some(p) = s2_point(app, px) {
+            explicit_points(app);
+            if app.doc.hopf.points.len() < scene::params::bounds::MAX_POINTS {
+                app.doc.hopf.points.push(p.to_array());
+                app.status = Some(format!("added the fiber over ({:.2}, {:.2}, {:.2})", p.x, p.y, p.z));
+            }
+        }
+    } else {
+        if response.dragged_by(egui::PointerButton::Primary) && !shift {
+            let d = response.drag_delta();
+            app.orbit.orbit(f64::from(d.x), f64::from(d.y));
+        }
+        if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+            || (response.dragged_by(egui::PointerButton::Primary) && shift)
+        {
+            let d = response.drag_delta();
+            app.orbit.pan(f64::from(d.x), f64::from(d.y), f64::from(rect.height()));
+        }
+    }
+    if response.hovered() {
+        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        if scroll != 0.0 {
+            app.orbit.zoom(f64::from(scroll * 0.003).exp());
+        }
+        if pinch != 1.0 {
+            app.orbit.zoom(f64::from(pinch));
+        }
+    }
+    if response.double_clicked() {
+        app.reset_camera();
+    }
+    if hopf_scene && app.dragging_point.is_none() {
+        app.hover = match response.hover_pos().map(to_px) {
+            Some(px) if in_s2(px) => cache.nearest_base(px, 10.0 * ppp),
+            Some(px) => cache.nearest_fiber(px, 6.0 * ppp),
+            None => None,
+        };
+    }
+    app.pick_cache = cache;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_ray_through_the_centre_of_the_view_hits_the_near_side_of_the_sphere() {
+        let cam = Camera::orbit(DVec3::ZERO, 0.3, 0.4, 3.6);
+        let rect = ViewRect { x: 10.0, y: 20.0, w: 200.0, h: 150.0 };
+        let hit = sphere_hit(&cam, &rect, [110.0, 95.0]).unwrap();
+        let toward_eye = cam.eye.normalize();
+        assert!((hit - toward_eye).length() < 1e-4, "{hit} vs {toward_eye}");
+        // and the hit projects back to the pixel it came from
+        let back = project(&cam.view_proj(f64::from(rect.w / rect.h)), &rect, hit).unwrap();
+        assert!(dist2(back, [110.0, 95.0]) < 1e-2);
+    }
+
+    #[test]
+    fn a_ray_beside_the_sphere_misses() {
+        let cam = Camera::orbit(DVec3::ZERO, 0.0, 0.0, 3.6);
+        let rect = ViewRect { x: 0.0, y: 0.0, w: 200.0, h: 200.0 };
+        assert!(sphere_hit(&cam, &rect, [2.0, 2.0]).is_none());
+    }
+}

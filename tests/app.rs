@@ -1,0 +1,236 @@
+//! The window driven headlessly with egui_kittest: widgets found by their labels,
+//! clicked, dragged and typed into, and the state and readouts checked. The
+//! snapshot test draws the whole window (panels and the 3D picture) on the
+//! software adapter and compares it with a stored image.
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::{Harness, SnapshotOptions};
+use versor::app::{VersorApp, ViewOptions};
+use versor::scene::{SceneDoc, SceneName, params::HopfPattern};
+
+const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
+
+fn options(scene: &str) -> ViewOptions {
+    ViewOptions {
+        doc: Some(SceneDoc::load(scene).unwrap()),
+        source: scene.to_owned(),
+        reset_settings: true,
+        ..Default::default()
+    }
+}
+
+/// A harness with no GPU renderer: the panels work, the picture says there is none.
+fn harness(scene: &str) -> Harness<'static, VersorApp> {
+    let opts = options(scene);
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    h
+}
+
+#[test]
+fn choosing_a_scene_in_the_picker_shows_it() {
+    let mut h = harness("hopf");
+    h.get_by_label("Scene").click();
+    h.run_steps(2);
+    h.get_by_label("gimbal").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.scene, SceneName::Gimbal);
+    assert_eq!(h.state().scene().name, SceneName::Gimbal);
+    // the gimbal parameters are now the ones on show
+    assert!(h.query_by_label("linked views (±q on S³, its fiber, S²)").is_some());
+}
+
+fn q_readout(h: &Harness<'_, VersorApp>) -> String {
+    // the first readout is q, the second −q
+    h.query_all_by_label_contains("q = (").next().and_then(|n| n.value()).unwrap_or_default()
+}
+
+/// The pitch slider (its number field carries the same label).
+fn pitch<'a>(h: &'a Harness<'_, VersorApp>) -> egui_kittest::Node<'a> {
+    h.get(egui_kittest::kittest::by().label("pitch (about Y)").role(egui::accesskit::Role::Slider))
+}
+
+#[test]
+fn pitch_ninety_in_zyx_shows_the_lock_warning_and_it_goes_away_again() {
+    let mut h = harness("gimbal");
+    assert_eq!(h.state().doc.gimbal.sequence, "ZYX");
+    let before = q_readout(&h);
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_none());
+    pitch(&h).set_value_accesskit(90.0);
+    h.run_steps(3);
+    assert_eq!(h.state().doc.gimbal.angles_deg[1], 90.0);
+    let locked = q_readout(&h);
+    assert_ne!(before, locked, "the quaternion readout follows the slider");
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_some(), "warning at pitch 90°");
+    assert!(h.query_by_label_contains("0.0° from gimbal lock").is_some());
+    pitch(&h).set_value_accesskit(45.0);
+    h.run_steps(3);
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_none(), "warning gone at 45°");
+    assert!(h.query_by_label_contains("45.0° from gimbal lock").is_some());
+}
+
+#[test]
+fn a_typed_quaternion_sets_the_angles() {
+    let mut h = harness("gimbal");
+    // 30° about z, 0.2588 = sin 15°, 0.9659 = cos 15°: yaw 30°, pitch 0, roll 0
+    h.get_by_label("quaternion (w x y z)").click();
+    h.run_steps(1);
+    h.get_by_label("quaternion (w x y z)").type_text("0.9659258 0 0 0.2588190");
+    h.run_steps(1);
+    h.get_by_label("Set quaternion").click();
+    h.run_steps(2);
+    let a = h.state().doc.gimbal.angles_deg;
+    assert!((a[0] - 30.0).abs() < 1e-4 && a[1].abs() < 1e-4 && a[2].abs() < 1e-4, "{a:?}");
+    assert!(h.state().typed_message.as_deref().unwrap_or("").contains("30.00°"));
+}
+
+#[test]
+fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
+    let mut h = harness("gimbal");
+    // R_y(90°): pitch 90° in ZYX, a lock
+    h.get_by_label("matrix (9 numbers, row-major)").click();
+    h.run_steps(1);
+    h.get_by_label("matrix (9 numbers, row-major)").type_text("0 0 1  0 1 0  -1 0 0");
+    h.run_steps(1);
+    h.get_by_label("Set matrix").click();
+    h.run_steps(3);
+    let a = h.state().doc.gimbal.angles_deg;
+    assert!((a[1] - 90.0).abs() < 1e-6 && a[2] == 0.0, "{a:?}");
+    assert!(h.state().typed_message.as_deref().unwrap_or("").contains("at gimbal lock"));
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_some());
+}
+
+#[test]
+fn a_bad_typed_rotation_is_refused_with_a_reason() {
+    let mut h = harness("gimbal");
+    let before = h.state().doc.gimbal.angles_deg;
+    h.get_by_label("matrix (9 numbers, row-major)").click();
+    h.run_steps(1);
+    h.get_by_label("matrix (9 numbers, row-major)").type_text("1 0 0 0 1 0 0 0 2");
+    h.get_by_label("Set matrix").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.gimbal.angles_deg, before);
+    assert!(h.state().typed_message.as_deref().unwrap_or("").starts_with("not a rotation"));
+}
+
+#[test]
+fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
+    let mut h = harness("hopf");
+    h.key_press(egui::Key::Num5);
+    h.run_steps(2);
+    assert_eq!(h.state().source, versor::scene::params::PRESETS[4].name);
+    let playing = h.state().playing;
+    h.key_press(egui::Key::Space);
+    h.run_steps(1);
+    assert_ne!(h.state().playing, playing);
+    h.key_press(egui::Key::H);
+    h.run_steps(2);
+    assert!(!h.state().panels);
+    assert!(h.query_by_label("Scene").is_none(), "no panels once hidden");
+    h.event(egui::Event::Text("?".into()));
+    h.run_steps(2);
+    assert!(h.state().help);
+    assert!(h.query_by_label_contains("load the lecture presets").is_some());
+}
+
+#[test]
+fn the_demonstration_buttons_play_the_classics() {
+    let mut h = harness("hopf");
+    h.get_by_label("Drive into gimbal lock").click();
+    h.run_steps(2);
+    assert_eq!(h.state().source, "gimbal-lock-ypr");
+    assert!(h.state().playing);
+    assert_eq!(h.state().doc.gimbal.demo, versor::scene::params::GimbalDemo::IntoLock);
+    assert!(h.state().scene().animated);
+    h.get_by_label("Belt trick: 720°").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.scene, SceneName::DoubleCover);
+}
+
+#[test]
+fn clicking_on_the_s2_view_adds_a_fiber_there() {
+    let mut h = harness("hopf-link");
+    h.key_press(egui::Key::H); // the picture fills the window
+    h.run_steps(2);
+    let n = h.state().doc.hopf.points.len();
+    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
+    let r = layout.rects[1];
+    let centre = egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0);
+    h.hover_at(centre);
+    h.run_steps(1);
+    h.event(egui::Event::PointerButton {
+        pos: centre,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Default::default(),
+    });
+    h.run_steps(1);
+    h.event(egui::Event::PointerButton {
+        pos: centre,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Default::default(),
+    });
+    h.run_steps(2);
+    let p = &h.state().doc.hopf;
+    assert_eq!(p.pattern, HopfPattern::Points);
+    assert_eq!(p.points.len(), n + 1, "one fiber added");
+    // the new base point is on the side of S² facing the inset's camera
+    let added = glam::DVec3::from_array(*p.points.last().unwrap());
+    let eye = versor::render::Camera::for_view(&h.state().scene().views[1]).eye.normalize();
+    assert!((added.length() - 1.0).abs() < 1e-9 && added.dot(eye) > 0.95, "{added}");
+}
+
+#[test]
+fn dragging_the_picture_orbits_and_double_click_resets() {
+    let mut h = harness("gimbal");
+    let start = h.state().orbit;
+    let c = egui::pos2(700.0, 400.0);
+    h.drag_at(c);
+    h.run_steps(1);
+    h.hover_at(c + egui::vec2(120.0, 40.0));
+    h.run_steps(1);
+    h.drop_at(c + egui::vec2(120.0, 40.0));
+    h.run_steps(1);
+    let moved = h.state().orbit;
+    assert!((moved.azimuth_rad - start.azimuth_rad).abs() > 0.1, "{moved:?}");
+    assert!((moved.elevation_rad - start.elevation_rad).abs() > 0.05);
+    h.key_press(egui::Key::R);
+    h.run_steps(1);
+    assert_eq!(h.state().orbit, start);
+}
+
+#[test]
+fn an_invalid_edit_keeps_the_last_picture_and_says_why() {
+    let mut h = harness("double-cover");
+    h.state_mut().doc.double_cover.axis = [0.0, 0.0, 0.0];
+    h.run_steps(2);
+    assert!(h.state().param_error.as_deref().unwrap_or("").contains("axis"));
+    assert!(h.query_by_label_contains("not shown:").is_some());
+    assert_eq!(h.state().scene().name, SceneName::DoubleCover);
+}
+
+/// The whole window on the software adapter against tests/data/snapshots/*.png.
+/// Tolerance: a pixel fails above dify's threshold 2.0 (of its colour distance), and
+/// up to 0.5 % of the pixels may fail (edges move by a pixel between rasterizers).
+#[test]
+fn the_window_matches_its_snapshot() {
+    if let Err(e) = versor::render::Gpu::new(false) {
+        if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() {
+            panic!("no adapter in CI: {e}");
+        }
+        eprintln!("skipping the window snapshot: {e}");
+        return;
+    }
+    let opts = ViewOptions { ..options("gimbal-lock-ypr") };
+    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    // stopped where the pitch passes 90°: the rig, the readouts and the warning at lock
+    h.state_mut().playing = false;
+    h.state_mut().time = 3.377;
+    h.run_steps(3);
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_some());
+    let pixels = (SIZE.x * SIZE.y) as usize;
+    let options =
+        SnapshotOptions::new().threshold(2.0).output_path("tests/data/snapshots").max_failed_pixels(pixels / 200);
+    h.snapshot_options("window-gimbal", &options);
+}

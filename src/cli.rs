@@ -62,7 +62,7 @@ Keys: 1-9 presets, Space play/pause, R reset camera, H hide panels, +/- UI scale
 F11 fullscreen, F12 save the picture, ? list the keys.";
 
 /// Arguments of `versor view`.
-#[derive(Debug, Clone, Default, clap::Args)]
+#[derive(Debug, Clone, clap::Parser)]
 pub struct ViewArgs {
     /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML);
     /// default: the last scene shown.
@@ -86,6 +86,15 @@ pub struct ViewArgs {
     /// Forget the saved settings (last scene, UI scale).
     #[arg(long)]
     pub reset_settings: bool,
+    /// Window width in points (default: as last time, else 1280).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(320..=16384), requires = "height")]
+    pub width: Option<u32>,
+    /// Window height in points (default: as last time, else 800).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(240..=16384), requires = "width")]
+    pub height: Option<u32>,
+    /// Start with every panel hidden (H shows them).
+    #[arg(long)]
+    pub hide_panels: bool,
 }
 
 const RENDER_HELP: &str = "\
@@ -248,7 +257,7 @@ fn parse_kind(s: &str) -> Result<Kind, String> {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        None => run_view(&ViewArgs::default()),
+        None => run_view(&ViewArgs::parse_from(["view"])),
         Some(Command::View(args)) => run_view(&args),
         Some(Command::Convert(args)) => run_convert(&args),
         Some(Command::Scenes) => {
@@ -280,6 +289,8 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         screenshot: args.screenshot.clone(),
         frame_stats: args.frame_stats,
         reset_settings: args.reset_settings,
+        window_size: args.width.zip(args.height).map(|(w, h)| [w as f32, h as f32]),
+        hide_panels: args.hide_panels,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) => user_error(e.to_string()),

@@ -175,3 +175,43 @@ fn output_file_is_complete_or_absent() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn view_without_a_display_says_what_needs_none() {
+    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["view", "--scene", "hopf"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_user_error(&o, "cannot open a window");
+    assert!(stderr(&o).contains("versor render") && stderr(&o).contains("versor record"));
+    // and with no command at all, the same
+    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_user_error(&o, "cannot open a window");
+}
+
+#[test]
+fn view_refuses_bad_input_before_opening_a_window() {
+    let dir = std::env::temp_dir().join(format!("versor-view-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let txt = dir.join("shot.txt");
+    assert_user_error(
+        &versor(&["view", "--exit-after-frames", "1", "--screenshot", txt.to_str().unwrap()], ""),
+        "expected a .png",
+    );
+    let missing = dir.join("no/such/folder/shot.png");
+    assert_user_error(
+        &versor(&["view", "--exit-after-frames", "1", "--screenshot", missing.to_str().unwrap()], ""),
+        "does not exist",
+    );
+    assert_user_error(&versor(&["view", "--scene", "no-such-scene"], ""), "scenes are");
+    assert_user_error(&versor(&["view", "--scene", "hopf", "--set", "hopf.count=-4"], ""), "hopf.count");
+    assert_user_error(&versor(&["view", "--exit-after-frames", "0"], ""), "--exit-after-frames");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "no file left behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

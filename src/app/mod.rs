@@ -35,6 +35,10 @@ pub struct ViewOptions {
     pub frame_stats: bool,
     /// Ignore and overwrite the saved settings.
     pub reset_settings: bool,
+    /// Inner size of the window in points (default: as last time, else 1280 × 800).
+    pub window_size: Option<[f32; 2]>,
+    /// Start with the panels hidden (H shows them).
+    pub hide_panels: bool,
 }
 
 /// Why the window could not be opened.
@@ -121,6 +125,14 @@ pub struct VersorApp {
     exit_error: Option<String>,
     fullscreen: bool,
     pick_cache: pick::Cache,
+    /// Width / height of the picture last shown.
+    aspect: f64,
+    /// The camera is reset once the picture's size is known.
+    fit_pending: bool,
+    /// The picture's size in pixels last frame.
+    picture_px: (u32, u32),
+    /// The graphics adapter, in words.
+    adapter: String,
 }
 
 impl VersorApp {
@@ -167,7 +179,7 @@ impl VersorApp {
             speed: 1.0,
             looping: true,
             orbit,
-            panels: true,
+            panels: !options.hide_panels,
             help: false,
             ui_scale,
             typed_quat: String::new(),
@@ -185,6 +197,13 @@ impl VersorApp {
             exit_error: None,
             fullscreen,
             pick_cache: pick::Cache::default(),
+            aspect: 16.0 / 9.0,
+            fit_pending: true,
+            picture_px: (0, 0),
+            adapter: cc
+                .wgpu_render_state
+                .as_ref()
+                .map_or_else(|| "no renderer".to_owned(), |rs| crate::render::gpu::describe(&rs.adapter.get_info())),
         }
     }
 
@@ -212,12 +231,16 @@ impl VersorApp {
         self.param_error = None;
         self.rebuild();
         self.reset_camera();
+        self.fit_pending = true;
         self.status = Some(format!("loaded {source}"));
     }
 
-    /// Puts the camera back where the scene's main view asks for it.
+    /// Puts the camera back where the scene's main view asks for it, moved back on
+    /// a picture narrower than 16:9 so that the scene still fits across.
     pub fn reset_camera(&mut self) {
-        self.orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
+        let mut orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
+        orbit.distance *= (16.0 / 9.0 / self.aspect).max(1.0);
+        self.orbit = orbit;
     }
 
     /// Rebuilds the scene if its parameters, its time (for an animated scene) or the
@@ -347,15 +370,17 @@ impl VersorApp {
         }
         ms.sort_by(f64::total_cmp);
         let mean = ms.iter().sum::<f64>() / ms.len() as f64;
-        let adapter = self.viewport.as_ref().map(|_| "wgpu".to_owned()).unwrap_or_else(|| "no renderer".to_owned());
+        let adapter = &self.adapter;
         eprintln!(
-            "frames: {} ({} drawn), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles ({adapter})",
+            "frames: {} ({} drawn), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
             ms.len(),
             self.viewport.as_ref().map_or(0, |v| v.draws),
             1000.0 / mean,
             ms[ms.len() / 2],
             ms[(ms.len() * 95 / 100).min(ms.len() - 1)],
             self.scene.circle_count(),
+            self.picture_px.0,
+            self.picture_px.1,
         );
         if let (Some(a), Some(b)) = (self.stats.rss_start_mib, rss_mib()) {
             eprintln!("resident memory: {a:.0} MiB at start, {b:.0} MiB at exit");
@@ -399,6 +424,12 @@ impl eframe::App for VersorApp {
         let ctx = ui.ctx().clone();
         if std::mem::take(&mut self.fullscreen) {
             ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
+        }
+        if self.frames == 0
+            && let Some([w, h]) = self.options.window_size
+        {
+            // eframe restores the last window size over the builder's; a size asked for wins
+            ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(egui::vec2(w, h)));
         }
         let now = Instant::now();
         if let Some(last) = self.stats.last {
@@ -452,6 +483,11 @@ impl VersorApp {
             let rect = ui.max_rect();
             let ppp = ui.ctx().pixels_per_point();
             size_px = ((rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32);
+            self.aspect = f64::from(size_px.0) / f64::from(size_px.1);
+            self.picture_px = size_px;
+            if std::mem::take(&mut self.fit_pending) {
+                self.reset_camera();
+            }
             let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
             let camera = self.orbit.to_camera();
             match (frame.wgpu_render_state(), &mut self.viewport) {
@@ -505,8 +541,8 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
         viewport: egui::ViewportBuilder::default()
             .with_title("versor")
             .with_app_id("versor")
-            .with_inner_size([1280.0, 800.0])
-            .with_min_inner_size([640.0, 400.0]),
+            .with_inner_size(options.window_size.unwrap_or([1280.0, 800.0]))
+            .with_min_inner_size([320.0, 240.0]),
         renderer: eframe::Renderer::Wgpu,
         wgpu_options,
         ..Default::default()

@@ -89,7 +89,12 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             if let Some(e) = &app.param_error {
                 ui.colored_label(WARNING, format!("not shown: {e}"));
             }
-            egui::CollapsingHeader::new("Orientation").default_open(true).show(ui, |ui| orientation_panel(app, ui));
+            // open by default on the rig, closed elsewhere (each remembers its own state)
+            let rig = app.doc.scene == SceneName::Gimbal;
+            egui::CollapsingHeader::new("Orientation")
+                .id_salt(("orientation", rig))
+                .default_open(rig)
+                .show(ui, |ui| orientation_panel(app, ui));
             egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
             egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
                 let mut scale = app.ui_scale;

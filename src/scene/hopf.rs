@@ -101,7 +101,7 @@ pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DV
     let light =
         super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
     let pc = hopf::projected_fiber(b, unit_quat(p.pole));
-    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 2.2)]);
+    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)]);
     scene.add("world", "fibers/highlight", true, Content::Circles(circles));
     if !lines.is_empty() {
         scene.add("world", "fibers/highlight_line", true, Content::Polylines(lines));

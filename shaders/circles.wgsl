@@ -4,9 +4,9 @@
 // from the circle's size on screen. The CPU never builds per-vertex geometry.
 //
 // Records live in a storage buffer sorted by level of detail; each level is one
-// non-instanced draw whose instance index carries the level, so vertex_index / V
-// is the circle and vertex_index % V the vertex of its (circle × tube) grid
-// (software rasterizers pay per instance; this way they pay per draw).
+// instanced, indexed draw: the instance index is the circle, the vertex index
+// (from a shared index buffer of that level's grid) is j * major + i on its
+// (circle × tube) grid, so each grid vertex is shaded about once.
 
 struct CircleRec {
     center_radius: vec4<f32>,
@@ -20,18 +20,12 @@ struct CircleRec {
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) lod: u32) -> LitOut {
-    let major = lod & 0xffffu;
-    let minor = lod >> 16u;
-    let per = major * minor * 6u;
-    let c = circles[vi / per];
-    let local = vi % per;
-    let quad = local / 6u;
-    let k = local % 6u;
-    var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
-    var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
-    let i = quad % major + di[k];
-    let j = quad / major + dj[k];
+fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> LitOut {
+    let c = circles[ci];
+    let major = c.lod & 0xffffu;
+    let minor = c.lod >> 16u;
+    let i = vi % major;
+    let j = vi / major;
     let u = TAU * f32(i) / f32(major);
     let w = TAU * f32(j) / f32(minor);
     let n = normalize(c.normal_tube.xyz);

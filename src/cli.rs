@@ -291,6 +291,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         reset_settings: args.reset_settings,
         window_size: args.width.zip(args.height).map(|(w, h)| [w as f32, h as f32]),
         hide_panels: args.hide_panels,
+        pictures_dir: None,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) => user_error(e.to_string()),

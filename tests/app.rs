@@ -127,6 +127,9 @@ fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
     h.run_steps(2);
     assert!(!h.state().panels);
     assert!(h.query_by_label("Scene").is_none(), "no panels once hidden");
+    h.event(egui::Event::Text("+".into()));
+    h.run_steps(1);
+    assert!(h.state().ui_scale > 1.05, "+ scales the UI up");
     h.event(egui::Event::Text("?".into()));
     h.run_steps(2);
     assert!(h.state().help);
@@ -210,16 +213,50 @@ fn an_invalid_edit_keeps_the_last_picture_and_says_why() {
     assert_eq!(h.state().scene().name, SceneName::DoubleCover);
 }
 
+/// The adapter for the tests that draw, or `None` with a one-line reason; in CI
+/// (`VERSOR_REQUIRE_ADAPTER`) no adapter is a failure.
+fn adapter_or_skip(what: &str) -> bool {
+    match versor::render::Gpu::new(false) {
+        Ok(_) => true,
+        Err(e) if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() => panic!("no adapter in CI: {e}"),
+        Err(e) => {
+            eprintln!("skipping {what}: {e}");
+            false
+        }
+    }
+}
+
+#[test]
+fn f12_saves_the_picture_the_way_render_draws_it() {
+    if !adapter_or_skip("the F12 picture") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("versor-f12-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let opts = ViewOptions { pictures_dir: Some(dir.clone()), hide_panels: true, ..options("hopf-link") };
+    let mut h =
+        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    h.key_press(egui::Key::F12);
+    h.run_steps(2);
+    let saved = dir.join("versor-hopf-001.png");
+    assert!(h.state().status.as_deref().unwrap_or("").contains("versor-hopf-001.png"), "{:?}", h.state().status);
+    let img = image::open(&saved).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (640, 360), "the picture's own size (panels hidden)");
+    // not blank: the two fibers and the S² inset give many colours
+    let mut colours: Vec<[u8; 4]> = img.pixels().step_by(7).map(|p| p.0).collect();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 100, "{} colours", colours.len());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// The whole window on the software adapter against tests/data/snapshots/*.png.
 /// Tolerance: a pixel fails above dify's threshold 2.0 (of its colour distance), and
 /// up to 0.5 % of the pixels may fail (edges move by a pixel between rasterizers).
 #[test]
 fn the_window_matches_its_snapshot() {
-    if let Err(e) = versor::render::Gpu::new(false) {
-        if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() {
-            panic!("no adapter in CI: {e}");
-        }
-        eprintln!("skipping the window snapshot: {e}");
+    if !adapter_or_skip("the window snapshot") {
         return;
     }
     let opts = ViewOptions { ..options("gimbal-lock-ypr") };

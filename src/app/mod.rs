@@ -39,6 +39,8 @@ pub struct ViewOptions {
     pub window_size: Option<[f32; 2]>,
     /// Start with the panels hidden (H shows them).
     pub hide_panels: bool,
+    /// Where F12 saves pictures (default: the current folder).
+    pub pictures_dir: Option<PathBuf>,
 }
 
 /// Why the window could not be opened.
@@ -239,7 +241,7 @@ impl VersorApp {
     /// a picture narrower than 16:9 so that the scene still fits across.
     pub fn reset_camera(&mut self) {
         let mut orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
-        orbit.distance *= (16.0 / 9.0 / self.aspect).max(1.0);
+        orbit.distance *= (16.0 / 9.0 / self.aspect).max(1.0).powf(0.75);
         self.orbit = orbit;
     }
 
@@ -304,7 +306,7 @@ impl VersorApp {
         self.status = Some("settings reset".to_owned());
     }
 
-    /// Saves what the main view shows through the same path as `versor render`, as
+    /// Saves what the picture shows through the same path as `versor render`, as
     /// `versor-SCENE-N.png` in the current folder, and says where.
     fn save_picture(&mut self, frame: &eframe::Frame, size: (u32, u32)) {
         let (Some(rs), Some(vp)) = (frame.wgpu_render_state(), &self.viewport) else {
@@ -312,7 +314,10 @@ impl VersorApp {
             return;
         };
         let path = (1..10_000)
-            .map(|n| PathBuf::from(format!("versor-{}-{n:03}.png", self.doc.scene.as_str())))
+            .map(|n| {
+                let name = format!("versor-{}-{n:03}.png", self.doc.scene.as_str());
+                self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name))
+            })
             .find(|p| !p.exists())
             .unwrap_or_else(|| PathBuf::from("versor-screenshot.png"));
         let result = vp

@@ -455,7 +455,7 @@ fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
 pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, layout: &Layout, ppp: f32) {
     let painter = ui.painter_at(rect);
     let scene = app.scene();
-    let font = egui::FontId::proportional(14.0);
+    let font = egui::FontId::proportional(16.0);
     for (k, view) in scene.views.iter().enumerate() {
         let Some(r) = layout.rects.get(k) else { continue };
         let vr =
@@ -483,18 +483,6 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
                 }
             }
         }
-    }
-    if app.doc.scene == SceneName::Gimbal
-        && let Ok(seq) = app.doc.gimbal.sequence.parse::<EulerSequence>()
-        && Readouts::new(seq, current_angles(app, seq)).is_locked()
-    {
-        painter.text(
-            rect.center_top() + egui::vec2(0.0, 40.0),
-            egui::Align2::CENTER_TOP,
-            "GIMBAL LOCK",
-            egui::FontId::proportional(28.0),
-            WARNING,
-        );
     }
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
         && let Some(b) = scene::hopf_base_points(&app.doc.hopf).get(k)

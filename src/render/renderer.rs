@@ -51,6 +51,47 @@ pub fn circle_lod(radius_px: f64, tube_px: f64) -> (u32, u32) {
     (major, minor)
 }
 
+/// Indices of the (circle × tube) grid of one level of detail: `major × minor`
+/// vertices numbered `j · major + i`, two triangles per cell, wrapping both ways.
+/// An indexed draw lets the rasterizer shade each grid vertex about once instead
+/// of six times.
+fn grid_indices(major: u32, minor: u32, out: &mut Vec<u32>) {
+    for j in 0..minor {
+        for i in 0..major {
+            let v = |i: u32, j: u32| (j % minor) * major + i % major;
+            let (a, b, c, d) = (v(i, j), v(i + 1, j), v(i, j + 1), v(i + 1, j + 1));
+            out.extend_from_slice(&[a, b, c, c, b, d]);
+        }
+    }
+}
+
+/// Every level's grid, in the order of [`LOD_MAJOR`] × [`LOD_MINOR`].
+fn circle_grid_indices() -> Vec<u32> {
+    let mut out = Vec::new();
+    for major in LOD_MAJOR {
+        for minor in LOD_MINOR {
+            grid_indices(major, minor, &mut out);
+        }
+    }
+    out
+}
+
+/// First index and index count of a level (`major | minor << 16`) in
+/// [`circle_grid_indices`].
+fn grid_range(lod: u32) -> (u32, u32) {
+    let (major, minor) = (lod & 0xffff, lod >> 16);
+    let mut first = 0;
+    for m in LOD_MAJOR {
+        for n in LOD_MINOR {
+            if (m, n) == (major, minor) {
+                return (first, m * n * 6);
+            }
+            first += m * n * 6;
+        }
+    }
+    unreachable!("circle_lod only returns the listed levels")
+}
+
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct SegmentRecord {
@@ -142,6 +183,8 @@ pub struct Renderer {
     spheres: Pipelines,
     mesh: Pipelines,
     circle_layout: wgpu::BindGroupLayout,
+    // the (circle × tube) grid of every level of detail, one after the other
+    circle_indices: wgpu::Buffer,
     /// Target colour format.
     pub format: wgpu::TextureFormat,
     /// MSAA sample count.
@@ -282,7 +325,13 @@ impl Renderer {
             opaque: make(name, pl, b, false, true, less, None),
             translucent: make(name, pl, b, true, false, less, None),
         };
+        let circle_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("circle grids"),
+            contents: bytemuck::cast_slice(&circle_grid_indices()),
+            usage: wgpu::BufferUsages::INDEX,
+        });
         Self {
+            circle_indices,
             background: make("background", &pl, &[], false, true, wgpu::CompareFunction::Always, None),
             circles: pair("circles", &circle_pl, &[]),
             segments: pair("segments", &pl, &segment_buf),
@@ -495,9 +544,10 @@ impl Renderer {
                 if let Some(bind) = &v.circles[variant] {
                     pass.set_pipeline(pick(&self.circles, variant));
                     pass.set_bind_group(1, bind, &[]);
+                    pass.set_index_buffer(self.circle_indices.slice(..), wgpu::IndexFormat::Uint32);
                     for (start, end, lod) in &v.circle_draws[variant] {
-                        let per = (lod & 0xffff) * (lod >> 16) * 6;
-                        pass.draw(start * per..end * per, *lod..*lod + 1);
+                        let (first, count) = grid_range(*lod);
+                        pass.draw_indexed(first..first + count, 0, *start..*end);
                     }
                 }
                 for (pipes, slot, per) in [

@@ -319,3 +319,15 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     let e = SceneDoc::load("torus").unwrap_err().0;
     assert!(e.contains("hopf") && e.contains("belt-trick"), "{e}");
 }
+
+#[test]
+fn every_preset_is_reachable_by_its_name() {
+    use versor::scene::params::PRESETS;
+    for p in PRESETS {
+        // a preset named like a scene would be shadowed by the scene's defaults
+        assert!(SceneName::parse(p.name).is_none(), "preset {} has a scene's name", p.name);
+        let loaded = SceneDoc::load(p.name).unwrap();
+        let own = SceneDoc::from_toml(p.text, p.name).unwrap();
+        assert_eq!(loaded, own, "{} loads its own file", p.name);
+    }
+}

@@ -359,7 +359,7 @@ pub const PRESETS: [Preset; 9] = [
     Preset { name: "hopf-link", text: include_str!("../../assets/hopf-link.toml") },
     Preset { name: "clifford-torus", text: include_str!("../../assets/clifford-torus.toml") },
     Preset { name: "hopf-band", text: include_str!("../../assets/hopf-band.toml") },
-    Preset { name: "s3-grid", text: include_str!("../../assets/s3-grid.toml") },
+    Preset { name: "s3-turning", text: include_str!("../../assets/s3-turning.toml") },
     Preset { name: "gimbal-lock-ypr", text: include_str!("../../assets/gimbal-lock-ypr.toml") },
     Preset { name: "euler-vs-slerp", text: include_str!("../../assets/euler-vs-slerp.toml") },
     Preset { name: "belt-trick", text: include_str!("../../assets/belt-trick.toml") },

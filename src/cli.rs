@@ -535,7 +535,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
         let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera)?;
-        image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| anyhow::anyhow!("image size mismatch"))
+        let mut img = image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
+        crate::render::labels::draw(&mut img, &scene, &camera);
+        Ok(img)
     };
     if let Some(n) = args.bench {
         let mut times = Vec::new();

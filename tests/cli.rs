@@ -11,7 +11,8 @@ fn versor(args: &[&str], stdin: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("run versor");
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    // a process that refuses its arguments may exit before reading stdin
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     child.wait_with_output().unwrap()
 }
 

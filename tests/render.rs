@@ -51,7 +51,11 @@ fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {
     let s = scene::build(doc, t);
     let cam = render::Camera::for_view(&s.views[0]);
     let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
-    image::RgbaImage::from_raw(W, H, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap()
+    let mut img =
+        image::RgbaImage::from_raw(W, H, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap();
+    // the text `versor render` draws over the picture
+    render::labels::draw(&mut img, &s, &cam);
+    img
 }
 
 /// Tolerance: mean absolute difference per channel ≤ 2 (of 255), and at most 1 % of

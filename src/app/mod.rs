@@ -320,10 +320,14 @@ impl VersorApp {
             })
             .find(|p| !p.exists())
             .unwrap_or_else(|| PathBuf::from("versor-screenshot.png"));
+        let camera = self.orbit.to_camera();
         let result = vp
-            .render_image(rs, &self.scene, &self.orbit.to_camera(), size.0.max(1), size.1.max(1))
+            .render_image(rs, &self.scene, &camera, size.0.max(1), size.1.max(1))
             .map_err(|e| e.to_string())
-            .and_then(|img| save_png_atomically(&path, &img));
+            .and_then(|mut img| {
+                crate::render::labels::draw(&mut img, &self.scene, &camera);
+                save_png_atomically(&path, &img)
+            });
         self.status = Some(match result {
             Ok(()) => {
                 eprintln!("saved {}", path.display());

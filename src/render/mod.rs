@@ -8,6 +8,7 @@
 
 pub mod camera;
 pub mod gpu;
+pub mod labels;
 pub mod offscreen;
 mod renderer;
 

@@ -97,7 +97,7 @@ fn blend(a: Color, b: Color, t: f64) -> Color {
 
 pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     let seq: EulerSequence = p.sequence.parse().expect("validated sequence");
-    let mut views = vec![main_view("Gimbal rig", DVec3::new(1.4, -1.9, 1.0), 7.5)];
+    let mut views = vec![main_view("Gimbal rig", DVec3::new(1.4, -1.9, 1.0), 8.5)];
     if p.linked_views {
         views.push(View {
             name: "s3",
@@ -178,7 +178,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
         .collect();
     if locked {
         labels.push(Label {
-            position: DVec3::new(0.0, 0.0, RING_RADII[0] + 0.9),
+            position: DVec3::new(0.0, 0.0, RING_RADII[0] + 0.5),
             text: format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
             color: WARNING,
         });

@@ -110,7 +110,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         labels.push(Label {
             position: j.origin + DVec3::new(0.0, 0.0, -1.3),
             text: j.name.to_owned(),
-            color: Color::rgb(40, 40, 50),
+            color: Color::rgb(235, 235, 240),
         });
     }
     // the helix traced by the helical joint's link tip over one cycle

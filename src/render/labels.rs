@@ -1,0 +1,119 @@
+//! Text on the pictures `versor render` (and the window's F12) writes: the scene's
+//! labels at their projected positions and the titles of the inset views, drawn on
+//! the CPU over the read-back image with the Ubuntu Light font (assets/fonts, Ubuntu
+//! Font Licence). The window draws the same text with egui instead.
+
+use super::{Camera, Layout};
+use crate::scene::{Content, Scene};
+use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
+use glam::Vec4;
+
+const FONT: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light.ttf");
+
+/// Text height in pixels for an image `height` pixels tall: 18 px at 720, never
+/// below 10 px.
+#[must_use]
+pub fn text_px(height: u32) -> f32 {
+    (height as f32 / 40.0).clamp(10.0, 48.0)
+}
+
+/// How a piece of text is drawn.
+#[derive(Clone, Copy)]
+struct Style {
+    /// Height in pixels.
+    px: f32,
+    /// Centred on the point, or hanging from it (top-left corner).
+    centred: bool,
+    /// sRGB colour.
+    rgb: [u8; 3],
+}
+
+/// Draws `text` at `(x, y)` over a soft dark shadow so that it reads on any
+/// background.
+fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y): (f32, f32), style: Style) {
+    let Style { px, centred, rgb } = style;
+    let scaled = font.as_scaled(PxScale::from(px));
+    let mut glyphs = Vec::new();
+    let mut pen = 0.0f32;
+    let mut last = None;
+    for c in text.chars() {
+        let id = scaled.glyph_id(c);
+        if let Some(prev) = last {
+            pen += scaled.kern(prev, id);
+        }
+        glyphs.push(id.with_scale_and_position(px, point(pen, scaled.ascent())));
+        pen += scaled.h_advance(id);
+        last = Some(id);
+    }
+    let height = scaled.ascent() - scaled.descent();
+    let (ox, oy) = if centred { (x - pen / 2.0, y - height / 2.0) } else { (x, y) };
+    let (w, h) = (img.width() as i32, img.height() as i32);
+    for (offset, colour, strength) in [(1.0f32, [10u8, 10, 14], 0.7f32), (0.0, rgb, 1.0)] {
+        for g in &glyphs {
+            let Some(outline) = font.outline_glyph(g.clone()) else { continue };
+            let b = outline.px_bounds();
+            outline.draw(|gx, gy, coverage| {
+                let px_x = (ox + offset + b.min.x).round() as i32 + gx as i32;
+                let px_y = (oy + offset + b.min.y).round() as i32 + gy as i32;
+                if px_x < 0 || px_y < 0 || px_x >= w || px_y >= h {
+                    return;
+                }
+                let a = (coverage * strength).clamp(0.0, 1.0);
+                let p = img.get_pixel_mut(px_x as u32, px_y as u32);
+                for (channel, c) in p.0.iter_mut().zip(colour) {
+                    *channel = (f32::from(*channel) * (1.0 - a) + f32::from(c) * a).round() as u8;
+                }
+            });
+        }
+    }
+}
+
+/// Draws the scene's labels (each view through its own camera: `camera` for the main
+/// view, the view's default for the insets) and the inset titles over `img`, laid out
+/// as [`Layout`] lays the views out on an image of its size.
+pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
+    let Ok(font) = FontRef::try_from_slice(FONT) else { return };
+    let (w, h) = img.dimensions();
+    let layout = Layout::new(scene.views.len(), w, h);
+    let px = text_px(h);
+    for (k, view) in scene.views.iter().enumerate() {
+        let Some(r) = layout.rects.get(k) else { continue };
+        if k > 0 {
+            let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
+            draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
+        }
+        let cam = if k == 0 { *camera } else { Camera::for_view(view) };
+        let vp = cam.view_proj(f64::from(r.w / r.h));
+        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+            let Content::Labels(labels) = &layer.content else { continue };
+            for l in labels {
+                let c = vp * Vec4::new(l.position.x as f32, l.position.y as f32, l.position.z as f32, 1.0);
+                if c.w <= 1e-6 {
+                    continue;
+                }
+                let (x, y) = (r.x + (c.x / c.w * 0.5 + 0.5) * r.w, r.y + (0.5 - c.y / c.w * 0.5) * r.h);
+                if x >= r.x && x <= r.x + r.w && y >= r.y && y <= r.y + r.h {
+                    let rgb = [l.color.0[0], l.color.0[1], l.color.0[2]];
+                    draw_text(img, &font, &l.text, (x, y), Style { px, centred: true, rgb });
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_font_loads_and_text_changes_pixels_where_it_is_drawn() {
+        let font = FontRef::try_from_slice(FONT).unwrap();
+        let mut img = image::RgbaImage::from_pixel(200, 60, image::Rgba([0, 0, 0, 255]));
+        draw_text(&mut img, &font, "q and −q", (100.0, 30.0), Style { px: 20.0, centred: true, rgb: [255, 255, 255] });
+        let lit = |x0: u32, x1: u32| {
+            (x0..x1).flat_map(|x| (0..60).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0[0] > 128).count()
+        };
+        assert!(lit(60, 140) > 40, "the text is in the middle");
+        assert_eq!(lit(0, 30) + lit(170, 200), 0, "and nowhere else");
+    }
+}

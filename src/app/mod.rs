@@ -135,6 +135,8 @@ pub struct VersorApp {
     picture_px: (u32, u32),
     /// The graphics adapter, in words.
     adapter: String,
+    /// Whether it is a software rasterizer (big scenes are then slow to draw).
+    software_adapter: bool,
 }
 
 impl VersorApp {
@@ -206,6 +208,10 @@ impl VersorApp {
                 .wgpu_render_state
                 .as_ref()
                 .map_or_else(|| "no renderer".to_owned(), |rs| crate::render::gpu::describe(&rs.adapter.get_info())),
+            software_adapter: cc
+                .wgpu_render_state
+                .as_ref()
+                .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu),
         }
     }
 

@@ -186,6 +186,12 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                     if h.pattern == HopfPattern::Random {
                         ui.add(egui::DragValue::new(&mut h.seed).prefix("seed ")).accessible_name("seed");
                     }
+                    if app.software_adapter && h.count > 2000 {
+                        ui.colored_label(
+                            Color32::from_rgb(230, 180, 60),
+                            "software renderer: above ~2,000 fibers each frame takes seconds",
+                        );
+                    }
                 }
                 HopfPattern::Points => {
                     ui.horizontal(|ui| {

@@ -89,6 +89,18 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             if let Some(e) = &app.param_error {
                 ui.colored_label(WARNING, format!("not shown: {e}"));
             }
+            // (the rig's values are in Orientation, with more digits)
+            if !app.scene().scalars.is_empty() && app.doc.scene != SceneName::Gimbal {
+                egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
+                    egui::Grid::new("values").num_columns(2).show(ui, |ui| {
+                        for v in &app.scene().scalars {
+                            ui.label(v.name.replace('_', " "));
+                            ui.label(RichText::new(format!("{:+.3}", v.value)).monospace());
+                            ui.end_row();
+                        }
+                    });
+                });
+            }
             // open by default on the rig, closed elsewhere (each remembers its own state)
             let rig = app.doc.scene == SceneName::Gimbal;
             egui::CollapsingHeader::new("Orientation")

@@ -531,8 +531,9 @@ impl VersorApp {
                 );
             }
             let layout = crate::render::Layout::new(self.scene.views.len(), size_px.0, size_px.1);
-            panels::overlay_labels(self, ui, rect, &layout, ppp);
+            // picking first: it brings the cache of base points up to date for the overlay
             pick::interact(self, ui, &response, rect, &layout, ppp);
+            panels::overlay_labels(self, ui, rect, &layout, ppp);
         });
         size_px
     }

@@ -4,9 +4,9 @@
 use super::VersorApp;
 use super::orientation::{self, AXIS_ORDERS, Readouts, Typed};
 use crate::math::euler::{EulerSequence, Frame};
-use crate::render::{Camera, Layout};
+use crate::render::Layout;
 use crate::scene::params::{GimbalDemo, HopfPattern, PRESETS, bounds};
-use crate::scene::{self, Content, SceneDoc, SceneName};
+use crate::scene::{self, SceneDoc, SceneName};
 use egui::{Color32, RichText};
 
 const WARNING: Color32 = Color32::from_rgb(240, 90, 40);
@@ -474,36 +474,23 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     let painter = ui.painter_at(rect);
     let scene = app.scene();
     let font = egui::FontId::proportional(16.0);
-    for (k, view) in scene.views.iter().enumerate() {
-        let Some(r) = layout.rects.get(k) else { continue };
-        let vr =
-            egui::Rect::from_min_size(rect.min + egui::vec2(r.x / ppp, r.y / ppp), egui::vec2(r.w / ppp, r.h / ppp));
+    let to_points = |px: [f32; 2]| rect.min + egui::vec2(px[0], px[1]) / ppp;
+    for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
+        let vr = egui::Rect::from_min_max(to_points([r.x, r.y]), to_points([r.x + r.w, r.y + r.h]));
         if k > 0 {
             painter.rect_stroke(vr, 4.0, egui::Stroke::new(1.0, Color32::from_gray(110)), egui::StrokeKind::Inside);
         }
         let title_at =
             if k == 0 { vr.left_top() + egui::vec2(12.0, 10.0) } else { vr.left_top() + egui::vec2(6.0, 4.0) };
         painter.text(title_at, egui::Align2::LEFT_TOP, &view.title, font.clone(), Color32::from_gray(225));
-        let cam = if k == 0 { app.orbit.to_camera() } else { Camera::for_view(view) };
-        let vp = cam.view_proj(f64::from(r.w / r.h));
-        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
-            let Content::Labels(labels) = &layer.content else { continue };
-            for l in labels {
-                let c = vp * glam::Vec4::new(l.position.x as f32, l.position.y as f32, l.position.z as f32, 1.0);
-                if c.w <= 1e-6 {
-                    continue;
-                }
-                let px = egui::pos2(r.x + (c.x / c.w * 0.5 + 0.5) * r.w, r.y + (0.5 - c.y / c.w * 0.5) * r.h);
-                let pos = rect.min + px.to_vec2() / ppp;
-                if vr.contains(pos) {
-                    let col = Color32::from_rgba_unmultiplied(l.color.0[0], l.color.0[1], l.color.0[2], 255);
-                    painter.text(pos, egui::Align2::CENTER_CENTER, &l.text, font.clone(), col);
-                }
-            }
-        }
+    }
+    for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
+        let c = p.label.color.0;
+        let col = Color32::from_rgba_unmultiplied(c[0], c[1], c[2], 255);
+        painter.text(to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, font.clone(), col);
     }
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
-        && let Some(b) = scene::hopf_base_points(&app.doc.hopf).get(k)
+        && let Some(b) = app.pick_cache.base_point(k)
     {
         painter.text(
             rect.left_bottom() + egui::vec2(12.0, -10.0),

@@ -6,7 +6,7 @@ use super::VersorApp;
 use crate::math::hopf;
 use crate::render::{Camera, Layout, ViewRect};
 use crate::scene::{self, Color, SceneName, params::HopfPattern, params::unit_quat};
-use glam::{DVec3, Mat4, Vec4};
+use glam::{DVec3, Vec4};
 
 /// Above this many fibers, hovering does not search them.
 const MAX_HOVER_FIBERS: usize = 3000;
@@ -15,23 +15,15 @@ const MAX_HOVER_FIBERS: usize = 3000;
 #[derive(Default)]
 pub(super) struct Cache {
     key: Option<(u64, [f64; 7], (u32, u32))>,
+    /// The pattern's base points (before spin).
+    points: Vec<DVec3>,
     fibers: Vec<Vec<[f32; 2]>>,
     bases: Vec<Option<[f32; 2]>>,
 }
 
-/// A point of the scene in target pixels through a view's matrix, if in front.
-fn project(vp: &Mat4, rect: &ViewRect, p: DVec3) -> Option<[f32; 2]> {
-    let c = *vp * Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0);
-    if c.w <= 1e-6 {
-        return None;
-    }
-    let (x, y) = (c.x / c.w, c.y / c.w);
-    Some([rect.x + (x * 0.5 + 0.5) * rect.w, rect.y + (0.5 - y * 0.5) * rect.h])
-}
-
 /// Where the ray through target pixel `px` meets the unit sphere (nearest hit).
 fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
-    let vp = cam.view_proj(f64::from(rect.w / rect.h));
+    let vp = cam.view_proj(rect.aspect());
     let inv = vp.inverse();
     let nx = (px[0] - rect.x) / rect.w * 2.0 - 1.0;
     let ny = 1.0 - (px[1] - rect.y) / rect.h * 2.0;
@@ -51,10 +43,6 @@ fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
     (t > 0.0).then(|| (a + d * t).normalize())
 }
 
-fn contains(r: &ViewRect, px: [f32; 2]) -> bool {
-    px[0] >= r.x && px[0] <= r.x + r.w && px[1] >= r.y && px[1] <= r.y + r.h
-}
-
 fn dist2(a: [f32; 2], b: [f32; 2]) -> f32 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
 }
@@ -69,40 +57,46 @@ impl Cache {
         }
         self.key = Some(key);
         let p = &app.doc.hopf;
-        let bases = scene::hopf_base_points(p);
+        self.points = scene::hopf_base_points(p);
+        let bases = &self.points;
         let turn = scene::hopf_spin(p, app.time);
         let main = &layout.rects[0];
-        let vp = o.to_camera().view_proj(f64::from(main.w / main.h));
+        let vp = o.to_camera().view_proj(main.aspect());
         self.fibers.clear();
         if bases.len() <= MAX_HOVER_FIBERS {
             let pole = unit_quat(p.pole);
-            for b in &bases {
+            for b in bases {
                 let pc = hopf::projected_fiber(turn * *b, pole);
                 let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius) {
                     Some(Ok(c)) => c.sample(48),
                     Some(Err(l)) => l.points,
                     None => Vec::new(),
                 };
-                self.fibers.push(pts.into_iter().filter_map(|x| project(&vp, main, x)).collect());
+                self.fibers.push(pts.into_iter().filter_map(|x| main.project(&vp, x)).collect());
             }
         }
         self.bases = match s2 {
             Some(k) => {
                 let r = &layout.rects[k];
                 let cam = Camera::for_view(&app.scene.views[k]);
-                let vp = cam.view_proj(f64::from(r.w / r.h));
+                let vp = cam.view_proj(r.aspect());
                 // only the front half of the sphere can be pointed at
                 let eye = cam.eye;
                 bases
                     .iter()
                     .map(|b| {
                         let x = turn * *b;
-                        if (eye - x).dot(x) > 0.0 { project(&vp, r, x) } else { None }
+                        if (eye - x).dot(x) > 0.0 { r.project(&vp, x) } else { None }
                     })
                     .collect()
             }
             None => Vec::new(),
         };
+    }
+
+    /// Base point `k` of the pattern as of the last update.
+    pub(super) fn base_point(&self, k: usize) -> Option<DVec3> {
+        self.points.get(k).copied()
     }
 
     fn nearest_base(&self, px: [f32; 2], within: f32) -> Option<usize> {
@@ -164,7 +158,7 @@ pub(super) fn interact(
         cache.update(app, layout, s2, size);
     }
     let pointer = response.interact_pointer_pos().or(response.hover_pos()).map(to_px);
-    let in_s2 = |px: [f32; 2]| s2.is_some_and(|k| contains(&layout.rects[k], px));
+    let in_s2 = |px: [f32; 2]| s2.is_some_and(|k| layout.rects[k].contains(px));
     let s2_point = |app: &VersorApp, px: [f32; 2]| -> Option<DVec3> {
         let k = s2?;
         let hit = sphere_hit(&Camera::for_view(&app.scene.views[k]), &layout.rects[k], px)?;
@@ -251,7 +245,7 @@ mod tests {
         let toward_eye = cam.eye.normalize();
         assert!((hit - toward_eye).length() < 1e-4, "{hit} vs {toward_eye}");
         // and the hit projects back to the pixel it came from
-        let back = project(&cam.view_proj(f64::from(rect.w / rect.h)), &rect, hit).unwrap();
+        let back = rect.project(&cam.view_proj(rect.aspect()), hit).unwrap();
         assert!(dist2(back, [110.0, 95.0]) < 1e-2);
     }
 

@@ -4,9 +4,8 @@
 //! Font Licence). The window draws the same text with egui instead.
 
 use super::{Camera, Layout};
-use crate::scene::{Content, Scene};
+use crate::scene::{Content, Label, Scene};
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
-use glam::Vec4;
 
 const FONT: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light.ttf");
 
@@ -68,36 +67,51 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     }
 }
 
-/// Draws the scene's labels (each view through its own camera: `camera` for the main
-/// view, the view's default for the insets) and the inset titles over `img`, laid out
-/// as [`Layout`] lays the views out on an image of its size.
+/// A label of the scene where it lands on the picture.
+pub struct Placed<'a> {
+    /// The label.
+    pub label: &'a Label,
+    /// Its anchor in target pixels (inside its view's rectangle).
+    pub px: [f32; 2],
+}
+
+/// The scene's labels at their projected positions, each view through its own camera
+/// (`camera` for the main view, the view's default for the insets) and laid out as
+/// `layout` lays out the views; labels behind the camera or outside their view are
+/// left out.
+#[must_use]
+pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Placed<'a>> {
+    let mut out = Vec::new();
+    for (k, view) in scene.views.iter().enumerate() {
+        let Some(r) = layout.rects.get(k) else { continue };
+        let cam = if k == 0 { *camera } else { Camera::for_view(view) };
+        let vp = cam.view_proj(r.aspect());
+        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+            let Content::Labels(labels) = &layer.content else { continue };
+            for label in labels {
+                if let Some(px) = r.project(&vp, label.position).filter(|px| r.contains(*px)) {
+                    out.push(Placed { label, px });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Draws the scene's labels (placed by [`placed`]) and the inset titles over `img`,
+/// laid out as [`Layout`] lays the views out on an image of its size.
 pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
     let (w, h) = img.dimensions();
     let layout = Layout::new(scene.views.len(), w, h);
     let px = text_px(h);
-    for (k, view) in scene.views.iter().enumerate() {
-        let Some(r) = layout.rects.get(k) else { continue };
-        if k > 0 {
-            let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
-            draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
-        }
-        let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-        let vp = cam.view_proj(f64::from(r.w / r.h));
-        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
-            let Content::Labels(labels) = &layer.content else { continue };
-            for l in labels {
-                let c = vp * Vec4::new(l.position.x as f32, l.position.y as f32, l.position.z as f32, 1.0);
-                if c.w <= 1e-6 {
-                    continue;
-                }
-                let (x, y) = (r.x + (c.x / c.w * 0.5 + 0.5) * r.w, r.y + (0.5 - c.y / c.w * 0.5) * r.h);
-                if x >= r.x && x <= r.x + r.w && y >= r.y && y <= r.y + r.h {
-                    let rgb = [l.color.0[0], l.color.0[1], l.color.0[2]];
-                    draw_text(img, &font, &l.text, (x, y), Style { px, centred: true, rgb });
-                }
-            }
-        }
+    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1) {
+        let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
+        draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
+    }
+    for p in placed(scene, camera, &layout) {
+        let rgb = [p.label.color.0[0], p.label.color.0[1], p.label.color.0[2]];
+        draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
     }
 }
 

@@ -141,6 +141,31 @@ pub struct ViewRect {
     pub h: f32,
 }
 
+impl ViewRect {
+    /// Width over height.
+    #[must_use]
+    pub fn aspect(&self) -> f64 {
+        f64::from(self.w / self.h)
+    }
+
+    /// Where scene point `p` lands in target pixels through this view's
+    /// view-projection matrix `view_proj`, or `None` behind the camera.
+    #[must_use]
+    pub fn project(&self, view_proj: &glam::Mat4, p: DVec3) -> Option<[f32; 2]> {
+        let c = *view_proj * glam::Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0);
+        if c.w <= 1e-6 {
+            return None;
+        }
+        Some([self.x + (c.x / c.w * 0.5 + 0.5) * self.w, self.y + (0.5 - c.y / c.w * 0.5) * self.h])
+    }
+
+    /// Whether target pixel `px` lies inside.
+    #[must_use]
+    pub fn contains(&self, px: [f32; 2]) -> bool {
+        px[0] >= self.x && px[0] <= self.x + self.w && px[1] >= self.y && px[1] <= self.y + self.h
+    }
+}
+
 /// Where each view of a scene goes: the main view fills the target, the others are
 /// insets stacked down the right-hand side.
 #[derive(Debug, Clone, PartialEq)]
@@ -457,7 +482,7 @@ impl Renderer {
             }
             let minor = 8u32; // sides of segment cylinders
             let (rings, segs) = (10u32, 16u32);
-            let vp = cam.view_proj(f64::from(rect.w / rect.h));
+            let vp = cam.view_proj(rect.aspect());
             let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
             let bg = |main: bool| {
                 if main {

@@ -141,14 +141,6 @@ pub struct RenderArgs {
     pub bench: Option<u32>,
 }
 
-/// Peak resident memory of this process in MiB (Linux), if known.
-fn peak_rss_mib() -> Option<f64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib / 1024.0)
-}
-
 const RECORD_HELP: &str = "\
 Examples:
   versor record --scene hopf -o hopf.rrd
@@ -556,7 +548,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             first.circle_count(),
             crate::render::gpu::describe(&gpu.adapter.get_info())
         );
-        if let Some(rss) = peak_rss_mib() {
+        if let Some(rss) = crate::process::memory_mib("VmHWM") {
             eprintln!("peak resident memory: {rss:.0} MiB");
         }
     }

@@ -163,7 +163,7 @@ impl VersorApp {
         let viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
         let mut stats = Stats::default();
         if options.frame_stats {
-            stats.rss_start_mib = rss_mib();
+            stats.rss_start_mib = crate::process::memory_mib("VmRSS");
         }
         let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         cc.egui_ctx.set_zoom_factor(ui_scale);
@@ -397,7 +397,7 @@ impl VersorApp {
             self.picture_px.0,
             self.picture_px.1,
         );
-        if let (Some(a), Some(b)) = (self.stats.rss_start_mib, rss_mib()) {
+        if let (Some(a), Some(b)) = (self.stats.rss_start_mib, crate::process::memory_mib("VmRSS")) {
             eprintln!("resident memory: {a:.0} MiB at start, {b:.0} MiB at exit");
         }
     }
@@ -406,14 +406,6 @@ impl VersorApp {
 /// The default scene: the nested tori of the Hopf fibration.
 fn default_doc() -> SceneDoc {
     SceneDoc::load("nested-tori").unwrap_or_else(|_| SceneDoc::new(scene::SceneName::Hopf))
-}
-
-/// Resident memory of this process in MiB (Linux), if known.
-fn rss_mib() -> Option<f64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmRSS:"))?;
-    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib / 1024.0)
 }
 
 /// Writes a PNG under a temporary name beside `path` and renames it into place.

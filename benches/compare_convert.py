@@ -14,10 +14,11 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+from comparing import best_of, command, write_peer
 
 PEER = r"""
 import sys
@@ -27,15 +28,6 @@ m = np.loadtxt(sys.argv[1], delimiter=",").reshape(-1, 3, 3)
 angles = Rotation.from_matrix(m).as_euler("ZYX")
 np.savetxt(sys.argv[2], angles, delimiter=",", fmt="%.17g")
 """
-
-
-def best_of(n, cmd, **kw):
-    times = []
-    for _ in range(n):
-        t = time.perf_counter()
-        subprocess.run(cmd, check=True, **kw)
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():
@@ -49,16 +41,14 @@ def main():
         m = Rotation.random(args.rows, random_state=1).as_matrix().reshape(-1, 9)
         np.savetxt(src, m, delimiter=",", fmt="%.17g")
         ours, theirs = os.path.join(d, "versor.csv"), os.path.join(d, "scipy.csv")
-        peer = os.path.join(d, "peer.py")
-        with open(peer, "w") as f:
-            f.write(PEER)
+        peer = write_peer(d, PEER)
 
         def run_versor():
             with open(src) as i, open(ours, "w") as o:
                 subprocess.run([args.versor, "convert", "--from", "matrix", "--to", "euler:ZYX"], stdin=i, stdout=o, check=True)
 
-        t_versor = min(timed(run_versor) for _ in range(args.repeat))
-        t_scipy = best_of(args.repeat, [sys.executable, peer, src, theirs])
+        t_versor = best_of(args.repeat, run_versor)
+        t_scipy = best_of(args.repeat, command([sys.executable, peer, src, theirs], quiet=False))
         a = np.loadtxt(ours, delimiter=",")
         b = np.loadtxt(theirs, delimiter=",")
         agree = np.max((Rotation.from_euler("ZYX", a).inv() * Rotation.from_euler("ZYX", b)).magnitude())
@@ -67,12 +57,6 @@ def main():
         print(f"numpy + scipy:   {t_scipy:.3f} s")
         print(f"ratio (scipy / versor): {t_scipy / t_versor:.1f}x")
         print(f"largest rotation difference between the outputs: {agree:.2e} rad")
-
-
-def timed(f):
-    t = time.perf_counter()
-    f()
-    return time.perf_counter() - t
 
 
 if __name__ == "__main__":

@@ -12,10 +12,10 @@ and logs them through the `rerun` SDK of the same version. Prints times and rati
 """
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
-import time
+
+from comparing import best_of, command, write_peer
 
 PEER = r"""
 import sys
@@ -62,12 +62,6 @@ rr.disconnect()
 """
 
 
-def timed(cmd):
-    t = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--versor", default="target/release/versor")
@@ -78,17 +72,15 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
-        peer = os.path.join(d, "peer.py")
-        with open(peer, "w") as f:
-            f.write(PEER)
+        peer = write_peer(d, PEER)
         ours, theirs = os.path.join(d, "versor.rrd"), os.path.join(d, "python.rrd")
         vcmd = [args.versor, "record", "--scene", "hopf", "--set", "hopf.pattern=random",
                 "--set", f"hopf.count={args.count}", "--set", "hopf.spin_deg_per_s=30",
                 "--set", f"hopf.samples={args.samples}", "-o", ours,
                 "--duration", str(args.seconds), "--fps", str(args.fps)]
         pcmd = [sys.executable, peer, str(args.count), str(args.samples), str(args.seconds), str(args.fps), theirs]
-        tv = min(timed(vcmd) for _ in range(args.repeat))
-        tp = min(timed(pcmd) for _ in range(args.repeat))
+        tv = best_of(args.repeat, command(vcmd))
+        tp = best_of(args.repeat, command(pcmd))
         print(f"{args.count} fibers x {args.samples} points, {args.seconds} s at {args.fps} fps")
         print(f"versor record:        {tv:.3f} s  ({os.path.getsize(ours) / 1e6:.1f} MB)")
         print(f"rerun Python + numpy: {tp:.3f} s  ({os.path.getsize(theirs) / 1e6:.1f} MB)")

@@ -12,10 +12,10 @@ matplotlib (mplot3d) script, and prints both times and the ratio.
 """
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
-import time
+
+from comparing import best_of, command, write_peer
 
 PEER = r"""
 import sys
@@ -59,12 +59,6 @@ fig.savefig(out, facecolor=fig.get_facecolor())
 """
 
 
-def timed(cmd):
-    t = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--versor", default="target/release/versor")
@@ -72,15 +66,13 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
-        peer = os.path.join(d, "peer.py")
-        with open(peer, "w") as f:
-            f.write(PEER)
+        peer = write_peer(d, PEER)
         vcmd = [args.versor, "render", "--scene", "hopf", "--set", "hopf.pattern=random",
                 "--set", f"hopf.count={args.count}", "--width", "1920", "--height", "1080",
                 "-o", os.path.join(d, "versor.png")]
         pcmd = [sys.executable, peer, str(args.count), "128", os.path.join(d, "mpl.png")]
-        tv = min(timed(vcmd) for _ in range(args.repeat))
-        tp = min(timed(pcmd) for _ in range(args.repeat))
+        tv = best_of(args.repeat, command(vcmd))
+        tp = best_of(args.repeat, command(pcmd))
         print(f"{args.count} fibers at 1920x1080")
         print(f"versor render: {tv:.3f} s")
         print(f"matplotlib:    {tp:.3f} s")

@@ -35,15 +35,10 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
     let tube_normal = radial * cos(w) + n * sin(w);
     let world = on_circle + c.normal_tube.w * tube_normal;
-    var out: LitOut;
-    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
-    out.world = world;
-    out.normal = tube_normal;
-    out.color = unpack_color(c.color);
-    return out;
+    return lit_vertex(world, tube_normal, c.color);
 }
 
 @fragment
 fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+    return lit_fragment(in, in.normal);
 }

@@ -53,6 +53,21 @@ struct LitOut {
     @location(2) color: vec4<f32>,
 };
 
+// The lit vertex at a world position with its normal and packed sRGB colour.
+fn lit_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32) -> LitOut {
+    var out: LitOut;
+    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.normal = normal;
+    out.color = unpack_color(packed_color);
+    return out;
+}
+
+// The shaded colour of a lit fragment seen from the side its normal faces.
+fn lit_fragment(in: LitOut, normal: vec3<f32>) -> vec4<f32> {
+    return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a);
+}
+
 // A unit vector orthogonal to the unit vector n.
 fn orthogonal(n: vec3<f32>) -> vec3<f32> {
     let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);

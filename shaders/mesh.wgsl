@@ -8,16 +8,10 @@ struct MeshIn {
 
 @vertex
 fn vs_main(v: MeshIn) -> LitOut {
-    var out: LitOut;
-    out.pos = globals.view_proj * vec4<f32>(v.position, 1.0);
-    out.world = v.position;
-    out.normal = v.normal;
-    out.color = unpack_color(v.color);
-    return out;
+    return lit_vertex(v.position, v.normal, v.color);
 }
 
 @fragment
 fn fs_main(in: LitOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    let n = select(-in.normal, in.normal, front);
-    return vec4<f32>(shade(in.color.rgb, n, in.world), in.color.a);
+    return lit_fragment(in, select(-in.normal, in.normal, front));
 }

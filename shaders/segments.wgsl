@@ -28,15 +28,10 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> LitOut {
     let slope = (s.a_r0.w - s.b_r1.w) / len;
     let normal = normalize(radial + axis * slope);
     let world = mix(s.a_r0.xyz, s.b_r1.xyz, t) + r * radial;
-    var out: LitOut;
-    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
-    out.world = world;
-    out.normal = normal;
-    out.color = unpack_color(s.color);
-    return out;
+    return lit_vertex(world, normal, s.color);
 }
 
 @fragment
 fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+    return lit_fragment(in, in.normal);
 }

@@ -20,15 +20,10 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> LitOut {
     let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
     let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
     let world = s.center_radius.xyz + s.center_radius.w * n;
-    var out: LitOut;
-    out.pos = globals.view_proj * vec4<f32>(world, 1.0);
-    out.world = world;
-    out.normal = n;
-    out.color = unpack_color(s.color);
-    return out;
+    return lit_vertex(world, n, s.color);
 }
 
 @fragment
 fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+    return lit_fragment(in, in.normal);
 }

@@ -69,16 +69,21 @@ fn pitch_ninety_in_zyx_shows_the_lock_warning_and_it_goes_away_again() {
     assert!(h.query_by_label_contains("45.0° from gimbal lock").is_some());
 }
 
+/// Types `text` into the field labelled `field` and presses the button labelled `set`.
+fn type_and_set(h: &mut Harness<'_, VersorApp>, field: &str, text: &str, set: &str) {
+    h.get_by_label(field).click();
+    h.run_steps(1);
+    h.get_by_label(field).type_text(text);
+    h.run_steps(1);
+    h.get_by_label(set).click();
+    h.run_steps(3);
+}
+
 #[test]
 fn a_typed_quaternion_sets_the_angles() {
     let mut h = harness("gimbal");
     // 30° about z, 0.2588 = sin 15°, 0.9659 = cos 15°: yaw 30°, pitch 0, roll 0
-    h.get_by_label("quaternion (w x y z)").click();
-    h.run_steps(1);
-    h.get_by_label("quaternion (w x y z)").type_text("0.9659258 0 0 0.2588190");
-    h.run_steps(1);
-    h.get_by_label("Set quaternion").click();
-    h.run_steps(2);
+    type_and_set(&mut h, "quaternion (w x y z)", "0.9659258 0 0 0.2588190", "Set quaternion");
     let a = h.state().doc.gimbal.angles_deg;
     assert!((a[0] - 30.0).abs() < 1e-4 && a[1].abs() < 1e-4 && a[2].abs() < 1e-4, "{a:?}");
     assert!(h.state().typed_message.as_deref().unwrap_or("").contains("30.00°"));
@@ -88,12 +93,7 @@ fn a_typed_quaternion_sets_the_angles() {
 fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
     let mut h = harness("gimbal");
     // R_y(90°): pitch 90° in ZYX, a lock
-    h.get_by_label("matrix (9 numbers, row-major)").click();
-    h.run_steps(1);
-    h.get_by_label("matrix (9 numbers, row-major)").type_text("0 0 1  0 1 0  -1 0 0");
-    h.run_steps(1);
-    h.get_by_label("Set matrix").click();
-    h.run_steps(3);
+    type_and_set(&mut h, "matrix (9 numbers, row-major)", "0 0 1  0 1 0  -1 0 0", "Set matrix");
     let a = h.state().doc.gimbal.angles_deg;
     assert!((a[1] - 90.0).abs() < 1e-6 && a[2] == 0.0, "{a:?}");
     assert!(h.state().typed_message.as_deref().unwrap_or("").contains("at gimbal lock"));
@@ -104,11 +104,7 @@ fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
 fn a_bad_typed_rotation_is_refused_with_a_reason() {
     let mut h = harness("gimbal");
     let before = h.state().doc.gimbal.angles_deg;
-    h.get_by_label("matrix (9 numbers, row-major)").click();
-    h.run_steps(1);
-    h.get_by_label("matrix (9 numbers, row-major)").type_text("1 0 0 0 1 0 0 0 2");
-    h.get_by_label("Set matrix").click();
-    h.run_steps(2);
+    type_and_set(&mut h, "matrix (9 numbers, row-major)", "1 0 0 0 1 0 0 0 2", "Set matrix");
     assert_eq!(h.state().doc.gimbal.angles_deg, before);
     assert!(h.state().typed_message.as_deref().unwrap_or("").starts_with("not a rotation"));
 }

@@ -15,6 +15,7 @@ pub mod app;
 pub mod cli;
 pub mod convert;
 pub mod math;
+pub mod output;
 pub mod process;
 pub mod render;
 pub mod rerun_sink;

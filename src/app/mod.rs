@@ -354,11 +354,11 @@ impl VersorApp {
                         img.pixels.iter().flat_map(|c| c.to_array()).collect(),
                     );
                     match rgba
-                        .ok_or_else(|| "bad screenshot size".to_owned())
+                        .ok_or_else(|| format!("{}: bad screenshot size", path.display()))
                         .and_then(|i| save_png_atomically(path, &i))
                     {
                         Ok(()) => eprintln!("saved {}", path.display()),
-                        Err(e) => self.exit_error = Some(format!("{}: {e}", path.display())),
+                        Err(e) => self.exit_error = Some(e),
                     }
                 }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
@@ -408,22 +408,12 @@ fn default_doc() -> SceneDoc {
     SceneDoc::load("nested-tori").unwrap_or_else(|_| SceneDoc::new(scene::SceneName::Hopf))
 }
 
-/// Writes a PNG under a temporary name beside `path` and renames it into place.
+/// Writes a PNG whole or not at all (through [`AtomicFile`](crate::output::AtomicFile));
+/// the error names the file.
 fn save_png_atomically(path: &std::path::Path, img: &image::RgbaImage) -> Result<(), String> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
-    if !dir.is_dir() {
-        return Err(format!("the folder {} does not exist", dir.display()));
-    }
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = img
-        .save_with_format(&tmp, image::ImageFormat::Png)
-        .map_err(|e| e.to_string())
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    let file = crate::output::AtomicFile::create(path).map_err(|e| e.to_string())?;
+    img.save_with_format(file.path(), image::ImageFormat::Png).map_err(|e| format!("{}: {e}", path.display()))?;
+    file.commit().map_err(|e| e.to_string())
 }
 
 impl eframe::App for VersorApp {

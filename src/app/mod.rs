@@ -125,7 +125,6 @@ pub struct VersorApp {
     stats: Stats,
     screenshot_rx: Option<mpsc::Receiver<Arc<egui::ColorImage>>>,
     exit_error: Option<String>,
-    fullscreen: bool,
     pick_cache: pick::Cache,
     /// Width / height of the picture last shown.
     aspect: f64,
@@ -169,7 +168,6 @@ impl VersorApp {
         cc.egui_ctx.set_zoom_factor(ui_scale);
         let scene = scene::build(&doc, 0.0);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
-        let fullscreen = options.fullscreen;
         Self {
             doc,
             source,
@@ -199,7 +197,6 @@ impl VersorApp {
             stats,
             screenshot_rx: None,
             exit_error: None,
-            fullscreen,
             pick_cache: pick::Cache::default(),
             aspect: 16.0 / 9.0,
             fit_pending: true,
@@ -419,14 +416,14 @@ fn save_png_atomically(path: &std::path::Path, img: &image::RgbaImage) -> Result
 impl eframe::App for VersorApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if std::mem::take(&mut self.fullscreen) {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
-        }
-        if self.frames == 0
-            && let Some([w, h]) = self.options.window_size
-        {
-            // eframe restores the last window size over the builder's; a size asked for wins
-            ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(egui::vec2(w, h)));
+        if self.frames == 0 {
+            if self.options.fullscreen {
+                ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
+            }
+            if let Some([w, h]) = self.options.window_size {
+                // eframe restores the last window size over the builder's; a size asked for wins
+                ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(egui::vec2(w, h)));
+            }
         }
         let now = Instant::now();
         if let Some(last) = self.stats.last {

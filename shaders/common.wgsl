@@ -40,8 +40,14 @@ fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f3
     let fill = max(dot(n, normalize(vec3<f32>(-l.x, -l.y, 0.3))), 0.0) * 0.28;
     let sky = mix(0.32, 0.55, n.z * 0.5 + 0.5);
     let h = normalize(l + v);
-    let spec = pow(max(dot(n, h), 0.0), 48.0) * 0.28;
-    let rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.18;
+    // x⁴⁸ and x³ by multiplication: pow is exp2(y·log2 x), which a software
+    // rasterizer pays for at every fragment
+    let s1 = max(dot(n, h), 0.0);
+    let s4 = (s1 * s1) * (s1 * s1);
+    let s16 = (s4 * s4) * (s4 * s4);
+    let spec = s16 * s16 * s16 * 0.28;
+    let e = 1.0 - max(dot(n, v), 0.0);
+    let rim = e * e * e * 0.18;
     return base * (sky + 0.75 * key + fill) + vec3<f32>(spec + rim);
 }
 

@@ -346,9 +346,17 @@ impl Renderer {
             attributes: &mesh_attrs,
         }];
         let less = wgpu::CompareFunction::Less;
-        let pair = |name: &str, pl: &wgpu::PipelineLayout, b: &[wgpu::VertexBufferLayout<'_>]| Pipelines {
-            opaque: make(name, pl, b, false, true, less, None),
-            translucent: make(name, pl, b, true, false, less, None),
+        // Circles (tori) and spheres are closed and wound counter-clockwise seen from
+        // outside, so their back faces can be culled: half the triangles never reach
+        // the rasterizer. Segments are open cylinders and the mesh is not known to be
+        // closed, so they keep both faces.
+        let back = Some(wgpu::Face::Back);
+        let pair = |name: &str,
+                    pl: &wgpu::PipelineLayout,
+                    b: &[wgpu::VertexBufferLayout<'_>],
+                    cull: Option<wgpu::Face>| Pipelines {
+            opaque: make(name, pl, b, false, true, less, cull),
+            translucent: make(name, pl, b, true, false, less, cull),
         };
         let circle_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("circle grids"),
@@ -358,10 +366,10 @@ impl Renderer {
         Self {
             circle_indices,
             background: make("background", &pl, &[], false, true, wgpu::CompareFunction::Always, None),
-            circles: pair("circles", &circle_pl, &[]),
-            segments: pair("segments", &pl, &segment_buf),
-            spheres: pair("spheres", &pl, &sphere_buf),
-            mesh: pair("mesh", &pl, &mesh_buf),
+            circles: pair("circles", &circle_pl, &[], back),
+            segments: pair("segments", &pl, &segment_buf, None),
+            spheres: pair("spheres", &pl, &sphere_buf, back),
+            mesh: pair("mesh", &pl, &mesh_buf, None),
             circle_layout,
             layout,
             format,
@@ -468,10 +476,19 @@ impl Renderer {
             }
             let n = circles[0].len() + circles[1].len();
             circle_count += n;
-            // group circles by level of detail: one draw per group
+            // Group circles by level of detail, one draw per group, and draw near to
+            // far within a group and across groups: the depth test then rejects
+            // hidden fragments before they are shaded, which is most of the work
+            // when a thousand tori overlap.
+            let near = |c: &CircleRecord| {
+                let [x, y, z, r] = c.center_radius;
+                (glam::Vec3::new(x, y, z) - cam.eye.as_vec3()).length() - r
+            };
             let mut circle_draws: [Vec<(u32, u32, u32)>; 2] = Default::default();
             for (variant, list) in circles.iter_mut().enumerate() {
-                list.sort_by_key(|c| c.lod);
+                // (translucent ones far to near instead, for correct blending)
+                let order = |a: f32, b: f32| if variant == 0 { a.total_cmp(&b) } else { b.total_cmp(&a) };
+                list.sort_by(|a, b| a.lod.cmp(&b.lod).then(order(near(a), near(b))));
                 let mut start = 0;
                 while start < list.len() {
                     let lod = list[start].lod;
@@ -479,6 +496,8 @@ impl Renderer {
                     circle_draws[variant].push((start as u32, end as u32, lod));
                     start = end;
                 }
+                let first = |d: &(u32, u32, u32)| near(&list[d.0 as usize]);
+                circle_draws[variant].sort_by(|a, b| order(first(a), first(b)));
             }
             let minor = 8u32; // sides of segment cylinders
             let (rings, segs) = (10u32, 16u32);

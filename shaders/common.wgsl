@@ -7,8 +7,8 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: direction towards the key light (unit)
     light_dir: vec4<f32>,
-    // x: unused (circles carry their own level of detail), y: sides of a segment
-    // cylinder, z: sphere rings, w: sphere segments
+    // y: sides of a segment cylinder; x, z, w unused (circles and spheres carry
+    // their own level of detail)
     segments: vec4<f32>,
     // background gradient, top and bottom (linear RGB)
     bg_top: vec4<f32>,

@@ -1,15 +1,17 @@
-// Points as lit spheres: one record per point (centre, radius, colour); the
-// latitude-longitude grid is generated from vertex_index.
+// Points as lit spheres: one record per point (centre, radius, colour, and a level
+// of detail: rings | segments << 16, chosen on the CPU from its size on screen);
+// the latitude-longitude grid is generated from vertex_index.
 
 struct SphereIn {
     @location(0) center_radius: vec4<f32>,
     @location(1) color: u32,
+    @location(2) lod: u32,
 };
 
 @vertex
 fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> LitOut {
-    let rings = u32(globals.segments.z);
-    let segs = u32(globals.segments.w);
+    let rings = s.lod & 0xffffu;
+    let segs = s.lod >> 16u;
     let quad = vi / 6u;
     let k = vi % 6u;
     var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);

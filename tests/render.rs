@@ -118,6 +118,29 @@ fn golden_images_on_the_software_adapter() {
     assert!(std::panic::catch_unwind(|| compare("different scenes", &a, &b)).is_err());
 }
 
+#[test]
+fn a_frame_cut_into_many_passes_draws_the_same_picture() {
+    let Some(gpu) = gpu() else { return };
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.pattern=random").unwrap();
+    doc.set("hopf.count=3000").unwrap();
+    let s = scene::build(&doc, 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
+    let picture = |max_triangles| {
+        let passes = target.draw_in_passes(&gpu.device, &gpu.queue, &r, &s, &cam, max_triangles);
+        let img = image::RgbaImage::from_raw(W, H, target.read(&gpu.device, &gpu.queue).unwrap()).unwrap();
+        (passes, img)
+    };
+    let (one, whole) = picture(u64::MAX);
+    let (many, cut) = picture(1);
+    assert_eq!(one, 1);
+    // every draw its own pass: 3000 circles in runs of at most 256, the spheres, ...
+    assert!(many > 12, "{many} passes");
+    compare("hopf in one pass and in many", &cut, &whole);
+}
+
 fn versor(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
 }

@@ -7,6 +7,9 @@ use crate::scene::Scene;
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// MSAA samples.
 pub const SAMPLES: u32 = 4;
+/// About how many triangles one render pass holds before the frame goes on in the
+/// next (see [`super::Frame::passes`]).
+pub const TRIANGLES_PER_PASS: u64 = 500_000;
 
 /// An offscreen target of one size: MSAA colour, depth, the resolved image and a
 /// read-back buffer. Reused across frames of an animation; the window draws into
@@ -85,33 +88,61 @@ impl Target {
         scene: &Scene,
         camera: &Camera,
     ) {
+        self.draw_in_passes(device, queue, renderer, scene, camera, TRIANGLES_PER_PASS);
+    }
+
+    /// [`Target::draw`] with render passes of about `max_triangles` each; returns
+    /// how many passes it took.
+    pub fn draw_in_passes(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+        max_triangles: u64,
+    ) -> usize {
         let frame = renderer.prepare(device, scene, camera, self.width, self.height);
         let view = self.resolved.create_view(&Default::default());
-        let mut enc = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.msaa,
-                    depth_slice: None,
-                    resolve_target: Some(&view),
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Discard,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &self.depth,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            renderer.draw(&mut pass, &frame);
+        let passes = frame.passes(max_triangles);
+        let count = passes.len();
+        let last = passes.len() - 1;
+        for (i, part) in passes.into_iter().enumerate() {
+            let (first, end) = (i == 0, i == last);
+            let load = |clear| if first { wgpu::LoadOp::Clear(clear) } else { wgpu::LoadOp::Load };
+            let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
+            let mut enc = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("scene"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &self.msaa,
+                        depth_slice: None,
+                        resolve_target: end.then_some(&view),
+                        ops: wgpu::Operations { load: load(wgpu::Color::BLACK), store },
+                    })],
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &self.depth,
+                        depth_ops: Some(wgpu::Operations {
+                            load: if first { wgpu::LoadOp::Clear(1.0) } else { wgpu::LoadOp::Load },
+                            store,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                renderer.draw_part(&mut pass, &frame, part);
+            }
+            // one submission per pass, finished before the next is recorded, so that
+            // only one pass's triangles are held at a time
+            queue.submit([enc.finish()]);
+            if !end {
+                let _ = device.poll(wgpu::PollType::wait_indefinitely());
+            }
         }
-        queue.submit([enc.finish()]);
+        count
     }
 
     /// Renders `scene` through `camera` and returns the RGBA8 (sRGB) pixels, row by

@@ -51,6 +51,20 @@ pub fn circle_lod(radius_px: f64, tube_px: f64) -> (u32, u32) {
     (major, minor)
 }
 
+/// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
+pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24)];
+
+/// Rings and segments for a sphere of `radius_px` pixels on screen: enough that its
+/// outline stays within half a pixel, and within 8 % of its radius, of the true
+/// circle (so a dot a few pixels across keeps its size: 64 triangles, not 320).
+#[must_use]
+pub fn sphere_lod(radius_px: f64) -> (u32, u32) {
+    let r = radius_px.max(1.0);
+    let err = (0.5 / r).min(0.08);
+    let need = std::f64::consts::PI / (1.0 - err).acos();
+    SPHERE_LOD.into_iter().find(|(_, segs)| f64::from(*segs) >= need).unwrap_or(SPHERE_LOD[4])
+}
+
 /// Indices of the (circle × tube) grid of one level of detail: `major × minor`
 /// vertices numbered `j · major + i`, two triangles per cell, wrapping both ways.
 /// An indexed draw lets the rasterizer shade each grid vertex about once instead
@@ -105,6 +119,8 @@ struct SegmentRecord {
 struct SphereRecord {
     center_radius: [f32; 4],
     color: u32,
+    // rings | segments << 16
+    lod: u32,
 }
 
 #[repr(C)]
@@ -222,22 +238,97 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 struct ViewBuffers {
     rect: ViewRect,
     bind: wgpu::BindGroup,
-    // per variant: (start, end, lod) ranges of the circle buffer
+    // per variant: (start, end, lod) runs of the circle and sphere buffers
     circle_draws: [Vec<(u32, u32, u32)>; 2],
+    sphere_draws: [Vec<(u32, u32, u32)>; 2],
     // (buffer, instance or vertex count, vertices per instance) for opaque, translucent
     circles: [Option<wgpu::BindGroup>; 2],
     segments: [Option<(wgpu::Buffer, u32)>; 2],
     spheres: [Option<(wgpu::Buffer, u32)>; 2],
     mesh: [Option<(wgpu::Buffer, u32)>; 2],
     per_segment: u32,
-    per_sphere: u32,
+}
+
+/// One draw of a frame, in drawing order. Kept as a list so that a frame can be
+/// cut into several render passes ([`Frame::passes`]).
+#[derive(Debug, Clone, Copy)]
+enum Draw {
+    /// The view's viewport and background.
+    Background,
+    Mesh(usize),
+    /// (variant, first record, end record, level of detail)
+    Circles(usize, u32, u32, u32),
+    /// (variant, first record, end record)
+    Segments(usize, u32, u32),
+    /// (variant, first record, end record, level of detail)
+    Spheres(usize, u32, u32, u32),
 }
 
 /// The buffers of one frame, ready to draw.
 pub struct Frame {
     views: Vec<ViewBuffers>,
+    // (view, draw, triangles), in drawing order
+    draws: Vec<(usize, Draw, u64)>,
     /// Circle records uploaded this frame.
     pub circle_count: usize,
+}
+
+/// Records in one instanced draw at most, so that a pass can end between two.
+const PER_DRAW: usize = 256;
+
+impl Frame {
+    /// Triangles submitted by the whole frame (before culling).
+    #[must_use]
+    pub fn triangles(&self) -> u64 {
+        self.draws.iter().map(|d| d.2).sum()
+    }
+
+    /// The frame cut into consecutive runs of draws of about `max_triangles` each
+    /// (a single draw may exceed it), to be recorded as separate render passes.
+    ///
+    /// Why: a software rasterizer (lavapipe) bins every triangle of a pass before it
+    /// shades any, so its memory grows with the pass; bounded passes bound it.
+    #[must_use]
+    pub fn passes(&self, max_triangles: u64) -> Vec<std::ops::Range<usize>> {
+        let mut out = Vec::new();
+        let (mut start, mut sum) = (0, 0u64);
+        for (i, d) in self.draws.iter().enumerate() {
+            if sum > 0 && sum + d.2 > max_triangles {
+                out.push(start..i);
+                (start, sum) = (i, 0);
+            }
+            sum += d.2;
+        }
+        out.push(start..self.draws.len());
+        out
+    }
+}
+
+/// Sorts `list` by level of detail and, within a level, near to far (or far to near
+/// when `translucent`, for correct blending); returns its runs of one level, at most
+/// [`PER_DRAW`] long, as (start, end, lod), ordered the same way by their first
+/// record. Near to far lets the depth test reject hidden fragments before they are
+/// shaded, which is most of the work when a thousand tori overlap.
+fn lod_runs<T>(
+    list: &mut [T],
+    translucent: bool,
+    lod: impl Fn(&T) -> u32,
+    near: impl Fn(&T) -> f32,
+) -> Vec<(u32, u32, u32)> {
+    let order = |a: f32, b: f32| if translucent { b.total_cmp(&a) } else { a.total_cmp(&b) };
+    list.sort_by(|a, b| lod(a).cmp(&lod(b)).then(order(near(a), near(b))));
+    let mut runs = Vec::new();
+    let mut start = 0;
+    while start < list.len() {
+        let level = lod(&list[start]);
+        let end = start + list[start..].iter().take_while(|c| lod(c) == level).count();
+        for a in (start..end).step_by(PER_DRAW) {
+            runs.push((a as u32, (a + PER_DRAW).min(end) as u32, level));
+        }
+        start = end;
+    }
+    runs.sort_by(|a, b| order(near(&list[a.0 as usize]), near(&list[b.0 as usize])));
+    runs
 }
 
 fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
@@ -336,10 +427,10 @@ impl Renderer {
             })
         };
         let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
-        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32];
+        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
         let segment_buf = [instance_layout(36, &segment_attrs)];
-        let sphere_buf = [instance_layout(20, &sphere_attrs)];
+        let sphere_buf = [instance_layout(24, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -393,13 +484,20 @@ impl Renderer {
             let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
             let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
             let slot = |c: Color| usize::from(c.0[3] < 255);
+            // pixels per scene unit at the distance of a thing at `center` of `radius`
+            let px_per_unit = |center: DVec3, radius: f64| {
+                let dist = (center - cam.eye).length().max(radius).max(1e-6);
+                f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() / dist
+            };
+            let sphere = |center: DVec3, radius: f64, color: Color| {
+                let (rings, segs) = sphere_lod(radius * px_per_unit(center, radius));
+                SphereRecord { center_radius: f4(center, radius), color: pack(color), lod: rings | segs << 16 }
+            };
             for layer in scene.layers.iter().filter(|l| l.view == view.name) {
                 match &layer.content {
                     Content::Circles(cs) => {
                         for c in cs {
-                            // pixels per scene unit at the circle's distance
-                            let dist = (c.center - cam.eye).length().max(c.radius).max(1e-6);
-                            let px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() / dist;
+                            let px = px_per_unit(c.center, c.radius);
                             let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
                             circles[slot(c.color)].push(CircleRecord {
                                 center_radius: f4(c.center, c.radius),
@@ -422,18 +520,14 @@ impl Renderer {
                             }
                             if l.points.len() > 2 {
                                 for p in &l.points[1..l.points.len() - 1] {
-                                    spheres[s].push(SphereRecord {
-                                        center_radius: f4(*p, l.tube_radius),
-                                        color: pack(l.color),
-                                    });
+                                    spheres[s].push(sphere(*p, l.tube_radius, l.color));
                                 }
                             }
                         }
                     }
                     Content::Points(ps) => {
                         for p in ps {
-                            spheres[slot(p.color)]
-                                .push(SphereRecord { center_radius: f4(p.position, p.radius), color: pack(p.color) });
+                            spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color));
                         }
                     }
                     Content::Arrows(arrows) => {
@@ -476,31 +570,15 @@ impl Renderer {
             }
             let n = circles[0].len() + circles[1].len();
             circle_count += n;
-            // Group circles by level of detail, one draw per group, and draw near to
-            // far within a group and across groups: the depth test then rejects
-            // hidden fragments before they are shaded, which is most of the work
-            // when a thousand tori overlap.
-            let near = |c: &CircleRecord| {
-                let [x, y, z, r] = c.center_radius;
-                (glam::Vec3::new(x, y, z) - cam.eye.as_vec3()).length() - r
-            };
-            let mut circle_draws: [Vec<(u32, u32, u32)>; 2] = Default::default();
-            for (variant, list) in circles.iter_mut().enumerate() {
-                // (translucent ones far to near instead, for correct blending)
-                let order = |a: f32, b: f32| if variant == 0 { a.total_cmp(&b) } else { b.total_cmp(&a) };
-                list.sort_by(|a, b| a.lod.cmp(&b.lod).then(order(near(a), near(b))));
-                let mut start = 0;
-                while start < list.len() {
-                    let lod = list[start].lod;
-                    let end = start + list[start..].iter().take_while(|c| c.lod == lod).count();
-                    circle_draws[variant].push((start as u32, end as u32, lod));
-                    start = end;
-                }
-                let first = |d: &(u32, u32, u32)| near(&list[d.0 as usize]);
-                circle_draws[variant].sort_by(|a, b| order(first(a), first(b)));
-            }
+            // one draw per run of a level of detail, near to far
+            let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
+            let [c0, c1] = &mut circles;
+            let circle_draws =
+                [(c0, false), (c1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
+            let [s0, s1] = &mut spheres;
+            let sphere_draws =
+                [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
             let minor = 8u32; // sides of segment cylinders
-            let (rings, segs) = (10u32, 16u32);
             let vp = cam.view_proj(rect.aspect());
             let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
             let bg = |main: bool| {
@@ -515,7 +593,7 @@ impl Renderer {
                 view_proj: vp.to_cols_array_2d(),
                 eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
                 light_dir: light.to_array(),
-                segments: [0.0, minor as f32, rings as f32, segs as f32],
+                segments: [0.0, minor as f32, 0.0, 0.0],
                 bg_top: top,
                 bg_bottom: bottom,
             };
@@ -543,6 +621,7 @@ impl Renderer {
                 rect,
                 bind,
                 circle_draws,
+                sphere_draws,
                 circles: [0, 1].map(|k| {
                     (!circles[k].is_empty()).then(|| {
                         let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -561,50 +640,100 @@ impl Renderer {
                 spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
                 mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
                 per_segment: minor * 6,
-                per_sphere: rings * segs * 6,
             });
         }
-        Frame { views, circle_count }
-    }
-
-    /// Records the draws of `frame` into a render pass (already cleared).
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame) {
-        for v in &frame.views {
-            let r = v.rect;
-            pass.set_viewport(r.x, r.y, r.w, r.h, 0.0, 1.0);
-            pass.set_scissor_rect(r.x as u32, r.y as u32, r.w.max(1.0) as u32, r.h.max(1.0) as u32);
-            pass.set_bind_group(0, &v.bind, &[]);
-            pass.set_pipeline(&self.background);
-            pass.draw(0..3, 0..1);
+        let mut draws = Vec::new();
+        for (k, v) in views.iter().enumerate() {
+            draws.push((k, Draw::Background, 1));
             for variant in 0..2 {
-                fn pick(p: &Pipelines, variant: usize) -> &wgpu::RenderPipeline {
-                    if variant == 0 { &p.opaque } else { &p.translucent }
+                if let Some((_, n)) = &v.mesh[variant] {
+                    draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
                 }
-                if let Some((buf, n)) = &v.mesh[variant] {
-                    pass.set_pipeline(pick(&self.mesh, variant));
-                    pass.set_vertex_buffer(0, buf.slice(..));
-                    pass.draw(0..*n, 0..1);
-                }
-                if let Some(bind) = &v.circles[variant] {
-                    pass.set_pipeline(pick(&self.circles, variant));
-                    pass.set_bind_group(1, bind, &[]);
-                    pass.set_index_buffer(self.circle_indices.slice(..), wgpu::IndexFormat::Uint32);
-                    for (start, end, lod) in &v.circle_draws[variant] {
-                        let (first, count) = grid_range(*lod);
-                        pass.draw_indexed(first..first + count, 0, *start..*end);
+                if v.circles[variant].is_some() {
+                    for &(start, end, lod) in &v.circle_draws[variant] {
+                        let per = u64::from(grid_range(lod).1 / 3);
+                        draws.push((k, Draw::Circles(variant, start, end, lod), per * u64::from(end - start)));
                     }
                 }
-                for (pipes, slot, per) in [
-                    (&self.segments, &v.segments[variant], v.per_segment),
-                    (&self.spheres, &v.spheres[variant], v.per_sphere),
-                ] {
-                    if let Some((buf, n)) = slot {
-                        pass.set_pipeline(pick(pipes, variant));
+                if let Some((_, n)) = &v.segments[variant] {
+                    for start in (0..*n).step_by(PER_DRAW) {
+                        let end = (start + PER_DRAW as u32).min(*n);
+                        let tris = u64::from(v.per_segment / 3) * u64::from(end - start);
+                        draws.push((k, Draw::Segments(variant, start, end), tris));
+                    }
+                }
+                for &(start, end, lod) in &v.sphere_draws[variant] {
+                    let per = u64::from(sphere_vertices(lod) / 3);
+                    draws.push((k, Draw::Spheres(variant, start, end, lod), per * u64::from(end - start)));
+                }
+            }
+        }
+        Frame { views, draws, circle_count }
+    }
+
+    /// Records every draw of `frame` into a render pass (already cleared).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame) {
+        self.draw_part(pass, frame, 0..frame.draws.len());
+    }
+
+    /// Records the draws `part` of `frame` (one of [`Frame::passes`]) into a render
+    /// pass that keeps what the earlier parts drew.
+    pub fn draw_part(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame, part: std::ops::Range<usize>) {
+        fn pick(p: &Pipelines, variant: usize) -> &wgpu::RenderPipeline {
+            if variant == 0 { &p.opaque } else { &p.translucent }
+        }
+        let mut current = None;
+        for &(k, draw, _) in frame.draws.get(part).unwrap_or_default() {
+            let v = &frame.views[k];
+            if current != Some(k) {
+                let r = v.rect;
+                pass.set_viewport(r.x, r.y, r.w, r.h, 0.0, 1.0);
+                pass.set_scissor_rect(r.x as u32, r.y as u32, r.w.max(1.0) as u32, r.h.max(1.0) as u32);
+                pass.set_bind_group(0, &v.bind, &[]);
+                current = Some(k);
+            }
+            match draw {
+                Draw::Background => {
+                    pass.set_pipeline(&self.background);
+                    pass.draw(0..3, 0..1);
+                }
+                Draw::Mesh(variant) => {
+                    if let Some((buf, n)) = &v.mesh[variant] {
+                        pass.set_pipeline(pick(&self.mesh, variant));
                         pass.set_vertex_buffer(0, buf.slice(..));
-                        pass.draw(0..per, 0..*n);
+                        pass.draw(0..*n, 0..1);
+                    }
+                }
+                Draw::Circles(variant, start, end, lod) => {
+                    if let Some(bind) = &v.circles[variant] {
+                        pass.set_pipeline(pick(&self.circles, variant));
+                        pass.set_bind_group(1, bind, &[]);
+                        pass.set_index_buffer(self.circle_indices.slice(..), wgpu::IndexFormat::Uint32);
+                        let (first, count) = grid_range(lod);
+                        pass.draw_indexed(first..first + count, 0, start..end);
+                    }
+                }
+                Draw::Segments(variant, start, end) => {
+                    if let Some((buf, _)) = &v.segments[variant] {
+                        pass.set_pipeline(pick(&self.segments, variant));
+                        pass.set_vertex_buffer(0, buf.slice(..));
+                        pass.draw(0..v.per_segment, start..end);
+                    }
+                }
+                Draw::Spheres(variant, start, end, lod) => {
+                    if let Some((buf, _)) = &v.spheres[variant] {
+                        pass.set_pipeline(pick(&self.spheres, variant));
+                        pass.set_vertex_buffer(0, buf.slice(..));
+                        pass.draw(0..sphere_vertices(lod), start..end);
                     }
                 }
             }
         }
     }
+}
+
+/// Vertices of one sphere of level `lod` (`rings | segments << 16`): two triangles
+/// per cell.
+fn sphere_vertices(lod: u32) -> u32 {
+    (lod & 0xffff) * (lod >> 16) * 6
 }

@@ -290,7 +290,9 @@ pub fn project_circle(circle: &S3Circle, pole: DQuat) -> ProjectedCircle {
 #[must_use]
 pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle {
     let (a, b) = (to_default_pole(pole, a), to_default_pole(pole, b));
-    let m = a.w.hypot(b.w);
+    // |w| ≤ 1 for unit quaternions: no overflow to guard against, and sqrt is several
+    // times faster than hypot
+    let m = (a.w * a.w + b.w * b.w).sqrt();
     let (a2, b2) = if m > 0.0 {
         let (c, s) = (a.w / m, b.w / m);
         (a * c + b * s, b * c - a * s)

@@ -1,10 +1,14 @@
 //! The Hopf fibration scene.
 
 use super::params::{HopfParams, HopfPattern, unit_quat};
-use super::{Content, Point, Scene, SceneName, base_point_color, main_view, s2_view, sphere_wire, split_projected};
+use super::{
+    Content, Point, Scene, SceneName, base_point_color, clip_projected, main_view, s2_view, sphere_wire,
+    split_projected,
+};
 use crate::math::{hopf, quat};
 use glam::{DQuat, DVec3};
-use rand::{Rng, SeedableRng};
+use rand::{RngCore, SeedableRng};
+use rayon::prelude::*;
 
 const DESCRIPTION: &str = "The Hopf fibration S¹ → S³ → S². Each point p of the sphere on the right is \
 the direction the body's z axis points in; every orientation that points it there, h(q) = q k q* = p, \
@@ -38,13 +42,21 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
                 .collect()
         }
         HopfPattern::Random => {
+            // Uniform on S² (Archimedes: z uniform in [−1, 1), longitude uniform).
+            // The generator's words are drawn in order, the trigonometry done in
+            // parallel: the same points for a seed whatever the threads.
             let mut rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
-            (0..p.count)
-                .map(|_| {
-                    let z: f64 = rng.random_range(-1.0..=1.0);
-                    let lon: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+            let words: Vec<[u64; 2]> = (0..p.count).map(|_| [rng.next_u64(), rng.next_u64()]).collect();
+            // the top 53 bits as a double in [0, 1)
+            let unit = |w: u64| (w >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+            words
+                .par_iter()
+                .with_min_len(4096)
+                .map(|[a, b]| {
+                    let z = 2.0 * unit(*a) - 1.0;
+                    let (sin, cos) = (std::f64::consts::TAU * unit(*b)).sin_cos();
                     let r = (1.0 - z * z).max(0.0).sqrt();
-                    DVec3::new(r * lon.cos(), r * lon.sin(), z)
+                    DVec3::new(r * cos, r * sin, z)
                 })
                 .collect()
         }
@@ -77,15 +89,37 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     let pole = unit_quat(p.pole);
     let turn = spin(p, time_secs);
     let bases = base_points(p);
-    let colors: Vec<super::Color> = bases.iter().map(|b| base_point_color(*b)).collect();
-    let projected = (0..bases.len()).map(|k| (hopf::projected_fiber(turn * bases[k], pole), colors[k], p.tube_radius));
-    let (circles, lines) = split_projected(projected);
+    // Each fiber on its own, in parallel for large counts (the order, and so the
+    // scene, is the same whatever the threads), straight into the circle list: a
+    // fiber that is not a circle on screen (through or near the pole, so rare) is
+    // marked with a NaN radius, drawn as its line below, then dropped.
+    let tube = p.tube_radius;
+    let radius = if bases.len() > 2000 { 0.012 } else { 0.035 };
+    let (mut circles, mut points) = (Vec::new(), Vec::new());
+    bases
+        .par_iter()
+        .with_min_len(2048)
+        .map(|b| {
+            let color = base_point_color(*b);
+            let base = turn * *b;
+            let circle = match clip_projected(&hopf::projected_fiber(base, pole), color, tube) {
+                Some(Ok(c)) => c,
+                _ => {
+                    super::Circle { center: DVec3::ZERO, normal: DVec3::Z, radius: f64::NAN, color, tube_radius: tube }
+                }
+            };
+            (circle, Point { position: base, color, radius })
+        })
+        .unzip_into_vecs(&mut circles, &mut points);
+    let lines: Vec<super::Polyline> = (0..bases.len())
+        .filter(|&k| circles[k].radius.is_nan())
+        .filter_map(|k| clip_projected(&hopf::projected_fiber(turn * bases[k], pole), circles[k].color, tube)?.err())
+        .collect();
+    circles.retain(|c| !c.radius.is_nan());
     scene.add("world", "fibers/circles", animated, Content::Circles(circles));
     if !lines.is_empty() {
         scene.add("world", "fibers/lines", animated, Content::Polylines(lines));
     }
-    let radius = if bases.len() > 2000 { 0.012 } else { 0.035 };
-    let points = bases.iter().zip(&colors).map(|(b, c)| Point { position: turn * *b, color: *c, radius }).collect();
     scene.add("s2", "base_points", animated, Content::Points(points));
     sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
     scene

@@ -55,9 +55,11 @@ impl Color {
     /// ```
     #[must_use]
     pub fn from_hsl(h: f64, s: f64, l: f64) -> Self {
-        let h = h.rem_euclid(1.0) * 6.0;
+        // floor instead of rem_euclid and %, and +0.5-and-truncate instead of round:
+        // the same values without a call into libm (this runs once per fiber)
+        let h = (h - h.floor()) * 6.0;
         let c = (1.0 - (2.0 * l - 1.0).abs()) * s;
-        let x = c * (1.0 - (h % 2.0 - 1.0).abs());
+        let x = c * (1.0 - (h - 2.0 * (h * 0.5).floor() - 1.0).abs());
         let (r, g, b) = match h as u32 {
             0 => (c, x, 0.0),
             1 => (x, c, 0.0),
@@ -67,7 +69,7 @@ impl Color {
             _ => (c, 0.0, x),
         };
         let m = l - c / 2.0;
-        let to = |v: f64| ((v + m).clamp(0.0, 1.0) * 255.0).round() as u8;
+        let to = |v: f64| ((v + m).clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
         Self::rgb(to(r), to(g), to(b))
     }
 

@@ -181,6 +181,47 @@ fn clicking_on_the_s2_view_adds_a_fiber_there() {
 }
 
 #[test]
+fn hovering_a_fiber_swaps_only_the_highlight() {
+    let mut h = harness("hopf-link");
+    h.key_press(egui::Key::H); // the picture fills the window
+    h.run_steps(2);
+    let generation = h.state().content_generation;
+    let circles = |h: &Harness<'_, VersorApp>| h.state().scene().layer("world", "fibers/circles").cloned();
+    let before = circles(&h);
+    // the pointer over the base point nearest the S² inset's camera
+    let cam = versor::render::Camera::for_view(&h.state().scene().views[1]);
+    let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
+    let k = (0..bases.len()).max_by(|&a, &b| bases[a].dot(cam.eye).total_cmp(&bases[b].dot(cam.eye))).unwrap();
+    let base = bases[k];
+    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
+    let r = layout.rects[1];
+    let [x, y] = r.project(&cam.view_proj(r.aspect()), base).unwrap();
+    h.hover_at(egui::pos2(x, y));
+    h.run_steps(2);
+    assert_eq!(h.state().hover, Some(k));
+    let lit = h.state().scene().layer("world", "fibers/highlight").expect("the hovered fiber is highlighted");
+    let versor::scene::Content::Circles(c) = &lit.content else { panic!("a circle") };
+    // the highlight is the fiber over that base point
+    let want = versor::math::hopf::projected_fiber(base, versor::math::s3::DEFAULT_POLE);
+    let versor::math::s3::ProjectedCircle::Circle(want) = want else { panic!("not through the pole") };
+    assert!((c[0].center - want.center).length() < 1e-9 && (c[0].radius - want.radius).abs() < 1e-9);
+    assert!(h.state().scene().layer("s2", "base_points/highlight").is_some());
+    // nothing else was rebuilt
+    assert_eq!(h.state().content_generation, generation);
+    assert_eq!(circles(&h), before);
+    h.hover_at(egui::pos2(r.x + 2.0, r.y + 2.0)); // a corner of the inset, away from S²
+    h.run_steps(2);
+    assert_eq!(h.state().hover, None);
+    assert!(h.state().scene().layer("world", "fibers/highlight").is_none());
+    assert!(h.state().scene().layer("s2", "base_points/highlight").is_none());
+    assert_eq!(h.state().content_generation, generation);
+    // while a real edit builds the scene afresh
+    h.state_mut().doc.hopf.tube_radius *= 1.5;
+    h.run_steps(2);
+    assert_eq!(h.state().content_generation, generation + 1);
+}
+
+#[test]
 fn dragging_the_picture_orbits_and_double_click_resets() {
     let mut h = harness("gimbal");
     let start = h.state().orbit;

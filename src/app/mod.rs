@@ -90,7 +90,10 @@ pub struct VersorApp {
     scene: Scene,
     built: Option<(SceneDoc, f64, Option<usize>)>,
     generation: u64,
-    content_generation: u64,
+    /// Bumped when the scene is built afresh (not when only the highlight moves).
+    pub content_generation: u64,
+    // the hopf pattern's base points, kept with the scene built from them
+    bases: Vec<glam::DVec3>,
     /// Why the last edit could not be shown, if it could not.
     pub param_error: Option<String>,
     /// Scene time (seconds).
@@ -175,6 +178,7 @@ impl VersorApp {
             built: None,
             generation: 0,
             content_generation: 0,
+            bases: Vec::new(),
             param_error: None,
             time: 0.0,
             playing: true,
@@ -268,15 +272,19 @@ impl VersorApp {
         }
         if content_changed {
             self.content_generation += 1;
+            self.scene = scene::build(&self.doc, self.time);
+            self.bases = if self.doc.scene == scene::SceneName::Hopf {
+                scene::hopf_base_points(&self.doc.hopf)
+            } else {
+                Vec::new()
+            };
+        } else {
+            // only the hover moved: swap the highlight, keep the rest of the scene
+            scene::remove_hopf_highlight(&mut self.scene);
         }
-        let mut scene = scene::build(&self.doc, self.time);
-        if let (Some(k), scene::SceneName::Hopf) = (self.hover, self.doc.scene) {
-            let bases = scene::hopf_base_points(&self.doc.hopf);
-            if let Some(b) = bases.get(k) {
-                scene::add_hopf_highlight(&mut scene, &self.doc.hopf, self.time, *b);
-            }
+        if let (Some(b), scene::SceneName::Hopf) = (self.hover.and_then(|k| self.bases.get(k)), self.doc.scene) {
+            scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
-        self.scene = scene;
         self.built = Some((self.doc.clone(), self.time, self.hover));
         self.generation += 1;
     }

@@ -15,8 +15,6 @@ const MAX_HOVER_FIBERS: usize = 3000;
 #[derive(Default)]
 pub(super) struct Cache {
     key: Option<(u64, [f64; 7], (u32, u32))>,
-    /// The pattern's base points (before spin).
-    points: Vec<DVec3>,
     fibers: Vec<Vec<[f32; 2]>>,
     bases: Vec<Option<[f32; 2]>>,
 }
@@ -57,8 +55,7 @@ impl Cache {
         }
         self.key = Some(key);
         let p = &app.doc.hopf;
-        self.points = scene::hopf_base_points(p);
-        let bases = &self.points;
+        let bases = &app.bases;
         let turn = scene::hopf_spin(p, app.time);
         let main = &layout.rects[0];
         let vp = o.to_camera().view_proj(main.aspect());
@@ -92,11 +89,6 @@ impl Cache {
             }
             None => Vec::new(),
         };
-    }
-
-    /// Base point `k` of the pattern as of the last update.
-    pub(super) fn base_point(&self, k: usize) -> Option<DVec3> {
-        self.points.get(k).copied()
     }
 
     fn nearest_base(&self, px: [f32; 2], within: f32) -> Option<usize> {

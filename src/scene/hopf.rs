@@ -125,6 +125,15 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     scene
 }
 
+/// The layers [`add_highlight`] adds: (view, path).
+const HIGHLIGHT_LAYERS: [(&str, &str); 3] =
+    [("world", "fibers/highlight"), ("world", "fibers/highlight_line"), ("s2", "base_points/highlight")];
+
+/// Removes what [`add_highlight`] added, leaving the scene as it was built.
+pub fn remove_highlight(scene: &mut Scene) {
+    scene.layers.retain(|l| !HIGHLIGHT_LAYERS.contains(&(l.view, l.path.as_str())));
+}
+
 /// Adds a highlight of the fiber over `base` (a base point of the pattern, before
 /// spin) to a built hopf scene: the fiber drawn thicker and lighter at
 /// `fibers/highlight`, its base point larger at `base_points/highlight`.
@@ -136,13 +145,13 @@ pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DV
         super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
     let pc = hopf::projected_fiber(b, unit_quat(p.pole));
     let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)]);
-    scene.add("world", "fibers/highlight", true, Content::Circles(circles));
+    scene.add(HIGHLIGHT_LAYERS[0].0, HIGHLIGHT_LAYERS[0].1, true, Content::Circles(circles));
     if !lines.is_empty() {
-        scene.add("world", "fibers/highlight_line", true, Content::Polylines(lines));
+        scene.add(HIGHLIGHT_LAYERS[1].0, HIGHLIGHT_LAYERS[1].1, true, Content::Polylines(lines));
     }
     scene.add(
-        "s2",
-        "base_points/highlight",
+        HIGHLIGHT_LAYERS[2].0,
+        HIGHLIGHT_LAYERS[2].1,
         true,
         Content::Points(vec![Point { position: b, color: light, radius: 0.08 }]),
     );

@@ -23,7 +23,10 @@ pub use gimbal::{
     LOCK_WARNING_DEG as GIMBAL_LOCK_WARNING_DEG, angle_names as gimbal_angle_names, angles_at as gimbal_angles_at,
     lock_distance as gimbal_lock_distance,
 };
-pub use hopf::{add_highlight as add_hopf_highlight, base_points as hopf_base_points, spin as hopf_spin};
+pub use hopf::{
+    add_highlight as add_hopf_highlight, base_points as hopf_base_points, remove_highlight as remove_hopf_highlight,
+    spin as hopf_spin,
+};
 pub use params::{SceneDoc, SceneName};
 
 use crate::math::s3::ProjectedCircle;

@@ -4,7 +4,25 @@ use clap::Parser;
 use std::process::ExitCode;
 use versor::cli::{Cli, UserError, run};
 
+/// Mesa's Vulkan device-select layer connects to Wayland while it lists the GPUs
+/// whenever the instance enables the Wayland surface extension (wgpu always does),
+/// and with no Wayland session it prints "error: XDG_RUNTIME_DIR is invalid" twice
+/// — on every `versor render` over ssh or in CI. versor orders the adapters itself,
+/// so with no Wayland display, and no device choice asked of the layer, it is
+/// switched off through its documented `NODEVICE_SELECT`.
+fn quiet_vulkan_layers() {
+    let unset = |k: &str| std::env::var_os(k).is_none();
+    if unset("WAYLAND_DISPLAY") && unset("MESA_VK_DEVICE_SELECT") && unset("NODEVICE_SELECT") {
+        // SAFETY: the first thing main does, while this is the only thread.
+        #[allow(unsafe_code)]
+        unsafe {
+            std::env::set_var("NODEVICE_SELECT", "1");
+        }
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_vulkan_layers();
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,

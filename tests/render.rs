@@ -183,8 +183,17 @@ fn render_writes_png_gif_and_frames() {
     let dir = std::env::temp_dir().join(format!("versor-render-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let png = dir.join("a.png");
-    let o = versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // as over ssh or in CI: no session, no Wayland; stderr says what was written, and
+    // nothing else (no driver noise)
+    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png.to_str().unwrap()])
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.lines().count() == 1 && stderr.starts_with("wrote "), "{stderr}");
     let img = image::open(&png).unwrap();
     assert_eq!((img.width(), img.height()), (160, 90));
     // deterministic: the same command gives the same bytes

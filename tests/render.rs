@@ -189,6 +189,7 @@ fn render_writes_png_gif_and_frames() {
         .args(["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png.to_str().unwrap()])
         .env_remove("XDG_RUNTIME_DIR")
         .env_remove("WAYLAND_DISPLAY")
+        .env_remove("NODEVICE_SELECT")
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&o.stderr);

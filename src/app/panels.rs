@@ -201,7 +201,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                     if app.software_adapter && h.count > 2000 {
                         ui.colored_label(
                             Color32::from_rgb(230, 180, 60),
-                            "software renderer: above ~2,000 fibers each frame takes seconds",
+                            "software renderer: above ~2,000 fibers each frame takes a second or more",
                         );
                     }
                 }

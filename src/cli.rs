@@ -87,6 +87,10 @@ pub struct ViewArgs {
     /// Start with every panel hidden (H shows them).
     #[arg(long)]
     pub hide_panels: bool,
+    /// Always draw the full picture, even on a software renderer while it moves (which
+    /// otherwise draws a rougher one until the picture holds still).
+    #[arg(long)]
+    pub full_quality: bool,
 }
 
 const RENDER_HELP: &str = "\
@@ -275,6 +279,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         reset_settings: args.reset_settings,
         window_size: args.width.zip(args.height).map(|(w, h)| [w as f32, h as f32]),
         hide_panels: args.hide_panels,
+        full_quality: args.full_quality,
         pictures_dir: None,
     };
     crate::app::run(options).map_err(|e| match e {

@@ -264,6 +264,51 @@ fn adapter_or_skip(what: &str) -> bool {
 }
 
 #[test]
+fn a_moving_picture_is_drawn_rough_and_in_full_once_it_holds_still() {
+    if !adapter_or_skip("the rough picture while moving") {
+        return;
+    }
+    let opts = options("gimbal");
+    let mut h =
+        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.state_mut().set_rough_while_moving(true);
+    h.key_press(egui::Key::H); // the picture fills the window
+    h.run_steps(3);
+    let (full, rough, showing) = h.state().picture_draws();
+    assert!(!showing && full >= 1, "a still picture is drawn in full");
+    // orbit: the picture changes every frame of the drag (the camera a frame after the
+    // pointer, which is handled after the picture is drawn)
+    let c = egui::pos2(320.0, 200.0);
+    h.drag_at(c);
+    h.run_steps(1);
+    for k in 1..=5 {
+        h.hover_at(c + egui::vec2(20.0 * k as f32, 4.0 * k as f32));
+        h.run_steps(1);
+        if k == 1 {
+            continue;
+        }
+        let (f, r, showing) = h.state().picture_draws();
+        assert!(showing, "rough while it moves (step {k})");
+        assert_eq!(f, full, "no full picture while it moves");
+        assert!(r > rough);
+    }
+    h.drop_at(c + egui::vec2(100.0, 20.0));
+    h.run_steps(3);
+    let (f, _, showing) = h.state().picture_draws();
+    assert!(!showing && f == full + 1, "the full picture once it holds still ({f} vs {full})");
+    // switched off, a moving picture is drawn in full every time
+    h.state_mut().set_rough_while_moving(false);
+    h.drag_at(c);
+    h.run_steps(1);
+    h.hover_at(c + egui::vec2(40.0, 0.0));
+    h.run_steps(2);
+    let (f2, _, showing) = h.state().picture_draws();
+    assert!(!showing && f2 > f);
+    h.drop_at(c + egui::vec2(40.0, 0.0));
+    h.run_steps(1);
+}
+
+#[test]
 fn f12_saves_the_picture_the_way_render_draws_it() {
     if !adapter_or_skip("the F12 picture") {
         return;

@@ -39,6 +39,8 @@ pub struct ViewOptions {
     pub window_size: Option<[f32; 2]>,
     /// Start with the panels hidden (H shows them).
     pub hide_panels: bool,
+    /// Never draw the rough picture while it moves (see Settings).
+    pub full_quality: bool,
     /// Where F12 saves pictures (default: the current folder).
     pub pictures_dir: Option<PathBuf>,
 }
@@ -162,7 +164,10 @@ impl VersorApp {
                 })
                 .unwrap_or_else(|| (default_doc(), "nested-tori".to_owned())),
         };
-        let viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
+        let mut viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
+        if let (Some(vp), Some(rs)) = (&mut viewport, &cc.wgpu_render_state) {
+            vp.rough_while_moving = !options.full_quality && rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+        }
         let mut stats = Stats::default();
         if options.frame_stats {
             stats.rss_start_mib = crate::process::memory_mib("VmRSS");
@@ -289,6 +294,21 @@ impl VersorApp {
         self.generation += 1;
     }
 
+    /// How often the picture was drawn so far, in full and rough, and whether the
+    /// one shown now is the rough one (zeros without a renderer).
+    #[must_use]
+    pub fn picture_draws(&self) -> (u64, u64, bool) {
+        self.viewport.as_ref().map_or((0, 0, false), |v| (v.draws, v.rough_draws, v.showing_rough))
+    }
+
+    /// Whether a picture that keeps changing is drawn rough until it holds still (on
+    /// by default on a software renderer; a setting in the panel).
+    pub fn set_rough_while_moving(&mut self, on: bool) {
+        if let Some(v) = &mut self.viewport {
+            v.rough_while_moving = on;
+        }
+    }
+
     fn advance_time(&mut self, dt: f64) {
         if !self.playing || !self.scene.animated {
             return;
@@ -392,9 +412,10 @@ impl VersorApp {
         let mean = ms.iter().sum::<f64>() / ms.len() as f64;
         let adapter = &self.adapter;
         eprintln!(
-            "frames: {} ({} drawn), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
+            "frames: {} ({} drawn in full, {} rough), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
             ms.len(),
             self.viewport.as_ref().map_or(0, |v| v.draws),
+            self.viewport.as_ref().map_or(0, |v| v.rough_draws),
             1000.0 / mean,
             ms[ms.len() / 2],
             ms[(ms.len() * 95 / 100).min(ms.len() - 1)],
@@ -496,6 +517,10 @@ impl VersorApp {
                 (Some(rs), Some(vp)) => match vp.texture(rs, size_px, &self.scene, self.generation, &camera) {
                     Ok(id) => {
                         self.render_error = None;
+                        if vp.showing_rough {
+                            // the full picture follows on the first frame it holds still
+                            ui.ctx().request_repaint();
+                        }
                         ui.painter().image(
                             id,
                             rect,

@@ -114,6 +114,12 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                     app.ui_scale = scale;
                     ui.ctx().set_zoom_factor(scale);
                 }
+                if let Some(vp) = &mut app.viewport {
+                    ui.checkbox(&mut vp.rough_while_moving, "rough picture while it moves").on_hover_text(
+                        "half the pixels each way while the picture keeps changing, the full picture once it \
+                         holds still; on by default on a software renderer",
+                    );
+                }
                 if ui.button("Reset settings").on_hover_text("default scene and UI scale").clicked() {
                     let ctx = ui.ctx().clone();
                     app.reset_settings(&ctx);

@@ -1,13 +1,14 @@
 //! The 3D picture inside the window: the issue-4 renderer draws the scene into an
 //! offscreen target on egui's own device, and egui shows the resolved texture.
 //! The texture is redrawn only when the scene, the camera or the size changed, so
-//! a still scene costs nothing per frame.
+//! a still scene costs nothing per frame; on a software rasterizer a picture that
+//! keeps changing is drawn rough and in full once it holds still.
 
 use crate::render::{Camera, RenderError, Renderer, offscreen};
 use crate::scene::Scene;
 use eframe::egui_wgpu::RenderState;
 
-/// What the texture currently shows.
+/// What a texture currently shows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Drawn {
     generation: u64,
@@ -15,14 +16,56 @@ struct Drawn {
     size: (u32, u32),
 }
 
-/// The renderer, its target and the egui texture showing it.
+/// One offscreen target and the egui texture showing it.
+struct Shown {
+    target: offscreen::Target,
+    texture: egui::TextureId,
+    drawn: Option<Drawn>,
+}
+
+impl Shown {
+    /// Keeps `slot` a `size` target registered with egui.
+    fn ensure<'a>(slot: &'a mut Option<Self>, rs: &RenderState, size: (u32, u32)) -> Result<&'a mut Self, RenderError> {
+        if slot.as_ref().map(|s| s.target.size()) != Some(size) {
+            let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
+            let view = target.texture().create_view(&Default::default());
+            let mut egui_renderer = rs.renderer.write();
+            let texture = match slot.take() {
+                Some(old) => {
+                    egui_renderer.update_egui_texture_from_wgpu_texture(
+                        &rs.device,
+                        &view,
+                        wgpu::FilterMode::Linear,
+                        old.texture,
+                    );
+                    old.texture
+                }
+                None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
+            };
+            *slot = Some(Self { target, texture, drawn: None });
+        }
+        slot.as_mut().ok_or_else(|| RenderError::Readback("no target".into()))
+    }
+}
+
+/// The renderer, its targets and the egui textures showing them.
 pub struct Viewport {
     renderer: Renderer,
-    target: Option<offscreen::Target>,
-    texture: Option<egui::TextureId>,
-    drawn: Option<Drawn>,
-    /// How many times the picture was drawn (not merely shown again).
+    full: Option<Shown>,
+    // half the size each way
+    rough: Option<Shown>,
+    last_want: Option<Drawn>,
+    /// Draw a rougher picture (half the pixels each way, still anti-aliased) while
+    /// the picture keeps changing, and the full one once it holds still: for
+    /// software rasterizers, where the full picture of a big scene takes seconds.
+    pub rough_while_moving: bool,
+    /// Whether the picture shown last is the rough one (it is to be redrawn in full
+    /// when the picture holds still, so the caller asks for another frame).
+    pub showing_rough: bool,
+    /// How many times the picture was drawn in full (not merely shown again).
     pub draws: u64,
+    /// How many times the rough picture was drawn.
+    pub rough_draws: u64,
 }
 
 impl Viewport {
@@ -31,15 +74,20 @@ impl Viewport {
     pub fn new(rs: &RenderState) -> Self {
         Self {
             renderer: Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES),
-            target: None,
-            texture: None,
-            drawn: None,
+            full: None,
+            rough: None,
+            last_want: None,
+            rough_while_moving: false,
+            showing_rough: false,
             draws: 0,
+            rough_draws: 0,
         }
     }
 
     /// The texture showing `scene` (identified by `generation`) through `camera` at
-    /// `size` pixels, drawing it first if anything changed.
+    /// `size` pixels, drawing it first if anything changed. With
+    /// [`Viewport::rough_while_moving`], a picture that changed since the last frame is
+    /// drawn rough and the full one follows on the first frame it is the same.
     pub fn texture(
         &mut self,
         rs: &RenderState,
@@ -50,35 +98,28 @@ impl Viewport {
     ) -> Result<egui::TextureId, RenderError> {
         let max = rs.device.limits().max_texture_dimension_2d;
         let size = (size.0.clamp(1, max), size.1.clamp(1, max));
-        if self.target.as_ref().map(offscreen::Target::size) != Some(size) {
-            let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
-            let view = target.texture().create_view(&Default::default());
-            let mut egui_renderer = rs.renderer.write();
-            match self.texture {
-                Some(id) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &rs.device,
-                        &view,
-                        wgpu::FilterMode::Linear,
-                        id,
-                    );
-                }
-                None => {
-                    self.texture =
-                        Some(egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear));
-                }
-            }
-            self.target = Some(target);
-            self.drawn = None;
-        }
-        let (Some(target), Some(id)) = (&self.target, self.texture) else { unreachable!("set above") };
         let want = Drawn { generation, camera: *camera, size };
-        if self.drawn != Some(want) {
-            target.draw(&rs.device, &rs.queue, &self.renderer, scene, camera);
-            self.drawn = Some(want);
+        let moving = self.last_want != Some(want);
+        self.last_want = Some(want);
+        let full_ok = self.full.as_ref().is_some_and(|f| f.drawn == Some(want));
+        if self.rough_while_moving && moving && !full_ok {
+            let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)))?;
+            if shown.drawn != Some(want) {
+                shown.target.draw(&rs.device, &rs.queue, &self.renderer, scene, camera);
+                shown.drawn = Some(want);
+                self.rough_draws += 1;
+            }
+            self.showing_rough = true;
+            return Ok(shown.texture);
+        }
+        let shown = Shown::ensure(&mut self.full, rs, size)?;
+        if shown.drawn != Some(want) {
+            shown.target.draw(&rs.device, &rs.queue, &self.renderer, scene, camera);
+            shown.drawn = Some(want);
             self.draws += 1;
         }
-        Ok(id)
+        self.showing_rough = false;
+        Ok(shown.texture)
     }
 
     /// The picture as `versor render` makes it: `scene` through `camera` at `width` ×

@@ -273,7 +273,10 @@ pub struct Frame {
     pub circle_count: usize,
 }
 
-/// Records in one instanced draw at most, so that a pass can end between two.
+/// Records in one instanced draw at most. A software rasterizer (lavapipe) shades
+/// the vertices of every instance of a draw before it rasterizes any, so its memory
+/// grows with the draw: 4096 circles of a fine level were 0.6 GB. Short draws also
+/// let a pass end between two.
 const PER_DRAW: usize = 256;
 
 impl Frame {
@@ -286,8 +289,9 @@ impl Frame {
     /// The frame cut into consecutive runs of draws of about `max_triangles` each
     /// (a single draw may exceed it), to be recorded as separate render passes.
     ///
-    /// Why: a software rasterizer (lavapipe) bins every triangle of a pass before it
-    /// shades any, so its memory grows with the pass; bounded passes bound it.
+    /// Why: a software rasterizer (lavapipe) holds the triangles it has been given
+    /// until the pass is drawn; passes of bounded size, each finished before the next
+    /// is recorded, bound what it holds.
     #[must_use]
     pub fn passes(&self, max_triangles: u64) -> Vec<std::ops::Range<usize>> {
         let mut out = Vec::new();

@@ -42,26 +42,36 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
                 .collect()
         }
         HopfPattern::Random => {
-            // Uniform on S² (Archimedes: z uniform in [−1, 1), longitude uniform).
-            // The generator's words are drawn in order, the trigonometry done in
-            // parallel: the same points for a seed whatever the threads.
-            let mut rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
-            let words: Vec<[u64; 2]> = (0..p.count).map(|_| [rng.next_u64(), rng.next_u64()]).collect();
-            // the top 53 bits as a double in [0, 1)
-            let unit = |w: u64| (w >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
-            words
-                .par_iter()
-                .with_min_len(4096)
-                .map(|[a, b]| {
-                    let z = 2.0 * unit(*a) - 1.0;
-                    let (sin, cos) = (std::f64::consts::TAU * unit(*b)).sin_cos();
-                    let r = (1.0 - z * z).max(0.0).sqrt();
-                    DVec3::new(r * cos, r * sin, z)
-                })
-                .collect()
+            // Uniform on S² (Archimedes: z uniform in [−1, 1), longitude uniform), two
+            // words of the generator per point. Chunks are filled in parallel, each
+            // with the generator jumped ahead to its first word: the same points for
+            // a seed as one pass in order, whatever the threads.
+            let rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
+            let mut out = vec![DVec3::ZERO; p.count as usize];
+            out.par_chunks_mut(RANDOM_CHUNK).enumerate().for_each(|(c, chunk)| {
+                let mut rng = rng.clone();
+                rng.advance(2 * (c * RANDOM_CHUNK) as u128);
+                for b in chunk {
+                    *b = random_point(rng.next_u64(), rng.next_u64());
+                }
+            });
+            out
         }
         HopfPattern::Points => p.points.iter().map(|v| DVec3::from_array(*v).normalize()).collect(),
     }
+}
+
+/// Base points per parallel chunk of the random pattern.
+const RANDOM_CHUNK: usize = 4096;
+
+/// The point of S² that two generator words give: `z = 2u − 1`, longitude `2πv`, with
+/// `u`, `v` the words' top 53 bits as doubles in [0, 1).
+fn random_point(a: u64, b: u64) -> DVec3 {
+    let unit = |w: u64| (w >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+    let z = 2.0 * unit(a) - 1.0;
+    let (sin, cos) = (std::f64::consts::TAU * unit(b)).sin_cos();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    DVec3::new(r * cos, r * sin, z)
 }
 
 /// The spin of S³ at time t: base points turn about x (a rotation q ↦ l q of S³).
@@ -155,4 +165,23 @@ pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DV
         true,
         Content::Points(vec![Point { position: b, color: light, radius: 0.08 }]),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn random_points_filled_in_parallel_chunks_are_the_ones_drawn_in_order() {
+        let p = HopfParams {
+            pattern: HopfPattern::Random,
+            count: 3 * RANDOM_CHUNK as u32 + 17,
+            seed: 7,
+            ..Default::default()
+        };
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+        let in_order: Vec<DVec3> = (0..p.count).map(|_| random_point(rng.next_u64(), rng.next_u64())).collect();
+        assert_eq!(base_points(&p), in_order);
+        assert!(in_order.iter().all(|b| (b.length() - 1.0).abs() < 1e-12));
+    }
 }

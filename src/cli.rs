@@ -69,7 +69,8 @@ pub struct ViewArgs {
     /// Close after N frames (scripted runs, CI).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
     pub exit_after_frames: Option<u64>,
-    /// With --exit-after-frames, save a screenshot of the whole window to FILE.png.
+    /// With --exit-after-frames, save a screenshot of the whole window to FILE.png (the picture
+    /// drawn in full, as with --full-quality).
     #[arg(long, value_name = "FILE.png", requires = "exit_after_frames")]
     pub screenshot: Option<PathBuf>,
     /// Print frame times and resident memory when the window closes.

@@ -166,7 +166,10 @@ impl VersorApp {
         };
         let mut viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
         if let (Some(vp), Some(rs)) = (&mut viewport, &cc.wgpu_render_state) {
-            vp.rough_while_moving = !options.full_quality && rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+            // a scripted screenshot is of the full picture
+            vp.rough_while_moving = !options.full_quality
+                && options.screenshot.is_none()
+                && rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
         }
         let mut stats = Stats::default();
         if options.frame_stats {

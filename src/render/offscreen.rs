@@ -109,7 +109,6 @@ impl Target {
         let last = passes.len() - 1;
         for (i, part) in passes.into_iter().enumerate() {
             let (first, end) = (i == 0, i == last);
-            let load = |clear| if first { wgpu::LoadOp::Clear(clear) } else { wgpu::LoadOp::Load };
             let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
             let mut enc = device.create_command_encoder(&Default::default());
             {
@@ -119,7 +118,10 @@ impl Target {
                         view: &self.msaa,
                         depth_slice: None,
                         resolve_target: end.then_some(&view),
-                        ops: wgpu::Operations { load: load(wgpu::Color::BLACK), store },
+                        ops: wgpu::Operations {
+                            load: if first { wgpu::LoadOp::Clear(wgpu::Color::BLACK) } else { wgpu::LoadOp::Load },
+                            store,
+                        },
                     })],
                     depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                         view: &self.depth,

@@ -241,7 +241,8 @@ struct ViewBuffers {
     // per variant: (start, end, lod) runs of the circle and sphere buffers
     circle_draws: [Vec<(u32, u32, u32)>; 2],
     sphere_draws: [Vec<(u32, u32, u32)>; 2],
-    // (buffer, instance or vertex count, vertices per instance) for opaque, translucent
+    // per variant (opaque, translucent): the circle records' bind group, and
+    // (buffer, instance or vertex count) of the others
     circles: [Option<wgpu::BindGroup>; 2],
     segments: [Option<(wgpu::Buffer, u32)>; 2],
     spheres: [Option<(wgpu::Buffer, u32)>; 2],
@@ -280,12 +281,6 @@ pub struct Frame {
 const PER_DRAW: usize = 256;
 
 impl Frame {
-    /// Triangles submitted by the whole frame (before culling).
-    #[must_use]
-    pub fn triangles(&self) -> u64 {
-        self.draws.iter().map(|d| d.2).sum()
-    }
-
     /// The frame cut into consecutive runs of draws of about `max_triangles` each
     /// (a single draw may exceed it), to be recorded as separate render passes.
     ///
@@ -673,11 +668,6 @@ impl Renderer {
             }
         }
         Frame { views, draws, circle_count }
-    }
-
-    /// Records every draw of `frame` into a render pass (already cleared).
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame) {
-        self.draw_part(pass, frame, 0..frame.draws.len());
     }
 
     /// Records the draws `part` of `frame` (one of [`Frame::passes`]) into a render

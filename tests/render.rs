@@ -141,6 +141,22 @@ fn a_frame_cut_into_many_passes_draws_the_same_picture() {
     compare("hopf in one pass and in many", &cut, &whole);
 }
 
+#[test]
+fn a_target_too_small_for_the_insets_draws_without_them() {
+    let Some(gpu) = gpu() else { return };
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    // the S² inset has no room on these (wgpu refuses a viewport outside the target)
+    for (w, h) in [(1, 1), (3, 3), (100, 1), (1, 100), (7, 5)] {
+        let layout = render::Layout::new(s.views.len(), w, h);
+        assert!(layout.rects.iter().all(|r| r.w < 1.0 || (r.x + r.w <= w as f32 && r.y + r.h <= h as f32)));
+        let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+        target.draw_in_passes(&gpu.device, &gpu.queue, &r, &s, &cam, u64::MAX);
+        assert_eq!(target.read(&gpu.device, &gpu.queue).unwrap().len(), (w * h * 4) as usize);
+    }
+}
+
 fn versor(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
 }

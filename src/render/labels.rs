@@ -105,7 +105,7 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     let (w, h) = img.dimensions();
     let layout = Layout::new(scene.views.len(), w, h);
     let px = text_px(h);
-    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1) {
+    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty()) {
         let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
         draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
     }

@@ -175,15 +175,25 @@ impl ViewRect {
         Some([self.x + (c.x / c.w * 0.5 + 0.5) * self.w, self.y + (0.5 - c.y / c.w * 0.5) * self.h])
     }
 
-    /// Whether target pixel `px` lies inside.
+    /// Whether the rectangle covers less than a pixel either way (an inset that
+    /// does not fit on a tiny target): nothing is drawn there.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.w < 1.0 || self.h < 1.0
+    }
+
+    /// Whether target pixel `px` lies inside (never, for an empty rectangle).
     #[must_use]
     pub fn contains(&self, px: [f32; 2]) -> bool {
-        px[0] >= self.x && px[0] <= self.x + self.w && px[1] >= self.y && px[1] <= self.y + self.h
+        !self.is_empty()
+            && px[0] >= self.x && px[0] <= self.x + self.w && px[1] >= self.y && px[1] <= self.y + self.h
     }
 }
 
 /// Where each view of a scene goes: the main view fills the target, the others are
-/// insets stacked down the right-hand side.
+/// insets stacked down the right-hand side. Every rectangle lies inside the target;
+/// an inset with no room (a target a few pixels high) is empty (see
+/// [`ViewRect::is_empty`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
     /// One rectangle per scene view, in the scene's order.
@@ -202,7 +212,9 @@ impl Layout {
             let iw = (w * 0.27).round();
             let ih = ((h - margin * (insets as f32 + 1.0)) / insets as f32).min(iw * 0.8).round();
             for k in 0..insets {
-                rects.push(ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih });
+                let r = ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih };
+                let fits = r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
+                rects.push(if fits { r } else { ViewRect { x: 0.0, y: 0.0, w: 0.0, h: 0.0 } });
             }
         }
         Self { rects }
@@ -642,7 +654,7 @@ impl Renderer {
             });
         }
         let mut draws = Vec::new();
-        for (k, v) in views.iter().enumerate() {
+        for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
             draws.push((k, Draw::Background, 1));
             for variant in 0..2 {
                 if let Some((_, n)) = &v.mesh[variant] {

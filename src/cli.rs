@@ -346,6 +346,12 @@ pub fn scenes_listing() -> String {
 }
 
 /// Checks `--fps`.
+/// `x` as Rust writes it, or in exponent form where that would be a long row of
+/// digits (a time of 1e300 s is legal, but not worth 300 characters).
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
+}
+
 fn check_fps(fps: f64) -> anyhow::Result<()> {
     if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
         Ok(())
@@ -397,7 +403,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             stats.frames,
             if stats.frames == 1 { "" } else { "s" },
             timing.duration_secs,
-            timing.fps,
+            short(timing.fps),
             stats.strips
         );
         return Ok(());
@@ -469,11 +475,11 @@ enum RenderOutput {
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     use crate::render::{Gpu, Renderer, offscreen};
     let doc = args.scene.load()?;
-    let first = crate::scene::build(&doc, args.time);
-    let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
     if !args.time.is_finite() {
         return Err(user_error(format!("--time {}: must be a finite number of seconds", args.time)));
     }
+    let first = crate::scene::build(&doc, args.time);
+    let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
     let text = args.output.to_string_lossy();
     let out = if text.ends_with('/') || args.output.is_dir() {
         RenderOutput::Dir(args.output.clone())
@@ -556,7 +562,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             img.save_with_format(dest.path(), image::ImageFormat::Png)
                 .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
-            eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), args.time);
+            eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
         }
         RenderOutput::Gif(p) => {
             let file = dest.file()?;
@@ -570,7 +576,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             drop(enc);
             dest.commit()?;
             bar.finish_and_clear();
-            eprintln!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), args.fps);
+            eprintln!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), short(args.fps));
         }
         RenderOutput::Dir(d) => {
             let tmp = dest.path().to_path_buf();
@@ -591,7 +597,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             }
             result?;
             bar.finish_and_clear();
-            eprintln!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), args.fps);
+            eprintln!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), short(args.fps));
         }
     }
     Ok(())

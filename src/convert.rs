@@ -99,6 +99,9 @@ pub enum ValueError {
         /// 1-based position.
         index: usize,
     },
+    /// A result that is not finite (a guard: no finite input is known to give one).
+    #[error("the result is not finite")]
+    NonFiniteResult,
     /// A zero quaternion.
     #[error("the quaternion is zero and cannot be normalized")]
     ZeroQuaternion,
@@ -197,7 +200,7 @@ impl Converter {
                 quat::from_matrix(so3::nearest_rotation(m, MATRIX_TOLERANCE)?)
             }
             Kind::AxisAngle => {
-                let n = v3.length();
+                let n = quat::length(v3);
                 if n == 0.0 {
                     return Err(ValueError::ZeroAxis);
                 }
@@ -260,7 +263,12 @@ impl Converter {
     /// assert!((out.as_slice()[3] - 1.0).abs() < 1e-15);
     /// ```
     pub fn convert(&self, values: &[f64]) -> Result<Converted, ValueError> {
-        Ok(self.write(self.read(values)?))
+        let out = self.write(self.read(values)?);
+        // never reached for finite input; a guard, so no NaN is ever written
+        if out.as_slice().iter().any(|x| !x.is_finite()) {
+            return Err(ValueError::NonFiniteResult);
+        }
+        Ok(out)
     }
 }
 
@@ -280,7 +288,7 @@ pub fn format_row(values: &[f64], sep: u8, out: &mut Vec<u8>) {
             out.push(sep);
         }
         // −0 prints as "-0.0": keep it, it is what the computation gave.
-        out.extend_from_slice(buf.format_finite(*x).as_bytes());
+        out.extend_from_slice(buf.format(*x).as_bytes());
     }
     out.push(b'\n');
 }

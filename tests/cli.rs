@@ -128,6 +128,16 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
 }
 
 #[test]
+fn huge_values_convert_to_finite_numbers() {
+    for (from, to, values) in [("rotvec", "mrp", "1e308 0 0"), ("mrp", "quat", "1e200 0 0"), ("axis-angle", "quat", "1e308 0 0 1")] {
+        let o = versor(&["convert", "--from", from, "--to", to, values], "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        let n = numbers(&stdout(&o));
+        assert!(!n.is_empty() && n.iter().all(|x| x.is_finite() && x.abs() <= 1.0), "{from} {values}: {}", stdout(&o));
+    }
+}
+
+#[test]
 fn bad_input_names_the_row_or_flag() {
     let q = ["convert", "--from", "quat", "--to", "rotvec"];
     assert_user_error(&versor(&q, "1,0,0,0\n1,0,0\n"), "row 2: expected 4 numbers");

@@ -262,6 +262,28 @@ fn exp_log_edges() {
 }
 
 #[test]
+fn huge_and_tiny_inputs_give_exact_unit_quaternions() {
+    // MRP far out: θ = 4 atan|p| → 2π, so q → (−1, 2p/|p|²) (the formula's limit)
+    let q = quat::from_mrp(DVec3::new(1e200, 0.0, 0.0));
+    assert_eq!(q.w, -1.0);
+    assert!((q.x - 2e-200).abs() < 1e-215, "{q:?}");
+    // and just past |p| = 1 the shadow branch agrees with the direct formula
+    let p = DVec3::new(0.6, -0.7, 0.5);
+    let s = p.length_squared();
+    let direct = DQuat::from_xyzw(2.0 * p.x / (1.0 + s), 2.0 * p.y / (1.0 + s), 2.0 * p.z / (1.0 + s), (1.0 - s) / (1.0 + s));
+    assert!((quat::from_mrp(p) - direct).length() < 1e-15);
+    // exp of a huge vector: θ = 1e300 exactly, so (cos θ, sin θ · x) from libm directly
+    let t = 1e300_f64;
+    assert_eq!(quat::exp(DVec3::new(t, 0.0, 0.0)), DQuat::from_xyzw(t.sin(), 0.0, 0.0, t.cos()));
+    // (|v|² would overflow here; θ itself is ill-conditioned, so only unit and on the axis)
+    let q = quat::exp(DVec3::new(0.0, -6e307, 8e307));
+    assert!((q.length() - 1.0).abs() < 1e-15 && q.x == 0.0 && (q.y / q.z + 0.75).abs() < 1e-15, "{q:?}");
+    // a tiny quaternion normalizes exactly instead of reading as zero
+    let q = quat::normalize(DQuat::from_xyzw(3e-300, 0.0, 0.0, 4e-300)).unwrap();
+    assert_eq!(quat::to_wxyz(q), [0.8, 0.6, 0.0, 0.0]);
+}
+
+#[test]
 fn rotate_jacobian_matches_finite_differences() {
     let mut r = rng();
     for _ in 0..50 {

@@ -159,18 +159,40 @@ pub fn inverse(q: DQuat) -> DQuat {
     DQuat::from_xyzw(c.x / n2, c.y / n2, c.z / n2, c.w / n2)
 }
 
-/// Scales `q` to unit length; `None` when `q` is zero or not finite.
+/// Scales `q` to unit length; `None` when `q` is zero or not finite. Exact for
+/// every finite `q` (scaled by its largest component first, so `|q|²` neither
+/// overflows near 1e154 nor underflows near 1e-154).
 ///
 /// ```
 /// # use versor::math::quat::normalize;
 /// # use glam::DQuat;
 /// assert_eq!(normalize(DQuat::from_xyzw(0.0, 0.0, 0.0, 2.0)), Some(DQuat::IDENTITY));
 /// assert_eq!(normalize(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), None);
+/// assert_eq!(normalize(DQuat::from_xyzw(0.0, 0.0, 0.0, 1e-300)), Some(DQuat::IDENTITY));
 /// ```
 #[must_use]
 pub fn normalize(q: DQuat) -> Option<DQuat> {
-    let n = q.length();
-    (n.is_finite() && n > 0.0).then(|| q / n)
+    let m = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
+    if !(q.is_finite() && m > 0.0) {
+        return None;
+    }
+    let q = q / m;
+    Some(q / q.length())
+}
+
+/// `|v|` without overflow or underflow in `|v|²`, for any finite `v` (scaled by its
+/// largest component first). Overflows only where `|v|` itself exceeds `f64::MAX`.
+///
+/// ```
+/// # use versor::math::quat::length;
+/// # use glam::DVec3;
+/// assert_eq!(length(DVec3::new(3e300, 4e300, 0.0)), 5e300);
+/// assert_eq!(length(DVec3::new(3e-320, 0.0, 0.0)), 3e-320);
+/// ```
+#[must_use]
+pub fn length(v: DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m == 0.0 || !v.is_finite() { v.length() } else { m * (v / m).length() }
 }
 
 /// Whether `| |q| − 1 | ≤ tol`.
@@ -237,8 +259,9 @@ pub(crate) fn sinc(theta: f64) -> f64 {
 /// ```
 #[must_use]
 pub fn exp(v: DVec3) -> DQuat {
-    let theta = v.length();
-    let s = sinc(theta) * v;
+    let theta = length(v);
+    // sin θ · (v/θ) rather than (sin θ/θ) · v: the same, and finite for huge v
+    let s = if theta < SMALL_ANGLE { sinc(theta) * v } else { theta.sin() * (v / theta) };
     DQuat::from_xyzw(s.x, s.y, s.z, theta.cos())
 }
 
@@ -443,7 +466,8 @@ pub fn to_rotvec(q: DQuat) -> DVec3 {
 
 /// Rotation from modified Rodrigues parameters `p = n tan(θ/4)`:
 /// `q = ((1 − |p|²), 2p) / (1 + |p|²)`. Any finite `p` is valid; `p` and its
-/// shadow `−p/|p|²` give the same rotation.
+/// shadow `−p/|p|²` give the same rotation (and opposite quaternions: for
+/// `|p| > 1` this is computed as `−from_mrp(shadow)`, so `|p|²` never overflows).
 ///
 /// ```
 /// # use versor::math::quat::{from_mrp, from_axis_angle};
@@ -453,6 +477,11 @@ pub fn to_rotvec(q: DQuat) -> DVec3 {
 /// ```
 #[must_use]
 pub fn from_mrp(p: DVec3) -> DQuat {
+    let n = length(p);
+    if n > 1.0 {
+        let shadow = -(p / n) / n;
+        return -from_mrp(shadow);
+    }
     let s = p.length_squared();
     let v = 2.0 * p / (1.0 + s);
     DQuat::from_xyzw(v.x, v.y, v.z, (1.0 - s) / (1.0 + s))

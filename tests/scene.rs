@@ -316,6 +316,17 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.starts_with("z.toml:1:9:"), "{e}");
     let e = SceneDoc::from_toml("scene = [\n", "w.toml").unwrap_err().0;
     assert!(e.starts_with("w.toml:"), "{e}");
+    // values that parse but break a bound: the line and column of the value too
+    let cases = [
+        ("scene = \"gimbal\"\n[gimbal]\nsequence = \"ZZY\"\n", "v.toml:3:12: gimbal.sequence"),
+        ("scene = \"hopf\"\n[hopf]\npoints = [[1, 2, 3],\n  [0, 0, 0]]\n", "v.toml:4:3: hopf.points[1]"),
+        ("scene = \"hopf\"\nhopf = { tube_radius = -1 }\n", "v.toml:2:24: hopf.tube_radius"),
+        ("scene = \"gyro\"\n\n[gyro]\nrate_hz = 1e6\n", "v.toml:3:2: gyro:"),
+    ];
+    for (text, want) in cases {
+        let e = SceneDoc::from_toml(text, "v.toml").unwrap_err().0;
+        assert!(e.starts_with(want), "{e}");
+    }
     let e = SceneDoc::load("torus").unwrap_err().0;
     assert!(e.contains("hopf") && e.contains("belt-trick"), "{e}");
 }

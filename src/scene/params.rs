@@ -405,7 +405,13 @@ impl SceneDoc {
             }
             None => err(format!("{origin}: {}", toml_message(&e))),
         })?;
-        doc.validate().map_err(|e| err(format!("{origin}: {}", e.0)))?;
+        doc.validate().map_err(|e| match key_offset(text, &e.0) {
+            Some(at) => {
+                let (l, c) = line_col(text, at);
+                err(format!("{origin}:{l}:{c}: {}", e.0))
+            }
+            None => err(format!("{origin}: {}", e.0)),
+        })?;
         Ok(doc)
     }
 
@@ -422,6 +428,9 @@ impl SceneDoc {
         if path.is_file() {
             let text = std::fs::read_to_string(path).map_err(|e| err(format!("{scene}: cannot read: {e}")))?;
             return Self::from_toml(&text, scene);
+        }
+        if path.is_dir() {
+            return Err(err(format!("{scene}: is a folder, not a scene file (TOML)")));
         }
         let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
         let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
@@ -555,6 +564,32 @@ impl SceneDoc {
         }
         out.sort();
         out
+    }
+}
+
+/// Where in a scene file's `text` the key that a [`SceneDoc::validate`] message
+/// starts with is written: `table.field[i]` at that array element, `table.field` at
+/// its value, a bare `table` at its header. `None` when the file does not write it.
+fn key_offset(text: &str, message: &str) -> Option<usize> {
+    use toml::de::{DeTable, DeValue};
+    let end = message.find(|ch: char| !(ch.is_ascii_alphanumeric() || "_-.[]".contains(ch))).unwrap_or(message.len());
+    let key = &message[..end];
+    let (path, index) = match key.split_once('[') {
+        Some((p, rest)) => (p, rest.trim_end_matches(']').parse::<usize>().ok()),
+        None => (key, None),
+    };
+    let (table, field) = match path.split_once('.') {
+        Some((t, f)) => (t, Some(f)),
+        None => (path, None),
+    };
+    let root = DeTable::parse(text).ok()?;
+    let (name, section) = root.get_ref().iter().find(|(k, _)| k.get_ref() == table)?;
+    let Some(field) = field else { return Some(name.span().start) };
+    let DeValue::Table(t) = section.get_ref() else { return None };
+    let (_, value) = t.iter().find(|(k, _)| k.get_ref() == field)?;
+    match (index, value.get_ref()) {
+        (Some(i), DeValue::Array(items)) => items.get(i).map(|v| v.span().start),
+        _ => Some(value.span().start),
     }
 }
 

@@ -346,6 +346,11 @@ pub fn scenes_listing() -> String {
 }
 
 /// Checks `--fps`.
+/// `x` with two decimals, or in exponent form where that would be a long row of digits.
+fn short_fixed(x: f64) -> String {
+    if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
+}
+
 /// `x` as Rust writes it, or in exponent form where that would be a long row of
 /// digits (a time of 1e300 s is legal, but not worth 300 characters).
 fn short(x: f64) -> String {
@@ -390,6 +395,9 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     let builder = rerun::RecordingStreamBuilder::new("versor");
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if let Some(path) = &args.output {
+        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("rrd")) {
+            return Err(user_error(format!("-o {}: a Rerun recording is written as OUT.rrd", path.display())));
+        }
         let tmp = AtomicFile::create(path)?;
         let rec = builder.save(tmp.path()).map_err(|e| user_error(format!("{}: cannot write: {e}", path.display())))?;
         let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
@@ -397,12 +405,12 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         drop(rec); // writes the footer
         tmp.commit()?;
         eprintln!(
-            "wrote {}: scene {}, {} frame{} ({:.2} s at {} fps), {} strips per frame",
+            "wrote {}: scene {}, {} frame{} ({} s at {} fps), {} strips per frame",
             path.display(),
             doc.scene,
             stats.frames,
             if stats.frames == 1 { "" } else { "s" },
-            timing.duration_secs,
+            short_fixed(timing.duration_secs),
             short(timing.fps),
             stats.strips
         );
@@ -415,6 +423,17 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
                  or write a file with -o OUT.rrd and open it later",
             ));
         }
+        // the viewer is a window: without a display it cannot start, and says so
+        // at length; one line here instead
+        if cfg!(target_os = "linux")
+            && std::env::var_os("DISPLAY").is_none()
+            && std::env::var_os("WAYLAND_DISPLAY").is_none()
+        {
+            return Err(user_error(
+                "--spawn: no display for the Rerun viewer (DISPLAY and WAYLAND_DISPLAY are unset); \
+                 write a file with -o OUT.rrd, or --serve and connect from a machine with one",
+            ));
+        }
         builder.spawn().map_err(|e| user_error(format!("--spawn: {e}")))?
     } else if let Some(url) = &args.connect {
         builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?
@@ -423,8 +442,17 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             .bind
             .parse::<std::net::IpAddr>()
             .map_err(|_| user_error(format!("--bind {}: not an IP address", args.bind)))?;
+        if args.port == 0 {
+            // the port the system would pick could not be told to the viewer
+            return Err(user_error("--port 0: choose a port in 1..=65535 (the viewer must be told it)"));
+        }
         builder
-            .serve_grpc_opts(addr.to_string(), args.port, Default::default())
+            // rerun joins "host:port", so an IPv6 host goes in brackets
+            .serve_grpc_opts(
+                if addr.is_ipv6() { format!("[{addr}]") } else { addr.to_string() },
+                args.port,
+                Default::default(),
+            )
             .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
     };
     let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
@@ -432,14 +460,14 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         Some(url) => {
             user_error(format!("--connect {url}: {e}; is a Rerun viewer running there? (start one with `rerun`)"))
         }
+        None if args.spawn => user_error(format!("--spawn: the Rerun viewer did not take the recording: {e}")),
         None => anyhow::anyhow!("rerun: {e}"),
     })?;
     eprintln!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
     if args.serve {
-        eprintln!(
-            "serving on rerun+http://{}:{}/proxy — connect with `rerun --connect rerun+http://{}:{}/proxy`; Ctrl-C to stop",
-            args.bind, args.port, args.bind, args.port
-        );
+        let host = if args.bind.contains(':') { format!("[{}]", args.bind) } else { args.bind.clone() };
+        let url = format!("rerun+http://{host}:{}/proxy", args.port);
+        eprintln!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
         loop {
             std::thread::park();
         }

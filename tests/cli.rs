@@ -129,7 +129,9 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
 
 #[test]
 fn huge_values_convert_to_finite_numbers() {
-    for (from, to, values) in [("rotvec", "mrp", "1e308 0 0"), ("mrp", "quat", "1e200 0 0"), ("axis-angle", "quat", "1e308 0 0 1")] {
+    for (from, to, values) in
+        [("rotvec", "mrp", "1e308 0 0"), ("mrp", "quat", "1e200 0 0"), ("axis-angle", "quat", "1e308 0 0 1")]
+    {
         let o = versor(&["convert", "--from", from, "--to", to, values], "");
         assert!(o.status.success(), "{}", stderr(&o));
         let n = numbers(&stdout(&o));

@@ -270,7 +270,8 @@ fn huge_and_tiny_inputs_give_exact_unit_quaternions() {
     // and just past |p| = 1 the shadow branch agrees with the direct formula
     let p = DVec3::new(0.6, -0.7, 0.5);
     let s = p.length_squared();
-    let direct = DQuat::from_xyzw(2.0 * p.x / (1.0 + s), 2.0 * p.y / (1.0 + s), 2.0 * p.z / (1.0 + s), (1.0 - s) / (1.0 + s));
+    let direct =
+        DQuat::from_xyzw(2.0 * p.x / (1.0 + s), 2.0 * p.y / (1.0 + s), 2.0 * p.z / (1.0 + s), (1.0 - s) / (1.0 + s));
     assert!((quat::from_mrp(p) - direct).length() < 1e-15);
     // exp of a huge vector: θ = 1e300 exactly, so (cos θ, sin θ · x) from libm directly
     let t = 1e300_f64;

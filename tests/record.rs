@@ -150,6 +150,7 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("x.rrd");
     let o = out.to_str().unwrap();
+    let txt = dir.join("x.txt");
     let cases: &[(&[&str], &str)] = &[
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
         (&["record", "--scene", "hopf", "--set", "hopf.cont=3", "-o", o], "unknown key \"cont\""),
@@ -162,6 +163,9 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "gimbal", "--duration", "-1", "-o", o], "--duration -1"),
         (&["record", "--scene", "gimbal", "--duration", "nan", "-o", o], "--duration NaN"),
         (&["record", "--scene", "hopf", "-o", "/no/such/folder/x.rrd"], "does not exist"),
+        (&["record", "--scene", "hopf", "-o", txt.to_str().unwrap()], "OUT.rrd"),
+        (&["record", "--scene", "hopf", "--serve", "--port", "0"], "--port 0"),
+        (&["record", "--scene", "hopf", "--serve", "--bind", "localhost:1"], "not an IP address"),
     ];
     for (args, needle) in cases {
         let r = versor(args);
@@ -171,6 +175,16 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         assert!(!err.contains("panicked"));
         assert!(!out.exists());
     }
+    // a viewer window needs a display: one line, not the viewer's own failure
+    let r = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["record", "--scene", "gimbal", "--spawn"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: --spawn: ") && err.lines().count() == 1, "{err}");
     let bad_file = dir.join("bad.toml");
     std::fs::write(&bad_file, "scene = \"hopf\"\n[hopf]\ncount = 5\nwat = 2\n").unwrap();
     let r = versor(&["record", "--scene", bad_file.to_str().unwrap(), "-o", o]);

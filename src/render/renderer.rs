@@ -185,8 +185,7 @@ impl ViewRect {
     /// Whether target pixel `px` lies inside (never, for an empty rectangle).
     #[must_use]
     pub fn contains(&self, px: [f32; 2]) -> bool {
-        !self.is_empty()
-            && px[0] >= self.x && px[0] <= self.x + self.w && px[1] >= self.y && px[1] <= self.y + self.h
+        !self.is_empty() && px[0] >= self.x && px[0] <= self.x + self.w && px[1] >= self.y && px[1] <= self.y + self.h
     }
 }
 

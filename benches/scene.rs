@@ -19,5 +19,27 @@ fn hopf(c: &mut Criterion) {
     c.bench_function("build gimbal frame", |b| b.iter(|| scene::build(black_box(&doc), 2.0).layers.len()));
 }
 
-criterion_group!(benches, hopf);
+/// The CPU half of a window frame: the records of every circle and sphere, their
+/// level of detail and order, uploaded (`Renderer::prepare`). It bounds the frame
+/// rate on any GPU. Needs an adapter (lavapipe will do); skipped without one.
+fn prepare(c: &mut Criterion) {
+    use versor::render::{Camera, Gpu, Renderer, offscreen};
+    let Ok(gpu) = Gpu::new(false) else {
+        eprintln!("prepare benches skipped: no graphics adapter");
+        return;
+    };
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    for count in [1_000u32, 10_000, 100_000] {
+        let mut doc = SceneDoc::load("hopf").unwrap();
+        doc.set("hopf.pattern=random").unwrap();
+        doc.set(&format!("hopf.count={count}")).unwrap();
+        let s = scene::build(&doc, 0.0);
+        let cam = Camera::for_view(&s.views[0]);
+        c.bench_function(&format!("prepare hopf random {count} fibers 1920x1080"), |b| {
+            b.iter(|| r.prepare(&gpu.device, black_box(&s), &cam, 1920, 1080).circle_count)
+        });
+    }
+}
+
+criterion_group!(benches, hopf, prepare);
 criterion_main!(benches);

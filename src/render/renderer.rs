@@ -39,9 +39,12 @@ pub const LOD_MINOR: [u32; 4] = [3, 5, 7, 10];
 /// pixel of the true circle.
 #[must_use]
 pub fn circle_lod(radius_px: f64, tube_px: f64) -> (u32, u32) {
+    // m segments keep a circle of radius r within half a pixel while
+    // r (1 − cos(π/m)) ≤ ½: the largest radius each level takes, computed once
+    static MAX_RADIUS_PX: std::sync::LazyLock<[f64; 5]> =
+        std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
     let r = radius_px.max(1.0);
-    let need = std::f64::consts::PI / (1.0 - 0.5 / r).clamp(-1.0, 1.0).acos();
-    let major = LOD_MAJOR.into_iter().find(|m| f64::from(*m) >= need).unwrap_or(256);
+    let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(256, |(m, _)| m);
     let minor = match tube_px {
         t if t < 2.0 => LOD_MINOR[0],
         t if t < 5.0 => LOD_MINOR[1],
@@ -59,10 +62,13 @@ pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12,
 /// circle (so a dot a few pixels across keeps its size: 64 triangles, not 320).
 #[must_use]
 pub fn sphere_lod(radius_px: f64) -> (u32, u32) {
+    // n segments keep the outline within a fraction e of the radius while
+    // 1 − cos(π/n) ≤ e: the smallest fraction each level allows, computed once
+    static MIN_ERROR: std::sync::LazyLock<[f64; 5]> =
+        std::sync::LazyLock::new(|| SPHERE_LOD.map(|(_, segs)| 1.0 - (std::f64::consts::PI / f64::from(segs)).cos()));
     let r = radius_px.max(1.0);
     let err = (0.5 / r).min(0.08);
-    let need = std::f64::consts::PI / (1.0 - err).acos();
-    SPHERE_LOD.into_iter().find(|(_, segs)| f64::from(*segs) >= need).unwrap_or(SPHERE_LOD[4])
+    SPHERE_LOD.into_iter().zip(*MIN_ERROR).find(|(_, min)| *min <= err).map_or(SPHERE_LOD[4], |(level, _)| level)
 }
 
 /// Indices of the (circle × tube) grid of one level of detail: `major × minor`
@@ -319,24 +325,40 @@ impl Frame {
 /// [`PER_DRAW`] long, as (start, end, lod), ordered the same way by their first
 /// record. Near to far lets the depth test reject hidden fragments before they are
 /// shaded, which is most of the work when a thousand tori overlap.
-fn lod_runs<T>(
-    list: &mut [T],
+fn lod_runs<T: Copy>(
+    list: &mut Vec<T>,
     translucent: bool,
     lod: impl Fn(&T) -> u32,
     near: impl Fn(&T) -> f32,
 ) -> Vec<(u32, u32, u32)> {
-    let order = |a: f32, b: f32| if translucent { b.total_cmp(&a) } else { a.total_cmp(&b) };
-    list.sort_by(|a, b| lod(a).cmp(&lod(b)).then(order(near(a), near(b))));
+    // One key per record, computed once (a comparison sort that recomputes the
+    // distance in every comparison was most of a 100k-circle frame): the level in
+    // the high word, the distance as order-preserving bits in the low one.
+    let depth_bits = |d: f32| {
+        let b = d.to_bits();
+        let k = if b >> 31 == 1 { !b } else { b | 0x8000_0000 };
+        if translucent { !k } else { k }
+    };
+    let mut keys: Vec<(u64, u32)> = list
+        .iter()
+        .enumerate()
+        .map(|(i, c)| ((u64::from(lod(c)) << 32) | u64::from(depth_bits(near(c))), i as u32))
+        .collect();
+    // a stable radix sort by the key (ties keep the index order): a few passes
+    // over the list, where a comparison sort of 100k records took milliseconds
+    radsort::sort_by_key(&mut keys, |k| k.0);
+    *list = keys.iter().map(|&(_, i)| list[i as usize]).collect();
     let mut runs = Vec::new();
     let mut start = 0;
-    while start < list.len() {
-        let level = lod(&list[start]);
-        let end = start + list[start..].iter().take_while(|c| lod(c) == level).count();
+    while start < keys.len() {
+        let level = (keys[start].0 >> 32) as u32;
+        let end = start + keys[start..].iter().take_while(|k| (k.0 >> 32) as u32 == level).count();
         for a in (start..end).step_by(PER_DRAW) {
             runs.push((a as u32, (a + PER_DRAW).min(end) as u32, level));
         }
         start = end;
     }
+    let order = |a: f32, b: f32| if translucent { b.total_cmp(&a) } else { a.total_cmp(&b) };
     runs.sort_by(|a, b| order(near(&list[a.0 as usize]), near(&list[b.0 as usize])));
     runs
 }
@@ -495,9 +517,10 @@ impl Renderer {
             let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
             let slot = |c: Color| usize::from(c.0[3] < 255);
             // pixels per scene unit at the distance of a thing at `center` of `radius`
+            let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan();
             let px_per_unit = |center: DVec3, radius: f64| {
                 let dist = (center - cam.eye).length().max(radius).max(1e-6);
-                f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() / dist
+                focal_px / dist
             };
             let sphere = |center: DVec3, radius: f64, color: Color| {
                 let (rings, segs) = sphere_lod(radius * px_per_unit(center, radius));
@@ -506,16 +529,24 @@ impl Renderer {
             for layer in scene.layers.iter().filter(|l| l.view == view.name) {
                 match &layer.content {
                     Content::Circles(cs) => {
-                        for c in cs {
-                            let px = px_per_unit(c.center, c.radius);
+                        let record = |c: &crate::scene::Circle| {
+                            let dist = (c.center - cam.eye).length();
+                            let px = focal_px / dist.max(c.radius).max(1e-6);
                             let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
-                            circles[slot(c.color)].push(CircleRecord {
+                            // the distance of its nearest point, for the draw order
+                            // (pad, unread by the shader)
+                            let near = (dist - c.radius) as f32;
+                            CircleRecord {
                                 center_radius: f4(c.center, c.radius),
                                 normal_tube: f4(c.normal, c.tube_radius),
                                 color: pack(c.color),
                                 lod: major | (minor << 16),
-                                pad: [0; 2],
-                            });
+                                pad: [near.to_bits(), 0],
+                            }
+                        };
+                        circles[0].reserve(cs.len());
+                        for c in cs {
+                            circles[slot(c.color)].push(record(c));
                         }
                     }
                     Content::Polylines(ls) => {
@@ -536,6 +567,7 @@ impl Renderer {
                         }
                     }
                     Content::Points(ps) => {
+                        spheres[0].reserve(ps.len());
                         for p in ps {
                             spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color));
                         }
@@ -584,7 +616,7 @@ impl Renderer {
             let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
             let [c0, c1] = &mut circles;
             let circle_draws =
-                [(c0, false), (c1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
+                [(c0, false), (c1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| f32::from_bits(c.pad[0])));
             let [s0, s1] = &mut spheres;
             let sphere_draws =
                 [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
@@ -741,4 +773,71 @@ impl Renderer {
 /// per cell.
 fn sphere_vertices(lod: u32) -> u32 {
     (lod & 0xffff) * (lod >> 16) * 6
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circle_lod_keeps_the_polygon_within_half_a_pixel_with_the_fewest_segments() {
+        for i in 0..400 {
+            let r = 1.0 * 1.02f64.powi(i); // 1 px … about 2750 px
+            let (major, _) = circle_lod(r, 1.0);
+            // the sag of one chord, from its midpoint: the polygon's largest error
+            let sag = |m: u32| {
+                let a = std::f64::consts::TAU / f64::from(m);
+                r - (DVec3::new(r, 0.0, 0.0) + DVec3::new(r * a.cos(), r * a.sin(), 0.0)).length() / 2.0
+            };
+            if major < 256 {
+                assert!(sag(major) <= 0.5 + 1e-9, "r = {r}: {major} segments sag {}", sag(major));
+            }
+            if let Some(k) = LOD_MAJOR.iter().position(|m| *m == major).filter(|k| *k > 0) {
+                assert!(sag(LOD_MAJOR[k - 1]) > 0.5 - 1e-9, "r = {r}: {} would do", LOD_MAJOR[k - 1]);
+            }
+        }
+    }
+
+    #[test]
+    fn lod_runs_order_as_a_stable_sort_by_level_then_distance() {
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 33) as u32
+        };
+        // (level, distance, original index); ties and negative distances included
+        for (n, translucent) in [(3000, false), (3000, true), (20_000, false), (20_000, true)] {
+            let list: Vec<(u32, f32, u32)> =
+                (0..n).map(|i| (next() % 4, (next() % 200) as f32 * 0.25 - 10.0, i)).collect();
+            let mut want = list.clone();
+            want.sort_by(|a, b| {
+                let d = if translucent { b.1.total_cmp(&a.1) } else { a.1.total_cmp(&b.1) };
+                a.0.cmp(&b.0).then(d)
+            });
+            let mut got = list.clone();
+            let runs = lod_runs(&mut got, translucent, |c| c.0, |c| c.1);
+            assert_eq!(got, want);
+            let mut covered = vec![false; got.len()];
+            for (start, end, level) in runs {
+                assert!(end > start && end - start <= PER_DRAW as u32);
+                for k in start..end {
+                    assert_eq!(got[k as usize].0, level);
+                    covered[k as usize] = true;
+                }
+            }
+            assert!(covered.iter().all(|c| *c));
+        }
+    }
+
+    #[test]
+    fn sphere_lod_is_the_first_level_within_the_error_bound() {
+        for i in 0..300 {
+            let r = 1.03f64.powi(i); // 1 px … about 7000 px
+            let err = (0.5 / r).min(0.08);
+            // segments needed for an outline within err · r: n ≥ π / acos(1 − err)
+            let need = std::f64::consts::PI / (1.0 - err).acos();
+            let want = SPHERE_LOD.into_iter().find(|(_, n)| f64::from(*n) >= need - 1e-9).unwrap_or(SPHERE_LOD[4]);
+            assert_eq!(sphere_lod(r), want, "r = {r}");
+        }
+    }
 }

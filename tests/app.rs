@@ -330,6 +330,20 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     colours.sort_unstable();
     colours.dedup();
     assert!(colours.len() > 100, "{} colours", colours.len());
+    // and the window shows that same picture (once it was decoded from sRGB on the
+    // way to egui, and shown far darker than this)
+    let shown = h.render().unwrap();
+    assert_eq!(shown.dimensions(), img.dimensions());
+    let (mut total, mut off) = (0u64, 0usize);
+    for (a, b) in shown.pixels().zip(img.pixels()) {
+        let d = (0..3).map(|k| u32::from(a.0[k].abs_diff(b.0[k]))).max().unwrap_or(0);
+        total += u64::from(d);
+        off += usize::from(d > 40);
+    }
+    let n = (img.width() * img.height()) as f64;
+    // labels and the status line are egui's text in the window, drawn on the image
+    let (mean, frac) = (total as f64 / n, off as f64 / n);
+    assert!(mean < 3.0 && frac < 0.03, "window vs picture: mean diff {mean:.2}, {:.2}% off", frac * 100.0);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

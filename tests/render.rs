@@ -119,6 +119,29 @@ fn golden_images_on_the_software_adapter() {
 }
 
 #[test]
+fn the_gl_backend_draws_the_golden_picture_too() {
+    // a scene of three views: wgpu's GL backend resolved only the last one once
+    let dir = std::env::temp_dir().join(format!("versor-render-gl-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("gl.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["render", "--scene", "gimbal-lock-ypr", "--time", "5", "--width", "320", "--height", "180", "-o"])
+        .arg(&png)
+        .env("WGPU_BACKEND", "gl")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    if !o.status.success() {
+        assert!(std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_none(), "no GL adapter in CI: {err}");
+        eprintln!("skipping the GL backend: {err}");
+        return;
+    }
+    let want = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/golden/gimbal-lock-ypr.png");
+    compare("gimbal-lock-ypr on GL", &image::open(&png).unwrap().to_rgba8(), &image::open(want).unwrap().to_rgba8());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_frame_cut_into_many_passes_draws_the_same_picture() {
     let Some(gpu) = gpu() else { return };
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);

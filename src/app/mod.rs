@@ -567,6 +567,13 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
                 adapters.iter().filter(|a| surface.is_none_or(|s| a.is_surface_supported(s))).cloned().collect();
             crate::render::gpu::choose(usable).map_err(|e| e.to_string())
         }));
+        // the renderer's limits, not egui's own (which on GL are WebGL2's: no
+        // storage buffers, so no circles)
+        setup.device_descriptor = Arc::new(|adapter| wgpu::DeviceDescriptor {
+            label: Some("versor window"),
+            required_limits: crate::render::gpu::required_limits(adapter),
+            ..Default::default()
+        });
     }
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

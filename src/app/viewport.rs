@@ -19,6 +19,11 @@ struct Drawn {
 /// One offscreen target and the egui texture showing it.
 struct Shown {
     target: offscreen::Target,
+    // The target's sRGB bytes as egui wants them: egui works in gamma space on
+    // `Rgba8Unorm` textures, and sampling the sRGB texture itself would decode it
+    // to linear (a picture much darker than `versor render`'s). A copy, because
+    // reinterpreting the view (`view_formats`) is not there on GL.
+    gamma: wgpu::Texture,
     texture: egui::TextureId,
     drawn: Option<Drawn>,
 }
@@ -28,7 +33,17 @@ impl Shown {
     fn ensure<'a>(slot: &'a mut Option<Self>, rs: &RenderState, size: (u32, u32)) -> Result<&'a mut Self, RenderError> {
         if slot.as_ref().map(|s| s.target.size()) != Some(size) {
             let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
-            let view = target.texture().create_view(&Default::default());
+            let gamma = rs.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("shown"),
+                size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: offscreen::FORMAT.remove_srgb_suffix(),
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            let view = gamma.create_view(&Default::default());
             let mut egui_renderer = rs.renderer.write();
             let texture = match slot.take() {
                 Some(old) => {
@@ -42,9 +57,23 @@ impl Shown {
                 }
                 None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
             };
-            *slot = Some(Self { target, texture, drawn: None });
+            *slot = Some(Self { target, gamma, texture, drawn: None });
         }
         slot.as_mut().ok_or_else(|| RenderError::Readback("no target".into()))
+    }
+
+    /// Draws `scene` and copies the picture to the texture egui shows (the same
+    /// bytes: the formats differ only in how sampling reads them).
+    fn draw(&mut self, rs: &RenderState, renderer: &Renderer, scene: &Scene, camera: &Camera) {
+        self.target.draw(&rs.device, &rs.queue, renderer, scene, camera);
+        let mut enc = rs.device.create_command_encoder(&Default::default());
+        let (width, height) = self.target.size();
+        enc.copy_texture_to_texture(
+            self.target.texture().as_image_copy(),
+            self.gamma.as_image_copy(),
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        rs.queue.submit([enc.finish()]);
     }
 }
 
@@ -105,7 +134,7 @@ impl Viewport {
         if self.rough_while_moving && moving && !full_ok {
             let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)))?;
             if shown.drawn != Some(want) {
-                shown.target.draw(&rs.device, &rs.queue, &self.renderer, scene, camera);
+                shown.draw(rs, &self.renderer, scene, camera);
                 shown.drawn = Some(want);
                 self.rough_draws += 1;
             }
@@ -114,7 +143,7 @@ impl Viewport {
         }
         let shown = Shown::ensure(&mut self.full, rs, size)?;
         if shown.drawn != Some(want) {
-            shown.target.draw(&rs.device, &rs.queue, &self.renderer, scene, camera);
+            shown.draw(rs, &self.renderer, scene, camera);
             shown.drawn = Some(want);
             self.draws += 1;
         }

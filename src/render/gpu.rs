@@ -30,20 +30,48 @@ fn rank(info: &wgpu::AdapterInfo) -> (u8, u8) {
     (kind, backend)
 }
 
+/// What the renderer needs that not every adapter has: the circles' records are a
+/// storage buffer read by the vertex shader (WebGL2-class GL has none). `None` when
+/// `adapter` has it, else what is missing.
+#[must_use]
+pub fn lacks(adapter: &wgpu::Adapter) -> Option<&'static str> {
+    let vertex_storage = adapter.get_downlevel_capabilities().flags.contains(wgpu::DownlevelFlags::VERTEX_STORAGE);
+    let limits = adapter.limits();
+    if !vertex_storage || limits.max_storage_buffers_per_shader_stage < 1 || limits.max_storage_buffer_binding_size == 0
+    {
+        Some("storage buffers in vertex shaders")
+    } else {
+        None
+    }
+}
+
+/// The limits the renderer asks of a device on `adapter`: wgpu's downlevel defaults
+/// (which include storage buffers) with the adapter's own texture sizes.
+#[must_use]
+pub fn required_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
+}
+
 /// The preferred adapter: a hardware one before a software one, native APIs before
 /// GL, among those whose name contains `WGPU_ADAPTER_NAME` (case-insensitive) when
-/// it is set.
+/// it is set and that have what the renderer needs ([`lacks`]).
 pub fn choose(adapters: Vec<wgpu::Adapter>) -> Result<wgpu::Adapter, RenderError> {
     if adapters.is_empty() {
         return Err(RenderError::NoAdapter);
     }
     let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
-    let mut candidates: Vec<wgpu::Adapter> = match &wanted {
+    let named: Vec<wgpu::Adapter> = match &wanted {
         Some(name) => adapters.into_iter().filter(|a| a.get_info().name.to_lowercase().contains(name)).collect(),
         None => adapters,
     };
-    if candidates.is_empty() {
+    if named.is_empty() {
         return Err(RenderError::NoMatchingAdapter(wanted.unwrap_or_default()));
+    }
+    let first_lacking = named.iter().find_map(|a| lacks(a).map(|what| (describe(&a.get_info()), what)));
+    let mut candidates: Vec<wgpu::Adapter> = named.into_iter().filter(|a| lacks(a).is_none()).collect();
+    if candidates.is_empty() {
+        let (name, what) = first_lacking.unwrap_or_default();
+        return Err(RenderError::Unsupported { adapter: name, lacks: what });
     }
     candidates.sort_by_key(|a| rank(&a.get_info()));
     Ok(candidates.remove(0))
@@ -84,7 +112,7 @@ impl Gpu {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("versor"),
             required_features: wgpu::Features::empty(),
-            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            required_limits: required_limits(&adapter),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,

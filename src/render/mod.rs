@@ -27,6 +27,16 @@ pub enum RenderError {
     /// `WGPU_ADAPTER_NAME` matched nothing.
     #[error("no graphics adapter matches WGPU_ADAPTER_NAME={0:?}")]
     NoMatchingAdapter(String),
+    /// The adapter lacks something the renderer needs.
+    #[error(
+        "the graphics adapter {adapter} lacks {lacks}, which versor's renderer needs; `versor record` needs no GPU"
+    )]
+    Unsupported {
+        /// The adapter.
+        adapter: String,
+        /// What it lacks.
+        lacks: &'static str,
+    },
     /// The device could not be opened.
     #[error("could not open the graphics device: {0}")]
     Device(String),

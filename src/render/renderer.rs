@@ -766,6 +766,13 @@ impl Renderer {
                 }
             }
         }
+        // The whole target again: wgpu's GL backend resolves the multisampled
+        // target with a blit that the scissor still clips, so left at an inset's
+        // rectangle only that inset reached the picture.
+        if let Some(full) = frame.views.first().map(|v| v.rect) {
+            pass.set_viewport(0.0, 0.0, full.w, full.h, 0.0, 1.0);
+            pass.set_scissor_rect(0, 0, full.w as u32, full.h as u32);
+        }
     }
 }
 

@@ -543,10 +543,18 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         }
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
+    let device_error = gpu.capture_errors();
     let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
     let target = offscreen::Target::new(&gpu.device, args.width, args.height)
         .map_err(|e| user_error(format!("--width/--height: {e}")))?;
     let (w, h) = (args.width, args.height);
+    // what the device reported instead of panicking, as one line
+    let check_device = || -> anyhow::Result<()> {
+        match device_error.lock().ok().and_then(|mut e| e.take()) {
+            Some(e) => Err(user_error(format!("the graphics device failed at {w}x{h}: {e}"))),
+            None => Ok(()),
+        }
+    };
     let bar = if frames > 1 && io::stderr().is_terminal() {
         indicatif::ProgressBar::new(frames).with_style(
             indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed} (eta {eta})")
@@ -558,8 +566,10 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
-        let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera)?;
-        let mut img = image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
+        let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
+        check_device()?;
+        let mut img =
+            image::RgbaImage::from_raw(w, h, pixels?).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
         crate::render::labels::draw(&mut img, &scene, &camera);
         Ok(img)
     };
@@ -567,7 +577,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         let mut times = Vec::new();
         for _ in 0..n.max(1) {
             let t0 = std::time::Instant::now();
-            target.render(&gpu.device, &gpu.queue, &renderer, &first, &camera)?;
+            let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &first, &camera);
+            check_device()?;
+            pixels?;
             times.push(t0.elapsed().as_secs_f64() * 1e3);
         }
         times.sort_by(f64::total_cmp);

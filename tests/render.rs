@@ -215,6 +215,30 @@ fn render_refuses_bad_input_without_leaving_a_file() {
 }
 
 #[test]
+fn a_picture_too_big_for_memory_is_refused_in_one_line() {
+    // on a software adapter device memory is the process's: cap it at 3 GB and ask
+    // for 16384x16384 (about 10 GiB of targets)
+    let Some(gpu) = gpu() else { return };
+    if gpu.adapter.get_info().device_type != wgpu::DeviceType::Cpu {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("versor-render-oom-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("huge.png");
+    let cmd = format!(
+        "ulimit -v 3000000; exec '{}' render --scene gimbal --width 16384 --height 16384 -o '{}'",
+        env!("CARGO_BIN_EXE_versor"),
+        png.display()
+    );
+    let o = Command::new("sh").args(["-c", &cmd]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: ") && err.lines().count() == 1 && err.contains("memory"), "{err}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing left behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn render_writes_png_gif_and_frames() {
     if gpu().is_none() {
         return;

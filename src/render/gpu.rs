@@ -2,6 +2,23 @@
 //! (Mesa's lavapipe). `WGPU_BACKEND` and `WGPU_ADAPTER_NAME` are honoured.
 
 use super::RenderError;
+use std::sync::{Arc, Mutex};
+
+/// A wgpu error on one line: its message and the first cause, if any.
+#[must_use]
+pub fn one_line(e: &wgpu::Error) -> String {
+    let mut text = e
+        .to_string()
+        .lines()
+        .map(|l| l.trim().trim_end_matches(':'))
+        .filter(|l| !l.is_empty() && *l != "Caused by")
+        .collect::<Vec<_>>()
+        .join(": ");
+    if text.len() > 300 {
+        text.truncate(text.floor_char_boundary(300));
+    }
+    text
+}
 
 /// A device and queue on a chosen adapter.
 pub struct Gpu {
@@ -46,10 +63,12 @@ pub fn lacks(adapter: &wgpu::Adapter) -> Option<&'static str> {
 }
 
 /// The limits the renderer asks of a device on `adapter`: wgpu's downlevel defaults
-/// (which include storage buffers) with the adapter's own texture sizes.
+/// (which include storage buffers) with the adapter's own texture and buffer sizes.
 #[must_use]
 pub fn required_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
-    wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
+    let own = adapter.limits();
+    // and its largest buffer: the read-back of a big picture is one buffer
+    wgpu::Limits { max_buffer_size: own.max_buffer_size, ..wgpu::Limits::downlevel_defaults().using_resolution(own) }
 }
 
 /// The preferred adapter: a hardware one before a software one, native APIs before
@@ -119,6 +138,23 @@ impl Gpu {
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
         Ok(Self { instance, adapter, device, queue })
+    }
+
+    /// From now on, keeps the device's first uncaught error for [`Gpu::take_error`]
+    /// instead of panicking (wgpu's default). For the command line, which turns it
+    /// into one line and exit code 2; tests keep the panic, so that a validation
+    /// error fails them.
+    pub fn capture_errors(&self) -> Arc<Mutex<Option<String>>> {
+        let slot = Arc::new(Mutex::new(None));
+        let sink = Arc::clone(&slot);
+        self.device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut first) = sink.lock()
+                && first.is_none()
+            {
+                *first = Some(one_line(&e));
+            }
+        }));
+        slot
     }
 
     /// The largest texture side this device accepts.

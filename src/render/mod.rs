@@ -50,9 +50,35 @@ pub enum RenderError {
         /// The limit.
         max: u32,
     },
+    /// The picture's read-back buffer is larger than the device allows.
+    #[error(
+        "{width}x{height} is above this adapter's largest buffer of {max_mib} MiB (4 bytes a pixel); try a smaller size"
+    )]
+    BufferTooLarge {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The limit, MiB.
+        max_mib: u64,
+    },
+    /// The device has no memory for a target of this size.
+    #[error("{width}x{height} does not fit in the graphics device's memory (it needs about {} MiB); try a smaller size", target_mib(*width, *height))]
+    OutOfMemory {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
     /// Reading the image back failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
+}
+
+/// About how much device memory a `width` × `height` target takes: 4× multisampled
+/// colour and depth, the resolved image and its read-back copy, 4 bytes a sample.
+fn target_mib(width: u32, height: u32) -> u64 {
+    (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(offscreen::SAMPLES) + 2)) >> 20
 }
 
 /// The shader source of one pipeline with the shared helpers prepended.

@@ -32,6 +32,12 @@ impl Target {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
         }
+        let readback_bytes = u64::from((width * 4).div_ceil(256) * 256) * u64::from(height);
+        if readback_bytes > device.limits().max_buffer_size {
+            return Err(RenderError::BufferTooLarge { width, height, max_mib: device.limits().max_buffer_size >> 20 });
+        }
+        // a large target may not fit in the device's memory: a clear error, not a panic
+        let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
         let tex = |label, format, samples, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
@@ -64,6 +70,9 @@ impl Target {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
+        if pollster::block_on(scope.pop()).is_some() {
+            return Err(RenderError::OutOfMemory { width, height });
+        }
         Ok(Self { width, height, msaa, depth, resolved, readback, padded_row })
     }
 

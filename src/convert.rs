@@ -327,17 +327,17 @@ pub struct StreamSummary {
 }
 
 /// Converts every row of `input` and writes one row per input row to `output`, in
-/// order. Blank rows are errors (so that output row N is always input row N). The
-/// separator of each output row follows its input row: a comma if it had one, else
-/// a space. Stops at the first bad row.
+/// order. A blank row stays blank and a `#` comment row is copied (so that output
+/// row N always answers input row N). The separator of each output row follows its
+/// input row: a comma if it had one, else a space. Stops at the first bad row.
 ///
 /// ```
 /// # use versor::convert::{convert_stream, Converter};
 /// let c = Converter { from: "quat".parse().unwrap(), to: "rotvec".parse().unwrap(), degrees: false };
 /// let mut out = Vec::new();
-/// let s = convert_stream(&b"1,0,0,0\n1 0 0 0\n"[..], &mut out, &c).unwrap();
+/// let s = convert_stream(&b"# w x y z\n1,0,0,0\n\n1 0 0 0\n"[..], &mut out, &c).unwrap();
 /// assert_eq!(s.rows, 2);
-/// assert_eq!(String::from_utf8(out).unwrap(), "0.0,0.0,0.0\n0.0 0.0 0.0\n");
+/// assert_eq!(String::from_utf8(out).unwrap(), "# w x y z\n0.0,0.0,0.0\n\n0.0 0.0 0.0\n");
 /// ```
 pub fn convert_stream<R: BufRead, W: Write>(
     mut input: R,
@@ -356,6 +356,14 @@ pub fn convert_stream<R: BufRead, W: Write>(
         }
         row += 1;
         let text = std::str::from_utf8(&line).map_err(|_| StreamError::Utf8 { row })?;
+        // a blank line or a `#` comment (numpy's savetxt header) passes through, so
+        // that output line n still answers input line n
+        let trimmed = text.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            out.extend_from_slice(trimmed.as_bytes());
+            out.push(b'\n');
+            continue;
+        }
         parse_numbers(text, &mut numbers).map_err(|error| StreamError::Row { row, error })?;
         let converted = converter.convert(&numbers).map_err(|error| StreamError::Row { row, error })?;
         if converted.gimbal_lock {

@@ -128,6 +128,19 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
 }
 
 #[test]
+fn blank_and_comment_lines_keep_their_place() {
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "# w x y z\n1 0 0 0\n\n  \n0 1 0 0\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<String> = stdout(&o).lines().map(str::to_owned).collect();
+    assert_eq!(lines.len(), 5, "{lines:?}");
+    assert_eq!(lines[0], "# w x y z");
+    assert!(lines[2].is_empty() && lines[3].is_empty());
+    assert!((numbers(&lines[4])[0] - std::f64::consts::PI).abs() < 1e-15, "{lines:?}");
+    // a bad row after them is still named by its line
+    assert_user_error(&versor(&["convert", "--from", "quat", "--to", "rotvec"], "# h\n\n1 0 0\n"), "row 3");
+}
+
+#[test]
 fn huge_values_convert_to_finite_numbers() {
     for (from, to, values) in
         [("rotvec", "mrp", "1e308 0 0"), ("mrp", "quat", "1e200 0 0"), ("axis-angle", "quat", "1e308 0 0 1")]
@@ -143,7 +156,6 @@ fn huge_values_convert_to_finite_numbers() {
 fn bad_input_names_the_row_or_flag() {
     let q = ["convert", "--from", "quat", "--to", "rotvec"];
     assert_user_error(&versor(&q, "1,0,0,0\n1,0,0\n"), "row 2: expected 4 numbers");
-    assert_user_error(&versor(&q, "1,0,0,0\n\n"), "row 2: expected 4 numbers");
     assert_user_error(&versor(&q, "0,0,0,0\n"), "row 1: the quaternion is zero");
     assert_user_error(&versor(&q, "1,nan,0,0\n"), "row 1: value 2 is not finite");
     assert_user_error(&versor(&q, "1,0,inf,0\n"), "row 1: value 3 is not finite");

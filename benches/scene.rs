@@ -14,6 +14,11 @@ fn hopf(c: &mut Criterion) {
         c.bench_function(&format!("build hopf random {count} fibers"), |b| {
             b.iter(|| scene::build(black_box(&doc), black_box(1.25)).circle_count())
         });
+        // what the window does on each frame of the spin: the base points kept
+        let bases = scene::hopf_base_points(&doc.hopf);
+        c.bench_function(&format!("build hopf random {count} fibers from kept base points"), |b| {
+            b.iter(|| scene::build_reusing(black_box(&doc), black_box(1.25), Some(&bases)).circle_count())
+        });
     }
     let doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
     c.bench_function("build gimbal frame", |b| b.iter(|| scene::build(black_box(&doc), 2.0).layers.len()));
@@ -36,7 +41,12 @@ fn prepare(c: &mut Criterion) {
         let s = scene::build(&doc, 0.0);
         let cam = Camera::for_view(&s.views[0]);
         c.bench_function(&format!("prepare hopf random {count} fibers 1920x1080"), |b| {
-            b.iter(|| r.prepare(&gpu.device, black_box(&s), &cam, 1920, 1080).circle_count)
+            b.iter(|| {
+                let n = r.prepare(&gpu.device, black_box(&s), &cam, 1920, 1080).circle_count;
+                // frees the dropped frames' buffers, as a window's submissions do
+                let _ = gpu.device.poll(wgpu::PollType::Poll);
+                n
+            })
         });
     }
 }

@@ -215,10 +215,40 @@ fn hovering_a_fiber_swaps_only_the_highlight() {
     assert!(h.state().scene().layer("world", "fibers/highlight").is_none());
     assert!(h.state().scene().layer("s2", "base_points/highlight").is_none());
     assert_eq!(h.state().content_generation, generation);
-    // while a real edit builds the scene afresh
+    // a tube radius edit is set on the scene as built: the same scene a fresh build
+    // gives, without projecting a fiber again
     h.state_mut().doc.hopf.tube_radius *= 1.5;
     h.run_steps(2);
+    assert_eq!(h.state().content_generation, generation);
+    assert_eq!(h.state().scene(), &versor::scene::build(&h.state().doc, h.state().time));
+    // a pole edit moves every fiber: built afresh, from the same base points
+    let base_builds = h.state().base_point_builds;
+    h.state_mut().doc.hopf.pole = [-0.9, 0.3, 0.0, 0.1];
+    h.run_steps(2);
     assert_eq!(h.state().content_generation, generation + 1);
+    assert_eq!(h.state().base_point_builds, base_builds);
+    assert_eq!(h.state().scene(), &versor::scene::build(&h.state().doc, h.state().time));
+    // and a new pattern draws new base points
+    h.state_mut().doc.hopf.pattern = HopfPattern::Random;
+    h.run_steps(2);
+    assert_eq!(h.state().base_point_builds, base_builds + 1);
+    assert_eq!(h.state().scene(), &versor::scene::build(&h.state().doc, h.state().time));
+}
+
+#[test]
+fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
+    let mut h = harness("hopf");
+    h.state_mut().doc.hopf.spin_deg_per_s = 40.0;
+    h.state_mut().playing = true;
+    h.run_steps(2);
+    let (builds, frames) = (h.state().base_point_builds, h.state().content_generation);
+    for _ in 0..5 {
+        h.state_mut().time += 0.1;
+        h.run_steps(1);
+    }
+    assert!(h.state().content_generation >= frames + 5, "every frame is a new picture");
+    assert_eq!(h.state().base_point_builds, builds, "from the same base points");
+    assert_eq!(h.state().scene(), &versor::scene::build(&h.state().doc, h.state().time));
 }
 
 #[test]

@@ -215,6 +215,30 @@ fn render_refuses_bad_input_without_leaving_a_file() {
 }
 
 #[test]
+fn a_tall_picture_is_read_back_in_strips_without_a_seam() {
+    // 2048 px rows are 8 KiB: 8192 rows fill a 64 MiB strip, so 8300 rows take two
+    let Some(gpu) = gpu() else { return };
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    // no fibers: the main view is the background alone, the S² inset on the right
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.pattern=points").unwrap();
+    doc.set("hopf.points=[]").unwrap();
+    let s = scene::build(&doc, 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let (w, h) = (2048u32, 8300u32);
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let px = target.render(&gpu.device, &gpu.queue, &r, &s, &cam).unwrap();
+    assert_eq!(px.len(), (w * h * 4) as usize);
+    // the left edge is background only: a smooth gradient, lighter at the top, with
+    // no jump where one strip ends and the next begins
+    let at = |y: u32| i32::from(px[(y * w * 4) as usize + 1]);
+    assert!(at(0) > at(h - 1) + 10, "top {} bottom {}", at(0), at(h - 1));
+    for y in 1..h {
+        assert!((at(y) - at(y - 1)).abs() <= 2, "row {y}: {} after {}", at(y), at(y - 1));
+    }
+}
+
+#[test]
 fn a_picture_too_big_for_memory_is_refused_in_one_line() {
     // on a software adapter device memory is the process's: cap it at 3 GB and ask
     // for 16384x16384 (about 10 GiB of targets)

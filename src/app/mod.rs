@@ -92,10 +92,14 @@ pub struct VersorApp {
     scene: Scene,
     built: Option<(SceneDoc, f64, Option<usize>)>,
     generation: u64,
-    /// Bumped when the scene is built afresh (not when only the highlight moves).
+    /// Bumped when the scene is built afresh (not when only the highlight moves or
+    /// only the hopf tube radius changed, which is set on the scene as built).
     pub content_generation: u64,
-    // the hopf pattern's base points, kept with the scene built from them
+    // the hopf pattern's base points, kept with the scene built from them, and
+    // reused while the pattern is the same (animated frames, pole and tube edits)
     bases: Vec<glam::DVec3>,
+    /// How many times the hopf base points were drawn (not reused).
+    pub base_point_builds: u64,
     /// Why the last edit could not be shown, if it could not.
     pub param_error: Option<String>,
     /// Scene time (seconds).
@@ -187,6 +191,7 @@ impl VersorApp {
             generation: 0,
             content_generation: 0,
             bases: Vec::new(),
+            base_point_builds: 0,
             param_error: None,
             time: 0.0,
             playing: true,
@@ -269,23 +274,37 @@ impl VersorApp {
             return;
         }
         self.param_error = None;
-        let (content_changed, hover_changed) = match &self.built {
-            None => (true, true),
+        let hopf = self.doc.scene == scene::SceneName::Hopf;
+        let (content_changed, hover_changed, tube_only, same_bases) = match &self.built {
+            None => (true, true, false, false),
             Some((doc, t, hover)) => {
-                (*doc != self.doc || (self.scene.animated && *t != self.time), *hover != self.hover)
+                let time_moved = self.scene.animated && *t != self.time;
+                let same_scene = doc.scene == self.doc.scene;
+                // the one edit that moves nothing: set on the scene as built
+                let tube_only = hopf && same_scene && !time_moved && {
+                    let mut d = doc.clone();
+                    d.hopf.tube_radius = self.doc.hopf.tube_radius;
+                    d == self.doc && doc.hopf.tube_radius != self.doc.hopf.tube_radius
+                };
+                let same_bases = hopf && same_scene && scene::hopf_same_base_points(&doc.hopf, &self.doc.hopf);
+                (*doc != self.doc || time_moved, *hover != self.hover, tube_only, same_bases)
             }
         };
         if !content_changed && !hover_changed {
             return;
         }
-        if content_changed {
+        if tube_only {
+            scene::remove_hopf_highlight(&mut self.scene);
+            scene::set_hopf_tube_radius(&mut self.scene, self.doc.hopf.tube_radius);
+        } else if content_changed {
             self.content_generation += 1;
-            self.scene = scene::build(&self.doc, self.time);
-            self.bases = if self.doc.scene == scene::SceneName::Hopf {
-                scene::hopf_base_points(&self.doc.hopf)
-            } else {
-                Vec::new()
-            };
+            if hopf && !same_bases {
+                self.bases = scene::hopf_base_points(&self.doc.hopf);
+                self.base_point_builds += 1;
+            } else if !hopf {
+                self.bases = Vec::new();
+            }
+            self.scene = scene::build_reusing(&self.doc, self.time, hopf.then_some(self.bases.as_slice()));
         } else {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);

@@ -63,12 +63,10 @@ pub fn lacks(adapter: &wgpu::Adapter) -> Option<&'static str> {
 }
 
 /// The limits the renderer asks of a device on `adapter`: wgpu's downlevel defaults
-/// (which include storage buffers) with the adapter's own texture and buffer sizes.
+/// (which include storage buffers) with the adapter's own texture sizes.
 #[must_use]
 pub fn required_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
-    let own = adapter.limits();
-    // and its largest buffer: the read-back of a big picture is one buffer
-    wgpu::Limits { max_buffer_size: own.max_buffer_size, ..wgpu::Limits::downlevel_defaults().using_resolution(own) }
+    wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
 }
 
 /// The preferred adapter: a hardware one before a software one, native APIs before

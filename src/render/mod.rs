@@ -50,18 +50,6 @@ pub enum RenderError {
         /// The limit.
         max: u32,
     },
-    /// The picture's read-back buffer is larger than the device allows.
-    #[error(
-        "{width}x{height} is above this adapter's largest buffer of {max_mib} MiB (4 bytes a pixel); try a smaller size"
-    )]
-    BufferTooLarge {
-        /// Requested width.
-        width: u32,
-        /// Requested height.
-        height: u32,
-        /// The limit, MiB.
-        max_mib: u64,
-    },
     /// The device has no memory for a target of this size.
     #[error("{width}x{height} does not fit in the graphics device's memory (it needs about {} MiB); try a smaller size", target_mib(*width, *height))]
     OutOfMemory {
@@ -76,9 +64,9 @@ pub enum RenderError {
 }
 
 /// About how much device memory a `width` × `height` target takes: 4× multisampled
-/// colour and depth, the resolved image and its read-back copy, 4 bytes a sample.
+/// colour and depth and the resolved image, 4 bytes a sample.
 fn target_mib(width: u32, height: u32) -> u64 {
-    (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(offscreen::SAMPLES) + 2)) >> 20
+    (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(offscreen::SAMPLES) + 1)) >> 20
 }
 
 /// The shader source of one pipeline with the shared helpers prepended.

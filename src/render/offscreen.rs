@@ -32,10 +32,6 @@ impl Target {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
         }
-        let readback_bytes = u64::from((width * 4).div_ceil(256) * 256) * u64::from(height);
-        if readback_bytes > device.limits().max_buffer_size {
-            return Err(RenderError::BufferTooLarge { width, height, max_mib: device.limits().max_buffer_size >> 20 });
-        }
         // a large target may not fit in the device's memory: a clear error, not a panic
         let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
@@ -66,7 +62,7 @@ impl Target {
         let padded_row = (width * 4).div_ceil(256) * 256;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
-            size: u64::from(padded_row) * u64::from(height),
+            size: u64::from(padded_row) * u64::from(strip_rows(padded_row, height)),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
@@ -172,42 +168,59 @@ impl Target {
 
     /// Reads the resolved texture back: RGBA8 (sRGB) pixels, row by row from the top.
     pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
-        let mut enc = device.create_command_encoder(&Default::default());
-        enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.resolved,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(self.padded_row),
-                    rows_per_image: Some(self.height),
-                },
-            },
-            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
-        );
-        queue.submit([enc.finish()]);
-        let slice = self.readback.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        // in strips of rows that fit the read-back buffer (a 16384² picture is 1 GiB,
+        // four times the largest buffer every device allows)
+        let strip_rows = self.strip_rows();
         let mut pixels = Vec::with_capacity((self.width * self.height * 4) as usize);
-        {
-            let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-            for row in data.chunks(self.padded_row as usize).take(self.height as usize) {
-                pixels.extend_from_slice(&row[..(self.width * 4) as usize]);
+        for y0 in (0..self.height).step_by(strip_rows as usize) {
+            let rows = strip_rows.min(self.height - y0);
+            let mut enc = device.create_command_encoder(&Default::default());
+            enc.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &self.resolved,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d { x: 0, y: y0, z: 0 },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &self.readback,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(self.padded_row),
+                        rows_per_image: Some(rows),
+                    },
+                },
+                wgpu::Extent3d { width: self.width, height: rows, depth_or_array_layers: 1 },
+            );
+            queue.submit([enc.finish()]);
+            let slice = self.readback.slice(..u64::from(self.padded_row) * u64::from(rows));
+            let (tx, rx) = std::sync::mpsc::channel();
+            slice.map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
+            device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+            rx.recv()
+                .map_err(|e| RenderError::Readback(e.to_string()))?
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            {
+                let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
+                for row in data.chunks(self.padded_row as usize).take(rows as usize) {
+                    pixels.extend_from_slice(&row[..(self.width * 4) as usize]);
+                }
             }
+            self.readback.unmap();
         }
-        self.readback.unmap();
         Ok(pixels)
     }
+
+    /// Rows of one read-back strip: as many as fit in 64 MiB, at least one.
+    fn strip_rows(&self) -> u32 {
+        strip_rows(self.padded_row, self.height)
+    }
+}
+
+/// Rows of a read-back strip for rows of `padded_row` bytes: as many as fit in
+/// 64 MiB (below every device's largest buffer), at least one, at most `height`.
+fn strip_rows(padded_row: u32, height: u32) -> u32 {
+    ((64u32 << 20) / padded_row).clamp(1, height)
 }

@@ -86,7 +86,43 @@ pub fn spin(p: &HopfParams, time_secs: f64) -> DQuat {
     quat::from_axis_angle(DVec3::X, (p.spin_deg_per_s * time_secs).to_radians())
 }
 
+/// Whether `a` and `b` give the same [`base_points`] (the pattern and the
+/// parameters it reads are equal), so that points made for one serve the other.
+#[must_use]
+pub fn same_base_points(a: &HopfParams, b: &HopfParams) -> bool {
+    a.pattern == b.pattern
+        && match a.pattern {
+            HopfPattern::Latitudes => a.latitudes_deg == b.latitudes_deg && a.per_ring == b.per_ring,
+            HopfPattern::GreatCircle => a.count == b.count,
+            HopfPattern::Random => a.count == b.count && a.seed == b.seed,
+            HopfPattern::Points => a.points == b.points,
+        }
+}
+
+/// The layers whose tubes are `tube_radius` thick: (view, path).
+const TUBE_LAYERS: [(&str, &str); 2] = [("world", "fibers/circles"), ("world", "fibers/lines")];
+
+/// Sets the tube radius of a built hopf scene's fibers: the scene [`build`] would
+/// make with `tube_radius` changed and nothing else, without projecting a fiber
+/// again. The highlight is not touched (remove and add it again).
+pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {
+    for layer in scene.layers.iter_mut().filter(|l| TUBE_LAYERS.contains(&(l.view, l.path.as_str()))) {
+        match &mut layer.content {
+            Content::Circles(cs) => cs.iter_mut().for_each(|c| c.tube_radius = tube_radius),
+            Content::Polylines(ls) => ls.iter_mut().for_each(|l| l.tube_radius = tube_radius),
+            _ => {}
+        }
+    }
+}
+
 pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
+    build_from_bases(p, time_secs, &base_points(p))
+}
+
+/// [`build`] with the base points given (they are [`base_points`] of `p`, or of
+/// parameters for which [`same_base_points`] holds): an animated frame or a pole
+/// or tube edit need not draw them again.
+pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, bases: &[DVec3]) -> Scene {
     let mut scene = Scene::new(
         SceneName::Hopf,
         "The Hopf fibration",
@@ -98,7 +134,6 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     scene.samples = (p.samples > 0).then_some(p.samples as usize);
     let pole = unit_quat(p.pole);
     let turn = spin(p, time_secs);
-    let bases = base_points(p);
     // Each fiber on its own, in parallel for large counts (the order, and so the
     // scene, is the same whatever the threads), straight into the circle list: a
     // fiber that is not a circle on screen (through or near the pole, so rare) is

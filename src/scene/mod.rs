@@ -25,7 +25,7 @@ pub use gimbal::{
 };
 pub use hopf::{
     add_highlight as add_hopf_highlight, base_points as hopf_base_points, remove_highlight as remove_hopf_highlight,
-    spin as hopf_spin,
+    same_base_points as hopf_same_base_points, set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
 };
 pub use params::{SceneDoc, SceneName};
 
@@ -348,13 +348,30 @@ impl Scene {
 /// `doc` must have passed [`SceneDoc::validate`].
 #[must_use]
 pub fn build(doc: &SceneDoc, time_secs: f64) -> Scene {
-    let scene = match doc.scene {
-        SceneName::Hopf => hopf::build(&doc.hopf, time_secs),
-        SceneName::S3Grid => grid::build(&doc.s3_grid, time_secs),
-        SceneName::Gimbal => gimbal::build(&doc.gimbal, time_secs),
-        SceneName::DoubleCover => double_cover::build(&doc.double_cover, time_secs),
-        SceneName::Subgroups => subgroups::build(&doc.subgroups, time_secs),
-        SceneName::Gyro => gyro::build(&doc.gyro, time_secs),
+    build_reusing(doc, time_secs, None)
+}
+
+/// [`build`], for a hopf scene with its base points given (the
+/// [`hopf_base_points`] of `doc.hopf`, kept from an earlier build for which
+/// [`hopf_same_base_points`] holds); other scenes ignore them.
+///
+/// ```
+/// # use versor::scene::{build, build_reusing, hopf_base_points, SceneDoc};
+/// let mut doc = SceneDoc::load("hopf").unwrap();
+/// let bases = hopf_base_points(&doc.hopf);
+/// doc.set("hopf.spin_deg_per_s=30").unwrap();
+/// assert_eq!(build_reusing(&doc, 1.5, Some(&bases)), build(&doc, 1.5));
+/// ```
+#[must_use]
+pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&[DVec3]>) -> Scene {
+    let scene = match (doc.scene, hopf_bases) {
+        (SceneName::Hopf, Some(bases)) => hopf::build_from_bases(&doc.hopf, time_secs, bases),
+        (SceneName::Hopf, None) => hopf::build(&doc.hopf, time_secs),
+        (SceneName::S3Grid, _) => grid::build(&doc.s3_grid, time_secs),
+        (SceneName::Gimbal, _) => gimbal::build(&doc.gimbal, time_secs),
+        (SceneName::DoubleCover, _) => double_cover::build(&doc.double_cover, time_secs),
+        (SceneName::Subgroups, _) => subgroups::build(&doc.subgroups, time_secs),
+        (SceneName::Gyro, _) => gyro::build(&doc.gyro, time_secs),
     };
     let mut scene = scene.finish();
     if let Some(t) = &doc.title {

@@ -120,7 +120,7 @@ pub struct RenderArgs {
     /// Scene time of the (first) frame, seconds.
     #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
     pub time: f64,
-    /// Camera as AZ,EL[,DIST]: azimuth and elevation in degrees, distance in scene units.
+    /// Camera as `AZ,EL[,DIST]`: azimuth and elevation in degrees, distance in scene units.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
     /// Number of frames of an animation (GIF or DIR/).

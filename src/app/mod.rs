@@ -83,7 +83,7 @@ struct Stats {
     rss_start_mib: Option<f64>,
 }
 
-/// The viewer's state. The panels edit it; [`VersorApp::ui`] turns it into a picture.
+/// The viewer's state. The panels edit it; its `eframe::App::ui` turns it into a picture.
 pub struct VersorApp {
     /// The scene parameters being shown.
     pub doc: SceneDoc,

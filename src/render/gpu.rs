@@ -138,7 +138,7 @@ impl Gpu {
         Ok(Self { instance, adapter, device, queue })
     }
 
-    /// From now on, keeps the device's first uncaught error for [`Gpu::take_error`]
+    /// From now on, keeps the device's first uncaught error in the slot it returns
     /// instead of panicking (wgpu's default). For the command line, which turns it
     /// into one line and exit code 2; tests keep the panic, so that a validation
     /// error fails them.

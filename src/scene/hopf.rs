@@ -102,7 +102,7 @@ pub fn same_base_points(a: &HopfParams, b: &HopfParams) -> bool {
 /// The layers whose tubes are `tube_radius` thick: (view, path).
 const TUBE_LAYERS: [(&str, &str); 2] = [("world", "fibers/circles"), ("world", "fibers/lines")];
 
-/// Sets the tube radius of a built hopf scene's fibers: the scene [`build`] would
+/// Sets the tube radius of a built hopf scene's fibers: the scene a build would
 /// make with `tube_radius` changed and nothing else, without projecting a fiber
 /// again. The highlight is not touched (remove and add it again).
 pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {

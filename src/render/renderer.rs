@@ -5,6 +5,7 @@ use super::shader_source;
 use crate::scene::{Color, Content, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec4};
+use rayon::prelude::*;
 use wgpu::util::DeviceExt;
 
 #[repr(C)]
@@ -506,184 +507,193 @@ impl Renderer {
     #[must_use]
     pub fn prepare(&self, device: &wgpu::Device, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Frame {
         let layout = Layout::new(scene.views.len(), width, height);
-        let mut views = Vec::new();
-        let mut circle_count = 0;
-        for (k, view) in scene.views.iter().enumerate() {
-            let rect = layout.rects[k];
-            let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-            let mut circles: [Vec<CircleRecord>; 2] = Default::default();
-            let mut segments: [Vec<SegmentRecord>; 2] = Default::default();
-            let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
-            let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
-            let slot = |c: Color| usize::from(c.0[3] < 255);
-            // pixels per scene unit at the distance of a thing at `center` of `radius`
-            let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan();
-            let px_per_unit = |center: DVec3, radius: f64| {
-                let dist = (center - cam.eye).length().max(radius).max(1e-6);
-                focal_px / dist
-            };
-            let sphere = |center: DVec3, radius: f64, color: Color| {
-                let (rings, segs) = sphere_lod(radius * px_per_unit(center, radius));
-                SphereRecord { center_radius: f4(center, radius), color: pack(color), lod: rings | segs << 16 }
-            };
-            for layer in scene.layers.iter().filter(|l| l.view == view.name) {
-                match &layer.content {
-                    Content::Circles(cs) => {
-                        let record = |c: &crate::scene::Circle| {
-                            let dist = (c.center - cam.eye).length();
-                            let px = focal_px / dist.max(c.radius).max(1e-6);
-                            let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
-                            // the distance of its nearest point, for the draw order
-                            // (pad, unread by the shader)
-                            let near = (dist - c.radius) as f32;
-                            CircleRecord {
-                                center_radius: f4(c.center, c.radius),
-                                normal_tube: f4(c.normal, c.tube_radius),
-                                color: pack(c.color),
-                                lod: major | (minor << 16),
-                                pad: [near.to_bits(), 0],
+        // the views on the cores side by side (the 100k fibers of the main view and
+        // their 100k base points in the S² inset are independent)
+        let made: Vec<(ViewBuffers, usize)> = scene
+            .views
+            .par_iter()
+            .enumerate()
+            .map(|(k, view)| {
+                let rect = layout.rects[k];
+                let cam = if k == 0 { *camera } else { Camera::for_view(view) };
+                let mut circles: [Vec<CircleRecord>; 2] = Default::default();
+                let mut segments: [Vec<SegmentRecord>; 2] = Default::default();
+                let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
+                let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
+                let slot = |c: Color| usize::from(c.0[3] < 255);
+                // pixels per scene unit at the distance of a thing at `center` of `radius`
+                let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan();
+                let px_per_unit = |center: DVec3, radius: f64| {
+                    let dist = (center - cam.eye).length().max(radius).max(1e-6);
+                    focal_px / dist
+                };
+                let sphere = |center: DVec3, radius: f64, color: Color| {
+                    let (rings, segs) = sphere_lod(radius * px_per_unit(center, radius));
+                    SphereRecord { center_radius: f4(center, radius), color: pack(color), lod: rings | segs << 16 }
+                };
+                for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+                    match &layer.content {
+                        Content::Circles(cs) => {
+                            let record = |c: &crate::scene::Circle| {
+                                let dist = (c.center - cam.eye).length();
+                                let px = focal_px / dist.max(c.radius).max(1e-6);
+                                let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
+                                // the distance of its nearest point, for the draw order
+                                // (pad, unread by the shader)
+                                let near = (dist - c.radius) as f32;
+                                CircleRecord {
+                                    center_radius: f4(c.center, c.radius),
+                                    normal_tube: f4(c.normal, c.tube_radius),
+                                    color: pack(c.color),
+                                    lod: major | (minor << 16),
+                                    pad: [near.to_bits(), 0],
+                                }
+                            };
+                            circles[0].reserve(cs.len());
+                            for c in cs {
+                                circles[slot(c.color)].push(record(c));
                             }
-                        };
-                        circles[0].reserve(cs.len());
-                        for c in cs {
-                            circles[slot(c.color)].push(record(c));
                         }
-                    }
-                    Content::Polylines(ls) => {
-                        for l in ls {
-                            let s = slot(l.color);
-                            for w in l.points.windows(2) {
-                                segments[s].push(SegmentRecord {
-                                    a_r0: f4(w[0], l.tube_radius),
-                                    b_r1: f4(w[1], l.tube_radius),
-                                    color: pack(l.color),
-                                });
-                            }
-                            if l.points.len() > 2 {
-                                for p in &l.points[1..l.points.len() - 1] {
-                                    spheres[s].push(sphere(*p, l.tube_radius, l.color));
+                        Content::Polylines(ls) => {
+                            for l in ls {
+                                let s = slot(l.color);
+                                for w in l.points.windows(2) {
+                                    segments[s].push(SegmentRecord {
+                                        a_r0: f4(w[0], l.tube_radius),
+                                        b_r1: f4(w[1], l.tube_radius),
+                                        color: pack(l.color),
+                                    });
+                                }
+                                if l.points.len() > 2 {
+                                    for p in &l.points[1..l.points.len() - 1] {
+                                        spheres[s].push(sphere(*p, l.tube_radius, l.color));
+                                    }
                                 }
                             }
                         }
-                    }
-                    Content::Points(ps) => {
-                        spheres[0].reserve(ps.len());
-                        for p in ps {
-                            spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color));
-                        }
-                    }
-                    Content::Arrows(arrows) => {
-                        for a in arrows {
-                            let len = a.vector.length();
-                            if len == 0.0 {
-                                continue;
+                        Content::Points(ps) => {
+                            spheres[0].reserve(ps.len());
+                            for p in ps {
+                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color));
                             }
-                            let head = (len * 0.25).min(a.tube_radius * 9.0);
-                            let neck = a.origin + a.vector * ((len - head) / len);
-                            let s = slot(a.color);
-                            segments[s].push(SegmentRecord {
-                                a_r0: f4(a.origin, a.tube_radius),
-                                b_r1: f4(neck, a.tube_radius),
-                                color: pack(a.color),
-                            });
-                            segments[s].push(SegmentRecord {
-                                a_r0: f4(neck, a.tube_radius * 2.6),
-                                b_r1: f4(a.origin + a.vector, 0.0),
-                                color: pack(a.color),
-                            });
                         }
-                    }
-                    Content::Mesh(m) => {
-                        let (pos, nrm) = (m.world_positions(), m.world_normals());
-                        let s = slot(m.color);
-                        for t in &m.triangles {
-                            for &i in t {
-                                let i = i as usize;
-                                mesh[s].push(MeshVertex {
-                                    position: f3(pos[i]),
-                                    normal: f3(nrm[i]),
-                                    color: pack(m.color),
+                        Content::Arrows(arrows) => {
+                            for a in arrows {
+                                let len = a.vector.length();
+                                if len == 0.0 {
+                                    continue;
+                                }
+                                let head = (len * 0.25).min(a.tube_radius * 9.0);
+                                let neck = a.origin + a.vector * ((len - head) / len);
+                                let s = slot(a.color);
+                                segments[s].push(SegmentRecord {
+                                    a_r0: f4(a.origin, a.tube_radius),
+                                    b_r1: f4(neck, a.tube_radius),
+                                    color: pack(a.color),
+                                });
+                                segments[s].push(SegmentRecord {
+                                    a_r0: f4(neck, a.tube_radius * 2.6),
+                                    b_r1: f4(a.origin + a.vector, 0.0),
+                                    color: pack(a.color),
                                 });
                             }
                         }
+                        Content::Mesh(m) => {
+                            let (pos, nrm) = (m.world_positions(), m.world_normals());
+                            let s = slot(m.color);
+                            for t in &m.triangles {
+                                for &i in t {
+                                    let i = i as usize;
+                                    mesh[s].push(MeshVertex {
+                                        position: f3(pos[i]),
+                                        normal: f3(nrm[i]),
+                                        color: pack(m.color),
+                                    });
+                                }
+                            }
+                        }
+                        Content::Labels(_) => {} // text is drawn by the caller's overlay
                     }
-                    Content::Labels(_) => {} // text is drawn by the caller's overlay
                 }
-            }
-            let n = circles[0].len() + circles[1].len();
-            circle_count += n;
-            // one draw per run of a level of detail, near to far
-            let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
-            let [c0, c1] = &mut circles;
-            let circle_draws =
-                [(c0, false), (c1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| f32::from_bits(c.pad[0])));
-            let [s0, s1] = &mut spheres;
-            let sphere_draws =
-                [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
-            let minor = 8u32; // sides of segment cylinders
-            let vp = cam.view_proj(rect.aspect());
-            let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
-            let bg = |main: bool| {
-                if main {
-                    ([0.055, 0.062, 0.082, 1.0], [0.012, 0.013, 0.018, 1.0])
-                } else {
-                    ([0.085, 0.092, 0.115, 1.0], [0.035, 0.038, 0.048, 1.0])
-                }
-            };
-            let (top, bottom) = bg(k == 0);
-            let globals = Globals {
-                view_proj: vp.to_cols_array_2d(),
-                eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
-                light_dir: light.to_array(),
-                segments: [0.0, minor as f32, 0.0, 0.0],
-                bg_top: top,
-                bg_bottom: bottom,
-            };
-            let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("globals"),
-                contents: bytemuck::bytes_of(&globals),
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
-            let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("globals"),
-                layout: &self.layout,
-                entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
-            });
-            fn upload<T: Pod>(device: &wgpu::Device, data: &[T]) -> Option<(wgpu::Buffer, u32)> {
-                (!data.is_empty()).then(|| {
-                    let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("instances"),
-                        contents: bytemuck::cast_slice(data),
-                        usage: wgpu::BufferUsages::VERTEX,
-                    });
-                    (b, data.len() as u32)
-                })
-            }
-            views.push(ViewBuffers {
-                rect,
-                bind,
-                circle_draws,
-                sphere_draws,
-                circles: [0, 1].map(|k| {
-                    (!circles[k].is_empty()).then(|| {
-                        let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("circles"),
-                            contents: bytemuck::cast_slice(&circles[k]),
-                            usage: wgpu::BufferUsages::STORAGE,
+                let n = circles[0].len() + circles[1].len();
+                // one draw per run of a level of detail, near to far
+                let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
+                let [c0, c1] = &mut circles;
+                let circle_draws = [(c0, false), (c1, true)]
+                    .map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| f32::from_bits(c.pad[0])));
+                let [s0, s1] = &mut spheres;
+                let sphere_draws =
+                    [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
+                let minor = 8u32; // sides of segment cylinders
+                let vp = cam.view_proj(rect.aspect());
+                let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
+                let bg = |main: bool| {
+                    if main {
+                        ([0.055, 0.062, 0.082, 1.0], [0.012, 0.013, 0.018, 1.0])
+                    } else {
+                        ([0.085, 0.092, 0.115, 1.0], [0.035, 0.038, 0.048, 1.0])
+                    }
+                };
+                let (top, bottom) = bg(k == 0);
+                let globals = Globals {
+                    view_proj: vp.to_cols_array_2d(),
+                    eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
+                    light_dir: light.to_array(),
+                    segments: [0.0, minor as f32, 0.0, 0.0],
+                    bg_top: top,
+                    bg_bottom: bottom,
+                };
+                let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("globals"),
+                    contents: bytemuck::bytes_of(&globals),
+                    usage: wgpu::BufferUsages::UNIFORM,
+                });
+                let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("globals"),
+                    layout: &self.layout,
+                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
+                });
+                fn upload<T: Pod>(device: &wgpu::Device, data: &[T]) -> Option<(wgpu::Buffer, u32)> {
+                    (!data.is_empty()).then(|| {
+                        let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("instances"),
+                            contents: bytemuck::cast_slice(data),
+                            usage: wgpu::BufferUsages::VERTEX,
                         });
-                        device.create_bind_group(&wgpu::BindGroupDescriptor {
-                            label: Some("circles"),
-                            layout: &self.circle_layout,
-                            entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
-                        })
+                        (b, data.len() as u32)
                     })
-                }),
-                segments: [upload(device, &segments[0]), upload(device, &segments[1])],
-                spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
-                mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
-                per_segment: minor * 6,
-            });
-        }
+                }
+                (
+                    ViewBuffers {
+                        rect,
+                        bind,
+                        circle_draws,
+                        sphere_draws,
+                        circles: [0, 1].map(|k| {
+                            (!circles[k].is_empty()).then(|| {
+                                let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                                    label: Some("circles"),
+                                    contents: bytemuck::cast_slice(&circles[k]),
+                                    usage: wgpu::BufferUsages::STORAGE,
+                                });
+                                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                                    label: Some("circles"),
+                                    layout: &self.circle_layout,
+                                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
+                                })
+                            })
+                        }),
+                        segments: [upload(device, &segments[0]), upload(device, &segments[1])],
+                        spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
+                        mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
+                        per_segment: minor * 6,
+                    },
+                    n,
+                )
+            })
+            .collect();
+        let circle_count = made.iter().map(|m| m.1).sum();
+        let views: Vec<ViewBuffers> = made.into_iter().map(|m| m.0).collect();
         let mut draws = Vec::new();
         for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
             draws.push((k, Draw::Background, 1));

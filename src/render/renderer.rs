@@ -19,7 +19,8 @@ struct Globals {
     bg_bottom: [f32; 4],
 }
 
-/// One circle: 48 bytes (40 used), all the GPU needs to build its tube.
+/// One circle: 48 bytes, all the GPU needs to build its tube (40 read by the shader;
+/// the first pad word holds the distance of its nearest point, for the draw order).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable, Debug, PartialEq)]
 pub struct CircleRecord {

@@ -382,6 +382,10 @@ pub fn timing(fps: f64, duration: Option<f64>, natural_secs: f64) -> anyhow::Res
     Ok(t)
 }
 
+/// The most points (line-strip vertices and positions, 12 bytes each) one recording
+/// may hold: about 12 GB.
+pub const MAX_RECORD_POINTS: u64 = 1_000_000_000;
+
 /// Whether an executable named `name` is on PATH.
 fn on_path(name: &str) -> bool {
     std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join(name).is_file()))
@@ -392,6 +396,17 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     let doc = args.scene.load()?;
     let natural = crate::scene::build(&doc, 0.0);
     let timing = timing(args.fps, args.duration, if natural.animated { natural.period_secs } else { 0.0 })?;
+    // a recording is bounded too: 200k fibers for a minute at 30 fps would be 270 GB
+    let frames = if natural.animated { timing.frames() } else { 1 };
+    let points = rerun_sink::points_per_frame(&natural).saturating_mul(frames);
+    if points > MAX_RECORD_POINTS {
+        return Err(user_error(format!(
+            "{} points per frame × {frames} frames is {points} points (about {} GB), above the bound of \
+             {MAX_RECORD_POINTS}; fewer fibers, frames (--duration, --fps) or points per fiber (hopf.samples)",
+            rerun_sink::points_per_frame(&natural),
+            points * 12 / 1_000_000_000
+        )));
+    }
     let builder = rerun::RecordingStreamBuilder::new("versor");
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if let Some(path) = &args.output {

@@ -52,6 +52,30 @@ fn samples_for(scene: &Scene, c: &scene::Circle) -> usize {
     scene.samples.unwrap_or_else(|| c.adaptive_samples())
 }
 
+/// The points (line-strip vertices and point positions) one frame of `scene` logs:
+/// the size of a recording before it is made.
+///
+/// ```
+/// # use versor::{rerun_sink::points_per_frame, scene::{self, SceneDoc}};
+/// let mut doc = SceneDoc::load("hopf").unwrap();
+/// doc.set("hopf.samples=100").unwrap();
+/// let s = scene::build(&doc, 0.0);
+/// assert!(points_per_frame(&s) >= 100 * s.circle_count() as u64);
+/// ```
+#[must_use]
+pub fn points_per_frame(scene: &Scene) -> u64 {
+    let mut n = 0u64;
+    for layer in &scene.layers {
+        n += match &layer.content {
+            Content::Circles(cs) => cs.iter().map(|c| samples_for(scene, c) as u64).sum(),
+            Content::Polylines(ls) => ls.iter().map(|l| l.points.len() as u64).sum(),
+            Content::Points(ps) => ps.len() as u64,
+            _ => 0,
+        };
+    }
+    n
+}
+
 /// Logs one layer at `{view}/{path}`, static or at the current time.
 fn log_layer(
     rec: &RecordingStream,

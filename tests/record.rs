@@ -165,6 +165,24 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "hopf", "-o", "/no/such/folder/x.rrd"], "does not exist"),
         (&["record", "--scene", "hopf", "-o", txt.to_str().unwrap()], "OUT.rrd"),
         (&["record", "--scene", "hopf", "--serve", "--port", "0"], "--port 0"),
+        (
+            &[
+                "record",
+                "--scene",
+                "hopf",
+                "--set",
+                "hopf.pattern=random",
+                "--set",
+                "hopf.count=200000",
+                "--set",
+                "hopf.spin_deg_per_s=30",
+                "--duration",
+                "60",
+                "-o",
+                o,
+            ],
+            "above the bound of 1000000000",
+        ),
         (&["record", "--scene", "hopf", "--serve", "--bind", "localhost:1"], "not an IP address"),
     ];
     for (args, needle) in cases {

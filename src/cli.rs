@@ -10,7 +10,8 @@ use clap::{Parser, Subcommand};
 use std::io::{self, BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
-pub use crate::output::{AtomicFile, UserError, user_error};
+pub use crate::output::{AtomicFile, Interrupted, UserError, user_error};
+use crate::output::{check_interrupt, interrupted, stop_on_interrupt};
 
 /// versor: make 3D rotations visible. With no command, opens the window.
 #[derive(Debug, Parser)]
@@ -248,13 +249,25 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         None => run_view(&ViewArgs::parse_from(["view"])),
         Some(Command::View(args)) => run_view(&args),
-        Some(Command::Convert(args)) => run_convert(&args),
+        Some(Command::Convert(args)) => {
+            if args.output.is_some() {
+                // a piped run cut short by Ctrl-C must not leave a complete-looking file
+                stop_on_interrupt();
+            }
+            run_convert(&args)
+        }
         Some(Command::Scenes) => {
             print!("{}", scenes_listing());
             Ok(())
         }
-        Some(Command::Record(args)) => run_record(&args),
-        Some(Command::Render(args)) => run_render(&args),
+        Some(Command::Record(args)) => {
+            stop_on_interrupt();
+            run_record(&args)
+        }
+        Some(Command::Render(args)) => {
+            stop_on_interrupt();
+            run_render(&args)
+        }
     }
 }
 
@@ -415,9 +428,13 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         }
         let tmp = AtomicFile::create(path)?;
         let rec = builder.save(tmp.path()).map_err(|e| user_error(format!("{}: cannot write: {e}", path.display())))?;
-        let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
+        let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
+        if stats.stopped {
+            return Err(Interrupted.into()); // the temporary file goes with `tmp`
+        }
         rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: flushing {}: {e}", path.display()))?;
         drop(rec); // writes the footer
+        check_interrupt()?;
         tmp.commit()?;
         eprintln!(
             "wrote {}: scene {}, {} frame{} ({} s at {} fps), {} strips per frame",
@@ -470,7 +487,10 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             )
             .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
     };
-    let stats = rerun_sink::record(&rec, &doc, timing).map_err(rerr)?;
+    let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
+    if stats.stopped {
+        return Err(Interrupted.into());
+    }
     rec.flush_blocking().map_err(|e| match &args.connect {
         Some(url) => {
             user_error(format!("--connect {url}: {e}; is a Rerun viewer running there? (start one with `rerun`)"))
@@ -483,9 +503,10 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         let host = if args.bind.contains(':') { format!("[{}]", args.bind) } else { args.bind.clone() };
         let url = format!("rerun+http://{host}:{}/proxy", args.port);
         eprintln!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
-        loop {
-            std::thread::park();
+        while !interrupted() {
+            std::thread::sleep(std::time::Duration::from_millis(100));
         }
+        eprintln!("stopped serving");
     }
     Ok(())
 }
@@ -579,6 +600,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         indicatif::ProgressBar::hidden()
     };
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
+        check_interrupt()?;
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
         let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
@@ -623,7 +645,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             let file = dest.file()?;
             let mut enc = image::codecs::gif::GifEncoder::new_with_speed(io::BufWriter::new(file), 10);
             enc.set_repeat(image::codecs::gif::Repeat::Infinite).context("gif")?;
-            let delay = image::Delay::from_numer_denom_ms(1000, args.fps.round().max(1.0) as u32);
+            // 1000/fps ms as a ratio (fps in thousandths): 12.5 or 0.5 fps keep their delay
+            let delay = image::Delay::from_numer_denom_ms(1_000_000, ((args.fps * 1000.0).round() as u32).max(1));
             for i in 0..frames {
                 enc.encode_frame(image::Frame::from_parts(frame_at(i)?, 0, 0, delay)).context("encoding the gif")?;
                 bar.inc(1);
@@ -675,6 +698,7 @@ fn write_output<T>(path: Option<&Path>, body: impl FnOnce(&mut dyn Write) -> any
             let value = body(&mut w)?;
             w.flush().with_context(|| format!("writing {}", path.display()))?;
             drop(w);
+            check_interrupt()?;
             tmp.commit()?;
             Ok(value)
         }

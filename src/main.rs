@@ -2,7 +2,7 @@
 
 use clap::Parser;
 use std::process::ExitCode;
-use versor::cli::{Cli, UserError, run};
+use versor::cli::{Cli, Interrupted, UserError, run};
 
 /// Mesa's Vulkan device-select layer connects to Wayland while it lists the GPUs
 /// whenever the instance enables the Wayland surface extension (wgpu always does),
@@ -32,6 +32,10 @@ fn main() -> ExitCode {
                 && io.kind() == std::io::ErrorKind::BrokenPipe
             {
                 return ExitCode::SUCCESS;
+            }
+            if err.downcast_ref::<Interrupted>().is_some() {
+                eprintln!("{err}");
+                return ExitCode::from(130);
             }
             eprintln!("error: {err:#}");
             if err.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::FAILURE }

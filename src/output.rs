@@ -7,6 +7,40 @@ use std::path::{Path, PathBuf};
 #[error("{0}")]
 pub struct UserError(pub String);
 
+/// A run stopped by Ctrl-C (or SIGTERM) before it finished: what it was writing is
+/// removed, and the exit code is 130.
+#[derive(Debug, thiserror::Error)]
+#[error("interrupted: nothing was written")]
+pub struct Interrupted;
+
+static STOP: std::sync::OnceLock<std::sync::Arc<std::sync::atomic::AtomicBool>> = std::sync::OnceLock::new();
+
+/// From now on, Ctrl-C and SIGTERM ask the run to stop (see [`interrupted`]) instead of
+/// killing it at once, so that a half-written output can be removed; a second one
+/// kills it (exit 130).
+pub fn stop_on_interrupt() {
+    #[cfg(unix)]
+    {
+        let flag = STOP.get_or_init(Default::default);
+        for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+            // the second signal exits; the first only sets the flag
+            let _ = signal_hook::flag::register_conditional_shutdown(signal, 130, std::sync::Arc::clone(flag));
+            let _ = signal_hook::flag::register(signal, std::sync::Arc::clone(flag));
+        }
+    }
+}
+
+/// Whether Ctrl-C or SIGTERM arrived since [`stop_on_interrupt`].
+#[must_use]
+pub fn interrupted() -> bool {
+    STOP.get().is_some_and(|f| f.load(std::sync::atomic::Ordering::SeqCst))
+}
+
+/// `Err(Interrupted)` once Ctrl-C or SIGTERM arrived: for the loops of long runs.
+pub fn check_interrupt() -> anyhow::Result<()> {
+    if interrupted() { Err(Interrupted.into()) } else { Ok(()) }
+}
+
 /// Shorthand for a [`UserError`] as an `anyhow::Error`.
 pub fn user_error(msg: impl Into<String>) -> anyhow::Error {
     UserError(msg.into()).into()
@@ -65,7 +99,12 @@ impl AtomicFile {
 impl Drop for AtomicFile {
     fn drop(&mut self) {
         if !self.committed {
-            let _ = std::fs::remove_file(&self.tmp);
+            // a file, or the folder of numbered frames
+            if self.tmp.is_dir() {
+                let _ = std::fs::remove_dir_all(&self.tmp);
+            } else {
+                let _ = std::fs::remove_file(&self.tmp);
+            }
         }
     }
 }

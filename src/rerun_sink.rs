@@ -37,6 +37,8 @@ pub struct RecordStats {
     pub frames: u64,
     /// Line strips logged in the first frame (one per fiber or circle).
     pub strips: usize,
+    /// Whether [`record_until`] was asked to stop before the last frame.
+    pub stopped: bool,
 }
 
 fn color(c: Color) -> rerun::Color {
@@ -174,6 +176,17 @@ pub fn blueprint(scene: &Scene) -> Blueprint {
 /// every frame of `timing` (a still scene is logged once, all static). Sends the
 /// blueprint first.
 pub fn record(rec: &RecordingStream, doc: &SceneDoc, timing: Timing) -> rerun::RecordingStreamResult<RecordStats> {
+    record_until(rec, doc, timing, || false)
+}
+
+/// [`record`], asking `stop` before each frame; when it says yes, returns what was
+/// recorded so far with [`RecordStats::stopped`] set.
+pub fn record_until(
+    rec: &RecordingStream,
+    doc: &SceneDoc,
+    timing: Timing,
+    stop: impl Fn() -> bool,
+) -> rerun::RecordingStreamResult<RecordStats> {
     let first = scene::build(doc, 0.0);
     blueprint(&first).send(rec, BlueprintActivation { make_active: true, make_default: true })?;
     rec.log_static("description", &rerun::TextDocument::from_markdown(description(doc, &first)))?;
@@ -187,6 +200,11 @@ pub fn record(rec: &RecordingStream, doc: &SceneDoc, timing: Timing) -> rerun::R
     }
     let frames = if animated { timing.frames() } else { 1 };
     for i in 0..frames {
+        if stop() {
+            stats.frames = i;
+            stats.stopped = true;
+            return Ok(stats);
+        }
         let t = i as f64 / timing.fps;
         let scene = if i == 0 { first.clone() } else { scene::build(doc, t) };
         rec.set_time_sequence("frame", i as i64);

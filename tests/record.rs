@@ -145,6 +145,34 @@ fn record_writes_a_complete_rrd_that_reads_back() {
 }
 
 #[test]
+fn ctrl_c_stops_a_recording_and_leaves_nothing() {
+    let dir = std::env::temp_dir().join(format!("versor-record-int-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("long.rrd");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["record", "--scene", "hopf", "--set", "hopf.pattern=random", "--set", "hopf.count=5000"])
+        .args(["--set", "hopf.spin_deg_per_s=30", "--duration", "60", "-o"])
+        .arg(&out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // once the temporary file is being written, Ctrl-C
+    let started = std::time::Instant::now();
+    while std::fs::read_dir(&dir).unwrap().count() == 0 && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let killed = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "the temporary file is removed");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn record_refuses_bad_input_without_leaving_a_file() {
     let dir = std::env::temp_dir().join(format!("versor-record-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -149,7 +149,7 @@ fn ctrl_c_stops_a_recording_and_leaves_nothing() {
     let dir = std::env::temp_dir().join(format!("versor-record-int-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("long.rrd");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+    let child = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["record", "--scene", "hopf", "--set", "hopf.pattern=random", "--set", "hopf.count=5000"])
         .args(["--set", "hopf.spin_deg_per_s=30", "--duration", "60", "-o"])
         .arg(&out)

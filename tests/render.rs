@@ -304,6 +304,18 @@ fn render_writes_png_gif_and_frames() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));
+    // a fractional frame rate keeps its delay: 2.5 fps is 40 hundredths of a second
+    let slow = dir.join("slow.gif");
+    let o = versor(
+        &["render", "--scene", "gimbal", "--width", "32", "--height", "18", "--frames", "2", "--fps", "2.5"]
+            .into_iter()
+            .chain(["-o", slow.to_str().unwrap()])
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bytes = std::fs::read(&slow).unwrap();
+    let gce = bytes.windows(3).position(|w| w == [0x21, 0xF9, 0x04]).expect("a graphic control extension");
+    assert_eq!(u16::from_le_bytes([bytes[gce + 4], bytes[gce + 5]]), 40);
     let frames = dir.join("frames");
     let o = versor(&[
         "render",

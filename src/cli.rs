@@ -345,8 +345,12 @@ pub fn scenes_listing() -> String {
     let mut s = String::from("Scenes (--scene NAME; parameters with --set NAME.KEY=VALUE, defaults shown):\n");
     for name in SceneName::ALL {
         s.push_str(&format!("\n{name}\n  {}\n", name.description()));
-        for (k, v) in SceneDoc::new(name).parameters() {
-            s.push_str(&format!("    {name}.{k} = {v}\n"));
+        let params = SceneDoc::new(name).parameters();
+        let assignments: Vec<String> = params.iter().map(|(k, v)| format!("{name}.{k} = {v}")).collect();
+        let width = assignments.iter().map(|a| a.chars().count()).max().unwrap_or(0);
+        for ((k, _), a) in params.iter().zip(&assignments) {
+            let help = crate::scene::params::parameter_help(name, k).unwrap_or_default();
+            s.push_str(&format!("    {a:<width$}  {help}\n"));
         }
     }
     s.push_str("\nPresets (--scene NAME, or the file in assets/):\n");
@@ -358,7 +362,6 @@ pub fn scenes_listing() -> String {
     s
 }
 
-/// Checks `--fps`.
 /// `x` with two decimals, or in exponent form where that would be a long row of digits.
 fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
@@ -370,6 +373,7 @@ fn short(x: f64) -> String {
     if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
+/// Checks `--fps`.
 fn check_fps(fps: f64) -> anyhow::Result<()> {
     if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
         Ok(())

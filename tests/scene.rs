@@ -332,6 +332,21 @@ fn parameters_refuse_bad_input_with_the_place_named() {
 }
 
 #[test]
+fn every_parameter_has_one_help_line_and_every_help_line_a_parameter() {
+    use versor::scene::params::{PARAMETER_HELP, parameter_help};
+    let mut keys = Vec::new();
+    for name in SceneName::ALL {
+        for (k, _) in SceneDoc::new(name).parameters() {
+            assert!(parameter_help(name, &k).is_some_and(|h| !h.is_empty()), "{name}.{k} has no help");
+            keys.push(format!("{name}.{k}"));
+        }
+    }
+    keys.sort();
+    let listed: Vec<String> = PARAMETER_HELP.iter().map(|(k, _)| (*k).to_owned()).collect();
+    assert_eq!(listed, keys, "the table is sorted and holds exactly the parameters");
+}
+
+#[test]
 fn every_preset_is_reachable_by_its_name() {
     use versor::scene::params::PRESETS;
     for p in PRESETS {

@@ -335,6 +335,64 @@ pub mod bounds {
     pub const MAX_GYRO_SAMPLES: f64 = 1_000_000.0;
 }
 
+/// One line of help for each parameter, `(scene.key, help)`, sorted: what it does,
+/// its unit and its range (for `versor scenes` and the docs). Every key of every
+/// scene is here, and nothing else (tested).
+pub const PARAMETER_HELP: &[(&str, &str)] = &[
+    ("double-cover.axis", "axis of the turn, x y z (normalized)"),
+    ("double-cover.belt", "show the belt: a ribbon from the fixed frame to the body"),
+    ("double-cover.period_s", "seconds for the whole 720° (> 0)"),
+    ("gimbal.angles_deg", "the three Euler angles, degrees, in the order of the sequence"),
+    ("gimbal.demo", "what plays over time: \"none\", \"into-lock\" or \"interpolate\" (Euler against slerp)"),
+    ("gimbal.from_deg", "start of the interpolation demo, degrees"),
+    ("gimbal.linked_views", "show ±q on S³, its Hopf fiber and its pointing direction on S²"),
+    ("gimbal.period_s", "seconds of one demonstration cycle (> 0)"),
+    ("gimbal.sequence", "Euler sequence as in scipy: \"ZYX\" intrinsic, \"zyx\" extrinsic (any of 24)"),
+    ("gimbal.to_deg", "end of the interpolation demo, degrees"),
+    ("gyro.bias_deg_per_s", "gyro bias in the body frame, deg/s"),
+    ("gyro.duration_s", "length of the run, seconds (rate × duration ≤ 1000000 samples)"),
+    ("gyro.noise_deg_per_s", "white noise σ per sample, deg/s (≥ 0)"),
+    ("gyro.rate_hz", "sample rate, Hz (> 0)"),
+    ("gyro.seed", "seed of the noise"),
+    ("hopf.count", "fibers of the \"great-circle\" and \"random\" patterns (at most 200000)"),
+    ("hopf.latitudes_deg", "latitudes of the \"latitudes\" pattern, degrees in [-90, 90] (at most 64)"),
+    ("hopf.pattern", "base points: \"latitudes\" (nested tori), \"great-circle\", \"random\" or \"points\""),
+    ("hopf.per_ring", "fibers per latitude of the \"latitudes\" pattern"),
+    ("hopf.points", "base points of the \"points\" pattern, [x, y, z] each (normalized; at most 10000)"),
+    ("hopf.pole", "projection pole, w x y z (normalized; the default -1 is the usual picture)"),
+    ("hopf.samples", "points per fiber in recordings; 0 = adaptive (chord error under a tenth of the tube)"),
+    ("hopf.seed", "seed of the \"random\" pattern"),
+    ("hopf.spin_deg_per_s", "turn S³ (the base points about x) at this rate, deg/s; 0 = still"),
+    ("hopf.tube_radius", "tube radius of the fibers, scene units (> 0)"),
+    ("s3-grid.crossings", "show the crossing points (yellow)"),
+    ("s3-grid.density", "coordinate values per family, 1 to 24 (circles per family = density²)"),
+    ("s3-grid.hypermeridians", "show the hypermeridians (green)"),
+    ("s3-grid.left_axis", "the 4D rotation q ↦ l q r: axis of l, x y z"),
+    ("s3-grid.left_deg", "angle of l, degrees"),
+    ("s3-grid.meridians", "show the meridians (blue)"),
+    ("s3-grid.parallels", "show the parallels (red)"),
+    ("s3-grid.pole", "projection pole, w x y z (normalized)"),
+    ("s3-grid.right_axis", "axis of r, x y z"),
+    ("s3-grid.right_deg", "angle of r, degrees"),
+    ("s3-grid.spin_deg_per_s", "added to left_deg each second; 0 = still"),
+    ("s3-grid.tube_radius", "tube radius of the circles, scene units (> 0)"),
+    ("subgroups.period_s", "seconds of one motion cycle (> 0)"),
+    ("subgroups.pitch", "pitch of the helical joint H(1), length per radian"),
+];
+
+/// The help line of parameter `key` of `scene` (see [`PARAMETER_HELP`]).
+///
+/// ```
+/// # use versor::scene::{params::parameter_help, SceneName};
+/// assert!(parameter_help(SceneName::Hopf, "count").unwrap().contains("200000"));
+/// assert_eq!(parameter_help(SceneName::Hopf, "nope"), None);
+/// ```
+#[must_use]
+pub fn parameter_help(scene: SceneName, key: &str) -> Option<&'static str> {
+    let full = format!("{}.{key}", scene.as_str());
+    PARAMETER_HELP.binary_search_by(|(k, _)| (*k).cmp(full.as_str())).ok().map(|i| PARAMETER_HELP[i].1)
+}
+
 /// A scene that could not be loaded or is out of bounds: one line naming the place.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]

@@ -101,6 +101,14 @@ fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
 }
 
 #[test]
+fn a_parameter_says_what_it_does_on_hover() {
+    let mut h = harness("hopf");
+    h.get_all_by_label("tube radius").next().unwrap().hover();
+    h.run_steps(40); // tooltips wait for the pointer to rest
+    assert!(h.query_by_label_contains("tube radius of the fibers, scene units").is_some());
+}
+
+#[test]
 fn a_bad_typed_rotation_is_refused_with_a_reason() {
     let mut h = harness("gimbal");
     let before = h.state().doc.gimbal.angles_deg;

@@ -164,6 +164,9 @@ fn spin(ui: &mut egui::Ui, deg_per_s: &mut f64) {
 
 fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
     let doc = &mut app.doc;
+    // the same line `versor scenes` prints, on hover
+    let scene_name = doc.scene;
+    let help = move |key: &str| scene::params::parameter_help(scene_name, key).unwrap_or_default();
     match doc.scene {
         SceneName::Hopf => {
             let h = &mut doc.hopf;
@@ -195,14 +198,18 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                             h.latitudes_deg.pop();
                         }
                     });
-                    ui.add(egui::Slider::new(&mut h.per_ring, 1..=360).text("fibers per ring"));
+                    ui.add(egui::Slider::new(&mut h.per_ring, 1..=360).text("fibers per ring"))
+                        .on_hover_text(help("per_ring"));
                 }
                 HopfPattern::GreatCircle | HopfPattern::Random => {
                     ui.add(
                         egui::Slider::new(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true).text("fibers"),
-                    );
+                    )
+                    .on_hover_text(help("count"));
                     if h.pattern == HopfPattern::Random {
-                        ui.add(egui::DragValue::new(&mut h.seed).prefix("seed ")).accessible_name("seed");
+                        ui.add(egui::DragValue::new(&mut h.seed).prefix("seed "))
+                            .accessible_name("seed")
+                            .on_hover_text(help("seed"));
                     }
                     if app.software_adapter && h.count > 2000 {
                         ui.colored_label(
@@ -223,11 +230,13 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             ui.label(RichText::new("Click on the S² view to add a fiber; drag a base point to move it.").weak());
             spin(ui, &mut h.spin_deg_per_s);
             pole(ui, &mut h.pole);
-            ui.add(egui::Slider::new(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"));
+            ui.add(egui::Slider::new(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+                .on_hover_text(help("tube_radius"));
         }
         SceneName::S3Grid => {
             let g = &mut doc.s3_grid;
-            ui.add(egui::Slider::new(&mut g.density, 1..=bounds::MAX_DENSITY).text("density"));
+            ui.add(egui::Slider::new(&mut g.density, 1..=bounds::MAX_DENSITY).text("density"))
+                .on_hover_text(help("density"));
             ui.horizontal_wrapped(|ui| {
                 ui.checkbox(&mut g.parallels, "parallels");
                 ui.checkbox(&mut g.meridians, "meridians");
@@ -235,12 +244,15 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.checkbox(&mut g.crossings, "crossings");
             });
             vec3(ui, "left axis", &mut g.left_axis, 0.01);
-            ui.add(egui::Slider::new(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"));
+            ui.add(egui::Slider::new(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"))
+                .on_hover_text(help("left_deg"));
             vec3(ui, "right axis", &mut g.right_axis, 0.01);
-            ui.add(egui::Slider::new(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"));
+            ui.add(egui::Slider::new(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"))
+                .on_hover_text(help("right_deg"));
             spin(ui, &mut g.spin_deg_per_s);
             pole(ui, &mut g.pole);
-            ui.add(egui::Slider::new(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"));
+            ui.add(egui::Slider::new(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+                .on_hover_text(help("tube_radius"));
         }
         SceneName::Gimbal => {
             let g = &mut doc.gimbal;
@@ -254,28 +266,38 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 vec3(ui, "from (°)", &mut g.from_deg, 0.5);
                 vec3(ui, "to (°)", &mut g.to_deg, 0.5);
             }
-            ui.add(egui::Slider::new(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s"));
-            ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)");
+            ui.add(egui::Slider::new(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s"))
+                .on_hover_text(help("period_s"));
+            ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)")
+                .on_hover_text(help("linked_views"));
             ui.label(RichText::new("Angles and sequence: see Orientation.").weak());
         }
         SceneName::DoubleCover => {
             let d = &mut doc.double_cover;
             vec3(ui, "axis", &mut d.axis, 0.01);
-            ui.add(egui::Slider::new(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"));
-            ui.checkbox(&mut d.belt, "belt");
+            ui.add(egui::Slider::new(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"))
+                .on_hover_text(help("period_s"));
+            ui.checkbox(&mut d.belt, "belt").on_hover_text(help("belt"));
         }
         SceneName::Subgroups => {
             let s = &mut doc.subgroups;
-            ui.add(egui::Slider::new(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)"));
-            ui.add(egui::Slider::new(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s"));
+            ui.add(egui::Slider::new(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)"))
+                .on_hover_text(help("pitch"));
+            ui.add(egui::Slider::new(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s"))
+                .on_hover_text(help("period_s"));
         }
         SceneName::Gyro => {
             let g = &mut doc.gyro;
             vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05);
-            ui.add(egui::Slider::new(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"));
-            ui.add(egui::Slider::new(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"));
-            ui.add(egui::DragValue::new(&mut g.seed).prefix("seed ")).accessible_name("seed");
-            ui.add(egui::Slider::new(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"));
+            ui.add(egui::Slider::new(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"))
+                .on_hover_text(help("noise_deg_per_s"));
+            ui.add(egui::Slider::new(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"))
+                .on_hover_text(help("rate_hz"));
+            ui.add(egui::DragValue::new(&mut g.seed).prefix("seed "))
+                .accessible_name("seed")
+                .on_hover_text(help("seed"));
+            ui.add(egui::Slider::new(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"))
+                .on_hover_text(help("duration_s"));
         }
     }
 }

@@ -356,6 +356,8 @@ pub fn convert_stream<R: BufRead, W: Write>(
         }
         row += 1;
         let text = std::str::from_utf8(&line).map_err(|_| StreamError::Utf8 { row })?;
+        // a byte-order mark opens the CSV files spreadsheets save
+        let text = if row == 1 { text.strip_prefix('\u{feff}').unwrap_or(text) } else { text };
         // a blank line or a `#` comment (numpy's savetxt header) passes through, so
         // that output line n still answers input line n
         let trimmed = text.trim();

@@ -136,6 +136,10 @@ fn blank_and_comment_lines_keep_their_place() {
     assert_eq!(lines[0], "# w x y z");
     assert!(lines[2].is_empty() && lines[3].is_empty());
     assert!((numbers(&lines[4])[0] - std::f64::consts::PI).abs() < 1e-15, "{lines:?}");
+    // a spreadsheet's byte-order mark before the first row is not part of a number
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "\u{feff}1,0,0,0\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "0.0,0.0,0.0\n");
     // a bad row after them is still named by its line
     assert_user_error(&versor(&["convert", "--from", "quat", "--to", "rotvec"], "# h\n\n1 0 0\n"), "row 3");
 }

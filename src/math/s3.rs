@@ -15,7 +15,8 @@ pub const DEFAULT_POLE: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0);
 
 /// The rotation of S³ that sends `pole` to −1 (and −pole to +1): `q ↦ −pole* q`.
 fn to_default_pole(pole: DQuat, q: DQuat) -> DQuat {
-    -(quat::conjugate(pole) * q)
+    // the identity for the default pole (exactly: only signs flip), and the common case
+    if pole == DEFAULT_POLE { q } else { -(quat::conjugate(pole) * q) }
 }
 
 /// Stereographic projection of `q ∈ S³` from `pole`:

@@ -210,6 +210,15 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{err}");
     }
+    // a backend override that names nothing
+    let r = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["render", "--scene", "hopf", "-o", p])
+        .env("WGPU_BACKEND", "bogus")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.contains("WGPU_BACKEND=\"bogus\" names no backend"), "{err}");
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing left behind");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -112,7 +112,11 @@ impl Gpu {
             let adapters = pollster::block_on(instance.enumerate_adapters(backends));
             (instance, adapters)
         };
+        let asked = std::env::var("WGPU_BACKEND").ok();
         let (instance, adapters) = match wgpu::Backends::from_env() {
+            Some(b) if b.is_empty() => {
+                return Err(RenderError::NoBackend(asked.unwrap_or_default(), "names no backend wgpu knows"));
+            }
             Some(b) => open(b),
             None => {
                 let native = open(wgpu::Backends::PRIMARY);
@@ -120,7 +124,10 @@ impl Gpu {
             }
         };
         if adapters.is_empty() {
-            return Err(RenderError::NoAdapter);
+            return Err(match asked {
+                Some(v) => RenderError::NoBackend(v, "has no adapter on this machine"),
+                None => RenderError::NoAdapter,
+            });
         }
         let adapter = choose(adapters)?;
         if verbose {

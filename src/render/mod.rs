@@ -24,6 +24,9 @@ pub enum RenderError {
         "no GPU or software graphics adapter found (install Mesa's Vulkan driver, Debian package mesa-vulkan-drivers); `versor record` needs no GPU"
     )]
     NoAdapter,
+    /// `WGPU_BACKEND` names nothing usable.
+    #[error("WGPU_BACKEND={0:?} {1} (vulkan, metal, dx12 or gl; unset, versor picks)")]
+    NoBackend(String, &'static str),
     /// `WGPU_ADAPTER_NAME` matched nothing.
     #[error("no graphics adapter matches WGPU_ADAPTER_NAME={0:?}")]
     NoMatchingAdapter(String),

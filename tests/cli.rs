@@ -241,6 +241,14 @@ fn view_refuses_bad_input_before_opening_a_window() {
     assert_user_error(&versor(&["view", "--scene", "no-such-scene"], ""), "scenes are");
     assert_user_error(&versor(&["view", "--scene", "hopf", "--set", "hopf.count=-4"], ""), "hopf.count");
     assert_user_error(&versor(&["view", "--exit-after-frames", "0"], ""), "--exit-after-frames");
+    // a backend override naming nothing is said before any display is touched
+    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["view", "--exit-after-frames", "1"])
+        .env("DISPLAY", ":987")
+        .env("WGPU_BACKEND", "bogus")
+        .output()
+        .unwrap();
+    assert_user_error(&o, "WGPU_BACKEND=\"bogus\" names no backend");
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "no file left behind");
     std::fs::remove_dir_all(&dir).unwrap();
 }

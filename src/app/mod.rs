@@ -579,6 +579,13 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
         return Err(AppError::NoWindow("no display (neither DISPLAY nor WAYLAND_DISPLAY is set)".to_owned()));
     }
+    if let (Some(b), Ok(v)) = (wgpu::Backends::from_env(), std::env::var("WGPU_BACKEND"))
+        && b.is_empty()
+    {
+        return Err(AppError::NoWindow(
+            crate::render::RenderError::NoBackend(v, "names no backend wgpu knows").to_string(),
+        ));
+    }
     let mut wgpu_options = eframe::egui_wgpu::WgpuConfiguration::default();
     if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut wgpu_options.wgpu_setup {
         setup.native_adapter_selector = Some(Arc::new(|adapters, surface| {

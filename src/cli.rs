@@ -415,12 +415,12 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     let timing = timing(args.fps, args.duration, if natural.animated { natural.period_secs } else { 0.0 })?;
     // a recording is bounded too: 200k fibers for a minute at 30 fps would be 270 GB
     let frames = if natural.animated { timing.frames() } else { 1 };
-    let points = rerun_sink::points_per_frame(&natural).saturating_mul(frames);
+    let per_frame = rerun_sink::points_per_frame(&natural);
+    let points = per_frame.saturating_mul(frames);
     if points > MAX_RECORD_POINTS {
         return Err(user_error(format!(
-            "{} points per frame × {frames} frames is {points} points (about {} GB), above the bound of \
+            "{per_frame} points per frame × {frames} frames is {points} points (about {} GB), above the bound of \
              {MAX_RECORD_POINTS}; fewer fibers, frames (--duration, --fps) or points per fiber (hopf.samples)",
-            rerun_sink::points_per_frame(&natural),
             points * 12 / 1_000_000_000
         )));
     }
@@ -452,7 +452,8 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         );
         return Ok(());
     }
-    let rec = if args.spawn {
+    // the recording stream, and for --serve the host as a URL writes it
+    let (rec, serve_host) = if args.spawn {
         if !on_path("rerun") {
             return Err(user_error(
                 "--spawn: no Rerun viewer (`rerun`) on PATH; install one with `pip install rerun-sdk==0.36.3`, \
@@ -470,9 +471,9 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
                  write a file with -o OUT.rrd, or --serve and connect from a machine with one",
             ));
         }
-        builder.spawn().map_err(|e| user_error(format!("--spawn: {e}")))?
+        (builder.spawn().map_err(|e| user_error(format!("--spawn: {e}")))?, None)
     } else if let Some(url) = &args.connect {
-        builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?
+        (builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?, None)
     } else {
         let addr = args
             .bind
@@ -482,14 +483,12 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             // the port the system would pick could not be told to the viewer
             return Err(user_error("--port 0: choose a port in 1..=65535 (the viewer must be told it)"));
         }
-        builder
-            // rerun joins "host:port", so an IPv6 host goes in brackets
-            .serve_grpc_opts(
-                if addr.is_ipv6() { format!("[{addr}]") } else { addr.to_string() },
-                args.port,
-                Default::default(),
-            )
-            .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?
+        // rerun joins "host:port", as a URL does, so an IPv6 host goes in brackets
+        let host = if addr.is_ipv6() { format!("[{addr}]") } else { addr.to_string() };
+        let rec = builder
+            .serve_grpc_opts(host.clone(), args.port, Default::default())
+            .map_err(|e| user_error(format!("--serve on {}:{}: {e}", args.bind, args.port)))?;
+        (rec, Some(host))
     };
     let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
     if stats.stopped {
@@ -503,8 +502,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         None => anyhow::anyhow!("rerun: {e}"),
     })?;
     eprintln!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
-    if args.serve {
-        let host = if args.bind.contains(':') { format!("[{}]", args.bind) } else { args.bind.clone() };
+    if let Some(host) = serve_host {
         let url = format!("rerun+http://{host}:{}/proxy", args.port);
         eprintln!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
         while !interrupted() {

@@ -309,7 +309,7 @@ impl VersorApp {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);
         }
-        if let (Some(b), scene::SceneName::Hopf) = (self.hover.and_then(|k| self.bases.get(k)), self.doc.scene) {
+        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.get(k)) {
             scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
         self.built = Some((self.doc.clone(), self.time, self.hover));
@@ -579,13 +579,7 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
         return Err(AppError::NoWindow("no display (neither DISPLAY nor WAYLAND_DISPLAY is set)".to_owned()));
     }
-    if let (Some(b), Ok(v)) = (wgpu::Backends::from_env(), std::env::var("WGPU_BACKEND"))
-        && b.is_empty()
-    {
-        return Err(AppError::NoWindow(
-            crate::render::RenderError::NoBackend(v, "names no backend wgpu knows").to_string(),
-        ));
-    }
+    crate::render::gpu::backends_from_env().map_err(|e| AppError::NoWindow(e.to_string()))?;
     let mut wgpu_options = eframe::egui_wgpu::WgpuConfiguration::default();
     if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut wgpu_options.wgpu_setup {
         setup.native_adapter_selector = Some(Arc::new(|adapters, surface| {

@@ -62,9 +62,14 @@ impl Shown {
         slot.as_mut().ok_or_else(|| RenderError::Readback("no target".into()))
     }
 
-    /// Draws `scene` and copies the picture to the texture egui shows (the same
-    /// bytes: the formats differ only in how sampling reads them).
-    fn draw(&mut self, rs: &RenderState, renderer: &Renderer, scene: &Scene, camera: &Camera) {
+    /// Draws `scene` unless the texture already shows `want`, and copies the picture
+    /// to the texture egui shows (the same bytes: the formats differ only in how
+    /// sampling reads them). Whether it drew.
+    fn show(&mut self, rs: &RenderState, renderer: &Renderer, scene: &Scene, camera: &Camera, want: Drawn) -> bool {
+        if self.drawn == Some(want) {
+            return false;
+        }
+        self.drawn = Some(want);
         self.target.draw(&rs.device, &rs.queue, renderer, scene, camera);
         let mut enc = rs.device.create_command_encoder(&Default::default());
         let (width, height) = self.target.size();
@@ -74,6 +79,7 @@ impl Shown {
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
         rs.queue.submit([enc.finish()]);
+        true
     }
 }
 
@@ -133,18 +139,14 @@ impl Viewport {
         let full_ok = self.full.as_ref().is_some_and(|f| f.drawn == Some(want));
         if self.rough_while_moving && moving && !full_ok {
             let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)))?;
-            if shown.drawn != Some(want) {
-                shown.draw(rs, &self.renderer, scene, camera);
-                shown.drawn = Some(want);
+            if shown.show(rs, &self.renderer, scene, camera, want) {
                 self.rough_draws += 1;
             }
             self.showing_rough = true;
             return Ok(shown.texture);
         }
         let shown = Shown::ensure(&mut self.full, rs, size)?;
-        if shown.drawn != Some(want) {
-            shown.draw(rs, &self.renderer, scene, camera);
-            shown.drawn = Some(want);
+        if shown.show(rs, &self.renderer, scene, camera, want) {
             self.draws += 1;
         }
         self.showing_rough = false;

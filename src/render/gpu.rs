@@ -69,6 +69,15 @@ pub fn required_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
     wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
 }
 
+/// The backends `WGPU_BACKEND` asks for (`None` when it is unset), or the error
+/// when it names none wgpu knows.
+pub fn backends_from_env() -> Result<Option<wgpu::Backends>, RenderError> {
+    match (wgpu::Backends::from_env(), std::env::var("WGPU_BACKEND")) {
+        (Some(b), Ok(v)) if b.is_empty() => Err(RenderError::NoBackend(v, "names no backend wgpu knows")),
+        (b, _) => Ok(b),
+    }
+}
+
 /// The preferred adapter: a hardware one before a software one, native APIs before
 /// GL, among those whose name contains `WGPU_ADAPTER_NAME` (case-insensitive) when
 /// it is set and that have what the renderer needs ([`lacks`]).
@@ -84,11 +93,15 @@ pub fn choose(adapters: Vec<wgpu::Adapter>) -> Result<wgpu::Adapter, RenderError
     if named.is_empty() {
         return Err(RenderError::NoMatchingAdapter(wanted.unwrap_or_default()));
     }
-    let first_lacking = named.iter().find_map(|a| lacks(a).map(|what| (describe(&a.get_info()), what)));
-    let mut candidates: Vec<wgpu::Adapter> = named.into_iter().filter(|a| lacks(a).is_none()).collect();
-    if candidates.is_empty() {
-        let (name, what) = first_lacking.unwrap_or_default();
-        return Err(RenderError::Unsupported { adapter: name, lacks: what });
+    let (mut candidates, lacking): (Vec<wgpu::Adapter>, Vec<wgpu::Adapter>) =
+        named.into_iter().partition(|a| lacks(a).is_none());
+    if candidates.is_empty()
+        && let Some(first) = lacking.first()
+    {
+        return Err(RenderError::Unsupported {
+            adapter: describe(&first.get_info()),
+            lacks: lacks(first).unwrap_or_default(),
+        });
     }
     candidates.sort_by_key(|a| rank(&a.get_info()));
     Ok(candidates.remove(0))
@@ -113,10 +126,7 @@ impl Gpu {
             (instance, adapters)
         };
         let asked = std::env::var("WGPU_BACKEND").ok();
-        let (instance, adapters) = match wgpu::Backends::from_env() {
-            Some(b) if b.is_empty() => {
-                return Err(RenderError::NoBackend(asked.unwrap_or_default(), "names no backend wgpu knows"));
-            }
+        let (instance, adapters) = match backends_from_env()? {
             Some(b) => open(b),
             None => {
                 let native = open(wgpu::Backends::PRIMARY);

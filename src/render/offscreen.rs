@@ -170,7 +170,7 @@ impl Target {
     pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
         // in strips of rows that fit the read-back buffer (a 16384² picture is 1 GiB,
         // four times the largest buffer every device allows)
-        let strip_rows = self.strip_rows();
+        let strip_rows = strip_rows(self.padded_row, self.height);
         let mut pixels = Vec::with_capacity((self.width * self.height * 4) as usize);
         for y0 in (0..self.height).step_by(strip_rows as usize) {
             let rows = strip_rows.min(self.height - y0);
@@ -211,11 +211,6 @@ impl Target {
             self.readback.unmap();
         }
         Ok(pixels)
-    }
-
-    /// Rows of one read-back strip: as many as fit in 64 MiB, at least one.
-    fn strip_rows(&self) -> u32 {
-        strip_rows(self.padded_row, self.height)
     }
 }
 

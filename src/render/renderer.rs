@@ -736,7 +736,8 @@ impl Renderer {
             if current != Some(k) {
                 let r = v.rect;
                 pass.set_viewport(r.x, r.y, r.w, r.h, 0.0, 1.0);
-                pass.set_scissor_rect(r.x as u32, r.y as u32, r.w.max(1.0) as u32, r.h.max(1.0) as u32);
+                // views with no room have no draws, so w and h are at least a pixel
+                pass.set_scissor_rect(r.x as u32, r.y as u32, r.w as u32, r.h as u32);
                 pass.set_bind_group(0, &v.bind, &[]);
                 current = Some(k);
             }

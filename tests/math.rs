@@ -803,6 +803,35 @@ fn projected_circles_are_exact() {
             }
         }
     }
+    // the Hopf fibers' own closed form for the default pole (centre (y, −x, 0)/(1 − z))
+    // agrees with the three-point construction, near the north pole too
+    let mut bases: Vec<DVec3> = (0..300).map(|_| random_unit(&mut r)).collect();
+    for k in 1..=10 {
+        let z = 1.0 - 10f64.powi(-k);
+        let rho = (1.0 - z * z).sqrt();
+        bases.extend([DVec3::new(rho, 0.0, z), DVec3::new(-0.6 * rho, 0.8 * rho, z), DVec3::new(rho, 0.0, -z)]);
+    }
+    bases.extend([-DVec3::Z, DVec3::X, DVec3::new(0.0, -1.0, 0.0)]);
+    for p in bases {
+        match (hopf::projected_fiber(p, s3::DEFAULT_POLE), s3::project_circle(&hopf::fiber(p), s3::DEFAULT_POLE)) {
+            (s3::ProjectedCircle::Circle(x), s3::ProjectedCircle::Circle(y)) => {
+                let tol = 1e-12 * (1.0 + y.radius * y.radius);
+                assert!((x.center - y.center).length() < tol, "{p:?}: centre {:?} vs {:?}", x.center, y.center);
+                assert!((x.radius - y.radius).abs() < tol, "{p:?}: radius {} vs {}", x.radius, y.radius);
+                assert!((x.normal - y.normal).length() < 1e-9, "{p:?}: same orientation");
+                assert!(
+                    (x.normal.length() - 1.0).abs() < 4.0 * f64::EPSILON,
+                    "{p:?}: |n| - 1 = {:e}",
+                    x.normal.length() - 1.0
+                );
+            }
+            (a, b) => panic!("{p:?}: closed form {a:?} vs three points {b:?}"),
+        }
+    }
+    assert!(matches!(
+        hopf::projected_fiber(DVec3::Z, s3::DEFAULT_POLE),
+        s3::ProjectedCircle::Line { point: DVec3::ZERO, direction: DVec3::Z }
+    ));
     // hypermeridians pass through −1: lines through the origin
     for _ in 0..20 {
         let c = s3::S3Circle::hypermeridian(r.random_range(0.0..3.0), r.random_range(0.0..6.0));

@@ -100,6 +100,12 @@ pub fn fiber_through(q: DQuat) -> s3::S3Circle {
 /// a line when the fiber passes through the pole (for the default pole −1, the fiber
 /// over the north pole `p = z`, which contains ±1).
 ///
+/// For the default pole it is, in closed form, with `d = 1 − z`: centre `(y, −x, 0)/d`,
+/// radius `√(2/d)`, unit normal `(x, y, −d)/√(2d)` (so r² = 1 + |c|² and the plane
+/// passes through the origin); a line along z through the origin when `d < 2·10⁻²⁴`. Other poles
+/// go through [`s3::project_great_circle`]. Domain: `|p| = 1`; accurate to a few ulps of
+/// the radius.
+///
 /// ```
 /// # use versor::math::hopf::projected_fiber;
 /// # use versor::math::s3::{ProjectedCircle, DEFAULT_POLE};
@@ -111,6 +117,27 @@ pub fn fiber_through(q: DQuat) -> s3::S3Circle {
 /// ```
 #[must_use]
 pub fn projected_fiber(p: DVec3, pole: DQuat) -> s3::ProjectedCircle {
+    if pole == s3::DEFAULT_POLE {
+        // The fiber a·e^{kt} with a = section(p) has a_w = √((1+z)/2) = m and
+        // (a k)_w = 0, so the general construction's rotation is the identity and
+        // its centre, radius and normal reduce to the expressions above: one
+        // division and one square root per fiber (this runs once per fiber a frame).
+        let d = 1.0 - p.z;
+        // m = √(1 − d/2), so the general test 2(1 − m) < tol² is d < 2 tol² to first order
+        if d.is_nan() || d < 2.0 * s3::THROUGH_POLE_TOLERANCE * s3::THROUGH_POLE_TOLERANCE {
+            return s3::ProjectedCircle::Line { point: DVec3::ZERO, direction: DVec3::Z };
+        }
+        let inv = 1.0 / d;
+        let radius = (2.0 * inv).sqrt();
+        // |(x, y, −d)| = √(2d) only for |p| = 1 exactly; p a rounding away from unit
+        // would leave it off by (|p|² − 1)/4d, so the normal is scaled by its own length
+        let normal = DVec3::new(p.x, p.y, -d);
+        return s3::ProjectedCircle::Circle(s3::Circle3 {
+            center: DVec3::new(p.y * inv, -p.x * inv, 0.0),
+            normal: normal / normal.length(),
+            radius,
+        });
+    }
     let c = fiber(p);
     s3::project_great_circle(c.u, c.v, pole)
 }

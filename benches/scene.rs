@@ -15,7 +15,7 @@ fn hopf(c: &mut Criterion) {
             b.iter(|| scene::build(black_box(&doc), black_box(1.25)).circle_count())
         });
         // what the window does on each frame of the spin: the base points kept
-        let bases = scene::hopf_base_points(&doc.hopf);
+        let bases = scene::HopfBases::new(&doc.hopf);
         c.bench_function(&format!("build hopf random {count} fibers from kept base points"), |b| {
             b.iter(|| scene::build_reusing(black_box(&doc), black_box(1.25), Some(&bases)).circle_count())
         });

@@ -544,7 +544,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     if !args.time.is_finite() {
         return Err(user_error(format!("--time {}: must be a finite number of seconds", args.time)));
     }
-    let first = crate::scene::build(&doc, args.time);
+    let frames_of = crate::scene::Frames::new(&doc);
+    let first = frames_of.at(args.time);
     let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
     let text = args.output.to_string_lossy();
     let out = if text.ends_with('/') || args.output.is_dir() {
@@ -604,7 +605,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
         check_interrupt()?;
         let t = args.time + i as f64 / args.fps;
-        let scene = if i == 0 { first.clone() } else { crate::scene::build(&doc, t) };
+        let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
         let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
         check_device()?;
         let mut img =

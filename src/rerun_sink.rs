@@ -187,7 +187,8 @@ pub fn record_until(
     timing: Timing,
     stop: impl Fn() -> bool,
 ) -> rerun::RecordingStreamResult<RecordStats> {
-    let first = scene::build(doc, 0.0);
+    let frames_of = scene::Frames::new(doc);
+    let first = frames_of.at(0.0);
     blueprint(&first).send(rec, BlueprintActivation { make_active: true, make_default: true })?;
     rec.log_static("description", &rerun::TextDocument::from_markdown(description(doc, &first)))?;
     for v in &first.views {
@@ -206,7 +207,7 @@ pub fn record_until(
             return Ok(stats);
         }
         let t = i as f64 / timing.fps;
-        let scene = if i == 0 { first.clone() } else { scene::build(doc, t) };
+        let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
         rec.set_time_sequence("frame", i as i64);
         rec.set_duration_secs("time", t);
         if animated {

@@ -97,7 +97,7 @@ pub struct VersorApp {
     pub content_generation: u64,
     // the hopf pattern's base points, kept with the scene built from them, and
     // reused while the pattern is the same (animated frames, pole and tube edits)
-    bases: Vec<glam::DVec3>,
+    bases: scene::HopfBases,
     /// How many times the hopf base points were drawn (not reused).
     pub base_point_builds: u64,
     /// Why the last edit could not be shown, if it could not.
@@ -190,7 +190,7 @@ impl VersorApp {
             built: None,
             generation: 0,
             content_generation: 0,
-            bases: Vec::new(),
+            bases: scene::HopfBases::default(),
             base_point_builds: 0,
             param_error: None,
             time: 0.0,
@@ -299,17 +299,17 @@ impl VersorApp {
         } else if content_changed {
             self.content_generation += 1;
             if hopf && !same_bases {
-                self.bases = scene::hopf_base_points(&self.doc.hopf);
+                self.bases = scene::HopfBases::new(&self.doc.hopf);
                 self.base_point_builds += 1;
             } else if !hopf {
-                self.bases = Vec::new();
+                self.bases = scene::HopfBases::default();
             }
-            self.scene = scene::build_reusing(&self.doc, self.time, hopf.then_some(self.bases.as_slice()));
+            self.scene = scene::build_reusing(&self.doc, self.time, hopf.then_some(&self.bases));
         } else {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);
         }
-        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.get(k)) {
+        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.points.get(k)) {
             scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
         self.built = Some((self.doc.clone(), self.time, self.hover));

@@ -2,8 +2,8 @@
 
 use super::params::{HopfParams, HopfPattern, unit_quat};
 use super::{
-    Content, Point, Scene, SceneName, base_point_color, clip_projected, main_view, s2_view, sphere_wire,
-    split_projected,
+    Content, Point, Scene, SceneName, base_point_color, clip_projected, color_from_lon_z, main_view, s2_view,
+    sphere_wire, split_projected,
 };
 use crate::math::{hopf, quat};
 use glam::{DQuat, DVec3};
@@ -41,37 +41,89 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
                 })
                 .collect()
         }
-        HopfPattern::Random => {
-            // Uniform on S² (Archimedes: z uniform in [−1, 1), longitude uniform), two
-            // words of the generator per point. Chunks are filled in parallel, each
-            // with the generator jumped ahead to its first word: the same points for
-            // a seed as one pass in order, whatever the threads.
-            let rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
-            let mut out = vec![DVec3::ZERO; p.count as usize];
-            out.par_chunks_mut(RANDOM_CHUNK).enumerate().for_each(|(c, chunk)| {
-                let mut rng = rng.clone();
-                rng.advance(2 * (c * RANDOM_CHUNK) as u128);
-                for b in chunk {
-                    *b = random_point(rng.next_u64(), rng.next_u64());
-                }
-            });
-            out
-        }
+        HopfPattern::Random => random_bases(p, false).points,
         HopfPattern::Points => p.points.iter().map(|v| DVec3::from_array(*v).normalize()).collect(),
+    }
+}
+
+/// The base points of a pattern with their colours: what a frame of the hopf scene
+/// needs that does not change with time, the pole or the tube radius, so made once
+/// and kept while [`same_base_points`] holds (the colour, from the point's latitude
+/// and longitude, cost as much as projecting its fiber).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct HopfBases {
+    /// [`base_points`] of the parameters.
+    pub points: Vec<DVec3>,
+    /// [`base_point_color`] of each point, in the same order.
+    pub colors: Vec<super::Color>,
+}
+
+impl HopfBases {
+    /// The base points of `p` and their colours.
+    ///
+    /// ```
+    /// # use versor::scene::{HopfBases, base_point_color, hopf_base_points, params::HopfParams};
+    /// let p = HopfParams::default();
+    /// let b = HopfBases::new(&p);
+    /// assert_eq!(b.points, hopf_base_points(&p));
+    /// assert_eq!(b.colors[3], base_point_color(b.points[3]));
+    /// ```
+    #[must_use]
+    pub fn new(p: &HopfParams) -> Self {
+        if p.pattern == HopfPattern::Random {
+            return random_bases(p, true);
+        }
+        let points = base_points(p);
+        let colors = points.par_iter().with_min_len(4096).map(|b| base_point_color(*b)).collect();
+        Self { points, colors }
     }
 }
 
 /// Base points per parallel chunk of the random pattern.
 const RANDOM_CHUNK: usize = 4096;
 
-/// The point of S² that two generator words give: `z = 2u − 1`, longitude `2πv`, with
-/// `u`, `v` the words' top 53 bits as doubles in [0, 1).
-fn random_point(a: u64, b: u64) -> DVec3 {
+/// The random pattern's points, and their colours when `colors` (else none).
+/// Uniform on S² (Archimedes: z uniform in [−1, 1), longitude uniform), two words
+/// of the generator per point. Chunks are filled in parallel, each with the
+/// generator jumped ahead to its first word: the same points for a seed as one
+/// pass in order, whatever the threads.
+fn random_bases(p: &HopfParams, colors: bool) -> HopfBases {
+    let rng = rand_pcg::Pcg64::seed_from_u64(p.seed);
+    let n = p.count as usize;
+    let draws = |c: usize| {
+        let mut rng = rng.clone();
+        rng.advance(2 * (c * RANDOM_CHUNK) as u128);
+        std::iter::repeat_with(move || random_point(rng.next_u64(), rng.next_u64()))
+    };
+    let mut out = HopfBases { points: vec![DVec3::ZERO; n], colors: Vec::new() };
+    if colors {
+        // the colour from the longitude drawn: no atan2 to find it again (the
+        // colour base_point_color gives, but for rounding at a channel's step)
+        out.colors = vec![super::Color::rgb(0, 0, 0); n];
+        let chunks = out.points.par_chunks_mut(RANDOM_CHUNK).zip(out.colors.par_chunks_mut(RANDOM_CHUNK));
+        chunks.enumerate().for_each(|(c, (ps, cs))| {
+            for ((p, col), (point, lon_turns)) in ps.iter_mut().zip(cs).zip(draws(c)) {
+                (*p, *col) = (point, color_from_lon_z(lon_turns, point.z));
+            }
+        });
+    } else {
+        out.points.par_chunks_mut(RANDOM_CHUNK).enumerate().for_each(|(c, ps)| {
+            ps.iter_mut().zip(draws(c)).for_each(|(p, (point, _))| *p = point);
+        });
+    }
+    out
+}
+
+/// The point of S² that two generator words give, and its longitude in turns:
+/// `z = 2u − 1`, longitude `2πv`, with `u`, `v` the words' top 53 bits as doubles
+/// in [0, 1).
+fn random_point(a: u64, b: u64) -> (DVec3, f64) {
     let unit = |w: u64| (w >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
     let z = 2.0 * unit(a) - 1.0;
-    let (sin, cos) = (std::f64::consts::TAU * unit(b)).sin_cos();
+    let v = unit(b);
+    let (sin, cos) = (std::f64::consts::TAU * v).sin_cos();
     let r = (1.0 - z * z).max(0.0).sqrt();
-    DVec3::new(r * cos, r * sin, z)
+    (DVec3::new(r * cos, r * sin, z), v)
 }
 
 /// The spin of S³ at time t: base points turn about x (a rotation q ↦ l q of S³).
@@ -116,13 +168,14 @@ pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {
 }
 
 pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
-    build_from_bases(p, time_secs, &base_points(p))
+    build_from_bases(p, time_secs, &HopfBases::new(p))
 }
 
-/// [`build`] with the base points given (they are [`base_points`] of `p`, or of
+/// [`build`] with the base points given (they are [`HopfBases::new`] of `p`, or of
 /// parameters for which [`same_base_points`] holds): an animated frame or a pole
 /// or tube edit need not draw them again.
-pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, bases: &[DVec3]) -> Scene {
+pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases) -> Scene {
+    let bases = &kept.points;
     let mut scene = Scene::new(
         SceneName::Hopf,
         "The Hopf fibration",
@@ -143,9 +196,9 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, bases: &[DVec3]) 
     let (mut circles, mut points) = (Vec::new(), Vec::new());
     bases
         .par_iter()
+        .zip(&kept.colors)
         .with_min_len(2048)
-        .map(|b| {
-            let color = base_point_color(*b);
+        .map(|(b, &color)| {
             let base = turn * *b;
             let circle = match clip_projected(&hopf::projected_fiber(base, pole), color, tube) {
                 Some(Ok(c)) => c,
@@ -215,8 +268,57 @@ mod tests {
             ..Default::default()
         };
         let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
-        let in_order: Vec<DVec3> = (0..p.count).map(|_| random_point(rng.next_u64(), rng.next_u64())).collect();
+        let in_order: Vec<DVec3> = (0..p.count).map(|_| random_point(rng.next_u64(), rng.next_u64()).0).collect();
         assert_eq!(base_points(&p), in_order);
         assert!(in_order.iter().all(|b| (b.length() - 1.0).abs() < 1e-12));
+    }
+
+    #[test]
+    fn kept_colours_are_the_base_points_colours() {
+        // the random pattern's colours come from the longitude drawn, not atan2
+        let random = HopfParams { pattern: HopfPattern::Random, count: 100_000, seed: 3, ..Default::default() };
+        let patterns =
+            [random, HopfParams::default(), HopfParams { pattern: HopfPattern::GreatCircle, ..Default::default() }];
+        for p in patterns {
+            let b = HopfBases::new(&p);
+            assert_eq!(b.points, base_points(&p));
+            let want: Vec<_> = b.points.iter().map(|x| base_point_color(*x)).collect();
+            assert!(b.colors == want, "{:?}", p.pattern);
+        }
+    }
+
+    #[test]
+    fn hsl_agrees_with_pythons_colorsys() {
+        use super::super::Color;
+        // colorsys.hls_to_rgb(h, l, s), channels as floor(255 v + 0.5)
+        let want = [
+            (0.0, 1.0, 0.5, [255, 0, 0]),
+            (0.05, 0.75, 0.52, [224, 96, 41]),
+            (0.2, 0.75, 0.37, [137, 165, 24]),
+            (0.37, 0.75, 0.67, [108, 234, 136]),
+            (0.5, 0.3, 0.8, [189, 219, 219]),
+            (0.61, 0.75, 0.45, [29, 87, 201]),
+            (0.75, 1.0, 0.25, [64, 0, 128]),
+            (0.9, 0.5, 0.5, [191, 64, 140]),
+            (0.999, 0.75, 0.6, [230, 76, 77]),
+            (0.125, 0.0, 0.4, [102, 102, 102]),
+            (0.3, 1.0, 1.0, [255, 255, 255]),
+            (0.7, 1.0, 0.0, [0, 0, 0]),
+        ];
+        for (h, s, l, rgb) in want {
+            assert_eq!(Color::from_hsl(h, s, l), Color::rgb(rgb[0], rgb[1], rgb[2]), "hsl({h}, {s}, {l})");
+        }
+    }
+
+    #[test]
+    fn hsl_hues_wrap_by_whole_turns() {
+        use super::super::Color;
+        for (h, want) in [(0.0, [255, 0, 0]), (1.0 / 3.0, [0, 255, 0]), (-1.0 / 3.0, [0, 0, 255]), (2.5, [0, 255, 255])]
+        {
+            for turns in [-3.0, 0.0, 1.0, 7.0] {
+                let c = Color::from_hsl(h + turns, 1.0, 0.5);
+                assert_eq!(c.0[..3], want, "hue {h} + {turns} turns");
+            }
+        }
     }
 }

@@ -24,8 +24,9 @@ pub use gimbal::{
     lock_distance as gimbal_lock_distance,
 };
 pub use hopf::{
-    add_highlight as add_hopf_highlight, base_points as hopf_base_points, remove_highlight as remove_hopf_highlight,
-    same_base_points as hopf_same_base_points, set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
+    HopfBases, add_highlight as add_hopf_highlight, base_points as hopf_base_points,
+    remove_highlight as remove_hopf_highlight, same_base_points as hopf_same_base_points,
+    set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
 };
 pub use params::{SceneDoc, SceneName};
 
@@ -58,22 +59,28 @@ impl Color {
     /// ```
     #[must_use]
     pub fn from_hsl(h: f64, s: f64, l: f64) -> Self {
-        // floor instead of rem_euclid and %, and +0.5-and-truncate instead of round:
-        // the same values without a call into libm (this runs once per fiber)
-        let h = (h - h.floor()) * 6.0;
-        let c = (1.0 - (2.0 * l - 1.0).abs()) * s;
-        let x = c * (1.0 - (h - 2.0 * (h * 0.5).floor() - 1.0).abs());
-        let (r, g, b) = match h as u32 {
-            0 => (c, x, 0.0),
-            1 => (x, c, 0.0),
-            2 => (0.0, c, x),
-            3 => (0.0, x, c),
-            4 => (x, 0.0, c),
-            _ => (c, 0.0, x),
+        // CSS Color 4's form, channel n ∈ {0, 8, 4}: l − a·clamp(min(k − 3, 9 − k), −1, 1)
+        // with k = (n + 12h) mod 12 and a = s·min(l, 1 − l). Branch-free, and no call
+        // into libm (x86-64's baseline has no rounding instruction, so f64::floor is
+        // one): this runs once per fiber, with hues in random order.
+        let floor = |x: f64| {
+            if x.abs() < 4.0e15 {
+                // truncation is exact below 2⁵³; one down for negative non-integers
+                let t = x as i64 as f64;
+                t - f64::from(u8::from(t > x))
+            } else {
+                x.floor()
+            }
         };
-        let m = l - c / 2.0;
-        let to = |v: f64| ((v + m).clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-        Self::rgb(to(r), to(g), to(b))
+        let h12 = (h - floor(h)) * 12.0;
+        let a = s * l.min(1.0 - l);
+        let channel = |n: f64| {
+            let k = n + h12;
+            let k = k - 12.0 * f64::from(u8::from(k >= 12.0));
+            let v = l - a * (k - 3.0).min(9.0 - k).clamp(-1.0, 1.0);
+            (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+        };
+        Self::rgb(channel(0.0), channel(8.0), channel(4.0))
     }
 
     /// The same colour with another alpha.
@@ -351,19 +358,50 @@ pub fn build(doc: &SceneDoc, time_secs: f64) -> Scene {
     build_reusing(doc, time_secs, None)
 }
 
-/// [`build`], for a hopf scene with its base points given (the
-/// [`hopf_base_points`] of `doc.hopf`, kept from an earlier build for which
-/// [`hopf_same_base_points`] holds); other scenes ignore them.
+/// Builds the frames of one document in turn, keeping what does not change from
+/// frame to frame (a hopf scene's base points and their colours): for an animation,
+/// a recording or a window. Each frame is the one [`build`] gives.
 ///
 /// ```
-/// # use versor::scene::{build, build_reusing, hopf_base_points, SceneDoc};
+/// # use versor::scene::{build, Frames, SceneDoc};
 /// let mut doc = SceneDoc::load("hopf").unwrap();
-/// let bases = hopf_base_points(&doc.hopf);
+/// doc.set("hopf.spin_deg_per_s=30").unwrap();
+/// let frames = Frames::new(&doc);
+/// assert_eq!(frames.at(0.5), build(&doc, 0.5));
+/// ```
+#[derive(Debug, Clone)]
+pub struct Frames<'a> {
+    doc: &'a SceneDoc,
+    bases: Option<HopfBases>,
+}
+
+impl<'a> Frames<'a> {
+    /// The frames of `doc`, which must have passed [`SceneDoc::validate`].
+    #[must_use]
+    pub fn new(doc: &'a SceneDoc) -> Self {
+        Self { doc, bases: (doc.scene == SceneName::Hopf).then(|| HopfBases::new(&doc.hopf)) }
+    }
+
+    /// The frame at `time_secs`.
+    #[must_use]
+    pub fn at(&self, time_secs: f64) -> Scene {
+        build_reusing(self.doc, time_secs, self.bases.as_ref())
+    }
+}
+
+/// [`build`], for a hopf scene with its base points given (the [`HopfBases`] of
+/// `doc.hopf`, kept from an earlier build for which [`hopf_same_base_points`]
+/// holds); other scenes ignore them.
+///
+/// ```
+/// # use versor::scene::{build, build_reusing, HopfBases, SceneDoc};
+/// let mut doc = SceneDoc::load("hopf").unwrap();
+/// let bases = HopfBases::new(&doc.hopf);
 /// doc.set("hopf.spin_deg_per_s=30").unwrap();
 /// assert_eq!(build_reusing(&doc, 1.5, Some(&bases)), build(&doc, 1.5));
 /// ```
 #[must_use]
-pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&[DVec3]>) -> Scene {
+pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&HopfBases>) -> Scene {
     let scene = match (doc.scene, hopf_bases) {
         (SceneName::Hopf, Some(bases)) => hopf::build_from_bases(&doc.hopf, time_secs, bases),
         (SceneName::Hopf, None) => hopf::build(&doc.hopf, time_secs),
@@ -526,7 +564,11 @@ fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) 
 /// (the usual colouring of Hopf fibration pictures).
 #[must_use]
 pub fn base_point_color(p: DVec3) -> Color {
-    let lon = p.y.atan2(p.x) / std::f64::consts::TAU;
-    let lat = p.z.clamp(-1.0, 1.0).asin() / std::f64::consts::PI; // [-0.5, 0.5]
-    Color::from_hsl(lon, 0.75, 0.52 + 0.3 * lat)
+    color_from_lon_z(p.y.atan2(p.x) / std::f64::consts::TAU, p.z)
+}
+
+/// [`base_point_color`] of the point at longitude `lon_turns` (in turns) and height `z`.
+fn color_from_lon_z(lon_turns: f64, z: f64) -> Color {
+    let lat = z.clamp(-1.0, 1.0).asin() / std::f64::consts::PI; // [-0.5, 0.5]
+    Color::from_hsl(lon_turns, 0.75, 0.52 + 0.3 * lat)
 }

@@ -118,7 +118,7 @@ pub struct RenderArgs {
     /// Image height in pixels.
     #[arg(long, default_value_t = 1080, value_parser = clap::value_parser!(u32).range(1..))]
     pub height: u32,
-    /// Scene time of the (first) frame, seconds.
+    /// Scene time of the (first) frame, seconds (within ±1e9).
     #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
     pub time: f64,
     /// Camera as `AZ,EL[,DIST]`: azimuth and elevation in degrees, distance in scene units.
@@ -367,18 +367,14 @@ fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
 }
 
-/// `x` as Rust writes it, or in exponent form where that would be a long row of
-/// digits (a time of 1e300 s is legal, but not worth 300 characters).
-fn short(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
-}
+use crate::scene::params::short_number as short;
 
 /// Checks `--fps`.
 fn check_fps(fps: f64) -> anyhow::Result<()> {
     if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
         Ok(())
     } else {
-        Err(user_error(format!("--fps {fps}: must be in (0, 1000]")))
+        Err(user_error(format!("--fps {}: must be in (0, 1000]", short(fps))))
     }
 }
 
@@ -387,12 +383,14 @@ pub fn timing(fps: f64, duration: Option<f64>, natural_secs: f64) -> anyhow::Res
     check_fps(fps)?;
     let duration_secs = duration.unwrap_or(natural_secs);
     if !(duration_secs.is_finite() && duration_secs >= 0.0) {
-        return Err(user_error(format!("--duration {duration_secs}: must be a number of seconds ≥ 0")));
+        return Err(user_error(format!("--duration {}: must be a number of seconds ≥ 0", short(duration_secs))));
     }
     let t = crate::rerun_sink::Timing { duration_secs, fps };
     if t.frames() > MAX_FRAMES {
         return Err(user_error(format!(
-            "--duration {duration_secs} at --fps {fps} is {} frames, above the bound of {MAX_FRAMES}",
+            "--duration {} at --fps {} is {} frames, above the bound of {MAX_FRAMES}",
+            short(duration_secs),
+            short(fps),
             t.frames()
         )));
     }
@@ -541,8 +539,9 @@ enum RenderOutput {
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     use crate::render::{Gpu, Renderer, offscreen};
     let doc = args.scene.load()?;
-    if !args.time.is_finite() {
-        return Err(user_error(format!("--time {}: must be a finite number of seconds", args.time)));
+    let max_t = crate::scene::params::bounds::MAX_TIME_S;
+    if !(args.time.is_finite() && args.time.abs() <= max_t) {
+        return Err(user_error(format!("--time {}: must be a number of seconds within ±{max_t:e}", short(args.time))));
     }
     let frames_of = crate::scene::Frames::new(&doc);
     let first = frames_of.at(args.time);

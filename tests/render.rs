@@ -202,6 +202,9 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "-o", "/no/such/folder/x.png"], "does not exist"),
         (&["render", "--scene", "hopf", "-o", "x.jpeg"], "OUT.png, OUT.gif or DIR/"),
         (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),
+        (&["render", "--scene", "hopf", "--time", "1e308", "-o", p], "--time 1e308"),
+        (&["render", "--scene", "hopf", "--time", "nan", "-o", p], "--time NaN"),
+        (&["render", "--scene", "hopf", "--set", "hopf.spin_deg_per_s=1e308", "-o", p], "±1e6"),
     ];
     for (args, needle) in cases {
         let r = versor(args);

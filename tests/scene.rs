@@ -357,3 +357,98 @@ fn every_preset_is_reachable_by_its_name() {
         assert_eq!(loaded, own, "{} loads its own file", p.name);
     }
 }
+
+/// Every key of every scene set, one at a time, to values a person might type (or
+/// mistype): each is refused with a message naming the key, or builds a scene whose
+/// geometry is finite and bounded at any time — never a panic, never a NaN.
+#[test]
+fn any_single_parameter_value_is_refused_or_builds_finite_geometry() {
+    const VALUES: &[&str] = &[
+        "-1",
+        "0",
+        "1",
+        "2",
+        "3",
+        "7",
+        "90",
+        "-90",
+        "89.99999999",
+        "360",
+        "4096",
+        "5000",
+        "1e30",
+        "1e308",
+        "-1e308",
+        "1e-320",
+        "nan",
+        "inf",
+        "-inf",
+        "\"\"",
+        "zzz",
+        "[]",
+        "[0, 0, 0]",
+        "[0, 0, 0, 0]",
+        "[1e308, 1e308, 1e308]",
+        "[1e308, -1e308, 1e308, 1e308]",
+        "[1e-310, 0, 0]",
+        "[[0, 0, 1]]",
+        "[[1e-300, 0, 0]]",
+        "[[0, 0, 0]]",
+        "[[1e308, 1e308, 0]]",
+        "[-90, 90]",
+        "[90, 90, 90, 90]",
+        "true",
+        "random",
+        "points",
+        "great-circle",
+        "XYZ",
+        "ZXZ",
+        "extrinsic",
+    ];
+    let finite = |name: &str, v: DVec3| assert!(v.is_finite() && v.length() < 1e6, "{name}: {v:?}");
+    for scene in SceneName::ALL {
+        let base = SceneDoc::new(scene);
+        for (key, _) in base.parameters() {
+            for value in VALUES {
+                let set = format!("{}.{key}={value}", scene.as_str());
+                let mut d = base.clone();
+                match d.set(&set) {
+                    Err(e) => assert!(e.0.contains(&key), "{set}: the message names the key: {}", e.0),
+                    Ok(()) => {
+                        for t in [0.0, 3.7, 1e7] {
+                            let name = format!("{set} at t = {t}");
+                            let s = std::panic::catch_unwind(|| scene::build(&d, t))
+                                .unwrap_or_else(|_| panic!("{name}: the build panicked"));
+                            for l in &s.layers {
+                                match &l.content {
+                                    Content::Circles(cs) => cs.iter().for_each(|c| {
+                                        finite(&name, c.center);
+                                        assert!(c.radius.is_finite() && c.radius <= scene::MAX_CIRCLE_RADIUS, "{name}");
+                                        assert!((c.normal.length() - 1.0).abs() < 1e-9, "{name}: {c:?}");
+                                        assert!(c.tube_radius.is_finite() && c.tube_radius >= 0.0, "{name}");
+                                    }),
+                                    Content::Polylines(ls) => {
+                                        ls.iter().flat_map(|l| &l.points).for_each(|p| finite(&name, *p));
+                                    }
+                                    Content::Points(ps) => ps.iter().for_each(|p| finite(&name, p.position)),
+                                    Content::Arrows(a) => a.iter().for_each(|a| {
+                                        finite(&name, a.origin);
+                                        finite(&name, a.vector);
+                                    }),
+                                    Content::Mesh(m) => {
+                                        m.positions.iter().chain(&m.normals).for_each(|p| finite(&name, *p));
+                                        finite(&name, m.world_from_body_translation);
+                                        let q = m.world_from_body_rotation;
+                                        assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-9, "{name}: {q:?}");
+                                    }
+                                    Content::Labels(ls) => ls.iter().for_each(|l| finite(&name, l.position)),
+                                }
+                            }
+                            assert!(s.scalars.iter().all(|x| x.value.is_finite()), "{name}: {:?}", s.scalars);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -333,6 +333,20 @@ pub mod bounds {
     pub const MAX_DENSITY: u32 = 24;
     /// Most gyro samples in one run (rate × duration).
     pub const MAX_GYRO_SAMPLES: f64 = 1_000_000.0;
+    /// Largest rate of turn in degrees a second, either way (spins, gyro bias and
+    /// noise): 2,800 turns a second, far past a picture, well short of overflow.
+    pub const MAX_RATE_DEG_PER_S: f64 = 1e6;
+    /// Largest angle in degrees, either way (Euler angles, rotation angles).
+    pub const MAX_ANGLE_DEG: f64 = 1e6;
+    /// Shortest and longest period of an animation, in seconds.
+    pub const PERIOD_RANGE_S: (f64, f64) = (1e-3, 1e6);
+    /// Thickest tube, in scene units (the unit sphere has radius 1).
+    pub const MAX_TUBE_RADIUS: f64 = 1.0;
+    /// Largest helical pitch, in scene units per radian, either way.
+    pub const MAX_PITCH: f64 = 1e3;
+    /// Latest (and earliest) time a frame is asked for, in seconds: 31 years, so that
+    /// a rate times a time stays far inside f64.
+    pub const MAX_TIME_S: f64 = 1e9;
 }
 
 /// One line of help for each parameter, `(scene.key, help)`, sorted: what it does,
@@ -341,17 +355,17 @@ pub mod bounds {
 pub const PARAMETER_HELP: &[(&str, &str)] = &[
     ("double-cover.axis", "axis of the turn, x y z (normalized)"),
     ("double-cover.belt", "show the belt: a ribbon from the fixed frame to the body"),
-    ("double-cover.period_s", "seconds for the whole 720° (> 0)"),
-    ("gimbal.angles_deg", "the three Euler angles, degrees, in the order of the sequence"),
+    ("double-cover.period_s", "seconds for the whole 720°, 0.001 to 1e6"),
+    ("gimbal.angles_deg", "the three Euler angles, degrees, in the order of the sequence (within ±1e6)"),
     ("gimbal.demo", "what plays over time: \"none\", \"into-lock\" or \"interpolate\" (Euler against slerp)"),
-    ("gimbal.from_deg", "start of the interpolation demo, degrees"),
+    ("gimbal.from_deg", "start of the interpolation demo, degrees (within ±1e6)"),
     ("gimbal.linked_views", "show ±q on S³, its Hopf fiber and its pointing direction on S²"),
-    ("gimbal.period_s", "seconds of one demonstration cycle (> 0)"),
+    ("gimbal.period_s", "seconds of one demonstration cycle, 0.001 to 1e6"),
     ("gimbal.sequence", "Euler sequence as in scipy: \"ZYX\" intrinsic, \"zyx\" extrinsic (any of 24)"),
-    ("gimbal.to_deg", "end of the interpolation demo, degrees"),
-    ("gyro.bias_deg_per_s", "gyro bias in the body frame, deg/s"),
+    ("gimbal.to_deg", "end of the interpolation demo, degrees (within ±1e6)"),
+    ("gyro.bias_deg_per_s", "gyro bias in the body frame, deg/s (within ±1e6)"),
     ("gyro.duration_s", "length of the run, seconds (rate × duration ≤ 1000000 samples)"),
-    ("gyro.noise_deg_per_s", "white noise σ per sample, deg/s (≥ 0)"),
+    ("gyro.noise_deg_per_s", "white noise σ per sample, deg/s, 0 to 1e6"),
     ("gyro.rate_hz", "sample rate, Hz (> 0)"),
     ("gyro.seed", "seed of the noise"),
     ("hopf.count", "fibers of the \"great-circle\" and \"random\" patterns (at most 200000)"),
@@ -362,22 +376,22 @@ pub const PARAMETER_HELP: &[(&str, &str)] = &[
     ("hopf.pole", "projection pole, w x y z (normalized; the default -1 is the usual picture)"),
     ("hopf.samples", "points per fiber in recordings; 0 = adaptive (chord error under a tenth of the tube)"),
     ("hopf.seed", "seed of the \"random\" pattern"),
-    ("hopf.spin_deg_per_s", "turn S³ (the base points about x) at this rate, deg/s; 0 = still"),
-    ("hopf.tube_radius", "tube radius of the fibers, scene units (> 0)"),
+    ("hopf.spin_deg_per_s", "turn S³ (the base points about x) at this rate, deg/s (within ±1e6); 0 = still"),
+    ("hopf.tube_radius", "tube radius of the fibers, scene units (> 0, at most 1)"),
     ("s3-grid.crossings", "show the crossing points (yellow)"),
     ("s3-grid.density", "coordinate values per family, 1 to 24 (circles per family = density²)"),
     ("s3-grid.hypermeridians", "show the hypermeridians (green)"),
     ("s3-grid.left_axis", "the 4D rotation q ↦ l q r: axis of l, x y z"),
-    ("s3-grid.left_deg", "angle of l, degrees"),
+    ("s3-grid.left_deg", "angle of l, degrees (within ±1e6)"),
     ("s3-grid.meridians", "show the meridians (blue)"),
     ("s3-grid.parallels", "show the parallels (red)"),
     ("s3-grid.pole", "projection pole, w x y z (normalized)"),
     ("s3-grid.right_axis", "axis of r, x y z"),
-    ("s3-grid.right_deg", "angle of r, degrees"),
-    ("s3-grid.spin_deg_per_s", "added to left_deg each second; 0 = still"),
-    ("s3-grid.tube_radius", "tube radius of the circles, scene units (> 0)"),
-    ("subgroups.period_s", "seconds of one motion cycle (> 0)"),
-    ("subgroups.pitch", "pitch of the helical joint H(1), length per radian"),
+    ("s3-grid.right_deg", "angle of r, degrees (within ±1e6)"),
+    ("s3-grid.spin_deg_per_s", "added to left_deg each second, deg/s (within ±1e6); 0 = still"),
+    ("s3-grid.tube_radius", "tube radius of the circles, scene units (> 0, at most 1)"),
+    ("subgroups.period_s", "seconds of one motion cycle, 0.001 to 1e6"),
+    ("subgroups.pitch", "pitch of the helical joint H(1), length per radian (within ±1000)"),
 ];
 
 /// The help line of parameter `key` of `scene` (see [`PARAMETER_HELP`]).
@@ -541,7 +555,27 @@ impl SceneDoc {
             if v.iter().any(|x| *x != 0.0) { Ok(()) } else { Err(err(format!("{name} must not be zero"))) }
         };
         let positive = |name: &str, v: f64| -> Result<(), ParamError> {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(err(format!("{name} = {v} must be positive"))) }
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(err(format!("{name} = {} must be positive", short_number(v))))
+            }
+        };
+        // finite and at most `max` either way: the bound is named
+        let within = |name: &str, v: &[f64], max: f64| -> Result<(), ParamError> {
+            finite(name, v)?;
+            match v.iter().find(|x| x.abs() > max) {
+                Some(x) => Err(err(format!("{name}: {} is outside the bound of ±{max:e}", short_number(*x)))),
+                None => Ok(()),
+            }
+        };
+        let in_range = |name: &str, v: f64, (lo, hi): (f64, f64)| -> Result<(), ParamError> {
+            positive(name, v)?;
+            if (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(err(format!("{name} = {} is outside [{lo:e}, {hi:e}]", short_number(v))))
+            }
         };
         let h = &self.hopf;
         let fibers = match h.pattern {
@@ -560,7 +594,7 @@ impl SceneDoc {
         }
         finite("hopf.latitudes_deg", &h.latitudes_deg)?;
         if let Some(l) = h.latitudes_deg.iter().find(|l| l.abs() > 90.0) {
-            return Err(err(format!("hopf.latitudes_deg: {l} is outside [-90, 90]")));
+            return Err(err(format!("hopf.latitudes_deg: {} is outside [-90, 90]", short_number(*l))));
         }
         if h.points.len() > MAX_POINTS {
             return Err(err(format!("hopf.points has {} entries, above the bound of {MAX_POINTS}", h.points.len())));
@@ -571,39 +605,42 @@ impl SceneDoc {
         if h.samples > MAX_SAMPLES || (h.samples != 0 && h.samples < 3) {
             return Err(err(format!("hopf.samples = {} must be 0 (adaptive) or in 3..={MAX_SAMPLES}", h.samples)));
         }
-        finite("hopf.spin_deg_per_s", &[h.spin_deg_per_s])?;
+        within("hopf.spin_deg_per_s", &[h.spin_deg_per_s], MAX_RATE_DEG_PER_S)?;
         nonzero("hopf.pole", &h.pole)?;
-        positive("hopf.tube_radius", h.tube_radius)?;
+        in_range("hopf.tube_radius", h.tube_radius, (f64::MIN_POSITIVE, MAX_TUBE_RADIUS))?;
         let g = &self.s3_grid;
         if g.density == 0 || g.density > MAX_DENSITY {
             return Err(err(format!("s3-grid.density = {} must be in 1..={MAX_DENSITY}", g.density)));
         }
         nonzero("s3-grid.left_axis", &g.left_axis)?;
         nonzero("s3-grid.right_axis", &g.right_axis)?;
-        finite("s3-grid angles", &[g.left_deg, g.right_deg, g.spin_deg_per_s])?;
+        within("s3-grid.left_deg", &[g.left_deg], MAX_ANGLE_DEG)?;
+        within("s3-grid.right_deg", &[g.right_deg], MAX_ANGLE_DEG)?;
+        within("s3-grid.spin_deg_per_s", &[g.spin_deg_per_s], MAX_RATE_DEG_PER_S)?;
         nonzero("s3-grid.pole", &g.pole)?;
-        positive("s3-grid.tube_radius", g.tube_radius)?;
+        in_range("s3-grid.tube_radius", g.tube_radius, (f64::MIN_POSITIVE, MAX_TUBE_RADIUS))?;
         let gb = &self.gimbal;
         gb.sequence.parse::<crate::math::euler::EulerSequence>().map_err(|e| err(format!("gimbal.sequence: {e}")))?;
-        finite("gimbal.angles_deg", &gb.angles_deg)?;
-        finite("gimbal.from_deg", &gb.from_deg)?;
-        finite("gimbal.to_deg", &gb.to_deg)?;
-        positive("gimbal.period_s", gb.period_s)?;
+        within("gimbal.angles_deg", &gb.angles_deg, MAX_ANGLE_DEG)?;
+        within("gimbal.from_deg", &gb.from_deg, MAX_ANGLE_DEG)?;
+        within("gimbal.to_deg", &gb.to_deg, MAX_ANGLE_DEG)?;
+        in_range("gimbal.period_s", gb.period_s, PERIOD_RANGE_S)?;
         nonzero("double-cover.axis", &self.double_cover.axis)?;
-        positive("double-cover.period_s", self.double_cover.period_s)?;
-        finite("subgroups.pitch", &[self.subgroups.pitch])?;
-        positive("subgroups.period_s", self.subgroups.period_s)?;
+        in_range("double-cover.period_s", self.double_cover.period_s, PERIOD_RANGE_S)?;
+        within("subgroups.pitch", &[self.subgroups.pitch], MAX_PITCH)?;
+        in_range("subgroups.period_s", self.subgroups.period_s, PERIOD_RANGE_S)?;
         let y = &self.gyro;
-        finite("gyro.bias_deg_per_s", &y.bias_deg_per_s)?;
+        within("gyro.bias_deg_per_s", &y.bias_deg_per_s, MAX_RATE_DEG_PER_S)?;
         if !(y.noise_deg_per_s.is_finite() && y.noise_deg_per_s >= 0.0) {
-            return Err(err(format!("gyro.noise_deg_per_s = {} must be ≥ 0", y.noise_deg_per_s)));
+            return Err(err(format!("gyro.noise_deg_per_s = {} must be ≥ 0", short_number(y.noise_deg_per_s))));
         }
+        within("gyro.noise_deg_per_s", &[y.noise_deg_per_s], MAX_RATE_DEG_PER_S)?;
         positive("gyro.rate_hz", y.rate_hz)?;
         positive("gyro.duration_s", y.duration_s)?;
         if y.rate_hz * y.duration_s > MAX_GYRO_SAMPLES {
             return Err(err(format!(
                 "gyro: rate_hz × duration_s = {} samples is above the bound of {MAX_GYRO_SAMPLES}",
-                y.rate_hz * y.duration_s
+                short_number(y.rate_hz * y.duration_s)
             )));
         }
         Ok(())
@@ -651,14 +688,34 @@ fn key_offset(text: &str, message: &str) -> Option<usize> {
     }
 }
 
-/// Fixes up a 3-vector parameter to a unit `DVec3` (validated non-zero).
+/// `x` as Rust writes it, or in exponent form where that would be a long row of
+/// digits: for messages, where `1e308` typed should not come back as 309 digits.
+///
+/// ```
+/// # use versor::scene::params::short_number;
+/// assert_eq!(short_number(2.5), "2.5");
+/// assert_eq!(short_number(1e308), "1e308");
+/// assert_eq!(short_number(1e-9), "1e-9");
+/// ```
 #[must_use]
-pub fn unit3(v: [f64; 3]) -> glam::DVec3 {
-    glam::DVec3::from_array(v).normalize()
+pub fn short_number(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
-/// A `[w, x, y, z]` parameter as a unit quaternion (validated non-zero).
+/// Fixes up a 3-vector parameter to a unit `DVec3` (validated finite and non-zero;
+/// scaled by its largest component first, so `[1e308, 1e308, 0]` and `[1e-310, 0, 0]`
+/// are directions like any other). A zero or non-finite `v` gives `z`.
+#[must_use]
+pub fn unit3(v: [f64; 3]) -> glam::DVec3 {
+    let v = glam::DVec3::from_array(v);
+    let m = v.abs().max_element();
+    if v.is_finite() && m > 0.0 { (v / m).normalize() } else { glam::DVec3::Z }
+}
+
+/// A `[w, x, y, z]` parameter as a unit quaternion (validated finite and non-zero;
+/// exact for any size, see [`quat::normalize`](crate::math::quat::normalize)). A zero
+/// or non-finite `v` gives the identity.
 #[must_use]
 pub fn unit_quat(v: [f64; 4]) -> glam::DQuat {
-    crate::math::quat::from_wxyz(v).normalize()
+    crate::math::quat::normalize(crate::math::quat::from_wxyz(v)).unwrap_or(glam::DQuat::IDENTITY)
 }

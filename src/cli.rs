@@ -515,7 +515,12 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
 pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Result<crate::render::Camera> {
     let default = crate::render::Camera::for_view(view);
     let Some(spec) = spec else { return Ok(default) };
-    let bad = || user_error(format!("--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees, distance > 0)"));
+    let (near, far) = crate::render::camera::DISTANCE_RANGE;
+    let bad = || {
+        user_error(format!(
+            "--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees in [-90, 90], distance in [{near}, {far}])"
+        ))
+    };
     let parts: Vec<f64> =
         spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
     let (_, _, dist0) = default.to_orbit();
@@ -524,7 +529,7 @@ pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Re
         [a, e, d] => (a, e, d),
         _ => return Err(bad()),
     };
-    if !(az.is_finite() && el.is_finite() && dist.is_finite() && dist > 0.0 && el.abs() <= 90.0) {
+    if !(az.is_finite() && az.abs() <= 1e6 && el.abs() <= 90.0 && (near..=far).contains(&dist)) {
         return Err(bad());
     }
     Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist))

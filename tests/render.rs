@@ -199,6 +199,8 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--frames", "5", "-o", p], "OUT.gif"),
         (&["render", "--scene", "hopf", "--camera", "10", "-o", p], "--camera"),
         (&["render", "--scene", "hopf", "--camera", "10,95,3", "-o", p], "--camera"),
+        (&["render", "--scene", "hopf", "--camera", "10,45,1e308", "-o", p], "distance in [0.5, 200]"),
+        (&["render", "--scene", "hopf", "--camera", "10,45,0.01", "-o", p], "distance in [0.5, 200]"),
         (&["render", "--scene", "hopf", "-o", "/no/such/folder/x.png"], "does not exist"),
         (&["render", "--scene", "hopf", "-o", "x.jpeg"], "OUT.png, OUT.gif or DIR/"),
         (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),

@@ -52,7 +52,8 @@ impl OrbitCamera {
     /// Zooms by a factor (> 1 moves closer), keeping the distance in [0.5, 200].
     pub fn zoom(&mut self, factor: f64) {
         if factor.is_finite() && factor > 0.0 {
-            self.distance = (self.distance / factor).clamp(0.5, 200.0);
+            let (near, far) = crate::render::camera::DISTANCE_RANGE;
+            self.distance = (self.distance / factor).clamp(near, far);
         }
     }
 

@@ -2,6 +2,10 @@
 
 use glam::{DVec3, Mat4, Vec3};
 
+/// Nearest and farthest an orbiting camera goes from its target, in scene units
+/// (the unit sphere has radius 1): the window's zoom and `--camera`'s distance.
+pub const DISTANCE_RANGE: (f64, f64) = (0.5, 200.0);
+
 /// A perspective camera looking at `target` from `eye`, z up.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Camera {

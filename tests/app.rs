@@ -405,3 +405,43 @@ fn the_window_matches_its_snapshot() {
         SnapshotOptions::new().threshold(2.0).output_path("tests/data/snapshots").max_failed_pixels(pixels / 200);
     h.snapshot_options("window-gimbal", &options);
 }
+
+#[test]
+fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
+    if !adapter_or_skip("the full picture a pass per frame") {
+        return;
+    }
+    // about a million triangles: several passes of the full picture
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    for s in ["hopf.pattern=random", "hopf.count=3000"] {
+        doc.set(s).unwrap();
+    }
+    let opts = ViewOptions { doc: Some(doc), source: "hopf".into(), reset_settings: true, ..Default::default() };
+    let mut h =
+        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.state_mut().set_rough_while_moving(true);
+    h.key_press(egui::Key::H);
+    let settle = |h: &mut Harness<'_, VersorApp>| {
+        // frames until the full picture is shown; how many it took
+        (1..=100).find(|_| {
+            h.step();
+            !h.state().picture_draws().2
+        })
+    };
+    settle(&mut h).expect("the first full picture");
+    let (full, rough, _) = h.state().picture_draws();
+    // a drag moves the picture: drawn rough; then held still, the full one is
+    // drawn over several frames with the rough one shown meanwhile
+    let c = egui::pos2(320.0, 200.0);
+    h.drag_at(c);
+    h.run_steps(1);
+    h.hover_at(c + egui::vec2(30.0, 5.0));
+    h.run_steps(1);
+    h.drop_at(c + egui::vec2(30.0, 5.0));
+    let (f, r, showing) = h.state().picture_draws();
+    assert!(showing && r > rough && f == full, "rough while it moved");
+    let frames = settle(&mut h).expect("the full picture once it holds still");
+    let (f, _, _) = h.state().picture_draws();
+    assert_eq!(f, full + 1, "one full picture");
+    assert!(frames > 2, "drawn over several frames, not at once ({frames})");
+}

@@ -2,9 +2,10 @@
 //! offscreen target on egui's own device, and egui shows the resolved texture.
 //! The texture is redrawn only when the scene, the camera or the size changed, so
 //! a still scene costs nothing per frame; on a software rasterizer a picture that
-//! keeps changing is drawn rough and in full once it holds still.
+//! keeps changing is drawn rough, and in full once it holds still, a pass of the
+//! full picture per window frame so that the window keeps answering meanwhile.
 
-use crate::render::{Camera, RenderError, Renderer, offscreen};
+use crate::render::{Camera, Frame, RenderError, Renderer, offscreen};
 use crate::scene::Scene;
 use eframe::egui_wgpu::RenderState;
 
@@ -69,8 +70,14 @@ impl Shown {
         if self.drawn == Some(want) {
             return false;
         }
-        self.drawn = Some(want);
         self.target.draw(&rs.device, &rs.queue, renderer, scene, camera);
+        self.shown(rs, want);
+        true
+    }
+
+    /// Copies what the target drew, `want`, to the texture egui shows.
+    fn shown(&mut self, rs: &RenderState, want: Drawn) {
+        self.drawn = Some(want);
         let mut enc = rs.device.create_command_encoder(&Default::default());
         let (width, height) = self.target.size();
         enc.copy_texture_to_texture(
@@ -79,9 +86,21 @@ impl Shown {
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
         rs.queue.submit([enc.finish()]);
-        true
     }
 }
+
+/// A full picture being drawn a pass per window frame.
+struct Pending {
+    want: Drawn,
+    frame: Frame,
+    parts: Vec<std::ops::Range<usize>>,
+    next: usize,
+}
+
+/// About how many triangles of a full picture are drawn in one window frame while
+/// the rough picture is shown: about a third of a second on a software rasterizer,
+/// so that the window keeps answering while a big scene is drawn in full.
+const TRIANGLES_PER_STEP: u64 = 250_000;
 
 /// The renderer, its targets and the egui textures showing them.
 pub struct Viewport {
@@ -89,10 +108,13 @@ pub struct Viewport {
     full: Option<Shown>,
     // half the size each way
     rough: Option<Shown>,
+    // the full picture under way while the rough one is shown
+    pending: Option<Pending>,
     last_want: Option<Drawn>,
     /// Draw a rougher picture (half the pixels each way, still anti-aliased) while
-    /// the picture keeps changing, and the full one once it holds still: for
-    /// software rasterizers, where the full picture of a big scene takes seconds.
+    /// the picture keeps changing, and the full one once it holds still, a pass per
+    /// window frame (the rough one shown until it is done): for software
+    /// rasterizers, where the full picture of a big scene takes seconds.
     pub rough_while_moving: bool,
     /// Whether the picture shown last is the rough one (it is to be redrawn in full
     /// when the picture holds still, so the caller asks for another frame).
@@ -111,6 +133,7 @@ impl Viewport {
             renderer: Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES),
             full: None,
             rough: None,
+            pending: None,
             last_want: None,
             rough_while_moving: false,
             showing_rough: false,
@@ -138,6 +161,7 @@ impl Viewport {
         self.last_want = Some(want);
         let full_ok = self.full.as_ref().is_some_and(|f| f.drawn == Some(want));
         if self.rough_while_moving && moving && !full_ok {
+            self.pending = None;
             let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)))?;
             if shown.show(rs, &self.renderer, scene, camera, want) {
                 self.rough_draws += 1;
@@ -145,6 +169,35 @@ impl Viewport {
             self.showing_rough = true;
             return Ok(shown.texture);
         }
+        let rough_shows_it = self.rough.as_ref().filter(|r| r.drawn == Some(want)).map(|r| r.texture);
+        if let (true, false, Some(rough)) = (self.rough_while_moving, full_ok, rough_shows_it) {
+            // held still after moving: the full picture a pass per frame, the rough
+            // one shown until it is done
+            let shown = Shown::ensure(&mut self.full, rs, size)?;
+            if self.pending.as_ref().map(|p| p.want) != Some(want) {
+                let frame = self.renderer.prepare(&rs.device, scene, camera, size.0, size.1);
+                let parts = frame.passes(TRIANGLES_PER_STEP);
+                self.pending = Some(Pending { want, frame, parts, next: 0 });
+            }
+            if let Some(p) = self.pending.as_mut()
+                && let Some(part) = p.parts.get(p.next).cloned()
+            {
+                let (first, end) = (p.next == 0, p.next + 1 == p.parts.len());
+                shown.target.draw_pass(&rs.device, &rs.queue, &self.renderer, &p.frame, part, first, end);
+                p.next += 1;
+                if end {
+                    shown.shown(rs, want);
+                    self.pending = None;
+                    self.draws += 1;
+                    self.showing_rough = false;
+                    return Ok(shown.texture);
+                }
+                self.showing_rough = true;
+                return Ok(rough);
+            }
+            // (a frame always has a pass; should one not, it is drawn whole below)
+        }
+        self.pending = None;
         let shown = Shown::ensure(&mut self.full, rs, size)?;
         if shown.show(rs, &self.renderer, scene, camera, want) {
             self.draws += 1;

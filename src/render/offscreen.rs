@@ -108,48 +108,67 @@ impl Target {
         max_triangles: u64,
     ) -> usize {
         let frame = renderer.prepare(device, scene, camera, self.width, self.height);
-        let view = self.resolved.create_view(&Default::default());
         let passes = frame.passes(max_triangles);
         let count = passes.len();
-        let last = passes.len() - 1;
         for (i, part) in passes.into_iter().enumerate() {
-            let (first, end) = (i == 0, i == last);
-            let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
-            let mut enc = device.create_command_encoder(&Default::default());
-            {
-                let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("scene"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &self.msaa,
-                        depth_slice: None,
-                        resolve_target: end.then_some(&view),
-                        ops: wgpu::Operations {
-                            load: if first { wgpu::LoadOp::Clear(wgpu::Color::BLACK) } else { wgpu::LoadOp::Load },
-                            store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &self.depth,
-                        depth_ops: Some(wgpu::Operations {
-                            load: if first { wgpu::LoadOp::Clear(1.0) } else { wgpu::LoadOp::Load },
-                            store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                renderer.draw_part(&mut pass, &frame, part);
-            }
-            // one submission per pass, finished before the next is recorded, so that
-            // only one pass's triangles are held at a time
-            queue.submit([enc.finish()]);
+            let end = i + 1 == count;
+            self.draw_pass(device, queue, renderer, &frame, part, i == 0, end);
+            // each pass finished before the next is recorded, so that only one
+            // pass's triangles are held at a time
             if !end {
                 let _ = device.poll(wgpu::PollType::wait_indefinitely());
             }
         }
         count
+    }
+
+    /// Records and submits one render pass of a prepared `frame` (made by
+    /// [`Renderer::prepare`] for this target's size): the draws `part` (one of
+    /// [`super::Frame::passes`]), clearing the target first when `first`, resolving
+    /// into the texture when `end`. The passes of a frame in order, first to end, make
+    /// the picture [`Target::draw`] makes; they may be spread over several window
+    /// frames, the target keeping what the earlier ones drew.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_pass(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        frame: &super::Frame,
+        part: std::ops::Range<usize>,
+        first: bool,
+        end: bool,
+    ) {
+        let view = self.resolved.create_view(&Default::default());
+        let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
+        let mut enc = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.msaa,
+                    depth_slice: None,
+                    resolve_target: end.then_some(&view),
+                    ops: wgpu::Operations {
+                        load: if first { wgpu::LoadOp::Clear(wgpu::Color::BLACK) } else { wgpu::LoadOp::Load },
+                        store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: if first { wgpu::LoadOp::Clear(1.0) } else { wgpu::LoadOp::Load },
+                        store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            renderer.draw_part(&mut pass, frame, part);
+        }
+        queue.submit([enc.finish()]);
     }
 
     /// Renders `scene` through `camera` and returns the RGBA8 (sRGB) pixels, row by

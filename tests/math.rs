@@ -832,6 +832,22 @@ fn projected_circles_are_exact() {
         hopf::projected_fiber(DVec3::Z, s3::DEFAULT_POLE),
         s3::ProjectedCircle::Line { point: DVec3::ZERO, direction: DVec3::Z }
     ));
+    // a great circle through the pole itself is a line, whatever the rounding of the
+    // pole's own coordinates (the fiber over (0, 1, 0) from the pole (1 − i + j + k)/2
+    // came out a circle of infinite radius and NaN centre)
+    let mut poles: Vec<DQuat> = (0..500).map(|_| random_quat(&mut r)).collect();
+    poles.push(DQuat::from_xyzw(-0.5, 0.5, 0.5, 0.5));
+    for pole in poles {
+        let c = hopf::fiber_through(pole);
+        match s3::project_great_circle(c.u, c.v, pole) {
+            s3::ProjectedCircle::Line { point, direction } => {
+                assert!(point.is_finite() && (direction.length() - 1.0).abs() < 1e-12, "{pole:?}");
+            }
+            other => panic!("the fiber through the pole {pole:?} projects to {other:?}"),
+        }
+    }
+    let pole = DQuat::from_xyzw(-0.5, 0.5, 0.5, 0.5);
+    assert!(matches!(hopf::projected_fiber(DVec3::Y, pole), s3::ProjectedCircle::Line { .. }));
     // hypermeridians pass through −1: lines through the origin
     for _ in 0..20 {
         let c = s3::S3Circle::hypermeridian(r.random_range(0.0..3.0), r.random_range(0.0..6.0));

@@ -406,8 +406,14 @@ fn any_single_parameter_value_is_refused_or_builds_finite_geometry() {
         "extrinsic",
     ];
     let finite = |name: &str, v: DVec3| assert!(v.is_finite() && v.length() < 1e6, "{name}: {v:?}");
-    for scene in SceneName::ALL {
-        let base = SceneDoc::new(scene);
+    // each scene as it starts, and the hopf scene in each pattern (a key such as
+    // hopf.points only matters in its own)
+    let mut bases: Vec<SceneDoc> = SceneName::ALL.iter().map(|s| SceneDoc::new(*s)).collect();
+    for pattern in ["points", "random", "great-circle"] {
+        bases.push(doc("hopf", &[&format!("hopf.pattern={pattern}")]));
+    }
+    for base in bases {
+        let scene = base.scene;
         for (key, _) in base.parameters() {
             for value in VALUES {
                 let set = format!("{}.{key}={value}", scene.as_str());

@@ -301,10 +301,13 @@ pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle 
         (a, b)
     };
     let (av, bv) = (a2.xyz(), b2.xyz());
-    if 2.0 * (1.0 - m) < THROUGH_POLE_TOLERANCE * THROUGH_POLE_TOLERANCE {
+    // s = √(1 − m²) is the nearest point's distance from the pole to first order;
+    // taken from a''_v itself, not from m, whose rounding (m = 1 − ulp for a
+    // circle through the pole) would leave s = 0 and an infinite radius
+    let s = av.length();
+    if s < THROUGH_POLE_TOLERANCE || 2.0 * (1.0 - m) < THROUGH_POLE_TOLERANCE * THROUGH_POLE_TOLERANCE {
         return ProjectedCircle::Line { point: DVec3::ZERO, direction: bv.normalize() };
     }
-    let s = av.length();
     let u = av / s;
     let n = av.cross(bv);
     ProjectedCircle::Circle(Circle3 { center: -u * (m / s), normal: n / n.length(), radius: 1.0 / s })

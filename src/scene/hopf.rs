@@ -1,6 +1,6 @@
 //! The Hopf fibration scene.
 
-use super::params::{HopfParams, HopfPattern, unit_quat};
+use super::params::{HopfParams, HopfPattern, unit_quat, unit3};
 use super::{
     Content, Point, Scene, SceneName, base_point_color, clip_projected, color_from_lon_z, main_view, s2_view,
     sphere_wire, split_projected,
@@ -42,7 +42,7 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
                 .collect()
         }
         HopfPattern::Random => random_bases(p, false).points,
-        HopfPattern::Points => p.points.iter().map(|v| DVec3::from_array(*v).normalize()).collect(),
+        HopfPattern::Points => p.points.iter().map(|v| unit3(*v)).collect(),
     }
 }
 
@@ -237,8 +237,9 @@ pub fn remove_highlight(scene: &mut Scene) {
 /// `fibers/highlight`, its base point larger at `base_points/highlight`.
 pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DVec3) {
     let turn = spin(p, time_secs);
-    let b = turn * base.normalize();
-    let color = base_point_color(base.normalize());
+    let base = unit3(base.to_array());
+    let b = turn * base;
+    let color = base_point_color(base);
     let light =
         super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
     let pc = hopf::projected_fiber(b, unit_quat(p.pole));

@@ -309,7 +309,7 @@ impl VersorApp {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);
         }
-        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.points.get(k)) {
+        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.points().get(k)) {
             scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
         self.built = Some((self.doc.clone(), self.time, self.hover));

@@ -518,7 +518,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         painter.text(to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, font.clone(), col);
     }
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
-        && let Some(b) = app.bases.points.get(k).copied()
+        && let Some(b) = app.bases.points().get(k).copied()
     {
         painter.text(
             rect.left_bottom() + egui::vec2(12.0, -10.0),

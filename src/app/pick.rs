@@ -55,7 +55,7 @@ impl Cache {
         }
         self.key = Some(key);
         let p = &app.doc.hopf;
-        let bases = &app.bases.points;
+        let bases = app.bases.points();
         let turn = scene::hopf_spin(p, app.time);
         let main = &layout.rects[0];
         let vp = o.to_camera().view_proj(main.aspect());

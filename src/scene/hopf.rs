@@ -52,10 +52,9 @@ pub fn base_points(p: &HopfParams) -> Vec<DVec3> {
 /// and longitude, cost as much as projecting its fiber).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct HopfBases {
-    /// [`base_points`] of the parameters.
-    pub points: Vec<DVec3>,
-    /// [`base_point_color`] of each point, in the same order.
-    pub colors: Vec<super::Color>,
+    // private, so that the two always have the same length
+    points: Vec<DVec3>,
+    colors: Vec<super::Color>,
 }
 
 impl HopfBases {
@@ -65,8 +64,8 @@ impl HopfBases {
     /// # use versor::scene::{HopfBases, base_point_color, hopf_base_points, params::HopfParams};
     /// let p = HopfParams::default();
     /// let b = HopfBases::new(&p);
-    /// assert_eq!(b.points, hopf_base_points(&p));
-    /// assert_eq!(b.colors[3], base_point_color(b.points[3]));
+    /// assert_eq!(b.points(), hopf_base_points(&p));
+    /// assert_eq!(b.colors()[3], base_point_color(b.points()[3]));
     /// ```
     #[must_use]
     pub fn new(p: &HopfParams) -> Self {
@@ -76,6 +75,18 @@ impl HopfBases {
         let points = base_points(p);
         let colors = points.par_iter().with_min_len(4096).map(|b| base_point_color(*b)).collect();
         Self { points, colors }
+    }
+
+    /// The base points ([`base_points`] of the parameters).
+    #[must_use]
+    pub fn points(&self) -> &[DVec3] {
+        &self.points
+    }
+
+    /// The [`base_point_color`] of each point, in the same order.
+    #[must_use]
+    pub fn colors(&self) -> &[super::Color] {
+        &self.colors
     }
 }
 

@@ -154,31 +154,28 @@ fn the_demonstration_buttons_play_the_classics() {
     assert_eq!(h.state().doc.scene, SceneName::DoubleCover);
 }
 
+/// Clicks the middle of the S² inset (the picture filling the window).
+fn click_s2(h: &mut Harness<'_, VersorApp>) {
+    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
+    let r = layout.rects[1];
+    let centre = egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0);
+    h.hover_at(centre);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        let button = egui::PointerButton::Primary;
+        h.event(egui::Event::PointerButton { pos: centre, button, pressed, modifiers: Default::default() });
+        h.run_steps(1);
+    }
+    h.run_steps(1);
+}
+
 #[test]
 fn clicking_on_the_s2_view_adds_a_fiber_there() {
     let mut h = harness("hopf-link");
     h.key_press(egui::Key::H); // the picture fills the window
     h.run_steps(2);
     let n = h.state().doc.hopf.points.len();
-    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
-    let r = layout.rects[1];
-    let centre = egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0);
-    h.hover_at(centre);
-    h.run_steps(1);
-    h.event(egui::Event::PointerButton {
-        pos: centre,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: Default::default(),
-    });
-    h.run_steps(1);
-    h.event(egui::Event::PointerButton {
-        pos: centre,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: Default::default(),
-    });
-    h.run_steps(2);
+    click_s2(&mut h);
     let p = &h.state().doc.hopf;
     assert_eq!(p.pattern, HopfPattern::Points);
     assert_eq!(p.points.len(), n + 1, "one fiber added");
@@ -186,6 +183,22 @@ fn clicking_on_the_s2_view_adds_a_fiber_there() {
     let added = glam::DVec3::from_array(*p.points.last().unwrap());
     let eye = versor::render::Camera::for_view(&h.state().scene().views[1]).eye.normalize();
     assert!((added.length() - 1.0).abs() < 1e-9 && added.dot(eye) > 0.95, "{added}");
+}
+
+#[test]
+fn a_click_on_s2_keeps_a_pattern_too_big_for_the_points_list() {
+    // 20,000 random fibers: turned into explicit points, half would be dropped
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=random", "hopf.count=20000"] {
+        h.state_mut().doc.set(s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    h.run_steps(2);
+    click_s2(&mut h);
+    let p = &h.state().doc.hopf;
+    assert_eq!((p.pattern, p.count), (HopfPattern::Random, 20000), "the pattern is kept whole");
+    let status = h.state().status.clone().unwrap_or_default();
+    assert!(status.contains("fewer than 10000") && status.contains("20000"), "{status}");
 }
 
 #[test]

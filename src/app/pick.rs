@@ -123,14 +123,24 @@ fn segment_dist2(p: [f32; 2], a: [f32; 2], b: [f32; 2]) -> f32 {
 }
 
 /// Makes the hopf pattern an explicit list of points (so that one can be added or
-/// moved), keeping the fibers that are shown.
-fn explicit_points(app: &mut VersorApp) {
-    if app.doc.hopf.pattern != HopfPattern::Points {
-        let bases = scene::hopf_base_points(&app.doc.hopf);
-        app.doc.hopf.points =
-            bases.into_iter().take(scene::params::bounds::MAX_POINTS - 1).map(|b| b.to_array()).collect();
-        app.doc.hopf.pattern = HopfPattern::Points;
+/// moved), keeping every fiber that is shown; false, with the reason in the status
+/// line, when there are more than the points pattern takes (it would drop some).
+fn explicit_points(app: &mut VersorApp) -> bool {
+    if app.doc.hopf.pattern == HopfPattern::Points {
+        return true;
     }
+    let max = scene::params::bounds::MAX_POINTS;
+    let bases = scene::hopf_base_points(&app.doc.hopf);
+    if bases.len() >= max {
+        app.status = Some(format!(
+            "a fiber is added or moved in a pattern of fewer than {max} fibers; this one has {} (choose fewer)",
+            bases.len()
+        ));
+        return false;
+    }
+    app.doc.hopf.points = bases.iter().map(|b| b.to_array()).collect();
+    app.doc.hopf.pattern = HopfPattern::Points;
+    true
 }
 
 pub(super) fn interact(
@@ -164,8 +174,8 @@ pub(super) fn interact(
         && in_s2(px)
     {
         app.dragging_point = cache.nearest_base(px, 14.0 * ppp);
-        if app.dragging_point.is_some() {
-            explicit_points(app);
+        if app.dragging_point.is_some() && !explicit_points(app) {
+            app.dragging_point = None;
         }
     }
     if let Some(i) = app.dragging_point {
@@ -183,11 +193,15 @@ pub(super) fn interact(
         && let Some(px) = pointer
         && in_s2(px)
     {
-        if let Some(p) = s2_point(app, px) {
-            explicit_points(app);
-            if app.doc.hopf.points.len() < scene::params::bounds::MAX_POINTS {
+        if let Some(p) = s2_point(app, px)
+            && explicit_points(app)
+        {
+            let max = scene::params::bounds::MAX_POINTS;
+            if app.doc.hopf.points.len() < max {
                 app.doc.hopf.points.push(p.to_array());
                 app.status = Some(format!("added the fiber over ({:.2}, {:.2}, {:.2})", p.x, p.y, p.z));
+            } else {
+                app.status = Some(format!("the points pattern holds at most {max} fibers"));
             }
         }
     } else {

@@ -367,7 +367,7 @@ fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
 }
 
-use crate::scene::params::short_number as short;
+use crate::text::short_number as short;
 
 /// Checks `--fps`.
 fn check_fps(fps: f64) -> anyhow::Result<()> {

@@ -165,7 +165,7 @@ impl Converted {
 pub fn parse_numbers(row: &str, out: &mut Vec<f64>) -> Result<(), ValueError> {
     out.clear();
     for token in row.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
-        let x: f64 = token.parse().map_err(|_| ValueError::NotANumber(token.to_owned()))?;
+        let x: f64 = token.parse().map_err(|_| ValueError::NotANumber(crate::text::short_text(token)))?;
         out.push(x);
     }
     Ok(())

@@ -20,3 +20,4 @@ pub mod process;
 pub mod render;
 pub mod rerun_sink;
 pub mod scene;
+pub mod text;

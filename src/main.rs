@@ -23,7 +23,19 @@ fn quiet_vulkan_layers() {
 
 fn main() -> ExitCode {
     quiet_vulkan_layers();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // help and version to stdout as clap writes them; a usage error through the
+        // same clipping as every other message (a pasted megabyte stays one line)
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            use std::io::IsTerminal;
+            let text =
+                if std::io::stderr().is_terminal() { e.render().ansi().to_string() } else { e.render().to_string() };
+            eprint!("{}", versor::text::clip_long_words(&text));
+            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
+        }
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
@@ -37,7 +49,7 @@ fn main() -> ExitCode {
                 eprintln!("{err}");
                 return ExitCode::from(130);
             }
-            eprintln!("error: {err:#}");
+            eprintln!("{}", versor::text::clip_long_words(&format!("error: {err:#}")));
             if err.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::FAILURE }
         }
     }

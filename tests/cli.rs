@@ -252,3 +252,28 @@ fn view_refuses_bad_input_before_opening_a_window() {
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "no file left behind");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_huge_pasted_value_comes_back_as_a_short_line() {
+    let huge = "a".repeat(40_000);
+    let deep = format!("{}{}", "[".repeat(20_000), "]".repeat(20_000));
+    let set = format!("hopf.count=\"{huge}\"");
+    let key = format!("hopf.{huge}=1");
+    let deep_set = format!("hopf.count={deep}");
+    let row = format!("{huge},0,0,1\n");
+    let cases: Vec<(Vec<&str>, &str, &str)> = vec![
+        (vec!["render", "--scene", "hopf", "--set", &set, "-o", "x.png"], "", "--set hopf.count="),
+        (vec!["render", "--scene", "hopf", "--set", &key, "-o", "x.png"], "", "unknown key"),
+        (vec!["render", "--scene", "hopf", "--set", &deep_set, "-o", "x.png"], "", "--set hopf.count=[[["),
+        (vec!["render", "--scene", &huge, "-o", "x.png"], "", "unknown scene"),
+        (vec!["convert", "--from", &huge, "--to", "quat"], "", "--from"),
+        (vec!["convert", "--from", "quat", "--to", "matrix"], &row, "row 1"),
+    ];
+    for (args, stdin, needle) in cases {
+        let o = versor(&args, stdin);
+        assert_user_error(&o, needle);
+        let err = stderr(&o);
+        assert!(err.len() < 1000, "{} bytes: {}", err.len(), &err[..300.min(err.len())]);
+        assert!(err.contains("characters)"), "the clipped value says how long it was: {err}");
+    }
+}

@@ -516,7 +516,7 @@ impl SceneDoc {
     /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,
     /// `"text"`); a bare word that is not TOML is taken as a string (`pattern=random`).
     pub fn set(&mut self, assignment: &str) -> Result<(), ParamError> {
-        let fail = |m: String| err(format!("--set {assignment}: {m}"));
+        let fail = |m: String| err(format!("--set {}: {m}", crate::text::short_text(assignment)));
         let (key, value) =
             assignment.split_once('=').ok_or_else(|| fail("expected SCENE.KEY=VALUE, e.g. hopf.count=100".into()))?;
         let (table, field) =
@@ -558,14 +558,16 @@ impl SceneDoc {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(err(format!("{name} = {} must be positive", short_number(v))))
+                Err(err(format!("{name} = {} must be positive", crate::text::short_number(v))))
             }
         };
         // finite and at most `max` either way: the bound is named
         let within = |name: &str, v: &[f64], max: f64| -> Result<(), ParamError> {
             finite(name, v)?;
             match v.iter().find(|x| x.abs() > max) {
-                Some(x) => Err(err(format!("{name}: {} is outside the bound of ±{max:e}", short_number(*x)))),
+                Some(x) => {
+                    Err(err(format!("{name}: {} is outside the bound of ±{max:e}", crate::text::short_number(*x))))
+                }
                 None => Ok(()),
             }
         };
@@ -574,7 +576,7 @@ impl SceneDoc {
             if (lo..=hi).contains(&v) {
                 Ok(())
             } else {
-                Err(err(format!("{name} = {} is outside [{lo:e}, {hi:e}]", short_number(v))))
+                Err(err(format!("{name} = {} is outside [{lo:e}, {hi:e}]", crate::text::short_number(v))))
             }
         };
         let h = &self.hopf;
@@ -594,7 +596,7 @@ impl SceneDoc {
         }
         finite("hopf.latitudes_deg", &h.latitudes_deg)?;
         if let Some(l) = h.latitudes_deg.iter().find(|l| l.abs() > 90.0) {
-            return Err(err(format!("hopf.latitudes_deg: {} is outside [-90, 90]", short_number(*l))));
+            return Err(err(format!("hopf.latitudes_deg: {} is outside [-90, 90]", crate::text::short_number(*l))));
         }
         if h.points.len() > MAX_POINTS {
             return Err(err(format!("hopf.points has {} entries, above the bound of {MAX_POINTS}", h.points.len())));
@@ -632,7 +634,10 @@ impl SceneDoc {
         let y = &self.gyro;
         within("gyro.bias_deg_per_s", &y.bias_deg_per_s, MAX_RATE_DEG_PER_S)?;
         if !(y.noise_deg_per_s.is_finite() && y.noise_deg_per_s >= 0.0) {
-            return Err(err(format!("gyro.noise_deg_per_s = {} must be ≥ 0", short_number(y.noise_deg_per_s))));
+            return Err(err(format!(
+                "gyro.noise_deg_per_s = {} must be ≥ 0",
+                crate::text::short_number(y.noise_deg_per_s)
+            )));
         }
         within("gyro.noise_deg_per_s", &[y.noise_deg_per_s], MAX_RATE_DEG_PER_S)?;
         positive("gyro.rate_hz", y.rate_hz)?;
@@ -640,7 +645,7 @@ impl SceneDoc {
         if y.rate_hz * y.duration_s > MAX_GYRO_SAMPLES {
             return Err(err(format!(
                 "gyro: rate_hz × duration_s = {} samples is above the bound of {MAX_GYRO_SAMPLES}",
-                short_number(y.rate_hz * y.duration_s)
+                crate::text::short_number(y.rate_hz * y.duration_s)
             )));
         }
         Ok(())
@@ -686,20 +691,6 @@ fn key_offset(text: &str, message: &str) -> Option<usize> {
         (Some(i), DeValue::Array(items)) => items.get(i).map(|v| v.span().start),
         _ => Some(value.span().start),
     }
-}
-
-/// `x` as Rust writes it, or in exponent form where that would be a long row of
-/// digits: for messages, where `1e308` typed should not come back as 309 digits.
-///
-/// ```
-/// # use versor::scene::params::short_number;
-/// assert_eq!(short_number(2.5), "2.5");
-/// assert_eq!(short_number(1e308), "1e308");
-/// assert_eq!(short_number(1e-9), "1e-9");
-/// ```
-#[must_use]
-pub fn short_number(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
 /// Fixes up a 3-vector parameter to a unit `DVec3` (validated finite and non-zero;

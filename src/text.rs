@@ -1,0 +1,69 @@
+//! Numbers and typed text as messages quote them: short enough for one line.
+
+/// `x` as Rust writes it, or in exponent form where that would be a long row of
+/// digits: `1e308` typed should not come back as 309 digits.
+///
+/// ```
+/// # use versor::text::short_number;
+/// assert_eq!(short_number(2.5), "2.5");
+/// assert_eq!(short_number(1e308), "1e308");
+/// assert_eq!(short_number(1e-9), "1e-9");
+/// ```
+#[must_use]
+pub fn short_number(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
+}
+
+/// Most characters of typed text a message quotes.
+pub const QUOTED_CHARS: usize = 80;
+
+/// `text` as a message quotes it: whole up to [`QUOTED_CHARS`] characters, else its
+/// start, an ellipsis and how long it was (a 40,000-character value pasted into
+/// `--set` is still one readable line).
+///
+/// ```
+/// # use versor::text::short_text;
+/// assert_eq!(short_text("hopf.count=3"), "hopf.count=3");
+/// let long = "[".repeat(1000);
+/// assert_eq!(short_text(&long), format!("{}… (1000 characters)", "[".repeat(80)));
+/// ```
+#[must_use]
+pub fn short_text(text: &str) -> String {
+    match text.char_indices().nth(QUOTED_CHARS) {
+        None => text.to_owned(),
+        Some((end, _)) => format!("{}… ({} characters)", &text[..end], text.chars().count()),
+    }
+}
+
+/// Longest run of non-blank characters a printed message keeps whole.
+pub const LONGEST_WORD: usize = 200;
+
+/// `message` with every run of non-blank characters longer than [`LONGEST_WORD`]
+/// quoted by [`short_text`]: for the one place errors are printed, so that a huge
+/// value pasted into a flag, a file name or a CSV field comes back as one short line
+/// wherever a message quotes it.
+///
+/// ```
+/// # use versor::text::clip_long_words;
+/// assert_eq!(clip_long_words("error: --fps 0: must be in (0, 1000]"), "error: --fps 0: must be in (0, 1000]");
+/// let msg = format!("error: row 1: {:?} is not a number\n", "a".repeat(5000));
+/// assert_eq!(clip_long_words(&msg), format!("error: row 1: \"{}… (5002 characters) is not a number\n", "a".repeat(79)));
+/// ```
+#[must_use]
+pub fn clip_long_words(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4096));
+    let mut rest = message;
+    while !rest.is_empty() {
+        let word_end = rest.find(char::is_whitespace).unwrap_or(rest.len());
+        let (word, tail) = rest.split_at(word_end);
+        if word.chars().count() > LONGEST_WORD {
+            out.push_str(&short_text(word))
+        } else {
+            out.push_str(word)
+        }
+        let blank_end = tail.find(|c: char| !c.is_whitespace()).unwrap_or(tail.len());
+        out.push_str(&tail[..blank_end]);
+        rest = &tail[blank_end..];
+    }
+    out
+}

@@ -297,7 +297,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         pictures_dir: None,
     };
     crate::app::run(options).map_err(|e| match e {
-        crate::app::AppError::NoWindow(_) => user_error(e.to_string()),
+        crate::app::AppError::NoWindow(_) | crate::app::AppError::ScreenshotTooLarge(_) => user_error(e.to_string()),
         crate::app::AppError::Screenshot(_) => anyhow::Error::from(e),
     })
 }

@@ -15,7 +15,7 @@ pub use orbit::OrbitCamera;
 
 use crate::scene::{self, Scene, SceneDoc};
 use std::path::PathBuf;
-use std::sync::{Arc, mpsc};
+use std::sync::{Arc, Mutex, mpsc};
 use std::time::Instant;
 
 /// How the window is opened.
@@ -56,6 +56,9 @@ pub enum AppError {
     /// Saving the window screenshot failed.
     #[error("{0}")]
     Screenshot(String),
+    /// The screenshot asked for cannot be taken (the window is too large to read back).
+    #[error("{0}")]
+    ScreenshotTooLarge(String),
 }
 
 /// What persists between runs.
@@ -133,7 +136,8 @@ pub struct VersorApp {
     frames: u64,
     stats: Stats,
     screenshot_rx: Option<mpsc::Receiver<Arc<egui::ColorImage>>>,
-    exit_error: Option<String>,
+    // why a scripted run failed, handed to `run` (shared: eframe owns the app)
+    exit_error: Arc<Mutex<Option<AppError>>>,
     pick_cache: pick::Cache,
     /// Width / height of the picture last shown.
     aspect: f64,
@@ -213,7 +217,7 @@ impl VersorApp {
             frames: 0,
             stats,
             screenshot_rx: None,
-            exit_error: None,
+            exit_error: Arc::default(),
             pick_cache: pick::Cache::default(),
             aspect: 16.0 / 9.0,
             fit_pending: true,
@@ -390,7 +394,9 @@ impl VersorApp {
         });
     }
 
-    fn finish_scripted_run(&mut self, ctx: &egui::Context) {
+    /// Ends a run of `--exit-after-frames`, taking the `--screenshot` first (read
+    /// back through a buffer of at most `max_readback` bytes).
+    fn finish_scripted_run(&mut self, ctx: &egui::Context, max_readback: u64) {
         let Some(n) = self.options.exit_after_frames else { return };
         if let Some(rx) = &self.screenshot_rx {
             if let Ok(img) = rx.try_recv() {
@@ -405,7 +411,7 @@ impl VersorApp {
                         .and_then(|i| save_png_atomically(path, &i))
                     {
                         Ok(()) => eprintln!("saved {}", path.display()),
-                        Err(e) => self.exit_error = Some(e),
+                        Err(e) => *lock(&self.exit_error) = Some(AppError::Screenshot(e)),
                     }
                 }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
@@ -413,7 +419,18 @@ impl VersorApp {
             return;
         }
         if self.frames >= n {
-            if self.options.screenshot.is_some() {
+            // egui reads the window back in one buffer, and panics when the device
+            // cannot make one that large
+            let ppp = ctx.pixels_per_point();
+            let r = ctx.content_rect();
+            let (w, h) = ((r.width() * ppp).round() as u64, (r.height() * ppp).round() as u64);
+            if self.options.screenshot.is_some() && (w * 4).div_ceil(256) * 256 * h > max_readback {
+                *lock(&self.exit_error) = Some(AppError::ScreenshotTooLarge(format!(
+                    "--screenshot: the window is {w}x{h} pixels, more than this device reads back at once ({} MiB); make it smaller, or use `versor render` (which reads in strips)",
+                    max_readback >> 20
+                )));
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            } else if self.options.screenshot.is_some() {
                 let (tx, rx) = mpsc::channel();
                 ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(egui::ScreenshotCallback::new(move |img| {
                     let _ = tx.send(img);
@@ -498,7 +515,8 @@ impl eframe::App for VersorApp {
             keys::overlay(self, &ctx);
         }
         self.frames += 1;
-        self.finish_scripted_run(&ctx);
+        let max_readback = frame.wgpu_render_state().map_or(u64::MAX, |rs| rs.device.limits().max_buffer_size);
+        self.finish_scripted_run(&ctx, max_readback);
         if (self.playing && self.scene.animated) || self.options.exit_after_frames.is_some() || self.options.frame_stats
         {
             ctx.request_repaint();
@@ -512,9 +530,6 @@ impl eframe::App for VersorApp {
     fn on_exit(&mut self) {
         if self.options.frame_stats {
             self.print_stats();
-        }
-        if let Some(e) = &self.exit_error {
-            eprintln!("error: {e}");
         }
     }
 }
@@ -606,12 +621,30 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
         ..Default::default()
     };
     let screenshot = options.screenshot.clone();
-    let result = eframe::run_native("versor", native, Box::new(move |cc| Ok(Box::new(VersorApp::new(cc, options)))));
+    let exit_error: Arc<Mutex<Option<AppError>>> = Arc::default();
+    let shared = exit_error.clone();
+    let result = eframe::run_native(
+        "versor",
+        native,
+        Box::new(move |cc| {
+            let mut app = VersorApp::new(cc, options);
+            app.exit_error = shared;
+            Ok(Box::new(app))
+        }),
+    );
     result.map_err(|e| AppError::NoWindow(e.to_string()))?;
+    if let Some(e) = lock(&exit_error).take() {
+        return Err(e);
+    }
     if let Some(p) = screenshot
         && !p.is_file()
     {
         return Err(AppError::Screenshot(format!("{}: the window closed before a screenshot was taken", p.display())));
     }
     Ok(())
+}
+
+/// The value behind `m`, even if a thread panicked holding it (it is a plain option).
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }

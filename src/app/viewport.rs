@@ -33,31 +33,27 @@ impl Shown {
     /// Keeps `slot` a `size` target registered with egui.
     fn ensure<'a>(slot: &'a mut Option<Self>, rs: &RenderState, size: (u32, u32)) -> Result<&'a mut Self, RenderError> {
         if slot.as_ref().map(|s| s.target.size()) != Some(size) {
+            // the old picture's memory goes first (egui's hold on it too): a big
+            // window's old and new pictures might not fit together
+            if let Some(old) = slot.take() {
+                rs.renderer.write().free_texture(&old.texture);
+            }
             let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
-            let gamma = rs.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("shown"),
-                size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: offscreen::FORMAT.remove_srgb_suffix(),
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            let view = gamma.create_view(&Default::default());
-            let mut egui_renderer = rs.renderer.write();
-            let texture = match slot.take() {
-                Some(old) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &rs.device,
-                        &view,
-                        wgpu::FilterMode::Linear,
-                        old.texture,
-                    );
-                    old.texture
-                }
-                None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
-            };
+            let (gamma, view) = offscreen::allocating(&rs.device, size.0, size.1, || {
+                let gamma = rs.device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some("shown"),
+                    size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: offscreen::FORMAT.remove_srgb_suffix(),
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                    view_formats: &[],
+                });
+                let view = gamma.create_view(&Default::default());
+                (gamma, view)
+            })?;
+            let texture = rs.renderer.write().register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear);
             *slot = Some(Self { target, gamma, texture, drawn: None });
         }
         slot.as_mut().ok_or_else(|| RenderError::Readback("no target".into()))

@@ -25,6 +25,31 @@ pub struct Target {
     padded_row: u32,
 }
 
+/// `make()`'s result, or why the device could not make it: out of memory for a
+/// `width` × `height` picture, or any other device error it raised. A texture that
+/// could not be made is invalid, so making its view is then a validation error:
+/// caught too (the window's device has no handler of its own, and wgpu's default
+/// one panics).
+pub fn allocating<T>(
+    device: &wgpu::Device,
+    width: u32,
+    height: u32,
+    make: impl FnOnce() -> T,
+) -> Result<T, RenderError> {
+    let invalid = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let out_of_memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+    let made = make();
+    let oom = pollster::block_on(out_of_memory.pop()).is_some();
+    let validation = pollster::block_on(invalid.pop());
+    if oom {
+        return Err(RenderError::OutOfMemory { width, height });
+    }
+    match validation {
+        Some(e) => Err(RenderError::Device(e.to_string())),
+        None => Ok(made),
+    }
+}
+
 impl Target {
     /// Allocates a `width` × `height` target; refuses sizes above the device limit.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Result<Self, RenderError> {
@@ -33,43 +58,41 @@ impl Target {
             return Err(RenderError::TooLarge { width, height, max });
         }
         // a large target may not fit in the device's memory: a clear error, not a panic
-        let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let tex = |label, format, samples, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let msaa =
-            tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
-        let depth = tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT)
-            .create_view(&Default::default());
-        let resolved = tex(
-            "resolved",
-            FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT
-                | wgpu::TextureUsages::COPY_SRC
-                | wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        let padded_row = (width * 4).div_ceil(256) * 256;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(padded_row) * u64::from(strip_rows(padded_row, height)),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        if pollster::block_on(scope.pop()).is_some() {
-            return Err(RenderError::OutOfMemory { width, height });
-        }
-        Ok(Self { width, height, msaa, depth, resolved, readback, padded_row })
+        allocating(device, width, height, || {
+            let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+            let tex = |label, format, samples, usage| {
+                device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+            };
+            let msaa =
+                tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+            let depth = tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT)
+                .create_view(&Default::default());
+            let resolved = tex(
+                "resolved",
+                FORMAT,
+                1,
+                wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
+            );
+            let padded_row = (width * 4).div_ceil(256) * 256;
+            let readback = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("readback"),
+                size: u64::from(padded_row) * u64::from(strip_rows(padded_row, height)),
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            Self { width, height, msaa, depth, resolved, readback, padded_row }
+        })
     }
 
     /// Width and height in pixels.

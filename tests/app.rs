@@ -154,6 +154,16 @@ fn the_demonstration_buttons_play_the_classics() {
     assert_eq!(h.state().doc.scene, SceneName::DoubleCover);
 }
 
+/// Drags the pointer from `from` by `by`, a frame at each end (the picture moves a
+/// frame after the pointer), and lets go.
+fn drag(h: &mut Harness<'_, VersorApp>, from: egui::Pos2, by: egui::Vec2) {
+    h.drag_at(from);
+    h.run_steps(1);
+    h.hover_at(from + by);
+    h.run_steps(1);
+    h.drop_at(from + by);
+}
+
 /// Clicks the middle of the S² inset (the picture filling the window).
 fn click_s2(h: &mut Harness<'_, VersorApp>) {
     let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
@@ -276,12 +286,7 @@ fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
 fn dragging_the_picture_orbits_and_double_click_resets() {
     let mut h = harness("gimbal");
     let start = h.state().orbit;
-    let c = egui::pos2(700.0, 400.0);
-    h.drag_at(c);
-    h.run_steps(1);
-    h.hover_at(c + egui::vec2(120.0, 40.0));
-    h.run_steps(1);
-    h.drop_at(c + egui::vec2(120.0, 40.0));
+    drag(&mut h, egui::pos2(700.0, 400.0), egui::vec2(120.0, 40.0));
     h.run_steps(1);
     let moved = h.state().orbit;
     assert!((moved.azimuth_rad - start.azimuth_rad).abs() > 0.1, "{moved:?}");
@@ -445,12 +450,7 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     let (full, rough, _) = h.state().picture_draws();
     // a drag moves the picture: drawn rough; then held still, the full one is
     // drawn over several frames with the rough one shown meanwhile
-    let c = egui::pos2(320.0, 200.0);
-    h.drag_at(c);
-    h.run_steps(1);
-    h.hover_at(c + egui::vec2(30.0, 5.0));
-    h.run_steps(1);
-    h.drop_at(c + egui::vec2(30.0, 5.0));
+    drag(&mut h, egui::pos2(320.0, 200.0), egui::vec2(30.0, 5.0));
     let (f, r, showing) = h.state().picture_draws();
     assert!(showing && r > rough && f == full, "rough while it moved");
     let frames = settle(&mut h).expect("the full picture once it holds still");

@@ -528,7 +528,7 @@ fn s2_view() -> View {
         name: "s2",
         title: "S² (pointing directions)".to_owned(),
         eye_direction: DVec3::new(1.0, 0.8, 0.6),
-        eye_distance: 3.6,
+        eye_distance: 4.4,
         main: false,
     }
 }

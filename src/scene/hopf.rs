@@ -203,7 +203,13 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
     // fiber that is not a circle on screen (through or near the pole, so rare) is
     // marked with a NaN radius, drawn as its line below, then dropped.
     let tube = p.tube_radius;
-    let radius = if bases.len() > 2000 { 0.012 } else { 0.035 };
+    // base points big enough to see when there are few (the Hopf link's two), small
+    // enough not to merge when there are thousands
+    let radius = match bases.len() {
+        0..=16 => 0.06,
+        17..=2000 => 0.035,
+        _ => 0.012,
+    };
     let (mut circles, mut points) = (Vec::new(), Vec::new());
     bases
         .par_iter()

@@ -27,7 +27,7 @@ struct Style {
     rgb: [u8; 3],
 }
 
-/// Draws `text` at `(x, y)` over a soft dark shadow so that it reads on any
+/// Draws `text` at `(x, y)` inside a soft dark halo so that it reads on any
 /// background.
 fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y): (f32, f32), style: Style) {
     let Style { px, centred, rgb } = style;
@@ -47,13 +47,18 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     let height = scaled.ascent() - scaled.descent();
     let (ox, oy) = if centred { (x - pen / 2.0, y - height / 2.0) } else { (x, y) };
     let (w, h) = (img.width() as i32, img.height() as i32);
-    for (offset, colour, strength) in [(1.0f32, [10u8, 10, 14], 0.7f32), (0.0, rgb, 1.0)] {
+    // a dark halo all round (the text over a tube of its own colour, a yaw label on
+    // the blue ring, still reads), then the text
+    let r = (px / 18.0).round().max(1.0);
+    let halo = [(-r, -r), (0.0, -r), (r, -r), (-r, 0.0), (r, 0.0), (-r, r), (0.0, r), (r, r)];
+    let passes = halo.iter().map(|&d| (d, [10u8, 10, 14], 0.45f32)).chain([((0.0, 0.0), rgb, 1.0)]);
+    for ((dx, dy), colour, strength) in passes {
         for g in &glyphs {
             let Some(outline) = font.outline_glyph(g.clone()) else { continue };
             let b = outline.px_bounds();
             outline.draw(|gx, gy, coverage| {
-                let px_x = (ox + offset + b.min.x).round() as i32 + gx as i32;
-                let px_y = (oy + offset + b.min.y).round() as i32 + gy as i32;
+                let px_x = (ox + dx + b.min.x).round() as i32 + gx as i32;
+                let px_y = (oy + dy + b.min.y).round() as i32 + gy as i32;
                 if px_x < 0 || px_y < 0 || px_x >= w || px_y >= h {
                     return;
                 }

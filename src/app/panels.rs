@@ -498,6 +498,23 @@ fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
 
 /// The scene's labels, the view titles and the frames of the insets, drawn by egui
 /// over the picture (the picture itself has no text).
+/// Text inside a dark halo, as `versor render` draws it, so that it reads over any
+/// part of the picture.
+fn halo_text(
+    painter: &egui::Painter,
+    at: egui::Pos2,
+    align: egui::Align2,
+    text: &str,
+    font: &egui::FontId,
+    c: Color32,
+) {
+    let shade = Color32::from_rgba_unmultiplied(10, 10, 14, 150);
+    for d in [egui::vec2(-1.0, -1.0), egui::vec2(1.0, -1.0), egui::vec2(-1.0, 1.0), egui::vec2(1.0, 1.0)] {
+        painter.text(at + d, align, text, font.clone(), shade);
+    }
+    painter.text(at, align, text, font.clone(), c);
+}
+
 pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, layout: &Layout, ppp: f32) {
     let painter = ui.painter_at(rect);
     let scene = app.scene();
@@ -510,21 +527,22 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         }
         let title_at =
             if k == 0 { vr.left_top() + egui::vec2(12.0, 10.0) } else { vr.left_top() + egui::vec2(6.0, 4.0) };
-        painter.text(title_at, egui::Align2::LEFT_TOP, &view.title, font.clone(), Color32::from_gray(225));
+        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &font, Color32::from_gray(225));
     }
     for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
         let c = p.label.color.0;
         let col = Color32::from_rgba_unmultiplied(c[0], c[1], c[2], 255);
-        painter.text(to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, font.clone(), col);
+        halo_text(&painter, to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, &font, col);
     }
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
         && let Some(b) = app.bases.points().get(k).copied()
     {
-        painter.text(
+        halo_text(
+            &painter,
             rect.left_bottom() + egui::vec2(12.0, -10.0),
             egui::Align2::LEFT_BOTTOM,
-            format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z),
-            font,
+            &format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z),
+            &font,
             Color32::from_gray(235),
         );
     }

@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 
 pub use crate::output::{AtomicFile, Interrupted, UserError, user_error};
 use crate::output::{check_interrupt, interrupted, stop_on_interrupt};
+use crate::text::short_number as short;
 
 /// versor: make 3D rotations visible. With no command, opens the window.
 #[derive(Debug, Parser)]
@@ -367,8 +368,6 @@ fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
 }
 
-use crate::text::short_number as short;
-
 /// Checks `--fps`.
 fn check_fps(fps: f64) -> anyhow::Result<()> {
     if fps.is_finite() && fps > 0.0 && fps <= 1000.0 {
@@ -529,7 +528,8 @@ pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Re
         [a, e, d] => (a, e, d),
         _ => return Err(bad()),
     };
-    if !(az.is_finite() && az.abs() <= 1e6 && el.abs() <= 90.0 && (near..=far).contains(&dist)) {
+    let max_az = crate::scene::params::bounds::MAX_ANGLE_DEG;
+    if !(az.is_finite() && az.abs() <= max_az && el.abs() <= 90.0 && (near..=far).contains(&dist)) {
         return Err(bad());
     }
     Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist))

@@ -423,8 +423,9 @@ impl VersorApp {
             // cannot make one that large
             let ppp = ctx.pixels_per_point();
             let r = ctx.content_rect();
-            let (w, h) = ((r.width() * ppp).round() as u64, (r.height() * ppp).round() as u64);
-            if self.options.screenshot.is_some() && (w * 4).div_ceil(256) * 256 * h > max_readback {
+            let (w, h) = ((r.width() * ppp).round() as u32, (r.height() * ppp).round() as u32);
+            let bytes = u64::from(crate::render::offscreen::padded_row_bytes(w)) * u64::from(h);
+            if self.options.screenshot.is_some() && bytes > max_readback {
                 *lock(&self.exit_error) = Some(AppError::ScreenshotTooLarge(format!(
                     "--screenshot: the window is {w}x{h} pixels, more than this device reads back at once ({} MiB); make it smaller, or use `versor render` (which reads in strips)",
                     max_readback >> 20

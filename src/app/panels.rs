@@ -496,8 +496,6 @@ fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
     }
 }
 
-/// The scene's labels, the view titles and the frames of the insets, drawn by egui
-/// over the picture (the picture itself has no text).
 /// Text inside a dark halo, as `versor render` draws it, so that it reads over any
 /// part of the picture.
 fn halo_text(
@@ -515,6 +513,8 @@ fn halo_text(
     painter.text(at, align, text, font.clone(), c);
 }
 
+/// The scene's labels, the view titles and the frames of the insets, drawn by egui
+/// over the picture (the picture itself has no text).
 pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, layout: &Layout, ppp: f32) {
     let painter = ui.painter_at(rect);
     let scene = app.scene();

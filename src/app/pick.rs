@@ -129,8 +129,9 @@ fn explicit_points(app: &mut VersorApp) -> bool {
     if app.doc.hopf.pattern == HopfPattern::Points {
         return true;
     }
+    // the points shown, which the nearest-base index a drag starts from refers to
     let max = scene::params::bounds::MAX_POINTS;
-    let bases = scene::hopf_base_points(&app.doc.hopf);
+    let bases = app.bases.points();
     if bases.len() >= max {
         app.status = Some(format!(
             "a fiber is added or moved in a pattern of fewer than {max} fibers; this one has {} (choose fewer)",

@@ -52,9 +52,10 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     let r = (px / 18.0).round().max(1.0);
     let halo = [(-r, -r), (0.0, -r), (r, -r), (-r, 0.0), (r, 0.0), (-r, r), (0.0, r), (r, r)];
     let passes = halo.iter().map(|&d| (d, [10u8, 10, 14], 0.45f32)).chain([((0.0, 0.0), rgb, 1.0)]);
+    // each glyph outlined once, drawn nine times
+    let outlines: Vec<_> = glyphs.into_iter().filter_map(|g| font.outline_glyph(g)).collect();
     for ((dx, dy), colour, strength) in passes {
-        for g in &glyphs {
-            let Some(outline) = font.outline_glyph(g.clone()) else { continue };
+        for outline in &outlines {
             let b = outline.px_bounds();
             outline.draw(|gx, gy, coverage| {
                 let px_x = (ox + dx + b.min.x).round() as i32 + gx as i32;

@@ -45,7 +45,7 @@ pub fn allocating<T>(
         return Err(RenderError::OutOfMemory { width, height });
     }
     match validation {
-        Some(e) => Err(RenderError::Device(e.to_string())),
+        Some(e) => Err(RenderError::Device(super::gpu::one_line(&e))),
         None => Ok(made),
     }
 }
@@ -84,7 +84,7 @@ impl Target {
                     | wgpu::TextureUsages::COPY_SRC
                     | wgpu::TextureUsages::TEXTURE_BINDING,
             );
-            let padded_row = (width * 4).div_ceil(256) * 256;
+            let padded_row = padded_row_bytes(width);
             let readback = device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("readback"),
                 size: u64::from(padded_row) * u64::from(strip_rows(padded_row, height)),
@@ -254,6 +254,13 @@ impl Target {
         }
         Ok(pixels)
     }
+}
+
+/// Bytes of one row of a `width`-pixel RGBA8 picture as a texture-to-buffer copy lays
+/// it out: padded to wgpu's row alignment (256 bytes).
+#[must_use]
+pub fn padded_row_bytes(width: u32) -> u32 {
+    (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT
 }
 
 /// Rows of a read-back strip for rows of `padded_row` bytes: as many as fit in

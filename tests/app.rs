@@ -3,6 +3,8 @@
 //! snapshot test draws the whole window (panels and the 3D picture) on the
 //! software adapter and compares it with a stored image.
 
+mod common;
+
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions};
 use versor::app::{VersorApp, ViewOptions};
@@ -369,8 +371,7 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     if !adapter_or_skip("the F12 picture") {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("versor-f12-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("f12");
     let opts = ViewOptions { pictures_dir: Some(dir.clone()), hide_panels: true, ..options("hopf-link") };
     let mut h =
         Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));

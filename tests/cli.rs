@@ -1,5 +1,7 @@
 //! The `versor` command line, run as a user would run it.
 
+mod common;
+
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
@@ -185,8 +187,7 @@ fn bad_input_names_the_row_or_flag() {
 
 #[test]
 fn output_file_is_complete_or_absent() {
-    let dir = std::env::temp_dir().join(format!("versor-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("cli");
     let good = dir.join("good.csv");
     let o = versor(&["convert", "--from", "quat", "--to", "mrp", "-o", good.to_str().unwrap()], "1,0,0,0\n0,1,0,0\n");
     assert!(o.status.success(), "{}", stderr(&o));
@@ -226,8 +227,7 @@ fn view_without_a_display_says_what_needs_none() {
 
 #[test]
 fn view_refuses_bad_input_before_opening_a_window() {
-    let dir = std::env::temp_dir().join(format!("versor-view-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("view");
     let txt = dir.join("shot.txt");
     assert_user_error(
         &versor(&["view", "--exit-after-frames", "1", "--screenshot", txt.to_str().unwrap()], ""),

@@ -1,6 +1,9 @@
 //! Rerun output: what the sink logs, checked through the SDK's memory sink, and
 //! `.rrd` files written by `versor record` read back.
 
+mod common;
+use common::versor;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::process::Command;
 use versor::rerun_sink::{self, Timing};
@@ -98,10 +101,6 @@ fn every_scene_records() {
     }
 }
 
-fn versor(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
-}
-
 fn read_rrd(path: &std::path::Path) -> (Summary, bool) {
     let f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let msgs: Vec<_> = rerun::external::re_log_encoding::rrd::DecoderApp::decode_eager(f)
@@ -113,8 +112,7 @@ fn read_rrd(path: &std::path::Path) -> (Summary, bool) {
 
 #[test]
 fn record_writes_a_complete_rrd_that_reads_back() {
-    let dir = std::env::temp_dir().join(format!("versor-record-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("record");
     let out = dir.join("spin.rrd");
     let o = versor(&[
         "record",
@@ -146,8 +144,7 @@ fn record_writes_a_complete_rrd_that_reads_back() {
 
 #[test]
 fn ctrl_c_stops_a_recording_and_leaves_nothing() {
-    let dir = std::env::temp_dir().join(format!("versor-record-int-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("record-int");
     let out = dir.join("long.rrd");
     let child = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["record", "--scene", "hopf", "--set", "hopf.pattern=random", "--set", "hopf.count=5000"])
@@ -174,8 +171,7 @@ fn ctrl_c_stops_a_recording_and_leaves_nothing() {
 
 #[test]
 fn record_refuses_bad_input_without_leaving_a_file() {
-    let dir = std::env::temp_dir().join(format!("versor-record-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("record-bad");
     let out = dir.join("x.rrd");
     let o = out.to_str().unwrap();
     let txt = dir.join("x.txt");

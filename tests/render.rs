@@ -1,6 +1,9 @@
 //! The renderer: every shader validated by naga with no GPU; golden images on the
 //! software adapter; `versor render` on good and bad input.
 
+mod common;
+use common::versor;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use versor::render::{self, Gpu, Renderer, offscreen};
@@ -121,8 +124,7 @@ fn golden_images_on_the_software_adapter() {
 #[test]
 fn the_gl_backend_draws_the_golden_picture_too() {
     // a scene of three views: wgpu's GL backend resolved only the last one once
-    let dir = std::env::temp_dir().join(format!("versor-render-gl-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("render-gl");
     let png = dir.join("gl.png");
     let o = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["render", "--scene", "gimbal-lock-ypr", "--time", "5", "--width", "320", "--height", "180", "-o"])
@@ -180,14 +182,9 @@ fn a_target_too_small_for_the_insets_draws_without_them() {
     }
 }
 
-fn versor(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
-}
-
 #[test]
 fn render_refuses_bad_input_without_leaving_a_file() {
-    let dir = std::env::temp_dir().join(format!("versor-render-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("render-bad");
     let png = dir.join("x.png");
     let p = png.to_str().unwrap();
     let cases: &[(&[&str], &str)] = &[
@@ -260,8 +257,7 @@ fn a_picture_too_big_for_memory_is_refused_in_one_line() {
     if gpu.adapter.get_info().device_type != wgpu::DeviceType::Cpu {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("versor-render-oom-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("render-oom");
     let png = dir.join("huge.png");
     let cmd = format!(
         "ulimit -v 3000000; exec '{}' render --scene gimbal --width 16384 --height 16384 -o '{}'",
@@ -281,8 +277,7 @@ fn render_writes_png_gif_and_frames() {
     if gpu().is_none() {
         return;
     }
-    let dir = std::env::temp_dir().join(format!("versor-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::scratch_dir("render");
     let png = dir.join("a.png");
     // as over ssh or in CI: no session, no Wayland; stderr says what was written, and
     // nothing else (no driver noise)

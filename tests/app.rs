@@ -426,6 +426,48 @@ fn the_window_matches_its_snapshot() {
 }
 
 #[test]
+fn the_window_on_an_srgb_surface_shows_the_same_picture() {
+    if !adapter_or_skip("the window on an sRGB surface") {
+        return;
+    }
+    // where the window's format is sRGB the picture is read from the target itself
+    // (decoded, and encoded again on writing), not from its plain copy: the same
+    // pixels either way, save where egui blends its text (in linear light on an
+    // sRGB surface); a picture decoded twice would be darker all over
+    let window = |srgb: bool| {
+        let opts = ViewOptions { hide_panels: true, ..options("nested-tori") };
+        let builder = Harness::builder().with_size(egui::vec2(480.0, 270.0));
+        let builder = if srgb {
+            let format = wgpu::TextureFormat::Rgba8UnormSrgb;
+            let predictable = eframe::egui_wgpu::RendererOptions::PREDICTABLE;
+            let mut rs = egui_kittest::wgpu::create_render_state(egui_kittest::wgpu::default_wgpu_setup(), predictable);
+            rs.target_format = format;
+            rs.renderer = std::sync::Arc::new(egui::mutex::RwLock::new(eframe::egui_wgpu::Renderer::new(
+                &rs.device,
+                format,
+                predictable,
+            )));
+            builder.renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+        } else {
+            builder.wgpu()
+        };
+        let mut h = builder.build_eframe(move |cc| VersorApp::new(cc, opts));
+        h.run_steps(3);
+        h.render().unwrap()
+    };
+    let (plain, srgb) = (window(false), window(true));
+    assert_eq!(plain.dimensions(), srgb.dimensions());
+    let differ = plain.pixels().zip(srgb.pixels()).filter(|(a, b)| (0..3).any(|c| a[c].abs_diff(b[c]) > 2)).count();
+    let total = plain.pixels().len();
+    // (the two titles' glyph edges are 2.3 % of this window; a picture decoded
+    // twice or not drawn differs almost everywhere)
+    assert!(differ * 20 < total, "{differ} of {total} pixels differ");
+    // and it is the picture, not an empty window: the tori's colours are there
+    let colourful = plain.pixels().filter(|p| p[0].abs_diff(p[1]) > 60 || p[1].abs_diff(p[2]) > 60).count();
+    assert!(colourful * 10 > total, "only {colourful} of {total} pixels are coloured");
+}
+
+#[test]
 fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     if !adapter_or_skip("the full picture a pass per frame") {
         return;

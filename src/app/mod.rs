@@ -543,7 +543,10 @@ impl VersorApp {
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
             let ppp = ui.ctx().pixels_per_point();
-            size_px = ((rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32);
+            // rounded as egui rounds a paint callback's viewport, so that the picture
+            // covers it texel for pixel
+            let px = |a: f32, b: f32| ((b * ppp).round() - (a * ppp).round()).max(1.0) as u32;
+            size_px = (px(rect.min.x, rect.max.x), px(rect.min.y, rect.max.y));
             self.aspect = f64::from(size_px.0) / f64::from(size_px.1);
             self.picture_px = size_px;
             if std::mem::take(&mut self.fit_pending) {
@@ -552,19 +555,14 @@ impl VersorApp {
             let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
             let camera = self.orbit.to_camera();
             match (frame.wgpu_render_state(), &mut self.viewport) {
-                (Some(rs), Some(vp)) => match vp.texture(rs, size_px, &self.scene, self.generation, &camera) {
-                    Ok(id) => {
+                (Some(rs), Some(vp)) => match vp.picture(rs, size_px, &self.scene, self.generation, &camera) {
+                    Ok(picture) => {
                         self.render_error = None;
                         if vp.showing_rough {
                             // the full picture follows on the first frame it holds still
                             ui.ctx().request_repaint();
                         }
-                        ui.painter().image(
-                            id,
-                            rect,
-                            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                            egui::Color32::WHITE,
-                        );
+                        ui.painter().add(eframe::egui_wgpu::Callback::new_paint_callback(rect, picture));
                     }
                     Err(e) => self.render_error = Some(e.to_string()),
                 },

@@ -1,13 +1,14 @@
 //! The 3D picture inside the window: the issue-4 renderer draws the scene into an
-//! offscreen target on egui's own device, and egui shows the resolved texture.
-//! The texture is redrawn only when the scene, the camera or the size changed, so
-//! a still scene costs nothing per frame; on a software rasterizer a picture that
-//! keeps changing is drawn rough, and in full once it holds still, a pass of the
-//! full picture per window frame so that the window keeps answering meanwhile.
+//! offscreen target on egui's own device, and a paint callback copies it into
+//! egui's render pass, texel for pixel. The picture is redrawn only when the scene,
+//! the camera or the size changed, so a still scene costs one copy per frame; on a
+//! software rasterizer a picture that keeps changing is drawn rough, and in full
+//! once it holds still, a pass of the full picture per window frame so that the
+//! window keeps answering meanwhile.
 
-use crate::render::{Camera, Frame, RenderError, Renderer, offscreen};
+use crate::render::{Camera, Frame, RenderError, Renderer, offscreen, shader_source};
 use crate::scene::Scene;
-use eframe::egui_wgpu::RenderState;
+use eframe::egui_wgpu::{self, RenderState};
 
 /// What a texture currently shows.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,51 +18,173 @@ struct Drawn {
     size: (u32, u32),
 }
 
-/// One offscreen target and the egui texture showing it.
+/// The two pipelines of `shaders/picture.wgsl` for the window's format, kept in
+/// egui's callback resources for [`PaintPicture`].
+struct PicturePipelines {
+    layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    // texel for pixel; sampled bilinearly (the rough picture)
+    exact: wgpu::RenderPipeline,
+    smooth: wgpu::RenderPipeline,
+}
+
+impl PicturePipelines {
+    fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("picture"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("picture"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("picture"),
+            source: wgpu::ShaderSource::Wgsl(shader_source("picture").into()),
+        });
+        let pipeline = |entry: &str| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("picture"),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("picture"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+        Self { exact: pipeline("fs_main"), smooth: pipeline("fs_smooth"), layout, sampler }
+    }
+}
+
+/// The picture to show this frame: a paint callback that draws it into egui's
+/// render pass at the painted rectangle's top left corner, `size_px` pixels.
+pub struct PaintPicture {
+    bind: wgpu::BindGroup,
+    exact: bool,
+    size_px: (u32, u32),
+}
+
+impl egui_wgpu::CallbackTrait for PaintPicture {
+    fn paint(
+        &self,
+        info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(p) = resources.get::<PicturePipelines>() else { return };
+        let vp = info.viewport_in_pixels();
+        let (screen_w, screen_h) = (info.screen_size_px[0], info.screen_size_px[1]);
+        let (x, y) = (vp.left_px.max(0) as u32, vp.top_px.max(0) as u32);
+        // the viewport is the picture's own size, so that texel k lands on pixel k
+        // (within the window: a viewport past its edge is an error)
+        let (w, h) = (self.size_px.0.min(screen_w.saturating_sub(x)), self.size_px.1.min(screen_h.saturating_sub(y)));
+        if w == 0 || h == 0 {
+            return;
+        }
+        pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+        pass.set_pipeline(if self.exact { &p.exact } else { &p.smooth });
+        pass.set_bind_group(0, &self.bind, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
+
+/// One offscreen target and how the window's pipelines read it.
 struct Shown {
     target: offscreen::Target,
-    // The target's sRGB bytes as egui wants them: egui works in gamma space on
-    // `Rgba8Unorm` textures, and sampling the sRGB texture itself would decode it
-    // to linear (a picture much darker than `versor render`'s). A copy, because
-    // reinterpreting the view (`view_formats`) is not there on GL.
-    gamma: wgpu::Texture,
-    texture: egui::TextureId,
+    // Where the window's format is not sRGB (egui's usual `Bgra8Unorm`), a copy of
+    // the target's sRGB bytes as plain `Rgba8Unorm`, read as they are: reading the
+    // sRGB texture would decode it to linear. A copy, because reinterpreting the
+    // view (`view_formats`) is not there on GL.
+    gamma: Option<wgpu::Texture>,
+    bind: wgpu::BindGroup,
     drawn: Option<Drawn>,
 }
 
 impl Shown {
-    /// Keeps `slot` a `size` target registered with egui.
+    /// Keeps `slot` a `size` target that the window's pipelines read.
     fn ensure<'a>(slot: &'a mut Option<Self>, rs: &RenderState, size: (u32, u32)) -> Result<&'a mut Self, RenderError> {
         if slot.as_ref().map(|s| s.target.size()) != Some(size) {
-            // the old picture's memory goes first (egui's hold on it too): a big
-            // window's old and new pictures might not fit together
-            if let Some(old) = slot.take() {
-                rs.renderer.write().free_texture(&old.texture);
-            }
+            // the old picture's memory goes first: a big window's old and new
+            // pictures might not fit together
+            *slot = None;
             let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
-            let (gamma, view) = offscreen::allocating(&rs.device, size.0, size.1, || {
-                let gamma = rs.device.create_texture(&wgpu::TextureDescriptor {
-                    label: Some("shown"),
-                    size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: offscreen::FORMAT.remove_srgb_suffix(),
-                    usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                    view_formats: &[],
-                });
-                let view = gamma.create_view(&Default::default());
-                (gamma, view)
-            })?;
-            let texture = rs.renderer.write().register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear);
-            *slot = Some(Self { target, gamma, texture, drawn: None });
+            let gamma = if rs.target_format.is_srgb() {
+                None
+            } else {
+                Some(offscreen::allocating(&rs.device, size.0, size.1, || {
+                    rs.device.create_texture(&wgpu::TextureDescriptor {
+                        label: Some("shown"),
+                        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format: offscreen::FORMAT.remove_srgb_suffix(),
+                        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                        view_formats: &[],
+                    })
+                })?)
+            };
+            let view = gamma.as_ref().unwrap_or(target.texture()).create_view(&Default::default());
+            let renderer = rs.renderer.read();
+            let Some(p) = renderer.callback_resources.get::<PicturePipelines>() else {
+                return Err(RenderError::Readback("the window's picture pipelines are missing".into()));
+            };
+            let bind = rs.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("picture"),
+                layout: &p.layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
+                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&p.sampler) },
+                ],
+            });
+            *slot = Some(Self { target, gamma, bind, drawn: None });
         }
         slot.as_mut().ok_or_else(|| RenderError::Readback("no target".into()))
     }
 
     /// Draws `scene` unless the texture already shows `want`, and copies the picture
-    /// to the texture egui shows (the same bytes: the formats differ only in how
-    /// sampling reads them). Whether it drew.
+    /// to the texture the window reads where it needs one. Whether it drew.
     fn show(&mut self, rs: &RenderState, renderer: &Renderer, scene: &Scene, camera: &Camera, want: Drawn) -> bool {
         if self.drawn == Some(want) {
             return false;
@@ -71,17 +194,25 @@ impl Shown {
         true
     }
 
-    /// Copies what the target drew, `want`, to the texture egui shows.
+    /// Marks what the target drew, `want`, as shown, copying it to the texture the
+    /// window reads where it needs one.
     fn shown(&mut self, rs: &RenderState, want: Drawn) {
         self.drawn = Some(want);
+        let Some(gamma) = &self.gamma else { return };
         let mut enc = rs.device.create_command_encoder(&Default::default());
         let (width, height) = self.target.size();
         enc.copy_texture_to_texture(
             self.target.texture().as_image_copy(),
-            self.gamma.as_image_copy(),
+            gamma.as_image_copy(),
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
         rs.queue.submit([enc.finish()]);
+    }
+
+    /// The paint callback showing this picture at `size_px` (its own size, or twice
+    /// it for the rough picture).
+    fn paint(&self, size_px: (u32, u32)) -> PaintPicture {
+        PaintPicture { bind: self.bind.clone(), exact: self.target.size() == size_px, size_px }
     }
 }
 
@@ -122,9 +253,11 @@ pub struct Viewport {
 }
 
 impl Viewport {
-    /// Builds the pipelines on egui's device.
+    /// Builds the pipelines on egui's device (and the window's own, for the paint
+    /// callback, in egui's callback resources).
     #[must_use]
     pub fn new(rs: &RenderState) -> Self {
+        rs.renderer.write().callback_resources.insert(PicturePipelines::new(&rs.device, rs.target_format));
         Self {
             renderer: Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES),
             full: None,
@@ -138,18 +271,18 @@ impl Viewport {
         }
     }
 
-    /// The texture showing `scene` (identified by `generation`) through `camera` at
-    /// `size` pixels, drawing it first if anything changed. With
+    /// The picture of `scene` (identified by `generation`) through `camera` at `size`
+    /// pixels, as a paint callback, drawing it first if anything changed. With
     /// [`Viewport::rough_while_moving`], a picture that changed since the last frame is
     /// drawn rough and the full one follows on the first frame it is the same.
-    pub fn texture(
+    pub fn picture(
         &mut self,
         rs: &RenderState,
         size: (u32, u32),
         scene: &Scene,
         generation: u64,
         camera: &Camera,
-    ) -> Result<egui::TextureId, RenderError> {
+    ) -> Result<PaintPicture, RenderError> {
         let max = rs.device.limits().max_texture_dimension_2d;
         let size = (size.0.clamp(1, max), size.1.clamp(1, max));
         let want = Drawn { generation, camera: *camera, size };
@@ -163,9 +296,9 @@ impl Viewport {
                 self.rough_draws += 1;
             }
             self.showing_rough = true;
-            return Ok(shown.texture);
+            return Ok(shown.paint(size));
         }
-        let rough_shows_it = self.rough.as_ref().filter(|r| r.drawn == Some(want)).map(|r| r.texture);
+        let rough_shows_it = self.rough.as_ref().filter(|r| r.drawn == Some(want)).map(|r| r.paint(size));
         if let (true, false, Some(rough)) = (self.rough_while_moving, full_ok, rough_shows_it) {
             // held still after moving: the full picture a pass per frame, the rough
             // one shown until it is done
@@ -186,7 +319,7 @@ impl Viewport {
                     self.pending = None;
                     self.draws += 1;
                     self.showing_rough = false;
-                    return Ok(shown.texture);
+                    return Ok(shown.paint(size));
                 }
                 self.showing_rough = true;
                 return Ok(rough);
@@ -199,7 +332,7 @@ impl Viewport {
             self.draws += 1;
         }
         self.showing_rough = false;
-        Ok(shown.texture)
+        Ok(shown.paint(size))
     }
 
     /// The picture as `versor render` makes it: `scene` through `camera` at `width` ×

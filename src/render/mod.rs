@@ -72,7 +72,8 @@ fn target_mib(width: u32, height: u32) -> u64 {
     (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(offscreen::SAMPLES) + 1)) >> 20
 }
 
-/// The shader source of one pipeline with the shared helpers prepended.
+/// The shader source of one pipeline with the shared helpers prepended (all but
+/// `picture`, which draws no scene).
 #[must_use]
 pub fn shader_source(pipeline: &str) -> String {
     let body = match pipeline {
@@ -81,10 +82,13 @@ pub fn shader_source(pipeline: &str) -> String {
         "segments" => include_str!("../../shaders/segments.wgsl"),
         "spheres" => include_str!("../../shaders/spheres.wgsl"),
         "mesh" => include_str!("../../shaders/mesh.wgsl"),
+        // the window's copy of a picture: no scene, no lighting
+        "picture" => return include_str!("../../shaders/picture.wgsl").to_owned(),
         other => panic!("unknown pipeline {other}"),
     };
     format!("{}\n{}", include_str!("../../shaders/common.wgsl"), body)
 }
 
-/// The names of the pipelines, one shader file each.
-pub const PIPELINES: [&str; 5] = ["background", "circles", "segments", "spheres", "mesh"];
+/// The names of the pipelines, one shader file each (`picture` is the window's,
+/// which copies a rendered picture into egui's render pass).
+pub const PIPELINES: [&str; 6] = ["background", "circles", "segments", "spheres", "mesh", "picture"];

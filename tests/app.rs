@@ -350,6 +350,8 @@ fn a_moving_picture_is_drawn_rough_and_in_full_once_it_holds_still() {
         assert_eq!(f, full, "no full picture while it moves");
         assert!(r > rough);
     }
+    // a small scene's rough picture keeps its 4× MSAA
+    assert_eq!(h.state().rough_samples(), Some(4));
     h.drop_at(c + egui::vec2(100.0, 20.0));
     h.run_steps(3);
     let (f, _, showing) = h.state().picture_draws();
@@ -496,6 +498,8 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     drag(&mut h, egui::pos2(320.0, 200.0), egui::vec2(30.0, 5.0));
     let (f, r, showing) = h.state().picture_draws();
     assert!(showing && r > rough && f == full, "rough while it moved");
+    // a big scene's rough picture takes one sample a pixel
+    assert_eq!(h.state().rough_samples(), Some(1));
     let frames = settle(&mut h).expect("the full picture once it holds still");
     let (f, _, _) = h.state().picture_draws();
     assert_eq!(f, full + 1, "one full picture");

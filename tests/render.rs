@@ -167,6 +167,46 @@ fn a_frame_cut_into_many_passes_draws_the_same_picture() {
 }
 
 #[test]
+fn a_one_sample_target_draws_the_same_picture_save_its_edges() {
+    let Some(gpu) = gpu() else { return };
+    let smooth = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let rough = Renderer::new(&gpu.device, offscreen::FORMAT, 1);
+    for name in ["hopf", "gimbal-lock-ypr", "subgroups"] {
+        let s = scene::build(&SceneDoc::load(name).unwrap(), 1.0);
+        let cam = render::Camera::for_view(&s.views[0]);
+        let picture = |r: &Renderer, samples| {
+            let target = offscreen::Target::with_samples(&gpu.device, W, H, samples).unwrap();
+            assert_eq!(target.samples(), samples);
+            image::RgbaImage::from_raw(W, H, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap()
+        };
+        let (a, b) = (picture(&smooth, offscreen::SAMPLES), picture(&rough, 1));
+        // one sample takes one side's colour along an edge where four blend both:
+        // pixel by pixel they differ there, but averaged over 4×4 blocks (as MSAA
+        // averages its samples) they are the same picture
+        let block = |img: &image::RgbaImage, bx: u32, by: u32, k: usize| {
+            let mut sum = 0u32;
+            for y in by * 4..by * 4 + 4 {
+                for x in bx * 4..bx * 4 + 4 {
+                    sum += u32::from(img.get_pixel(x, y).0[k]);
+                }
+            }
+            f64::from(sum) / 16.0
+        };
+        let mut total = 0.0;
+        for by in 0..H / 4 {
+            for bx in 0..W / 4 {
+                for k in 0..3 {
+                    total += (block(&a, bx, by, k) - block(&b, bx, by, k)).abs();
+                }
+            }
+        }
+        let mean = total / f64::from(W / 4 * (H / 4) * 3);
+        // (2.7, 0.7 and 0.5 here; a picture with nothing drawn is 31 off)
+        assert!(mean < 6.0, "{name}: 4×4 blocks differ by {mean:.2} on average");
+    }
+}
+
+#[test]
 fn a_target_too_small_for_the_insets_draws_without_them() {
     let Some(gpu) = gpu() else { return };
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);

@@ -327,6 +327,13 @@ impl VersorApp {
         self.viewport.as_ref().map_or((0, 0, false), |v| (v.draws, v.rough_draws, v.showing_rough))
     }
 
+    /// Samples a pixel of the rough picture last drawn, if one was: one for scenes
+    /// of 500 circles or more, 4 for smaller ones.
+    #[must_use]
+    pub fn rough_samples(&self) -> Option<u32> {
+        self.viewport.as_ref().and_then(viewport::Viewport::rough_samples)
+    }
+
     /// Whether a picture that keeps changing is drawn rough until it holds still (on
     /// by default on a software renderer; a setting in the panel).
     pub fn set_rough_while_moving(&mut self, on: bool) {

@@ -143,12 +143,17 @@ struct Shown {
 
 impl Shown {
     /// Keeps `slot` a `size` target that the window's pipelines read.
-    fn ensure<'a>(slot: &'a mut Option<Self>, rs: &RenderState, size: (u32, u32)) -> Result<&'a mut Self, RenderError> {
-        if slot.as_ref().map(|s| s.target.size()) != Some(size) {
+    fn ensure<'a>(
+        slot: &'a mut Option<Self>,
+        rs: &RenderState,
+        size: (u32, u32),
+        samples: u32,
+    ) -> Result<&'a mut Self, RenderError> {
+        if slot.as_ref().map(|s| (s.target.size(), s.target.samples())) != Some((size, samples)) {
             // the old picture's memory goes first: a big window's old and new
             // pictures might not fit together
             *slot = None;
-            let target = offscreen::Target::new(&rs.device, size.0, size.1)?;
+            let target = offscreen::Target::with_samples(&rs.device, size.0, size.1, samples)?;
             let gamma = if rs.target_format.is_srgb() {
                 None
             } else {
@@ -229,16 +234,30 @@ struct Pending {
 /// so that the window keeps answering while a big scene is drawn in full.
 const TRIANGLES_PER_STEP: u64 = 250_000;
 
-/// The renderer, its targets and the egui textures showing them.
+/// Scenes of this many circles or more draw their rough picture with one sample a
+/// pixel, smaller ones with [`offscreen::SAMPLES`]. On a software rasterizer 4×
+/// MSAA costs 2.7× (1,000 fibers at 640×360: 212 ms against 79 ms a frame), so a
+/// big scene turns 2.3× faster under the mouse; the stair-steps of one sample are
+/// shown only while it moves, and the full picture has none. Small scenes (the
+/// demonstrations, the nested tori) keep their smooth rough picture: it is drawn
+/// in a few milliseconds anyway, and an animation shows nothing else.
+pub const ROUGH_ONE_SAMPLE_FROM: usize = 500;
+
+/// The renderers, their targets and the paint callbacks showing them.
 pub struct Viewport {
     renderer: Renderer,
+    // one sample a pixel, made for the first big scene's rough picture (its
+    // pipelines take a while to compile on a software rasterizer, and a hardware
+    // one never draws rough)
+    renderer_one_sample: Option<Renderer>,
     full: Option<Shown>,
     // half the size each way
     rough: Option<Shown>,
     // the full picture under way while the rough one is shown
     pending: Option<Pending>,
     last_want: Option<Drawn>,
-    /// Draw a rougher picture (half the pixels each way, still anti-aliased) while
+    /// Draw a rougher picture (half the pixels each way; one sample a pixel from
+    /// [`ROUGH_ONE_SAMPLE_FROM`] circles on) while
     /// the picture keeps changing, and the full one once it holds still, a pass per
     /// window frame (the rough one shown until it is done): for software
     /// rasterizers, where the full picture of a big scene takes seconds.
@@ -260,6 +279,7 @@ impl Viewport {
         rs.renderer.write().callback_resources.insert(PicturePipelines::new(&rs.device, rs.target_format));
         Self {
             renderer: Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES),
+            renderer_one_sample: None,
             full: None,
             rough: None,
             pending: None,
@@ -291,8 +311,13 @@ impl Viewport {
         let full_ok = self.full.as_ref().is_some_and(|f| f.drawn == Some(want));
         if self.rough_while_moving && moving && !full_ok {
             self.pending = None;
-            let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)))?;
-            if shown.show(rs, &self.renderer, scene, camera, want) {
+            let renderer = if scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM {
+                self.renderer_one_sample.get_or_insert_with(|| Renderer::new(&rs.device, offscreen::FORMAT, 1))
+            } else {
+                &self.renderer
+            };
+            let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)), renderer.samples)?;
+            if shown.show(rs, renderer, scene, camera, want) {
                 self.rough_draws += 1;
             }
             self.showing_rough = true;
@@ -302,7 +327,7 @@ impl Viewport {
         if let (true, false, Some(rough)) = (self.rough_while_moving, full_ok, rough_shows_it) {
             // held still after moving: the full picture a pass per frame, the rough
             // one shown until it is done
-            let shown = Shown::ensure(&mut self.full, rs, size)?;
+            let shown = Shown::ensure(&mut self.full, rs, size, offscreen::SAMPLES)?;
             if self.pending.as_ref().map(|p| p.want) != Some(want) {
                 let frame = self.renderer.prepare(&rs.device, scene, camera, size.0, size.1);
                 let parts = frame.passes(TRIANGLES_PER_STEP);
@@ -327,12 +352,18 @@ impl Viewport {
             // (a frame always has a pass; should one not, it is drawn whole below)
         }
         self.pending = None;
-        let shown = Shown::ensure(&mut self.full, rs, size)?;
+        let shown = Shown::ensure(&mut self.full, rs, size, offscreen::SAMPLES)?;
         if shown.show(rs, &self.renderer, scene, camera, want) {
             self.draws += 1;
         }
         self.showing_rough = false;
         Ok(shown.paint(size))
+    }
+
+    /// Samples a pixel of the rough picture last drawn, if one was.
+    #[must_use]
+    pub fn rough_samples(&self) -> Option<u32> {
+        self.rough.as_ref().map(|r| r.target.samples())
     }
 
     /// The picture as `versor render` makes it: `scene` through `camera` at `width` ×

@@ -5,7 +5,7 @@ use crate::scene::Scene;
 
 /// Colour format of offscreen targets (sRGB: the shaders write linear light).
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// MSAA samples.
+/// MSAA samples of every picture `versor render` makes (and the window's full one).
 pub const SAMPLES: u32 = 4;
 /// About how many triangles one render pass holds before the frame goes on in the
 /// next (see [`super::Frame::passes`]).
@@ -18,7 +18,9 @@ pub const TRIANGLES_PER_PASS: u64 = 500_000;
 pub struct Target {
     width: u32,
     height: u32,
-    msaa: wgpu::TextureView,
+    // none with one sample a pixel: the passes draw into `resolved` itself
+    msaa: Option<wgpu::TextureView>,
+    samples: u32,
     depth: wgpu::TextureView,
     resolved: wgpu::Texture,
     readback: wgpu::Buffer,
@@ -51,8 +53,17 @@ pub fn allocating<T>(
 }
 
 impl Target {
-    /// Allocates a `width` × `height` target; refuses sizes above the device limit.
+    /// Allocates a `width` × `height` target of [`SAMPLES`] samples a pixel; refuses
+    /// sizes above the device limit.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_samples(device, width, height, SAMPLES)
+    }
+
+    /// [`Target::new`] with `samples` samples a pixel (1, or a count the device
+    /// supports for [`FORMAT`], as 4 is everywhere): the window's rough picture takes
+    /// 1, a third of the time on a software rasterizer. Draw into it with a
+    /// [`Renderer`] made for the same count.
+    pub fn with_samples(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Result<Self, RenderError> {
         let max = device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
@@ -72,9 +83,10 @@ impl Target {
                     view_formats: &[],
                 })
             };
-            let msaa =
-                tex("msaa", FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
-            let depth = tex("depth", DEPTH_FORMAT, SAMPLES, wgpu::TextureUsages::RENDER_ATTACHMENT)
+            let msaa = (samples > 1).then(|| {
+                tex("msaa", FORMAT, samples, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default())
+            });
+            let depth = tex("depth", DEPTH_FORMAT, samples, wgpu::TextureUsages::RENDER_ATTACHMENT)
                 .create_view(&Default::default());
             let resolved = tex(
                 "resolved",
@@ -91,8 +103,14 @@ impl Target {
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             });
-            Self { width, height, msaa, depth, resolved, readback, padded_row }
+            Self { width, height, msaa, samples, depth, resolved, readback, padded_row }
         })
+    }
+
+    /// Samples a pixel.
+    #[must_use]
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// Width and height in pixels.
@@ -162,19 +180,26 @@ impl Target {
         first: bool,
         end: bool,
     ) {
+        debug_assert_eq!(renderer.samples, self.samples, "a renderer for another sample count");
         let view = self.resolved.create_view(&Default::default());
         let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
+        // multisampled: drawn there and resolved into the picture at the end; one
+        // sample: drawn into the picture, which is kept
+        let (color, resolve, color_store) = match &self.msaa {
+            Some(msaa) => (msaa, end.then_some(&view), store),
+            None => (&view, None, wgpu::StoreOp::Store),
+        };
         let mut enc = device.create_command_encoder(&Default::default());
         {
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.msaa,
+                    view: color,
                     depth_slice: None,
-                    resolve_target: end.then_some(&view),
+                    resolve_target: resolve,
                     ops: wgpu::Operations {
                         load: if first { wgpu::LoadOp::Clear(wgpu::Color::BLACK) } else { wgpu::LoadOp::Load },
-                        store,
+                        store: color_store,
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {

@@ -628,12 +628,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         }
         times.sort_by(f64::total_cmp);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
+        let triangles = renderer.prepare(&gpu.device, &first, &camera, w, h).triangles();
         eprintln!(
-            "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles) on {}",
+            "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
             times.len(),
             times[times.len() / 2],
             times[0],
             first.circle_count(),
+            triangles,
             crate::render::gpu::describe(&gpu.adapter.get_info())
         );
         if let Some(rss) = crate::process::memory_mib("VmHWM") {

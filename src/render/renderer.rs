@@ -300,6 +300,13 @@ pub struct Frame {
 const PER_DRAW: usize = 256;
 
 impl Frame {
+    /// Triangles the frame's draws hand to the rasterizer (before back faces are
+    /// culled).
+    #[must_use]
+    pub fn triangles(&self) -> u64 {
+        self.draws.iter().map(|d| d.2).sum()
+    }
+
     /// The frame cut into consecutive runs of draws of about `max_triangles` each
     /// (a single draw may exceed it), to be recorded as separate render passes.
     ///

@@ -525,9 +525,18 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         if k > 0 {
             painter.rect_stroke(vr, 4.0, egui::Stroke::new(1.0, Color32::from_gray(110)), egui::StrokeKind::Inside);
         }
-        let title_at =
-            if k == 0 { vr.left_top() + egui::vec2(12.0, 10.0) } else { vr.left_top() + egui::vec2(6.0, 4.0) };
-        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &font, Color32::from_gray(225));
+        let (title_at, margin) = if k == 0 {
+            (vr.left_top() + egui::vec2(12.0, 10.0), 24.0)
+        } else {
+            (vr.left_top() + egui::vec2(6.0, 4.0), 12.0)
+        };
+        // an inset is a share of the picture's pixels, its title a size in points: at a
+        // large UI scale the title would run past the inset's edge, so it shrinks to fit
+        let width = painter.layout_no_wrap(view.title.clone(), font.clone(), Color32::WHITE).size().x;
+        let room = vr.width() - margin;
+        let title_font =
+            if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() };
+        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, Color32::from_gray(225));
     }
     for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
         let c = p.label.color.0;

@@ -299,6 +299,26 @@ fn dragging_the_picture_orbits_and_double_click_resets() {
 }
 
 #[test]
+fn an_untouched_camera_fits_a_window_of_a_new_shape_and_a_moved_one_stays() {
+    let mut h = harness("hopf");
+    let wide = h.state().orbit;
+    // narrower than 16:9: the fit steps back so that the scene still fits across
+    h.set_size(egui::vec2(700.0, 800.0));
+    h.run_steps(2);
+    let narrow = h.state().orbit;
+    assert!(narrow.distance > wide.distance * 1.2, "{} after {}", narrow.distance, wide.distance);
+    assert_eq!((narrow.azimuth_rad, narrow.elevation_rad), (wide.azimuth_rad, wide.elevation_rad));
+    // once the user has moved the camera, a new shape leaves it where it is
+    drag(&mut h, egui::pos2(500.0, 400.0), egui::vec2(60.0, 20.0));
+    h.run_steps(1);
+    let moved = h.state().orbit;
+    assert_ne!(moved, narrow);
+    h.set_size(SIZE);
+    h.run_steps(2);
+    assert_eq!(h.state().orbit, moved);
+}
+
+#[test]
 fn an_invalid_edit_keeps_the_last_picture_and_says_why() {
     let mut h = harness("double-cover");
     h.state_mut().doc.double_cover.axis = [0.0, 0.0, 0.0];

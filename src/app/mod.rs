@@ -143,6 +143,11 @@ pub struct VersorApp {
     aspect: f64,
     /// The camera is reset once the picture's size is known.
     fit_pending: bool,
+    /// The picture's aspect and the orbit of the last fit: while the camera is still
+    /// there, a picture of another shape (the window resized, panels shown or
+    /// hidden) is fitted again. The first frames of a window can be of another size
+    /// than the one it settles at.
+    fitted: Option<(f64, OrbitCamera)>,
     /// The picture's size in pixels last frame.
     picture_px: (u32, u32),
     /// The graphics adapter, in words.
@@ -221,6 +226,7 @@ impl VersorApp {
             pick_cache: pick::Cache::default(),
             aspect: 16.0 / 9.0,
             fit_pending: true,
+            fitted: None,
             picture_px: (0, 0),
             adapter: cc
                 .wgpu_render_state
@@ -267,6 +273,7 @@ impl VersorApp {
         let mut orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
         orbit.distance *= (16.0 / 9.0 / self.aspect).max(1.0).powf(0.75);
         self.orbit = orbit;
+        self.fitted = Some((self.aspect, orbit));
     }
 
     /// Rebuilds the scene if its parameters, its time (for an animated scene) or the
@@ -556,7 +563,8 @@ impl VersorApp {
             size_px = (px(rect.min.x, rect.max.x), px(rect.min.y, rect.max.y));
             self.aspect = f64::from(size_px.0) / f64::from(size_px.1);
             self.picture_px = size_px;
-            if std::mem::take(&mut self.fit_pending) {
+            let still_fitted = self.fitted.is_some_and(|(a, o)| o == self.orbit && a != self.aspect);
+            if std::mem::take(&mut self.fit_pending) || still_fitted {
                 self.reset_camera();
             }
             let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());

@@ -525,3 +525,149 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     assert_eq!(f, full + 1, "one full picture");
     assert!(frames > 2, "drawn over several frames, not at once ({frames})");
 }
+
+#[test]
+fn every_text_a_scene_shows_has_glyphs_in_the_window_fonts() {
+    use versor::scene::{Content, params};
+    let ctx = egui::Context::default();
+    ctx.set_fonts(versor::app::fonts());
+    ctx.run_ui(Default::default(), |_| {}).textures_delta.clear();
+    let mut texts: Vec<String> = Vec::new();
+    let names = SceneName::ALL.iter().map(|n| n.as_str()).chain(params::PRESETS.iter().map(|p| p.name));
+    for name in names {
+        let s = versor::scene::build(&SceneDoc::load(name).unwrap(), 1.0);
+        texts.extend([s.title.clone(), s.description.clone()]);
+        texts.extend(s.views.iter().map(|v| v.title.clone()));
+        texts.extend(s.scalars.iter().map(|v| v.name.clone()));
+        texts.extend(s.notes.iter().cloned());
+        for layer in &s.layers {
+            if let Content::Labels(ls) = &layer.content {
+                texts.extend(ls.iter().map(|l| l.text.clone()));
+            }
+        }
+    }
+    texts.extend(params::PARAMETER_HELP.iter().flat_map(|(k, h)| [k.to_string(), h.to_string()]));
+    // the status line's message for a typed matrix that is not a rotation
+    let squashed = glam::DMat3::from_diagonal(glam::dvec3(1.0, 2.0, 1.0));
+    texts.push(versor::math::so3::nearest_rotation(squashed, 1e-6).unwrap_err().to_string());
+    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+        let font = egui::FontId::new(14.0, family);
+        let mut missing: Vec<(char, String)> = ctx.fonts_mut(|f| {
+            texts
+                .iter()
+                .flat_map(|t| t.chars().filter(|c| !c.is_control()).map(move |c| (c, t)))
+                .filter(|(c, _)| !f.has_glyph(&font, *c))
+                .map(|(c, t)| (c, t.chars().take(40).collect()))
+                .collect()
+        });
+        missing.sort();
+        missing.dedup();
+        assert!(missing.is_empty(), "{font:?} cannot draw {:?}", &missing[..missing.len().min(5)]);
+    }
+}
+
+/// A random stream of what a student's hands can do to the window: clicks, double
+/// clicks, drags with either button, scrolls, pinches, keys and typed text, on
+/// every scene in turn. Nothing may panic, and the camera and the picture stay
+/// finite.
+fn monkey(h: &mut Harness<'_, VersorApp>, seed: u64, events: usize) {
+    use egui::{Event, Key, Modifiers, PointerButton, pos2, vec2};
+    // xorshift64*: a fixed seed gives the same stream on every run
+    let mut state = seed.max(1);
+    let mut next = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    };
+    let size = SIZE;
+    let keys = [
+        Key::Num1,
+        Key::Num2,
+        Key::Num3,
+        Key::Num5,
+        Key::Num9,
+        Key::Space,
+        Key::H,
+        Key::R,
+        Key::Plus,
+        Key::Minus,
+        Key::Questionmark,
+        Key::Escape,
+        Key::Enter,
+        Key::Tab,
+        Key::ArrowUp,
+        Key::ArrowDown,
+        Key::Backspace,
+        Key::F12,
+    ];
+    let texts = ["1e308", "-0", "nan", "inf", "0 0 0 0", "1 2", "9".repeat(400).leak(), "½", "-", ".", "1e-320", "π"];
+    for _ in 0..events {
+        let r = next();
+        let at = pos2((next() % size.x as u64) as f32, (next() % size.y as u64) as f32);
+        let to = at + vec2((next() % 400) as f32 - 200.0, (next() % 400) as f32 - 200.0);
+        let button = if next() % 4 == 0 { PointerButton::Secondary } else { PointerButton::Primary };
+        let press = |pos, pressed| Event::PointerButton { pos, button, pressed, modifiers: Modifiers::NONE };
+        match r % 10 {
+            0 | 1 => {
+                h.hover_at(at);
+                h.event(press(at, true));
+                h.event(press(at, false));
+            }
+            2 => {
+                for _ in 0..2 {
+                    h.event(press(at, true));
+                    h.event(press(at, false));
+                }
+            }
+            3 | 4 => {
+                h.hover_at(at);
+                h.event(press(at, true));
+                h.run_steps(1);
+                h.hover_at(to);
+                h.run_steps(1);
+                h.event(press(to, false));
+            }
+            5 => h.event(Event::MouseWheel {
+                unit: egui::MouseWheelUnit::Line,
+                delta: vec2(0.0, (next() % 41) as f32 - 20.0),
+                phase: egui::TouchPhase::Move,
+                source: egui::MouseWheelSource::Unknown,
+                modifiers: Modifiers::NONE,
+            }),
+            6 => h.event(Event::Zoom([0.01, 0.5, 2.0, 100.0][(next() % 4) as usize])),
+            7 | 8 => h.key_press(keys[(next() % keys.len() as u64) as usize]),
+            _ => h.event(Event::Text(texts[(next() % texts.len() as u64) as usize].to_owned())),
+        }
+        h.run_steps(1);
+        let o = h.state().orbit;
+        assert!(o.distance.is_finite() && o.distance > 0.0, "{o:?}");
+        assert!(o.azimuth_rad.is_finite() && o.elevation_rad.is_finite(), "{o:?}");
+    }
+}
+
+#[test]
+fn random_clicks_drags_keys_and_text_never_panic() {
+    let pictures = common::scratch_dir("app-monkey");
+    for (k, scene) in
+        ["hopf", "gimbal", "double-cover", "s3-grid", "subgroups", "gyro", "euler-vs-slerp"].iter().enumerate()
+    {
+        let opts = ViewOptions { pictures_dir: Some(pictures.clone()), ..options(scene) };
+        let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+        h.run_steps(2);
+        monkey(&mut h, 0x5eed + k as u64, 300);
+    }
+}
+
+#[test]
+fn random_input_on_the_drawn_window_never_panics() {
+    if !adapter_or_skip("random input on the drawn window") {
+        return;
+    }
+    let pictures = common::scratch_dir("app-monkey-drawn");
+    let opts = ViewOptions { pictures_dir: Some(pictures), ..options("nested-tori") };
+    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.state_mut().set_rough_while_moving(true);
+    h.run_steps(2);
+    monkey(&mut h, 0xd1ce, 150);
+}

@@ -190,6 +190,7 @@ impl VersorApp {
         }
         let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         cc.egui_ctx.set_zoom_factor(ui_scale);
+        cc.egui_ctx.set_fonts(fonts());
         let scene = scene::build(&doc, 0.0);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         Self {
@@ -600,6 +601,18 @@ impl VersorApp {
         });
         size_px
     }
+}
+
+/// The window's fonts: egui's own, with its monospace face (Hack) behind the
+/// proportional one, which lacks arrows a description uses ("S¹ → S³ → S²",
+/// "q ↦ l q r"): without it they were drawn as empty boxes.
+#[must_use]
+pub fn fonts() -> egui::FontDefinitions {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        family.insert(1.min(family.len()), "Hack".to_owned());
+    }
+    fonts
 }
 
 /// Opens the window and runs until it is closed.

@@ -230,7 +230,7 @@ pub enum NotARotation {
         det: f64,
     },
     /// `MᵀM − I` has an entry larger than the tolerance.
-    #[error("the matrix is not orthogonal: max |MᵀM − I| = {error:.3e} exceeds {tolerance:.0e}")]
+    #[error("the matrix is not orthogonal: max |M^T M − I| = {error:.3e} exceeds {tolerance:.0e}")]
     NotOrthogonal {
         /// The orthogonality error found ([`orthogonality_error`]).
         error: f64,

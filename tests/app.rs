@@ -570,7 +570,7 @@ fn every_text_a_scene_shows_has_glyphs_in_the_window_fonts() {
 /// clicks, drags with either button, scrolls, pinches, keys and typed text, on
 /// every scene in turn. Nothing may panic, and the camera and the picture stay
 /// finite.
-fn monkey(h: &mut Harness<'_, VersorApp>, seed: u64, events: usize) {
+fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: usize) {
     use egui::{Event, Key, Modifiers, PointerButton, pos2, vec2};
     // xorshift64*: a fixed seed gives the same stream on every run
     let mut state = seed.max(1);
@@ -580,7 +580,6 @@ fn monkey(h: &mut Harness<'_, VersorApp>, seed: u64, events: usize) {
         state ^= state >> 27;
         state.wrapping_mul(0x2545_f491_4f6c_dd1d)
     };
-    let size = SIZE;
     let keys = [
         Key::Num1,
         Key::Num2,
@@ -655,7 +654,7 @@ fn random_clicks_drags_keys_and_text_never_panic() {
         let opts = ViewOptions { pictures_dir: Some(pictures.clone()), ..options(scene) };
         let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
         h.run_steps(2);
-        monkey(&mut h, 0x5eed + k as u64, 300);
+        monkey(&mut h, SIZE, 0x5eed + k as u64, 300);
     }
 }
 
@@ -669,5 +668,18 @@ fn random_input_on_the_drawn_window_never_panics() {
     let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
-    monkey(&mut h, 0xd1ce, 150);
+    monkey(&mut h, SIZE, 0xd1ce, 150);
+    // a big scene, whose rough picture takes one sample a pixel
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    for s in ["hopf.pattern=random", "hopf.count=600", "hopf.spin_deg_per_s=30"] {
+        doc.set(s).unwrap();
+    }
+    let opts = ViewOptions { doc: Some(doc), source: "hopf".into(), reset_settings: true, ..Default::default() };
+    let small = egui::vec2(640.0, 400.0);
+    let mut h = Harness::builder().with_size(small).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.state_mut().set_rough_while_moving(true);
+    h.run_steps(2);
+    // (spinning, it is drawn rough from the start)
+    assert_eq!(h.state().rough_samples(), Some(1));
+    monkey(&mut h, small, 0xbead, 60);
 }

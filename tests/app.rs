@@ -17,6 +17,8 @@ fn options(scene: &str) -> ViewOptions {
         doc: Some(SceneDoc::load(scene).unwrap()),
         source: scene.to_owned(),
         reset_settings: true,
+        // F12 in a test saves there, never in the working folder
+        pictures_dir: Some(common::scratch_dir("app-pictures")),
         ..Default::default()
     }
 }
@@ -647,11 +649,10 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
 
 #[test]
 fn random_clicks_drags_keys_and_text_never_panic() {
-    let pictures = common::scratch_dir("app-monkey");
     for (k, scene) in
         ["hopf", "gimbal", "double-cover", "s3-grid", "subgroups", "gyro", "euler-vs-slerp"].iter().enumerate()
     {
-        let opts = ViewOptions { pictures_dir: Some(pictures.clone()), ..options(scene) };
+        let opts = options(scene);
         let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
         h.run_steps(2);
         monkey(&mut h, SIZE, 0x5eed + k as u64, 300);
@@ -663,8 +664,7 @@ fn random_input_on_the_drawn_window_never_panics() {
     if !adapter_or_skip("random input on the drawn window") {
         return;
     }
-    let pictures = common::scratch_dir("app-monkey-drawn");
-    let opts = ViewOptions { pictures_dir: Some(pictures), ..options("nested-tori") };
+    let opts = options("nested-tori");
     let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
@@ -674,7 +674,7 @@ fn random_input_on_the_drawn_window_never_panics() {
     for s in ["hopf.pattern=random", "hopf.count=600", "hopf.spin_deg_per_s=30"] {
         doc.set(s).unwrap();
     }
-    let opts = ViewOptions { doc: Some(doc), source: "hopf".into(), reset_settings: true, ..Default::default() };
+    let opts = ViewOptions { doc: Some(doc), ..options("hopf") };
     let small = egui::vec2(640.0, 400.0);
     let mut h = Harness::builder().with_size(small).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
     h.state_mut().set_rough_while_moving(true);

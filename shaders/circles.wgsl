@@ -34,7 +34,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
     let radial = e1 * cos(u) + e2 * sin(u);
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
     let tube_normal = radial * cos(w) + n * sin(w);
-    let world = on_circle + c.normal_tube.w * tube_normal;
+    let world = on_circle + c.normal_tube.w * polygon_radius(minor) * tube_normal;
     return lit_vertex(world, tube_normal, c.color);
 }
 

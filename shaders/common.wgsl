@@ -79,3 +79,15 @@ fn orthogonal(n: vec3<f32>) -> vec3<f32> {
     let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);
     return normalize(cross(n, a));
 }
+
+// The circumradius that gives a regular n-sided tube the mean width of a round
+// one of radius 1. A polygon inscribed in the circle looks thinner (a 3-sided
+// tube is 1.5 to 1.73 radii wide, not 2), and tubes of different levels of detail
+// would differ in thickness; by Cauchy's formula a convex polygon's mean width is
+// its perimeter / π, here 2 n R sin(π/n) / π = 2 when R = π / (n sin(π/n))
+// (1.21 for 3 sides, 1.07 for 5, 1.03 for 8).
+fn polygon_radius(sides: u32) -> f32 {
+    let n = f32(sides);
+    return TAU * 0.5 / (n * sin(TAU * 0.5 / n));
+}
+

@@ -166,6 +166,30 @@ fn a_frame_cut_into_many_passes_draws_the_same_picture() {
     compare("hopf in one pass and in many", &cut, &whole);
 }
 
+/// The mean difference of two pictures of the same size averaged over 4×4 blocks,
+/// per channel (0–255): near 0 for the same picture drawn with edges a pixel apart.
+fn block_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> f64 {
+    let (w, h) = a.dimensions();
+    let block = |img: &image::RgbaImage, bx: u32, by: u32, k: usize| {
+        let mut sum = 0u32;
+        for y in by * 4..by * 4 + 4 {
+            for x in bx * 4..bx * 4 + 4 {
+                sum += u32::from(img.get_pixel(x, y).0[k]);
+            }
+        }
+        f64::from(sum) / 16.0
+    };
+    let mut total = 0.0;
+    for by in 0..h / 4 {
+        for bx in 0..w / 4 {
+            for k in 0..3 {
+                total += (block(a, bx, by, k) - block(b, bx, by, k)).abs();
+            }
+        }
+    }
+    total / f64::from(w / 4 * (h / 4) * 3)
+}
+
 #[test]
 fn a_one_sample_target_draws_the_same_picture_save_its_edges() {
     let Some(gpu) = gpu() else { return };
@@ -183,27 +207,32 @@ fn a_one_sample_target_draws_the_same_picture_save_its_edges() {
         // one sample takes one side's colour along an edge where four blend both:
         // pixel by pixel they differ there, but averaged over 4×4 blocks (as MSAA
         // averages its samples) they are the same picture
-        let block = |img: &image::RgbaImage, bx: u32, by: u32, k: usize| {
-            let mut sum = 0u32;
-            for y in by * 4..by * 4 + 4 {
-                for x in bx * 4..bx * 4 + 4 {
-                    sum += u32::from(img.get_pixel(x, y).0[k]);
-                }
-            }
-            f64::from(sum) / 16.0
-        };
-        let mut total = 0.0;
-        for by in 0..H / 4 {
-            for bx in 0..W / 4 {
-                for k in 0..3 {
-                    total += (block(&a, bx, by, k) - block(&b, bx, by, k)).abs();
-                }
-            }
-        }
-        let mean = total / f64::from(W / 4 * (H / 4) * 3);
+        let mean = block_difference(&a, &b);
         // (2.7, 0.7 and 0.5 here; a picture with nothing drawn is 31 off)
         assert!(mean < 6.0, "{name}: 4×4 blocks differ by {mean:.2} on average");
     }
+}
+
+#[test]
+fn a_rough_level_of_detail_halves_the_triangles_and_keeps_the_picture() {
+    let Some(gpu) = gpu() else { return };
+    let fine = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let mut rough = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    rough.detail = 0.5;
+    let s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let (w, h) = (2 * W, 2 * H);
+    let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
+    let (n_fine, n_rough) = (triangles(&fine), triangles(&rough));
+    assert!(n_rough * 10 < n_fine * 6, "{n_rough} triangles against {n_fine}");
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let picture = |r: &Renderer| {
+        image::RgbaImage::from_raw(w, h, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap()
+    };
+    let (a, b) = (picture(&fine), picture(&rough));
+    let mean = block_difference(&a, &b);
+    // (4.4 here: chords a pixel from the true circles move edges by a pixel)
+    assert!(mean < 6.0, "the rough picture's 4×4 blocks are {mean:.2} off on average");
 }
 
 #[test]

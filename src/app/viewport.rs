@@ -243,6 +243,12 @@ const TRIANGLES_PER_STEP: u64 = 250_000;
 /// in a few milliseconds anyway, and an animation shows nothing else.
 pub const ROUGH_ONE_SAMPLE_FROM: usize = 500;
 
+/// [`Renderer::detail`] of those rough pictures: polygons within a pixel of the
+/// true circles instead of half, about half the triangles (1,000 fibers at 640×360:
+/// 568k → 292k triangles, 232 → 139 ms). Tubes keep their thickness with fewer
+/// sides (their polygon has the round tube's mean width).
+const ROUGH_DETAIL: f64 = 0.5;
+
 /// The renderers, their targets and the paint callbacks showing them.
 pub struct Viewport {
     renderer: Renderer,
@@ -312,7 +318,11 @@ impl Viewport {
         if self.rough_while_moving && moving && !full_ok {
             self.pending = None;
             let renderer = if scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM {
-                self.renderer_one_sample.get_or_insert_with(|| Renderer::new(&rs.device, offscreen::FORMAT, 1))
+                self.renderer_one_sample.get_or_insert_with(|| {
+                    let mut r = Renderer::new(&rs.device, offscreen::FORMAT, 1);
+                    r.detail = ROUGH_DETAIL;
+                    r
+                })
             } else {
                 &self.renderer
             };

@@ -249,6 +249,11 @@ pub struct Renderer {
     pub format: wgpu::TextureFormat,
     /// MSAA sample count.
     pub samples: u32,
+    /// Levels of detail chosen as if the picture had this many times its pixels
+    /// across: 1 keeps every circle's polygon within half a pixel of the true circle
+    /// (and tubes with enough sides for their width); 0.5, within a pixel, for a
+    /// rough picture (about half the triangles).
+    pub detail: f64,
 }
 
 /// Depth format of every pass.
@@ -506,6 +511,7 @@ impl Renderer {
             layout,
             format,
             samples,
+            detail: 1.0,
         }
     }
 
@@ -530,7 +536,8 @@ impl Renderer {
                 let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
                 let slot = |c: Color| usize::from(c.0[3] < 255);
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
-                let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan();
+                // (for the levels of detail only)
+                let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
                 let px_per_unit = |center: DVec3, radius: f64| {
                     let dist = (center - cam.eye).length().max(radius).max(1e-6);
                     focal_px / dist

@@ -458,3 +458,67 @@ fn any_single_parameter_value_is_refused_or_builds_finite_geometry() {
         }
     }
 }
+
+/// The number that starts `s` (digits, a point, an exponent), if any.
+fn leading_number(s: &str) -> Option<f64> {
+    let end = s.find(|c: char| !(c.is_ascii_digit() || c == '.' || c == 'e' || c == '-')).unwrap_or(s.len());
+    s[..end].trim_end_matches('.').parse().ok()
+}
+
+#[test]
+fn the_ranges_the_help_lines_state_are_the_ones_enforced() {
+    use versor::scene::params::PARAMETER_HELP;
+    let mut checked = 0;
+    for (full, help) in PARAMETER_HELP {
+        let (scene, key) = full.split_once('.').unwrap();
+        let mut doc = SceneDoc::load(scene).unwrap();
+        // (the fiber count bounds the fibers built, so it needs a pattern that reads it)
+        if scene == "hopf" {
+            doc.set("hopf.pattern=random").unwrap();
+        }
+        let current: toml::Value = doc
+            .parameters()
+            .into_iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| toml::from_str::<toml::Table>(&format!("v = {v}")).unwrap()["v"].clone())
+            .unwrap();
+        // a value for the key: every element of an array, an integer where it is one
+        let integer = matches!(&current, toml::Value::Integer(_))
+            || matches!(&current, toml::Value::Array(a) if a.first().is_some_and(toml::Value::is_integer));
+        let value = |v: f64| {
+            let one = if integer { format!("{}", v as i64) } else { format!("{v:?}") };
+            match &current {
+                toml::Value::Array(a) => format!("[{}]", vec![one; a.len()].join(", ")),
+                _ => one,
+            }
+        };
+        let accepts = |v: f64| doc.clone().set(&format!("{full}={}", value(v))).is_ok();
+        let step = |v: f64| if integer { 1.0 } else { v.abs().max(1e-3) * 0.01 };
+        let mut ranges = Vec::new();
+        if let Some(i) = help.find("within ±") {
+            let x = leading_number(&help[i + "within ±".len()..]).unwrap();
+            ranges.push((-x, x));
+        }
+        if let Some(i) = help.find(" to ") {
+            let before = help[..i].rsplit([' ', ',', '(']).next().unwrap_or("");
+            if let (Some(a), Some(b)) = (leading_number(before), leading_number(&help[i + 4..])) {
+                ranges.push((a, b));
+            }
+        }
+        if let (Some(i), false) = (help.find("at most "), matches!(current, toml::Value::Array(_))) {
+            let x = leading_number(&help[i + "at most ".len()..]).unwrap();
+            ranges.push((f64::NEG_INFINITY, x));
+        }
+        for (lo, hi) in ranges {
+            assert!(accepts(hi), "{full} = {} is refused, its help says {help:?}", value(hi));
+            assert!(!accepts(hi + step(hi)), "{full} = {} is taken, its help says {help:?}", value(hi + step(hi)));
+            if lo.is_finite() {
+                assert!(accepts(lo), "{full} = {} is refused, its help says {help:?}", value(lo));
+                assert!(!accepts(lo - step(lo)), "{full} = {} is taken, its help says {help:?}", value(lo - step(lo)));
+            }
+            checked += 1;
+        }
+    }
+    // the rates, angles, periods, pitch, tube radii, noise, fiber count and density
+    assert!(checked >= 17, "only {checked} ranges read from the help lines");
+}

@@ -50,12 +50,22 @@ fn gpu() -> Option<Gpu> {
 const W: u32 = 320;
 const H: u32 = 180;
 
+/// `s` through `cam`, drawn by `r` into `target` and read back.
+fn picture(
+    gpu: &Gpu,
+    target: &offscreen::Target,
+    r: &Renderer,
+    s: &scene::Scene,
+    cam: &render::Camera,
+) -> image::RgbaImage {
+    let (w, h) = target.size();
+    image::RgbaImage::from_raw(w, h, target.render(&gpu.device, &gpu.queue, r, s, cam).unwrap()).unwrap()
+}
+
 fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {
     let s = scene::build(doc, t);
     let cam = render::Camera::for_view(&s.views[0]);
-    let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
-    let mut img =
-        image::RgbaImage::from_raw(W, H, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap();
+    let mut img = picture(gpu, &offscreen::Target::new(&gpu.device, W, H).unwrap(), r, &s, &cam);
     // the text `versor render` draws over the picture
     render::labels::draw(&mut img, &s, &cam);
     img
@@ -198,12 +208,12 @@ fn a_one_sample_target_draws_the_same_picture_save_its_edges() {
     for name in ["hopf", "gimbal-lock-ypr", "subgroups"] {
         let s = scene::build(&SceneDoc::load(name).unwrap(), 1.0);
         let cam = render::Camera::for_view(&s.views[0]);
-        let picture = |r: &Renderer, samples| {
+        let drawn = |r: &Renderer, samples| {
             let target = offscreen::Target::with_samples(&gpu.device, W, H, samples).unwrap();
             assert_eq!(target.samples(), samples);
-            image::RgbaImage::from_raw(W, H, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap()
+            picture(&gpu, &target, r, &s, &cam)
         };
-        let (a, b) = (picture(&smooth, offscreen::SAMPLES), picture(&rough, 1));
+        let (a, b) = (drawn(&smooth, offscreen::SAMPLES), drawn(&rough, 1));
         // one sample takes one side's colour along an edge where four blend both:
         // pixel by pixel they differ there, but averaged over 4×4 blocks (as MSAA
         // averages its samples) they are the same picture
@@ -226,10 +236,7 @@ fn a_rough_level_of_detail_halves_the_triangles_and_keeps_the_picture() {
     let (n_fine, n_rough) = (triangles(&fine), triangles(&rough));
     assert!(n_rough * 10 < n_fine * 6, "{n_rough} triangles against {n_fine}");
     let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
-    let picture = |r: &Renderer| {
-        image::RgbaImage::from_raw(w, h, target.render(&gpu.device, &gpu.queue, r, &s, &cam).unwrap()).unwrap()
-    };
-    let (a, b) = (picture(&fine), picture(&rough));
+    let (a, b) = (picture(&gpu, &target, &fine, &s, &cam), picture(&gpu, &target, &rough, &s, &cam));
     let mean = block_difference(&a, &b);
     // (4.4 here: chords a pixel from the true circles move edges by a pixel)
     assert!(mean < 6.0, "the rough picture's 4×4 blocks are {mean:.2} off on average");

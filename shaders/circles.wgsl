@@ -7,6 +7,12 @@
 // instanced, indexed draw: the instance index is the circle, the vertex index
 // (from a shared index buffer of that level's grid) is j * major + i on its
 // (circle × tube) grid, so each grid vertex is shaded about once.
+//
+// A thin tube (2 "segments around") is a ribbon instead: one strip along the
+// circle, turned to face the eye and spanning the tube's silhouette, whose
+// fragments take the normal of the round tube behind them. Two triangles a
+// segment instead of one ring of them, and rounder shading than a 3- or 5-sided
+// prism; its depth is that of the tube's axis, not its surface.
 
 struct CircleRec {
     center_radius: vec4<f32>,
@@ -19,26 +25,71 @@ struct CircleRec {
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 
+struct CircleOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    // a tube's normal; for a ribbon, the part of the normal across it
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+    // a ribbon's direction towards the eye, across the tube's axis (zero for a tube)
+    @location(3) facing: vec3<f32>,
+};
+
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> LitOut {
+fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> CircleOut {
     let c = circles[ci];
     let major = c.lod & 0xffffu;
     let minor = c.lod >> 16u;
     let i = vi % major;
     let j = vi / major;
     let u = TAU * f32(i) / f32(major);
-    let w = TAU * f32(j) / f32(minor);
     let n = normalize(c.normal_tube.xyz);
     let e1 = orthogonal(n);
     let e2 = cross(n, e1);
     let radial = e1 * cos(u) + e2 * sin(u);
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
+    let r = c.normal_tube.w;
+    var out: CircleOut;
+    if minor == 2u {
+        // the silhouette points of a tube of radius r seen from the eye: in the
+        // plane across the axis, at r (±cos a · side + sin a · facing) where
+        // sin a = r / (distance to the axis)
+        let tangent = cross(n, radial);
+        let to_eye = globals.eye.xyz - on_circle;
+        let across = to_eye - dot(to_eye, tangent) * tangent;
+        let d = length(across);
+        // seen along the axis (the eye on the tangent line) any side will do
+        let facing = select(radial, across / d, d > 1e-9);
+        let side = cross(facing, tangent);
+        let sin_a = min(r / max(d, 1e-9), 0.999);
+        let cos_a = sqrt(1.0 - sin_a * sin_a);
+        let s = f32(j) * 2.0 - 1.0;
+        let world = on_circle + r * (s * cos_a * side + sin_a * facing);
+        let lit = lit_vertex(world, s * cos_a * side, c.color);
+        out.pos = lit.pos;
+        out.world = world;
+        out.normal = lit.normal;
+        out.color = lit.color;
+        out.facing = facing;
+        return out;
+    }
+    let w = TAU * f32(j) / f32(minor);
     let tube_normal = radial * cos(w) + n * sin(w);
-    let world = on_circle + c.normal_tube.w * polygon_radius(minor) * tube_normal;
-    return lit_vertex(world, tube_normal, c.color);
+    let world = on_circle + r * polygon_radius(minor) * tube_normal;
+    let lit = lit_vertex(world, tube_normal, c.color);
+    out.pos = lit.pos;
+    out.world = world;
+    out.normal = lit.normal;
+    out.color = lit.color;
+    out.facing = vec3<f32>(0.0);
+    return out;
 }
 
 @fragment
-fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
-    return lit_fragment(in, in.normal);
+fn fs_main(in: CircleOut) -> @location(0) vec4<f32> {
+    // a ribbon's normal is its across part plus as much facing as makes it unit
+    // (a tube's facing is zero)
+    let across = min(dot(in.normal, in.normal), 1.0);
+    let normal = in.normal + in.facing * sqrt(1.0 - across);
+    return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a);
 }

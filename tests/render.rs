@@ -224,7 +224,7 @@ fn a_one_sample_target_draws_the_same_picture_save_its_edges() {
 }
 
 #[test]
-fn a_rough_level_of_detail_halves_the_triangles_and_keeps_the_picture() {
+fn a_rough_level_of_detail_takes_fewer_triangles_and_keeps_the_picture() {
     let Some(gpu) = gpu() else { return };
     let fine = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
     let mut rough = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
@@ -234,12 +234,41 @@ fn a_rough_level_of_detail_halves_the_triangles_and_keeps_the_picture() {
     let (w, h) = (2 * W, 2 * H);
     let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
     let (n_fine, n_rough) = (triangles(&fine), triangles(&rough));
-    assert!(n_rough * 10 < n_fine * 6, "{n_rough} triangles against {n_fine}");
+    // (11,490 against 17,058 here: coarser polygons along the circles; a ribbon
+    // is two triangles a segment at any level)
+    assert!(n_rough * 4 < n_fine * 3, "{n_rough} triangles against {n_fine}");
     let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
     let (a, b) = (picture(&gpu, &target, &fine, &s, &cam), picture(&gpu, &target, &rough, &s, &cam));
     let mean = block_difference(&a, &b);
     // (4.4 here: chords a pixel from the true circles move edges by a pixel)
     assert!(mean < 6.0, "the rough picture's 4×4 blocks are {mean:.2} off on average");
+}
+
+#[test]
+fn ribbons_draw_the_picture_the_tubes_draw_with_fewer_triangles() {
+    let Some(gpu) = gpu() else { return };
+    let ribbons = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let mut tubes = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    tubes.ribbons = false;
+    let (w, h) = (2 * W, 2 * H);
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    // thin and fat tubes, face-on and edge-on circles, crossings with spheres
+    let hopf = SceneDoc::load("hopf").unwrap();
+    let mut fat = hopf.clone();
+    fat.set("hopf.tube_radius=0.12").unwrap();
+    for (name, doc) in [("hopf", hopf), ("s3-grid", SceneDoc::load("s3-grid").unwrap()), ("fat hopf", fat)] {
+        let s = scene::build(&doc, 0.0);
+        let cam = render::Camera::for_view(&s.views[0]);
+        let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
+        let (n_ribbons, n_tubes) = (triangles(&ribbons), triangles(&tubes));
+        let (a, b) = (picture(&gpu, &target, &ribbons, &s, &cam), picture(&gpu, &target, &tubes, &s, &cam));
+        let mean = block_difference(&a, &b);
+        assert!(n_ribbons * 4 < n_tubes * 3, "{name}: {n_ribbons} triangles against {n_tubes}");
+        // (1.5, 1.8 and 0.6 here, from the shading near the edges and where thin
+        // tubes cross; a ribbon a third too thin was 5.9, one culled away 23, one
+        // shaded flat 4.7)
+        assert!(mean < 3.0, "{name}: ribbons and tubes differ by {mean:.2} in 4×4 blocks");
+    }
 }
 
 #[test]

@@ -245,9 +245,10 @@ const TRIANGLES_PER_STEP: u64 = 250_000;
 pub const ROUGH_ONE_SAMPLE_FROM: usize = 500;
 
 /// [`Renderer::detail`] of those rough pictures: polygons within a pixel of the
-/// true circles instead of half, about half the triangles (1,000 fibers at 640×360:
-/// 568k → 292k triangles, 232 → 139 ms). Tubes keep their thickness with fewer
-/// sides (their polygon has the round tube's mean width).
+/// true circles instead of half, a third fewer triangles (1,000 fibers at 640×360,
+/// one sample: 249k → 167k triangles, 71 → 43 ms). Tubes keep their thickness with
+/// fewer sides (their polygon has the round tube's mean width), and more of them
+/// are ribbons.
 const ROUGH_DETAIL: f64 = 0.5;
 
 /// The renderers, their targets and the paint callbacks showing them.

@@ -14,7 +14,7 @@ mod renderer;
 
 pub use camera::Camera;
 pub use gpu::Gpu;
-pub use renderer::{Frame, Layout, Renderer, ViewRect, circle_lod};
+pub use renderer::{Frame, Layout, RIBBON, RIBBON_MAX_TUBE_PX, Renderer, ViewRect, circle_lod};
 
 /// Why rendering could not happen.
 #[derive(Debug, thiserror::Error)]

@@ -33,27 +33,60 @@ pub struct CircleRecord {
 
 /// The segment counts [`circle_lod`] chooses from.
 pub const LOD_MAJOR: [u32; 5] = [16, 32, 64, 128, 256];
-/// Segments around a tube that [`circle_lod`] chooses from.
-pub const LOD_MINOR: [u32; 4] = [3, 5, 7, 10];
+/// Segments around a tube that [`circle_lod`] chooses from; 2 is a ribbon (see
+/// [`circle_lod`]).
+pub const LOD_MINOR: [u32; 5] = [RIBBON, 3, 5, 7, 10];
+/// The "segments around" of a ribbon: one strip along the circle that faces the eye,
+/// spans the tube's silhouette and is shaded with the round tube's normals.
+pub const RIBBON: u32 = 2;
+/// The widest tube, in pixels of radius, that [`circle_lod`] draws as a ribbon.
+pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 
 /// Segments along a circle and around its tube for a circle of `radius_px` and a
-/// tube of `tube_px` pixels on screen: enough that the polygon stays within half a
-/// pixel of the true circle.
+/// tube of `tube_px` pixels on screen whose normal makes an angle with cosine
+/// `cos_view` with the line of sight: enough that the polygon stays within half a
+/// pixel of the true circle, and a tube of enough sides for its width.
+///
+/// A tube narrower than [`RIBBON_MAX_TUBE_PX`] is a [`RIBBON`] (two triangles a
+/// segment instead of a ring of six to twenty), unless the circle is seen so nearly
+/// edge-on that its outline turns tighter than the tube is wide: there, at the
+/// tips of the thin ellipse, a strip facing the eye folds onto itself where the
+/// round tube shows its end, so the circle keeps a polygonal tube. The outline of a
+/// circle of radius r seen at angle θ is an ellipse of semi-axes r and r |cos θ|,
+/// whose tightest curvature radius is r cos² θ.
+///
+/// ```
+/// use versor::render::{RIBBON, circle_lod};
+/// // a circle 100 px across with a tube 1.5 px wide, face-on: 32 segments, a ribbon
+/// assert_eq!(circle_lod(100.0, 1.5, 1.0), (32, RIBBON));
+/// // nearly edge-on its outline turns within 1 px at the tips: a 3-sided tube
+/// assert_eq!(circle_lod(100.0, 1.5, 0.1), (32, 3));
+/// // a fat tube stays a tube
+/// assert_eq!(circle_lod(100.0, 20.0, 1.0), (32, 10));
+/// ```
 #[must_use]
-pub fn circle_lod(radius_px: f64, tube_px: f64) -> (u32, u32) {
+pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
     // m segments keep a circle of radius r within half a pixel while
     // r (1 − cos(π/m)) ≤ ½: the largest radius each level takes, computed once
     static MAX_RADIUS_PX: std::sync::LazyLock<[f64; 5]> =
         std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
     let r = radius_px.max(1.0);
     let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(256, |(m, _)| m);
+    let tightest_px = radius_px * cos_view * cos_view;
     let minor = match tube_px {
-        t if t < 2.0 => LOD_MINOR[0],
-        t if t < 5.0 => LOD_MINOR[1],
-        t if t < 12.0 => LOD_MINOR[2],
-        _ => LOD_MINOR[3],
+        t if t < RIBBON_MAX_TUBE_PX && tightest_px >= 2.0 * t => RIBBON,
+        t if t < 2.0 => 3,
+        t if t < 5.0 => 5,
+        t if t < 12.0 => 7,
+        _ => 10,
     };
     (major, minor)
+}
+
+/// Rows of cells of a level's grid: a ring of `minor` around a tube, one strip for a
+/// ribbon.
+fn grid_rows(minor: u32) -> u32 {
+    if minor == RIBBON { 1 } else { minor }
 }
 
 /// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
@@ -74,11 +107,12 @@ pub fn sphere_lod(radius_px: f64) -> (u32, u32) {
 }
 
 /// Indices of the (circle × tube) grid of one level of detail: `major × minor`
-/// vertices numbered `j · major + i`, two triangles per cell, wrapping both ways.
+/// vertices numbered `j · major + i`, two triangles per cell, wrapping both ways
+/// (a ribbon's two rows make one strip, wrapping along the circle only).
 /// An indexed draw lets the rasterizer shade each grid vertex about once instead
 /// of six times.
 fn grid_indices(major: u32, minor: u32, out: &mut Vec<u32>) {
-    for j in 0..minor {
+    for j in 0..grid_rows(minor) {
         for i in 0..major {
             let v = |i: u32, j: u32| (j % minor) * major + i % major;
             let (a, b, c, d) = (v(i, j), v(i + 1, j), v(i, j + 1), v(i + 1, j + 1));
@@ -106,9 +140,9 @@ fn grid_range(lod: u32) -> (u32, u32) {
     for m in LOD_MAJOR {
         for n in LOD_MINOR {
             if (m, n) == (major, minor) {
-                return (first, m * n * 6);
+                return (first, m * grid_rows(n) * 6);
             }
-            first += m * n * 6;
+            first += m * grid_rows(n) * 6;
         }
     }
     unreachable!("circle_lod only returns the listed levels")
@@ -252,8 +286,11 @@ pub struct Renderer {
     /// Levels of detail chosen as if the picture had this many times its pixels
     /// across: 1 keeps every circle's polygon within half a pixel of the true circle
     /// (and tubes with enough sides for their width); 0.5, within a pixel, for a
-    /// rough picture (about half the triangles).
+    /// rough picture (a third fewer triangles).
     pub detail: f64,
+    /// Whether thin tubes are drawn as ribbons (see [`circle_lod`]; the default):
+    /// off, every circle is a polygonal tube, as a reference for the ribbons.
+    pub ribbons: bool,
 }
 
 /// Depth format of every pass.
@@ -512,6 +549,7 @@ impl Renderer {
             format,
             samples,
             detail: 1.0,
+            ribbons: true,
         }
     }
 
@@ -552,7 +590,13 @@ impl Renderer {
                             let record = |c: &crate::scene::Circle| {
                                 let dist = (c.center - cam.eye).length();
                                 let px = focal_px / dist.max(c.radius).max(1e-6);
-                                let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px);
+                                // (seen edge-on, 0, a circle is never a ribbon)
+                                let cos_view = match dist {
+                                    _ if !self.ribbons => 0.0,
+                                    d if d > 0.0 => c.normal.dot(c.center - cam.eye).abs() / d,
+                                    _ => 1.0,
+                                };
+                                let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px, cos_view);
                                 // the distance of its nearest point, for the draw order
                                 // (pad, unread by the shader)
                                 let near = (dist - c.radius) as f32;
@@ -816,7 +860,7 @@ mod tests {
     fn circle_lod_keeps_the_polygon_within_half_a_pixel_with_the_fewest_segments() {
         for i in 0..400 {
             let r = 1.0 * 1.02f64.powi(i); // 1 px … about 2750 px
-            let (major, _) = circle_lod(r, 1.0);
+            let (major, _) = circle_lod(r, 1.0, 1.0);
             // the sag of one chord, from its midpoint: the polygon's largest error
             let sag = |m: u32| {
                 let a = std::f64::consts::TAU / f64::from(m);
@@ -829,6 +873,68 @@ mod tests {
                 assert!(sag(LOD_MAJOR[k - 1]) > 0.5 - 1e-9, "r = {r}: {} would do", LOD_MAJOR[k - 1]);
             }
         }
+    }
+
+    #[test]
+    fn circle_lod_makes_a_ribbon_of_a_thin_tube_unless_the_outline_turns_tighter() {
+        // the tightest radius of curvature of a circle of radius r seen at an angle
+        // with cosine c, measured on its sampled outline (x, y) = (r cos u, r c sin u)
+        // from three neighbouring points: R = |ab| |bc| |ca| / (4 area)
+        let tightest = |r: f64, c: f64| {
+            let p = |u: f64| (r * u.cos(), r * c * u.sin());
+            (0..2000)
+                .map(|k| {
+                    let u = std::f64::consts::TAU * f64::from(k) / 2000.0;
+                    let (a, b, q) = (p(u - 1e-3), p(u), p(u + 1e-3));
+                    let d = |s: (f64, f64), t: (f64, f64)| (s.0 - t.0).hypot(s.1 - t.1);
+                    let area = ((b.0 - a.0) * (q.1 - a.1) - (q.0 - a.0) * (b.1 - a.1)).abs() / 2.0;
+                    if area == 0.0 { 0.0 } else { d(a, b) * d(b, q) * d(q, a) / (4.0 * area) }
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let mut last_sides = 0;
+        for i in 0..120 {
+            let t = 0.1 * 1.05f64.powi(i); // tube radius 0.1 … 33 px
+            let (_, sides) = circle_lod(100.0, t, 0.0);
+            assert_ne!(sides, RIBBON, "tube {t}: a ribbon edge-on");
+            assert!(LOD_MINOR.contains(&sides) && sides >= last_sides, "tube {t}: {sides} sides");
+            last_sides = sides;
+            for k in 1..=20 {
+                let c = f64::from(k) / 20.0;
+                for r in [5.0, 50.0, 500.0] {
+                    let (_, minor) = circle_lod(r, t, c);
+                    let tight = tightest(r, c);
+                    if minor == RIBBON {
+                        assert!(t < RIBBON_MAX_TUBE_PX && tight >= 2.0 * t * 0.999, "r {r}, tube {t}, cos {c}: folds");
+                    } else {
+                        assert!(
+                            t >= RIBBON_MAX_TUBE_PX || tight < 2.0 * t * 1.001,
+                            "r {r}, tube {t}, cos {c}: would do"
+                        );
+                        assert_eq!(minor, sides, "r {r}, tube {t}, cos {c}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn grid_ranges_tile_the_index_buffer() {
+        // every level's range starts where the one before ends, and a ribbon is
+        // one strip of 2 triangles a segment
+        let all = circle_grid_indices();
+        let mut end = 0;
+        for m in LOD_MAJOR {
+            for n in LOD_MINOR {
+                let (first, count) = grid_range(m | n << 16);
+                assert_eq!(first, end);
+                assert_eq!(count, m * if n == RIBBON { 1 } else { n } * 6);
+                let cell = &all[first as usize..(first + count) as usize];
+                assert!(cell.iter().all(|v| *v < m * n), "{m}×{n}: an index past the grid");
+                end = first + count;
+            }
+        }
+        assert_eq!(end as usize, all.len());
     }
 
     #[test]

@@ -7,6 +7,8 @@ struct Globals {
     eye: vec4<f32>,
     // xyz: direction towards the key light (unit)
     light_dir: vec4<f32>,
+    // xyz: direction towards the fill light (unit)
+    fill_dir: vec4<f32>,
     // y: sides of a segment cylinder; x, z, w unused (circles and spheres carry
     // their own level of detail)
     segments: vec4<f32>,
@@ -37,7 +39,7 @@ fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f3
     let v = normalize(globals.eye.xyz - world_pos);
     let l = globals.light_dir.xyz;
     let key = max(dot(n, l), 0.0);
-    let fill = max(dot(n, normalize(vec3<f32>(-l.x, -l.y, 0.3))), 0.0) * 0.28;
+    let fill = max(dot(n, globals.fill_dir.xyz), 0.0) * 0.28;
     let sky = mix(0.32, 0.55, n.z * 0.5 + 0.5);
     let h = normalize(l + v);
     // x⁴⁸ and x³ by multiplication: pow is exp2(y·log2 x), which a software

@@ -14,6 +14,7 @@ struct Globals {
     view_proj: [[f32; 4]; 4],
     eye: [f32; 4],
     light_dir: [f32; 4],
+    fill_dir: [f32; 4],
     segments: [f32; 4],
     bg_top: [f32; 4],
     bg_bottom: [f32; 4],
@@ -698,6 +699,8 @@ impl Renderer {
                     view_proj: vp.to_cols_array_2d(),
                     eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
                     light_dir: light.to_array(),
+                    // the fill light, from the other side and a little above
+                    fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
                     segments: [0.0, minor as f32, 0.0, 0.0],
                     bg_top: top,
                     bg_bottom: bottom,

@@ -1,31 +1,98 @@
-// Points as lit spheres: one record per point (centre, radius, colour, and a level
-// of detail: rings | segments << 16, chosen on the CPU from its size on screen);
-// the latitude-longitude grid is generated from vertex_index.
+// Points as lit spheres: one record per point (centre, radius, colour, a level of
+// detail: rings | segments << 16, chosen on the CPU from its size on screen, and
+// that size in pixels); the latitude-longitude grid is generated from vertex_index.
+//
+// A small sphere (level 1 | 1 << 16) is a billboard instead: one square facing the
+// eye, at the sphere's front, spanning its silhouette and a pixel more; its
+// fragments take the normal of the sphere behind them and their coverage of its
+// disc, which the opaque pipeline turns into MSAA samples (alpha to coverage) and
+// the translucent one blends. Two triangles instead of 36 to 576, and a round
+// outline at any size.
 
 struct SphereIn {
     @location(0) center_radius: vec4<f32>,
     @location(1) color: u32,
     @location(2) lod: u32,
+    @location(3) radius_px: f32,
+};
+
+struct SphereOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    // a mesh's normal; on a billboard, the part of the normal across it, in radii
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+    // a billboard's direction towards the eye (zero for a mesh)
+    @location(3) facing: vec3<f32>,
 };
 
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> LitOut {
+fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
     let rings = s.lod & 0xffffu;
     let segs = s.lod >> 16u;
     let quad = vi / 6u;
     let k = vi % 6u;
     var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
     var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
+    let c = s.center_radius.xyz;
+    let r = s.center_radius.w;
+    var out: SphereOut;
+    if rings == 1u && segs == 1u {
+        let to_eye = globals.eye.xyz - c;
+        let d = length(to_eye);
+        let facing = to_eye / max(d, 1e-9);
+        let right = orthogonal(facing);
+        let up = cross(facing, right);
+        // the silhouette cone (half-angle a, sin a = r / d) cut by the plane of the
+        // sphere's front point, d − r from the eye: a circle of radius
+        // (d − r) tan a = r √((d − r) / (d + r))
+        let inside = d <= r * 1.001;
+        let push = select(r, 0.0, inside);
+        let half = select(r * sqrt((d - r) / (d + r)), r, inside);
+        // a pixel beyond the disc, so that its edge is covered smoothly
+        let m = 1.0 + 1.5 / max(s.radius_px, 0.25);
+        let uv = vec2<f32>(f32(di[k]) * 2.0 - 1.0, f32(dj[k]) * 2.0 - 1.0) * m;
+        let across = uv.x * right + uv.y * up;
+        let world = c + push * facing + half * across;
+        out.pos = globals.view_proj * vec4<f32>(world, 1.0);
+        out.world = world;
+        out.normal = across;
+        out.color = unpack_color(s.color);
+        out.facing = facing;
+        return out;
+    }
     let i = quad % segs + di[k];
     let j = quad / segs + dj[k];
     let lon = TAU * f32(i) / f32(segs);
     let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
     let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
-    let world = s.center_radius.xyz + s.center_radius.w * n;
-    return lit_vertex(world, n, s.color);
+    let world = c + r * n;
+    let lit = lit_vertex(world, n, s.color);
+    out.pos = lit.pos;
+    out.world = world;
+    out.normal = n;
+    out.color = lit.color;
+    out.facing = vec3<f32>(0.0);
+    return out;
 }
 
 @fragment
-fn fs_main(in: LitOut) -> @location(0) vec4<f32> {
-    return lit_fragment(in, in.normal);
+fn fs_main(in: SphereOut) -> @location(0) vec4<f32> {
+    // distance from the centre of a billboard's disc in radii, and a pixel of it
+    // (derivatives taken before any fragment is discarded; their length, not
+    // fwidth's sum, which is up to √2 too wide across a diagonal edge)
+    let rho2 = dot(in.normal, in.normal);
+    let rho = sqrt(rho2);
+    let pixel = length(vec2<f32>(dpdx(rho), dpdy(rho)));
+    if dot(in.facing, in.facing) < 0.25 {
+        return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+    }
+    // the part of the pixel inside the edge, as for a straight edge across it
+    let cover = clamp((1.0 - rho) / max(pixel, 1e-6) + 0.5, 0.0, 1.0);
+    // none of the disc here; with one sample a pixel, less than half of it
+    if cover <= globals.segments.z {
+        discard;
+    }
+    let normal = in.normal + in.facing * sqrt(max(1.0 - rho2, 0.0));
+    return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a * cover);
 }

@@ -4,6 +4,7 @@
 mod common;
 use common::versor;
 
+use glam::DVec3;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use versor::render::{self, Gpu, Renderer, offscreen};
@@ -245,29 +246,127 @@ fn a_rough_level_of_detail_takes_fewer_triangles_and_keeps_the_picture() {
 }
 
 #[test]
-fn ribbons_draw_the_picture_the_tubes_draw_with_fewer_triangles() {
+fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_triangles() {
     let Some(gpu) = gpu() else { return };
-    let ribbons = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let mut tubes = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    tubes.ribbons = false;
     let (w, h) = (2 * W, 2 * H);
-    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
-    // thin and fat tubes, face-on and edge-on circles, crossings with spheres
-    let hopf = SceneDoc::load("hopf").unwrap();
-    let mut fat = hopf.clone();
-    fat.set("hopf.tube_radius=0.12").unwrap();
-    for (name, doc) in [("hopf", hopf), ("s3-grid", SceneDoc::load("s3-grid").unwrap()), ("fat hopf", fat)] {
-        let s = scene::build(&doc, 0.0);
-        let cam = render::Camera::for_view(&s.views[0]);
-        let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
-        let (n_ribbons, n_tubes) = (triangles(&ribbons), triangles(&tubes));
-        let (a, b) = (picture(&gpu, &target, &ribbons, &s, &cam), picture(&gpu, &target, &tubes, &s, &cam));
-        let mean = block_difference(&a, &b);
-        assert!(n_ribbons * 4 < n_tubes * 3, "{name}: {n_ribbons} triangles against {n_tubes}");
-        // (1.5, 1.8 and 0.6 here, from the shading near the edges and where thin
-        // tubes cross; a ribbon a third too thin was 5.9, one culled away 23, one
-        // shaded flat 4.7)
-        assert!(mean < 3.0, "{name}: ribbons and tubes differ by {mean:.2} in 4×4 blocks");
+    for samples in [offscreen::SAMPLES, 1] {
+        let impostors = Renderer::new(&gpu.device, offscreen::FORMAT, samples);
+        let mut meshes = Renderer::new(&gpu.device, offscreen::FORMAT, samples);
+        meshes.impostors = false;
+        let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();
+        // thin and fat tubes, face-on and edge-on circles, crossings marked by
+        // spheres, a thousand base points in the S² inset
+        let hopf = SceneDoc::load("hopf").unwrap();
+        let mut fat = hopf.clone();
+        fat.set("hopf.tube_radius=0.12").unwrap();
+        let mut points = hopf.clone();
+        points.set("hopf.pattern=random").unwrap();
+        points.set("hopf.count=1000").unwrap();
+        // (the dense thousand differ most: each of their many edges is shaded a
+        // little differently)
+        let cases = [
+            ("hopf", hopf, 3.0),
+            ("s3-grid", SceneDoc::load("s3-grid").unwrap(), 3.0),
+            ("fat hopf", fat, 3.0),
+            ("1000 fibers", points, 4.5),
+        ];
+        for (name, doc, bound) in cases {
+            let s = scene::build(&doc, 0.0);
+            let cam = render::Camera::for_view(&s.views[0]);
+            let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
+            let (n_impostors, n_meshes) = (triangles(&impostors), triangles(&meshes));
+            assert!(n_impostors * 4 < n_meshes * 3, "{name}: {n_impostors} triangles against {n_meshes}");
+            let a = picture(&gpu, &target, &impostors, &s, &cam);
+            let b = picture(&gpu, &target, &meshes, &s, &cam);
+            // the picture stays opaque where a billboard's coverage was partial
+            assert!(a.pixels().all(|p| p.0[3] == 255), "{name}: a pixel not opaque");
+            let mean = block_difference(&a, &b);
+            // (0.7 to 2.1 here, 3.3 for the thousand, from the shading near the edges
+            // and where thin tubes cross; in the hopf scene a ribbon a third too thin
+            // was 5.9, one culled away 23, one shaded flat 4.7; the spheres' sizes
+            // are checked below)
+            assert!(mean < bound, "{name}, {samples} samples: the impostors differ by {mean:.2} in 4×4 blocks");
+        }
+    }
+}
+
+#[test]
+fn spheres_cover_the_area_of_their_true_silhouette() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (640u32, 360u32);
+    // five white spheres 1.5 to 18 px in radius in a row across the picture, seen
+    // from 10 units away; the area each covers against the analytic one
+    let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
+    s.views.truncate(1);
+    let view = s.views[0].name;
+    let cam = render::Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+    let focal = f64::from(h) / 2.0 / (cam.fov_y_rad / 2.0).tan();
+    let spheres: Vec<(f64, f64)> = [(-4.0, 1.5), (-2.0, 3.0), (0.0, 6.0), (2.0, 10.0), (4.0, 18.0)]
+        .iter()
+        .map(|&(x, px): &(f64, f64)| (x, px * 10.0 / focal))
+        .collect();
+    let with = |points: Vec<scene::Point>| {
+        let mut s = s.clone();
+        s.layers = vec![scene::Layer {
+            path: "points".into(),
+            view,
+            animated: false,
+            content: scene::Content::Points(points),
+        }];
+        s
+    };
+    let dots = with(
+        spheres
+            .iter()
+            .map(|&(x, r)| scene::Point {
+                position: DVec3::new(x, 0.0, 0.0),
+                color: scene::Color::rgb(235, 235, 235),
+                radius: r,
+            })
+            .collect(),
+    );
+    let empty = with(Vec::new());
+    for samples in [offscreen::SAMPLES, 1] {
+        let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();
+        for impostors in [true, false] {
+            let mut r = Renderer::new(&gpu.device, offscreen::FORMAT, samples);
+            r.impostors = impostors;
+            let (a, bg) = (picture(&gpu, &target, &r, &dots, &cam), picture(&gpu, &target, &r, &empty, &cam));
+            for &(x, r) in &spheres {
+                // the silhouette cone (sin α = r / d) seen at θ off the axis: an
+                // ellipse of semi-axes f tan α / cos θ and f tan α / cos² θ
+                let d = (100.0 + x * x).sqrt();
+                let cos = 10.0 / d;
+                let tan_a = r / (d * d - r * r).sqrt();
+                let (minor, major) = (focal * tan_a / cos, focal * tan_a / (cos * cos));
+                let want = std::f64::consts::PI * minor * major;
+                let cx = f64::from(w) / 2.0 + focal * x / 10.0;
+                let reach = (major + 3.0) as i64;
+                let mut got = 0.0;
+                for py in (i64::from(h) / 2 - reach)..(i64::from(h) / 2 + reach) {
+                    for px in (cx as i64 - reach)..(cx as i64 + reach) {
+                        let (p, q) = (a.get_pixel(px as u32, py as u32).0, bg.get_pixel(px as u32, py as u32).0);
+                        // a pixel is the sphere's where it is lit well above the dark
+                        // background: those at least about a fifth covered
+                        if (0..3).any(|k| p[k].abs_diff(q[k]) > 40) {
+                            got += 1.0;
+                        }
+                    }
+                }
+                // a pixel counts from about 8 % covered (in linear light, 40 of 255 in
+                // sRGB): the silhouette grown by about 0.4 px (0.2 to 0.4 measured);
+                // a polygon inside the true outline is smaller. So within the
+                // ellipses half a pixel smaller and three quarters of a pixel bigger
+                // (a billboard two thirds the size, or covering its margin, is out)
+                let ellipse = |grow: f64| std::f64::consts::PI * (minor + grow) * (major + grow);
+                let (lo, hi) = (ellipse(-0.5), ellipse(0.75));
+                let what = if impostors { "billboard" } else { "mesh" };
+                assert!(
+                    (lo..=hi).contains(&got),
+                    "{what}, {samples} samples, {minor:.1} px: {got} pixels, want {want:.1} ({lo:.1} to {hi:.1})"
+                );
+            }
+        }
     }
 }
 

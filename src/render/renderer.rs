@@ -93,6 +93,14 @@ fn grid_rows(minor: u32) -> u32 {
 /// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
 pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24)];
 
+/// The "rings and segments" of a billboard: a sphere smaller than
+/// [`BILLBOARD_MAX_PX`] is drawn as one square facing the eye, at the sphere's front and
+/// spanning its silhouette, whose pixels take the sphere's normal and their coverage of
+/// its disc (two triangles, and a round outline at any size).
+pub const BILLBOARD: (u32, u32) = (1, 1);
+/// The largest sphere, in pixels of radius, drawn as a [`BILLBOARD`].
+pub const BILLBOARD_MAX_PX: f64 = 12.0;
+
 /// Rings and segments for a sphere of `radius_px` pixels on screen: enough that its
 /// outline stays within half a pixel, and within 8 % of its radius, of the true
 /// circle (so a dot a few pixels across keeps its size: 64 triangles, not 320).
@@ -164,6 +172,8 @@ struct SphereRecord {
     color: u32,
     // rings | segments << 16
     lod: u32,
+    // the radius on screen, for a billboard's margin
+    radius_px: f32,
 }
 
 #[repr(C)]
@@ -263,6 +273,18 @@ impl Layout {
     }
 }
 
+/// What a pipeline's fragments do to the target.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Output {
+    /// Replace it.
+    Opaque,
+    /// Blend over it by their alpha.
+    Blend,
+    /// Replace the samples their alpha covers (alpha to coverage; with one sample a
+    /// pixel the shader drops what is less than half covered), keeping its alpha.
+    Coverage,
+}
+
 struct Pipelines {
     opaque: wgpu::RenderPipeline,
     translucent: wgpu::RenderPipeline,
@@ -289,9 +311,10 @@ pub struct Renderer {
     /// (and tubes with enough sides for their width); 0.5, within a pixel, for a
     /// rough picture (a third fewer triangles).
     pub detail: f64,
-    /// Whether thin tubes are drawn as ribbons (see [`circle_lod`]; the default):
-    /// off, every circle is a polygonal tube, as a reference for the ribbons.
-    pub ribbons: bool,
+    /// Whether thin tubes are drawn as ribbons (see [`circle_lod`]) and small spheres
+    /// as billboards (see [`BILLBOARD`]), the default: off, every circle is a
+    /// polygonal tube and every sphere a polygonal mesh, as a reference for them.
+    pub impostors: bool,
 }
 
 /// Depth format of every pass.
@@ -472,7 +495,7 @@ impl Renderer {
         let make = |name: &str,
                     pl: &wgpu::PipelineLayout,
                     buffers: &[wgpu::VertexBufferLayout<'_>],
-                    blend: bool,
+                    out: Output,
                     depth_write: bool,
                     depth_compare: wgpu::CompareFunction,
                     cull: Option<wgpu::Face>| {
@@ -495,15 +518,24 @@ impl Renderer {
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
-                multisample: wgpu::MultisampleState { count: samples, mask: !0, alpha_to_coverage_enabled: false },
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: out == Output::Coverage && samples > 1,
+                },
                 fragment: Some(wgpu::FragmentState {
                     module: &m,
                     entry_point: Some("fs_main"),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
-                        blend: blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
+                        blend: (out == Output::Blend).then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        // a coverage's alpha is not the picture's: that stays opaque
+                        write_mask: if out == Output::Coverage {
+                            wgpu::ColorWrites::COLOR
+                        } else {
+                            wgpu::ColorWrites::ALL
+                        },
                     })],
                 }),
                 multiview_mask: None,
@@ -511,10 +543,10 @@ impl Renderer {
             })
         };
         let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
-        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32];
+        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
         let segment_buf = [instance_layout(36, &segment_attrs)];
-        let sphere_buf = [instance_layout(24, &sphere_attrs)];
+        let sphere_buf = [instance_layout(28, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -529,9 +561,10 @@ impl Renderer {
         let pair = |name: &str,
                     pl: &wgpu::PipelineLayout,
                     b: &[wgpu::VertexBufferLayout<'_>],
-                    cull: Option<wgpu::Face>| Pipelines {
-            opaque: make(name, pl, b, false, true, less, cull),
-            translucent: make(name, pl, b, true, false, less, cull),
+                    cull: Option<wgpu::Face>,
+                    opaque: Output| Pipelines {
+            opaque: make(name, pl, b, opaque, true, less, cull),
+            translucent: make(name, pl, b, Output::Blend, false, less, cull),
         };
         let circle_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("circle grids"),
@@ -540,17 +573,18 @@ impl Renderer {
         });
         Self {
             circle_indices,
-            background: make("background", &pl, &[], false, true, wgpu::CompareFunction::Always, None),
-            circles: pair("circles", &circle_pl, &[], back),
-            segments: pair("segments", &pl, &segment_buf, None),
-            spheres: pair("spheres", &pl, &sphere_buf, back),
-            mesh: pair("mesh", &pl, &mesh_buf, None),
+            background: make("background", &pl, &[], Output::Opaque, true, wgpu::CompareFunction::Always, None),
+            circles: pair("circles", &circle_pl, &[], back, Output::Opaque),
+            segments: pair("segments", &pl, &segment_buf, None, Output::Opaque),
+            // a billboard's alpha is its coverage of the sphere's disc
+            spheres: pair("spheres", &pl, &sphere_buf, back, Output::Coverage),
+            mesh: pair("mesh", &pl, &mesh_buf, None, Output::Opaque),
             circle_layout,
             layout,
             format,
             samples,
             detail: 1.0,
-            ribbons: true,
+            impostors: true,
         }
     }
 
@@ -582,8 +616,15 @@ impl Renderer {
                     focal_px / dist
                 };
                 let sphere = |center: DVec3, radius: f64, color: Color| {
-                    let (rings, segs) = sphere_lod(radius * px_per_unit(center, radius));
-                    SphereRecord { center_radius: f4(center, radius), color: pack(color), lod: rings | segs << 16 }
+                    let px = radius * px_per_unit(center, radius);
+                    let (rings, segs) =
+                        if self.impostors && px < BILLBOARD_MAX_PX { BILLBOARD } else { sphere_lod(px) };
+                    SphereRecord {
+                        center_radius: f4(center, radius),
+                        color: pack(color),
+                        lod: rings | segs << 16,
+                        radius_px: px as f32,
+                    }
                 };
                 for layer in scene.layers.iter().filter(|l| l.view == view.name) {
                     match &layer.content {
@@ -593,7 +634,7 @@ impl Renderer {
                                 let px = focal_px / dist.max(c.radius).max(1e-6);
                                 // (seen edge-on, 0, a circle is never a ribbon)
                                 let cos_view = match dist {
-                                    _ if !self.ribbons => 0.0,
+                                    _ if !self.impostors => 0.0,
                                     d if d > 0.0 => c.normal.dot(c.center - cam.eye).abs() / d,
                                     _ => 1.0,
                                 };
@@ -701,7 +742,9 @@ impl Renderer {
                     light_dir: light.to_array(),
                     // the fill light, from the other side and a little above
                     fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
-                    segments: [0.0, minor as f32, 0.0, 0.0],
+                    // z: the coverage of a billboard's disc at or below which a fragment
+                    // is dropped (with one sample a pixel, a half-covered one)
+                    segments: [0.0, minor as f32, if self.samples == 1 { 0.5 } else { 0.0 }, 0.0],
                     bg_top: top,
                     bg_bottom: bottom,
                 };

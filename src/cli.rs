@@ -78,7 +78,7 @@ pub struct ViewArgs {
     /// Print frame times and resident memory when the window closes.
     #[arg(long)]
     pub frame_stats: bool,
-    /// Forget the saved settings (last scene, UI scale).
+    /// Forget the saved settings (last scene, UI scale, the window's size, place and fullscreen)
     #[arg(long)]
     pub reset_settings: bool,
     /// Window width in points (default: as last time, else 1280).
@@ -299,7 +299,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) | crate::app::AppError::ScreenshotTooLarge(_) => user_error(e.to_string()),
-        crate::app::AppError::Screenshot(_) => anyhow::Error::from(e),
+        crate::app::AppError::Screenshot(_) | crate::app::AppError::Settings(_) => anyhow::Error::from(e),
     })
 }
 

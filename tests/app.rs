@@ -683,3 +683,19 @@ fn random_input_on_the_drawn_window_never_panics() {
     assert_eq!(h.state().rough_samples(), Some(1));
     monkey(&mut h, small, 0xbead, 60);
 }
+
+#[test]
+fn reset_settings_removes_the_stored_window_state_and_says_why_it_cannot() {
+    let dir = common::scratch_dir("settings");
+    let file = dir.join("app.ron");
+    std::fs::write(&file, "{\"window\": \"(fullscreen:true)\"}").unwrap();
+    versor::app::forget_stored_state(&file).unwrap();
+    assert!(!file.exists());
+    // nothing there: already forgotten
+    versor::app::forget_stored_state(&file).unwrap();
+    // a folder in its place cannot be removed as a file: one line naming it
+    std::fs::create_dir_all(file.join("inside")).unwrap();
+    let err = versor::app::forget_stored_state(&file).unwrap_err();
+    assert!(err.starts_with("--reset-settings: cannot remove ") && err.contains("app.ron"), "{err}");
+    assert!(!err.contains('\n'));
+}

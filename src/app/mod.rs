@@ -33,7 +33,8 @@ pub struct ViewOptions {
     pub screenshot: Option<PathBuf>,
     /// Print frame times and memory on exit.
     pub frame_stats: bool,
-    /// Ignore and overwrite the saved settings.
+    /// Forget the saved settings (the scene, the UI scale, and the window's size,
+    /// place and fullscreen that eframe keeps) and start afresh.
     pub reset_settings: bool,
     /// Inner size of the window in points (default: as last time, else 1280 × 800).
     pub window_size: Option<[f32; 2]>,
@@ -56,6 +57,9 @@ pub enum AppError {
     /// Saving the window screenshot failed.
     #[error("{0}")]
     Screenshot(String),
+    /// The saved settings could not be forgotten.
+    #[error("{0}")]
+    Settings(String),
     /// The screenshot asked for cannot be taken (the window is too large to read back).
     #[error("{0}")]
     ScreenshotTooLarge(String),
@@ -615,6 +619,24 @@ pub fn fonts() -> egui::FontDefinitions {
     fonts
 }
 
+/// The application id: the window class, and the name of the folder eframe keeps
+/// the settings in (`~/.local/share/versor` on Linux).
+const APP_ID: &str = "versor";
+/// The file in that folder (eframe's).
+const STORAGE_FILE: &str = "app.ron";
+
+/// Removes the stored state at `path`; one that is not there is already forgotten.
+///
+/// # Errors
+/// A file that is there but cannot be removed, in one line naming it.
+pub fn forget_stored_state(path: &std::path::Path) -> Result<(), String> {
+    match std::fs::remove_file(path) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(format!("--reset-settings: cannot remove {}: {e}", path.display())),
+    }
+}
+
 /// Opens the window and runs until it is closed.
 pub fn run(options: ViewOptions) -> Result<(), AppError> {
     #[cfg(target_os = "linux")]
@@ -637,10 +659,17 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
             ..Default::default()
         });
     }
+    if options.reset_settings
+        && let Some(dir) = eframe::storage_dir(APP_ID)
+    {
+        // eframe restores the window's size, place and fullscreen from its own file
+        // before the app exists: forgetting the settings forgets that too
+        forget_stored_state(&dir.join(STORAGE_FILE)).map_err(AppError::Settings)?;
+    }
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("versor")
-            .with_app_id("versor")
+            .with_app_id(APP_ID)
             .with_inner_size(options.window_size.unwrap_or([1280.0, 800.0]))
             .with_min_inner_size([320.0, 240.0]),
         renderer: eframe::Renderer::Wgpu,
@@ -651,7 +680,7 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
     let exit_error: Arc<Mutex<Option<AppError>>> = Arc::default();
     let shared = exit_error.clone();
     let result = eframe::run_native(
-        "versor",
+        APP_ID,
         native,
         Box::new(move |cc| {
             let mut app = VersorApp::new(cc, options);

@@ -236,7 +236,7 @@ const TRIANGLES_PER_STEP: u64 = 250_000;
 
 /// Scenes of this many circles or more draw their rough picture with one sample a
 /// pixel, smaller ones with [`offscreen::SAMPLES`]. On a software rasterizer 4×
-/// MSAA costs 2.7× (1,000 fibers at 640×360: 212 ms against 79 ms a frame); with
+/// MSAA costs 2.5× (1,000 fibers at 640×360: 177 ms against 71 ms a frame); with
 /// [`ROUGH_DETAIL`] a big scene turns about 4× faster under the mouse (1,000
 /// spinning fibers at 1280×720: 3.9 → 16 fps). The stair-steps of one sample are
 /// shown only while it moves, and the full picture has none. Small scenes (the

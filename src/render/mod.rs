@@ -14,7 +14,9 @@ mod renderer;
 
 pub use camera::Camera;
 pub use gpu::Gpu;
-pub use renderer::{Frame, Layout, RIBBON, RIBBON_MAX_TUBE_PX, Renderer, ViewRect, circle_lod};
+pub use renderer::{
+    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_MAX_TUBE_PX, Renderer, ViewRect, circle_lod,
+};
 
 /// Why rendering could not happen.
 #[derive(Debug, thiserror::Error)]

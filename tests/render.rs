@@ -283,8 +283,8 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
             let mean = block_difference(&a, &b);
             // (0.7 to 2.1 here, 3.3 for the thousand, from the shading near the edges
             // and where thin tubes cross; in the hopf scene a ribbon a third too thin
-            // was 5.9, one culled away 23, one shaded flat 4.7; the spheres' sizes
-            // are checked below)
+            // was 5.9, one culled away 23, one shaded flat 4.7; in s3-grid segment
+            // ribbons half as wide 4.2; the spheres' sizes are checked below)
             assert!(mean < bound, "{name}, {samples} samples: the impostors differ by {mean:.2} in 4×4 blocks");
         }
     }

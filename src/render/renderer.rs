@@ -90,6 +90,9 @@ fn grid_rows(minor: u32) -> u32 {
     if minor == RIBBON { 1 } else { minor }
 }
 
+/// Vertices of a segment drawn as a ribbon: two triangles.
+const SEGMENT_RIBBON_VERTICES: u32 = 6;
+
 /// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
 pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24)];
 
@@ -163,6 +166,8 @@ struct SegmentRecord {
     a_r0: [f32; 4],
     b_r1: [f32; 4],
     color: u32,
+    // 1: a ribbon (a thin cylinder; see `segment`), 0: a polygonal cylinder or cone
+    ribbon: u32,
 }
 
 #[repr(C)]
@@ -333,6 +338,8 @@ struct ViewBuffers {
     spheres: [Option<(wgpu::Buffer, u32)>; 2],
     mesh: [Option<(wgpu::Buffer, u32)>; 2],
     per_segment: u32,
+    // per variant: how many of the segment records (the first ones) are ribbons
+    segment_ribbons: [u32; 2],
 }
 
 /// One draw of a frame, in drawing order. Kept as a list so that a frame can be
@@ -344,8 +351,8 @@ enum Draw {
     Mesh(usize),
     /// (variant, first record, end record, level of detail)
     Circles(usize, u32, u32, u32),
-    /// (variant, first record, end record)
-    Segments(usize, u32, u32),
+    /// (variant, first record, end record, vertices of each)
+    Segments(usize, u32, u32, u32),
     /// (variant, first record, end record, level of detail)
     Spheres(usize, u32, u32, u32),
 }
@@ -542,10 +549,10 @@ impl Renderer {
                 cache: None,
             })
         };
-        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
+        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32, 3 => Uint32];
         let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
-        let segment_buf = [instance_layout(36, &segment_attrs)];
+        let segment_buf = [instance_layout(40, &segment_attrs)];
         let sphere_buf = [instance_layout(28, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
@@ -626,6 +633,18 @@ impl Renderer {
                         radius_px: px as f32,
                     }
                 };
+                // a cylinder (not a cone) thinner than a ribbon's widest where it comes
+                // nearest the eye is a ribbon, as thin circles are
+                let segment = |a: DVec3, r0: f64, b: DVec3, r1: f64, color: Color| {
+                    let ab = b - a;
+                    let t = if ab.length_squared() > 0.0 {
+                        ((cam.eye - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    let ribbon = self.impostors && r0 == r1 && r0 * px_per_unit(a + ab * t, r0) < RIBBON_MAX_TUBE_PX;
+                    SegmentRecord { a_r0: f4(a, r0), b_r1: f4(b, r1), color: pack(color), ribbon: u32::from(ribbon) }
+                };
                 for layer in scene.layers.iter().filter(|l| l.view == view.name) {
                     match &layer.content {
                         Content::Circles(cs) => {
@@ -659,11 +678,7 @@ impl Renderer {
                             for l in ls {
                                 let s = slot(l.color);
                                 for w in l.points.windows(2) {
-                                    segments[s].push(SegmentRecord {
-                                        a_r0: f4(w[0], l.tube_radius),
-                                        b_r1: f4(w[1], l.tube_radius),
-                                        color: pack(l.color),
-                                    });
+                                    segments[s].push(segment(w[0], l.tube_radius, w[1], l.tube_radius, l.color));
                                 }
                                 if l.points.len() > 2 {
                                     for p in &l.points[1..l.points.len() - 1] {
@@ -687,16 +702,8 @@ impl Renderer {
                                 let head = (len * 0.25).min(a.tube_radius * 9.0);
                                 let neck = a.origin + a.vector * ((len - head) / len);
                                 let s = slot(a.color);
-                                segments[s].push(SegmentRecord {
-                                    a_r0: f4(a.origin, a.tube_radius),
-                                    b_r1: f4(neck, a.tube_radius),
-                                    color: pack(a.color),
-                                });
-                                segments[s].push(SegmentRecord {
-                                    a_r0: f4(neck, a.tube_radius * 2.6),
-                                    b_r1: f4(a.origin + a.vector, 0.0),
-                                    color: pack(a.color),
-                                });
+                                segments[s].push(segment(a.origin, a.tube_radius, neck, a.tube_radius, a.color));
+                                segments[s].push(segment(neck, a.tube_radius * 2.6, a.origin + a.vector, 0.0, a.color));
                             }
                         }
                         Content::Mesh(m) => {
@@ -717,6 +724,15 @@ impl Renderer {
                     }
                 }
                 let n = circles[0].len() + circles[1].len();
+                // ribbons first (each list keeps its order), one draw kind after the other
+                let segment_ribbons = [0, 1].map(|k| {
+                    let list = &mut segments[k];
+                    let (mut ribbons, rest): (Vec<_>, Vec<_>) = list.iter().partition(|r| r.ribbon == 1);
+                    let count = ribbons.len() as u32;
+                    ribbons.extend(rest);
+                    *list = ribbons;
+                    count
+                });
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
                 let [c0, c1] = &mut circles;
@@ -792,6 +808,7 @@ impl Renderer {
                         spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
                         mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
                         per_segment: minor * 6,
+                        segment_ribbons,
                     },
                     n,
                 )
@@ -813,10 +830,13 @@ impl Renderer {
                     }
                 }
                 if let Some((_, n)) = &v.segments[variant] {
-                    for start in (0..*n).step_by(PER_DRAW) {
-                        let end = (start + PER_DRAW as u32).min(*n);
-                        let tris = u64::from(v.per_segment / 3) * u64::from(end - start);
-                        draws.push((k, Draw::Segments(variant, start, end), tris));
+                    let ribbons = v.segment_ribbons[variant];
+                    for (from, to, vertices) in [(0, ribbons, SEGMENT_RIBBON_VERTICES), (ribbons, *n, v.per_segment)] {
+                        for start in (from..to).step_by(PER_DRAW) {
+                            let end = (start + PER_DRAW as u32).min(to);
+                            let tris = u64::from(vertices / 3) * u64::from(end - start);
+                            draws.push((k, Draw::Segments(variant, start, end, vertices), tris));
+                        }
                     }
                 }
                 for &(start, end, lod) in &v.sphere_draws[variant] {
@@ -866,11 +886,11 @@ impl Renderer {
                         pass.draw_indexed(first..first + count, 0, start..end);
                     }
                 }
-                Draw::Segments(variant, start, end) => {
+                Draw::Segments(variant, start, end, vertices) => {
                     if let Some((buf, _)) = &v.segments[variant] {
                         pass.set_pipeline(pick(&self.segments, variant));
                         pass.set_vertex_buffer(0, buf.slice(..));
-                        pass.draw(0..v.per_segment, start..end);
+                        pass.draw(0..vertices, start..end);
                     }
                 }
                 Draw::Spheres(variant, start, end, lod) => {

@@ -3,7 +3,9 @@
 // that size in pixels); the latitude-longitude grid is generated from vertex_index.
 //
 // A small sphere (level 1 | 1 << 16) is a billboard instead: one square facing the
-// eye, at the sphere's front, spanning its silhouette and a pixel more; its
+// eye, at the sphere's front (a polyline's joint: behind its centre, so that the
+// cylinders meeting there, ribbons at their axis, cover it but at the gap of a
+// bend), spanning its silhouette and a pixel more; its
 // fragments take the normal of the sphere behind them and their coverage of its
 // disc, which the opaque pipeline turns into MSAA samples (alpha to coverage) and
 // the translucent one blends. Two triangles instead of 36 to 576, and a round
@@ -14,6 +16,9 @@ struct SphereIn {
     @location(1) color: u32,
     @location(2) lod: u32,
     @location(3) radius_px: f32,
+    // where a billboard stands, in radii towards the eye: 1 (the front) for a
+    // point, −1 (behind the centre) for a polyline's joint
+    @location(4) lift: f32,
 };
 
 struct SphereOut {
@@ -24,6 +29,10 @@ struct SphereOut {
     @location(2) color: vec4<f32>,
     // a billboard's direction towards the eye (zero for a mesh)
     @location(3) facing: vec3<f32>,
+    // where its edge's coverage ramp is centred, in pixels inside the disc: on
+    // the edge for a point, a pixel in for a joint, which must not show past the
+    // cylinders' own edges
+    @location(4) @interpolate(flat) ramp: f32,
 };
 
 @vertex
@@ -43,12 +52,12 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
         let facing = to_eye / max(d, 1e-9);
         let right = orthogonal(facing);
         let up = cross(facing, right);
-        // the silhouette cone (half-angle a, sin a = r / d) cut by the plane of the
-        // sphere's front point, d − r from the eye: a circle of radius
-        // (d − r) tan a = r √((d − r) / (d + r))
+        // the silhouette cone (half-angle a, sin a = r / d) cut by the plane
+        // d − lift·r from the eye: a circle of radius (d − lift·r) tan a, with
+        // tan a = r / √(d² − r²)
         let inside = d <= r * 1.001;
-        let push = select(r, 0.0, inside);
-        let half = select(r * sqrt((d - r) / (d + r)), r, inside);
+        let push = select(s.lift * r, 0.0, inside);
+        let half = select((d - push) * r / sqrt(max(d * d - r * r, 1e-12)), r, inside);
         // a pixel beyond the disc, so that its edge is covered smoothly
         let m = 1.0 + 1.5 / max(s.radius_px, 0.25);
         let uv = vec2<f32>(f32(di[k]) * 2.0 - 1.0, f32(dj[k]) * 2.0 - 1.0) * m;
@@ -59,6 +68,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
         out.normal = across;
         out.color = unpack_color(s.color);
         out.facing = facing;
+        out.ramp = select(0.0, 0.5, s.lift < 0.0);
         return out;
     }
     let i = quad % segs + di[k];
@@ -73,6 +83,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
     out.normal = n;
     out.color = lit.color;
     out.facing = vec3<f32>(0.0);
+    out.ramp = 0.0;
     return out;
 }
 
@@ -88,7 +99,7 @@ fn fs_main(in: SphereOut) -> @location(0) vec4<f32> {
         return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
     }
     // the part of the pixel inside the edge, as for a straight edge across it
-    let cover = clamp((1.0 - rho) / max(pixel, 1e-6) + 0.5, 0.0, 1.0);
+    let cover = clamp((1.0 - rho) / max(pixel, 1e-6) + 0.5 - in.ramp, 0.0, 1.0);
     // none of the disc here; with one sample a pixel, less than half of it
     if cover <= globals.segments.z {
         discard;

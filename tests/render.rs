@@ -265,13 +265,14 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
         // (the dense thousand differ most: each of their many edges is shaded a
         // little differently)
         let cases = [
-            ("hopf", hopf, 3.0),
-            ("s3-grid", SceneDoc::load("s3-grid").unwrap(), 3.0),
-            ("fat hopf", fat, 3.0),
-            ("1000 fibers", points, 4.5),
+            ("hopf", hopf, 0.0, 3.0),
+            ("s3-grid", SceneDoc::load("s3-grid").unwrap(), 0.0, 3.0),
+            ("fat hopf", fat, 0.0, 3.0),
+            ("1000 fibers", points, 0.0, 4.5),
+            ("gyro traces", SceneDoc::load("gyro-drift").unwrap(), 25.0, 3.0),
         ];
-        for (name, doc, bound) in cases {
-            let s = scene::build(&doc, 0.0);
+        for (name, doc, t, bound) in cases {
+            let s = scene::build(&doc, t);
             let cam = render::Camera::for_view(&s.views[0]);
             let triangles = |r: &Renderer| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
             let (n_impostors, n_meshes) = (triangles(&impostors), triangles(&meshes));
@@ -283,8 +284,8 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
             let mean = block_difference(&a, &b);
             // (0.7 to 2.1 here, 3.3 for the thousand, from the shading near the edges
             // and where thin tubes cross; in the hopf scene a ribbon a third too thin
-            // was 5.9, one culled away 23, one shaded flat 4.7; in s3-grid segment
-            // ribbons half as wide 4.2; the spheres' sizes are checked below)
+            // was 5.9, one culled away 23, one shaded flat 4.7; the spheres' sizes
+            // are checked below)
             assert!(mean < bound, "{name}, {samples} samples: the impostors differ by {mean:.2} in 4×4 blocks");
         }
     }
@@ -366,6 +367,54 @@ fn spheres_cover_the_area_of_their_true_silhouette() {
                     "{what}, {samples} samples, {minor:.1} px: {got} pixels, want {want:.1} ({lo:.1} to {hi:.1})"
                 );
             }
+        }
+    }
+}
+
+#[test]
+fn a_straight_polyline_shows_no_joints() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (640u32, 360u32);
+    // a line of 2 points and the same line through 40 collinear ones, thin (a few
+    // pixels, billboard joints) and fat (mesh joints): a joint sphere of the line's
+    // own radius lies inside the cylinders meeting there, so the two pictures are
+    // one (a joint drawn at the sphere's front showed as a bead at every point)
+    let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
+    s.views.truncate(1);
+    let view = s.views[0].name;
+    let cam = render::Camera { eye: DVec3::new(1.0, -10.0, 2.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+    let line = |n: usize, radius: f64| {
+        // (its ends, open cylinders, out of the picture)
+        let (a, b) = (DVec3::new(-9.0, 2.25, -3.4), DVec3::new(9.0, -2.25, 3.4));
+        let points = (0..n).map(|i| a.lerp(b, i as f64 / (n - 1) as f64)).collect();
+        let mut s = s.clone();
+        let content = scene::Content::Polylines(vec![scene::Polyline {
+            points,
+            color: scene::Color::rgb(90, 140, 240),
+            tube_radius: radius,
+        }]);
+        s.layers = vec![scene::Layer { path: "line".into(), view, animated: false, content }];
+        s
+    };
+    for samples in [offscreen::SAMPLES, 1] {
+        let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();
+        let r = Renderer::new(&gpu.device, offscreen::FORMAT, samples);
+        for radius in [0.04, 0.4] {
+            let (one, many) = (
+                picture(&gpu, &target, &r, &line(2, radius), &cam),
+                picture(&gpu, &target, &r, &line(40, radius), &cam),
+            );
+            let off =
+                one.pixels().zip(many.pixels()).filter(|(p, q)| (0..3).any(|k| p.0[k].abs_diff(q.0[k]) > 24)).count();
+            let line_px = one.pixels().filter(|p| p.0[2] > 120).count();
+            // (18 of the thin line's 3,300 pixels and 9 of the fat one's 30,500 here,
+            // a sample's worth at an edge; joints at the sphere's front were 120 of
+            // the thin line's, joints of the full radius 29 of the thin and 102 of
+            // the fat line's, standing out of the prisms' flat sides)
+            assert!(
+                off <= 24 + line_px / 1000,
+                "radius {radius}, {samples} samples: {off} of {line_px} pixels differ with joints"
+            );
         }
     }
 }

@@ -90,8 +90,18 @@ fn grid_rows(minor: u32) -> u32 {
     if minor == RIBBON { 1 } else { minor }
 }
 
-/// Vertices of a segment drawn as a ribbon: two triangles.
-const SEGMENT_RIBBON_VERTICES: u32 = 6;
+/// Sides of the prism a segment is drawn as.
+const SEGMENT_SIDES: u32 = 8;
+/// The inradius of that prism over the tube radius: π / (n tan(π/n)) for its
+/// circumradius `polygon_radius(n)` (shaders/common.wgsl), 0.948 for 8 sides. A
+/// polyline's joint is a sphere just inside it ([`JOINT_RADIUS`]): inside the prisms
+/// meeting at a straight joint (one of the full radius stood out of their flat
+/// sides, a bump at every point of a fat line), filling the gap at a bend.
+const SEGMENT_INRADIUS: f64 = 0.948_059_448_969_277;
+/// The radius of a polyline's joint sphere over the tube radius: a hair inside the
+/// inradius, so that the sphere does not touch the flat sides it would otherwise
+/// fight in the depth buffer.
+const JOINT_RADIUS: f64 = SEGMENT_INRADIUS * 0.98;
 
 /// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
 pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24)];
@@ -166,8 +176,6 @@ struct SegmentRecord {
     a_r0: [f32; 4],
     b_r1: [f32; 4],
     color: u32,
-    // 1: a ribbon (a thin cylinder; see `segment`), 0: a polygonal cylinder or cone
-    ribbon: u32,
 }
 
 #[repr(C)]
@@ -179,6 +187,10 @@ struct SphereRecord {
     lod: u32,
     // the radius on screen, for a billboard's margin
     radius_px: f32,
+    // where a billboard stands, in radii towards the eye from the centre: 1 (its
+    // front) for a point, −1 for a polyline's joint, which belongs behind the
+    // cylinders meeting there and shows only in the gap at a bend
+    lift: f32,
 }
 
 #[repr(C)]
@@ -338,8 +350,6 @@ struct ViewBuffers {
     spheres: [Option<(wgpu::Buffer, u32)>; 2],
     mesh: [Option<(wgpu::Buffer, u32)>; 2],
     per_segment: u32,
-    // per variant: how many of the segment records (the first ones) are ribbons
-    segment_ribbons: [u32; 2],
 }
 
 /// One draw of a frame, in drawing order. Kept as a list so that a frame can be
@@ -351,8 +361,8 @@ enum Draw {
     Mesh(usize),
     /// (variant, first record, end record, level of detail)
     Circles(usize, u32, u32, u32),
-    /// (variant, first record, end record, vertices of each)
-    Segments(usize, u32, u32, u32),
+    /// (variant, first record, end record)
+    Segments(usize, u32, u32),
     /// (variant, first record, end record, level of detail)
     Spheres(usize, u32, u32, u32),
 }
@@ -549,11 +559,12 @@ impl Renderer {
                 cache: None,
             })
         };
-        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32, 3 => Uint32];
-        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32];
+        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
+        let sphere_attrs =
+            wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32, 4 => Float32];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
-        let segment_buf = [instance_layout(40, &segment_attrs)];
-        let sphere_buf = [instance_layout(28, &sphere_attrs)];
+        let segment_buf = [instance_layout(36, &segment_attrs)];
+        let sphere_buf = [instance_layout(32, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -622,7 +633,7 @@ impl Renderer {
                     let dist = (center - cam.eye).length().max(radius).max(1e-6);
                     focal_px / dist
                 };
-                let sphere = |center: DVec3, radius: f64, color: Color| {
+                let sphere = |center: DVec3, radius: f64, color: Color, lift: f32| {
                     let px = radius * px_per_unit(center, radius);
                     let (rings, segs) =
                         if self.impostors && px < BILLBOARD_MAX_PX { BILLBOARD } else { sphere_lod(px) };
@@ -631,19 +642,8 @@ impl Renderer {
                         color: pack(color),
                         lod: rings | segs << 16,
                         radius_px: px as f32,
+                        lift,
                     }
-                };
-                // a cylinder (not a cone) thinner than a ribbon's widest where it comes
-                // nearest the eye is a ribbon, as thin circles are
-                let segment = |a: DVec3, r0: f64, b: DVec3, r1: f64, color: Color| {
-                    let ab = b - a;
-                    let t = if ab.length_squared() > 0.0 {
-                        ((cam.eye - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    let ribbon = self.impostors && r0 == r1 && r0 * px_per_unit(a + ab * t, r0) < RIBBON_MAX_TUBE_PX;
-                    SegmentRecord { a_r0: f4(a, r0), b_r1: f4(b, r1), color: pack(color), ribbon: u32::from(ribbon) }
                 };
                 for layer in scene.layers.iter().filter(|l| l.view == view.name) {
                     match &layer.content {
@@ -678,11 +678,15 @@ impl Renderer {
                             for l in ls {
                                 let s = slot(l.color);
                                 for w in l.points.windows(2) {
-                                    segments[s].push(segment(w[0], l.tube_radius, w[1], l.tube_radius, l.color));
+                                    segments[s].push(SegmentRecord {
+                                        a_r0: f4(w[0], l.tube_radius),
+                                        b_r1: f4(w[1], l.tube_radius),
+                                        color: pack(l.color),
+                                    });
                                 }
                                 if l.points.len() > 2 {
                                     for p in &l.points[1..l.points.len() - 1] {
-                                        spheres[s].push(sphere(*p, l.tube_radius, l.color));
+                                        spheres[s].push(sphere(*p, l.tube_radius * JOINT_RADIUS, l.color, -1.0));
                                     }
                                 }
                             }
@@ -690,7 +694,7 @@ impl Renderer {
                         Content::Points(ps) => {
                             spheres[0].reserve(ps.len());
                             for p in ps {
-                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color));
+                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color, 1.0));
                             }
                         }
                         Content::Arrows(arrows) => {
@@ -702,8 +706,16 @@ impl Renderer {
                                 let head = (len * 0.25).min(a.tube_radius * 9.0);
                                 let neck = a.origin + a.vector * ((len - head) / len);
                                 let s = slot(a.color);
-                                segments[s].push(segment(a.origin, a.tube_radius, neck, a.tube_radius, a.color));
-                                segments[s].push(segment(neck, a.tube_radius * 2.6, a.origin + a.vector, 0.0, a.color));
+                                segments[s].push(SegmentRecord {
+                                    a_r0: f4(a.origin, a.tube_radius),
+                                    b_r1: f4(neck, a.tube_radius),
+                                    color: pack(a.color),
+                                });
+                                segments[s].push(SegmentRecord {
+                                    a_r0: f4(neck, a.tube_radius * 2.6),
+                                    b_r1: f4(a.origin + a.vector, 0.0),
+                                    color: pack(a.color),
+                                });
                             }
                         }
                         Content::Mesh(m) => {
@@ -724,15 +736,6 @@ impl Renderer {
                     }
                 }
                 let n = circles[0].len() + circles[1].len();
-                // ribbons first (each list keeps its order), one draw kind after the other
-                let segment_ribbons = [0, 1].map(|k| {
-                    let list = &mut segments[k];
-                    let (mut ribbons, rest): (Vec<_>, Vec<_>) = list.iter().partition(|r| r.ribbon == 1);
-                    let count = ribbons.len() as u32;
-                    ribbons.extend(rest);
-                    *list = ribbons;
-                    count
-                });
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
                 let [c0, c1] = &mut circles;
@@ -741,7 +744,7 @@ impl Renderer {
                 let [s0, s1] = &mut spheres;
                 let sphere_draws =
                     [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
-                let minor = 8u32; // sides of segment cylinders
+                let minor = SEGMENT_SIDES;
                 let vp = cam.view_proj(rect.aspect());
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
                 let bg = |main: bool| {
@@ -808,7 +811,6 @@ impl Renderer {
                         spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
                         mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
                         per_segment: minor * 6,
-                        segment_ribbons,
                     },
                     n,
                 )
@@ -830,13 +832,10 @@ impl Renderer {
                     }
                 }
                 if let Some((_, n)) = &v.segments[variant] {
-                    let ribbons = v.segment_ribbons[variant];
-                    for (from, to, vertices) in [(0, ribbons, SEGMENT_RIBBON_VERTICES), (ribbons, *n, v.per_segment)] {
-                        for start in (from..to).step_by(PER_DRAW) {
-                            let end = (start + PER_DRAW as u32).min(to);
-                            let tris = u64::from(vertices / 3) * u64::from(end - start);
-                            draws.push((k, Draw::Segments(variant, start, end, vertices), tris));
-                        }
+                    for start in (0..*n).step_by(PER_DRAW) {
+                        let end = (start + PER_DRAW as u32).min(*n);
+                        let tris = u64::from(v.per_segment / 3) * u64::from(end - start);
+                        draws.push((k, Draw::Segments(variant, start, end), tris));
                     }
                 }
                 for &(start, end, lod) in &v.sphere_draws[variant] {
@@ -886,11 +885,11 @@ impl Renderer {
                         pass.draw_indexed(first..first + count, 0, start..end);
                     }
                 }
-                Draw::Segments(variant, start, end, vertices) => {
+                Draw::Segments(variant, start, end) => {
                     if let Some((buf, _)) = &v.segments[variant] {
                         pass.set_pipeline(pick(&self.segments, variant));
                         pass.set_vertex_buffer(0, buf.slice(..));
-                        pass.draw(0..vertices, start..end);
+                        pass.draw(0..v.per_segment, start..end);
                     }
                 }
                 Draw::Spheres(variant, start, end, lod) => {
@@ -982,6 +981,16 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_joint_sphere_fits_inside_the_segment_prisms() {
+        // the prism's circumradius (shaders/common.wgsl polygon_radius) times the
+        // cosine of half a side's angle: its inradius
+        let n = f64::from(SEGMENT_SIDES);
+        let (pi, half) = (std::f64::consts::PI, std::f64::consts::PI / n);
+        let inradius = pi / (n * half.sin()) * half.cos();
+        assert!((SEGMENT_INRADIUS - inradius).abs() < 1e-12, "{SEGMENT_INRADIUS} against {inradius}");
     }
 
     #[test]

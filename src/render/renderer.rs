@@ -36,7 +36,12 @@ pub struct CircleRecord {
 pub const LOD_MAJOR: [u32; 5] = [16, 32, 64, 128, 256];
 /// Segments around a tube that [`circle_lod`] chooses from; 2 is a ribbon (see
 /// [`circle_lod`]).
-pub const LOD_MINOR: [u32; 5] = [RIBBON, 3, 5, 7, 10];
+pub const LOD_MINOR: [u32; 7] = [RIBBON, 3, 5, 7, FAT_SIDES[0], FAT_SIDES[1], FAT_SIDES[2]];
+/// The sides of a tube at least [`RIBBON_MAX_TUBE_PX`] wide: the fewest that keep its
+/// outline within half a pixel of the round tube (16 up to 26 px of radius, 24 up to
+/// 58), else the most. Such a tube is near the eye and large on the screen, where a
+/// polygon's facets show first.
+pub const FAT_SIDES: [u32; 3] = [16, 24, 32];
 /// The "segments around" of a ribbon: one strip along the circle that faces the eye,
 /// spans the tube's silhouette and is shaded with the round tube's normals.
 pub const RIBBON: u32 = 2;
@@ -62,8 +67,9 @@ pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 /// assert_eq!(circle_lod(100.0, 1.5, 1.0), (32, RIBBON));
 /// // nearly edge-on its outline turns within 1 px at the tips: a 3-sided tube
 /// assert_eq!(circle_lod(100.0, 1.5, 0.1), (32, 3));
-/// // a fat tube stays a tube
-/// assert_eq!(circle_lod(100.0, 20.0, 1.0), (32, 10));
+/// // a fat tube stays a tube, of enough sides for its width
+/// assert_eq!(circle_lod(100.0, 20.0, 1.0), (32, 16));
+/// assert_eq!(circle_lod(100.0, 40.0, 1.0), (32, 24));
 /// ```
 #[must_use]
 pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
@@ -73,13 +79,16 @@ pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
         std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
     let r = radius_px.max(1.0);
     let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(256, |(m, _)| m);
+    // n sides keep a tube of radius t within half a pixel while t (1 − cos(π/n)) ≤ ½
+    static MAX_TUBE_PX: std::sync::LazyLock<[f64; 3]> =
+        std::sync::LazyLock::new(|| FAT_SIDES.map(|n| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(n)).cos())));
     let tightest_px = radius_px * cos_view * cos_view;
     let minor = match tube_px {
         t if t < RIBBON_MAX_TUBE_PX && tightest_px >= 2.0 * t => RIBBON,
         t if t < 2.0 => 3,
         t if t < 5.0 => 5,
-        t if t < 12.0 => 7,
-        _ => 10,
+        t if t < RIBBON_MAX_TUBE_PX => 7,
+        t => FAT_SIDES.into_iter().zip(*MAX_TUBE_PX).find(|(_, max)| t <= *max).map_or(FAT_SIDES[2], |(n, _)| n),
     };
     (major, minor)
 }
@@ -979,6 +988,23 @@ mod tests {
                         assert_eq!(minor, sides, "r {r}, tube {t}, cos {c}");
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_fat_tube_takes_the_fewest_sides_within_half_a_pixel() {
+        // the sag of one side of an n-gon of radius t, at its midpoint
+        let sag = |t: f64, n: u32| t - t * (std::f64::consts::PI / f64::from(n)).cos();
+        for i in 0..200 {
+            let t = RIBBON_MAX_TUBE_PX * 1.02f64.powi(i); // 12 … 630 px
+            let (_, n) = circle_lod(500.0, t, 1.0);
+            let k = FAT_SIDES.iter().position(|s| *s == n).unwrap_or_else(|| panic!("tube {t}: {n} sides"));
+            if k + 1 < FAT_SIDES.len() {
+                assert!(sag(t, n) <= 0.5 + 1e-9, "tube {t}: {n} sides sag {}", sag(t, n));
+            }
+            if k > 0 {
+                assert!(sag(t, FAT_SIDES[k - 1]) > 0.5 - 1e-9, "tube {t}: {} sides would do", FAT_SIDES[k - 1]);
             }
         }
     }

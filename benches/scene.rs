@@ -1,7 +1,7 @@
 //! Criterion benches for scene building.
 #![allow(missing_docs)] // criterion_group! generates undocumented items
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use std::hint::black_box;
 use versor::scene::{self, SceneDoc};
 
@@ -52,4 +52,10 @@ fn prepare(c: &mut Criterion) {
 }
 
 criterion_group!(benches, hopf, prepare);
-criterion_main!(benches);
+
+// criterion_main!, with the allocator set as the `versor` binary sets it first
+fn main() {
+    versor::process::keep_freed_memory();
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -21,24 +21,8 @@ fn quiet_vulkan_layers() {
     }
 }
 
-/// glibc hands allocations above 128 KiB to the kernel as fresh pages and gives them
-/// back when freed, so every frame of a recording (megabytes of line strips, and the
-/// Arrow buffers made from them) paid for its pages again: 70,000–110,000 page faults
-/// for four seconds of the spinning fibration. Keeping blocks up to 32 MiB (glibc's
-/// ceiling for this) and 256 MiB of freed memory in the heap cut them to ~30,000 and
-/// the recording's CPU and wall time by about a fifth (medians of 8 runs each).
-fn keep_freed_memory() {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    // SAFETY: mallopt only sets allocator parameters; called first, on the only thread.
-    #[allow(unsafe_code)]
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
-        libc::mallopt(libc::M_TRIM_THRESHOLD, 256 << 20);
-    }
-}
-
 fn main() -> ExitCode {
-    keep_freed_memory();
+    versor::process::keep_freed_memory();
     quiet_vulkan_layers();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,

@@ -1,4 +1,4 @@
-//! Facts about this process that the benchmarks print.
+//! Facts about this process that the benchmarks print, and how it allocates.
 
 /// A memory figure of this process from `/proc/self/status` in MiB (Linux), if known:
 /// `"VmRSS"` is the resident memory now, `"VmHWM"` its peak.
@@ -16,4 +16,25 @@ pub fn memory_mib(field: &str) -> Option<f64> {
     let line = status.lines().find(|l| l.strip_prefix(field).is_some_and(|rest| rest.starts_with(':')))?;
     let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kib / 1024.0)
+}
+
+/// Tells glibc to keep freed memory for reuse: blocks up to 32 MiB (its ceiling for
+/// this) come from the heap, and up to 256 MiB freed stays there. Call it first, while
+/// the process has one thread; elsewhere than Linux with glibc it does nothing.
+///
+/// Why: glibc hands allocations above 128 KiB to the kernel as fresh pages and gives
+/// them back when freed, so every frame of a recording (megabytes of line strips, and
+/// the Arrow buffers made from them) paid for its pages again: 70,000–110,000 page
+/// faults for four seconds of the spinning fibration. Keeping them cut that to
+/// ~30,000 and the recording's CPU and wall time by about a fifth (medians of 8 runs
+/// each). The `versor` binary calls it before anything else, and so do the benches,
+/// to measure what it does.
+pub fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets allocator parameters; the caller is the only thread.
+    #[allow(unsafe_code)]
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 256 << 20);
+    }
 }

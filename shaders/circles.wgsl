@@ -87,9 +87,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
 
 @fragment
 fn fs_main(in: CircleOut) -> @location(0) vec4<f32> {
-    // a ribbon's normal is its across part plus as much facing as makes it unit
-    // (a tube's facing is zero)
-    let across = min(dot(in.normal, in.normal), 1.0);
-    let normal = in.normal + in.facing * sqrt(1.0 - across);
-    return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a);
+    // (a tube's facing is zero: its own normal)
+    return vec4<f32>(shade(in.color.rgb, round_normal(in.normal, in.facing), in.world), in.color.a);
 }

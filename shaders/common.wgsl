@@ -76,6 +76,14 @@ fn lit_fragment(in: LitOut, normal: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a);
 }
 
+// The normal of a round tube or sphere behind a fragment of a flat stand-in for it
+// (a ribbon, a billboard): its part across the stand-in (length at most 1) plus as
+// much of the direction towards the eye as makes it unit. A mesh passes its own
+// normal with no facing part.
+fn round_normal(across: vec3<f32>, facing: vec3<f32>) -> vec3<f32> {
+    return across + facing * sqrt(1.0 - min(dot(across, across), 1.0));
+}
+
 // A unit vector orthogonal to the unit vector n.
 fn orthogonal(n: vec3<f32>) -> vec3<f32> {
     let a = select(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), abs(n.x) > 0.8);

@@ -92,8 +92,7 @@ fn fs_main(in: SphereOut) -> @location(0) vec4<f32> {
     // distance from the centre of a billboard's disc in radii, and a pixel of it
     // (derivatives taken before any fragment is discarded; their length, not
     // fwidth's sum, which is up to √2 too wide across a diagonal edge)
-    let rho2 = dot(in.normal, in.normal);
-    let rho = sqrt(rho2);
+    let rho = length(in.normal);
     let pixel = length(vec2<f32>(dpdx(rho), dpdy(rho)));
     if dot(in.facing, in.facing) < 0.25 {
         return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
@@ -104,6 +103,5 @@ fn fs_main(in: SphereOut) -> @location(0) vec4<f32> {
     if cover <= globals.segments.z {
         discard;
     }
-    let normal = in.normal + in.facing * sqrt(max(1.0 - rho2, 0.0));
-    return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a * cover);
+    return vec4<f32>(shade(in.color.rgb, round_normal(in.normal, in.facing), in.world), in.color.a * cover);
 }

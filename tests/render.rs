@@ -291,31 +291,28 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
     }
 }
 
+/// A scene of one view, the main one, holding only `content`.
+fn only(content: scene::Content) -> scene::Scene {
+    let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
+    s.views.truncate(1);
+    let view = s.views[0].name;
+    s.layers = vec![scene::Layer { path: "only".into(), view, animated: false, content }];
+    s
+}
+
 #[test]
 fn spheres_cover_the_area_of_their_true_silhouette() {
     let Some(gpu) = gpu() else { return };
     let (w, h) = (640u32, 360u32);
     // five white spheres 1.5 to 18 px in radius in a row across the picture, seen
     // from 10 units away; the area each covers against the analytic one
-    let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
-    s.views.truncate(1);
-    let view = s.views[0].name;
     let cam = render::Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
     let focal = f64::from(h) / 2.0 / (cam.fov_y_rad / 2.0).tan();
     let spheres: Vec<(f64, f64)> = [(-4.0, 1.5), (-2.0, 3.0), (0.0, 6.0), (2.0, 10.0), (4.0, 18.0)]
         .iter()
         .map(|&(x, px): &(f64, f64)| (x, px * 10.0 / focal))
         .collect();
-    let with = |points: Vec<scene::Point>| {
-        let mut s = s.clone();
-        s.layers = vec![scene::Layer {
-            path: "points".into(),
-            view,
-            animated: false,
-            content: scene::Content::Points(points),
-        }];
-        s
-    };
+    let with = |points: Vec<scene::Point>| only(scene::Content::Points(points));
     let dots = with(
         spheres
             .iter()
@@ -379,22 +376,16 @@ fn a_straight_polyline_shows_no_joints() {
     // pixels, billboard joints) and fat (mesh joints): a joint sphere of the line's
     // own radius lies inside the cylinders meeting there, so the two pictures are
     // one (a joint drawn at the sphere's front showed as a bead at every point)
-    let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
-    s.views.truncate(1);
-    let view = s.views[0].name;
     let cam = render::Camera { eye: DVec3::new(1.0, -10.0, 2.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
     let line = |n: usize, radius: f64| {
         // (its ends, open cylinders, out of the picture)
         let (a, b) = (DVec3::new(-9.0, 2.25, -3.4), DVec3::new(9.0, -2.25, 3.4));
         let points = (0..n).map(|i| a.lerp(b, i as f64 / (n - 1) as f64)).collect();
-        let mut s = s.clone();
-        let content = scene::Content::Polylines(vec![scene::Polyline {
+        only(scene::Content::Polylines(vec![scene::Polyline {
             points,
             color: scene::Color::rgb(90, 140, 240),
             tube_radius: radius,
-        }]);
-        s.layers = vec![scene::Layer { path: "line".into(), view, animated: false, content }];
-        s
+        }]))
     };
     for samples in [offscreen::SAMPLES, 1] {
         let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();

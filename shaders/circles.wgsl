@@ -12,7 +12,7 @@
 // circle, turned to face the eye and spanning the tube's silhouette, whose
 // fragments take the normal of the round tube behind them. Two triangles a
 // segment instead of one ring of them, and rounder shading than a 3- or 5-sided
-// prism; its depth is that of the tube's axis, not its surface.
+// prism; its depth is that of the tube's front all across.
 
 struct CircleRec {
     center_radius: vec4<f32>,
@@ -64,7 +64,12 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
         let sin_a = min(r / max(d, 1e-9), 0.999);
         let cos_a = sqrt(1.0 - sin_a * sin_a);
         let s = f32(j) * 2.0 - 1.0;
-        let world = on_circle + r * (s * cos_a * side + sin_a * facing);
+        let silhouette = on_circle + r * (s * cos_a * side + sin_a * facing);
+        // brought a tube's radius nearer along its own line of sight: the same
+        // place on the screen, at the depth of the tube's front, so that what
+        // stands on the tube (a highlight around it, a marker on it) is not fought
+        // over at the depth of its axis
+        let world = silhouette + r * normalize(globals.eye.xyz - silhouette);
         let lit = lit_vertex(world, s * cos_a * side, c.color);
         out.pos = lit.pos;
         out.world = world;

@@ -411,6 +411,40 @@ fn a_straight_polyline_shows_no_joints() {
 }
 
 #[test]
+fn a_fatter_tube_around_a_circle_hides_it() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (640u32, 360u32);
+    // the window's highlight: the same circle again with a tube 1.8 times as wide,
+    // drawn after it; near and far (2 to 10 px of tube) the fat one must cover the
+    // thin one everywhere (ribbons at the depth of their axis fought there, the
+    // thin one's colour showing through in specks)
+    let (thin, fat) = (scene::Color::rgb(20, 200, 40), scene::Color::rgb(230, 60, 200));
+    let circle = |color, tube_radius| scene::Circle {
+        center: DVec3::ZERO,
+        normal: DVec3::new(0.3, -0.4, 0.87).normalize(),
+        radius: 1.0,
+        color,
+        tube_radius,
+    };
+    let s = only(scene::Content::Circles(vec![circle(thin, 0.02), circle(fat, 0.036)]));
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    for distance in [4.0, 8.0, 16.0] {
+        let cam =
+            render::Camera { eye: DVec3::new(0.0, -distance, 0.4 * distance), target: DVec3::ZERO, fov_y_rad: 0.6 };
+        let img = picture(&gpu, &target, &r, &s, &cam);
+        let greenish = img
+            .pixels()
+            .filter(|p| i32::from(p.0[1]) > i32::from(p.0[0]) + 40 && i32::from(p.0[1]) > i32::from(p.0[2]) + 40)
+            .count();
+        let drawn = img.pixels().filter(|p| p.0[0] > 100).count();
+        assert!(drawn > 500, "at {distance}: only {drawn} pixels of the fat tube");
+        // (none here; 536 at 4 units while ribbons stood at their axis' depth)
+        assert!(greenish == 0, "at {distance}: {greenish} pixels of the thin tube show through the fat one");
+    }
+}
+
+#[test]
 fn a_target_too_small_for_the_insets_draws_without_them() {
     let Some(gpu) = gpu() else { return };
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);

@@ -230,9 +230,13 @@ struct Pending {
 }
 
 /// About how many triangles of a full picture are drawn in one window frame while
-/// the rough picture is shown: about a third of a second on a software rasterizer,
-/// so that the window keeps answering while a big scene is drawn in full.
-const TRIANGLES_PER_STEP: u64 = 250_000;
+/// the rough picture is shown, so that the window keeps answering while a big scene
+/// is drawn in full: about a seventh of a second on a software rasterizer (10,000
+/// still fibers in a 1280×720 window, 100 frames: frames of 24 ms median and 140 ms
+/// p95, where 250k, right for tubes, gave 210 ms once thin tubes became ribbons,
+/// whose triangles are all drawn and cover more pixels each; 80k gave 120 ms, the
+/// full picture taking more frames).
+const TRIANGLES_PER_STEP: u64 = 100_000;
 
 /// Scenes of this many circles or more draw their rough picture with one sample a
 /// pixel, smaller ones with [`offscreen::SAMPLES`]. On a software rasterizer 4×

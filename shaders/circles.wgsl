@@ -25,18 +25,8 @@ struct CircleRec {
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 
-struct CircleOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    // a tube's normal; for a ribbon, the part of the normal across it
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-    // a ribbon's direction towards the eye, across the tube's axis (zero for a tube)
-    @location(3) facing: vec3<f32>,
-};
-
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> CircleOut {
+fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> RoundOut {
     let c = circles[ci];
     let major = c.lod & 0xffffu;
     let minor = c.lod >> 16u;
@@ -49,7 +39,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
     let radial = e1 * cos(u) + e2 * sin(u);
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
     let r = c.normal_tube.w;
-    var out: CircleOut;
     if minor == 2u {
         // the silhouette points of a tube of radius r seen from the eye: in the
         // plane across the axis, at r (±cos a · side + sin a · facing) where
@@ -70,28 +59,17 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
         // stands on the tube (a highlight around it, a marker on it) is not fought
         // over at the depth of its axis
         let world = silhouette + r * normalize(globals.eye.xyz - silhouette);
-        let lit = lit_vertex(world, s * cos_a * side, c.color);
-        out.pos = lit.pos;
-        out.world = world;
-        out.normal = lit.normal;
-        out.color = lit.color;
-        out.facing = facing;
-        return out;
+        // facing: the direction towards the eye across the tube's axis
+        return round_vertex(world, s * cos_a * side, c.color, facing, 0.0);
     }
     let w = TAU * f32(j) / f32(minor);
     let tube_normal = radial * cos(w) + n * sin(w);
     let world = on_circle + r * polygon_radius(minor) * tube_normal;
-    let lit = lit_vertex(world, tube_normal, c.color);
-    out.pos = lit.pos;
-    out.world = world;
-    out.normal = lit.normal;
-    out.color = lit.color;
-    out.facing = vec3<f32>(0.0);
-    return out;
+    return round_vertex(world, tube_normal, c.color, vec3<f32>(0.0), 0.0);
 }
 
 @fragment
-fn fs_main(in: CircleOut) -> @location(0) vec4<f32> {
+fn fs_main(in: RoundOut) -> @location(0) vec4<f32> {
     // (a tube's facing is zero: its own normal)
     return vec4<f32>(shade(in.color.rgb, round_normal(in.normal, in.facing), in.world), in.color.a);
 }

@@ -9,8 +9,9 @@ struct Globals {
     light_dir: vec4<f32>,
     // xyz: direction towards the fill light (unit)
     fill_dir: vec4<f32>,
-    // y: sides of a segment cylinder; x, z, w unused (circles and spheres carry
-    // their own level of detail)
+    // y: sides of a segment cylinder (circles and spheres carry their own level of
+    // detail); z: the coverage of a billboard's disc at or below which a fragment
+    // is dropped (one sample a pixel: a half-covered one); x, w unused
     segments: vec4<f32>,
     // background gradient, top and bottom (linear RGB)
     bg_top: vec4<f32>,
@@ -74,6 +75,35 @@ fn lit_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32) -> LitOut 
 // The shaded colour of a lit fragment seen from the side its normal faces.
 fn lit_fragment(in: LitOut, normal: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(shade(in.color.rgb, normal, in.world), in.color.a);
+}
+
+// What the circle and sphere pipelines pass to their fragment stage: a lit
+// vertex, and for a flat stand-in for a round shape (a ribbon, a billboard) the
+// direction towards the eye that `round_normal` completes its normal with (zero
+// for a mesh) and, for a billboard, where its edge's coverage ramp is centred, in
+// pixels inside its disc.
+struct RoundOut {
+    @builtin(position) pos: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    // a mesh's normal; on a stand-in, the part of the normal across it
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+    @location(3) facing: vec3<f32>,
+    @location(4) @interpolate(flat) ramp: f32,
+};
+
+// The lit vertex at `world` (see `lit_vertex`) with a stand-in's `facing` and
+// `ramp` (zero for a mesh).
+fn round_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32, facing: vec3<f32>, ramp: f32) -> RoundOut {
+    let lit = lit_vertex(world, normal, packed_color);
+    var out: RoundOut;
+    out.pos = lit.pos;
+    out.world = world;
+    out.normal = normal;
+    out.color = lit.color;
+    out.facing = facing;
+    out.ramp = ramp;
+    return out;
 }
 
 // The normal of a round tube or sphere behind a fragment of a flat stand-in for it

@@ -4,8 +4,8 @@
 //
 // A small sphere (level 1 | 1 << 16) is a billboard instead: one square facing the
 // eye, at the sphere's front (a polyline's joint: behind its centre, so that the
-// cylinders meeting there, ribbons at their axis, cover it but at the gap of a
-// bend), spanning its silhouette and a pixel more; its
+// cylinders meeting there cover it but at the gap of a bend), spanning its
+// silhouette and a pixel more; its
 // fragments take the normal of the sphere behind them and their coverage of its
 // disc, which the opaque pipeline turns into MSAA samples (alpha to coverage) and
 // the translucent one blends. Two triangles instead of 36 to 576, and a round
@@ -21,22 +21,8 @@ struct SphereIn {
     @location(4) lift: f32,
 };
 
-struct SphereOut {
-    @builtin(position) pos: vec4<f32>,
-    @location(0) world: vec3<f32>,
-    // a mesh's normal; on a billboard, the part of the normal across it, in radii
-    @location(1) normal: vec3<f32>,
-    @location(2) color: vec4<f32>,
-    // a billboard's direction towards the eye (zero for a mesh)
-    @location(3) facing: vec3<f32>,
-    // where its edge's coverage ramp is centred, in pixels inside the disc: on
-    // the edge for a point, a pixel in for a joint, which must not show past the
-    // cylinders' own edges
-    @location(4) @interpolate(flat) ramp: f32,
-};
-
 @vertex
-fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
+fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> RoundOut {
     let rings = s.lod & 0xffffu;
     let segs = s.lod >> 16u;
     let quad = vi / 6u;
@@ -45,7 +31,6 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
     var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
     let c = s.center_radius.xyz;
     let r = s.center_radius.w;
-    var out: SphereOut;
     if rings == 1u && segs == 1u {
         let to_eye = globals.eye.xyz - c;
         let d = length(to_eye);
@@ -63,32 +48,21 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> SphereOut {
         let uv = vec2<f32>(f32(di[k]) * 2.0 - 1.0, f32(dj[k]) * 2.0 - 1.0) * m;
         let across = uv.x * right + uv.y * up;
         let world = c + push * facing + half * across;
-        out.pos = globals.view_proj * vec4<f32>(world, 1.0);
-        out.world = world;
-        out.normal = across;
-        out.color = unpack_color(s.color);
-        out.facing = facing;
-        out.ramp = select(0.0, 0.5, s.lift < 0.0);
-        return out;
+        // the normal across it in radii; the coverage ramp centred on the edge for
+        // a point, half a pixel in for a joint, which must not show past the
+        // cylinders' own edges
+        return round_vertex(world, across, s.color, facing, select(0.0, 0.5, s.lift < 0.0));
     }
     let i = quad % segs + di[k];
     let j = quad / segs + dj[k];
     let lon = TAU * f32(i) / f32(segs);
     let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
     let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
-    let world = c + r * n;
-    let lit = lit_vertex(world, n, s.color);
-    out.pos = lit.pos;
-    out.world = world;
-    out.normal = n;
-    out.color = lit.color;
-    out.facing = vec3<f32>(0.0);
-    out.ramp = 0.0;
-    return out;
+    return round_vertex(c + r * n, n, s.color, vec3<f32>(0.0), 0.0);
 }
 
 @fragment
-fn fs_main(in: SphereOut) -> @location(0) vec4<f32> {
+fn fs_main(in: RoundOut) -> @location(0) vec4<f32> {
     // distance from the centre of a billboard's disc in radii, and a pixel of it
     // (derivatives taken before any fragment is discarded; their length, not
     // fwidth's sum, which is up to √2 too wide across a diagonal edge)

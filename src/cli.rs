@@ -618,17 +618,18 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         Ok(img)
     };
     if let Some(n) = args.bench {
-        let mut times = Vec::new();
+        let (mut times, mut triangles) = (Vec::new(), 0);
         for _ in 0..n.max(1) {
             let t0 = std::time::Instant::now();
-            let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &first, &camera);
+            // render's two halves, to keep the frame's triangle count
+            triangles = target.draw(&gpu.device, &gpu.queue, &renderer, &first, &camera);
+            let pixels = target.read(&gpu.device, &gpu.queue);
             check_device()?;
             pixels?;
             times.push(t0.elapsed().as_secs_f64() * 1e3);
         }
         times.sort_by(f64::total_cmp);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
-        let triangles = renderer.prepare(&gpu.device, &first, &camera, w, h).triangles();
         eprintln!(
             "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
             times.len(),

@@ -125,7 +125,9 @@ impl Target {
         &self.resolved
     }
 
-    /// Draws `scene` through `camera` into the resolved texture and submits the work.
+    /// Draws `scene` through `camera` into the resolved texture and submits the work;
+    /// returns the triangles the frame handed to the rasterizer
+    /// ([`super::Frame::triangles`]).
     pub fn draw(
         &self,
         device: &wgpu::Device,
@@ -133,8 +135,10 @@ impl Target {
         renderer: &Renderer,
         scene: &Scene,
         camera: &Camera,
-    ) {
-        self.draw_in_passes(device, queue, renderer, scene, camera, TRIANGLES_PER_PASS);
+    ) -> u64 {
+        let frame = renderer.prepare(device, scene, camera, self.width, self.height);
+        self.draw_frame(device, queue, renderer, &frame, TRIANGLES_PER_PASS);
+        frame.triangles()
     }
 
     /// [`Target::draw`] with render passes of about `max_triangles` each; returns
@@ -149,11 +153,23 @@ impl Target {
         max_triangles: u64,
     ) -> usize {
         let frame = renderer.prepare(device, scene, camera, self.width, self.height);
+        self.draw_frame(device, queue, renderer, &frame, max_triangles)
+    }
+
+    /// Draws a prepared `frame` in passes of about `max_triangles`; returns how many.
+    fn draw_frame(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        frame: &super::Frame,
+        max_triangles: u64,
+    ) -> usize {
         let passes = frame.passes(max_triangles);
         let count = passes.len();
         for (i, part) in passes.into_iter().enumerate() {
             let end = i + 1 == count;
-            self.draw_pass(device, queue, renderer, &frame, part, i == 0, end);
+            self.draw_pass(device, queue, renderer, frame, part, i == 0, end);
             // each pass finished before the next is recorded, so that only one
             // pass's triangles are held at a time
             if !end {

@@ -12,6 +12,7 @@ mod viewport;
 
 pub use keys::KEYS;
 pub use orbit::OrbitCamera;
+pub use viewport::{ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM};
 
 use crate::scene::{self, Scene, SceneDoc};
 use std::path::PathBuf;
@@ -340,7 +341,7 @@ impl VersorApp {
     }
 
     /// Samples a pixel of the rough picture last drawn, if one was: one for scenes
-    /// of 500 circles or more, 4 for smaller ones.
+    /// of [`ROUGH_ONE_SAMPLE_FROM`] circles or more, 4 for smaller ones.
     #[must_use]
     pub fn rough_samples(&self) -> Option<u32> {
         self.viewport.as_ref().and_then(viewport::Viewport::rough_samples)

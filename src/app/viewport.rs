@@ -253,7 +253,7 @@ pub const ROUGH_ONE_SAMPLE_FROM: usize = 500;
 /// one sample: 249k → 167k triangles, 71 → 43 ms). Tubes keep their thickness with
 /// fewer sides (their polygon has the round tube's mean width), and more of them
 /// are ribbons.
-const ROUGH_DETAIL: f64 = 0.5;
+pub const ROUGH_DETAIL: f64 = 0.5;
 
 /// The renderers, their targets and the paint callbacks showing them.
 pub struct Viewport {

@@ -9,6 +9,7 @@ matplotlib (mplot3d) script, and prints both times and the ratio.
     cargo build --release
     pip install matplotlib numpy
     python3 benches/compare_render.py
+    python3 benches/compare_render.py --samples 1    (versor's one-sample draft instead)
 """
 import argparse
 import os
@@ -64,16 +65,17 @@ def main():
     ap.add_argument("--versor", default="target/release/versor")
     ap.add_argument("--count", type=int, default=1000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--samples", default="4", help="versor's --samples (4, or 1 for a draft)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         peer = write_peer(d, PEER)
         vcmd = [args.versor, "render", "--scene", "hopf", "--set", "hopf.pattern=random",
                 "--set", f"hopf.count={args.count}", "--width", "1920", "--height", "1080",
-                "-o", os.path.join(d, "versor.png")]
+                "--samples", args.samples, "-o", os.path.join(d, "versor.png")]
         pcmd = [sys.executable, peer, str(args.count), "128", os.path.join(d, "mpl.png")]
         tv = best_of(args.repeat, command(vcmd))
         tp = best_of(args.repeat, command(pcmd))
-        print(f"{args.count} fibers at 1920x1080")
+        print(f"{args.count} fibers at 1920x1080, versor with --samples {args.samples}")
         print(f"versor render: {tv:.3f} s")
         print(f"matplotlib:    {tp:.3f} s")
         print(f"ratio (matplotlib / versor): {tp / tv:.1f}x")

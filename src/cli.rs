@@ -102,7 +102,8 @@ Examples:
   versor render --scene gimbal-lock-ypr --time 2.5 --width 1280 --height 720 -o lock.png
   versor render --scene hopf --camera 30,20,10 -o side.png        (azimuth°, elevation°, distance)
   versor render --scene belt-trick --frames 60 --fps 12 --width 640 --height 360 -o belt.gif
-  versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)";
+  versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)
+  versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -131,6 +132,10 @@ pub struct RenderArgs {
     /// Frames per second of an animation.
     #[arg(long, value_name = "F", default_value_t = 30.0, allow_negative_numbers = true)]
     pub fps: f64,
+    /// Samples a pixel: 4 (multisample anti-aliasing) or 1 (jagged edges: a draft, in
+    /// about a third of the time on a software rasterizer).
+    #[arg(long, value_name = "N", default_value_t = offscreen_samples())]
+    pub samples: u32,
     /// Say which graphics adapter is used.
     #[arg(long)]
     pub verbose: bool,
@@ -138,6 +143,11 @@ pub struct RenderArgs {
     /// memory (a benchmark; the image written is unchanged).
     #[arg(long, value_name = "N")]
     pub bench: Option<u32>,
+}
+
+/// `versor render`'s default `--samples`.
+const fn offscreen_samples() -> u32 {
+    crate::render::offscreen::SAMPLES
 }
 
 const RECORD_HELP: &str = "\
@@ -377,6 +387,20 @@ fn check_fps(fps: f64) -> anyhow::Result<()> {
     }
 }
 
+/// The frame rates a GIF can play: its delays are whole hundredths of a second, a
+/// delay under 2 is slowed to 10 by browsers, and one is at most 65535.
+const GIF_FPS: std::ops::RangeInclusive<f64> = 0.002..=50.0;
+
+/// The delay of each of `frames` GIF frames at `fps`, in hundredths of a second:
+/// frame i lasts from round(100 i / fps) to round(100 (i + 1) / fps), so the
+/// animation keeps its rate over any number of frames (30 fps is 3, 4, 3, 3, 4,
+/// 3, … rather than 3 throughout, which would play 11 % fast) and every frame is
+/// within half a hundredth of its time. `fps` is within [`GIF_FPS`].
+fn gif_delays_cs(fps: f64, frames: u64) -> impl Iterator<Item = u16> {
+    let at = move |i: u64| (100.0 * i as f64 / fps).round();
+    (0..frames).map(move |i| (at(i + 1) - at(i)) as u16)
+}
+
 /// Checks `--fps` and `--duration` and returns the timing to record.
 pub fn timing(fps: f64, duration: Option<f64>, natural_secs: f64) -> anyhow::Result<crate::rerun_sink::Timing> {
     check_fps(fps)?;
@@ -574,6 +598,22 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
     }
     check_fps(args.fps)?;
+    if !matches!(args.samples, 1 | offscreen::SAMPLES) {
+        return Err(user_error(format!(
+            "--samples {}: must be {} (anti-aliased) or 1 (a quicker draft)",
+            args.samples,
+            offscreen::SAMPLES
+        )));
+    }
+    if matches!(out, RenderOutput::Gif(_)) && !GIF_FPS.contains(&args.fps) {
+        return Err(user_error(format!(
+            "--fps {}: a GIF plays {} to {} frames a second (its delays are whole hundredths of a second); \
+             write numbered PNGs (-o DIR/) for another rate",
+            short(args.fps),
+            GIF_FPS.start(),
+            GIF_FPS.end()
+        )));
+    }
     // check the destination before any GPU work
     let dest = match &out {
         RenderOutput::Png(p) | RenderOutput::Gif(p) => AtomicFile::create(p)?,
@@ -587,8 +627,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
     let device_error = gpu.capture_errors();
-    let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let target = offscreen::Target::new(&gpu.device, args.width, args.height)
+    let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, args.samples);
+    let target = offscreen::Target::with_samples(&gpu.device, args.width, args.height, args.samples)
         .map_err(|e| user_error(format!("--width/--height: {e}")))?;
     let (w, h) = (args.width, args.height);
     // what the device reported instead of panicking, as one line
@@ -655,9 +695,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             let file = dest.file()?;
             let mut enc = image::codecs::gif::GifEncoder::new_with_speed(io::BufWriter::new(file), 10);
             enc.set_repeat(image::codecs::gif::Repeat::Infinite).context("gif")?;
-            // 1000/fps ms as a ratio (fps in thousandths): 12.5 or 0.5 fps keep their delay
-            let delay = image::Delay::from_numer_denom_ms(1_000_000, ((args.fps * 1000.0).round() as u32).max(1));
-            for i in 0..frames {
+            for (i, cs) in (0..frames).zip(gif_delays_cs(args.fps, frames)) {
+                let delay = image::Delay::from_numer_denom_ms(u32::from(cs) * 10, 1);
                 enc.encode_frame(image::Frame::from_parts(frame_at(i)?, 0, 0, delay)).context("encoding the gif")?;
                 bar.inc(1);
             }
@@ -712,5 +751,30 @@ fn write_output<T>(path: Option<&Path>, body: impl FnOnce(&mut dyn Write) -> any
             tmp.commit()?;
             Ok(value)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gif_delays_keep_the_rate_in_whole_hundredths() {
+        // 30 fps: frames end at 3.33, 6.67, 10 hundredths, rounded 3, 7, 10
+        assert_eq!(gif_delays_cs(30.0, 6).collect::<Vec<_>>(), [3, 4, 3, 3, 4, 3]);
+        // 12 fps: 8.33, 16.67, 25
+        assert_eq!(gif_delays_cs(12.0, 3).collect::<Vec<_>>(), [8, 9, 8]);
+        assert_eq!(gif_delays_cs(2.5, 2).collect::<Vec<_>>(), [40, 40]);
+        // a second of frames lasts a second, at any rate that divides it or not
+        for fps in [7.0, 24.0, 29.97, 30.0, 50.0] {
+            let n = (fps * 10.0_f64).round() as u64;
+            let total: u64 = gif_delays_cs(fps, n).map(u64::from).sum();
+            assert!((total as f64 - 100.0 * n as f64 / fps).abs() <= 0.5, "{fps}: {total}");
+        }
+        // the ends of the playable rates: no delay under 2 (slowed by viewers) or past u16
+        for fps in [*GIF_FPS.start(), *GIF_FPS.end()] {
+            assert!(gif_delays_cs(fps, 20).all(|d| d >= 2), "{fps}");
+        }
+        assert_eq!(gif_delays_cs(*GIF_FPS.start(), 1).next(), Some(50_000));
     }
 }

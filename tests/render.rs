@@ -479,6 +479,10 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "-o", "/no/such/folder/x.png"], "does not exist"),
         (&["render", "--scene", "hopf", "-o", "x.jpeg"], "OUT.png, OUT.gif or DIR/"),
         (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),
+        (&["render", "--scene", "hopf", "--fps", "60", "--frames", "3", "-o", "x.gif"], "a GIF plays 0.002 to 50"),
+        (&["render", "--scene", "hopf", "--fps", "0.001", "--frames", "3", "-o", "x.gif"], "a GIF plays"),
+        (&["render", "--scene", "hopf", "--samples", "3", "-o", p], "--samples 3: must be 4"),
+        (&["render", "--scene", "hopf", "--samples", "0", "-o", p], "--samples 0"),
         (&["render", "--scene", "hopf", "--time", "1e308", "-o", p], "--time 1e308"),
         (&["render", "--scene", "hopf", "--time", "nan", "-o", p], "--time NaN"),
         (&["render", "--scene", "hopf", "--set", "hopf.spin_deg_per_s=1e308", "-o", p], "±1e6"),
@@ -550,6 +554,17 @@ fn a_picture_too_big_for_memory_is_refused_in_one_line() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The frame delays of a GIF, in hundredths of a second, from its graphic control
+/// extensions (each followed by its frame's image descriptor, so the pattern is not
+/// mistaken for pixel data).
+fn gif_delays(bytes: &[u8]) -> Vec<u16> {
+    bytes
+        .windows(9)
+        .filter(|w| w[..3] == [0x21, 0xF9, 0x04] && w[7] == 0 && w[8] == 0x2C)
+        .map(|w| u16::from_le_bytes([w[4], w[5]]))
+        .collect()
+}
+
 #[test]
 fn render_writes_png_gif_and_frames() {
     if gpu().is_none() {
@@ -575,6 +590,19 @@ fn render_writes_png_gif_and_frames() {
     let png2 = dir.join("b.png");
     versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png2.to_str().unwrap()]);
     assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&png2).unwrap());
+    // a one-sample draft: the same picture save its edges
+    let draft = dir.join("draft.png");
+    let o = versor(
+        &["render", "--scene", "gimbal", "--width", "160", "--height", "90", "--samples", "1", "-o"]
+            .into_iter()
+            .chain([draft.to_str().unwrap()])
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (smooth, rough) = (image::open(&png).unwrap().to_rgba8(), image::open(&draft).unwrap().to_rgba8());
+    assert_ne!(smooth, rough, "--samples 1 is not anti-aliased");
+    let mean = block_difference(&smooth, &rough);
+    assert!(mean < 6.0, "4×4 blocks differ by {mean:.2} on average");
     let gif = dir.join("c.gif");
     let o = versor(&[
         "render",
@@ -590,7 +618,11 @@ fn render_writes_png_gif_and_frames() {
         gif.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));
+    let bytes = std::fs::read(&gif).unwrap();
+    assert!(bytes.starts_with(b"GIF89a"));
+    // 30 fps in whole hundredths of a second: 3.33, 6.67 and 10 rounded, so the
+    // animation keeps its rate (3 each would play 11 % fast)
+    assert_eq!(gif_delays(&bytes), [3, 4, 3]);
     // a fractional frame rate keeps its delay: 2.5 fps is 40 hundredths of a second
     let slow = dir.join("slow.gif");
     let o = versor(
@@ -600,9 +632,7 @@ fn render_writes_png_gif_and_frames() {
             .collect::<Vec<_>>(),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let bytes = std::fs::read(&slow).unwrap();
-    let gce = bytes.windows(3).position(|w| w == [0x21, 0xF9, 0x04]).expect("a graphic control extension");
-    assert_eq!(u16::from_le_bytes([bytes[gce + 4], bytes[gce + 5]]), 40);
+    assert_eq!(gif_delays(&std::fs::read(&slow).unwrap()), [40, 40]);
     let frames = dir.join("frames");
     let o = versor(&[
         "render",

@@ -157,7 +157,7 @@ impl Shown {
             let gamma = if rs.target_format.is_srgb() {
                 None
             } else {
-                Some(offscreen::allocating(&rs.device, size.0, size.1, || {
+                Some(offscreen::allocating(&rs.device, size.0, size.1, 1, || {
                     rs.device.create_texture(&wgpu::TextureDescriptor {
                         label: Some("shown"),
                         size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },

@@ -56,22 +56,25 @@ pub enum RenderError {
         max: u32,
     },
     /// The device has no memory for a target of this size.
-    #[error("{width}x{height} does not fit in the graphics device's memory (it needs about {} MiB); try a smaller size", target_mib(*width, *height))]
+    #[error("{width}x{height} does not fit in the graphics device's memory (it needs about {} MiB); try a smaller size", target_mib(*width, *height, *samples))]
     OutOfMemory {
         /// Requested width.
         width: u32,
         /// Requested height.
         height: u32,
+        /// Samples a pixel of the target.
+        samples: u32,
     },
     /// Reading the image back failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
 }
 
-/// About how much device memory a `width` × `height` target takes: 4× multisampled
-/// colour and depth and the resolved image, 4 bytes a sample.
-fn target_mib(width: u32, height: u32) -> u64 {
-    (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(offscreen::SAMPLES) + 1)) >> 20
+/// About how much device memory a `width` × `height` target of `samples` samples a
+/// pixel takes: multisampled colour and depth and the resolved image, 4 bytes a
+/// sample.
+fn target_mib(width: u32, height: u32, samples: u32) -> u64 {
+    (u64::from(width) * u64::from(height) * 4 * (2 * u64::from(samples) + 1)) >> 20
 }
 
 /// The shader source of one pipeline with the shared helpers prepended (all but

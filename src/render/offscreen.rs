@@ -28,7 +28,7 @@ pub struct Target {
 }
 
 /// `make()`'s result, or why the device could not make it: out of memory for a
-/// `width` × `height` picture, or any other device error it raised. A texture that
+/// `width` × `height` picture of `samples` samples a pixel, or any other device error it raised. A texture that
 /// could not be made is invalid, so making its view is then a validation error:
 /// caught too (the window's device has no handler of its own, and wgpu's default
 /// one panics).
@@ -36,6 +36,7 @@ pub fn allocating<T>(
     device: &wgpu::Device,
     width: u32,
     height: u32,
+    samples: u32,
     make: impl FnOnce() -> T,
 ) -> Result<T, RenderError> {
     let invalid = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -44,7 +45,7 @@ pub fn allocating<T>(
     let oom = pollster::block_on(out_of_memory.pop()).is_some();
     let validation = pollster::block_on(invalid.pop());
     if oom {
-        return Err(RenderError::OutOfMemory { width, height });
+        return Err(RenderError::OutOfMemory { width, height, samples });
     }
     match validation {
         Some(e) => Err(RenderError::Device(super::gpu::one_line(&e))),
@@ -69,7 +70,7 @@ impl Target {
             return Err(RenderError::TooLarge { width, height, max });
         }
         // a large target may not fit in the device's memory: a clear error, not a panic
-        allocating(device, width, height, || {
+        allocating(device, width, height, samples, || {
             let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
             let tex = |label, format, samples, usage| {
                 device.create_texture(&wgpu::TextureDescriptor {

@@ -51,7 +51,7 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     // the blue ring, still reads), then the text
     let r = (px / 18.0).round().max(1.0);
     let halo = [(-r, -r), (0.0, -r), (r, -r), (-r, 0.0), (r, 0.0), (-r, r), (0.0, r), (r, r)];
-    let passes = halo.iter().map(|&d| (d, [10u8, 10, 14], 0.45f32)).chain([((0.0, 0.0), rgb, 1.0)]);
+    let passes = halo.iter().map(|&d| (d, [10u8, 10, 14], 0.7f32)).chain([((0.0, 0.0), rgb, 1.0)]);
     // each glyph outlined once, drawn nine times
     let outlines: Vec<_> = glyphs.into_iter().filter_map(|g| font.outline_glyph(g)).collect();
     for ((dx, dy), colour, strength) in passes {

@@ -32,8 +32,10 @@ pub struct CircleRecord {
     pad: [u32; 2],
 }
 
-/// The segment counts [`circle_lod`] chooses from.
-pub const LOD_MAJOR: [u32; 5] = [16, 32, 64, 128, 256];
+/// The segment counts [`circle_lod`] chooses from: steps of 1.5× and 1.33×, so a
+/// circle takes at most that many more segments than half a pixel needs (with
+/// doubling steps it took up to twice as many, 1.4× on average).
+pub const LOD_MAJOR: [u32; 9] = [16, 24, 32, 48, 64, 96, 128, 192, 256];
 /// Segments around a tube that [`circle_lod`] chooses from; 2 is a ribbon (see
 /// [`circle_lod`]).
 pub const LOD_MINOR: [u32; 7] = [RIBBON, 3, 5, 7, FAT_SIDES[0], FAT_SIDES[1], FAT_SIDES[2]];
@@ -75,10 +77,10 @@ pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
     // m segments keep a circle of radius r within half a pixel while
     // r (1 − cos(π/m)) ≤ ½: the largest radius each level takes, computed once
-    static MAX_RADIUS_PX: std::sync::LazyLock<[f64; 5]> =
+    static MAX_RADIUS_PX: std::sync::LazyLock<[f64; LOD_MAJOR.len()]> =
         std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
     let r = radius_px.max(1.0);
-    let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(256, |(m, _)| m);
+    let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(LOD_MAJOR[LOD_MAJOR.len() - 1], |(m, _)| m);
     // n sides keep a tube of radius t within half a pixel while t (1 − cos(π/n)) ≤ ½
     static MAX_TUBE_PX: std::sync::LazyLock<[f64; 3]> =
         std::sync::LazyLock::new(|| FAT_SIDES.map(|n| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(n)).cos())));
@@ -940,7 +942,7 @@ mod tests {
                 let a = std::f64::consts::TAU / f64::from(m);
                 r - (DVec3::new(r, 0.0, 0.0) + DVec3::new(r * a.cos(), r * a.sin(), 0.0)).length() / 2.0
             };
-            if major < 256 {
+            if major < LOD_MAJOR[LOD_MAJOR.len() - 1] {
                 assert!(sag(major) <= 0.5 + 1e-9, "r = {r}: {major} segments sag {}", sag(major));
             }
             if let Some(k) = LOD_MAJOR.iter().position(|m| *m == major).filter(|k| *k > 0) {

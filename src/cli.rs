@@ -765,7 +765,7 @@ mod tests {
         // 12 fps: 8.33, 16.67, 25
         assert_eq!(gif_delays_cs(12.0, 3).collect::<Vec<_>>(), [8, 9, 8]);
         assert_eq!(gif_delays_cs(2.5, 2).collect::<Vec<_>>(), [40, 40]);
-        // a second of frames lasts a second, at any rate that divides it or not
+        // ten seconds of frames last ten seconds, whether the rate divides 100 or not
         for fps in [7.0, 24.0, 29.97, 30.0, 50.0] {
             let n = (fps * 10.0_f64).round() as u64;
             let total: u64 = gif_delays_cs(fps, n).map(u64::from).sum();

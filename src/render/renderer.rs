@@ -80,7 +80,8 @@ pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
     static MAX_RADIUS_PX: std::sync::LazyLock<[f64; LOD_MAJOR.len()]> =
         std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
     let r = radius_px.max(1.0);
-    let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(LOD_MAJOR[LOD_MAJOR.len() - 1], |(m, _)| m);
+    let most = LOD_MAJOR[LOD_MAJOR.len() - 1];
+    let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(most, |(m, _)| m);
     // n sides keep a tube of radius t within half a pixel while t (1 − cos(π/n)) ≤ ½
     static MAX_TUBE_PX: std::sync::LazyLock<[f64; 3]> =
         std::sync::LazyLock::new(|| FAT_SIDES.map(|n| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(n)).cos())));

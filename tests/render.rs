@@ -651,5 +651,46 @@ fn render_writes_png_gif_and_frames() {
     let mut names: Vec<_> = std::fs::read_dir(&frames).unwrap().map(|e| e.unwrap().file_name()).collect();
     names.sort();
     assert_eq!(names, ["frame_0000.png", "frame_0001.png"]);
+    // frames are encoded side by side while the next are drawn: a GIF and numbered PNGs
+    // of the same animation hold the same pictures in the same order, and the GIF's
+    // bytes are the same run to run
+    let belt = |out: &str| {
+        let o = versor(&[
+            "render",
+            "--scene",
+            "belt-trick",
+            "--width",
+            "96",
+            "--height",
+            "54",
+            "--frames",
+            "5",
+            "--fps",
+            "1",
+            "-o",
+            out,
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    let (gif_a, gif_b, pngs) = (dir.join("belt-a.gif"), dir.join("belt-b.gif"), dir.join("belt"));
+    belt(gif_a.to_str().unwrap());
+    belt(gif_b.to_str().unwrap());
+    belt(&format!("{}/", pngs.display()));
+    assert_eq!(std::fs::read(&gif_a).unwrap(), std::fs::read(&gif_b).unwrap());
+    use image::AnimationDecoder;
+    let decoded: Vec<image::RgbaImage> =
+        image::codecs::gif::GifDecoder::new(std::io::BufReader::new(std::fs::File::open(&gif_a).unwrap()))
+            .unwrap()
+            .into_frames()
+            .map(|f| f.unwrap().into_buffer())
+            .collect();
+    let want: Vec<image::RgbaImage> =
+        (0..5).map(|k| image::open(pngs.join(format!("frame_{k:04}.png"))).unwrap().to_rgba8()).collect();
+    assert_eq!(decoded.len(), 5);
+    for (k, got) in decoded.iter().enumerate() {
+        let nearest =
+            (0..5).min_by(|&a, &b| block_difference(got, &want[a]).total_cmp(&block_difference(got, &want[b])));
+        assert_eq!(nearest, Some(k), "GIF frame {k} is closest to PNG frame {nearest:?}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

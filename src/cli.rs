@@ -691,6 +691,12 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             eprintln!("peak resident memory: {rss:.0} MiB");
         }
     }
+    // an animation's frame, counted on the progress bar
+    let counted = |i: u64| -> anyhow::Result<image::RgbaImage> {
+        let img = frame_at(i)?;
+        bar.inc(1);
+        Ok(img)
+    };
     match &out {
         RenderOutput::Png(p) => {
             let img = frame_at(0)?;
@@ -707,11 +713,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             let delays: Vec<u16> = gif_delays_cs(args.fps, frames).collect();
             draw_and_encode(
                 frames,
-                |i| {
-                    let img = frame_at(i)?;
-                    bar.inc(1);
-                    Ok(img)
-                },
+                counted,
                 |i, img| {
                     // 256 colours and LZW, the slow part, away from the file
                     let mut rgba = img.into_raw();
@@ -734,11 +736,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             let result = (|| -> anyhow::Result<()> {
                 draw_and_encode(
                     frames,
-                    |i| {
-                        let img = frame_at(i)?;
-                        bar.inc(1);
-                        Ok(img)
-                    },
+                    counted,
                     |i, img| Ok(img.save_with_format(tmp.join(format!("frame_{i:04}.png")), image::ImageFormat::Png)?),
                     |()| Ok(()),
                 )?;

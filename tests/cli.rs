@@ -223,6 +223,19 @@ fn view_without_a_display_says_what_needs_none() {
         .output()
         .unwrap();
     assert_user_error(&o, "cannot open a window");
+    // set but empty is no display either; and a display that cannot be reached is said
+    // in winit's words, without a source file of the machine versor was built on
+    for (display, wayland) in [("", ""), (":987", "")] {
+        let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+            .args(["view", "--scene", "hopf"])
+            .env("DISPLAY", display)
+            .env("WAYLAND_DISPLAY", wayland)
+            .env_remove("WAYLAND_SOCKET")
+            .output()
+            .unwrap();
+        assert_user_error(&o, "cannot open a window");
+        assert!(!stderr(&o).contains(".rs:") && !stderr(&o).contains("os error at"), "{}", stderr(&o));
+    }
 }
 
 #[test]

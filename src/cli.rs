@@ -483,12 +483,9 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         }
         // the viewer is a window: without a display it cannot start, and says so
         // at length; one line here instead
-        if cfg!(target_os = "linux")
-            && std::env::var_os("DISPLAY").is_none()
-            && std::env::var_os("WAYLAND_DISPLAY").is_none()
-        {
+        if !crate::process::has_display() {
             return Err(user_error(
-                "--spawn: no display for the Rerun viewer (DISPLAY and WAYLAND_DISPLAY are unset); \
+                "--spawn: no display for the Rerun viewer (none of DISPLAY, WAYLAND_DISPLAY and WAYLAND_SOCKET is set); \
                  write a file with -o OUT.rrd, or --serve and connect from a machine with one",
             ));
         }

@@ -1,4 +1,5 @@
-//! Facts about this process that the benchmarks print, and how it allocates.
+//! Facts about this process that the benchmarks print, how it allocates, and
+//! whether it has a display to open windows on.
 
 /// A memory figure of this process from `/proc/self/status` in MiB (Linux), if known:
 /// `"VmRSS"` is the resident memory now, `"VmHWM"` its peak.
@@ -16,6 +17,23 @@ pub fn memory_mib(field: &str) -> Option<f64> {
     let line = status.lines().find(|l| l.strip_prefix(field).is_some_and(|rest| rest.starts_with(':')))?;
     let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kib / 1024.0)
+}
+
+/// The variables through which a Linux process finds a display (X11, Wayland).
+pub const DISPLAY_VARIABLES: [&str; 3] = ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"];
+
+/// Whether a window could find a display: on Linux, one of [`DISPLAY_VARIABLES`]
+/// is set and not empty (whether it answers is another matter); elsewhere, always.
+///
+/// ```
+/// # use versor::process::has_display;
+/// if !cfg!(target_os = "linux") {
+///     assert!(has_display());
+/// }
+/// ```
+#[must_use]
+pub fn has_display() -> bool {
+    !cfg!(target_os = "linux") || DISPLAY_VARIABLES.iter().any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
 }
 
 /// Tells glibc to keep freed memory for reuse: blocks up to 32 MiB (its ceiling for

@@ -665,10 +665,7 @@ fn without_source_location(message: &str) -> String {
 
 /// Opens the window and runs until it is closed.
 pub fn run(options: ViewOptions) -> Result<(), AppError> {
-    #[cfg(target_os = "linux")]
-    // (set but empty is no display either)
-    if ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"].iter().all(|v| std::env::var_os(v).is_none_or(|s| s.is_empty()))
-    {
+    if !crate::process::has_display() {
         return Err(AppError::NoWindow(
             "no display (none of DISPLAY, WAYLAND_DISPLAY and WAYLAND_SOCKET is set)".to_owned(),
         ));

@@ -212,6 +212,7 @@ fn view_without_a_display_says_what_needs_none() {
         .args(["view", "--scene", "hopf"])
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
         .output()
         .unwrap();
     assert_user_error(&o, "cannot open a window");
@@ -220,6 +221,7 @@ fn view_without_a_display_says_what_needs_none() {
     let o = Command::new(env!("CARGO_BIN_EXE_versor"))
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
         .output()
         .unwrap();
     assert_user_error(&o, "cannot open a window");

@@ -222,6 +222,7 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         .args(["record", "--scene", "gimbal", "--spawn"])
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&r.stderr);

@@ -50,7 +50,8 @@ fn main() -> ExitCode {
                 eprintln!("{err}");
                 return ExitCode::from(130);
             }
-            eprintln!("{}", versor::text::clip_long_words(&format!("error: {err:#}")));
+            let message = versor::text::without_source_locations(&format!("error: {err:#}"));
+            eprintln!("{}", versor::text::clip_long_words(&message));
             if err.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::FAILURE }
         }
     }

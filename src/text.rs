@@ -67,3 +67,46 @@ pub fn clip_long_words(message: &str) -> String {
     }
     out
 }
+
+/// `message` without the source locations some libraries put in their errors (winit:
+/// "os error at FILE:LINE: "), which name a file of the machine versor was built on
+/// and say nothing to the person reading it. Every message the binary prints goes
+/// through it.
+///
+/// ```
+/// # use versor::text::without_source_locations;
+/// assert_eq!(
+///     without_source_locations("winit EventLoopError: os error at /src/linux/mod.rs:765: no display"),
+///     "winit EventLoopError: no display"
+/// );
+/// assert_eq!(without_source_locations("no adapter"), "no adapter");
+/// // not followed by a location: kept
+/// assert_eq!(without_source_locations("os error at nowhere"), "os error at nowhere");
+/// assert_eq!(without_source_locations("os error at startup: no display"), "os error at startup: no display");
+/// ```
+#[must_use]
+pub fn without_source_locations(message: &str) -> String {
+    const AT: &str = "os error at ";
+    let mut out = String::new();
+    let mut rest = message;
+    while let Some(k) = rest.find(AT) {
+        out.push_str(&rest[..k]);
+        let after = &rest[k + AT.len()..];
+        // the location is a path and a line number (FILE:LINE), up to the first ": "
+        let location = after.find(": ").filter(|&end| {
+            after[..end].rsplit_once(':').is_some_and(|(file, line)| {
+                !file.is_empty() && !line.is_empty() && line.bytes().all(|b| b.is_ascii_digit())
+            })
+        });
+        match location {
+            Some(end) => rest = &after[end + 2..],
+            // not a location after all: kept as it is
+            None => {
+                out.push_str(AT);
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}

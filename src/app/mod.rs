@@ -638,31 +638,6 @@ pub fn forget_stored_state(path: &std::path::Path) -> Result<(), String> {
     }
 }
 
-/// `message` without the source locations winit puts in its OS errors ("os error at
-/// FILE:LINE: "), which name a file of the machine versor was built on and say
-/// nothing to the person reading it.
-fn without_source_location(message: &str) -> String {
-    const AT: &str = "os error at ";
-    let mut out = String::new();
-    let mut rest = message;
-    while let Some(k) = rest.find(AT) {
-        out.push_str(&rest[..k]);
-        let after = &rest[k + AT.len()..];
-        // the location is a path and a line number, up to the first ": "
-        match after.find(": ") {
-            Some(end) => rest = &after[end + 2..],
-            // not a location after all: kept as it is
-            None => {
-                out.push_str(AT);
-                rest = after;
-                break;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
 /// Opens the window and runs until it is closed.
 pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if !crate::process::has_display() {
@@ -715,7 +690,7 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
             Ok(Box::new(app))
         }),
     );
-    result.map_err(|e| AppError::NoWindow(without_source_location(&e.to_string())))?;
+    result.map_err(|e| AppError::NoWindow(e.to_string()))?;
     if let Some(e) = lock(&exit_error).take() {
         return Err(e);
     }
@@ -730,22 +705,4 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
 /// The value behind `m`, even if a thread panicked holding it (it is a plain option).
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::without_source_location;
-
-    #[test]
-    fn window_errors_lose_the_source_location_of_the_build_machine() {
-        // as winit 0.30 words it when no display can be reached
-        let winit = "winit EventLoopError: os error at /home/me/.cargo/registry/src/index/winit-0.30.13/src/platform_impl/linux/mod.rs:765: neither WAYLAND_DISPLAY nor WAYLAND_SOCKET nor DISPLAY is set.";
-        assert_eq!(
-            without_source_location(winit),
-            "winit EventLoopError: neither WAYLAND_DISPLAY nor WAYLAND_SOCKET nor DISPLAY is set."
-        );
-        // other messages pass unchanged
-        assert_eq!(without_source_location("no adapter"), "no adapter");
-        assert_eq!(without_source_location("os error at nowhere"), "os error at nowhere");
-    }
 }

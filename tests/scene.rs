@@ -263,6 +263,60 @@ fn double_cover_turns_q_into_minus_q() {
 }
 
 #[test]
+fn the_belt_is_one_smooth_surface_shaded_with_its_own_normals() {
+    let d = doc("double-cover", &[]);
+    for time in [0.0, 1.3, d.double_cover.period_s * 0.3] {
+        let s = scene::build(&d, time);
+        let belt = s
+            .layers
+            .iter()
+            .find_map(|l| match &l.content {
+                Content::Mesh(m) if l.path == "belt" => Some(m),
+                _ => None,
+            })
+            .expect("a belt");
+        let (p, n) = (belt.world_positions(), belt.world_normals());
+        // where triangles meet, their normals agree (no facets): one normal per place,
+        // checked at the places the corners share
+        let mut at: Vec<(DVec3, DVec3)> = Vec::new();
+        for (pos, nrm) in p.iter().zip(&n) {
+            assert!((nrm.length() - 1.0).abs() < 1e-9, "unit normals");
+            match at.iter().find(|(q, _)| q.distance(*pos) < 1e-12) {
+                Some((_, m)) => assert!(m.dot(*nrm) > 1.0 - 1e-9, "t = {time}: two normals at {pos}"),
+                None => at.push((*pos, *nrm)),
+            }
+        }
+        for t in &belt.triangles {
+            let [a, b, c] = t.map(|i| i as usize);
+            let flat = (p[b] - p[a]).cross(p[c] - p[a]).normalize();
+            for (k, others) in [(a, [b, c]), (b, [c, a]), (c, [a, b])] {
+                // on the side the winding faces (the renderer turns it for the back) …
+                assert!(flat.dot(n[k]) > 0.0, "t = {time}: a normal against its triangle's winding");
+                // … and square to the surface: to the edges leaving the corner, up to
+                // the curvature of a rail over one step (a normal that leaves out the
+                // twist's tilt is 47° off at the edges by the end of the turn)
+                for o in others {
+                    let e = (p[o] - p[k]).normalize();
+                    assert!(n[k].dot(e).abs() < 0.1, "t = {time}: normal {:.3} along an edge", n[k].dot(e));
+                }
+            }
+        }
+        let mut centroids: Vec<[i64; 3]> = belt
+            .triangles
+            .iter()
+            .map(|t| {
+                let c = t.iter().map(|&i| p[i as usize]).sum::<DVec3>() / 3.0;
+                [c.x, c.y, c.z].map(|x| (x * 1e6).round() as i64)
+            })
+            .collect();
+        let count = centroids.len();
+        centroids.sort_unstable();
+        centroids.dedup();
+        assert_eq!(centroids.len(), count, "t = {time}: a triangle drawn twice");
+    }
+}
+
+#[test]
 fn subgroups_scene_obeys_the_helical_law() {
     let d = doc("subgroups", &["subgroups.pitch=0.2"]);
     for k in 0..10 {

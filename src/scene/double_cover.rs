@@ -64,23 +64,31 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
     scene
 }
 
-/// A ribbon along −n from a wall to the body, twisted uniformly by θ along its length.
+/// A ribbon along −n from a wall to the body, twisted uniformly by θ along its length:
+/// the helicoid p(s, t) = c(s) + t w(s), c(s) = n (start + L s), w(s) = R(n, θ s) w₀
+/// (|w₀| its half-width), s and t in [0, 1] and [−1, 1]. One surface, shaded with its
+/// exact normal ∂p/∂s × ∂p/∂t = L (n × w) − t θ |w|² n at the corners of each quad
+/// (a quad of a twisted ribbon is not flat: drawn as two flat triangles, and once
+/// more for the other face, it striped light and dark along the belt).
 fn belt(n: DVec3, theta: f64) -> super::Mesh {
     let mut m = MeshBuilder::default();
     let (start, end) = (-3.4, -0.85);
     let side = n.any_orthonormal_vector();
+    let half_width = 0.22;
     let steps = 64;
+    // the two edges (t = −1, +1) of the cross-section at step k, with their normals
     let at = |k: usize| {
         let s = k as f64 / steps as f64;
         let c = n * (start + (end - start) * s);
-        let w = quat::from_axis_angle(n, theta * s) * side * 0.22;
-        (c - w, c + w)
+        let w = quat::from_axis_angle(n, theta * s) * side * half_width;
+        let normal = |t: f64| ((end - start) * n.cross(w) - t * theta * half_width * half_width * n).normalize();
+        ((c - w, normal(-1.0)), (c + w, normal(1.0)))
     };
     for k in 0..steps {
-        let (a0, a1) = at(k);
-        let (b0, b1) = at(k + 1);
-        m.quad(a0, b0, b1, a1);
-        m.quad(a1, b1, b0, a0); // both faces
+        let ((a0, na0), (a1, na1)) = at(k);
+        let ((b0, nb0), (b1, nb1)) = at(k + 1);
+        // counter-clockwise seen from the side n × w faces
+        m.smooth_quad([a0, b0, b1, a1], [na0, nb0, nb1, na1]);
     }
     // the wall
     let wall = n * start;

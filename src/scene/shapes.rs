@@ -30,6 +30,16 @@ impl MeshBuilder {
         self.triangle(a, c, d);
     }
 
+    /// Adds a quad `a b c d` (counter-clockwise) of a smooth surface, with the
+    /// surface's unit normal at each corner (on the counter-clockwise side), so that
+    /// a curved surface cut into quads shades without facets.
+    pub fn smooth_quad(&mut self, corners: [DVec3; 4], normals: [DVec3; 4]) {
+        let i = self.positions.len() as u32;
+        self.positions.extend(corners);
+        self.normals.extend(normals);
+        self.triangles.extend([[i, i + 1, i + 2], [i, i + 2, i + 3]]);
+    }
+
     /// Adds an axis-aligned box with the given centre and half extents.
     pub fn cuboid(&mut self, center: DVec3, half: DVec3) {
         let p = |sx: f64, sy: f64, sz: f64| center + DVec3::new(sx * half.x, sy * half.y, sz * half.z);

@@ -48,7 +48,7 @@ pub(super) fn build(p: &GyroParams, time_secs: f64) -> Scene {
         SceneName::Gyro,
         "Integrating a gyroscope",
         DESCRIPTION,
-        vec![main_view("True and estimated attitude", DVec3::new(1.2, -1.6, 1.0), 6.5)],
+        vec![main_view("True and estimated attitude", DVec3::new(1.2, -1.6, 1.0), 5.0)],
     );
     scene.animated = true;
     scene.period_secs = p.duration_s;

@@ -60,12 +60,12 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
         // over at the depth of its axis
         let world = silhouette + r * normalize(globals.eye.xyz - silhouette);
         // facing: the direction towards the eye across the tube's axis
-        return round_vertex(world, s * cos_a * side, c.color, facing, 0.0);
+        return round_vertex(world, s * cos_a * side, c.color, facing, 0.0, vec3<f32>(0.0));
     }
     let w = TAU * f32(j) / f32(minor);
     let tube_normal = radial * cos(w) + n * sin(w);
     let world = on_circle + r * polygon_radius(minor) * tube_normal;
-    return round_vertex(world, tube_normal, c.color, vec3<f32>(0.0), 0.0);
+    return round_vertex(world, tube_normal, c.color, vec3<f32>(0.0), 0.0, vec3<f32>(0.0));
 }
 
 @fragment

@@ -90,11 +90,13 @@ struct RoundOut {
     @location(2) color: vec4<f32>,
     @location(3) facing: vec3<f32>,
     @location(4) @interpolate(flat) ramp: f32,
+    // a polyline joint's tube direction (zero otherwise): see `as_tube_normal`
+    @location(5) @interpolate(flat) axis: vec3<f32>,
 };
 
 // The lit vertex at `world` (see `lit_vertex`) with a stand-in's `facing` and
-// `ramp` (zero for a mesh).
-fn round_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32, facing: vec3<f32>, ramp: f32) -> RoundOut {
+// `ramp` (zero for a mesh), and a joint's tube `axis` (zero for anything else).
+fn round_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32, facing: vec3<f32>, ramp: f32, axis: vec3<f32>) -> RoundOut {
     let lit = lit_vertex(world, normal, packed_color);
     var out: RoundOut;
     out.pos = lit.pos;
@@ -103,7 +105,18 @@ fn round_vertex(world: vec3<f32>, normal: vec3<f32>, packed_color: u32, facing: 
     out.color = lit.color;
     out.facing = facing;
     out.ramp = ramp;
+    out.axis = axis;
     return out;
+}
+
+// A sphere's normal `n` as the normal of a tube along the unit `axis` through it
+// (its part square to the axis), or `n` itself where there is no axis or `n` runs
+// along it. A polyline's joint shows where its two cylinders part; shaded as a
+// sphere, it has the one normal that catches the highlight, which they need not
+// have, and shone through as a bright dot at every joint of a fine curve.
+fn as_tube_normal(n: vec3<f32>, axis: vec3<f32>) -> vec3<f32> {
+    let square = n - dot(n, axis) * axis;
+    return select(n, normalize(square), dot(axis, axis) > 0.25 && dot(square, square) > 1e-6);
 }
 
 // The normal of a round tube or sphere behind a fragment of a flat stand-in for it

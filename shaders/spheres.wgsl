@@ -19,6 +19,8 @@ struct SphereIn {
     // where a billboard stands, in radii towards the eye: 1 (the front) for a
     // point, −1 (behind the centre) for a polyline's joint
     @location(4) lift: f32,
+    // a joint's tube direction (zero for a point): shaded as that tube (`as_tube_normal`)
+    @location(5) axis: vec3<f32>,
 };
 
 @vertex
@@ -51,14 +53,14 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> RoundOut {
         // the normal across it in radii; the coverage ramp centred on the edge for
         // a point, half a pixel in for a joint, which must not show past the
         // cylinders' own edges
-        return round_vertex(world, across, s.color, facing, select(0.0, 0.5, s.lift < 0.0));
+        return round_vertex(world, across, s.color, facing, select(0.0, 0.5, s.lift < 0.0), s.axis);
     }
     let i = quad % segs + di[k];
     let j = quad / segs + dj[k];
     let lon = TAU * f32(i) / f32(segs);
     let lat = 3.14159265 * (f32(j) / f32(rings) - 0.5);
     let n = vec3<f32>(cos(lat) * cos(lon), cos(lat) * sin(lon), sin(lat));
-    return round_vertex(c + r * n, n, s.color, vec3<f32>(0.0), 0.0);
+    return round_vertex(c + r * n, n, s.color, vec3<f32>(0.0), 0.0, s.axis);
 }
 
 @fragment
@@ -69,7 +71,7 @@ fn fs_main(in: RoundOut) -> @location(0) vec4<f32> {
     let rho = length(in.normal);
     let pixel = length(vec2<f32>(dpdx(rho), dpdy(rho)));
     if dot(in.facing, in.facing) < 0.25 {
-        return vec4<f32>(shade(in.color.rgb, in.normal, in.world), in.color.a);
+        return vec4<f32>(shade(in.color.rgb, as_tube_normal(normalize(in.normal), in.axis), in.world), in.color.a);
     }
     // the part of the pixel inside the edge, as for a straight edge across it
     let cover = clamp((1.0 - rho) / max(pixel, 1e-6) + 0.5 - in.ramp, 0.0, 1.0);
@@ -77,5 +79,6 @@ fn fs_main(in: RoundOut) -> @location(0) vec4<f32> {
     if cover <= globals.segments.z {
         discard;
     }
-    return vec4<f32>(shade(in.color.rgb, round_normal(in.normal, in.facing), in.world), in.color.a * cover);
+    let n = as_tube_normal(round_normal(in.normal, in.facing), in.axis);
+    return vec4<f32>(shade(in.color.rgb, n, in.world), in.color.a * cover);
 }

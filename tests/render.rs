@@ -411,6 +411,58 @@ fn a_straight_polyline_shows_no_joints() {
 }
 
 #[test]
+fn a_finely_bent_polyline_shows_no_beads_at_its_joints() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (1920u32, 1080u32);
+    // the subgroups scene as in the gallery (its helical path has hundreds of points),
+    // against the same scene with every polyline cut into two-point lines (no
+    // joints): where two cylinders part a little at a joint, the joint shows, and
+    // shaded as a sphere it caught the highlight that no cylinder there has, a bright
+    // bead at every point of the path
+    let joined = scene::build(&SceneDoc::load("subgroups").unwrap(), 1.0);
+    let mut apart = joined.clone();
+    for layer in &mut apart.layers {
+        if let scene::Content::Polylines(lines) = &mut layer.content {
+            *lines = lines
+                .iter()
+                .flat_map(|l| l.points.windows(2).map(|p| scene::Polyline { points: p.to_vec(), ..l.clone() }))
+                .collect();
+        }
+    }
+    let cam = render::Camera::orbit(DVec3::ZERO, (-90f64).to_radians(), 35f64.to_radians(), 12.5);
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let (a, b) = (picture(&gpu, &target, &r, &joined, &cam), picture(&gpu, &target, &r, &apart, &cam));
+    // beads: blue pixels brighter by 8 than all eight neighbours (a lit tube's
+    // brightness varies smoothly along and across it)
+    let beads = |img: &image::RgbaImage| {
+        let lum = |x: u32, y: u32| img.get_pixel(x, y).0[..3].iter().map(|&c| f32::from(c)).sum::<f32>() / 3.0;
+        let mut n = 0;
+        for y in 1..h - 1 {
+            for x in 1..w - 1 {
+                let p = img.get_pixel(x, y).0;
+                if p[2] <= 150 || p[2] < p[0].saturating_add(40) {
+                    continue;
+                }
+                let c = lum(x, y);
+                let neighbours =
+                    (-1i32..=1).flat_map(|dy| (-1i32..=1).map(move |dx| (dx, dy))).filter(|d| *d != (0, 0));
+                if neighbours
+                    .map(|(dx, dy)| lum(x.wrapping_add_signed(dx), y.wrapping_add_signed(dy)))
+                    .all(|l| c > l + 8.0)
+                {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    let (with_joints, without) = (beads(&a), beads(&b));
+    // (10 and 8 here; 104 with the joints shaded as spheres)
+    assert!(with_joints <= without + 20, "{with_joints} beads with joints, {without} without");
+}
+
+#[test]
 fn a_fatter_tube_around_a_circle_hides_it() {
     let Some(gpu) = gpu() else { return };
     let (w, h) = (640u32, 360u32);

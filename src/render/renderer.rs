@@ -203,6 +203,10 @@ struct SphereRecord {
     // front) for a point, −1 for a polyline's joint, which belongs behind the
     // cylinders meeting there and shows only in the gap at a bend
     lift: f32,
+    // a joint's tube direction there (unit; zero for a point): it is shaded as the
+    // tube through it, whose normals are square to it, so that where it shows
+    // through between two cylinders it does not shine as a sphere would
+    axis: [f32; 3],
 }
 
 #[repr(C)]
@@ -572,11 +576,10 @@ impl Renderer {
             })
         };
         let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
-        let sphere_attrs =
-            wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32, 4 => Float32];
+        let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32, 4 => Float32, 5 => Float32x3];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
         let segment_buf = [instance_layout(36, &segment_attrs)];
-        let sphere_buf = [instance_layout(32, &sphere_attrs)];
+        let sphere_buf = [instance_layout(44, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -645,7 +648,7 @@ impl Renderer {
                     let dist = (center - cam.eye).length().max(radius).max(1e-6);
                     focal_px / dist
                 };
-                let sphere = |center: DVec3, radius: f64, color: Color, lift: f32| {
+                let sphere = |center: DVec3, radius: f64, color: Color, lift: f32, axis: DVec3| {
                     let px = radius * px_per_unit(center, radius);
                     let (rings, segs) =
                         if self.impostors && px < BILLBOARD_MAX_PX { BILLBOARD } else { sphere_lod(px) };
@@ -655,6 +658,7 @@ impl Renderer {
                         lod: rings | segs << 16,
                         radius_px: px as f32,
                         lift,
+                        axis: f3(axis),
                     }
                 };
                 for layer in scene.layers.iter().filter(|l| l.view == view.name) {
@@ -696,17 +700,18 @@ impl Renderer {
                                         color: pack(l.color),
                                     });
                                 }
-                                if l.points.len() > 2 {
-                                    for p in &l.points[1..l.points.len() - 1] {
-                                        spheres[s].push(sphere(*p, l.tube_radius * JOINT_RADIUS, l.color, -1.0));
-                                    }
+                                for w in l.points.windows(3) {
+                                    // the tube's direction at the joint: between its two segments'
+                                    let axis = ((w[1] - w[0]).normalize_or_zero() + (w[2] - w[1]).normalize_or_zero())
+                                        .normalize_or_zero();
+                                    spheres[s].push(sphere(w[1], l.tube_radius * JOINT_RADIUS, l.color, -1.0, axis));
                                 }
                             }
                         }
                         Content::Points(ps) => {
                             spheres[0].reserve(ps.len());
                             for p in ps {
-                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color, 1.0));
+                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color, 1.0, DVec3::ZERO));
                             }
                         }
                         Content::Arrows(arrows) => {

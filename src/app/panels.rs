@@ -539,8 +539,8 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, Color32::from_gray(225));
     }
     for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
-        let c = p.label.color.0;
-        let col = Color32::from_rgba_unmultiplied(c[0], c[1], c[2], 255);
+        let [r, g, b] = crate::render::labels::text_rgb(p.label.color);
+        let col = Color32::from_rgb(r, g, b);
         halo_text(&painter, to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, &font, col);
     }
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)

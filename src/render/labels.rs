@@ -73,6 +73,23 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     }
 }
 
+/// The colour a label's text is drawn in (sRGB): its scene colour a third of the way
+/// to white, so that a dark hue (the yaw ring's blue) still reads on the dark
+/// background, and on a projector, while keeping its hue.
+///
+/// ```
+/// # use versor::render::labels::text_rgb;
+/// # use versor::scene::Color;
+/// assert_eq!(text_rgb(Color::rgb(0, 0, 0)), [85, 85, 85]);
+/// assert_eq!(text_rgb(Color::rgb(255, 255, 255)), [255, 255, 255]);
+/// assert_eq!(text_rgb(Color::rgb(60, 100, 220)), [125, 152, 232]);
+/// ```
+#[must_use]
+pub fn text_rgb(color: crate::scene::Color) -> [u8; 3] {
+    let [r, g, b, _] = color.0;
+    [r, g, b].map(|v| (f32::from(v) + (255.0 - f32::from(v)) / 3.0).round() as u8)
+}
+
 /// A label of the scene where it lands on the picture.
 pub struct Placed<'a> {
     /// The label.
@@ -116,7 +133,7 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
         draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
     }
     for p in placed(scene, camera, &layout) {
-        let rgb = [p.label.color.0[0], p.label.color.0[1], p.label.color.0[2]];
+        let rgb = text_rgb(p.label.color);
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
     }
 }

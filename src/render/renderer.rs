@@ -251,11 +251,13 @@ impl ViewRect {
     }
 
     /// Where scene point `p` lands in target pixels through this view's
-    /// view-projection matrix `view_proj`, or `None` behind the camera.
+    /// view-projection matrix `view_proj`, or `None` behind the camera or nearer than
+    /// its near plane, where nothing is drawn (a label there would float over nothing).
     #[must_use]
     pub fn project(&self, view_proj: &glam::Mat4, p: DVec3) -> Option<[f32; 2]> {
         let c = *view_proj * glam::Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0);
-        if c.w <= 1e-6 {
+        // (wgpu's depth runs from 0 at the near plane)
+        if c.w <= 1e-6 || c.z < 0.0 {
             return None;
         }
         Some([self.x + (c.x / c.w * 0.5 + 0.5) * self.w, self.y + (0.5 - c.y / c.w * 0.5) * self.h])
@@ -937,6 +939,20 @@ fn sphere_vertices(lod: u32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_point_nearer_than_the_near_plane_projects_nowhere() {
+        let cam = Camera { eye: DVec3::new(0.0, -8.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+        let rect = ViewRect { x: 0.0, y: 0.0, w: 640.0, h: 360.0 };
+        let vp = cam.view_proj(rect.aspect());
+        let near = 8.0 * f64::from(crate::render::camera::NEAR_FRACTION);
+        let at = |ahead: f64| rect.project(&vp, DVec3::new(0.0, -8.0 + ahead, 0.0));
+        // straight ahead: the centre of the view, once past the near plane
+        let centre = at(near * 1.01).expect("beyond the near plane");
+        assert!((centre[0] - 320.0).abs() < 1e-3 && (centre[1] - 180.0).abs() < 1e-3, "{centre:?}");
+        assert_eq!(at(near * 0.99), None, "nearer than the near plane");
+        assert_eq!(at(-1.0), None, "behind the eye");
+    }
 
     #[test]
     fn circle_lod_keeps_the_polygon_within_half_a_pixel_with_the_fewest_segments() {

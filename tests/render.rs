@@ -463,34 +463,6 @@ fn a_finely_bent_polyline_shows_no_beads_at_its_joints() {
 }
 
 #[test]
-fn a_circle_passing_by_the_eye_is_cut_off_at_the_near_plane() {
-    let Some(gpu) = gpu() else { return };
-    let (w, h) = (640u32, 360u32);
-    // a circle of S³'s grid can pass right by the eye; drawn to within a hair of it,
-    // its tube of 0.02 swept across the picture a hundred pixels wide
-    let cam = render::Camera { eye: DVec3::new(0.0, -8.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
-    let circle = scene::Circle {
-        center: DVec3::new(0.0, -3.7, -0.03),
-        normal: DVec3::new(0.0, 0.0, 1.0),
-        radius: 4.0,
-        color: scene::Color::rgb(60, 170, 90),
-        tube_radius: 0.02,
-    };
-    let s = only(scene::Content::Circles(vec![circle]));
-    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
-    let img = picture(&gpu, &target, &r, &s, &cam);
-    // the widest run of the tube's pixels across a column
-    let green = |x: u32, y: u32| {
-        let p = img.get_pixel(x, y).0;
-        p[1] > 90 && p[1] > p[0].saturating_add(30)
-    };
-    let widest = (0..w).map(|x| (0..h).filter(|&y| green(x, y)).count()).max().unwrap_or(0);
-    // (4 px here, its far side; 83 with the near plane at 2 % of the way, as it was)
-    assert!(widest > 0 && widest < 20, "the tube is {widest} px wide across the picture");
-}
-
-#[test]
 fn a_fatter_tube_around_a_circle_hides_it() {
     let Some(gpu) = gpu() else { return };
     let (w, h) = (640u32, 360u32);

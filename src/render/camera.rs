@@ -7,8 +7,10 @@ use glam::{DVec3, Mat4, Vec3};
 pub const DISTANCE_RANGE: (f64, f64) = (0.5, 200.0);
 
 /// The near clipping plane's distance from the eye over the eye's distance from the
-/// target: nothing nearer than this is drawn.
-pub const NEAR_FRACTION: f32 = 0.15;
+/// target: nothing nearer than this is drawn. Small, because the scenes' content can
+/// pass close by the eye (random Hopf fibers fill space): a near plane at 15 % cut
+/// foreground tubes of 10,000 fibers open in the middle of the picture.
+pub const NEAR_FRACTION: f32 = 0.02;
 
 /// A perspective camera looking at `target` from `eye`, z up.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,10 +62,6 @@ impl Camera {
         let up = if forward.cross(Vec3::Z).length() < 1e-4 { Vec3::Y } else { Vec3::Z };
         let view = Mat4::look_at_rh(eye, target, up);
         let dist = (self.eye - self.target).length() as f32;
-        // the near plane at 15 % of the way to the target: a circle of S³ that passes
-        // by the eye (its projection grows without bound near the pole) is cut off
-        // there instead of sweeping across the picture as a tube a screen wide; the
-        // scenes' own content lies well beyond it
         let near = (dist * NEAR_FRACTION).max(1e-3);
         let proj = Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, near, dist * 20.0 + 50.0);
         proj * view

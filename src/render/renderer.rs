@@ -75,16 +75,19 @@ pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 /// ```
 #[must_use]
 pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
-    // m segments keep a circle of radius r within half a pixel while
-    // r (1 − cos(π/m)) ≤ ½: the largest radius each level takes, computed once
+    // an n-gon keeps a circle of radius r within half a pixel while r (1 − cos(π/n))
+    // ≤ ½: the largest radius each level takes, along the circle and around the
+    // tube, computed once
+    fn within_half_pixel(n: u32) -> f64 {
+        0.5 / (1.0 - (std::f64::consts::PI / f64::from(n)).cos())
+    }
     static MAX_RADIUS_PX: std::sync::LazyLock<[f64; LOD_MAJOR.len()]> =
-        std::sync::LazyLock::new(|| LOD_MAJOR.map(|m| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(m)).cos())));
+        std::sync::LazyLock::new(|| LOD_MAJOR.map(within_half_pixel));
     let r = radius_px.max(1.0);
     let most = LOD_MAJOR[LOD_MAJOR.len() - 1];
     let major = LOD_MAJOR.into_iter().zip(*MAX_RADIUS_PX).find(|(_, max)| r <= *max).map_or(most, |(m, _)| m);
-    // n sides keep a tube of radius t within half a pixel while t (1 − cos(π/n)) ≤ ½
-    static MAX_TUBE_PX: std::sync::LazyLock<[f64; 3]> =
-        std::sync::LazyLock::new(|| FAT_SIDES.map(|n| 0.5 / (1.0 - (std::f64::consts::PI / f64::from(n)).cos())));
+    static MAX_TUBE_PX: std::sync::LazyLock<[f64; FAT_SIDES.len()]> =
+        std::sync::LazyLock::new(|| FAT_SIDES.map(within_half_pixel));
     let tightest_px = radius_px * cos_view * cos_view;
     let minor = match tube_px {
         t if t < RIBBON_MAX_TUBE_PX && tightest_px >= 2.0 * t => RIBBON,

@@ -602,22 +602,26 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             offscreen::SAMPLES
         )));
     }
-    if matches!(out, RenderOutput::Gif(_)) && (args.width > u32::from(u16::MAX) || args.height > u32::from(u16::MAX)) {
-        return Err(user_error(format!(
-            "--width/--height: a GIF is at most {} pixels a side, not {}x{}",
-            u16::MAX,
-            args.width,
-            args.height
-        )));
-    }
-    if matches!(out, RenderOutput::Gif(_)) && !GIF_FPS.contains(&args.fps) {
-        return Err(user_error(format!(
-            "--fps {}: a GIF plays {} to {} frames a second (its delays are whole hundredths of a second); \
-             write numbered PNGs (-o DIR/) for another rate",
-            short(args.fps),
-            GIF_FPS.start(),
-            GIF_FPS.end()
-        )));
+    // a GIF's sides are u16, and its delays whole hundredths of a second
+    let gif_size = u16::try_from(args.width).ok().zip(u16::try_from(args.height).ok());
+    if matches!(out, RenderOutput::Gif(_)) {
+        if gif_size.is_none() {
+            return Err(user_error(format!(
+                "--width/--height: a GIF is at most {} pixels a side, not {}x{}",
+                u16::MAX,
+                args.width,
+                args.height
+            )));
+        }
+        if !GIF_FPS.contains(&args.fps) {
+            return Err(user_error(format!(
+                "--fps {}: a GIF plays {} to {} frames a second (its delays are whole hundredths of a second); \
+                 write numbered PNGs (-o DIR/) for another rate",
+                short(args.fps),
+                GIF_FPS.start(),
+                GIF_FPS.end()
+            )));
+        }
     }
     // check the destination before any GPU work
     let dest = match &out {
@@ -703,8 +707,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
         }
         RenderOutput::Gif(p) => {
-            // (a GIF's sides are u16: checked with the other arguments)
-            let mut enc = gif::Encoder::new(io::BufWriter::new(dest.file()?), w as u16, h as u16, &[])
+            // (checked with the other arguments)
+            let (gw, gh) = gif_size.context("a GIF's sides")?;
+            let mut enc = gif::Encoder::new(io::BufWriter::new(dest.file()?), gw, gh, &[])
                 .and_then(|mut enc| enc.set_repeat(gif::Repeat::Infinite).map(|()| enc))
                 .context("writing the gif")?;
             let delays: Vec<u16> = gif_delays_cs(args.fps, frames).collect();
@@ -714,7 +719,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
                 |i, img| {
                     // 256 colours and LZW, the slow part, away from the file
                     let mut rgba = img.into_raw();
-                    let mut f = gif::Frame::from_rgba_speed(w as u16, h as u16, &mut rgba, 10);
+                    let mut f = gif::Frame::from_rgba_speed(gw, gh, &mut rgba, 10);
                     f.delay = delays[i as usize];
                     f.dispose = gif::DisposalMethod::Background;
                     f.make_lzw_pre_encoded();
@@ -760,8 +765,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
 ///
 /// Why: encoding can take longer than drawing (a 1280×720 frame of the belt trick:
 /// about 35 ms to draw, 60 ms more to reduce to 256 colours and compress for a GIF),
-/// and one after the other left a core idle (60 such frames: 5.6 → 3.7 s). Each frame is encoded on its own, so the output does not depend
-/// on how frames were grouped. The first error, drawing or encoding, stops both.
+/// and one after the other left a core idle (60 such frames: 5.6 → 3.7 s). Each
+/// frame is encoded on its own, so the output does not depend on how frames were
+/// grouped. The first error, drawing or encoding, stops both.
 fn draw_and_encode<T: Send>(
     frames: u64,
     mut frame_at: impl FnMut(u64) -> anyhow::Result<image::RgbaImage>,

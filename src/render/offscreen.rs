@@ -28,10 +28,10 @@ pub struct Target {
 }
 
 /// `make()`'s result, or why the device could not make it: out of memory for a
-/// `width` × `height` picture of `samples` samples a pixel, or any other device error it raised. A texture that
-/// could not be made is invalid, so making its view is then a validation error:
-/// caught too (the window's device has no handler of its own, and wgpu's default
-/// one panics).
+/// `width` × `height` picture of `samples` samples a pixel, or any other device
+/// error it raised. A texture that could not be made is invalid, so making its view
+/// is then a validation error: caught too (the window's device has no handler of its
+/// own, and wgpu's default one panics).
 pub fn allocating<T>(
     device: &wgpu::Device,
     width: u32,

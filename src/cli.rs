@@ -175,6 +175,18 @@ impl SceneArgs {
     pub fn load(&self) -> anyhow::Result<crate::scene::SceneDoc> {
         let mut doc = crate::scene::SceneDoc::load(&self.scene).map_err(|e| user_error(e.0))?;
         for s in &self.sets {
+            // a key of another scene would change nothing in the picture: a slip
+            // (`--scene gimbal --set hopf.count=3`) said, not silently ignored
+            let table = s.split_once('=').and_then(|(k, _)| k.trim().split_once('.')).map(|(t, _)| t);
+            if let Some(other) = table.and_then(crate::scene::SceneName::parse).filter(|t| *t != doc.scene) {
+                return Err(user_error(format!(
+                    "--set {}: a parameter of the {other} scene, but the scene is {} (its parameters are {}.KEY; \
+                     see `versor scenes`)",
+                    crate::text::short_text(s),
+                    doc.scene,
+                    doc.scene
+                )));
+            }
             doc.set(s).map_err(|e| user_error(e.0))?;
         }
         Ok(doc)
@@ -501,6 +513,13 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             // the port the system would pick could not be told to the viewer
             return Err(user_error("--port 0: choose a port in 1..=65535 (the viewer must be told it)"));
         }
+        // rerun's server binds on its own thread, and a failure there (the port taken,
+        // an address not of this machine) only ends the recording later as "server
+        // thread shut down": try the address here first, and say why
+        drop(
+            std::net::TcpListener::bind((addr, args.port))
+                .map_err(|e| user_error(format!("--serve on {}:{}: cannot listen there: {e}", args.bind, args.port)))?,
+        );
         // rerun joins "host:port", as a URL does, so an IPv6 host goes in brackets
         let host = if addr.is_ipv6() { format!("[{addr}]") } else { addr.to_string() };
         let rec = builder

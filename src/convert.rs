@@ -83,6 +83,12 @@ pub enum ValueError {
     /// A token that is not a number.
     #[error("{0:?} is not a number")]
     NotANumber(String),
+    /// Nothing between two commas (or before the first, or after the last).
+    #[error("field {index} is empty")]
+    EmptyField {
+        /// 1-based position among the comma-separated fields.
+        index: usize,
+    },
     /// Wrong count of numbers.
     #[error("expected {expected} numbers for {kind}, got {got}")]
     Count {
@@ -154,19 +160,31 @@ impl Converted {
     }
 }
 
-/// Splits a row at commas and whitespace and parses each token.
+/// Splits a row at commas and whitespace and parses each token; with commas, every
+/// comma-separated field must hold a number.
 ///
 /// ```
 /// # use versor::convert::parse_numbers;
 /// let mut out = Vec::new();
 /// parse_numbers("1, 2 3,-4e-1", &mut out).unwrap();
 /// assert_eq!(out, [1.0, 2.0, 3.0, -0.4]);
+/// // an empty field is a value left out
+/// assert!(parse_numbers("1,,0,0", &mut out).is_err());
+/// assert!(parse_numbers("1,0,0,", &mut out).is_err());
 /// ```
 pub fn parse_numbers(row: &str, out: &mut Vec<f64>) -> Result<(), ValueError> {
     out.clear();
-    for token in row.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
-        let x: f64 = token.parse().map_err(|_| ValueError::NotANumber(crate::text::short_text(token)))?;
-        out.push(x);
+    let commas = row.contains(',');
+    for (k, field) in row.split(',').enumerate() {
+        let before = out.len();
+        for token in field.split_whitespace() {
+            let x: f64 = token.parse().map_err(|_| ValueError::NotANumber(crate::text::short_text(token)))?;
+            out.push(x);
+        }
+        // `1,,0,0` or a trailing comma: a value left out, not a separator to skip
+        if commas && out.len() == before {
+            return Err(ValueError::EmptyField { index: k + 1 });
+        }
     }
     Ok(())
 }

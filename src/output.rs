@@ -55,7 +55,8 @@ pub struct AtomicFile {
 }
 
 impl AtomicFile {
-    /// Checks the target's folder and reserves a temporary path beside `target`.
+    /// Checks that the target's folder exists and takes a new file, and reserves a
+    /// temporary path beside `target`.
     pub fn create(target: &Path) -> anyhow::Result<Self> {
         let dir = match target.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -73,6 +74,14 @@ impl AtomicFile {
         }
         let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        // a folder that exists but takes no files (read-only, /proc, no permission)
+        // is found now, before minutes of work, not when the output is written
+        std::fs::File::create(&tmp)
+            .and_then(|f| {
+                drop(f);
+                std::fs::remove_file(&tmp)
+            })
+            .map_err(|e| user_error(format!("{}: cannot write: {e}", target.display())))?;
         Ok(Self { tmp, target: target.to_path_buf(), committed: false })
     }
 

@@ -166,6 +166,9 @@ fn bad_input_names_the_row_or_flag() {
     assert_user_error(&versor(&q, "1,nan,0,0\n"), "row 1: value 2 is not finite");
     assert_user_error(&versor(&q, "1,0,inf,0\n"), "row 1: value 3 is not finite");
     assert_user_error(&versor(&q, "w,x,y,z\n"), "row 1: \"w\" is not a number");
+    // a value left out is not skipped (it would shift the others into its place)
+    assert_user_error(&versor(&q, "1,0,0,0\n1,,0,0,0\n"), "row 2: field 2 is empty");
+    assert_user_error(&versor(&q, "1,0,0,0,\n"), "row 1: field 5 is empty");
     assert_user_error(
         &versor(&["convert", "--from", "euler:XXY", "--to", "quat", "1", "2", "3"], ""),
         "invalid Euler sequence",
@@ -203,6 +206,19 @@ fn output_file_is_complete_or_absent() {
         &versor(&["convert", "--from", "quat", "--to", "mrp", "-o", missing.to_str().unwrap()], "1,0,0,0\n"),
         "does not exist",
     );
+    // a folder that exists and takes no files (even for root): said before any work,
+    // by every command that writes one
+    if std::path::Path::new("/proc/self").is_dir() {
+        for args in [
+            &["convert", "--from", "quat", "--to", "mrp", "-o", "/proc/out.csv"][..],
+            &["render", "--width", "8", "--height", "8", "-o", "/proc/out.png"],
+            &["record", "--scene", "gimbal", "-o", "/proc/out.rrd"],
+        ] {
+            let o = versor(args, "1,0,0,0\n");
+            assert_user_error(&o, "/proc/out.");
+            assert!(stderr(&o).contains("cannot write"), "{}", stderr(&o));
+        }
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

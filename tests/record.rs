@@ -217,6 +217,14 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         assert!(!err.contains("panicked"));
         assert!(!out.exists());
     }
+    // a port already taken: said at once, before anything is recorded
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = taken.local_addr().unwrap().port().to_string();
+    let r = versor(&["record", "--scene", "gimbal", "--serve", "--port", &port]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.contains(&format!("--serve on 127.0.0.1:{port}: cannot listen there")), "{err}");
+    drop(taken);
     // a viewer window needs a display: one line, not the viewer's own failure
     let r = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["record", "--scene", "gimbal", "--spawn"])

@@ -538,6 +538,8 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--time", "1e308", "-o", p], "--time 1e308"),
         (&["render", "--scene", "hopf", "--time", "nan", "-o", p], "--time NaN"),
         (&["render", "--scene", "hopf", "--set", "hopf.spin_deg_per_s=1e308", "-o", p], "±1e6"),
+        // a key of another scene than the one drawn
+        (&["render", "--scene", "gimbal-lock-ypr", "--set", "hopf.count=3", "-o", p], "but the scene is gimbal"),
     ];
     for (args, needle) in cases {
         let r = versor(args);

@@ -230,7 +230,7 @@ fn hovering_a_fiber_swaps_only_the_highlight() {
     let base = bases[k];
     let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
     let r = layout.rects[1];
-    let [x, y] = r.project(&cam.view_proj(r.aspect()), base).unwrap();
+    let [x, y] = r.project(&r.view_proj(&cam), base).unwrap();
     h.hover_at(egui::pos2(x, y));
     h.run_steps(2);
     assert_eq!(h.state().hover, Some(k));

@@ -268,7 +268,7 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
             ("hopf", hopf, 0.0, 3.0),
             ("s3-grid", SceneDoc::load("s3-grid").unwrap(), 0.0, 3.0),
             ("fat hopf", fat, 0.0, 3.0),
-            ("1000 fibers", points, 0.0, 4.5),
+            ("1000 fibers", points, 0.0, 5.5),
             ("gyro traces", SceneDoc::load("gyro-drift").unwrap(), 25.0, 3.0),
         ];
         for (name, doc, t, bound) in cases {
@@ -282,7 +282,8 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
             // the picture stays opaque where a billboard's coverage was partial
             assert!(a.pixels().all(|p| p.0[3] == 255), "{name}: a pixel not opaque");
             let mean = block_difference(&a, &b);
-            // (0.7 to 2.1 here, 3.3 for the thousand, from the shading near the edges
+            // (0.7 to 2.4 here, 4.4 for the thousand and 4.8 with one sample, from
+            // the shading near the edges
             // and where thin tubes cross; in the hopf scene a ribbon a third too thin
             // was 5.9, one culled away 23, one shaded flat 4.7; the spheres' sizes
             // are checked below)

@@ -21,7 +21,7 @@ pub(super) struct Cache {
 
 /// Where the ray through target pixel `px` meets the unit sphere (nearest hit).
 fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
-    let vp = cam.view_proj(rect.aspect());
+    let vp = rect.view_proj(cam);
     let inv = vp.inverse();
     let nx = (px[0] - rect.x) / rect.w * 2.0 - 1.0;
     let ny = 1.0 - (px[1] - rect.y) / rect.h * 2.0;
@@ -58,7 +58,7 @@ impl Cache {
         let bases = app.bases.points();
         let turn = scene::hopf_spin(p, app.time);
         let main = &layout.rects[0];
-        let vp = o.to_camera().view_proj(main.aspect());
+        let vp = main.view_proj(&o.to_camera());
         self.fibers.clear();
         if bases.len() <= MAX_HOVER_FIBERS {
             let pole = unit_quat(p.pole);
@@ -76,7 +76,7 @@ impl Cache {
             Some(k) => {
                 let r = &layout.rects[k];
                 let cam = Camera::for_view(&app.scene.views[k]);
-                let vp = cam.view_proj(r.aspect());
+                let vp = r.view_proj(&cam);
                 // only the front half of the sphere can be pointed at
                 let eye = cam.eye;
                 bases
@@ -247,19 +247,19 @@ mod tests {
     #[test]
     fn a_ray_through_the_centre_of_the_view_hits_the_near_side_of_the_sphere() {
         let cam = Camera::orbit(DVec3::ZERO, 0.3, 0.4, 3.6);
-        let rect = ViewRect { x: 10.0, y: 20.0, w: 200.0, h: 150.0 };
+        let rect = ViewRect { x: 10.0, y: 20.0, w: 200.0, h: 150.0, center_x: 0.0 };
         let hit = sphere_hit(&cam, &rect, [110.0, 95.0]).unwrap();
         let toward_eye = cam.eye.normalize();
         assert!((hit - toward_eye).length() < 1e-4, "{hit} vs {toward_eye}");
         // and the hit projects back to the pixel it came from
-        let back = rect.project(&cam.view_proj(rect.aspect()), hit).unwrap();
+        let back = rect.project(&rect.view_proj(&cam), hit).unwrap();
         assert!(dist2(back, [110.0, 95.0]) < 1e-2);
     }
 
     #[test]
     fn a_ray_beside_the_sphere_misses() {
         let cam = Camera::orbit(DVec3::ZERO, 0.0, 0.0, 3.6);
-        let rect = ViewRect { x: 0.0, y: 0.0, w: 200.0, h: 200.0 };
+        let rect = ViewRect { x: 0.0, y: 0.0, w: 200.0, h: 200.0, center_x: 0.0 };
         assert!(sphere_hit(&cam, &rect, [2.0, 2.0]).is_none());
     }
 }

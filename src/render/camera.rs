@@ -48,7 +48,7 @@ impl Camera {
     #[must_use]
     pub fn for_view(view: &crate::scene::View) -> Self {
         let d = view.eye_direction.normalize();
-        Self { eye: d * view.eye_distance, target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() }
+        Self { eye: view.target + d * view.eye_distance, target: view.target, fov_y_rad: 35f64.to_radians() }
     }
 
     /// The view-projection matrix for an aspect ratio (width / height), depth in

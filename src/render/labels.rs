@@ -108,7 +108,7 @@ pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Pla
     for (k, view) in scene.views.iter().enumerate() {
         let Some(r) = layout.rects.get(k) else { continue };
         let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-        let vp = cam.view_proj(r.aspect());
+        let vp = r.view_proj(&cam);
         for layer in scene.layers.iter().filter(|l| l.view == view.name) {
             let Content::Labels(labels) = &layer.content else { continue };
             for label in labels {

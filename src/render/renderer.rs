@@ -244,6 +244,10 @@ pub struct ViewRect {
     pub w: f32,
     /// Height.
     pub h: f32,
+    /// Where the camera's line of sight (through its target) crosses the rectangle,
+    /// across: −1 at its left edge, 0 at its centre, 1 at its right edge. The main
+    /// view is centred on the room its insets leave it, not under them.
+    pub center_x: f32,
 }
 
 impl ViewRect {
@@ -251,6 +255,14 @@ impl ViewRect {
     #[must_use]
     pub fn aspect(&self) -> f64 {
         f64::from(self.w / self.h)
+    }
+
+    /// The view-projection matrix of `camera` in this rectangle: its shape, and its
+    /// line of sight through [`ViewRect::center_x`] (a shift of the picture across,
+    /// after the perspective, so every point moves the same number of pixels).
+    #[must_use]
+    pub fn view_proj(&self, camera: &Camera) -> glam::Mat4 {
+        glam::Mat4::from_translation(glam::Vec3::new(self.center_x, 0.0, 0.0)) * camera.view_proj(self.aspect())
     }
 
     /// Where scene point `p` lands in target pixels through this view's
@@ -281,7 +293,9 @@ impl ViewRect {
 }
 
 /// Where each view of a scene goes: the main view fills the target, the others are
-/// insets stacked down the right-hand side. Every rectangle lies inside the target;
+/// insets stacked down the right-hand side, and the main view's centre is that of
+/// the room left of them (so that what it shows is not drawn under them). Every
+/// rectangle lies inside the target;
 /// an inset with no room (a target a few pixels high) is empty (see
 /// [`ViewRect::is_empty`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -295,16 +309,22 @@ impl Layout {
     #[must_use]
     pub fn new(views: usize, width: u32, height: u32) -> Self {
         let (w, h) = (width as f32, height as f32);
-        let mut rects = vec![ViewRect { x: 0.0, y: 0.0, w, h }];
+        let mut rects = vec![ViewRect { x: 0.0, y: 0.0, w, h, center_x: 0.0 }];
         let insets = views.saturating_sub(1);
         if insets > 0 {
             let margin = (h * 0.02).round().max(2.0);
             let iw = (w * 0.27).round();
             let ih = ((h - margin * (insets as f32 + 1.0)) / insets as f32).min(iw * 0.8).round();
             for k in 0..insets {
-                let r = ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih };
+                let r =
+                    ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih, center_x: 0.0 };
                 let fits = r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
-                rects.push(if fits { r } else { ViewRect { x: 0.0, y: 0.0, w: 0.0, h: 0.0 } });
+                rects.push(if fits { r } else { ViewRect { x: 0.0, y: 0.0, w: 0.0, h: 0.0, center_x: 0.0 } });
+            }
+            // the centre of [0, inset's left − margin]: half of (inset + margin) to
+            // the left, in units of the half width
+            if !rects[1].is_empty() {
+                rects[0].center_x = -(iw + 2.0 * margin) / w;
             }
         }
         Self { rects }
@@ -767,7 +787,7 @@ impl Renderer {
                 let sphere_draws =
                     [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
                 let minor = SEGMENT_SIDES;
-                let vp = cam.view_proj(rect.aspect());
+                let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
                 let bg = |main: bool| {
                     if main {
@@ -944,10 +964,26 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_main_view_looks_at_the_middle_of_the_room_its_insets_leave() {
+        let cam = Camera::orbit(DVec3::new(0.2, -0.1, 0.3), 0.3, 0.2, 6.0);
+        for (views, w, h) in [(1, 1280, 720), (2, 1280, 720), (3, 640, 360), (3, 720, 1280)] {
+            let l = Layout::new(views, w, h);
+            let main = l.rects[0];
+            let [x, y] = main.project(&main.view_proj(&cam), cam.target).unwrap();
+            // the free room runs from the left edge to an inset's margin before it
+            let right = match l.rects.get(1) {
+                Some(inset) => inset.x - (w as f32 - inset.x - inset.w),
+                None => w as f32,
+            };
+            assert!((x - right / 2.0).abs() < 0.01 && (y - h as f32 / 2.0).abs() < 0.01, "{views} {w}x{h}: {x} {y}");
+        }
+    }
+
+    #[test]
     fn a_point_nearer_than_the_near_plane_projects_nowhere() {
         let cam = Camera { eye: DVec3::new(0.0, -8.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
-        let rect = ViewRect { x: 0.0, y: 0.0, w: 640.0, h: 360.0 };
-        let vp = cam.view_proj(rect.aspect());
+        let rect = ViewRect { x: 0.0, y: 0.0, w: 640.0, h: 360.0, center_x: 0.0 };
+        let vp = rect.view_proj(&cam);
         let near = 8.0 * f64::from(crate::render::camera::NEAR_FRACTION);
         let at = |ahead: f64| rect.project(&vp, DVec3::new(0.0, -8.0 + ahead, 0.0));
         // straight ahead: the centre of the view, once past the near plane

@@ -15,25 +15,34 @@ the other side. Only after 720° is q back. The belt from the wall to the body s
 after one turn its twist cannot be undone without turning the body; after two it can (Dirac's belt \
 trick).";
 
+/// Where the belt starts and ends along −n: at the wall, and at the body's tail.
+const BELT_FROM_TO: (f64, f64) = (-3.4, -0.85);
+
 pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
+    let n = unit3(p.axis);
+    let mut main = main_view("The body", DVec3::new(0.6, -1.8, 0.9), 7.6);
+    if p.belt {
+        // the middle of the wall and the body (which reaches about 1 along n)
+        main.target = n * (BELT_FROM_TO.0 + 1.0) * 0.5;
+    }
     let mut scene = Scene::new(
         SceneName::DoubleCover,
         "The double cover: 720°",
         DESCRIPTION,
         vec![
-            main_view("The body", DVec3::new(0.6, -1.8, 0.9), 7.0),
+            main,
             View {
                 name: "s3",
                 title: "q(t) and −q(t) on S³".to_owned(),
                 eye_direction: DVec3::new(1.0, -1.3, 0.8),
                 eye_distance: 7.0,
+                target: DVec3::ZERO,
                 main: false,
             },
         ],
     );
     scene.animated = true;
     scene.period_secs = p.period_s;
-    let n = unit3(p.axis);
     let theta = 2.0 * TAU * (time_secs / p.period_s).rem_euclid(1.0);
     // no canonical sign here: the sign is the point of the picture
     let q = quat::from_axis_angle(n, theta);
@@ -72,7 +81,7 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
 /// more for the other face, it striped light and dark along the belt).
 fn belt(n: DVec3, theta: f64) -> super::Mesh {
     let mut m = MeshBuilder::default();
-    let (start, end) = (-3.4, -0.85);
+    let (start, end) = BELT_FROM_TO;
     let side = n.any_orthonormal_vector();
     let half_width = 0.22;
     let steps = 64;

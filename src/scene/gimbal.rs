@@ -104,6 +104,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             title: "±q on S³ and its Hopf fiber".to_owned(),
             eye_direction: DVec3::new(1.0, -1.4, 0.9),
             eye_distance: 6.5,
+            target: DVec3::ZERO,
             main: false,
         });
         views.push(s2_view());

@@ -191,7 +191,7 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
         SceneName::Hopf,
         "The Hopf fibration",
         DESCRIPTION,
-        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.6, 1.1), 6.5), s2_view()],
+        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.6, 1.1), 8.0), s2_view()],
     );
     let animated = p.spin_deg_per_s != 0.0;
     scene.animated = animated;

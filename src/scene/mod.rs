@@ -266,6 +266,9 @@ pub struct View {
     pub eye_direction: DVec3,
     /// Distance of the camera from the target.
     pub eye_distance: f64,
+    /// The point the camera looks at: the middle of what the view shows (the
+    /// origin, but for a scene drawn off it).
+    pub target: DVec3,
     /// Whether the view is the main picture (the others are insets).
     pub main: bool,
 }
@@ -520,7 +523,14 @@ fn split_projected(items: impl IntoIterator<Item = (ProjectedCircle, Color, f64)
 }
 
 fn main_view(title: &str, eye: DVec3, distance: f64) -> View {
-    View { name: "world", title: title.to_owned(), eye_direction: eye, eye_distance: distance, main: true }
+    View {
+        name: "world",
+        title: title.to_owned(),
+        eye_direction: eye,
+        eye_distance: distance,
+        target: DVec3::ZERO,
+        main: true,
+    }
 }
 
 fn s2_view() -> View {
@@ -529,6 +539,7 @@ fn s2_view() -> View {
         title: "S² (pointing directions)".to_owned(),
         eye_direction: DVec3::new(1.0, 0.8, 0.6),
         eye_distance: 4.4,
+        target: DVec3::ZERO,
         main: false,
     }
 }

@@ -338,6 +338,29 @@ fn gyro_error_grows() {
 }
 
 #[test]
+fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
+    let text = "scene = \"gimbal\"\n[camera]\nazimuth_deg = 90\nelevation_deg = 30\ndistance = 12\n";
+    let with = scene::build(&SceneDoc::from_toml(text, "c.toml").unwrap(), 0.0);
+    let without = scene::build(&SceneDoc::load("gimbal").unwrap(), 0.0);
+    let main = &with.views[0];
+    // the eye 30° above the xy plane, over +y
+    let d = main.eye_direction.normalize();
+    let want = glam::DVec3::new(0.0, 30f64.to_radians().cos(), 0.5);
+    assert!((d - want).length() < 1e-12 && main.eye_distance == 12.0, "{d} {}", main.eye_distance);
+    assert_eq!(main.target, without.views[0].target);
+    // the insets and what is drawn are the scene's own
+    assert_eq!(with.views[1..], without.views[1..]);
+    assert_eq!(with.layers, without.layers);
+    // a camera table with a key left out, or one too many, is refused
+    for bad in [
+        "[camera]\nazimuth_deg = 90\nelevation_deg = 30\n",
+        "[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n",
+    ] {
+        assert!(SceneDoc::from_toml(&format!("scene = \"hopf\"\n{bad}"), "c.toml").is_err(), "{bad}");
+    }
+}
+
+#[test]
 fn parameters_refuse_bad_input_with_the_place_named() {
     let mut d = SceneDoc::load("hopf").unwrap();
     let e = d.set("hopf.cont=5").unwrap_err().0;
@@ -376,6 +399,14 @@ fn parameters_refuse_bad_input_with_the_place_named() {
         ("scene = \"hopf\"\n[hopf]\npoints = [[1, 2, 3],\n  [0, 0, 0]]\n", "v.toml:4:3: hopf.points[1]"),
         ("scene = \"hopf\"\nhopf = { tube_radius = -1 }\n", "v.toml:2:24: hopf.tube_radius"),
         ("scene = \"gyro\"\n\n[gyro]\nrate_hz = 1e6\n", "v.toml:3:2: gyro:"),
+        (
+            "scene = \"hopf\"\n[camera]\nazimuth_deg = 0\nelevation_deg = 10\ndistance = 0.1\n",
+            "v.toml:5:12: camera.distance",
+        ),
+        (
+            "scene = \"hopf\"\n[camera]\nazimuth_deg = 0\nelevation_deg = 95\ndistance = 5\n",
+            "v.toml:4:17: camera.elevation_deg",
+        ),
     ];
     for (text, want) in cases {
         let e = SceneDoc::from_toml(text, "v.toml").unwrap_err().0;

@@ -4,7 +4,7 @@ use glam::{DVec3, Mat4, Vec3};
 
 /// Nearest and farthest an orbiting camera goes from its target, in scene units
 /// (the unit sphere has radius 1): the window's zoom and `--camera`'s distance.
-pub const DISTANCE_RANGE: (f64, f64) = (0.5, 200.0);
+pub const DISTANCE_RANGE: (f64, f64) = crate::scene::params::bounds::CAMERA_DISTANCE;
 
 /// The near clipping plane's distance from the eye over the eye's distance from the
 /// target: nothing nearer than this is drawn. Small, because the scenes' content can

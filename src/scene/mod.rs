@@ -421,6 +421,10 @@ pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&HopfBas
     if let Some(d) = &doc.description {
         scene.description.clone_from(d);
     }
+    if let (Some(c), Some(main)) = (&doc.camera, scene.views.first_mut()) {
+        main.eye_direction = c.eye_direction();
+        main.eye_distance = c.distance;
+    }
     scene
 }
 

@@ -2,6 +2,7 @@
 //! and editable with `--set SCENE.KEY=VALUE`. Unknown keys are errors; every count
 //! has a named bound.
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
@@ -279,8 +280,38 @@ impl Default for GyroParams {
     }
 }
 
+/// Where the main view's camera stands, as a scene file's `[camera]` gives it (a
+/// preset's best side): it orbits the view's target, z up.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Azimuth of the eye, degrees from +x toward +y.
+    pub azimuth_deg: f64,
+    /// Elevation of the eye above the xy plane, degrees in [−90, 90].
+    pub elevation_deg: f64,
+    /// Distance from the target, scene units, in [`bounds::CAMERA_DISTANCE`].
+    pub distance: f64,
+}
+
+impl CameraSpec {
+    /// The unit direction from the target to the eye:
+    /// (cos el cos az, cos el sin az, sin el).
+    ///
+    /// ```
+    /// # use versor::scene::params::CameraSpec;
+    /// let c = CameraSpec { azimuth_deg: 90.0, elevation_deg: 0.0, distance: 5.0 };
+    /// assert!((c.eye_direction() - glam::DVec3::Y).length() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn eye_direction(&self) -> DVec3 {
+        let (az, el) = (self.azimuth_deg.to_radians(), self.elevation_deg.to_radians());
+        DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin())
+    }
+}
+
 /// A whole scene description: which scene, plus every scene's table (only the
-/// chosen scene's is used). This is the format of scene files:
+/// chosen scene's is used) and, if given, the camera. This is the format of scene
+/// files:
 ///
 /// ```toml
 /// scene = "hopf"
@@ -317,6 +348,9 @@ pub struct SceneDoc {
     /// `[gyro]`
     #[serde(default)]
     pub gyro: GyroParams,
+    /// `[camera]`: where the main view is seen from, in place of the scene's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<CameraSpec>,
 }
 
 /// Bounds on counts, named in errors.
@@ -338,6 +372,9 @@ pub mod bounds {
     pub const MAX_RATE_DEG_PER_S: f64 = 1e6;
     /// Largest angle in degrees, either way (Euler angles, rotation angles).
     pub const MAX_ANGLE_DEG: f64 = 1e6;
+    /// Nearest and farthest a camera stands from its target, in scene units (the
+    /// unit sphere has radius 1).
+    pub const CAMERA_DISTANCE: (f64, f64) = (0.5, 200.0);
     /// Shortest and longest period of an animation, in seconds.
     pub const PERIOD_RANGE_S: (f64, f64) = (1e-3, 1e6);
     /// Thickest tube, in scene units (the unit sphere has radius 1).
@@ -465,6 +502,7 @@ impl SceneDoc {
             double_cover: DoubleCoverParams::default(),
             subgroups: SubgroupParams::default(),
             gyro: GyroParams::default(),
+            camera: None,
         }
     }
 
@@ -647,6 +685,17 @@ impl SceneDoc {
                 "gyro: rate_hz × duration_s = {} samples is above the bound of {MAX_GYRO_SAMPLES}",
                 crate::text::short_number(y.rate_hz * y.duration_s)
             )));
+        }
+        if let Some(c) = &self.camera {
+            within("camera.azimuth_deg", &[c.azimuth_deg], MAX_ANGLE_DEG)?;
+            within("camera.elevation_deg", &[c.elevation_deg], 90.0)?;
+            let (near, far) = CAMERA_DISTANCE;
+            if !(near..=far).contains(&c.distance) {
+                return Err(err(format!(
+                    "camera.distance = {} is outside [{near}, {far}]",
+                    crate::text::short_number(c.distance)
+                )));
+            }
         }
         Ok(())
     }

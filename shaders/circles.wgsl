@@ -38,7 +38,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, @builtin(instance_index) ci: u32) -> 
     let e2 = cross(n, e1);
     let radial = e1 * cos(u) + e2 * sin(u);
     let on_circle = c.center_radius.xyz + c.center_radius.w * radial;
-    let r = c.normal_tube.w;
+    let r = near_thinned(c.normal_tube.w, on_circle);
     if minor == 2u {
         // the silhouette points of a tube of radius r seen from the eye: in the
         // plane across the axis, at r (±cos a · side + sin a · facing) where

@@ -11,7 +11,8 @@ struct Globals {
     fill_dir: vec4<f32>,
     // y: sides of a segment cylinder (circles and spheres carry their own level of
     // detail); z: the coverage of a billboard's disc at or below which a fragment
-    // is dropped (one sample a pixel: a half-covered one); x, w unused
+    // is dropped (one sample a pixel: a half-covered one); w: the distance from the
+    // eye within which tubes and spheres are thinned (see `near_thinned`); x unused
     segments: vec4<f32>,
     // background gradient, top and bottom (linear RGB)
     bg_top: vec4<f32>,
@@ -125,6 +126,15 @@ fn as_tube_normal(n: vec3<f32>, axis: vec3<f32>) -> vec3<f32> {
 // normal with no facing part.
 fn round_normal(across: vec3<f32>, facing: vec3<f32>) -> vec3<f32> {
     return across + facing * sqrt(1.0 - min(dot(across, across), 1.0));
+}
+
+// A tube's (or sphere's) radius `r` at `p`, thinned in proportion to p's distance
+// from the eye when that is less than globals.segments.w (half the camera's distance
+// from what it looks at): so nothing in the foreground looks more than twice as
+// thick as it would there. The scenes' circles run through all of space, and one
+// passing by the eye would otherwise draw its tube as a horn across the picture.
+fn near_thinned(r: f32, p: vec3<f32>) -> f32 {
+    return r * min(1.0, distance(p, globals.eye.xyz) / max(globals.segments.w, 1e-6));
 }
 
 // A unit vector orthogonal to the unit vector n.

@@ -24,9 +24,11 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> LitOut {
     let e2 = cross(axis, e1);
     let radial = e1 * cos(w) + e2 * sin(w);
     let widen = polygon_radius(sides);
-    let r = mix(s.a_r0.w, s.b_r1.w, t) * widen;
+    let r0 = near_thinned(s.a_r0.w, s.a_r0.xyz);
+    let r1 = near_thinned(s.b_r1.w, s.b_r1.xyz);
+    let r = mix(r0, r1, t) * widen;
     // normal of a cone: tilt the radial direction by the slope
-    let slope = (s.a_r0.w - s.b_r1.w) * widen / len;
+    let slope = (r0 - r1) * widen / len;
     let normal = normalize(radial + axis * slope);
     let world = mix(s.a_r0.xyz, s.b_r1.xyz, t) + r * radial;
     return lit_vertex(world, normal, s.color);

@@ -32,7 +32,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SphereIn) -> RoundOut {
     var di = array<u32, 6>(0u, 1u, 0u, 0u, 1u, 1u);
     var dj = array<u32, 6>(0u, 0u, 1u, 1u, 0u, 1u);
     let c = s.center_radius.xyz;
-    let r = s.center_radius.w;
+    let r = near_thinned(s.center_radius.w, c);
     if rings == 1u && segs == 1u {
         let to_eye = globals.eye.xyz - c;
         let d = length(to_eye);

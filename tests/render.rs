@@ -302,6 +302,49 @@ fn only(content: scene::Content) -> scene::Scene {
 }
 
 #[test]
+fn a_tube_passing_by_the_eye_stays_a_line_not_a_horn() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (640u32, 360u32);
+    let cam = render::Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+    // a circle of radius 20 in the plane x = 0 and a straight polyline, each passing
+    // 0.3 under the eye and on into the picture: from its bottom edge, where they are
+    // about 1 from the eye, up towards the horizon. A tube of 0.05 there would be
+    // 2 · 0.05 / 1 · focal = 57 px wide; thinned within half the camera's distance
+    // (5 units), it is at most as wide as at 5: 2 · 0.05 / 5 · focal = 11 px.
+    let white = scene::Color::rgb(235, 235, 235);
+    let circle = only(scene::Content::Circles(vec![scene::Circle {
+        center: DVec3::new(0.0, -10.0, -20.3),
+        normal: DVec3::X,
+        radius: 20.0,
+        color: white,
+        tube_radius: 0.05,
+    }]));
+    let line = only(scene::Content::Polylines(vec![scene::Polyline {
+        points: (0..=400).map(|k| DVec3::new(0.0, -9.8 + 0.125 * f64::from(k), -0.3)).collect(),
+        color: white,
+        tube_radius: 0.05,
+    }]));
+    let empty = only(scene::Content::Circles(Vec::new()));
+    let target = offscreen::Target::with_samples(&gpu.device, w, h, offscreen::SAMPLES).unwrap();
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let bg = picture(&gpu, &target, &r, &empty, &cam);
+    for (name, s) in [("circle", circle), ("polyline", line)] {
+        let a = picture(&gpu, &target, &r, &s, &cam);
+        let covered = |row: u32| {
+            (0..w)
+                .filter(|&x| (0..3).any(|k| a.get_pixel(x, row).0[k].abs_diff(bg.get_pixel(x, row).0[k]) > 40))
+                .count()
+        };
+        // the bottom row, where the tube passes nearest the eye: a line, not a wedge
+        let bottom = covered(h - 1);
+        assert!((3..=14).contains(&bottom), "{name}: {bottom} px across at the bottom edge");
+        // and a little farther up, still there and no wider
+        let up = covered(h - 40);
+        assert!((1..=bottom).contains(&up), "{name}: {up} px across farther up, {bottom} at the bottom");
+    }
+}
+
+#[test]
 fn spheres_cover_the_area_of_their_true_silhouette() {
     let Some(gpu) = gpu() else { return };
     let (w, h) = (640u32, 360u32);

@@ -805,7 +805,14 @@ impl Renderer {
                     fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
                     // z: the coverage of a billboard's disc at or below which a fragment
                     // is dropped (with one sample a pixel, a half-covered one)
-                    segments: [0.0, minor as f32, if self.samples == 1 { 0.5 } else { 0.0 }, 0.0],
+                    // w: within this distance of the eye, tubes and spheres thin (see
+                    // `near_thinned` in common.wgsl)
+                    segments: [
+                        0.0,
+                        minor as f32,
+                        if self.samples == 1 { 0.5 } else { 0.0 },
+                        (0.5 * (cam.eye - cam.target).length()) as f32,
+                    ],
                     bg_top: top,
                     bg_bottom: bottom,
                 };

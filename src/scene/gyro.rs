@@ -2,7 +2,7 @@
 
 use super::params::GyroParams;
 use super::shapes::aircraft;
-use super::{Color, Content, Polyline, Scene, SceneName, main_view};
+use super::{Color, Content, Label, Point, Polyline, Scene, SceneName, main_view};
 use crate::math::gyro::GyroModel;
 use crate::math::{quat, so3};
 use glam::{DMat3, DVec3};
@@ -88,6 +88,28 @@ pub(super) fn build(p: &GyroParams, time_secs: f64) -> Scene {
         Content::Polylines(vec![Polyline { points: trail(&est), color: Color::rgb(240, 150, 50), tube_radius: 0.012 }]),
     );
     let err = quat::angle_between(qt, qe).to_degrees();
+    // which body is which, at the noses (one above, one below: at the start they
+    // are one)
+    let lift = DVec3::Z * 0.22;
+    let (blue, orange) = (Color::rgb(70, 120, 225), Color::rgb(240, 150, 50));
+    scene.add(
+        "world",
+        "noses",
+        true,
+        Content::Points(vec![
+            Point { position: qt * nose, color: blue, radius: 0.035 },
+            Point { position: qe * nose, color: orange, radius: 0.035 },
+        ]),
+    );
+    scene.add(
+        "world",
+        "labels",
+        true,
+        Content::Labels(vec![
+            Label { position: qt * nose + lift, text: "true".to_owned(), color: blue },
+            Label { position: qe * nose - lift, text: format!("estimate, {err:.1}° off"), color: orange },
+        ]),
+    );
     scene.scalar("gyro/error_deg", err);
     let bias = DVec3::from_array(p.bias_deg_per_s).length();
     scene.scalar("gyro/bias_only_bound_deg", bias * time_secs.clamp(0.0, p.duration_s));

@@ -321,8 +321,8 @@ impl Layout {
                 let fits = r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
                 rects.push(if fits { r } else { ViewRect { x: 0.0, y: 0.0, w: 0.0, h: 0.0, center_x: 0.0 } });
             }
-            // the centre of [0, inset's left − margin]: half of (inset + margin) to
-            // the left, in units of the half width
+            // the centre of [0, inset's left − margin]: half of (inset + two margins)
+            // left of the middle, in units of the half width
             if !rects[1].is_empty() {
                 rects[0].center_x = -(iw + 2.0 * margin) / w;
             }

@@ -187,11 +187,18 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
 /// or tube edit need not draw them again.
 pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases) -> Scene {
     let bases = &kept.points;
+    // far enough to see the pattern whole: random fibers run through all of space,
+    // and from 8 the camera stands among them, facing a wall of tubes
+    let distance = match p.pattern {
+        HopfPattern::Latitudes | HopfPattern::Points => 8.0,
+        HopfPattern::GreatCircle => 12.5,
+        HopfPattern::Random => 16.0,
+    };
     let mut scene = Scene::new(
         SceneName::Hopf,
         "The Hopf fibration",
         DESCRIPTION,
-        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.6, 1.1), 8.0), s2_view()],
+        vec![main_view("Fibers in stereographic projection", DVec3::new(1.0, -1.6, 1.1), distance), s2_view()],
     );
     let animated = p.spin_deg_per_s != 0.0;
     scene.animated = animated;

@@ -382,6 +382,11 @@ pub fn scenes_listing() -> String {
         let title = doc.title.clone().unwrap_or_default();
         s.push_str(&format!("  {:<18} {:<14} {title}   (assets/{}.toml)\n", p.name, doc.scene.as_str(), p.name));
     }
+    s.push_str(
+        "\nA scene file (--scene FILE.toml) holds `scene = \"NAME\"`, optionally `title` and `description`,\n\
+         a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
+         [camera] azimuth_deg = …, elevation_deg = …, distance = … (the presets in assets/ are examples).\n",
+    );
     s
 }
 

@@ -228,6 +228,17 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
             Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02 },
         ]),
     );
+    // each path named halfway along, a little outside it, where the two part most
+    let halfway = |f: &dyn Fn(f64) -> DQuat| f(0.5) * nose * 1.18;
+    scene.add(
+        "world",
+        "interpolation/labels",
+        false,
+        Content::Labels(vec![
+            Label { position: halfway(&euler_at), text: "Euler angles".to_owned(), color: euler_color },
+            Label { position: halfway(&slerp_at), text: "slerp".to_owned(), color: slerp_color },
+        ]),
+    );
     let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos());
     let qs = slerp_at(u);
     scene.add(

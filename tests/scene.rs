@@ -179,6 +179,26 @@ fn near(c: &Circle, x: DVec3) -> (f64, DVec3) {
 }
 
 #[test]
+fn the_grid_legend_names_the_families_shown_in_their_colours() {
+    let names = |sets: &[&str]| {
+        let s = scene::build(&doc("s3-grid", sets), 0.0);
+        // every entry's colour is the colour its family is drawn in
+        for (name, color) in &s.legend {
+            let shown = s.layers.iter().filter(|l| l.path.starts_with(name.as_str())).any(|l| match &l.content {
+                scene::Content::Circles(c) => c.iter().all(|c| c.color == *color),
+                scene::Content::Points(p) => p.iter().all(|p| p.color == *color),
+                scene::Content::Polylines(p) => p.iter().all(|p| p.color == *color),
+                _ => false,
+            });
+            assert!(shown, "{name} is not drawn in its legend colour");
+        }
+        s.legend.into_iter().map(|(n, _)| n).collect::<Vec<_>>()
+    };
+    assert_eq!(names(&[]), ["parallels", "meridians", "hypermeridians", "crossings"]);
+    assert_eq!(names(&["s3-grid.meridians=false", "s3-grid.crossings=false"]), ["parallels", "hypermeridians"]);
+}
+
+#[test]
 fn grid_families_cross_at_right_angles() {
     let s = scene::build(&doc("s3-grid", &["s3-grid.density=3"]), 0.0);
     let fams = [circles(&s, "world", "parallels/circles"), circles(&s, "world", "meridians/circles")];

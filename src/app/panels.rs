@@ -540,6 +540,27 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() };
         halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, Color32::from_gray(225));
     }
+    // the legend under the main view's title
+    let main = egui::Rect::from_min_size(
+        to_points([layout.rects[0].x, layout.rects[0].y]),
+        egui::vec2(layout.rects[0].w, layout.rects[0].h) / ppp,
+    );
+    if !scene.legend.is_empty() {
+        // on a dark card, as `versor render` draws it
+        let widest = scene
+            .legend
+            .iter()
+            .map(|(t, _)| painter.layout_no_wrap(t.clone(), font.clone(), Color32::WHITE).size().x)
+            .fold(0.0, f32::max);
+        let top = main.left_top() + egui::vec2(8.0, 32.0);
+        let card = egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0));
+        painter.rect_filled(card, 4.0, Color32::from_black_alpha(170));
+        for (k, (text, color)) in scene.legend.iter().enumerate() {
+            let [r, g, b] = crate::render::labels::text_rgb(*color);
+            let at = top + egui::vec2(6.0, 4.0 + 20.0 * k as f32);
+            halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, Color32::from_rgb(r, g, b));
+        }
+    }
     for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
         let [r, g, b] = crate::render::labels::text_rgb(p.label.color);
         let col = Color32::from_rgb(r, g, b);

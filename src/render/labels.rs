@@ -121,7 +121,8 @@ pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Pla
     out
 }
 
-/// Draws the scene's labels (placed by [`placed`]) and the inset titles over `img`,
+/// Draws the scene's labels (placed by [`placed`]), its legend (top left) and the
+/// inset titles over `img`,
 /// laid out as [`Layout`] lays the views out on an image of its size.
 pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
@@ -135,6 +136,28 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     for p in placed(scene, camera, &layout) {
         let rgb = text_rgb(p.label.color);
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
+    }
+    if !scene.legend.is_empty() {
+        // on a dark card, so that the circles running through the corner do not
+        // cross the key
+        let main = layout.rects[0];
+        let scaled = font.as_scaled(PxScale::from(px));
+        let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
+        let widest = scene.legend.iter().map(|(t, _)| width(t)).fold(0.0, f32::max);
+        let (x0, y0) = (main.x + px * 0.4, main.y + px * 0.3);
+        let (x1, y1) = (x0 + widest + px * 0.6, y0 + px * (0.4 + 1.25 * scene.legend.len() as f32));
+        for y in (y0.max(0.0) as u32)..(y1.min(h as f32) as u32) {
+            for x in (x0.max(0.0) as u32)..(x1.min(w as f32) as u32) {
+                let p = img.get_pixel_mut(x, y);
+                for (channel, c) in p.0.iter_mut().zip([14u8, 15, 20]) {
+                    *channel = (f32::from(*channel) * 0.3 + f32::from(c) * 0.7).round() as u8;
+                }
+            }
+        }
+        for (k, (text, color)) in scene.legend.iter().enumerate() {
+            let at = (x0 + px * 0.3, y0 + px * (0.2 + 1.25 * k as f32));
+            draw_text(img, &font, text, at, Style { px, centred: false, rgb: text_rgb(*color) });
+        }
     }
 }
 

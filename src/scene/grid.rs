@@ -41,6 +41,7 @@ pub(super) fn build(p: &GridParams, time_secs: f64) -> Scene {
         if !enabled {
             return;
         }
+        scene.legend.push((path.to_owned(), color));
         let (c, lines) =
             split_projected(circles.iter().map(|c| (s3::project_circle(&c.rotated(l, r), pole), color, tube)));
         scene.add("world", &format!("{path}/circles"), animated, Content::Circles(c));
@@ -83,6 +84,7 @@ pub(super) fn build(p: &GridParams, time_secs: f64) -> Scene {
             }
         }
         scene.add("world", "crossings", animated, Content::Points(points));
+        scene.legend.push(("crossings".to_owned(), FAMILY_COLORS[3]));
     }
     scene
 }

@@ -305,6 +305,9 @@ pub struct Scene {
     pub notes: Vec<String>,
     /// Points per circle in exports; `None` = adaptive ([`Circle::adaptive_samples`]).
     pub samples: Option<usize>,
+    /// A key to the main view's colours, in order: what each colour stands for,
+    /// drawn in the view's top-left corner (empty where labels say it).
+    pub legend: Vec<(String, Color)>,
 }
 
 impl Scene {
@@ -320,6 +323,7 @@ impl Scene {
             period_secs: 8.0,
             notes: Vec::new(),
             samples: None,
+            legend: Vec::new(),
         }
     }
 

@@ -371,6 +371,12 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
     // the insets and what is drawn are the scene's own
     assert_eq!(with.views[1..], without.views[1..]);
     assert_eq!(with.layers, without.layers);
+    // --set changes a [camera] there is, and says where to give one
+    let mut d = SceneDoc::from_toml(text, "c.toml").unwrap();
+    d.set("camera.distance=6").unwrap();
+    assert_eq!(scene::build(&d, 0.0).views[0].eye_distance, 6.0);
+    let e = SceneDoc::load("gimbal").unwrap().set("camera.distance=6").unwrap_err().0;
+    assert!(e.contains("no [camera]") && e.contains("--camera"), "{e}");
     // a camera table with a key left out, or one too many, is refused
     for bad in [
         "[camera]\nazimuth_deg = 90\nelevation_deg = 30\n",

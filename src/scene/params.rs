@@ -564,6 +564,13 @@ impl SceneDoc {
             Ok(mut t) => t.remove("v").expect("parsed key"),
             Err(_) => toml::Value::String(value_text.to_owned()),
         };
+        if table == "camera" && self.camera.is_none() {
+            return Err(fail(
+                "there is no [camera] here to change: give all three of its keys in a scene file \
+                 (versor render takes --camera AZ,EL,DIST)"
+                    .into(),
+            ));
+        }
         let mut whole = toml::Table::try_from(&*self).map_err(|e| fail(e.to_string()))?;
         let Some(toml::Value::Table(section)) = whole.get_mut(table) else {
             let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();

@@ -425,6 +425,37 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     // labels and the status line are egui's text in the window, drawn on the image
     let (mean, frac) = (total as f64 / n, off as f64 / n);
     assert!(mean < 3.0 && frac < 0.03, "window vs picture: mean diff {mean:.2}, {:.2}% off", frac * 100.0);
+    // turned by a drag, the flags it prints make `versor render` draw that picture again
+    drag(&mut h, egui::pos2(300.0, 180.0), egui::vec2(90.0, 40.0));
+    h.key_press(egui::Key::F12);
+    h.run_steps(2);
+    let flags = h.state().render_flags();
+    assert!(flags.starts_with("--camera ") && !flags.contains("panned"), "{flags}");
+    let again = dir.join("again.png");
+    let mut args = vec!["render", "--scene", "hopf-link", "--width", "640", "--height", "360", "-o"];
+    args.push(again.to_str().unwrap());
+    args.extend(flags.split(' '));
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_versor")).args(&args).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) =
+        (image::open(&again).unwrap().to_rgba8(), image::open(dir.join("versor-hopf-002.png")).unwrap().to_rgba8());
+    let mean = a
+        .pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..3).map(|k| f64::from(p.0[k].abs_diff(q.0[k]))).sum::<f64>())
+        .sum::<f64>()
+        / (3.0 * n);
+    // (the printed angles are rounded to a tenth of a degree)
+    assert!(mean < 1.5, "versor render {flags}: differs from the window's picture by {mean:.2} a channel");
+    // where the preset's own camera, before the drag, draws another picture
+    let first = image::open(&saved).unwrap().to_rgba8();
+    let moved = a
+        .pixels()
+        .zip(first.pixels())
+        .map(|(p, q)| (0..3).map(|k| f64::from(p.0[k].abs_diff(q.0[k]))).sum::<f64>())
+        .sum::<f64>()
+        / (3.0 * n);
+    assert!(moved > 4.0 * mean.max(0.5), "the drag moved the picture by only {moved:.2} ({mean:.2} against render)");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -383,6 +383,23 @@ impl VersorApp {
         self.status = Some("settings reset".to_owned());
     }
 
+    /// The `versor render` flags that draw the picture shown now (its camera and
+    /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
+    /// A camera panned off the view's target cannot be said with `--camera`, and
+    /// the flags say so.
+    #[must_use]
+    pub fn render_flags(&self) -> String {
+        let o = &self.orbit;
+        let az = (o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0;
+        let time = format!("{:.3}", self.time);
+        let time = time.trim_end_matches('0').trim_end_matches('.');
+        let mut flags = format!("--camera {az:.1},{:.1},{:.2} --time {time}", o.elevation_rad.to_degrees(), o.distance);
+        if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
+            flags.push_str(" (panned, which --camera cannot say)");
+        }
+        flags
+    }
+
     /// Saves what the picture shows through the same path as `versor render`, as
     /// `versor-SCENE-N.png` in the current folder, and says where.
     fn save_picture(&mut self, frame: &eframe::Frame, size: (u32, u32)) {
@@ -407,7 +424,9 @@ impl VersorApp {
             });
         self.status = Some(match result {
             Ok(()) => {
-                eprintln!("saved {}", path.display());
+                // how to draw it again with `versor render` (say, at another size, or
+                // as an animation from here)
+                eprintln!("saved {}; the same view: {}", path.display(), self.render_flags());
                 format!("saved {}", path.display())
             }
             Err(e) => format!("screenshot failed: {e}"),

@@ -566,16 +566,20 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let col = Color32::from_rgb(r, g, b);
         halo_text(&painter, to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, &font, col);
     }
+    // the hovered fiber's base point, then the scene's notes, up from the bottom left
+    let mut lines: Vec<String> = Vec::new();
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
         && let Some(b) = app.bases.points().get(k).copied()
     {
-        halo_text(
-            &painter,
-            rect.left_bottom() + egui::vec2(12.0, -10.0),
-            egui::Align2::LEFT_BOTTOM,
-            &format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z),
-            &font,
-            Color32::from_gray(235),
-        );
+        lines.push(format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z));
+    }
+    lines.extend(scene.notes.iter().rev().cloned());
+    let room = main.width() * (1.0 + layout.rects[0].center_x) - 24.0;
+    for (k, line) in lines.iter().enumerate() {
+        let width = painter.layout_no_wrap(line.clone(), font.clone(), Color32::WHITE).size().x;
+        let line_font =
+            if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() };
+        let at = rect.left_bottom() + egui::vec2(12.0, -10.0 - 20.0 * k as f32);
+        halo_text(&painter, at, egui::Align2::LEFT_BOTTOM, line, &line_font, Color32::from_gray(235));
     }
 }

@@ -121,8 +121,8 @@ pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Pla
     out
 }
 
-/// Draws the scene's labels (placed by [`placed`]), its legend (top left) and the
-/// inset titles over `img`,
+/// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
+/// (bottom left) and the inset titles over `img`,
 /// laid out as [`Layout`] lays the views out on an image of its size.
 pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
@@ -137,12 +137,21 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
         let rgb = text_rgb(p.label.color);
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
     }
+    // the scene's notes (what the picture is at this moment: the belt trick's turn and
+    // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
+    // the room left of the insets, smaller where a line would not fit
+    let main = layout.rects[0];
+    let room = main.w * (1.0 + main.center_x) - px * 1.4;
+    let scaled = font.as_scaled(PxScale::from(px));
+    let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
+    for (k, note) in scene.notes.iter().rev().enumerate() {
+        let size = (px * room / width(note).max(1.0)).min(px).max(px * 0.5);
+        let at = (main.x + px * 0.7, main.y + main.h - px * (1.6 + 1.3 * k as f32));
+        draw_text(img, &font, note, at, Style { px: size, centred: false, rgb: [225, 225, 230] });
+    }
     if !scene.legend.is_empty() {
         // on a dark card, so that the circles running through the corner do not
         // cross the key
-        let main = layout.rects[0];
-        let scaled = font.as_scaled(PxScale::from(px));
-        let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
         let widest = scene.legend.iter().map(|(t, _)| width(t)).fold(0.0, f32::max);
         let (x0, y0) = (main.x + px * 0.4, main.y + px * 0.3);
         let (x1, y1) = (x0 + widest + px * 0.6, y0 + px * (0.4 + 1.25 * scene.legend.len() as f32));

@@ -183,10 +183,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             text: format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
             color: WARNING,
         });
-        scene.notes.push(format!(
-            "gimbal lock: the outer ({:?}) and inner ({:?}) axes are aligned; only a combination of the first and third angles is determined",
-            axes[0], axes[2]
-        ));
+        scene.notes.push("gimbal lock: only a combination of the first and third angles is determined".to_owned());
     }
     scene.add("world", "labels", anim, Content::Labels(labels));
 

@@ -113,6 +113,5 @@ pub(super) fn build(p: &GyroParams, time_secs: f64) -> Scene {
     scene.scalar("gyro/error_deg", err);
     let bias = DVec3::from_array(p.bias_deg_per_s).length();
     scene.scalar("gyro/bias_only_bound_deg", bias * time_secs.clamp(0.0, p.duration_s));
-    scene.notes.push(format!("t = {:.1} s: attitude error {err:.2}°", time_secs.clamp(0.0, p.duration_s)));
     scene
 }

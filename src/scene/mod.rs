@@ -301,7 +301,8 @@ pub struct Scene {
     pub animated: bool,
     /// A natural length for an animation of it (seconds).
     pub period_secs: f64,
-    /// Status lines (e.g. the gimbal lock warning), for readouts.
+    /// What the picture is at this moment, a line each (the belt trick's turn and q,
+    /// what gimbal lock leaves undetermined): drawn along the bottom of the main view.
     pub notes: Vec<String>,
     /// Points per circle in exports; `None` = adaptive ([`Circle::adaptive_samples`]).
     pub samples: Option<usize>,

@@ -439,22 +439,21 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (a, b) =
         (image::open(&again).unwrap().to_rgba8(), image::open(dir.join("versor-hopf-002.png")).unwrap().to_rgba8());
-    let mean = a
-        .pixels()
-        .zip(b.pixels())
-        .map(|(p, q)| (0..3).map(|k| f64::from(p.0[k].abs_diff(q.0[k]))).sum::<f64>())
-        .sum::<f64>()
-        / (3.0 * n);
+    // the mean difference of two pictures of the same size, per colour channel
+    let differ = |x: &image::RgbaImage, y: &image::RgbaImage| {
+        let sum: f64 = x
+            .pixels()
+            .zip(y.pixels())
+            .map(|(p, q)| (0..3).map(|k| f64::from(p.0[k].abs_diff(q.0[k]))).sum::<f64>())
+            .sum();
+        sum / (3.0 * n)
+    };
+    let mean = differ(&a, &b);
     // (the printed angles are rounded to a tenth of a degree)
     assert!(mean < 1.5, "versor render {flags}: differs from the window's picture by {mean:.2} a channel");
     // where the preset's own camera, before the drag, draws another picture
     let first = image::open(&saved).unwrap().to_rgba8();
-    let moved = a
-        .pixels()
-        .zip(first.pixels())
-        .map(|(p, q)| (0..3).map(|k| f64::from(p.0[k].abs_diff(q.0[k]))).sum::<f64>())
-        .sum::<f64>()
-        / (3.0 * n);
+    let moved = differ(&a, &first);
     assert!(moved > 4.0 * mean.max(0.5), "the drag moved the picture by only {moved:.2} ({mean:.2} against render)");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -9,8 +9,8 @@
 use crate::scene::{self, Color, Content, Layer, Scene, SceneDoc};
 use rerun::RecordingStream;
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, TextDocumentView, TimeSeriesView,
-    Vertical,
+    Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, TextDocumentView, TextLogView,
+    TimeSeriesView, Vertical,
 };
 
 /// How many frames a recording takes and how fast.
@@ -165,6 +165,9 @@ pub fn blueprint(scene: &Scene) -> Blueprint {
     for g in groups {
         side.push(TimeSeriesView::new(g.to_owned()).with_origin(format!("plots/{g}")).into());
     }
+    if scene.name.has_notes() {
+        side.push(TextLogView::new("Notes").with_origin("notes").into());
+    }
     side.push(TextDocumentView::new("About").with_origin("description").into());
     let main = main.unwrap_or_else(|| Spatial3DView::new("World").with_origin("world").into());
     Blueprint::new(Horizontal::new([main, Vertical::new(side).into()]).with_column_shares([2.2, 1.0]))
@@ -200,6 +203,7 @@ pub fn record_until(
         stats.strips += log_layer(rec, &first, layer, true)?;
     }
     let frames = if animated { timing.frames() } else { 1 };
+    let mut last_notes: Vec<String> = Vec::new();
     for i in 0..frames {
         if stop() {
             stats.frames = i;
@@ -221,6 +225,12 @@ pub fn record_until(
         for s in &scene.scalars {
             rec.log(format!("plots/{}", s.name), &rerun::Scalars::new([s.value]))?;
         }
+        // the notes as a log, a line when they change (the window and `render` draw
+        // them along the bottom of the picture)
+        if !scene.notes.is_empty() && scene.notes != last_notes {
+            rec.log("notes", &rerun::TextLog::new(scene.notes.join("\n")))?;
+        }
+        last_notes.clone_from(&scene.notes);
     }
     stats.frames = frames;
     Ok(stats)

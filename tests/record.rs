@@ -93,6 +93,25 @@ fn animated_scenes_use_the_time_and_frame_timelines() {
 }
 
 #[test]
+fn notes_are_logged_where_the_scene_writes_them() {
+    let (s, _, _) = record_memory(&SceneDoc::load("belt-trick").unwrap(), Timing { duration_secs: 0.5, fps: 10.0 });
+    assert!(has(&s, "/notes", "TextLog"), "{:?}", s.keys().collect::<Vec<_>>());
+    let (s, _, _) = record_memory(&SceneDoc::load("nested-tori").unwrap(), Timing { duration_secs: 0.5, fps: 10.0 });
+    assert!(!s.contains_key("/notes"));
+    // the scenes that keep a place for notes are those that write some, at some time of
+    // a preset or of their defaults
+    for name in versor::scene::SceneName::ALL {
+        let docs = std::iter::once(SceneDoc::new(name))
+            .chain(versor::scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()))
+            .filter(|d| d.scene == name);
+        let writes = docs
+            .into_iter()
+            .any(|d| (0..400).any(|k| !versor::scene::build(&d, f64::from(k) * 0.025).notes.is_empty()));
+        assert_eq!(name.has_notes(), writes, "{name}");
+    }
+}
+
+#[test]
 fn every_scene_records() {
     for name in ["hopf", "s3-grid", "gimbal", "double-cover", "subgroups", "gyro"] {
         let doc = SceneDoc::load(name).unwrap();

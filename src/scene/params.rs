@@ -59,6 +59,14 @@ impl SceneName {
         }
     }
 
+    /// Whether the scene writes [`Scene::notes`](crate::scene::Scene::notes) at some
+    /// time or setting (the belt trick always, the gimbal rig at lock): where a
+    /// recording keeps a place for them.
+    #[must_use]
+    pub fn has_notes(self) -> bool {
+        matches!(self, Self::Gimbal | Self::DoubleCover)
+    }
+
     /// Parses a scene name.
     #[must_use]
     pub fn parse(s: &str) -> Option<Self> {

@@ -347,6 +347,15 @@ fn subgroups_scene_obeys_the_helical_law() {
 }
 
 #[test]
+fn frames_of_a_gyro_run_in_order_or_not_are_the_scenes_built_alone() {
+    let d = doc("gyro", &["gyro.rate_hz=200"]);
+    let frames = scene::Frames::new(&d);
+    for t in [0.0, 0.5, 3.0, 7.25, 7.25, 20.0, 25.0, 1.0, 2.0] {
+        assert!(frames.at(t) == scene::build(&d, t), "t = {t}");
+    }
+}
+
+#[test]
 fn gyro_error_grows() {
     let d = doc("gyro", &[]);
     let err = |t: f64| scene::build(&d, t).scalars.iter().find(|x| x.name == "gyro/error_deg").unwrap().value;

@@ -106,6 +106,8 @@ pub struct VersorApp {
     // the hopf pattern's base points, kept with the scene built from them, and
     // reused while the pattern is the same (animated frames, pole and tube edits)
     bases: scene::HopfBases,
+    // a gyro run integrated so far, continued by the next frame
+    resume: scene::Resume,
     /// How many times the hopf base points were drawn (not reused).
     pub base_point_builds: u64,
     /// Why the last edit could not be shown, if it could not.
@@ -206,6 +208,7 @@ impl VersorApp {
             generation: 0,
             content_generation: 0,
             bases: scene::HopfBases::default(),
+            resume: scene::Resume::default(),
             base_point_builds: 0,
             param_error: None,
             time: 0.0,
@@ -321,7 +324,7 @@ impl VersorApp {
             } else if !hopf {
                 self.bases = scene::HopfBases::default();
             }
-            self.scene = scene::build_reusing(&self.doc, self.time, hopf.then_some(&self.bases));
+            self.scene = self.resume.build(&self.doc, self.time, hopf.then_some(&self.bases));
         } else {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);

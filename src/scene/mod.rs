@@ -377,23 +377,66 @@ pub fn build(doc: &SceneDoc, time_secs: f64) -> Scene {
 /// let frames = Frames::new(&doc);
 /// assert_eq!(frames.at(0.5), build(&doc, 0.5));
 /// ```
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Frames<'a> {
     doc: &'a SceneDoc,
     bases: Option<HopfBases>,
+    resume: std::sync::Mutex<Resume>,
+}
+
+/// What an animation keeps from one frame to the next so that the next builds
+/// quicker: a gyro scene's run, integrated so far (from the start for each frame,
+/// 1,000 s at 1 kHz recorded at 30 fps was 30,000 runs of up to a million samples).
+#[derive(Debug, Default)]
+pub struct Resume {
+    gyro: Option<(params::GyroParams, gyro::GyroRun)>,
+}
+
+impl Resume {
+    /// [`build_reusing`], a gyro scene continuing the run kept from the last frame
+    /// of the same parameters (or starting one): the same scene, built in the time of
+    /// the samples since.
+    ///
+    /// ```
+    /// # use versor::scene::{build, Resume, SceneDoc};
+    /// let doc = SceneDoc::load("gyro-drift").unwrap();
+    /// let mut resume = Resume::default();
+    /// for t in [1.0, 2.5, 9.0] {
+    ///     assert_eq!(resume.build(&doc, t, None), build(&doc, t));
+    /// }
+    /// ```
+    #[must_use]
+    pub fn build(&mut self, doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&HopfBases>) -> Scene {
+        if doc.scene != SceneName::Gyro {
+            return build_reusing(doc, time_secs, hopf_bases);
+        }
+        let p = &doc.gyro;
+        if self.gyro.as_ref().is_none_or(|(kept, _)| kept != p) {
+            self.gyro = Some((p.clone(), gyro::GyroRun::new(p)));
+        }
+        let (_, run) = self.gyro.as_mut().expect("just kept");
+        run.advance_to(p, time_secs);
+        finish_doc(doc, gyro::build_from_run(p, time_secs, run))
+    }
 }
 
 impl<'a> Frames<'a> {
     /// The frames of `doc`, which must have passed [`SceneDoc::validate`].
     #[must_use]
     pub fn new(doc: &'a SceneDoc) -> Self {
-        Self { doc, bases: (doc.scene == SceneName::Hopf).then(|| HopfBases::new(&doc.hopf)) }
+        Self {
+            doc,
+            bases: (doc.scene == SceneName::Hopf).then(|| HopfBases::new(&doc.hopf)),
+            resume: std::sync::Mutex::new(Resume::default()),
+        }
     }
 
-    /// The frame at `time_secs`.
+    /// The frame at `time_secs` (the same as [`build`]; frames asked for in order of
+    /// time build quicker).
     #[must_use]
     pub fn at(&self, time_secs: f64) -> Scene {
-        build_reusing(self.doc, time_secs, self.bases.as_ref())
+        let mut resume = self.resume.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        resume.build(self.doc, time_secs, self.bases.as_ref())
     }
 }
 
@@ -419,6 +462,12 @@ pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&HopfBas
         (SceneName::Subgroups, _) => subgroups::build(&doc.subgroups, time_secs),
         (SceneName::Gyro, _) => gyro::build(&doc.gyro, time_secs),
     };
+    finish_doc(doc, scene)
+}
+
+/// A built scene finished ([`Scene::finish`]) with what the document sets on it: its
+/// title, description and camera.
+fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
     let mut scene = scene.finish();
     if let Some(t) = &doc.title {
         scene.title.clone_from(t);

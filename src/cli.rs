@@ -103,7 +103,8 @@ Examples:
   versor render --scene hopf --camera 30,20,10 -o side.png        (azimuth°, elevation°, distance)
   versor render --scene belt-trick --frames 60 --fps 12 --width 640 --height 360 -o belt.gif
   versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)
-  versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)";
+  versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)
+  versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -136,6 +137,10 @@ pub struct RenderArgs {
     /// about a third of the time on a software rasterizer).
     #[arg(long, value_name = "N", default_value_t = offscreen_samples())]
     pub samples: u32,
+    /// Draw no text: no labels, key, notes or inset titles (for a slide that has its
+    /// own).
+    #[arg(long)]
+    pub no_text: bool,
     /// Say which graphics adapter is used.
     #[arg(long)]
     pub verbose: bool,
@@ -687,7 +692,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         check_device()?;
         let mut img =
             image::RgbaImage::from_raw(w, h, pixels?).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
-        crate::render::labels::draw(&mut img, &scene, &camera);
+        if !args.no_text {
+            crate::render::labels::draw(&mut img, &scene, &camera);
+        }
         Ok(img)
     };
     if let Some(n) = args.bench {

@@ -688,6 +688,16 @@ fn render_writes_png_gif_and_frames() {
     let png2 = dir.join("b.png");
     versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png2.to_str().unwrap()]);
     assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&png2).unwrap());
+    // --no-text: the S³ grid without its key, and nothing else changed
+    let (keyed, plain) = (dir.join("keyed.png"), dir.join("plain.png"));
+    let grid = ["render", "--scene", "s3-grid", "--width", "320", "--height", "180", "-o"];
+    assert!(versor(&[&grid[..], &[keyed.to_str().unwrap()]].concat()).status.success());
+    assert!(versor(&[&grid[..], &[plain.to_str().unwrap(), "--no-text"]].concat()).status.success());
+    let (a, b) = (image::open(&keyed).unwrap().to_rgba8(), image::open(&plain).unwrap().to_rgba8());
+    let changed: Vec<(u32, u32)> =
+        a.enumerate_pixels().filter(|(x, y, p)| *p != b.get_pixel(*x, *y)).map(|(x, y, _)| (x, y)).collect();
+    assert!(changed.len() > 200, "the key is drawn without --no-text ({} pixels)", changed.len());
+    assert!(changed.iter().all(|&(x, y)| x < 100 && y < 60), "only the key's corner differs");
     // a one-sample draft: the same picture save its edges
     let draft = dir.join("draft.png");
     let o = versor(

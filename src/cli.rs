@@ -51,6 +51,7 @@ Examples:
   versor view --scene gimbal-lock-ypr --fullscreen
   versor view --scene hopf --set hopf.pattern=random --set hopf.count=10000
   versor view --scene s3-grid --exit-after-frames 300 --screenshot window.png --frame-stats
+  versor view --scene hopf-link --camera 20,35,7.5      (looking from there; as F12 prints it)
 
 Keys: 1-9 presets, Space play/pause, R reset camera, H hide panels, +/- UI scale,
 F11 fullscreen, F12 save the picture, ? list the keys.";
@@ -94,6 +95,10 @@ pub struct ViewArgs {
     /// otherwise draws a rougher one until the picture holds still).
     #[arg(long)]
     pub full_quality: bool,
+    /// Open looking from `AZ,EL[,DIST]` (as `versor render --camera`, and as F12 prints
+    /// it); R goes back to the scene's own camera.
+    #[arg(long, value_name = "AZ,EL[,DIST]")]
+    pub camera: Option<String>,
 }
 
 const RENDER_HELP: &str = "\
@@ -323,6 +328,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         hide_panels: args.hide_panels,
         full_quality: args.full_quality,
         pictures_dir: None,
+        camera: args.camera.as_deref().map(parse_orbit).transpose()?,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) | crate::app::AppError::ScreenshotTooLarge(_) => user_error(e.to_string()),
@@ -564,6 +570,14 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
 pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Result<crate::render::Camera> {
     let default = crate::render::Camera::for_view(view);
     let Some(spec) = spec else { return Ok(default) };
+    let (az, el, dist) = parse_orbit(spec)?;
+    let (_, _, dist0) = default.to_orbit();
+    Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist.unwrap_or(dist0)))
+}
+
+/// Checks `--camera AZ,EL[,DIST]`: azimuth and elevation in degrees, the distance if
+/// given.
+fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
     let (near, far) = crate::render::camera::DISTANCE_RANGE;
     let bad = || {
         user_error(format!(
@@ -572,17 +586,16 @@ pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Re
     };
     let parts: Vec<f64> =
         spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
-    let (_, _, dist0) = default.to_orbit();
     let (az, el, dist) = match parts[..] {
-        [a, e] => (a, e, dist0),
-        [a, e, d] => (a, e, d),
+        [a, e] => (a, e, None),
+        [a, e, d] => (a, e, Some(d)),
         _ => return Err(bad()),
     };
     let max_az = crate::scene::params::bounds::MAX_ANGLE_DEG;
-    if !(az.is_finite() && az.abs() <= max_az && el.abs() <= 90.0 && (near..=far).contains(&dist)) {
+    if !(az.is_finite() && az.abs() <= max_az && el.abs() <= 90.0 && dist.is_none_or(|d| (near..=far).contains(&d))) {
         return Err(bad());
     }
-    Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist))
+    Ok((az, el, dist))
 }
 
 enum RenderOutput {

@@ -301,6 +301,26 @@ fn dragging_the_picture_orbits_and_double_click_resets() {
 }
 
 #[test]
+fn a_camera_given_on_the_command_line_opens_the_window_and_r_returns_to_the_scenes() {
+    let opts = ViewOptions { camera: Some((20.0, 35.0, Some(7.5))), ..options("hopf-link") };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    assert!(h.state().render_flags().starts_with("--camera 20.0,35.0,7.50 "), "{}", h.state().render_flags());
+    // a window of another shape does not fit it again: it was asked for
+    h.set_size(egui::vec2(700.0, 800.0));
+    h.run_steps(2);
+    assert!(h.state().render_flags().starts_with("--camera 20.0,35.0,7.50 "), "{}", h.state().render_flags());
+    // R: the preset's own side (its [camera] azimuth 120°, elevation 30°)
+    h.key_press(egui::Key::R);
+    h.run_steps(1);
+    assert!(h.state().render_flags().starts_with("--camera 120.0,30.0,"), "{}", h.state().render_flags());
+    // and without one, the preset's side from the start
+    let mut h = harness("hopf-link");
+    h.run_steps(1);
+    assert!(h.state().render_flags().starts_with("--camera 120.0,30.0,"), "{}", h.state().render_flags());
+}
+
+#[test]
 fn an_untouched_camera_fits_a_window_of_a_new_shape_and_a_moved_one_stays() {
     let mut h = harness("hopf");
     let wide = h.state().orbit;

@@ -272,6 +272,7 @@ fn view_refuses_bad_input_before_opening_a_window() {
     assert_user_error(&versor(&["view", "--scene", "no-such-scene"], ""), "scenes are");
     assert_user_error(&versor(&["view", "--scene", "hopf", "--set", "hopf.count=-4"], ""), "hopf.count");
     assert_user_error(&versor(&["view", "--exit-after-frames", "0"], ""), "--exit-after-frames");
+    assert_user_error(&versor(&["view", "--camera", "10,95"], ""), "--camera 10,95");
     // a backend override naming nothing is said before any display is touched
     let o = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["view", "--exit-after-frames", "1"])

@@ -39,6 +39,10 @@ pub struct ViewOptions {
     pub reset_settings: bool,
     /// Inner size of the window in points (default: as last time, else 1280 × 800).
     pub window_size: Option<[f32; 2]>,
+    /// Where the window first looks from: azimuth and elevation (degrees) and, if
+    /// given, the distance, about the main view's target (`--camera`); `R` goes back
+    /// to the scene's own camera.
+    pub camera: Option<(f64, f64, Option<f64>)>,
     /// Start with the panels hidden (H shows them).
     pub hide_panels: bool,
     /// Never draw the rough picture while it moves (see Settings).
@@ -594,6 +598,14 @@ impl VersorApp {
             let still_fitted = self.fitted.is_some_and(|(a, o)| o == self.orbit && a != self.aspect);
             if std::mem::take(&mut self.fit_pending) || still_fitted {
                 self.reset_camera();
+                // the first fit only: the camera asked for on the command line
+                if let Some((az, el, dist)) = self.options.camera.take() {
+                    let view = crate::render::Camera::for_view(&self.scene.views[0]);
+                    let dist = dist.unwrap_or_else(|| view.to_orbit().2);
+                    let cam = crate::render::Camera::orbit(view.target, az.to_radians(), el.to_radians(), dist);
+                    self.orbit = OrbitCamera::from_camera(&cam);
+                    self.fitted = None;
+                }
             }
             let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
             let camera = self.orbit.to_camera();

@@ -97,7 +97,7 @@ pub struct ViewArgs {
     pub full_quality: bool,
     /// Open looking from `AZ,EL[,DIST]` (as `versor render --camera`, and as F12 prints
     /// it); R goes back to the scene's own camera.
-    #[arg(long, value_name = "AZ,EL[,DIST]")]
+    #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
 }
 

@@ -40,6 +40,7 @@ pub(super) struct GyroRun {
     trails: (Vec<DVec3>, Vec<DVec3>),
 }
 
+/// The point whose path the trails draw: the aircraft's nose, in body coordinates.
 const NOSE: DVec3 = DVec3::new(1.15, 0.0, 0.0);
 
 impl GyroRun {

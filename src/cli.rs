@@ -568,11 +568,9 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
 
 /// Parses `--camera AZ,EL[,DIST]` against the main view's default camera.
 pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Result<crate::render::Camera> {
-    let default = crate::render::Camera::for_view(view);
-    let Some(spec) = spec else { return Ok(default) };
+    let Some(spec) = spec else { return Ok(crate::render::Camera::for_view(view)) };
     let (az, el, dist) = parse_orbit(spec)?;
-    let (_, _, dist0) = default.to_orbit();
-    Ok(crate::render::Camera::orbit(default.target, az.to_radians(), el.to_radians(), dist.unwrap_or(dist0)))
+    Ok(crate::render::Camera::for_view_from(view, az, el, dist))
 }
 
 /// Checks `--camera AZ,EL[,DIST]`: azimuth and elevation in degrees, the distance if

@@ -600,9 +600,7 @@ impl VersorApp {
                 self.reset_camera();
                 // the first fit only: the camera asked for on the command line
                 if let Some((az, el, dist)) = self.options.camera.take() {
-                    let view = crate::render::Camera::for_view(&self.scene.views[0]);
-                    let dist = dist.unwrap_or_else(|| view.to_orbit().2);
-                    let cam = crate::render::Camera::orbit(view.target, az.to_radians(), el.to_radians(), dist);
+                    let cam = crate::render::Camera::for_view_from(&self.scene.views[0], az, el, dist);
                     self.orbit = OrbitCamera::from_camera(&cam);
                     self.fitted = None;
                 }

@@ -51,6 +51,30 @@ impl Camera {
         Self { eye: view.target + d * view.eye_distance, target: view.target, fov_y_rad: 35f64.to_radians() }
     }
 
+    /// The camera `view` asks for, moved to azimuth `azimuth_deg` and elevation
+    /// `elevation_deg` (degrees) about the same target, at `distance` or, without
+    /// one, the view's own: what `--camera AZ,EL[,DIST]` asks for.
+    ///
+    /// ```
+    /// # use versor::render::Camera;
+    /// # use versor::scene::{build, SceneDoc};
+    /// let view = &build(&SceneDoc::load("gimbal").unwrap(), 0.0).views[0];
+    /// let c = Camera::for_view_from(view, 90.0, 0.0, None);
+    /// assert!((c.eye - c.target).normalize().abs_diff_eq(glam::DVec3::Y, 1e-12));
+    /// assert!(((c.eye - c.target).length() - view.eye_distance).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn for_view_from(
+        view: &crate::scene::View,
+        azimuth_deg: f64,
+        elevation_deg: f64,
+        distance: Option<f64>,
+    ) -> Self {
+        let own = Self::for_view(view);
+        let distance = distance.unwrap_or_else(|| own.to_orbit().2);
+        Self::orbit(own.target, azimuth_deg.to_radians(), elevation_deg.to_radians(), distance)
+    }
+
     /// The view-projection matrix for an aspect ratio (width / height), depth in
     /// [0, 1] (wgpu convention).
     #[must_use]

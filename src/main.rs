@@ -11,9 +11,8 @@ use versor::cli::{Cli, Interrupted, UserError, run};
 /// so with no Wayland display, and no device choice asked of the layer, it is
 /// switched off through its documented `NODEVICE_SELECT`.
 fn quiet_vulkan_layers() {
-    // (an empty variable is no display, as for `process::has_display`)
-    let unset = |k: &str| std::env::var_os(k).is_none_or(|v| v.is_empty());
-    if unset("WAYLAND_DISPLAY") && unset("MESA_VK_DEVICE_SELECT") && unset("NODEVICE_SELECT") {
+    use versor::process::env_is_set;
+    if !env_is_set("WAYLAND_DISPLAY") && !env_is_set("MESA_VK_DEVICE_SELECT") && !env_is_set("NODEVICE_SELECT") {
         // SAFETY: the first thing main does, while this is the only thread.
         #[allow(unsafe_code)]
         unsafe {

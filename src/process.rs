@@ -19,6 +19,18 @@ pub fn memory_mib(field: &str) -> Option<f64> {
     Some(kib / 1024.0)
 }
 
+/// Whether the environment variable `name` is set to something: an empty value
+/// counts as unset, as the display libraries read it.
+///
+/// ```
+/// # use versor::process::env_is_set;
+/// assert!(!env_is_set("VERSOR_NO_SUCH_VARIABLE"));
+/// ```
+#[must_use]
+pub fn env_is_set(name: &str) -> bool {
+    std::env::var_os(name).is_some_and(|v| !v.is_empty())
+}
+
 /// The variables through which a Linux process finds a display (X11, Wayland).
 pub const DISPLAY_VARIABLES: [&str; 3] = ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"];
 
@@ -33,7 +45,7 @@ pub const DISPLAY_VARIABLES: [&str; 3] = ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND
 /// ```
 #[must_use]
 pub fn has_display() -> bool {
-    !cfg!(target_os = "linux") || DISPLAY_VARIABLES.iter().any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
+    !cfg!(target_os = "linux") || DISPLAY_VARIABLES.into_iter().any(env_is_set)
 }
 
 /// Tells glibc to keep freed memory for reuse: blocks up to 32 MiB (its ceiling for

@@ -43,17 +43,23 @@ pub(super) struct GyroRun {
 /// The point whose path the trails draw: the aircraft's nose, in body coordinates.
 const NOSE: DVec3 = DVec3::new(1.15, 0.0, 0.0);
 
+/// The truth's trail, nose and label.
+const TRUE_COLOR: Color = Color::rgb(70, 120, 225);
+/// The estimate's body, trail, nose and label.
+const ESTIMATE_COLOR: Color = Color::rgb(240, 150, 50);
+
+/// The measurement model of `p`: its bias and noise in radians, its seed.
+fn model(p: &GyroParams) -> GyroModel {
+    GyroModel::new(DVec3::from_array(p.bias_deg_per_s.map(f64::to_radians)), p.noise_deg_per_s.to_radians(), p.seed)
+}
+
 impl GyroRun {
     /// A run of `p` before its first sample.
     pub(super) fn new(p: &GyroParams) -> Self {
         let total = (p.duration_s * p.rate_hz).floor() as usize;
         Self {
             dt: 1.0 / p.rate_hz,
-            model: GyroModel::new(
-                DVec3::from_array(p.bias_deg_per_s.map(f64::to_radians)),
-                p.noise_deg_per_s.to_radians(),
-                p.seed,
-            ),
+            model: model(p),
             steps: 0,
             truth: DMat3::IDENTITY,
             est: DMat3::IDENTITY,
@@ -109,14 +115,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         "world",
         "estimate/body",
         true,
-        Content::Mesh(aircraft(1.0, Color::rgb(240, 150, 50).with_alpha(150), qe, DVec3::ZERO)),
+        Content::Mesh(aircraft(1.0, ESTIMATE_COLOR.with_alpha(150), qe, DVec3::ZERO)),
     );
-    let nose = NOSE;
     // the trail's points so far, and the nose now
     let trail = |points: &[DVec3], now: DMat3| {
         let mut pts = points.to_vec();
         if !run.steps.is_multiple_of(run.stride) {
-            pts.push(now * nose);
+            pts.push(now * NOSE);
         }
         pts
     };
@@ -126,7 +131,7 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         true,
         Content::Polylines(vec![Polyline {
             points: trail(&run.trails.0, run.truth),
-            color: Color::rgb(70, 120, 225),
+            color: TRUE_COLOR,
             tube_radius: 0.012,
         }]),
     );
@@ -136,7 +141,7 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         true,
         Content::Polylines(vec![Polyline {
             points: trail(&run.trails.1, run.est),
-            color: Color::rgb(240, 150, 50),
+            color: ESTIMATE_COLOR,
             tube_radius: 0.012,
         }]),
     );
@@ -144,14 +149,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
     // which body is which, at the noses (one above, one below: at the start they
     // are one)
     let lift = DVec3::Z * 0.22;
-    let (blue, orange) = (Color::rgb(70, 120, 225), Color::rgb(240, 150, 50));
     scene.add(
         "world",
         "noses",
         true,
         Content::Points(vec![
-            Point { position: qt * nose, color: blue, radius: 0.035 },
-            Point { position: qe * nose, color: orange, radius: 0.035 },
+            Point { position: qt * NOSE, color: TRUE_COLOR, radius: 0.035 },
+            Point { position: qe * NOSE, color: ESTIMATE_COLOR, radius: 0.035 },
         ]),
     );
     scene.add(
@@ -159,8 +163,8 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         "labels",
         true,
         Content::Labels(vec![
-            Label { position: qt * nose + lift, text: "true".to_owned(), color: blue },
-            Label { position: qe * nose - lift, text: format!("estimate, {err:.1}° off"), color: orange },
+            Label { position: qt * NOSE + lift, text: "true".to_owned(), color: TRUE_COLOR },
+            Label { position: qe * NOSE - lift, text: format!("estimate, {err:.1}° off"), color: ESTIMATE_COLOR },
         ]),
     );
     scene.scalar("gyro/error_deg", err);
@@ -178,11 +182,7 @@ mod tests {
     fn run(p: &GyroParams, time_secs: f64) -> (Vec<DMat3>, Vec<DMat3>) {
         let dt = 1.0 / p.rate_hz;
         let steps = GyroRun::steps_at(p, time_secs);
-        let mut model = GyroModel::new(
-            DVec3::from_array(p.bias_deg_per_s.map(f64::to_radians)),
-            p.noise_deg_per_s.to_radians(),
-            p.seed,
-        );
+        let mut model = model(p);
         let (mut truth, mut est) = (DMat3::IDENTITY, DMat3::IDENTITY);
         let mut out_t = Vec::with_capacity(steps);
         let mut out_e = Vec::with_capacity(steps);

@@ -411,10 +411,10 @@ impl Resume {
             return build_reusing(doc, time_secs, hopf_bases);
         }
         let p = &doc.gyro;
-        if self.gyro.as_ref().is_none_or(|(kept, _)| kept != p) {
-            self.gyro = Some((p.clone(), gyro::GyroRun::new(p)));
-        }
-        let (_, run) = self.gyro.as_mut().expect("just kept");
+        let run = match &mut self.gyro {
+            Some((kept, run)) if kept == p => run,
+            slot => &mut slot.insert((p.clone(), gyro::GyroRun::new(p))).1,
+        };
         run.advance_to(p, time_secs);
         finish_doc(doc, gyro::build_from_run(p, time_secs, run))
     }

@@ -522,8 +522,18 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     let scene = app.scene();
     let font = egui::FontId::proportional(16.0);
     let to_points = |px: [f32; 2]| rect.min + egui::vec2(px[0], px[1]) / ppp;
+    let view_rect = |r: &crate::render::ViewRect| {
+        egui::Rect::from_min_max(to_points([r.x, r.y]), to_points([r.x + r.w, r.y + r.h]))
+    };
+    let text_width = |text: &str| painter.layout_no_wrap(text.to_owned(), font.clone(), Color32::WHITE).size().x;
+    // text a size in points, in room that is a share of the picture's pixels: at a
+    // large UI scale (or in a small window) it shrinks to fit
+    let fitting = |text: &str, room: f32| {
+        let width = text_width(text);
+        if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() }
+    };
     for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
-        let vr = egui::Rect::from_min_max(to_points([r.x, r.y]), to_points([r.x + r.w, r.y + r.h]));
+        let vr = view_rect(r);
         if k > 0 {
             painter.rect_stroke(vr, 4.0, egui::Stroke::new(1.0, Color32::from_gray(110)), egui::StrokeKind::Inside);
         }
@@ -532,26 +542,14 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         } else {
             (vr.left_top() + egui::vec2(6.0, 4.0), 12.0)
         };
-        // an inset is a share of the picture's pixels, its title a size in points: at a
-        // large UI scale the title would run past the inset's edge, so it shrinks to fit
-        let width = painter.layout_no_wrap(view.title.clone(), font.clone(), Color32::WHITE).size().x;
-        let room = vr.width() - margin;
-        let title_font =
-            if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() };
+        let title_font = fitting(&view.title, vr.width() - margin);
         halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, Color32::from_gray(225));
     }
     // the legend under the main view's title
-    let main = egui::Rect::from_min_size(
-        to_points([layout.rects[0].x, layout.rects[0].y]),
-        egui::vec2(layout.rects[0].w, layout.rects[0].h) / ppp,
-    );
+    let main = view_rect(&layout.rects[0]);
     if !scene.legend.is_empty() {
         // on a dark card, as `versor render` draws it
-        let widest = scene
-            .legend
-            .iter()
-            .map(|(t, _)| painter.layout_no_wrap(t.clone(), font.clone(), Color32::WHITE).size().x)
-            .fold(0.0, f32::max);
+        let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
         let top = main.left_top() + egui::vec2(8.0, 32.0);
         let card = egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0));
         painter.rect_filled(card, 4.0, Color32::from_black_alpha(170));
@@ -576,9 +574,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     lines.extend(scene.notes.iter().rev().cloned());
     let room = main.width() * (1.0 + layout.rects[0].center_x) - 24.0;
     for (k, line) in lines.iter().enumerate() {
-        let width = painter.layout_no_wrap(line.clone(), font.clone(), Color32::WHITE).size().x;
-        let line_font =
-            if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() };
+        let line_font = fitting(line, room);
         let at = rect.left_bottom() + egui::vec2(12.0, -10.0 - 20.0 * k as f32);
         halo_text(&painter, at, egui::Align2::LEFT_BOTTOM, line, &line_font, Color32::from_gray(235));
     }

@@ -29,7 +29,7 @@ pub enum Command {
     /// Open the interactive window on a scene (what `versor` alone does).
     #[command(after_help = VIEW_HELP)]
     View(ViewArgs),
-    /// Convert rotations between quat, matrix, axis-angle, rotvec, mrp and euler:SEQ.
+    /// Convert rotations between quat (either order), matrix, axis-angle, rotvec, mrp and euler:SEQ.
     ///
     /// With VALUES, converts one rotation. Without, reads one rotation per row from
     /// stdin (comma- or space-separated) and writes one row per input row.
@@ -244,9 +244,10 @@ pub struct RecordArgs {
 pub const MAX_FRAMES: u64 = 100_000;
 
 const CONVERT_HELP: &str = "\
-KIND: quat (w x y z), matrix (9 numbers, row-major), axis-angle (x y z angle),
-      rotvec, mrp, euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\",
-      lower case extrinsic \"zyx\"; 12 sequences each).
+KIND: quat (w x y z), quat:xyzw (scalar last, as scipy's as_quat and ROS),
+      matrix (9 numbers, row-major), axis-angle (x y z angle), rotvec, mrp,
+      euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\", lower case
+      extrinsic \"zyx\"; 12 sequences each).
 
 Examples:
   versor convert --from euler:ZYX --to quat --degrees 90 0 0

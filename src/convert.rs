@@ -14,8 +14,12 @@ pub const MATRIX_TOLERANCE: f64 = 1e-6;
 /// A rotation representation at the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
-    /// `quat`: w, x, y, z (Hamilton, scalar first); normalized on input.
+    /// `quat` (or `quat:wxyz`): w, x, y, z (Hamilton, scalar first); normalized on
+    /// input.
     Quat,
+    /// `quat:xyzw`: the same quaternion scalar last, x, y, z, w, the order of scipy's
+    /// `as_quat()`, ROS messages and Eigen's `coeffs()`; normalized on input.
+    QuatXyzw,
     /// `matrix`: 9 numbers, row-major.
     Matrix,
     /// `axis-angle`: x, y, z, angle (angle in `[0, π]` on output).
@@ -33,7 +37,7 @@ pub enum Kind {
 pub enum KindError {
     /// Not one of the names.
     #[error(
-        "unknown rotation kind {0:?}: expected quat, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)"
+        "unknown rotation kind {0:?}: expected quat, quat:xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)"
     )]
     Unknown(String),
     /// `euler:` with a bad sequence.
@@ -46,7 +50,8 @@ impl FromStr for Kind {
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
-            "quat" => Ok(Self::Quat),
+            "quat" | "quat:wxyz" => Ok(Self::Quat),
+            "quat:xyzw" => Ok(Self::QuatXyzw),
             "matrix" => Ok(Self::Matrix),
             "axis-angle" => Ok(Self::AxisAngle),
             "rotvec" => Ok(Self::Rotvec),
@@ -60,6 +65,18 @@ impl FromStr for Kind {
 }
 
 impl Kind {
+    /// Whether this is a quaternion, in either order.
+    ///
+    /// ```
+    /// # use versor::convert::Kind;
+    /// assert!("quat:xyzw".parse::<Kind>().unwrap().is_quat());
+    /// assert!(!"mrp".parse::<Kind>().unwrap().is_quat());
+    /// ```
+    #[must_use]
+    pub fn is_quat(&self) -> bool {
+        matches!(self, Self::Quat | Self::QuatXyzw)
+    }
+
     /// How many numbers one rotation takes in this representation.
     ///
     /// ```
@@ -70,7 +87,7 @@ impl Kind {
     #[must_use]
     pub fn arity(&self) -> usize {
         match self {
-            Self::Quat | Self::AxisAngle => 4,
+            Self::Quat | Self::QuatXyzw | Self::AxisAngle => 4,
             Self::Matrix => 9,
             Self::Rotvec | Self::Mrp | Self::Euler(_) => 3,
         }
@@ -122,6 +139,7 @@ pub enum ValueError {
 fn kind_name(kind: Kind) -> &'static str {
     match kind {
         Kind::Quat => "quat (w x y z)",
+        Kind::QuatXyzw => "quat:xyzw (x y z w)",
         Kind::Matrix => "matrix (row-major 3x3)",
         Kind::AxisAngle => "axis-angle (x y z angle)",
         Kind::Rotvec => "rotvec",
@@ -250,9 +268,9 @@ impl Converter {
         let angle = |a: f64| if self.degrees { a.to_radians() } else { a };
         let v3 = DVec3::new(v[0], v[1], v[2]);
         Ok(match self.from {
-            Kind::Quat => {
-                let q = quat::from_wxyz([v[0], v[1], v[2], v[3]]);
-                quat::normalize(q).ok_or(ValueError::ZeroQuaternion)?
+            Kind::Quat | Kind::QuatXyzw => {
+                let wxyz = if self.from == Kind::Quat { [v[0], v[1], v[2], v[3]] } else { [v[3], v[0], v[1], v[2]] };
+                quat::normalize(quat::from_wxyz(wxyz)).ok_or(ValueError::ZeroQuaternion)?
             }
             Kind::Matrix => {
                 let m = DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]]);
@@ -286,9 +304,12 @@ impl Converter {
         let mut gimbal_lock = false;
         let len = self.to.arity();
         match self.to {
-            Kind::Quat => {
-                let q = if self.from == Kind::Quat { q } else { quat::canonical(q) };
-                values[..4].copy_from_slice(&quat::to_wxyz(q));
+            Kind::Quat | Kind::QuatXyzw => {
+                // a quaternion read keeps its sign (a change of order only reorders it);
+                // any other rotation gets the canonical one of its two
+                let q = if self.from.is_quat() { q } else { quat::canonical(q) };
+                let [w, x, y, z] = quat::to_wxyz(q);
+                values[..4].copy_from_slice(&if self.to == Kind::Quat { [w, x, y, z] } else { [x, y, z, w] });
             }
             Kind::Matrix => {
                 let m = quat::to_matrix(q).transpose(); // columns of Mᵀ = rows of M

@@ -54,6 +54,32 @@ fn converts_one_rotation() {
 }
 
 #[test]
+fn a_scalar_last_quaternion_is_read_and_written_in_its_own_order() {
+    // 90° about z, scalar last as scipy's as_quat() writes it: (0, 0, sin 45°, cos 45°)
+    let h = "0.7071067811865476";
+    let o = versor(&["convert", "--from", "quat:xyzw", "--to", "matrix", "0", "0", h, h], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = numbers(&stdout(&o));
+    let want = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    assert!(m.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-15), "{m:?}");
+    // from one order to the other only reorders: the sign of w < 0 is kept, and
+    // `quat:wxyz` is `quat`
+    let o = versor(&["convert", "--from", "quat:wxyz", "--to", "quat:xyzw"], "-0.5,0.5,-0.5,0.5\n");
+    assert_eq!(stdout(&o), "0.5,-0.5,0.5,-0.5\n");
+    let o = versor(&["convert", "--from", "quat:xyzw", "--to", "quat"], "0.5 -0.5 0.5 -0.5\n");
+    assert_eq!(stdout(&o), "-0.5 0.5 -0.5 0.5\n");
+    // any other rotation comes out with the canonical sign, w ≥ 0 last
+    let o = versor(&["convert", "--from", "rotvec", "--to", "quat:xyzw", "0", "0", "-1.5"], "");
+    let q = numbers(&stdout(&o));
+    assert!(q[3] > 0.0 && q[2] < 0.0 && q[0] == 0.0 && q[1] == 0.0, "{q:?}");
+    assert_user_error(&versor(&["convert", "--from", "quat:zyxw", "--to", "quat"], ""), "quat:xyzw");
+    assert_user_error(
+        &versor(&["convert", "--from", "quat:xyzw", "--to", "quat", "0", "0", "0"], ""),
+        "quat:xyzw (x y z w)",
+    );
+}
+
+#[test]
 fn streams_rows_in_order_with_round_trip_digits() {
     let input = "1,0,0,0\n0.5 0.5 0.5 0.5\n0, 0, 0, 2\n";
     let o = versor(&["convert", "--from", "quat", "--to", "matrix"], input);

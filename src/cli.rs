@@ -361,6 +361,10 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     let summary = write_output(args.output.as_deref(), |w| {
         convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
             convert::StreamError::Io(io) => anyhow::Error::from(io),
+            // words on the first row: most likely a spreadsheet's header
+            e @ convert::StreamError::Row { row: 1, error: convert::ValueError::NotANumber(_) } => {
+                user_error(format!("{e} (a header row is read as a comment when it starts with #)"))
+            }
             other => user_error(other.to_string()),
         })
     })?;

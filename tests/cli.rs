@@ -170,6 +170,11 @@ fn blank_and_comment_lines_keep_their_place() {
     assert_eq!(stdout(&o), "0.0,0.0,0.0\n");
     // a bad row after them is still named by its line
     assert_user_error(&versor(&["convert", "--from", "quat", "--to", "rotvec"], "# h\n\n1 0 0\n"), "row 3");
+    // a header row is refused, saying how to keep it
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "w,x,y,z\n1,0,0,0\n");
+    assert_user_error(&o, "row 1: \"w\" is not a number (a header row is read as a comment when it starts with #)");
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "#w,x,y,z\n1,0,0,0\n");
+    assert_eq!(stdout(&o), "#w,x,y,z\n0.0,0.0,0.0\n");
 }
 
 #[test]

@@ -291,7 +291,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             run_convert(&args)
         }
         Some(Command::Scenes) => {
-            print!("{}", scenes_listing());
+            // (print! panics on a full disk or a closed pipe; this says so)
+            let mut out = io::stdout().lock();
+            out.write_all(scenes_listing().as_bytes()).and_then(|()| out.flush()).context("writing to stdout")?;
             Ok(())
         }
         Some(Command::Record(args)) => {
@@ -350,12 +352,12 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         convert::format_row(result.as_slice(), sep, &mut line);
         write_output(args.output.as_deref(), |w| Ok(w.write_all(&line)?))?;
         if result.gimbal_lock {
-            eprintln!("warning: gimbal lock: the third angle was set to 0; the angles still reproduce the rotation");
+            crate::say!("warning: gimbal lock: the third angle was set to 0; the angles still reproduce the rotation");
         }
         return Ok(());
     }
     if io::stdin().is_terminal() {
-        eprintln!("reading rows from stdin (one rotation per row; Ctrl-D to end)");
+        crate::say!("reading rows from stdin (one rotation per row; Ctrl-D to end)");
     }
     let stdin = io::stdin().lock();
     let summary = write_output(args.output.as_deref(), |w| {
@@ -369,9 +371,10 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         })
     })?;
     if let Some(first) = summary.first_locked_row {
-        eprintln!(
+        crate::say!(
             "warning: gimbal lock in {} of {} rows (first: row {first}): the third angle was set to 0; the angles still reproduce the rotation",
-            summary.locked_rows, summary.rows
+            summary.locked_rows,
+            summary.rows
         );
     }
     Ok(())
@@ -494,7 +497,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         drop(rec); // writes the footer
         check_interrupt()?;
         tmp.commit()?;
-        eprintln!(
+        crate::say!(
             "wrote {}: scene {}, {} frame{} ({} s at {} fps), {} strips per frame",
             path.display(),
             doc.scene,
@@ -559,14 +562,14 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         None if args.spawn => user_error(format!("--spawn: the Rerun viewer did not take the recording: {e}")),
         None => anyhow::anyhow!("rerun: {e}"),
     })?;
-    eprintln!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
+    crate::say!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
     if let Some(host) = serve_host {
         let url = format!("rerun+http://{host}:{}/proxy", args.port);
-        eprintln!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
+        crate::say!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
         while !interrupted() {
             std::thread::sleep(std::time::Duration::from_millis(100));
         }
-        eprintln!("stopped serving");
+        crate::say!("stopped serving");
     }
     Ok(())
 }
@@ -726,7 +729,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         }
         times.sort_by(f64::total_cmp);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
-        eprintln!(
+        crate::say!(
             "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
             times.len(),
             times[times.len() / 2],
@@ -736,7 +739,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             crate::render::gpu::describe(&gpu.adapter.get_info())
         );
         if let Some(rss) = crate::process::memory_mib("VmHWM") {
-            eprintln!("peak resident memory: {rss:.0} MiB");
+            crate::say!("peak resident memory: {rss:.0} MiB");
         }
     }
     // an animation's frame, counted on the progress bar
@@ -751,7 +754,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             img.save_with_format(dest.path(), image::ImageFormat::Png)
                 .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
-            eprintln!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
+            crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
         }
         RenderOutput::Gif(p) => {
             // (checked with the other arguments)
@@ -777,7 +780,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             enc.into_inner().and_then(|mut out| Ok(out.flush()?)).context("writing the gif")?;
             dest.commit()?;
             bar.finish_and_clear();
-            eprintln!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), short(args.fps));
+            crate::say!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), short(args.fps));
         }
         RenderOutput::Dir(d) => {
             let tmp = dest.path().to_path_buf();
@@ -800,7 +803,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             }
             result?;
             bar.finish_and_clear();
-            eprintln!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), short(args.fps));
+            crate::say!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), short(args.fps));
         }
     }
     Ok(())

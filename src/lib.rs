@@ -11,6 +11,10 @@
 //! - Active rotations acting on column vectors: `v' = R v = q v q*`.
 //! - Radians inside; degrees only where a person reads or types them.
 
+// stderr through `say!`, which cannot panic on a closed pipe, and stdout through
+// writes whose errors are returned
+#![deny(clippy::print_stderr, clippy::print_stdout)]
+
 pub mod app;
 pub mod cli;
 pub mod convert;

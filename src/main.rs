@@ -1,6 +1,10 @@
 //! The `versor` binary: parse arguments, run, map errors to exit codes.
 
+// (stderr through `versor::say!`, which cannot panic on a closed pipe)
+#![deny(clippy::print_stderr)]
+
 use clap::Parser;
+use std::io::Write;
 use std::process::ExitCode;
 use versor::cli::{Cli, Interrupted, UserError, run};
 
@@ -33,7 +37,7 @@ fn main() -> ExitCode {
             use std::io::IsTerminal;
             let text =
                 if std::io::stderr().is_terminal() { e.render().ansi().to_string() } else { e.render().to_string() };
-            eprint!("{}", versor::text::clip_long_words(&text));
+            let _ = write!(std::io::stderr(), "{}", versor::text::clip_long_words(&text));
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };
@@ -47,11 +51,11 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             if err.downcast_ref::<Interrupted>().is_some() {
-                eprintln!("{err}");
+                versor::say!("{err}");
                 return ExitCode::from(130);
             }
             let message = versor::text::without_source_locations(&format!("error: {err:#}"));
-            eprintln!("{}", versor::text::clip_long_words(&message));
+            versor::say!("{}", versor::text::clip_long_words(&message));
             if err.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::FAILURE }
         }
     }

@@ -1,5 +1,23 @@
-//! Facts about this process that the benchmarks print, how it allocates, and
-//! whether it has a display to open windows on.
+//! Facts about this process that the benchmarks print, how it allocates,
+//! whether it has a display to open windows on, and how it says things on stderr.
+
+/// `eprintln!` that cannot panic: one line to stderr, dropped if stderr is closed.
+///
+/// `eprintln!` panics when its write fails, and `versor render --bench 3 … 2>&1 |
+/// head -1` closes stderr after its first line: the next line aborted the render
+/// before its picture was written. What versor says on stderr is for a person; with
+/// no one left to read it, the work goes on.
+///
+/// ```
+/// versor::say!("wrote {} frames", 3);
+/// ```
+#[macro_export]
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use ::std::io::Write as _;
+        let _ = ::std::writeln!(::std::io::stderr(), $($arg)*);
+    }};
+}
 
 /// A memory figure of this process from `/proc/self/status` in MiB (Linux), if known:
 /// `"VmRSS"` is the resident memory now, `"VmHWM"` its peak.

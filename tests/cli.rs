@@ -254,6 +254,30 @@ fn output_file_is_complete_or_absent() {
 }
 
 #[test]
+fn a_closed_stderr_or_a_full_stdout_is_no_panic() {
+    // stderr closed before versor writes its warning (as `2>&1 | head -1` closes
+    // it): the work is done and the run succeeds
+    let dir = common::scratch_dir("cli-closed");
+    let out = dir.join("angles.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--degrees", "-o", out.to_str().unwrap()])
+        .args(["10", "90", "20"])
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stderr.take());
+    assert!(child.wait().unwrap().success());
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "-10.0 90.0 0.0\n");
+    std::fs::remove_dir_all(&dir).unwrap();
+    // a listing to a full disk is an error said in one line, not a panic
+    if let Ok(full) = std::fs::File::create("/dev/full") {
+        let o = Command::new(env!("CARGO_BIN_EXE_versor")).arg("scenes").stdout(full).output().unwrap();
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        assert_eq!(stderr(&o).trim(), "error: writing to stdout: No space left on device (os error 28)");
+    }
+}
+
+#[test]
 fn view_without_a_display_says_what_needs_none() {
     let o = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["view", "--scene", "hopf"])

@@ -433,7 +433,7 @@ impl VersorApp {
             Ok(()) => {
                 // how to draw it again with `versor render` (say, at another size, or
                 // as an animation from here)
-                eprintln!("saved {}; the same view: {}", path.display(), self.render_flags());
+                crate::say!("saved {}; the same view: {}", path.display(), self.render_flags());
                 format!("saved {}", path.display())
             }
             Err(e) => format!("screenshot failed: {e}"),
@@ -456,7 +456,7 @@ impl VersorApp {
                         .ok_or_else(|| format!("{}: bad screenshot size", path.display()))
                         .and_then(|i| save_png_atomically(path, &i))
                     {
-                        Ok(()) => eprintln!("saved {}", path.display()),
+                        Ok(()) => crate::say!("saved {}", path.display()),
                         Err(e) => *lock(&self.exit_error) = Some(AppError::Screenshot(e)),
                     }
                 }
@@ -497,7 +497,7 @@ impl VersorApp {
         ms.sort_by(f64::total_cmp);
         let mean = ms.iter().sum::<f64>() / ms.len() as f64;
         let adapter = &self.adapter;
-        eprintln!(
+        crate::say!(
             "frames: {} ({} drawn in full, {} rough), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
             ms.len(),
             self.viewport.as_ref().map_or(0, |v| v.draws),
@@ -510,7 +510,7 @@ impl VersorApp {
             self.picture_px.1,
         );
         if let (Some(a), Some(b)) = (self.stats.rss_start_mib, crate::process::memory_mib("VmRSS")) {
-            eprintln!("resident memory: {a:.0} MiB at start, {b:.0} MiB at exit");
+            crate::say!("resident memory: {a:.0} MiB at start, {b:.0} MiB at exit");
         }
     }
 }

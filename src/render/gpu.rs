@@ -141,7 +141,7 @@ impl Gpu {
         }
         let adapter = choose(adapters)?;
         if verbose {
-            eprintln!("adapter: {}", describe(&adapter.get_info()));
+            crate::say!("adapter: {}", describe(&adapter.get_info()));
         }
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("versor"),

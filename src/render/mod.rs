@@ -15,7 +15,8 @@ mod renderer;
 pub use camera::Camera;
 pub use gpu::Gpu;
 pub use renderer::{
-    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_MAX_TUBE_PX, Renderer, ViewRect, circle_lod,
+    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, ViewRect,
+    circle_lod,
 };
 
 /// Why rendering could not happen.

@@ -49,6 +49,11 @@ pub const FAT_SIDES: [u32; 3] = [16, 24, 32];
 pub const RIBBON: u32 = 2;
 /// The widest tube, in pixels of radius, that [`circle_lod`] draws as a ribbon.
 pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
+/// The widest tube, in pixels of radius, that [`circle_lod`] draws as a ribbon even
+/// edge-on: the fold at the tips of its outline lies within a pixel. (In the
+/// window's rough picture of 10,000 fibers, a quarter of the triangles were the
+/// 3-sided tubes of such circles.)
+pub const RIBBON_FOLD_HIDDEN_PX: f64 = 1.0;
 
 /// Segments along a circle and around its tube for a circle of `radius_px` and a
 /// tube of `tube_px` pixels on screen whose normal makes an angle with cosine
@@ -59,7 +64,8 @@ pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 /// segment instead of a ring of six to twenty), unless the circle is seen so nearly
 /// edge-on that its outline turns tighter than the tube is wide: there, at the
 /// tips of the thin ellipse, a strip facing the eye folds onto itself where the
-/// round tube shows its end, so the circle keeps a polygonal tube. The outline of a
+/// round tube shows its end, so the circle keeps a polygonal tube (unless the tube
+/// is under [`RIBBON_FOLD_HIDDEN_PX`], the fold then within a pixel). The outline of a
 /// circle of radius r seen at angle θ is an ellipse of semi-axes r and r |cos θ|,
 /// whose tightest curvature radius is r cos² θ.
 ///
@@ -69,6 +75,8 @@ pub const RIBBON_MAX_TUBE_PX: f64 = 12.0;
 /// assert_eq!(circle_lod(100.0, 1.5, 1.0), (32, RIBBON));
 /// // nearly edge-on its outline turns within 1 px at the tips: a 3-sided tube
 /// assert_eq!(circle_lod(100.0, 1.5, 0.1), (32, 3));
+/// // unless the tube is thinner than a pixel, where the fold does not show
+/// assert_eq!(circle_lod(100.0, 0.8, 0.1), (32, RIBBON));
 /// // a fat tube stays a tube, of enough sides for its width
 /// assert_eq!(circle_lod(100.0, 20.0, 1.0), (32, 16));
 /// assert_eq!(circle_lod(100.0, 40.0, 1.0), (32, 24));
@@ -90,7 +98,7 @@ pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
         std::sync::LazyLock::new(|| FAT_SIDES.map(within_half_pixel));
     let tightest_px = radius_px * cos_view * cos_view;
     let minor = match tube_px {
-        t if t < RIBBON_MAX_TUBE_PX && tightest_px >= 2.0 * t => RIBBON,
+        t if t < RIBBON_MAX_TUBE_PX && (tightest_px >= 2.0 * t || t < RIBBON_FOLD_HIDDEN_PX) => RIBBON,
         t if t < 2.0 => 3,
         t if t < 5.0 => 5,
         t if t < RIBBON_MAX_TUBE_PX => 7,
@@ -1040,7 +1048,8 @@ mod tests {
         for i in 0..120 {
             let t = 0.1 * 1.05f64.powi(i); // tube radius 0.1 … 33 px
             let (_, sides) = circle_lod(100.0, t, 0.0);
-            assert_ne!(sides, RIBBON, "tube {t}: a ribbon edge-on");
+            // edge-on, a ribbon only where its fold is within a pixel
+            assert_eq!(sides == RIBBON, t < RIBBON_FOLD_HIDDEN_PX, "tube {t}: {sides} sides edge-on");
             assert!(LOD_MINOR.contains(&sides) && sides >= last_sides, "tube {t}: {sides} sides");
             last_sides = sides;
             for k in 1..=20 {
@@ -1049,7 +1058,10 @@ mod tests {
                     let (_, minor) = circle_lod(r, t, c);
                     let tight = tightest(r, c);
                     if minor == RIBBON {
-                        assert!(t < RIBBON_MAX_TUBE_PX && tight >= 2.0 * t * 0.999, "r {r}, tube {t}, cos {c}: folds");
+                        assert!(
+                            t < RIBBON_MAX_TUBE_PX && (tight >= 2.0 * t * 0.999 || t < RIBBON_FOLD_HIDDEN_PX),
+                            "r {r}, tube {t}, cos {c}: folds"
+                        );
                     } else {
                         assert!(
                             t >= RIBBON_MAX_TUBE_PX || tight < 2.0 * t * 1.001,

@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f64::consts::{FRAC_PI_2, PI};
 use versor::math::lie::{LieGroup, So3};
-use versor::math::se3::{Screw, Se3, Twist};
+use versor::math::se3::{self, Mat6, Screw, Se3, Twist};
 use versor::math::{euler, gyro, hopf, quat, s3, so3};
 
 fn rng() -> Pcg64 {
@@ -38,8 +38,9 @@ fn random_quat(r: &mut impl Rng) -> DQuat {
     }
 }
 
-/// Rotation angles that every singular branch must survive.
-const EDGE_ANGLES: [f64; 7] = [0.0, 1e-12, 1e-8, 1e-4, 1.0, PI - 1e-6, PI - 1e-9];
+/// Rotation angles that every singular branch must survive (0.1: where the SE(3)
+/// Jacobian turns to its series).
+const EDGE_ANGLES: [f64; 9] = [0.0, 1e-12, 1e-8, 1e-4, 0.1 - 1e-9, 0.1, 1.0, PI - 1e-6, PI - 1e-9];
 
 fn rotvec_fixtures() -> Vec<DVec3> {
     let mut r = rng();
@@ -111,6 +112,32 @@ fn add<G: LieGroup>(a: G::Tangent, b: G::Tangent, s: f64) -> G::Tangent {
     G::tangent_from_slice(&v)
 }
 
+/// `(a − b) / d`, coordinate by coordinate.
+fn difference_quotient<G: LieGroup>(a: G::Tangent, b: G::Tangent, d: f64) -> G::Tangent {
+    let v: Vec<f64> = G::tangent_to_vec(a).iter().zip(G::tangent_to_vec(b)).map(|(x, y)| (x - y) / d).collect();
+    G::tangent_from_slice(&v)
+}
+
+/// The Jacobians of exp at `tau` in the direction `delta` against central
+/// differences (`J_r δ = d/dh log(exp(τ)⁻¹ exp(τ + hδ))`, `J_l δ = d/dh log(exp(τ +
+/// hδ) exp(τ)⁻¹)`), their inverses, and `J_l = Ad_exp(τ) J_r`.
+fn check_jacobians<G: LieGroup>(tau: G::Tangent, delta: G::Tangent) {
+    let h = 1e-6;
+    let (plus, minus) = (G::exp(add::<G>(tau, delta, h)), G::exp(add::<G>(tau, delta, -h)));
+    let inv = G::exp(tau).inverse();
+    let right = difference_quotient::<G>(inv.compose(&plus).log(), inv.compose(&minus).log(), 2.0 * h);
+    let left = difference_quotient::<G>(plus.compose(&inv).log(), minus.compose(&inv).log(), 2.0 * h);
+    let jr = G::jacobian_apply(&G::right_jacobian(tau), delta);
+    let jl = G::jacobian_apply(&G::left_jacobian(tau), delta);
+    assert!(tangent_close::<G>(right, jr, 1e-7), "{}: J_r({tau:?}) δ = {jr:?}, differences {right:?}", G::NAME);
+    assert!(tangent_close::<G>(left, jl, 1e-7), "{}: J_l({tau:?}) δ = {jl:?}, differences {left:?}", G::NAME);
+    let back_r = G::jacobian_apply(&G::right_jacobian_inverse(tau), jr);
+    let back_l = G::jacobian_apply(&G::left_jacobian_inverse(tau), jl);
+    assert!(tangent_close::<G>(back_r, delta, 1e-12), "{}: J_r⁻¹ J_r at {tau:?}", G::NAME);
+    assert!(tangent_close::<G>(back_l, delta, 1e-12), "{}: J_l⁻¹ J_l at {tau:?}", G::NAME);
+    assert!(tangent_close::<G>(G::exp(tau).adjoint_apply(jr), jl, 1e-12), "{}: J_l = Ad J_r at {tau:?}", G::NAME);
+}
+
 /// The identity suite every group passes.
 fn lie_suite<G: Sample>() {
     let mut r = rng();
@@ -149,6 +176,7 @@ fn lie_suite<G: Sample>() {
         let d = add::<G>(plus.adjoint_apply(y), minus.adjoint_apply(y), -1.0);
         let d: Vec<f64> = G::tangent_to_vec(d).iter().map(|v| v / (2.0 * h)).collect();
         assert!(tangent_close::<G>(G::tangent_from_slice(&d), G::bracket(x, y), 1e-6), "{}: bracket = d Ad", G::NAME);
+        check_jacobians::<G>(G::sample_tangent(&mut r, PI - 1e-3), G::sample_tangent(&mut r, 1.0));
     }
     // edge fixtures of the rotation part
     for phi in rotvec_fixtures() {
@@ -158,6 +186,12 @@ fn lie_suite<G: Sample>() {
         let tau = G::tangent_from_slice(&v);
         let back = G::exp(tau).log();
         assert!(G::exp(back).approx_eq(&G::exp(tau), 1e-12), "{}: exp(log(exp τ)) at {phi:?}", G::NAME);
+        // the Jacobians there (series branches included), with a translation part
+        // where there is one
+        v[..n - 3].iter_mut().zip([1.0, -2.0, 0.5]).for_each(|(x, t)| *x = t);
+        for delta in [G::sample_tangent(&mut r, 1.0), G::sample_tangent(&mut r, 1.0)] {
+            check_jacobians::<G>(G::tangent_from_slice(&v), delta);
+        }
     }
 }
 
@@ -487,6 +521,46 @@ fn se3_exp_is_the_screw_motion() {
         let pitch = w.dot(v);
         let expected = Se3::from_helical(point, w, pitch, t);
         assert!(m.abs_diff_eq(&expected, 1e-12), "{m:?} vs {expected:?}");
+    }
+}
+
+#[test]
+fn se3_exp_and_jacobian_are_their_series() {
+    // independent constructions: 𝒥_l(ξ) = Σ (ad_ξ)ⁿ / (n+1)!, summed to convergence
+    let series = |xi: Twist| {
+        let (mut term, mut sum) = (Mat6::IDENTITY, Mat6::IDENTITY);
+        for n in 1..60 {
+            term = term * xi.ad();
+            let scale = 1.0 / (1..=n + 1).map(f64::from).product::<f64>();
+            let s = |m: DMat3, t: DMat3| m + t * scale;
+            sum = Mat6 { a: s(sum.a, term.a), b: s(sum.b, term.b), c: s(sum.c, term.c), d: s(sum.d, term.d) };
+        }
+        sum
+    };
+    let mut r = rng();
+    let mut cases: Vec<Twist> = EDGE_ANGLES
+        .iter()
+        .filter(|a| **a <= 1.0)
+        .map(|a| Twist::new(DVec3::new(1.0, -2.0, 0.5), DVec3::new(1.0, 1.0, 1.0).normalize() * *a))
+        .collect();
+    for _ in 0..200 {
+        cases.push(Twist::new(
+            random_unit(&mut r) * r.random_range(0.0..2.0),
+            random_unit(&mut r) * r.random_range(0.0..2.0),
+        ));
+    }
+    for xi in cases {
+        // and exp is the matrix exponential of hat: Σ hat(ξ)ⁿ / n!
+        let (mut term, mut expm) = (glam::DMat4::IDENTITY, glam::DMat4::IDENTITY);
+        for n in 1..60 {
+            term = term * se3::hat(xi) * (1.0 / f64::from(n));
+            expm += term;
+        }
+        assert!(Se3::exp(xi).to_homogeneous().abs_diff_eq(expm, 1e-13), "exp({xi:?})");
+        assert_eq!(se3::vee(se3::hat(xi)), xi);
+        let (got, want) = (se3::left_jacobian(xi), series(xi));
+        assert!(got.abs_diff_eq(&want, 1e-13), "𝒥_l({xi:?}) = {got:?}, series {want:?}");
+        assert!(se3::right_jacobian(xi).abs_diff_eq(&series(-xi), 1e-13), "𝒥_r({xi:?})");
     }
 }
 

@@ -1,6 +1,7 @@
 //! One interface for the matrix Lie groups of versor, so that one identity suite
 //! (exp∘log, log∘exp, inverse, associativity, adjoint vs conjugation, Jacobi
-//! identity) runs for every group, as in Sophus and manif.
+//! identity, the Jacobians of exp against finite differences) runs for every group,
+//! as in Sophus and manif.
 
 use super::{quat, se3, so3};
 use glam::{DMat3, DQuat, DVec3};
@@ -8,7 +9,9 @@ use glam::{DMat3, DQuat, DVec3};
 /// A Lie group with a vector tangent space.
 pub trait LieGroup: Copy + std::fmt::Debug {
     /// Tangent vectors (elements of the Lie algebra in vector form).
-    type Tangent: Copy + std::fmt::Debug;
+    type Tangent: Copy + std::fmt::Debug + std::ops::Neg<Output = Self::Tangent>;
+    /// Linear maps of tangents: the Jacobians.
+    type Jacobian: Copy + std::fmt::Debug;
     /// Degrees of freedom (dimension of the tangent space).
     const DOF: usize;
     /// A short name for messages.
@@ -28,6 +31,20 @@ pub trait LieGroup: Copy + std::fmt::Debug {
     fn adjoint_apply(&self, tau: Self::Tangent) -> Self::Tangent;
     /// The Lie bracket of the algebra.
     fn bracket(a: Self::Tangent, b: Self::Tangent) -> Self::Tangent;
+    /// The left Jacobian of exp, `J_l(τ)`: `exp(τ + δ) ≈ exp(J_l δ) exp(τ)`.
+    fn left_jacobian(tau: Self::Tangent) -> Self::Jacobian;
+    /// The inverse of [`LieGroup::left_jacobian`].
+    fn left_jacobian_inverse(tau: Self::Tangent) -> Self::Jacobian;
+    /// The right Jacobian of exp, `J_r(τ) = J_l(−τ)`: `exp(τ + δ) ≈ exp(τ) exp(J_r δ)`.
+    fn right_jacobian(tau: Self::Tangent) -> Self::Jacobian {
+        Self::left_jacobian(-tau)
+    }
+    /// The inverse of [`LieGroup::right_jacobian`], `J_l⁻¹(−τ)`.
+    fn right_jacobian_inverse(tau: Self::Tangent) -> Self::Jacobian {
+        Self::left_jacobian_inverse(-tau)
+    }
+    /// A Jacobian applied to a tangent.
+    fn jacobian_apply(j: &Self::Jacobian, tau: Self::Tangent) -> Self::Tangent;
     /// The tangent's coordinates.
     fn tangent_to_vec(tau: Self::Tangent) -> Vec<f64>;
     /// A tangent from coordinates (`DOF` of them).
@@ -49,6 +66,7 @@ fn v3(c: &[f64]) -> DVec3 {
 
 impl LieGroup for So3 {
     type Tangent = DVec3;
+    type Jacobian = DMat3;
     const DOF: usize = 3;
     const NAME: &'static str = "SO(3)";
     fn identity() -> Self {
@@ -72,6 +90,15 @@ impl LieGroup for So3 {
     fn bracket(a: DVec3, b: DVec3) -> DVec3 {
         so3::bracket(a, b)
     }
+    fn left_jacobian(tau: DVec3) -> DMat3 {
+        so3::left_jacobian(tau)
+    }
+    fn left_jacobian_inverse(tau: DVec3) -> DMat3 {
+        so3::left_jacobian_inverse(tau)
+    }
+    fn jacobian_apply(j: &DMat3, tau: DVec3) -> DVec3 {
+        *j * tau
+    }
     fn tangent_to_vec(tau: DVec3) -> Vec<f64> {
         tau.to_array().to_vec()
     }
@@ -82,9 +109,11 @@ impl LieGroup for So3 {
 
 /// Unit quaternions as the group S³ = SU(2). The tangent is the rotation vector φ
 /// with `q = exp(φ/2)`, so `exp` and `log` agree with SO(3) through the double
-/// cover, but `log` reaches `|φ| < 2π`: `q` and `−q` stay apart.
+/// cover, but `log` reaches `|φ| < 2π`: `q` and `−q` stay apart. Near the identity
+/// the two groups are one, so the Jacobians are SO(3)'s.
 impl LieGroup for DQuat {
     type Tangent = DVec3;
+    type Jacobian = DMat3;
     const DOF: usize = 3;
     const NAME: &'static str = "S3";
     fn identity() -> Self {
@@ -108,6 +137,15 @@ impl LieGroup for DQuat {
     fn bracket(a: DVec3, b: DVec3) -> DVec3 {
         a.cross(b)
     }
+    fn left_jacobian(tau: DVec3) -> DMat3 {
+        so3::left_jacobian(tau)
+    }
+    fn left_jacobian_inverse(tau: DVec3) -> DMat3 {
+        so3::left_jacobian_inverse(tau)
+    }
+    fn jacobian_apply(j: &DMat3, tau: DVec3) -> DVec3 {
+        *j * tau
+    }
     fn tangent_to_vec(tau: DVec3) -> Vec<f64> {
         tau.to_array().to_vec()
     }
@@ -118,6 +156,7 @@ impl LieGroup for DQuat {
 
 impl LieGroup for se3::Se3 {
     type Tangent = se3::Twist;
+    type Jacobian = se3::Mat6;
     const DOF: usize = 6;
     const NAME: &'static str = "SE(3)";
     fn identity() -> Self {
@@ -140,6 +179,15 @@ impl LieGroup for se3::Se3 {
     }
     fn bracket(a: se3::Twist, b: se3::Twist) -> se3::Twist {
         a.bracket(b)
+    }
+    fn left_jacobian(tau: se3::Twist) -> se3::Mat6 {
+        se3::left_jacobian(tau)
+    }
+    fn left_jacobian_inverse(tau: se3::Twist) -> se3::Mat6 {
+        se3::left_jacobian_inverse(tau)
+    }
+    fn jacobian_apply(j: &se3::Mat6, tau: se3::Twist) -> se3::Twist {
+        j.mul_twist(tau)
     }
     fn tangent_to_vec(tau: se3::Twist) -> Vec<f64> {
         tau.to_array().to_vec()

@@ -5,7 +5,7 @@
 //! are twists `ξ = (v, ω)` (translational part first, as in Sophus and manif).
 
 use super::{EPS, so3};
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 
 /// A rigid motion `p ↦ R p + t`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,6 +74,154 @@ impl Twist {
     pub fn bracket(self, other: Self) -> Self {
         Self::new(self.omega.cross(other.v) - other.omega.cross(self.v), self.omega.cross(other.omega))
     }
+
+    /// The small adjoint `ad_ξ = [[ω]×, [v]×; 0, [ω]×]`, the matrix of `ζ ↦ [ξ, ζ]`.
+    ///
+    /// ```
+    /// # use versor::math::se3::Twist;
+    /// # use glam::DVec3;
+    /// let (a, b) = (Twist::new(DVec3::X, DVec3::Z), Twist::new(DVec3::Y, DVec3::X));
+    /// assert_eq!(a.ad().mul_twist(b), a.bracket(b));
+    /// ```
+    #[must_use]
+    pub fn ad(self) -> Mat6 {
+        let w = so3::hat(self.omega);
+        Mat6 { a: w, b: so3::hat(self.v), c: DMat3::ZERO, d: w }
+    }
+}
+
+impl std::ops::Neg for Twist {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Self::new(-self.v, -self.omega)
+    }
+}
+
+/// The 4×4 matrix of a twist, `hat(ξ) = [[ω]×, v; 0, 0]`, so that
+/// `exp(ξ) = expm(hat ξ)` as homogeneous matrices.
+///
+/// ```
+/// # use versor::math::se3::{Twist, hat};
+/// # use glam::{DVec3, DVec4};
+/// let m = hat(Twist::new(DVec3::new(1.0, 2.0, 3.0), DVec3::Z));
+/// assert_eq!(m.w_axis, DVec4::new(1.0, 2.0, 3.0, 0.0));
+/// assert_eq!(m.x_axis, DVec4::new(0.0, 1.0, 0.0, 0.0)); // [ẑ]× x̂ = ŷ
+/// ```
+#[must_use]
+pub fn hat(xi: Twist) -> DMat4 {
+    let w = so3::hat(xi.omega);
+    DMat4::from_cols(w.x_axis.extend(0.0), w.y_axis.extend(0.0), w.z_axis.extend(0.0), xi.v.extend(0.0))
+}
+
+/// The inverse of [`hat`]: the twist of a 4×4 matrix `[[W, v]; [0, 0]]`, reading ω
+/// from W's skew part (as [`so3::vee`]); the bottom row is ignored.
+///
+/// ```
+/// # use versor::math::se3::{Twist, hat, vee};
+/// # use glam::DVec3;
+/// let xi = Twist::new(DVec3::new(0.5, -1.0, 2.0), DVec3::new(0.1, 0.2, -0.3));
+/// assert_eq!(vee(hat(xi)), xi);
+/// ```
+#[must_use]
+pub fn vee(m: DMat4) -> Twist {
+    let w = DMat3::from_cols(m.x_axis.truncate(), m.y_axis.truncate(), m.z_axis.truncate());
+    Twist::new(m.w_axis.truncate(), so3::vee(w))
+}
+
+/// Barfoot's `Q(ρ, φ)`: the top-right block of the SE(3) left Jacobian,
+/// `Q = ½[ρ]× + c₁ (φρ + ρφ + φρφ) + c₂ (φφρ + ρφφ − 3 φρφ) + c₃ (φρφφ + φφρφ)`
+/// (φ, ρ standing for their cross-product matrices), with
+/// `c₁ = (θ − sin θ)/θ³`, `c₂ = (θ²/2 + cos θ − 1)/θ⁴`,
+/// `c₃ = (2θ − 3 sin θ + θ cos θ)/(2θ⁵)`, θ = |φ|.
+fn q_block(rho: DVec3, phi: DVec3) -> DMat3 {
+    let theta = phi.length();
+    // below 0.1 rad the closed forms lose digits to cancellation (c₃'s numerator
+    // is θ⁵/60 out of terms of size θ): their series, to the θ⁶ terms, whose next
+    // terms are under 1e-15 there
+    let (c1, c2, c3) = if theta < 0.1 {
+        let t2 = theta * theta;
+        let series = |k: [f64; 4]| k[0] + t2 * (k[1] + t2 * (k[2] + t2 * k[3]));
+        (
+            series([1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362_880.0]),
+            series([1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0]),
+            series([1.0 / 120.0, -2.0 / 5040.0, 3.0 / 362_880.0, -4.0 / 39_916_800.0]),
+        )
+    } else {
+        let (s, c) = theta.sin_cos();
+        let t2 = theta * theta;
+        (
+            (theta - s) / (t2 * theta),
+            (0.5 * t2 + c - 1.0) / (t2 * t2),
+            (2.0 * theta - 3.0 * s + theta * c) / (2.0 * t2 * t2 * theta),
+        )
+    };
+    let (p, r) = (so3::hat(phi), so3::hat(rho));
+    let (pr, rp, prp) = (p * r, r * p, p * r * p);
+    0.5 * r + c1 * (pr + rp + prp) + c2 * (p * pr + rp * p - 3.0 * prp) + c3 * (prp * p + p * prp)
+}
+
+/// The left Jacobian of SE(3), `𝒥_l(ξ) = [[J_l(ω), Q(v, ω)]; [0, J_l(ω)]]` on twists
+/// `(v, ω)` (Barfoot, *State Estimation for Robotics*, 7.1.5), so that
+/// `exp(ξ + δ) ≈ exp(𝒥_l δ) exp(ξ)`; it is also `Σ adₙ ξ / (n+1)!`.
+///
+/// Domain: |ω| < 2π. Accuracy: about 1e-15 relative, with series for |ω| < 0.1.
+///
+/// ```
+/// # use versor::math::se3::{Mat6, Twist, left_jacobian};
+/// # use glam::DVec3;
+/// assert_eq!(left_jacobian(Twist::default()), Mat6::IDENTITY);
+/// // a pure translation moves nothing: 𝒥 = [[I, ½[v]×]; [0, I]]
+/// let j = left_jacobian(Twist::new(DVec3::X, DVec3::ZERO));
+/// assert_eq!(j.b.y_axis, DVec3::new(0.0, 0.0, 0.5));
+/// ```
+#[must_use]
+pub fn left_jacobian(xi: Twist) -> Mat6 {
+    let j = so3::left_jacobian(xi.omega);
+    Mat6 { a: j, b: q_block(xi.v, xi.omega), c: DMat3::ZERO, d: j }
+}
+
+/// The right Jacobian `𝒥_r(ξ) = 𝒥_l(−ξ)`, so that `exp(ξ + δ) ≈ exp(ξ) exp(𝒥_r δ)`.
+///
+/// ```
+/// # use versor::math::se3::{Se3, Twist, left_jacobian, right_jacobian};
+/// # use glam::DVec3;
+/// // 𝒥_l = Ad_exp(ξ) 𝒥_r
+/// let xi = Twist::new(DVec3::new(1.0, -0.5, 0.2), DVec3::new(0.3, 0.8, -0.4));
+/// let (l, r) = (left_jacobian(xi), Se3::exp(xi).adjoint() * right_jacobian(xi));
+/// assert!(l.abs_diff_eq(&r, 1e-14));
+/// ```
+#[must_use]
+pub fn right_jacobian(xi: Twist) -> Mat6 {
+    left_jacobian(-xi)
+}
+
+/// The inverse left Jacobian,
+/// `𝒥_l⁻¹ = [[J_l⁻¹, −J_l⁻¹ Q J_l⁻¹]; [0, J_l⁻¹]]` (J_l and Q as in [`left_jacobian`]).
+/// Domain: |ω| < 2π.
+///
+/// ```
+/// # use versor::math::se3::{Mat6, Twist, left_jacobian, left_jacobian_inverse};
+/// # use glam::DVec3;
+/// let xi = Twist::new(DVec3::new(0.4, 1.0, -2.0), DVec3::new(-1.0, 0.5, 1.5));
+/// assert!((left_jacobian(xi) * left_jacobian_inverse(xi)).abs_diff_eq(&Mat6::IDENTITY, 1e-14));
+/// ```
+#[must_use]
+pub fn left_jacobian_inverse(xi: Twist) -> Mat6 {
+    let ji = so3::left_jacobian_inverse(xi.omega);
+    Mat6 { a: ji, b: -(ji * q_block(xi.v, xi.omega) * ji), c: DMat3::ZERO, d: ji }
+}
+
+/// The inverse right Jacobian `𝒥_r⁻¹(ξ) = 𝒥_l⁻¹(−ξ)`. Domain: |ω| < 2π.
+///
+/// ```
+/// # use versor::math::se3::{Mat6, Twist, right_jacobian, right_jacobian_inverse};
+/// # use glam::DVec3;
+/// let xi = Twist::new(DVec3::new(-3.0, 0.1, 0.7), DVec3::new(0.2, -2.5, 0.9));
+/// assert!((right_jacobian_inverse(xi) * right_jacobian(xi)).abs_diff_eq(&Mat6::IDENTITY, 1e-14));
+/// ```
+#[must_use]
+pub fn right_jacobian_inverse(xi: Twist) -> Mat6 {
+    left_jacobian_inverse(-xi)
 }
 
 /// A 6×6 matrix acting on twists `(v, ω)`, stored as four 3×3 blocks
@@ -91,6 +239,23 @@ pub struct Mat6 {
 }
 
 impl Mat6 {
+    /// The 6×6 identity.
+    pub const IDENTITY: Self = Self { a: DMat3::IDENTITY, b: DMat3::ZERO, c: DMat3::ZERO, d: DMat3::IDENTITY };
+
+    /// Whether every entry is within `tol` of `other`'s.
+    ///
+    /// ```
+    /// # use versor::math::se3::Mat6;
+    /// assert!(Mat6::IDENTITY.abs_diff_eq(&Mat6::IDENTITY, 0.0));
+    /// ```
+    #[must_use]
+    pub fn abs_diff_eq(&self, other: &Self, tol: f64) -> bool {
+        self.a.abs_diff_eq(other.a, tol)
+            && self.b.abs_diff_eq(other.b, tol)
+            && self.c.abs_diff_eq(other.c, tol)
+            && self.d.abs_diff_eq(other.d, tol)
+    }
+
     /// Applies the matrix to a twist.
     ///
     /// ```
@@ -103,6 +268,26 @@ impl Mat6 {
     #[must_use]
     pub fn mul_twist(&self, x: Twist) -> Twist {
         Twist::new(self.a * x.v + self.b * x.omega, self.c * x.v + self.d * x.omega)
+    }
+}
+
+/// The block product `[[a, b], [c, d]] · [[a', b'], [c', d']]`.
+///
+/// ```
+/// # use versor::math::se3::{Mat6, Se3};
+/// # use glam::DVec3;
+/// let m = Se3::from_translation(DVec3::X).adjoint();
+/// assert_eq!(m * Mat6::IDENTITY, m);
+/// ```
+impl std::ops::Mul for Mat6 {
+    type Output = Self;
+    fn mul(self, o: Self) -> Self {
+        Self {
+            a: self.a * o.a + self.b * o.c,
+            b: self.a * o.b + self.b * o.d,
+            c: self.c * o.a + self.d * o.c,
+            d: self.c * o.b + self.d * o.d,
+        }
     }
 }
 
@@ -152,6 +337,20 @@ impl Se3 {
     #[must_use]
     pub fn new(rotation: DMat3, translation: DVec3) -> Self {
         Self { rotation, translation }
+    }
+
+    /// The homogeneous 4×4 matrix `[[R, t]; [0, 1]]`.
+    ///
+    /// ```
+    /// # use versor::math::se3::Se3;
+    /// # use glam::{DVec3, DVec4};
+    /// let m = Se3::from_translation(DVec3::X).to_homogeneous();
+    /// assert_eq!(m * DVec4::new(0.0, 0.0, 0.0, 1.0), DVec4::new(1.0, 0.0, 0.0, 1.0));
+    /// ```
+    #[must_use]
+    pub fn to_homogeneous(&self) -> DMat4 {
+        let r = self.rotation;
+        DMat4::from_cols(r.x_axis.extend(0.0), r.y_axis.extend(0.0), r.z_axis.extend(0.0), self.translation.extend(1.0))
     }
 
     /// The action on points, `p ↦ R p + t`.

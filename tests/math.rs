@@ -124,8 +124,9 @@ fn difference_quotient<G: LieGroup>(a: G::Tangent, b: G::Tangent, d: f64) -> G::
 fn check_jacobians<G: LieGroup>(tau: G::Tangent, delta: G::Tangent) {
     let h = 1e-6;
     let (plus, minus) = (G::exp(add::<G>(tau, delta, h)), G::exp(add::<G>(tau, delta, -h)));
-    let inv = G::exp(tau).inverse();
-    let right = difference_quotient::<G>(inv.compose(&plus).log(), inv.compose(&minus).log(), 2.0 * h);
+    let x = G::exp(tau);
+    let inv = x.inverse();
+    let right = difference_quotient::<G>(plus.minus(&x), minus.minus(&x), 2.0 * h);
     let left = difference_quotient::<G>(plus.compose(&inv).log(), minus.compose(&inv).log(), 2.0 * h);
     let jr = G::jacobian_apply(&G::right_jacobian(tau), delta);
     let jl = G::jacobian_apply(&G::left_jacobian(tau), delta);
@@ -151,6 +152,8 @@ fn lie_suite<G: Sample>() {
         assert!(a.compose(&b).compose(&c).approx_eq(&a.compose(&b.compose(&c)), 1e-13), "{}: associativity", G::NAME);
         // exp ∘ log
         assert!(G::exp(a.log()).approx_eq(&a, 1e-12), "{}: exp(log a) = a for {a:?}", G::NAME);
+        // plus and minus undo each other: a ⊕ (b ⊖ a) = b
+        assert!(a.plus(b.minus(&a)).approx_eq(&b, 1e-12), "{}: a ⊕ (b ⊖ a) = b", G::NAME);
         // log ∘ exp (inside the principal domain)
         let tau = G::sample_tangent(&mut r, PI - 1e-3);
         assert!(tangent_close::<G>(G::exp(tau).log(), tau, 1e-11), "{}: log(exp τ) = τ for {tau:?}", G::NAME);

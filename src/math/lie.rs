@@ -49,10 +49,35 @@ pub trait LieGroup: Copy + std::fmt::Debug {
     fn tangent_to_vec(tau: Self::Tangent) -> Vec<f64>;
     /// A tangent from coordinates (`DOF` of them).
     fn tangent_from_slice(c: &[f64]) -> Self::Tangent;
+    /// The right plus of manif, `X ⊕ τ = X exp(τ)`: a step τ in the body's tangent.
+    ///
+    /// ```
+    /// # use versor::math::lie::{LieGroup, So3};
+    /// # use glam::DVec3;
+    /// let x = So3::exp(DVec3::new(0.0, 0.0, 0.5));
+    /// assert!((x.plus(DVec3::new(0.0, 0.0, 0.25)).log() - DVec3::new(0.0, 0.0, 0.75)).length() < 1e-15);
+    /// ```
+    #[must_use]
+    fn plus(&self, tau: Self::Tangent) -> Self {
+        self.compose(&Self::exp(tau))
+    }
+    /// The right minus, `Y ⊖ X = log(X⁻¹ Y)`, the step that [`LieGroup::plus`] takes
+    /// from X to Y: `X ⊕ (Y ⊖ X) = Y`.
+    ///
+    /// ```
+    /// # use versor::math::lie::{LieGroup, So3};
+    /// # use glam::DVec3;
+    /// let (x, y) = (So3::exp(DVec3::new(0.1, 0.0, 0.5)), So3::exp(DVec3::new(-0.3, 0.2, 0.0)));
+    /// assert!((x.plus(y.minus(&x)).0 - y.0).abs_diff_eq(glam::DMat3::ZERO, 1e-15));
+    /// ```
+    #[must_use]
+    fn minus(&self, other: &Self) -> Self::Tangent {
+        other.inverse().compose(self).log()
+    }
     /// A distance-like measure of how far `self` is from `other` (0 when equal):
     /// the norm of `log(self⁻¹ other)`.
     fn distance_to(&self, other: &Self) -> f64 {
-        Self::tangent_to_vec(self.inverse().compose(other).log()).iter().map(|x| x * x).sum::<f64>().sqrt()
+        Self::tangent_to_vec(other.minus(self)).iter().map(|x| x * x).sum::<f64>().sqrt()
     }
 }
 

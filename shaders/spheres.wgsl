@@ -8,7 +8,7 @@
 // silhouette and a pixel more; its
 // fragments take the normal of the sphere behind them and their coverage of its
 // disc, which the opaque pipeline turns into MSAA samples (alpha to coverage) and
-// the translucent one blends. Two triangles instead of 36 to 576, and a round
+// the translucent one blends. Two triangles instead of 36 to 9216, and a round
 // outline at any size.
 
 struct SphereIn {

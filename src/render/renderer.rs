@@ -126,8 +126,11 @@ const SEGMENT_INRADIUS: f64 = 0.948_059_448_969_277;
 /// fight in the depth buffer.
 const JOINT_RADIUS: f64 = SEGMENT_INRADIUS * 0.98;
 
-/// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from.
-pub const SPHERE_LOD: [(u32, u32); 5] = [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24)];
+/// (latitude rings, longitude segments) of a sphere that [`sphere_lod`] chooses from:
+/// up to 96 segments, within half a pixel up to 930 px of radius (24 kept it so up to
+/// 58 px only, and a ball filling the picture showed its facets).
+pub const SPHERE_LOD: [(u32, u32); 9] =
+    [(3, 6), (4, 8), (6, 12), (10, 16), (12, 24), (16, 32), (24, 48), (32, 64), (48, 96)];
 
 /// The "rings and segments" of a billboard: a sphere smaller than
 /// [`BILLBOARD_MAX_PX`] is drawn as one square facing the eye, at the sphere's front and
@@ -144,11 +147,15 @@ pub const BILLBOARD_MAX_PX: f64 = 12.0;
 pub fn sphere_lod(radius_px: f64) -> (u32, u32) {
     // n segments keep the outline within a fraction e of the radius while
     // 1 − cos(π/n) ≤ e: the smallest fraction each level allows, computed once
-    static MIN_ERROR: std::sync::LazyLock<[f64; 5]> =
+    static MIN_ERROR: std::sync::LazyLock<[f64; SPHERE_LOD.len()]> =
         std::sync::LazyLock::new(|| SPHERE_LOD.map(|(_, segs)| 1.0 - (std::f64::consts::PI / f64::from(segs)).cos()));
     let r = radius_px.max(1.0);
     let err = (0.5 / r).min(0.08);
-    SPHERE_LOD.into_iter().zip(*MIN_ERROR).find(|(_, min)| *min <= err).map_or(SPHERE_LOD[4], |(level, _)| level)
+    SPHERE_LOD
+        .into_iter()
+        .zip(*MIN_ERROR)
+        .find(|(_, min)| *min <= err)
+        .map_or(SPHERE_LOD[SPHERE_LOD.len() - 1], |(level, _)| level)
 }
 
 /// Indices of the (circle × tube) grid of one level of detail: `major × minor`
@@ -1158,7 +1165,10 @@ mod tests {
             let err = (0.5 / r).min(0.08);
             // segments needed for an outline within err · r: n ≥ π / acos(1 − err)
             let need = std::f64::consts::PI / (1.0 - err).acos();
-            let want = SPHERE_LOD.into_iter().find(|(_, n)| f64::from(*n) >= need - 1e-9).unwrap_or(SPHERE_LOD[4]);
+            let want = SPHERE_LOD
+                .into_iter()
+                .find(|(_, n)| f64::from(*n) >= need - 1e-9)
+                .unwrap_or(SPHERE_LOD[SPHERE_LOD.len() - 1]);
             assert_eq!(sphere_lod(r), want, "r = {r}");
         }
     }

@@ -559,7 +559,9 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, Color32::from_rgb(r, g, b));
         }
     }
-    for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout) {
+    // (measured in the picture's pixels, as the labels are placed)
+    let label_px = |t: &str| text_width(t) * ppp;
+    for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout, label_px, font.size * 1.15 * ppp) {
         let [r, g, b] = crate::render::labels::text_rgb(p.label.color);
         let col = Color32::from_rgb(r, g, b);
         halo_text(&painter, to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, &font, col);

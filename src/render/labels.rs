@@ -101,9 +101,18 @@ pub struct Placed<'a> {
 /// The scene's labels at their projected positions, each view through its own camera
 /// (`camera` for the main view, the view's default for the insets) and laid out as
 /// `layout` lays out the views; labels behind the camera or outside their view are
-/// left out.
+/// left out. Each is centred on its anchor, `width(text)` pixels wide and `line`
+/// high; one that would cover a label placed before it moves down or up by whole
+/// lines (at most three) to the nearest place where it covers none, so that two
+/// labels meeting on the screen both stay legible.
 #[must_use]
-pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Placed<'a>> {
+pub fn placed<'a>(
+    scene: &'a Scene,
+    camera: &Camera,
+    layout: &Layout,
+    width: impl Fn(&str) -> f32,
+    line: f32,
+) -> Vec<Placed<'a>> {
     let mut out = Vec::new();
     for (k, view) in scene.views.iter().enumerate() {
         let Some(r) = layout.rects.get(k) else { continue };
@@ -117,6 +126,21 @@ pub fn placed<'a>(scene: &'a Scene, camera: &Camera, layout: &Layout) -> Vec<Pla
                 }
             }
         }
+    }
+    // (centre, half extents) of the labels placed so far
+    let mut taken: Vec<([f32; 2], [f32; 2])> = Vec::with_capacity(out.len());
+    for p in &mut out {
+        let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
+        let clear = |c: [f32; 2]| {
+            taken.iter().all(|(o, h)| (c[0] - o[0]).abs() >= half[0] + h[0] || (c[1] - o[1]).abs() >= half[1] + h[1])
+        };
+        let shift = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
+            .into_iter()
+            .map(|k| k * line)
+            .find(|dy| clear([p.px[0], p.px[1] + dy]))
+            .unwrap_or(0.0);
+        p.px[1] += shift;
+        taken.push((p.px, half));
     }
     out
 }
@@ -133,7 +157,9 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
         let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
         draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
     }
-    for p in placed(scene, camera, &layout) {
+    let scaled = font.as_scaled(PxScale::from(px));
+    let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
+    for p in placed(scene, camera, &layout, width, px * 1.15) {
         let rgb = text_rgb(p.label.color);
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
     }
@@ -142,8 +168,6 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     // the room left of the insets, smaller where a line would not fit
     let main = layout.rects[0];
     let room = main.w * (1.0 + main.center_x) - px * 1.4;
-    let scaled = font.as_scaled(PxScale::from(px));
-    let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
     for (k, note) in scene.notes.iter().rev().enumerate() {
         let size = (px * room / width(note).max(1.0)).min(px).max(px * 0.5);
         let at = (main.x + px * 0.7, main.y + main.h - px * (1.6 + 1.3 * k as f32));
@@ -184,5 +208,46 @@ mod tests {
         };
         assert!(lit(60, 140) > 40, "the text is in the middle");
         assert_eq!(lit(0, 30) + lit(170, 200), 0, "and nowhere else");
+    }
+
+    #[test]
+    fn labels_that_meet_on_the_screen_are_moved_apart_by_whole_lines() {
+        use crate::scene::{SceneDoc, SceneName, build};
+        let (w, h) = (1280, 720);
+        let line = 18.0;
+        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        let mut moved = 0;
+        let mut docs: Vec<SceneDoc> = SceneName::ALL.into_iter().map(SceneDoc::new).collect();
+        docs.extend(crate::scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
+        for doc in docs {
+            for t in [0.0, 1.0, 2.5, 4.0, 6.0] {
+                let scene = build(&doc, t);
+                let layout = Layout::new(scene.views.len(), w, h);
+                let camera = Camera::for_view(&scene.views[0]);
+                let apart = placed(&scene, &camera, &layout, width, line);
+                let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0);
+                assert_eq!(apart.len(), anchors.len());
+                for (i, (a, p)) in apart.iter().zip(&anchors).enumerate() {
+                    // only ever down or up, by whole lines
+                    let dy = (a.px[1] - p.px[1]) / line;
+                    assert!(a.px[0] == p.px[0] && dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
+                    moved += usize::from(dy != 0.0);
+                    // and clear of every label before it, where three lines were enough
+                    for b in &apart[..i] {
+                        let apart_x = (a.px[0] - b.px[0]).abs() >= (width(&a.label.text) + width(&b.label.text)) * 0.5;
+                        let apart_y = (a.px[1] - b.px[1]).abs() >= line - 1e-3;
+                        assert!(
+                            apart_x || apart_y || dy.abs() == 3.0,
+                            "{:?} t = {t}: {:?} covers {:?}",
+                            doc.scene,
+                            a.label.text,
+                            b.label.text
+                        );
+                    }
+                }
+            }
+        }
+        // (the exponential map's φ meets its half-turn's label)
+        assert!(moved > 0, "no label met another");
     }
 }

@@ -171,7 +171,7 @@ Examples:
 /// Which scene, and parameter overrides.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SceneArgs {
-    /// A built-in scene (hopf, s3-grid, gimbal, double-cover, subgroups, gyro), a preset
+    /// A built-in scene (hopf, s3-grid, gimbal, double-cover, exp-map, subgroups, gyro), a preset
     /// (see `versor scenes`), or a scene file (TOML).
     #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
     pub scene: String,

@@ -699,8 +699,9 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
 
 #[test]
 fn random_clicks_drags_keys_and_text_never_panic() {
-    for (k, scene) in
-        ["hopf", "gimbal", "double-cover", "s3-grid", "subgroups", "gyro", "euler-vs-slerp"].iter().enumerate()
+    for (k, scene) in ["hopf", "gimbal", "double-cover", "exp-map", "s3-grid", "subgroups", "gyro", "euler-vs-slerp"]
+        .iter()
+        .enumerate()
     {
         let opts = options(scene);
         let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));

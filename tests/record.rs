@@ -113,7 +113,7 @@ fn notes_are_logged_where_the_scene_writes_them() {
 
 #[test]
 fn every_scene_records() {
-    for name in ["hopf", "s3-grid", "gimbal", "double-cover", "subgroups", "gyro"] {
+    for name in versor::scene::SceneName::ALL.map(versor::scene::SceneName::as_str) {
         let doc = SceneDoc::load(name).unwrap();
         let (s, bp, stats) = record_memory(&doc, Timing { duration_secs: 0.2, fps: 10.0 });
         assert!(bp && stats.frames >= 1 && s.len() > 3, "{name}");
@@ -274,6 +274,7 @@ fn scenes_lists_names_parameters_and_presets() {
         "s3-grid",
         "gimbal",
         "double-cover",
+        "exp-map",
         "subgroups",
         "gyro",
         "hopf.count = 64",

@@ -104,6 +104,7 @@ fn golden_images_on_the_software_adapter() {
         ("gimbal", 0.0),
         ("gimbal-lock-ypr", 5.0),
         ("double-cover", 2.0),
+        ("exp-map", 4.0),
         ("subgroups", 1.0),
         ("gyro", 10.0),
         ("hopf-link", 0.0),

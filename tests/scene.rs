@@ -642,3 +642,50 @@ fn the_ranges_the_help_lines_state_are_the_ones_enforced() {
     // the rates, angles, periods, pitch, tube radii, noise, fiber count and density
     assert!(checked >= 17, "only {checked} ranges read from the help lines");
 }
+
+#[test]
+fn the_exp_map_traces_the_turn_through_the_ball() {
+    use versor::math::{quat, so3};
+    for (axis, start_deg) in [
+        ([1.0, 0.6, 0.8], [0.0, 0.0, 90.0]),
+        ([0.0, 0.0, 2.0], [0.0, 0.0, 0.0]),
+        ([0.3, -0.5, 1.0], [170.0, 20.0, -40.0]),
+        ([1.0, 0.0, 0.0], [180.0, 0.0, 0.0]),
+    ] {
+        let d = doc("exp-map", &[&format!("exp-map.axis={axis:?}"), &format!("exp-map.start_deg={start_deg:?}")]);
+        let n = DVec3::from_array(axis).normalize();
+        let phi0 = DVec3::from_array(start_deg) * PI / 180.0;
+        let r0 = so3::exp(phi0);
+        let s = scene::build(&d, 0.0);
+        let Some(Content::Polylines(lines)) = s.layer("world", "path").map(|l| &l.content) else { panic!("a path") };
+        let path = &lines[0].points;
+        for (k, p) in path.iter().enumerate() {
+            // in the ball, and on the turn: exp(φ) R₀⁻¹ is a rotation about n
+            assert!(p.length() <= PI + 1e-12, "{axis:?} {start_deg:?}: |φ| = {}", p.length());
+            let turn = so3::exp(*p) * r0.transpose();
+            assert!((turn * n - n).length() < 1e-12, "{axis:?} {start_deg:?}: point {k} off the turn");
+            // one unbroken curve: no jump across the ball inside it
+            if k > 0 {
+                assert!((*p - path[k - 1]).length() < 0.05, "{axis:?} {start_deg:?}: a jump at {k}");
+            }
+        }
+        // its ends: the two rotation vectors of one half-turn, opposite on the surface
+        let (a, b) = (path[0], path[path.len() - 1]);
+        assert!((a.length() - PI).abs() < 1e-12 && (a + b).length() < 1e-12, "{axis:?} {start_deg:?}: {a} {b}");
+        // through the identity a one-parameter subgroup is a straight line along n
+        if start_deg == [0.0; 3] {
+            assert!(path.iter().all(|p| p.cross(n).length() < 1e-12));
+        }
+        // rotation vectors added are another path, shown only where they differ
+        assert_eq!(s.layer("world", "naive").is_some(), phi0.cross(n).length() > 1e-9);
+        // now: φ(t) = log(exp(2π t/T n) R₀), composed independently with matrices
+        for t in [0.0, 2.5, 7.0] {
+            let s = scene::build(&d, t);
+            let Some(Content::Points(now)) = s.layer("world", "now/point").map(|l| &l.content) else { panic!() };
+            let phi = now[0].position;
+            let want = so3::exp(n * (std::f64::consts::TAU * t / d.exp_map.period_s)) * r0;
+            assert!(so3::exp(phi).abs_diff_eq(want, 1e-12) && phi.length() <= PI + 1e-12, "t = {t}");
+            assert!((phi - quat::to_rotvec(quat::from_matrix(want))).length() < 1e-9 || phi.length() > PI - 1e-9);
+        }
+    }
+}

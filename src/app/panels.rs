@@ -281,6 +281,13 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 .on_hover_text(help("period_s"));
             ui.checkbox(&mut d.belt, "belt").on_hover_text(help("belt"));
         }
+        SceneName::ExpMap => {
+            let e = &mut doc.exp_map;
+            vec3(ui, "axis n", &mut e.axis, 0.01);
+            vec3(ui, "start R₀ (rotation vector, °)", &mut e.start_deg, 0.5);
+            ui.add(egui::Slider::new(&mut e.period_s, 1.0..=60.0).text("period (360°)").suffix(" s"))
+                .on_hover_text(help("period_s"));
+        }
         SceneName::Subgroups => {
             let s = &mut doc.subgroups;
             ui.add(egui::Slider::new(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)"))

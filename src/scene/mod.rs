@@ -11,6 +11,7 @@
 //! radius ever leaves this layer.
 
 mod double_cover;
+pub mod exp_map;
 mod gimbal;
 mod grid;
 mod gyro;
@@ -459,6 +460,7 @@ pub fn build_reusing(doc: &SceneDoc, time_secs: f64, hopf_bases: Option<&HopfBas
         (SceneName::S3Grid, _) => grid::build(&doc.s3_grid, time_secs),
         (SceneName::Gimbal, _) => gimbal::build(&doc.gimbal, time_secs),
         (SceneName::DoubleCover, _) => double_cover::build(&doc.double_cover, time_secs),
+        (SceneName::ExpMap, _) => exp_map::build(&doc.exp_map, time_secs),
         (SceneName::Subgroups, _) => subgroups::build(&doc.subgroups, time_secs),
         (SceneName::Gyro, _) => gyro::build(&doc.gyro, time_secs),
     };

@@ -19,6 +19,8 @@ pub enum SceneName {
     Gimbal,
     /// The 720° belt trick and q → −q.
     DoubleCover,
+    /// The exponential map: rotation vectors in the ball of radius π.
+    ExpMap,
     /// Subgroups of SE(3) as joints.
     Subgroups,
     /// Gyro integration drift.
@@ -27,7 +29,8 @@ pub enum SceneName {
 
 impl SceneName {
     /// All scenes, in the order they are listed.
-    pub const ALL: [Self; 6] = [Self::Hopf, Self::S3Grid, Self::Gimbal, Self::DoubleCover, Self::Subgroups, Self::Gyro];
+    pub const ALL: [Self; 7] =
+        [Self::Hopf, Self::S3Grid, Self::Gimbal, Self::DoubleCover, Self::ExpMap, Self::Subgroups, Self::Gyro];
 
     /// The name as typed (`hopf`, `s3-grid`, …).
     #[must_use]
@@ -37,6 +40,7 @@ impl SceneName {
             Self::S3Grid => "s3-grid",
             Self::Gimbal => "gimbal",
             Self::DoubleCover => "double-cover",
+            Self::ExpMap => "exp-map",
             Self::Subgroups => "subgroups",
             Self::Gyro => "gyro",
         }
@@ -52,6 +56,9 @@ impl SceneName {
                 "three-gimbal rig for any Euler sequence, gimbal lock, and the same orientation on S³ and S²"
             }
             Self::DoubleCover => "a body turning 720°: after 360° it is back but q has become −q",
+            Self::ExpMap => {
+                "rotation vectors: the ball |φ| ≤ π with opposite points glued is SO(3); a turn's log R(t) in it"
+            }
             Self::Subgroups => {
                 "the subgroups of SE(3) as joints: revolute, prismatic, cylindrical, helical, planar, spherical"
             }
@@ -60,11 +67,11 @@ impl SceneName {
     }
 
     /// Whether the scene writes [`Scene::notes`](crate::scene::Scene::notes) at some
-    /// time or setting (the belt trick always, the gimbal rig at lock): where a
-    /// recording keeps a place for them.
+    /// time or setting (the belt trick and the exponential map always, the gimbal rig
+    /// at lock): where a recording keeps a place for them.
     #[must_use]
     pub fn has_notes(self) -> bool {
-        matches!(self, Self::Gimbal | Self::DoubleCover)
+        matches!(self, Self::Gimbal | Self::DoubleCover | Self::ExpMap)
     }
 
     /// Parses a scene name.
@@ -250,6 +257,24 @@ impl Default for DoubleCoverParams {
     }
 }
 
+/// Parameters of the `exp-map` scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExpMapParams {
+    /// Axis n of the turn R(t) = exp(t n) R₀, in the world frame (normalized).
+    pub axis: [f64; 3],
+    /// The start R₀ as a rotation vector, degrees (θ n with θ in degrees).
+    pub start_deg: [f64; 3],
+    /// Seconds for one whole turn (360°).
+    pub period_s: f64,
+}
+
+impl Default for ExpMapParams {
+    fn default() -> Self {
+        Self { axis: [1.0, 0.6, 0.8], start_deg: [0.0, 0.0, 90.0], period_s: 12.0 }
+    }
+}
+
 /// Parameters of the `subgroups` scene.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -350,6 +375,9 @@ pub struct SceneDoc {
     /// `[double-cover]`
     #[serde(default, rename = "double-cover")]
     pub double_cover: DoubleCoverParams,
+    /// `[exp-map]`
+    #[serde(default, rename = "exp-map")]
+    pub exp_map: ExpMapParams,
     /// `[subgroups]`
     #[serde(default)]
     pub subgroups: SubgroupParams,
@@ -401,6 +429,12 @@ pub const PARAMETER_HELP: &[(&str, &str)] = &[
     ("double-cover.axis", "axis of the turn, x y z (normalized)"),
     ("double-cover.belt", "show the belt: a ribbon from the fixed frame to the body"),
     ("double-cover.period_s", "seconds for the whole 720°, 0.001 to 1e6"),
+    ("exp-map.axis", "axis n of the turn R(t) = exp(t n) R₀, x y z in the world frame (normalized)"),
+    ("exp-map.period_s", "seconds for one whole turn, 0.001 to 1e6"),
+    (
+        "exp-map.start_deg",
+        "the start R₀ as a rotation vector θ n, θ in degrees (within ±1e6; [0, 0, 0] = the identity)",
+    ),
     ("gimbal.angles_deg", "the three Euler angles, degrees, in the order of the sequence (within ±1e6)"),
     ("gimbal.demo", "what plays over time: \"none\", \"into-lock\" or \"interpolate\" (Euler against slerp)"),
     ("gimbal.from_deg", "start of the interpolation demo, degrees (within ±1e6)"),
@@ -508,6 +542,7 @@ impl SceneDoc {
             s3_grid: GridParams::default(),
             gimbal: GimbalParams::default(),
             double_cover: DoubleCoverParams::default(),
+            exp_map: ExpMapParams::default(),
             subgroups: SubgroupParams::default(),
             gyro: GyroParams::default(),
             camera: None,
@@ -682,6 +717,9 @@ impl SceneDoc {
         in_range("gimbal.period_s", gb.period_s, PERIOD_RANGE_S)?;
         nonzero("double-cover.axis", &self.double_cover.axis)?;
         in_range("double-cover.period_s", self.double_cover.period_s, PERIOD_RANGE_S)?;
+        nonzero("exp-map.axis", &self.exp_map.axis)?;
+        within("exp-map.start_deg", &self.exp_map.start_deg, MAX_ANGLE_DEG)?;
+        in_range("exp-map.period_s", self.exp_map.period_s, PERIOD_RANGE_S)?;
         within("subgroups.pitch", &[self.subgroups.pitch], MAX_PITCH)?;
         in_range("subgroups.period_s", self.subgroups.period_s, PERIOD_RANGE_S)?;
         let y = &self.gyro;

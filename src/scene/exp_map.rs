@@ -1,0 +1,230 @@
+//! The exponential map of SO(3): rotation vectors in the ball of radius π.
+
+use super::params::{ExpMapParams, unit3};
+use super::shapes::{aircraft, body_axes};
+use super::{Arrow, Color, Content, Label, Point, Polyline, Scene, SceneName, View, main_view};
+use crate::math::quat;
+use glam::{DQuat, DVec3};
+use std::f64::consts::{PI, TAU};
+
+const DESCRIPTION: &str = "Every rotation is exp(φ) for a rotation vector φ = θ n (turn by θ about \
+n), and log brings it back: the rotation vectors of length at most π fill a ball, and the ball is \
+SO(3) once each pair of opposite points on its surface is taken as one (a half-turn about n is the \
+half-turn about −n). A body turning steadily about one axis, R(t) = exp(t n) R₀, traces log R(t) \
+in the ball: from the identity a straight line, from any other start a curve; it leaves through \
+the surface and comes back in at the opposite point, which is the same rotation. The grey line \
+φ₀ + t n is what adding rotation vectors would give: it is not the turn (exp(φ₀ + t n) ≠ exp(t n) \
+exp(φ₀) unless n and φ₀ are parallel).";
+
+/// Samples of the path over one turn.
+const PATH_SAMPLES: usize = 720;
+
+const PATH_COLOR: Color = Color::rgb(235, 150, 50);
+const NOW_COLOR: Color = Color::rgb(60, 190, 100);
+const NAIVE_COLOR: Color = Color::rgb(150, 150, 160);
+const SURFACE_COLOR: Color = Color::rgb(120, 170, 235);
+
+/// The orientation `exp(s n) q₀` (world-frame turn by `s` about `n` after `q₀`).
+fn turned(n: DVec3, s: f64, q0: DQuat) -> DQuat {
+    quat::from_axis_angle(n, s) * q0
+}
+
+/// log R(s) over one whole turn, from the half-turn the turn passes through back to
+/// it: one unbroken curve in the ball from a point of its surface to the opposite
+/// one. `w(s) = cos(s/2) w₀ − sin(s/2) (n · v₀)` of `exp(s n) q₀` vanishes once a
+/// turn, at `s* = 2 atan2(w₀, n · v₀)`: there R is a half-turn and log jumps
+/// across the ball.
+#[must_use]
+pub fn log_path(n: DVec3, q0: DQuat) -> Vec<DVec3> {
+    let s_star = 2.0 * q0.w.atan2(n.dot(DVec3::new(q0.x, q0.y, q0.z)));
+    let at = |k: usize| quat::to_rotvec(turned(n, s_star + TAU * k as f64 / PATH_SAMPLES as f64, q0));
+    let mut points: Vec<DVec3> = (1..PATH_SAMPLES).map(at).collect();
+    // the ends: the half-turn's two rotation vectors ±π u, each on the side its
+    // neighbour approaches from
+    let half = turned(n, s_star, q0);
+    let u = DVec3::new(half.x, half.y, half.z).normalize_or(n);
+    let side = |p: DVec3| if p.dot(u) >= 0.0 { PI * u } else { -PI * u };
+    let (first, last) = (side(points[0]), side(points[points.len() - 1]));
+    points.insert(0, first);
+    points.push(last);
+    points
+}
+
+/// The part of the line `a + t n` (t real) inside the ball of radius π, if any:
+/// `|a + t n|² = π²` at `t = −a·n ± √((a·n)² − |a|² + π²)`.
+fn chord(a: DVec3, n: DVec3) -> Option<(DVec3, DVec3)> {
+    let b = a.dot(n);
+    let disc = b * b - a.length_squared() + PI * PI;
+    (disc > 0.0).then(|| {
+        let r = disc.sqrt();
+        (a + (-b - r) * n, a + (-b + r) * n)
+    })
+}
+
+pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
+    let n = unit3(p.axis);
+    let phi0 = DVec3::from_array(p.start_deg) * 1f64.to_radians();
+    let q0 = quat::from_rotvec(phi0);
+    let mut scene = Scene::new(
+        SceneName::ExpMap,
+        "The exponential map: rotation vectors",
+        DESCRIPTION,
+        vec![
+            main_view("log R in the ball |φ| ≤ π", DVec3::new(1.0, -1.5, 0.75), 14.0),
+            View {
+                name: "body",
+                title: "The body, R(t) = exp(t n) R₀".to_owned(),
+                eye_direction: DVec3::new(1.0, -1.3, 0.7),
+                eye_distance: 4.8,
+                target: DVec3::ZERO,
+                main: false,
+            },
+        ],
+    );
+    scene.animated = true;
+    scene.period_secs = p.period_s;
+
+    // the ball: a faint shell, its equator and two meridians, and the axes
+    scene.add(
+        "world",
+        "ball/shell",
+        false,
+        Content::Points(vec![Point { position: DVec3::ZERO, color: SURFACE_COLOR.with_alpha(34), radius: PI }]),
+    );
+    let rim = |normal: DVec3| super::Circle {
+        center: DVec3::ZERO,
+        normal,
+        radius: PI,
+        color: SURFACE_COLOR.with_alpha(150),
+        tube_radius: 0.012,
+    };
+    scene.add("world", "ball/rims", false, Content::Circles(vec![rim(DVec3::Z), rim(DVec3::X), rim(DVec3::Y)]));
+    let axes = [
+        (DVec3::X, Color::rgb(200, 80, 80)),
+        (DVec3::Y, Color::rgb(80, 170, 90)),
+        (DVec3::Z, Color::rgb(80, 120, 220)),
+    ];
+    scene.add(
+        "world",
+        "ball/axes",
+        false,
+        Content::Arrows(
+            axes.iter()
+                .map(|(v, c)| Arrow {
+                    origin: DVec3::ZERO,
+                    vector: *v * (PI + 0.5),
+                    color: c.with_alpha(255),
+                    tube_radius: 0.015,
+                })
+                .collect(),
+        ),
+    );
+
+    scene.add(
+        "world",
+        "ball/axis_labels",
+        false,
+        Content::Labels(
+            axes.iter()
+                .zip(["x", "y", "z"])
+                .map(|((v, c), text)| Label { position: *v * (PI + 0.8), text: text.to_owned(), color: *c })
+                .collect(),
+        ),
+    );
+    // the path of the turn, and where it crosses the surface
+    let path = log_path(n, q0);
+    let (enter, leave) = (path[0], path[path.len() - 1]);
+    scene.add(
+        "world",
+        "path",
+        false,
+        Content::Polylines(vec![Polyline { points: path, color: PATH_COLOR, tube_radius: 0.028 }]),
+    );
+    scene.add(
+        "world",
+        "half_turn",
+        false,
+        Content::Points(vec![
+            Point { position: enter, color: PATH_COLOR, radius: 0.09 },
+            Point { position: leave, color: PATH_COLOR, radius: 0.09 },
+        ]),
+    );
+    // rotation vectors adding up, for a start off the identity
+    if let Some((a, b)) = chord(phi0, n).filter(|_| phi0.cross(n).length() > 1e-9) {
+        scene.add(
+            "world",
+            "naive",
+            false,
+            Content::Polylines(vec![Polyline { points: vec![a, b], color: NAIVE_COLOR, tube_radius: 0.02 }]),
+        );
+    }
+
+    // now
+    let s = TAU * (time_secs / p.period_s).rem_euclid(1.0);
+    let q = turned(n, s, q0);
+    let phi = quat::to_rotvec(q);
+    let theta = phi.length();
+    scene.add(
+        "world",
+        "now/phi",
+        true,
+        Content::Arrows(vec![Arrow { origin: DVec3::ZERO, vector: phi, color: NOW_COLOR, tube_radius: 0.04 }]),
+    );
+    scene.add(
+        "world",
+        "now/point",
+        true,
+        Content::Points(vec![Point { position: phi, color: NOW_COLOR, radius: 0.11 }]),
+    );
+    let lift = DVec3::Z * 0.35;
+    let mut labels = vec![
+        Label { position: enter + lift, text: "a half-turn, π u".to_owned(), color: PATH_COLOR },
+        Label { position: leave + lift, text: "−π u, the same half-turn".to_owned(), color: PATH_COLOR },
+    ];
+    // φ's own label, but where it would sit on a half-turn's (the note says it then)
+    if (phi - enter).length().min((phi - leave).length()) > 0.9 {
+        labels.push(Label { position: phi + lift, text: "φ = log R".to_owned(), color: NOW_COLOR });
+    }
+    if phi0.length() > 1e-9 {
+        labels.push(Label { position: phi0 + lift, text: "φ₀".to_owned(), color: NAIVE_COLOR });
+        scene.add(
+            "world",
+            "start",
+            false,
+            Content::Points(vec![Point { position: phi0, color: NAIVE_COLOR, radius: 0.07 }]),
+        );
+    }
+    scene.add("world", "labels", true, Content::Labels(labels));
+    scene.legend = vec![
+        ("log R(t) over one turn".to_owned(), PATH_COLOR),
+        ("φ = log R now".to_owned(), NOW_COLOR),
+        ("|φ| = π: opposite points are one rotation".to_owned(), SURFACE_COLOR),
+    ];
+    if phi0.cross(n).length() > 1e-9 {
+        scene.legend.push(("φ₀ + t n: rotation vectors added".to_owned(), NAIVE_COLOR));
+    }
+
+    // the body
+    scene.add("body", "mesh", true, Content::Mesh(aircraft(1.0, Color::rgb(210, 210, 220), q, DVec3::ZERO)));
+    scene.add("body", "axes", true, Content::Arrows(body_axes(q, DVec3::ZERO, 1.3, 0.02)));
+    scene.add(
+        "body",
+        "turn_axis",
+        false,
+        Content::Arrows(vec![Arrow { origin: -n * 1.6, vector: n * 3.2, color: PATH_COLOR, tube_radius: 0.02 }]),
+    );
+
+    let deg = theta.to_degrees();
+    scene.scalar("log/angle_deg", deg);
+    scene.scalar("log/turned_deg", s.to_degrees());
+    let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
+    scene.notes.push(format!(
+        "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){}",
+        s.to_degrees(),
+        axis.x,
+        axis.y,
+        axis.z,
+        if deg > 170.0 { " — near a half-turn: φ and −φ are the same rotation" } else { "" }
+    ));
+    scene
+}

@@ -156,6 +156,10 @@ fn the_demonstration_buttons_play_the_classics() {
     h.get_by_label("Belt trick: 720°").click();
     h.run_steps(2);
     assert_eq!(h.state().doc.scene, SceneName::DoubleCover);
+    h.get_by_label("Exponential map").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.scene, SceneName::ExpMap);
+    assert!(h.state().playing && h.state().scene().animated);
 }
 
 /// Drags the pointer from `from` by `by`, a frame at each end (the picture moves a

@@ -498,6 +498,11 @@ fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
         ("Belt trick: 720°", "belt-trick", "after 360° the body is back but q is −q; after 720° q is back"),
         ("Hopf link", "hopf-link", "two fibers link once"),
         ("Clifford torus", "clifford-torus", "the fibers over the equator: Villarceau circles"),
+        (
+            "Exponential map",
+            "exp-map",
+            "rotation vectors fill a ball of radius π: a turn leaves it at a half-turn and comes back opposite",
+        ),
     ] {
         if ui.button(label).on_hover_text(what).clicked() {
             let _ = app.load(preset);

@@ -6,7 +6,7 @@
 //! logged once as static; animated ones on the `time` timeline (seconds) and the
 //! `frame` sequence.
 
-use crate::scene::{self, Color, Content, Layer, Scene, SceneDoc};
+use crate::scene::{self, Color, Content, Layer, Point, Scene, SceneDoc};
 use rerun::RecordingStream;
 use rerun::blueprint::{
     Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, TextDocumentView, TextLogView,
@@ -106,9 +106,23 @@ fn log_layer(
                 .with_colors(lines.iter().map(|l| color(l.color))))?;
         }
         Content::Points(points) => {
-            log(&rerun::Points3D::new(points.iter().map(|p| v3(p.position)))
-                .with_radii(points.iter().map(|p| p.radius as f32))
-                .with_colors(points.iter().map(|p| color(p.color))))?;
+            // Rerun draws points opaque (rerun#1611): a translucent one, a surface to
+            // see into (the exponential map's ball), would hide what is inside it; it
+            // is an ellipsoid there, a see-through fill with its three great circles
+            let (see_through, solid): (Vec<&Point>, Vec<&Point>) = points.iter().partition(|p| p.color.0[3] < 255);
+            if !solid.is_empty() {
+                log(&rerun::Points3D::new(solid.iter().map(|p| v3(p.position)))
+                    .with_radii(solid.iter().map(|p| p.radius as f32))
+                    .with_colors(solid.iter().map(|p| color(p.color))))?;
+            }
+            if !see_through.is_empty() {
+                log(&rerun::Ellipsoids3D::from_centers_and_radii(
+                    see_through.iter().map(|p| v3(p.position)),
+                    see_through.iter().map(|p| p.radius as f32),
+                )
+                .with_colors(see_through.iter().map(|p| color(p.color)))
+                .with_fill_mode(rerun::FillMode::TransparentFillMajorWireframe))?;
+            }
         }
         Content::Arrows(arrows) => {
             log(&rerun::Arrows3D::from_vectors(arrows.iter().map(|a| v3(a.vector)))

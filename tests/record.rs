@@ -71,6 +71,16 @@ fn still_hopf_scene_is_static_with_fibers_as_line_strips() {
 }
 
 #[test]
+fn a_translucent_sphere_is_a_see_through_ellipsoid_not_an_opaque_point() {
+    // Rerun draws points opaque: the exponential map's ball would hide its path
+    let doc = SceneDoc::load("exp-map").unwrap();
+    let (s, _, _) = record_memory(&doc, Timing { duration_secs: 0.2, fps: 10.0 });
+    assert!(has(&s, "/world/ball/shell", "Ellipsoids3D"), "{:?}", s.get("/world/ball/shell"));
+    assert!(!has(&s, "/world/ball/shell", "Points3D"));
+    assert!(has(&s, "/world/now/point", "Points3D") && has(&s, "/world/path", "LineStrips3D"));
+}
+
+#[test]
 fn animated_scenes_use_the_time_and_frame_timelines() {
     let mut doc = SceneDoc::load("hopf").unwrap();
     doc.set("hopf.spin_deg_per_s=30").unwrap();

@@ -686,6 +686,25 @@ fn the_exp_map_traces_the_turn_through_the_ball() {
             let want = so3::exp(n * (std::f64::consts::TAU * t / d.exp_map.period_s)) * r0;
             assert!(so3::exp(phi).abs_diff_eq(want, 1e-12) && phi.length() <= PI + 1e-12, "t = {t}");
             assert!((phi - quat::to_rotvec(quat::from_matrix(want))).length() < 1e-9 || phi.length() > PI - 1e-9);
+            // on S³, ±q lie on the drawn great circle of the turn and are q's of R(t)
+            let Some(Content::Points(qs)) = s.layer("s3", "q").map(|l| &l.content) else { panic!() };
+            for p in qs {
+                let q = s3::unproject(p.position, s3::DEFAULT_POLE);
+                assert!(so3::exp(quat::to_rotvec(q)).abs_diff_eq(want, 1e-9), "t = {t}: ±q is not R(t)");
+                let on_path = match s.layer("s3", "path").map(|l| &l.content) {
+                    Some(Content::Circles(c)) => {
+                        let d = p.position - c[0].center;
+                        d.dot(c[0].normal).abs() < 1e-9 && (d.length() - c[0].radius).abs() < 1e-9
+                    }
+                    // through the projection pole: a line, clipped
+                    Some(Content::Polylines(l)) => {
+                        let (a, b) = (l[0].points[0], l[0].points[l[0].points.len() - 1]);
+                        (p.position - a).cross((b - a).normalize()).length() < 1e-9
+                    }
+                    other => panic!("a circle or a line, got {other:?}"),
+                };
+                assert!(on_path, "t = {t}: q off its great circle");
+            }
         }
     }
 }

@@ -2,8 +2,11 @@
 
 use super::params::{ExpMapParams, unit3};
 use super::shapes::{aircraft, body_axes};
-use super::{Arrow, Color, Content, Label, Point, Polyline, Scene, SceneName, View, main_view};
-use crate::math::quat;
+use super::{
+    Arrow, Color, Content, Label, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected, main_view,
+    sphere_wire,
+};
+use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
 use std::f64::consts::{PI, TAU};
 
@@ -14,7 +17,8 @@ half-turn about −n). A body turning steadily about one axis, R(t) = exp(t n) R
 in the ball: from the identity a straight line, from any other start a curve; it leaves through \
 the surface and comes back in at the opposite point, which is the same rotation. The grey line \
 φ₀ + t n is what adding rotation vectors would give: it is not the turn (exp(φ₀ + t n) ≠ exp(t n) \
-exp(φ₀) unless n and φ₀ are parallel).";
+exp(φ₀) unless n and φ₀ are parallel). Below right, the same turn on S³: q(t) runs along a great \
+circle, and one turn of the body takes it only half-way round, from q₀ to −q₀.";
 
 /// Samples of the path over one turn.
 const PATH_SAMPLES: usize = 720;
@@ -76,6 +80,14 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
                 title: "The body, R(t) = exp(t n) R₀".to_owned(),
                 eye_direction: DVec3::new(1.0, -1.3, 0.7),
                 eye_distance: 4.8,
+                target: DVec3::ZERO,
+                main: false,
+            },
+            View {
+                name: "s3",
+                title: "q(t) and −q(t) on S³".to_owned(),
+                eye_direction: DVec3::new(1.0, -1.3, 0.8),
+                eye_distance: 7.0,
                 target: DVec3::ZERO,
                 main: false,
             },
@@ -213,6 +225,14 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         false,
         Content::Arrows(vec![Arrow { origin: -n * 1.6, vector: n * 3.2, color: PATH_COLOR, tube_radius: 0.02 }]),
     );
+
+    // the same turn on S³: q(s) = exp(s n / 2) q₀ = q₀ cos(s/2) + (n q₀) sin(s/2), a
+    // great circle, of which one turn of the body covers half (q₀ to −q₀)
+    let nq0 = DQuat::from_xyzw(n.x, n.y, n.z, 0.0) * q0;
+    let circle = s3::project_circle(&s3::S3Circle::great(q0, nq0), s3::DEFAULT_POLE);
+    add_projected(&mut scene, "s3", "path", false, &circle, Color::rgb(150, 150, 160), 0.015);
+    sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(110));
+    add_plus_minus_q(&mut scene, q, true, 0.1, 0.28);
 
     let deg = theta.to_degrees();
     scene.scalar("log/angle_deg", deg);

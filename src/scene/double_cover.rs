@@ -2,7 +2,9 @@
 
 use super::params::{DoubleCoverParams, unit3};
 use super::shapes::{MeshBuilder, aircraft, body_axes};
-use super::{Color, Content, Scene, SceneName, View, add_plus_minus_q, add_projected, main_view, sphere_wire};
+use super::{
+    Color, Content, Scene, SceneName, add_plus_minus_q, add_projected, main_view, plus_minus_q_view, sphere_wire,
+};
 use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
 use std::f64::consts::TAU;
@@ -25,22 +27,8 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
         // the middle of the wall and the body (which reaches about 1 along n)
         main.target = n * (BELT_FROM_TO.0 + 1.0) * 0.5;
     }
-    let mut scene = Scene::new(
-        SceneName::DoubleCover,
-        "The double cover: 720°",
-        DESCRIPTION,
-        vec![
-            main,
-            View {
-                name: "s3",
-                title: "q(t) and −q(t) on S³".to_owned(),
-                eye_direction: DVec3::new(1.0, -1.3, 0.8),
-                eye_distance: 7.0,
-                target: DVec3::ZERO,
-                main: false,
-            },
-        ],
-    );
+    let mut scene =
+        Scene::new(SceneName::DoubleCover, "The double cover: 720°", DESCRIPTION, vec![main, plus_minus_q_view()]);
     scene.animated = true;
     scene.period_secs = p.period_s;
     let theta = 2.0 * TAU * (time_secs / p.period_s).rem_euclid(1.0);

@@ -4,7 +4,7 @@ use super::params::{ExpMapParams, unit3};
 use super::shapes::{aircraft, body_axes};
 use super::{
     Arrow, Color, Content, Label, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected, main_view,
-    sphere_wire,
+    plus_minus_q_view, sphere_wire,
 };
 use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
@@ -83,14 +83,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
                 target: DVec3::ZERO,
                 main: false,
             },
-            View {
-                name: "s3",
-                title: "q(t) and −q(t) on S³".to_owned(),
-                eye_direction: DVec3::new(1.0, -1.3, 0.8),
-                eye_distance: 7.0,
-                target: DVec3::ZERO,
-                main: false,
-            },
+            plus_minus_q_view(),
         ],
     );
     scene.animated = true;

@@ -593,6 +593,18 @@ fn main_view(title: &str, eye: DVec3, distance: f64) -> View {
     }
 }
 
+/// The inset of a turn's ±q on S³ (stereographic), as [`add_plus_minus_q`] draws them.
+fn plus_minus_q_view() -> View {
+    View {
+        name: "s3",
+        title: "q(t) and −q(t) on S³".to_owned(),
+        eye_direction: DVec3::new(1.0, -1.3, 0.8),
+        eye_distance: 7.0,
+        target: DVec3::ZERO,
+        main: false,
+    }
+}
+
 fn s2_view() -> View {
     View {
         name: "s2",

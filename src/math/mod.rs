@@ -8,12 +8,12 @@
 //! |---|---|
 //! | [`quat`] | unit quaternions: product matrices, exp/log, power, slerp, distances, canonical sign, action and its Jacobian |
 //! | [`so3`] | SO(3): hat/vee, Rodrigues exp, stable log, bracket, adjoint, Jacobians, conversions |
-//! | [`se3`] | SE(3): exp/log, screw form, adjoint, action, and the subgroups of SE(3) |
+//! | [`se3`] | SE(3): hat/vee, exp/log, adjoint and small adjoint, Jacobians, screw form, action, and the subgroups of SE(3) |
 //! | [`euler`] | all 24 Euler conventions, gimbal lock, Euler-rate matrix |
 //! | [`s3`] | stereographic projection, hyperspherical coordinates, coordinate circles, 4D rotations |
 //! | [`hopf`] | the Hopf map, a section, fibers, and fibers as exact projected circles |
 //! | [`gyro`] | gyro integration and a seeded measurement model |
-//! | [`lie`] | the [`lie::LieGroup`] trait shared by S³, SO(3) and SE(3) |
+//! | [`lie`] | the [`lie::LieGroup`] trait shared by S³, SO(3) and SE(3): exp, log, ⊕, ⊖, adjoint, bracket, Jacobians |
 
 pub mod euler;
 pub mod gyro;

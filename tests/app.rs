@@ -94,6 +94,22 @@ fn a_typed_quaternion_sets_the_angles() {
 }
 
 #[test]
+fn the_orientation_panel_starts_the_exponential_maps_turn() {
+    let mut h = harness("exp-map");
+    if h.query_by_label("Start the turn here (R₀)").is_none() {
+        h.get_by_label("Orientation").click();
+        h.run_steps(2);
+    }
+    // 30° about z
+    type_and_set(&mut h, "quaternion (w x y z)", "0.9659258 0 0 0.2588190", "Set quaternion");
+    h.get_by_label("Start the turn here (R₀)").click();
+    h.run_steps(2);
+    let s = h.state().doc.exp_map.start_deg;
+    assert!(s[0].abs() < 1e-4 && s[1].abs() < 1e-4 && (s[2] - 30.0).abs() < 1e-4, "{s:?}");
+    assert_eq!(h.state().doc.scene, SceneName::ExpMap);
+}
+
+#[test]
 fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
     let mut h = harness("gimbal");
     // R_y(90°): pitch 90° in ZYX, a lock

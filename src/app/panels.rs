@@ -369,6 +369,14 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     lock_meter(ui, &r, seq);
     readouts(ui, &r);
     typed_rotation(app, ui, seq);
+    if app.doc.scene == SceneName::ExpMap
+        && ui
+            .button("Start the turn here (R₀)")
+            .on_hover_text("the exponential map's turn R(t) = exp(t n) R₀ starts at this orientation")
+            .clicked()
+    {
+        app.doc.exp_map.start_deg = (r.rotvec * 1f64.to_degrees()).to_array();
+    }
     if app.doc.scene != SceneName::Gimbal && ui.button("Show on the gimbal rig").clicked() {
         let mut doc = SceneDoc::new(SceneName::Gimbal);
         doc.gimbal = app.doc.gimbal.clone();

@@ -94,17 +94,21 @@ pub fn text_rgb(color: crate::scene::Color) -> [u8; 3] {
 pub struct Placed<'a> {
     /// The label.
     pub label: &'a Label,
-    /// Its anchor in target pixels (inside its view's rectangle).
+    /// Where its centre lands, in target pixels: its anchor, moved into its view's
+    /// rectangle and off the labels placed before it (see [`placed`]).
     pub px: [f32; 2],
+    /// The index of its view in the scene's (and the layout's) list.
+    pub view: usize,
 }
 
 /// The scene's labels at their projected positions, each view through its own camera
 /// (`camera` for the main view, the view's default for the insets) and laid out as
 /// `layout` lays out the views; labels behind the camera or outside their view are
 /// left out. Each is centred on its anchor, `width(text)` pixels wide and `line`
-/// high; one that would cover a label placed before it moves down or up by whole
-/// lines (at most three) to the nearest place where it covers none, so that two
-/// labels meeting on the screen both stay legible.
+/// high, moved across as far as it takes to stay inside its view (a label near an
+/// inset's edge ran out of its frame); one that would cover a label placed before it
+/// moves down or up by whole lines (at most three) to the nearest place where it
+/// covers none, so that two labels meeting on the screen both stay legible.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -122,7 +126,7 @@ pub fn placed<'a>(
             let Content::Labels(labels) = &layer.content else { continue };
             for label in labels {
                 if let Some(px) = r.project(&vp, label.position).filter(|px| r.contains(*px)) {
-                    out.push(Placed { label, px });
+                    out.push(Placed { label, px, view: k });
                 }
             }
         }
@@ -131,6 +135,8 @@ pub fn placed<'a>(
     let mut taken: Vec<([f32; 2], [f32; 2])> = Vec::with_capacity(out.len());
     for p in &mut out {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
+        let r = layout.rects[p.view];
+        p.px[0] = p.px[0].clamp(r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
         let clear = |c: [f32; 2]| {
             taken.iter().all(|(o, h)| (c[0] - o[0]).abs() >= half[0] + h[0] || (c[1] - o[1]).abs() >= half[1] + h[1])
         };
@@ -211,7 +217,7 @@ mod tests {
     }
 
     #[test]
-    fn labels_that_meet_on_the_screen_are_moved_apart_by_whole_lines() {
+    fn labels_stay_inside_their_view_and_apart_by_whole_lines() {
         use crate::scene::{SceneDoc, SceneName, build};
         let (w, h) = (1280, 720);
         let line = 18.0;
@@ -219,8 +225,12 @@ mod tests {
         let mut moved = 0;
         let mut docs: Vec<SceneDoc> = SceneName::ALL.into_iter().map(SceneDoc::new).collect();
         docs.extend(crate::scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
+        // (from the identity, −q runs to the S³ inset's edge)
+        let mut line_turn = SceneDoc::new(SceneName::ExpMap);
+        line_turn.set("exp-map.start_deg=[0, 0, 0]").unwrap();
+        docs.push(line_turn);
         for doc in docs {
-            for t in [0.0, 1.0, 2.5, 4.0, 6.0] {
+            for t in [0.0, 1.0, 2.0, 2.5, 4.0, 6.0] {
                 let scene = build(&doc, t);
                 let layout = Layout::new(scene.views.len(), w, h);
                 let camera = Camera::for_view(&scene.views[0]);
@@ -228,9 +238,14 @@ mod tests {
                 let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0);
                 assert_eq!(apart.len(), anchors.len());
                 for (i, (a, p)) in apart.iter().zip(&anchors).enumerate() {
-                    // only ever down or up, by whole lines
+                    // inside its view across, moved there only if it had to be
+                    let (r, half) = (layout.rects[a.view], width(&a.label.text) * 0.5 + line * 0.2);
+                    assert!(a.px[0] - half >= r.x - 1e-3 && a.px[0] + half <= r.x + r.w + 1e-3, "{:?}", a.label.text);
+                    let at_edge = (a.px[0] - half - r.x).abs() < 1e-3 || (a.px[0] + half - r.x - r.w).abs() < 1e-3;
+                    assert!(a.px[0] == p.px[0] || at_edge, "{:?} moved across", a.label.text);
+                    // and down or up only by whole lines
                     let dy = (a.px[1] - p.px[1]) / line;
-                    assert!(a.px[0] == p.px[0] && dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
+                    assert!(dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
                     moved += usize::from(dy != 0.0);
                     // and clear of every label before it, where three lines were enough
                     for b in &apart[..i] {

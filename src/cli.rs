@@ -52,6 +52,7 @@ Examples:
   versor view --scene hopf --set hopf.pattern=random --set hopf.count=10000
   versor view --scene s3-grid --exit-after-frames 300 --screenshot window.png --frame-stats
   versor view --scene hopf-link --camera 20,35,7.5      (looking from there; as F12 prints it)
+  versor view --scene gimbal-lock-ypr --time 3.38       (at the lock, paused: Space plays)
 
 Keys: 1-9 presets, Space play/pause, R reset camera, H hide panels, +/- UI scale,
 F11 fullscreen, F12 save the picture, ? list the keys.";
@@ -99,6 +100,10 @@ pub struct ViewArgs {
     /// it); R goes back to the scene's own camera.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
+    /// Open at this scene time, seconds (within ±1e9), paused: Space plays (as F12
+    /// prints it, with `--camera`).
+    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    pub time: Option<f64>,
 }
 
 const RENDER_HELP: &str = "\
@@ -307,6 +312,16 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// `--time`, if it is a number of seconds within the bound.
+fn check_time(t: f64) -> anyhow::Result<f64> {
+    let max_t = crate::scene::params::bounds::MAX_TIME_S;
+    if t.is_finite() && t.abs() <= max_t {
+        Ok(t)
+    } else {
+        Err(user_error(format!("--time {}: must be a number of seconds within ±{max_t:e}", short(t))))
+    }
+}
+
 fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     let doc = match &args.scene {
         Some(name) => Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?),
@@ -332,6 +347,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         full_quality: args.full_quality,
         pictures_dir: None,
         camera: args.camera.as_deref().map(parse_orbit).transpose()?,
+        time: args.time.map(check_time).transpose()?,
     };
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) | crate::app::AppError::ScreenshotTooLarge(_) => user_error(e.to_string()),
@@ -613,10 +629,7 @@ enum RenderOutput {
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     use crate::render::{Gpu, Renderer, offscreen};
     let doc = args.scene.load()?;
-    let max_t = crate::scene::params::bounds::MAX_TIME_S;
-    if !(args.time.is_finite() && args.time.abs() <= max_t) {
-        return Err(user_error(format!("--time {}: must be a number of seconds within ±{max_t:e}", short(args.time))));
-    }
+    check_time(args.time)?;
     let frames_of = crate::scene::Frames::new(&doc);
     let first = frames_of.at(args.time);
     let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;

@@ -321,6 +321,21 @@ fn dragging_the_picture_orbits_and_double_click_resets() {
 }
 
 #[test]
+fn a_time_given_on_the_command_line_opens_the_window_there_paused() {
+    // the into-lock demonstration at 3.38 s: pitch at 90°
+    let opts = ViewOptions { time: Some(3.38), ..options("gimbal-lock-ypr") };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(3);
+    assert_eq!(h.state().time, 3.38);
+    assert!(!h.state().playing, "paused");
+    assert!(h.query_by_label_contains("GIMBAL LOCK").is_some(), "the picture of that moment");
+    assert!(h.state().render_flags().ends_with("--time 3.38"), "{}", h.state().render_flags());
+    h.key_press(egui::Key::Space);
+    h.run_steps(2);
+    assert!(h.state().playing);
+}
+
+#[test]
 fn a_camera_given_on_the_command_line_opens_the_window_and_r_returns_to_the_scenes() {
     let opts = ViewOptions { camera: Some((20.0, 35.0, Some(7.5))), ..options("hopf-link") };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));

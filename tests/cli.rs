@@ -330,6 +330,8 @@ fn view_refuses_bad_input_before_opening_a_window() {
     assert_user_error(&versor(&["view", "--camera", "10,95"], ""), "--camera 10,95");
     // a negative azimuth is a value, not a flag (F12 prints them so)
     assert_user_error(&versor(&["view", "--camera", "-40,95"], ""), "--camera -40,95");
+    assert_user_error(&versor(&["view", "--time", "nan"], ""), "--time NaN");
+    assert_user_error(&versor(&["view", "--time", "-2e9"], ""), "within ±1e9");
     // a backend override naming nothing is said before any display is touched
     let o = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(["view", "--exit-after-frames", "1"])

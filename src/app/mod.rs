@@ -43,6 +43,8 @@ pub struct ViewOptions {
     /// given, the distance, about the main view's target (`--camera`); `R` goes back
     /// to the scene's own camera.
     pub camera: Option<(f64, f64, Option<f64>)>,
+    /// Open at this scene time (seconds), paused (`--time`; Space plays).
+    pub time: Option<f64>,
     /// Start with the panels hidden (H shows them).
     pub hide_panels: bool,
     /// Never draw the rough picture while it moves (see Settings).
@@ -202,7 +204,8 @@ impl VersorApp {
         let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         cc.egui_ctx.set_zoom_factor(ui_scale);
         cc.egui_ctx.set_fonts(fonts());
-        let scene = scene::build(&doc, 0.0);
+        let time = options.time.unwrap_or(0.0);
+        let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         Self {
             doc,
@@ -215,8 +218,8 @@ impl VersorApp {
             resume: scene::Resume::default(),
             base_point_builds: 0,
             param_error: None,
-            time: 0.0,
-            playing: true,
+            time,
+            playing: options.time.is_none(),
             speed: 1.0,
             looping: true,
             orbit,

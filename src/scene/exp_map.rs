@@ -115,16 +115,10 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         false,
         Content::Arrows(
             axes.iter()
-                .map(|(v, c)| Arrow {
-                    origin: DVec3::ZERO,
-                    vector: *v * (PI + 0.5),
-                    color: c.with_alpha(255),
-                    tube_radius: 0.015,
-                })
+                .map(|(v, c)| Arrow { origin: DVec3::ZERO, vector: *v * (PI + 0.5), color: *c, tube_radius: 0.015 })
                 .collect(),
         ),
     );
-
     scene.add(
         "world",
         "ball/axis_labels",

@@ -686,6 +686,20 @@ fn the_exp_map_traces_the_turn_through_the_ball() {
             let want = so3::exp(n * (std::f64::consts::TAU * t / d.exp_map.period_s)) * r0;
             assert!(so3::exp(phi).abs_diff_eq(want, 1e-12) && phi.length() <= PI + 1e-12, "t = {t}");
             assert!((phi - quat::to_rotvec(quat::from_matrix(want))).length() < 1e-9 || phi.length() > PI - 1e-9);
+            // rotation vectors added: the grey body is exp(φ₀ + s n), as far from R(t) as
+            // the plot says (0 at the start)
+            let s_rad = std::f64::consts::TAU * t / d.exp_map.period_s;
+            match s.layer("body", "added").map(|l| &l.content) {
+                Some(Content::Mesh(m)) => {
+                    let added = so3::exp(phi0 + n * s_rad);
+                    assert!(quat::to_matrix(m.world_from_body_rotation).abs_diff_eq(added, 1e-12), "t = {t}");
+                    let off = s.scalars.iter().find(|x| x.name == "log/added_off_deg").unwrap().value;
+                    assert!((off.to_radians() - so3::distance(added, want)).abs() < 1e-9, "t = {t}: {off}°");
+                    assert!(t > 0.0 || off.abs() < 1e-9);
+                }
+                None => assert!(phi0.cross(n).length() <= 1e-9, "a grey body where φ₀ + t n differs"),
+                other => panic!("{other:?}"),
+            }
             // on S³, ±q lie on the drawn great circle of the turn and are q's of R(t)
             let Some(Content::Points(qs)) = s.layer("s3", "q").map(|l| &l.content) else { panic!() };
             for p in qs {

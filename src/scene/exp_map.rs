@@ -16,8 +16,8 @@ SO(3) once each pair of opposite points on its surface is taken as one (a half-t
 half-turn about −n). A body turning steadily about one axis, R(t) = exp(t n) R₀, traces log R(t) \
 in the ball: from the identity a straight line, from any other start a curve; it leaves through \
 the surface and comes back in at the opposite point, which is the same rotation. The grey line \
-φ₀ + t n is what adding rotation vectors would give: it is not the turn (exp(φ₀ + t n) ≠ exp(t n) \
-exp(φ₀) unless n and φ₀ are parallel). Below right, the same turn on S³: q(t) runs along a great \
+φ₀ + t n, and the grey body beside the turning one, are what adding rotation vectors would give: \
+not the turn (exp(φ₀ + t n) ≠ exp(t n) exp(φ₀) unless n and φ₀ are parallel). Below right, the same turn on S³: q(t) runs along a great \
 circle, and one turn of the body takes it only half-way round, from q₀ to −q₀.";
 
 /// Samples of the path over one turn.
@@ -149,7 +149,8 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         ]),
     );
     // rotation vectors adding up, for a start off the identity
-    if let Some((a, b)) = chord(phi0, n).filter(|_| phi0.cross(n).length() > 1e-9) {
+    let added_differs = phi0.cross(n).length() > 1e-9;
+    if let Some((a, b)) = chord(phi0, n).filter(|_| added_differs) {
         scene.add(
             "world",
             "naive",
@@ -199,8 +200,30 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         ("φ = log R now".to_owned(), NOW_COLOR),
         ("|φ| = π: opposite points are one rotation".to_owned(), SURFACE_COLOR),
     ];
-    if phi0.cross(n).length() > 1e-9 {
+    // and where they are now: φ₀ + s n (in the ball while it is), the body it would
+    // turn, and how far that is from R(t)
+    let mut off_note = String::new();
+    if added_differs {
         scene.legend.push(("φ₀ + t n: rotation vectors added".to_owned(), NAIVE_COLOR));
+        let added = phi0 + s * n;
+        let q_added = quat::from_rotvec(added);
+        if added.length() <= PI {
+            scene.add(
+                "world",
+                "now/added",
+                true,
+                Content::Points(vec![Point { position: added, color: NAIVE_COLOR, radius: 0.08 }]),
+            );
+        }
+        scene.add(
+            "body",
+            "added",
+            true,
+            Content::Mesh(aircraft(1.0, NAIVE_COLOR.with_alpha(120), q_added, DVec3::ZERO)),
+        );
+        let off = quat::angle_between(q, q_added).to_degrees();
+        scene.scalar("log/added_off_deg", off);
+        off_note = format!("; exp(φ₀ + t n) is {off:.0}° off");
     }
 
     // the body
@@ -226,7 +249,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     scene.scalar("log/turned_deg", s.to_degrees());
     let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
     scene.notes.push(format!(
-        "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){}",
+        "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){off_note}{}",
         s.to_degrees(),
         axis.x,
         axis.y,

@@ -676,8 +676,14 @@ fn the_exp_map_traces_the_turn_through_the_ball() {
         if start_deg == [0.0; 3] {
             assert!(path.iter().all(|p| p.cross(n).length() < 1e-12));
         }
-        // rotation vectors added are another path, shown only where they differ
+        // rotation vectors added are another path, shown only where they differ; a
+        // curved path's ends are joined by a diameter
         assert_eq!(s.layer("world", "naive").is_some(), phi0.cross(n).length() > 1e-9);
+        match s.layer("world", "half_turn/diameter").map(|l| &l.content) {
+            Some(Content::Polylines(d)) => assert_eq!(d[0].points, [a, b]),
+            None => assert!(phi0.cross(n).length() <= 1e-9),
+            other => panic!("{other:?}"),
+        }
         // now: φ(t) = log(exp(2π t/T n) R₀), composed independently with matrices
         for t in [0.0, 2.5, 7.0] {
             let s = scene::build(&d, t);

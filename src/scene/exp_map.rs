@@ -148,8 +148,23 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
             Point { position: leave, color: PATH_COLOR, radius: 0.09 },
         ]),
     );
-    // rotation vectors adding up, for a start off the identity
+    // a start off the line along n: the path is a curve, and rotation vectors added
+    // (φ₀ + t n) are not the turn
     let added_differs = phi0.cross(n).length() > 1e-9;
+    // the curve's two ends are one rotation: opposite points, on a diameter (a
+    // straight path is its own)
+    if added_differs {
+        scene.add(
+            "world",
+            "half_turn/diameter",
+            false,
+            Content::Polylines(vec![Polyline {
+                points: vec![enter, leave],
+                color: PATH_COLOR.with_alpha(110),
+                tube_radius: 0.008,
+            }]),
+        );
+    }
     if let Some((a, b)) = chord(phi0, n).filter(|_| added_differs) {
         scene.add(
             "world",

@@ -96,6 +96,10 @@ pub struct ViewArgs {
     /// otherwise draws a rougher one until the picture holds still).
     #[arg(long)]
     pub full_quality: bool,
+    /// Draw in `dark` or `light` colours (as `versor render --theme`; the Settings panel
+    /// switches it, and it is kept for the next run); default: as last time, else dark.
+    #[arg(long, value_name = "dark|light", value_parser = parse_theme)]
+    pub theme: Option<crate::render::Theme>,
     /// Open looking from `AZ,EL[,DIST]` (as `versor render --camera`, and as F12 prints
     /// it); R goes back to the scene's own camera.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
@@ -114,7 +118,8 @@ Examples:
   versor render --scene belt-trick --frames 60 --fps 12 --width 640 --height 360 -o belt.gif
   versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)
   versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)
-  versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)";
+  versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)
+  versor render --scene gimbal-lock-ypr --time 5 --theme light -o slide.png   (dark on pale grey)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -151,6 +156,10 @@ pub struct RenderArgs {
     /// own).
     #[arg(long)]
     pub no_text: bool,
+    /// Colours around the scene's own: `dark` (a slate background for a projector) or
+    /// `light` (a pale one, dark text: for a white slide or a page).
+    #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_theme)]
+    pub theme: crate::render::Theme,
     /// Say which graphics adapter is used.
     #[arg(long)]
     pub verbose: bool,
@@ -279,6 +288,10 @@ pub struct ConvertArgs {
     pub values: Vec<String>,
 }
 
+fn parse_theme(s: &str) -> Result<crate::render::Theme, String> {
+    crate::render::Theme::from_name(s).ok_or_else(|| format!("unknown theme {s:?}: expected dark or light"))
+}
+
 fn parse_kind(s: &str) -> Result<Kind, String> {
     s.parse().map_err(|e: convert::KindError| e.to_string())
 }
@@ -346,6 +359,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         hide_panels: args.hide_panels,
         full_quality: args.full_quality,
         pictures_dir: None,
+        theme: args.theme,
         camera: args.camera.as_deref().map(parse_orbit).transpose()?,
         time: args.time.map(check_time).transpose()?,
     };
@@ -697,7 +711,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
     let device_error = gpu.capture_errors();
-    let renderer = Renderer::new(&gpu.device, offscreen::FORMAT, args.samples);
+    let mut renderer = Renderer::new(&gpu.device, offscreen::FORMAT, args.samples);
+    renderer.theme = args.theme;
     let target = offscreen::Target::with_samples(&gpu.device, args.width, args.height, args.samples)
         .map_err(|e| user_error(format!("--width/--height: {e}")))?;
     let (w, h) = (args.width, args.height);
@@ -725,7 +740,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         let mut img =
             image::RgbaImage::from_raw(w, h, pixels?).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
         if !args.no_text {
-            crate::render::labels::draw(&mut img, &scene, &camera);
+            crate::render::labels::draw(&mut img, &scene, &camera, args.theme);
         }
         Ok(img)
     };

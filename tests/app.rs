@@ -513,6 +513,40 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn the_light_background_setting_turns_the_window_light_and_f12_says_so() {
+    if !adapter_or_skip("the light theme") {
+        return;
+    }
+    let opts = ViewOptions { ..options("gimbal-lock-ypr") };
+    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    // the share of the window's pixels that are pale
+    let pale = |h: &mut Harness<'_, VersorApp>| {
+        let img = h.render().unwrap();
+        let n = img.pixels().filter(|p| p.0[..3].iter().all(|&c| c > 170)).count();
+        n as f64 / f64::from(img.width() * img.height())
+    };
+    let dark = pale(&mut h);
+    assert!(dark < 0.25, "dark theme: {:.0}% pale", dark * 100.0);
+    h.get_by_label("Settings").click();
+    h.run_steps(2);
+    // (under the open Orientation panel, out of view: clicked as a screen reader does)
+    h.get_by_label("light background").click_accesskit();
+    h.run_steps(3);
+    assert_eq!(h.state().theme, versor::render::Theme::Light);
+    let light = pale(&mut h);
+    assert!(light > 0.6, "light theme: {:.0}% pale", light * 100.0);
+    // the flags F12 prints draw it so again
+    assert!(h.state().render_flags().contains("--theme light"), "{}", h.state().render_flags());
+    // and Reset settings goes back to dark
+    h.get_by_label("Reset settings").click_accesskit();
+    h.run_steps(3);
+    assert_eq!(h.state().theme, versor::render::Theme::Dark);
+    assert!(!h.state().render_flags().contains("--theme"));
+    assert!(pale(&mut h) < 0.25);
+}
+
 /// The whole window on the software adapter against tests/data/snapshots/*.png.
 /// Tolerance: a pixel fails above dify's threshold 2.0 (of its colour distance), and
 /// up to 0.5 % of the pixels may fail (edges move by a pixel between rasterizers).

@@ -67,9 +67,51 @@ fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {
     let s = scene::build(doc, t);
     let cam = render::Camera::for_view(&s.views[0]);
     let mut img = picture(gpu, &offscreen::Target::new(&gpu.device, W, H).unwrap(), r, &s, &cam);
-    // the text `versor render` draws over the picture
-    render::labels::draw(&mut img, &s, &cam);
+    // the text `versor render` draws over the picture, in the renderer's theme
+    render::labels::draw(&mut img, &s, &cam, r.theme);
     img
+}
+
+/// WCAG's contrast ratio of two sRGB colours, 1 (the same) to 21 (black on white).
+fn contrast(a: [u8; 3], b: [u8; 3]) -> f64 {
+    let luminance = |c: [u8; 3]| {
+        let lin = |v: u8| {
+            let v = f64::from(v) / 255.0;
+            if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) }
+        };
+        0.2126 * lin(c[0]) + 0.7152 * lin(c[1]) + 0.0722 * lin(c[2])
+    };
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+#[test]
+fn every_label_reads_on_its_halo_in_both_themes() {
+    // the contrast WCAG asks of large text, 3:1, for every label, legend entry and
+    // plain line of every scene and preset, in either theme
+    assert!((contrast([0, 0, 0], [255, 255, 255]) - 21.0).abs() < 1e-9);
+    let mut docs: Vec<SceneDoc> = scene::SceneName::ALL.into_iter().map(SceneDoc::new).collect();
+    docs.extend(scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
+    let mut checked = 0;
+    for theme in render::Theme::ALL {
+        let halo = theme.halo_rgb();
+        assert!(contrast(theme.plain_text_rgb(), halo) >= 7.0, "{theme}: plain text");
+        for doc in &docs {
+            for t in [0.0, 2.5, 5.0] {
+                let s = scene::build(doc, t);
+                let labels = s.layers.iter().flat_map(|l| match &l.content {
+                    scene::Content::Labels(v) => v.iter().map(|l| (l.text.clone(), l.color)).collect(),
+                    _ => Vec::new(),
+                });
+                for (text, color) in labels.chain(s.legend.iter().cloned()) {
+                    let c = contrast(theme.text_rgb(color), halo);
+                    assert!(c >= 3.0, "{theme}: {:?} {text:?} in {:?} is {c:.2}:1 on its halo", doc.scene, color.0);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 100, "{checked} labels");
 }
 
 /// Tolerance: mean absolute difference per channel ≤ 2 (of 255), and at most 1 % of
@@ -118,6 +160,21 @@ fn golden_images_on_the_software_adapter() {
         let path = dir.join(format!("{name}.png"));
         if update || !path.exists() {
             std::fs::create_dir_all(&dir).unwrap();
+            img.save(&path).unwrap();
+            eprintln!("wrote golden image {}", path.display());
+            continue;
+        }
+        compare(name, &img, &image::open(&path).unwrap().to_rgba8());
+    }
+    // the light theme, for a white slide: a pale background, the same scenes
+    let mut light = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    light.theme = render::Theme::Light;
+    for (name, t) in [("gimbal-lock-ypr", 5.0), ("exp-map", 4.0), ("nested-tori", 0.0)] {
+        let img = render(&gpu, &light, &SceneDoc::load(name).unwrap(), t);
+        let corner = img.get_pixel(W - 1, H - 1).0;
+        assert!(corner[..3].iter().all(|&c| c > 180), "{name}: light theme's corner {corner:?}");
+        let path = dir.join(format!("light-{name}.png"));
+        if update || !path.exists() {
             img.save(&path).unwrap();
             eprintln!("wrote golden image {}", path.display());
             continue;

@@ -14,6 +14,7 @@ pub use keys::KEYS;
 pub use orbit::OrbitCamera;
 pub use viewport::{ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM};
 
+use crate::render::Theme;
 use crate::scene::{self, Scene, SceneDoc};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, mpsc};
@@ -51,6 +52,8 @@ pub struct ViewOptions {
     pub full_quality: bool,
     /// Where F12 saves pictures (default: the current folder).
     pub pictures_dir: Option<PathBuf>,
+    /// Draw in this theme (`--theme`); `None`: as last time, else dark.
+    pub theme: Option<crate::render::Theme>,
 }
 
 /// Why the window could not be opened.
@@ -79,11 +82,14 @@ struct Settings {
     scene_toml: Option<String>,
     /// The UI scale.
     ui_scale: f32,
+    /// The light theme (for a bright room); absent from older settings.
+    #[serde(default)]
+    light: bool,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { scene_toml: None, ui_scale: 1.0 }
+        Self { scene_toml: None, ui_scale: 1.0, light: false }
     }
 }
 
@@ -134,6 +140,8 @@ pub struct VersorApp {
     pub help: bool,
     /// UI scale (+ and −).
     pub ui_scale: f32,
+    /// The colours of the picture and the panels (Settings, `--theme`).
+    pub theme: Theme,
     typed_quat: String,
     typed_matrix: String,
     /// What the last typed rotation did (or why it was refused).
@@ -203,6 +211,8 @@ impl VersorApp {
         }
         let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
         cc.egui_ctx.set_zoom_factor(ui_scale);
+        let theme = options.theme.unwrap_or(if saved.light { Theme::Light } else { Theme::Dark });
+        cc.egui_ctx.set_visuals(visuals(theme));
         cc.egui_ctx.set_fonts(fonts());
         let time = options.time.unwrap_or(0.0);
         let scene = scene::build(&doc, time);
@@ -226,6 +236,7 @@ impl VersorApp {
             panels: !options.hide_panels,
             help: false,
             ui_scale,
+            theme,
             typed_quat: String::new(),
             typed_matrix: String::new(),
             typed_message: None,
@@ -382,15 +393,26 @@ impl VersorApp {
     }
 
     fn settings(&self) -> Settings {
-        Settings { scene_toml: toml::to_string(&self.doc).ok(), ui_scale: self.ui_scale }
+        Settings {
+            scene_toml: toml::to_string(&self.doc).ok(),
+            ui_scale: self.ui_scale,
+            light: self.theme == Theme::Light,
+        }
     }
 
-    /// Forgets the saved settings: default scene and UI scale.
+    /// Forgets the saved settings: default scene, UI scale and theme.
     pub fn reset_settings(&mut self, ctx: &egui::Context) {
         self.ui_scale = 1.0;
         ctx.set_zoom_factor(1.0);
+        self.set_theme(ctx, Theme::Dark);
         self.set_doc(default_doc(), "nested-tori");
         self.status = Some("settings reset".to_owned());
+    }
+
+    /// Draws the picture and the panels in `theme` from the next frame on.
+    pub fn set_theme(&mut self, ctx: &egui::Context, theme: Theme) {
+        self.theme = theme;
+        ctx.set_visuals(visuals(theme));
     }
 
     /// The `versor render` flags that draw the picture shown now (its camera and
@@ -404,6 +426,9 @@ impl VersorApp {
         let time = format!("{:.3}", self.time);
         let time = time.trim_end_matches('0').trim_end_matches('.');
         let mut flags = format!("--camera {az:.1},{:.1},{:.2} --time {time}", o.elevation_rad.to_degrees(), o.distance);
+        if self.theme != Theme::Dark {
+            flags.push_str(&format!(" --theme {}", self.theme));
+        }
         if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
             flags.push_str(" (panned, which --camera cannot say)");
         }
@@ -429,7 +454,7 @@ impl VersorApp {
             .render_image(rs, &self.scene, &camera, size.0.max(1), size.1.max(1))
             .map_err(|e| e.to_string())
             .and_then(|mut img| {
-                crate::render::labels::draw(&mut img, &self.scene, &camera);
+                crate::render::labels::draw(&mut img, &self.scene, &camera, self.theme);
                 save_png_atomically(&path, &img)
             });
         self.status = Some(match result {
@@ -611,17 +636,19 @@ impl VersorApp {
             let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
             let camera = self.orbit.to_camera();
             match (frame.wgpu_render_state(), &mut self.viewport) {
-                (Some(rs), Some(vp)) => match vp.picture(rs, size_px, &self.scene, self.generation, &camera) {
-                    Ok(picture) => {
-                        self.render_error = None;
-                        if vp.showing_rough {
-                            // the full picture follows on the first frame it holds still
-                            ui.ctx().request_repaint();
+                (Some(rs), Some(vp)) => {
+                    match vp.set_theme(self.theme).picture(rs, size_px, &self.scene, self.generation, &camera) {
+                        Ok(picture) => {
+                            self.render_error = None;
+                            if vp.showing_rough {
+                                // the full picture follows on the first frame it holds still
+                                ui.ctx().request_repaint();
+                            }
+                            ui.painter().add(eframe::egui_wgpu::Callback::new_paint_callback(rect, picture));
                         }
-                        ui.painter().add(eframe::egui_wgpu::Callback::new_paint_callback(rect, picture));
+                        Err(e) => self.render_error = Some(e.to_string()),
                     }
-                    Err(e) => self.render_error = Some(e.to_string()),
-                },
+                }
                 _ => self.render_error = Some("no GPU renderer in this window".to_owned()),
             }
             if let Some(e) = &self.render_error {
@@ -740,4 +767,12 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
 /// The value behind `m`, even if a thread panicked holding it (it is a plain option).
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// egui's look for `theme`: its dark or light visuals.
+fn visuals(theme: Theme) -> egui::Visuals {
+    match theme {
+        Theme::Dark => egui::Visuals::dark(),
+        Theme::Light => egui::Visuals::light(),
+    }
 }

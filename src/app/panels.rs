@@ -120,7 +120,16 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                          holds still; on by default on a software renderer",
                     );
                 }
-                if ui.button("Reset settings").on_hover_text("default scene and UI scale").clicked() {
+                let mut light = app.theme == crate::render::Theme::Light;
+                if ui
+                    .checkbox(&mut light, "light background")
+                    .on_hover_text("dark text on pale grey, for a bright room (as `versor render --theme light`)")
+                    .changed()
+                {
+                    let theme = if light { crate::render::Theme::Light } else { crate::render::Theme::Dark };
+                    app.set_theme(ui.ctx(), theme);
+                }
+                if ui.button("Reset settings").on_hover_text("default scene, UI scale and theme").clicked() {
                     let ctx = ui.ctx().clone();
                     app.reset_settings(&ctx);
                 }
@@ -526,9 +535,9 @@ fn halo_text(
     align: egui::Align2,
     text: &str,
     font: &egui::FontId,
-    c: Color32,
+    (c, halo): (Color32, [u8; 3]),
 ) {
-    let shade = Color32::from_rgba_unmultiplied(10, 10, 14, 150);
+    let shade = Color32::from_rgba_unmultiplied(halo[0], halo[1], halo[2], 150);
     for d in [egui::vec2(-1.0, -1.0), egui::vec2(1.0, -1.0), egui::vec2(-1.0, 1.0), egui::vec2(1.0, 1.0)] {
         painter.text(at + d, align, text, font.clone(), shade);
     }
@@ -540,6 +549,14 @@ fn halo_text(
 pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, layout: &Layout, ppp: f32) {
     let painter = ui.painter_at(rect);
     let scene = app.scene();
+    let theme = app.theme;
+    let halo = theme.halo_rgb();
+    let [r, g, b] = theme.plain_text_rgb();
+    let plain = (Color32::from_rgb(r, g, b), halo);
+    let coloured = |c: crate::scene::Color| {
+        let [r, g, b] = theme.text_rgb(c);
+        (Color32::from_rgb(r, g, b), halo)
+    };
     let font = egui::FontId::proportional(16.0);
     let to_points = |px: [f32; 2]| rect.min + egui::vec2(px[0], px[1]) / ppp;
     let view_rect = |r: &crate::render::ViewRect| {
@@ -563,28 +580,33 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             (vr.left_top() + egui::vec2(6.0, 4.0), 12.0)
         };
         let title_font = fitting(&view.title, vr.width() - margin);
-        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, Color32::from_gray(225));
+        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
     }
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
     if !scene.legend.is_empty() {
-        // on a dark card, as `versor render` draws it
+        // on a card, as `versor render` draws it
         let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
         let top = main.left_top() + egui::vec2(8.0, 32.0);
         let card = egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0));
-        painter.rect_filled(card, 4.0, Color32::from_black_alpha(170));
+        let [r, g, b] = theme.card_rgb();
+        painter.rect_filled(card, 4.0, Color32::from_rgba_unmultiplied(r, g, b, 170));
         for (k, (text, color)) in scene.legend.iter().enumerate() {
-            let [r, g, b] = crate::render::labels::text_rgb(*color);
             let at = top + egui::vec2(6.0, 4.0 + 20.0 * k as f32);
-            halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, Color32::from_rgb(r, g, b));
+            halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, coloured(*color));
         }
     }
     // (measured in the picture's pixels, as the labels are placed)
     let label_px = |t: &str| text_width(t) * ppp;
     for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout, label_px, font.size * 1.15 * ppp) {
-        let [r, g, b] = crate::render::labels::text_rgb(p.label.color);
-        let col = Color32::from_rgb(r, g, b);
-        halo_text(&painter, to_points(p.px), egui::Align2::CENTER_CENTER, &p.label.text, &font, col);
+        halo_text(
+            &painter,
+            to_points(p.px),
+            egui::Align2::CENTER_CENTER,
+            &p.label.text,
+            &font,
+            coloured(p.label.color),
+        );
     }
     // the hovered fiber's base point, then the scene's notes, up from the bottom left
     let mut lines: Vec<String> = Vec::new();
@@ -598,6 +620,6 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     for (k, line) in lines.iter().enumerate() {
         let line_font = fitting(line, room);
         let at = rect.left_bottom() + egui::vec2(12.0, -10.0 - 20.0 * k as f32);
-        halo_text(&painter, at, egui::Align2::LEFT_BOTTOM, line, &line_font, Color32::from_gray(235));
+        halo_text(&painter, at, egui::Align2::LEFT_BOTTOM, line, &line_font, plain);
     }
 }

@@ -6,7 +6,7 @@
 //! once it holds still, a pass of the full picture per window frame so that the
 //! window keeps answering meanwhile.
 
-use crate::render::{Camera, Frame, RenderError, Renderer, offscreen, shader_source};
+use crate::render::{Camera, Frame, RenderError, Renderer, Theme, offscreen, shader_source};
 use crate::scene::Scene;
 use eframe::egui_wgpu::{self, RenderState};
 
@@ -324,9 +324,11 @@ impl Viewport {
         if self.rough_while_moving && moving && !full_ok {
             self.pending = None;
             let renderer = if scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM {
+                let theme = self.renderer.theme;
                 self.renderer_one_sample.get_or_insert_with(|| {
                     let mut r = Renderer::new(&rs.device, offscreen::FORMAT, 1);
                     r.detail = ROUGH_DETAIL;
+                    r.theme = theme;
                     r
                 })
             } else {
@@ -374,6 +376,19 @@ impl Viewport {
         }
         self.showing_rough = false;
         Ok(shown.paint(size))
+    }
+
+    /// Draws in `theme` from now on (a change draws the picture afresh); returns the
+    /// viewport, for the picture.
+    pub fn set_theme(&mut self, theme: Theme) -> &mut Self {
+        if self.renderer.theme != theme {
+            self.renderer.theme = theme;
+            if let Some(r) = &mut self.renderer_one_sample {
+                r.theme = theme;
+            }
+            (self.full, self.rough, self.pending, self.last_want) = (None, None, None, None);
+        }
+        self
     }
 
     /// Samples a pixel of the rough picture last drawn, if one was.

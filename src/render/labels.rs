@@ -3,7 +3,7 @@
 //! the CPU over the read-back image with the Ubuntu Light font (assets/fonts, Ubuntu
 //! Font Licence). The window draws the same text with egui instead.
 
-use super::{Camera, Layout};
+use super::{Camera, Layout, Theme};
 use crate::scene::{Content, Label, Scene};
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
 
@@ -25,12 +25,14 @@ struct Style {
     centred: bool,
     /// sRGB colour.
     rgb: [u8; 3],
+    /// sRGB colour of the halo round it.
+    halo: [u8; 3],
 }
 
-/// Draws `text` at `(x, y)` inside a soft dark halo so that it reads on any
-/// background.
+/// Draws `text` at `(x, y)` inside a soft halo (dark behind light text, light
+/// behind dark) so that it reads on any background.
 fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y): (f32, f32), style: Style) {
-    let Style { px, centred, rgb } = style;
+    let Style { px, centred, rgb, halo } = style;
     let scaled = font.as_scaled(PxScale::from(px));
     let mut glyphs = Vec::new();
     let mut pen = 0.0f32;
@@ -47,11 +49,11 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
     let height = scaled.ascent() - scaled.descent();
     let (ox, oy) = if centred { (x - pen / 2.0, y - height / 2.0) } else { (x, y) };
     let (w, h) = (img.width() as i32, img.height() as i32);
-    // a dark halo all round (the text over a tube of its own colour, a yaw label on
-    // the blue ring, still reads), then the text
+    // a halo all round (the text over a tube of its own colour, a yaw label on the
+    // blue ring, still reads), then the text
     let r = (px / 18.0).round().max(1.0);
-    let halo = [(-r, -r), (0.0, -r), (r, -r), (-r, 0.0), (r, 0.0), (-r, r), (0.0, r), (r, r)];
-    let passes = halo.iter().map(|&d| (d, [10u8, 10, 14], 0.7f32)).chain([((0.0, 0.0), rgb, 1.0)]);
+    let around = [(-r, -r), (0.0, -r), (r, -r), (-r, 0.0), (r, 0.0), (-r, r), (0.0, r), (r, r)];
+    let passes = around.iter().map(|&d| (d, halo, 0.7f32)).chain([((0.0, 0.0), rgb, 1.0)]);
     // each glyph outlined once, drawn nine times
     let outlines: Vec<_> = glyphs.into_iter().filter_map(|g| font.outline_glyph(g)).collect();
     for ((dx, dy), colour, strength) in passes {
@@ -71,23 +73,6 @@ fn draw_text(img: &mut image::RgbaImage, font: &FontRef<'_>, text: &str, (x, y):
             });
         }
     }
-}
-
-/// The colour a label's text is drawn in (sRGB): its scene colour a third of the way
-/// to white, so that a dark hue (the yaw ring's blue) still reads on the dark
-/// background, and on a projector, while keeping its hue.
-///
-/// ```
-/// # use versor::render::labels::text_rgb;
-/// # use versor::scene::Color;
-/// assert_eq!(text_rgb(Color::rgb(0, 0, 0)), [85, 85, 85]);
-/// assert_eq!(text_rgb(Color::rgb(255, 255, 255)), [255, 255, 255]);
-/// assert_eq!(text_rgb(Color::rgb(60, 100, 220)), [125, 152, 232]);
-/// ```
-#[must_use]
-pub fn text_rgb(color: crate::scene::Color) -> [u8; 3] {
-    let [r, g, b, _] = color.0;
-    [r, g, b].map(|v| (f32::from(v) + (255.0 - f32::from(v)) / 3.0).round() as u8)
 }
 
 /// A label of the scene where it lands on the picture.
@@ -153,21 +138,22 @@ pub fn placed<'a>(
 
 /// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
 /// (bottom left) and the inset titles over `img`,
-/// laid out as [`Layout`] lays the views out on an image of its size.
-pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
+/// laid out as [`Layout`] lays the views out on an image of its size, in `theme`'s
+/// colours.
+pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: Theme) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
     let (w, h) = img.dimensions();
     let layout = Layout::new(scene.views.len(), w, h);
     let px = text_px(h);
     for (view, r) in scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty()) {
-        let style = Style { px: px * 0.9, centred: false, rgb: [225, 225, 230] };
+        let style = Style { px: px * 0.9, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
         draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
     }
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
     for p in placed(scene, camera, &layout, width, px * 1.15) {
-        let rgb = text_rgb(p.label.color);
-        draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), Style { px, centred: true, rgb });
+        let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
+        draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
     // the scene's notes (what the picture is at this moment: the belt trick's turn and
     // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
@@ -177,10 +163,11 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
     for (k, note) in scene.notes.iter().rev().enumerate() {
         let size = (px * room / width(note).max(1.0)).min(px).max(px * 0.5);
         let at = (main.x + px * 0.7, main.y + main.h - px * (1.6 + 1.3 * k as f32));
-        draw_text(img, &font, note, at, Style { px: size, centred: false, rgb: [225, 225, 230] });
+        let style = Style { px: size, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
+        draw_text(img, &font, note, at, style);
     }
     if !scene.legend.is_empty() {
-        // on a dark card, so that the circles running through the corner do not
+        // on a card, so that the circles running through the corner do not
         // cross the key
         let widest = scene.legend.iter().map(|(t, _)| width(t)).fold(0.0, f32::max);
         let (x0, y0) = (main.x + px * 0.4, main.y + px * 0.3);
@@ -188,14 +175,15 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera) {
         for y in (y0.max(0.0) as u32)..(y1.min(h as f32) as u32) {
             for x in (x0.max(0.0) as u32)..(x1.min(w as f32) as u32) {
                 let p = img.get_pixel_mut(x, y);
-                for (channel, c) in p.0.iter_mut().zip([14u8, 15, 20]) {
+                for (channel, c) in p.0.iter_mut().zip(theme.card_rgb()) {
                     *channel = (f32::from(*channel) * 0.3 + f32::from(c) * 0.7).round() as u8;
                 }
             }
         }
         for (k, (text, color)) in scene.legend.iter().enumerate() {
             let at = (x0 + px * 0.3, y0 + px * (0.2 + 1.25 * k as f32));
-            draw_text(img, &font, text, at, Style { px, centred: false, rgb: text_rgb(*color) });
+            let style = Style { px, centred: false, rgb: theme.text_rgb(*color), halo: theme.halo_rgb() };
+            draw_text(img, &font, text, at, style);
         }
     }
 }
@@ -208,7 +196,13 @@ mod tests {
     fn the_font_loads_and_text_changes_pixels_where_it_is_drawn() {
         let font = FontRef::try_from_slice(FONT).unwrap();
         let mut img = image::RgbaImage::from_pixel(200, 60, image::Rgba([0, 0, 0, 255]));
-        draw_text(&mut img, &font, "q and −q", (100.0, 30.0), Style { px: 20.0, centred: true, rgb: [255, 255, 255] });
+        draw_text(
+            &mut img,
+            &font,
+            "q and −q",
+            (100.0, 30.0),
+            Style { px: 20.0, centred: true, rgb: [255, 255, 255], halo: [10, 10, 14] },
+        );
         let lit = |x0: u32, x1: u32| {
             (x0..x1).flat_map(|x| (0..60).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0[0] > 128).count()
         };

@@ -11,6 +11,7 @@ pub mod gpu;
 pub mod labels;
 pub mod offscreen;
 mod renderer;
+pub mod theme;
 
 pub use camera::Camera;
 pub use gpu::Gpu;
@@ -18,6 +19,7 @@ pub use renderer::{
     BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, ViewRect,
     circle_lod,
 };
+pub use theme::Theme;
 
 /// Why rendering could not happen.
 #[derive(Debug, thiserror::Error)]

@@ -1,5 +1,6 @@
 //! Pipelines (long-lived) and per-frame buffers.
 
+use super::Theme;
 use super::camera::Camera;
 use super::shader_source;
 use crate::scene::{Color, Content, Scene};
@@ -388,6 +389,9 @@ pub struct Renderer {
     /// as billboards (see [`BILLBOARD`]), the default: off, every circle is a
     /// polygonal tube and every sphere a polygonal mesh, as a reference for them.
     pub impostors: bool,
+    /// The colours the picture is drawn in: the background, and the scene's colours
+    /// as [`Theme::color`] maps them.
+    pub theme: Theme,
 }
 
 /// Depth format of every pass.
@@ -658,6 +662,7 @@ impl Renderer {
             samples,
             detail: 1.0,
             impostors: true,
+            theme: Theme::Dark,
         }
     }
 
@@ -681,6 +686,8 @@ impl Renderer {
                 let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
                 let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
                 let slot = |c: Color| usize::from(c.0[3] < 255);
+                // every colour through the theme
+                let pack = |c: Color| pack(self.theme.color(c));
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
                 // (for the levels of detail only)
                 let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
@@ -804,14 +811,7 @@ impl Renderer {
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
-                let bg = |main: bool| {
-                    if main {
-                        ([0.055, 0.062, 0.082, 1.0], [0.012, 0.013, 0.018, 1.0])
-                    } else {
-                        ([0.085, 0.092, 0.115, 1.0], [0.035, 0.038, 0.048, 1.0])
-                    }
-                };
-                let (top, bottom) = bg(k == 0);
+                let (top, bottom) = self.theme.background(k == 0);
                 let globals = Globals {
                     view_proj: vp.to_cols_array_2d(),
                     eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],

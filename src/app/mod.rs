@@ -776,3 +776,17 @@ fn visuals(theme: Theme) -> egui::Visuals {
         Theme::Light => egui::Visuals::light(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Settings;
+
+    #[test]
+    fn settings_saved_before_the_theme_existed_still_load() {
+        // (serde's defaults are the same in eframe's RON as in TOML)
+        let old: Settings = toml::from_str("scene_toml = \"scene = 'hopf'\"\nui_scale = 1.5").unwrap();
+        assert_eq!(old, Settings { scene_toml: Some("scene = 'hopf'".into()), ui_scale: 1.5, light: false });
+        let new: Settings = toml::from_str("ui_scale = 1.0\nlight = true").unwrap();
+        assert!(new.light && new.scene_toml.is_none());
+    }
+}

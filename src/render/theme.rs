@@ -19,8 +19,8 @@ pub enum Theme {
     Light,
 }
 
-/// A colour whose value (HSV) is this share of its largest channel or less counts
-/// as a grey, and is turned round in the light theme.
+/// A colour whose saturation (HSV: (max − min) / max of its channels) is under this
+/// counts as a grey, and is turned round in the light theme.
 const GREY_SATURATION: f32 = 0.2;
 
 impl Theme {

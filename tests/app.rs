@@ -31,6 +31,12 @@ fn harness(scene: &str) -> Harness<'static, VersorApp> {
     h
 }
 
+/// A harness of `size` points drawing the picture on the software adapter (the
+/// caller has checked there is one, with [`adapter_or_skip`]).
+fn gpu_harness(opts: ViewOptions, size: egui::Vec2) -> Harness<'static, VersorApp> {
+    Harness::builder().with_size(size).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts))
+}
+
 #[test]
 fn choosing_a_scene_in_the_picker_shows_it() {
     let mut h = harness("hopf");
@@ -404,8 +410,7 @@ fn a_moving_picture_is_drawn_rough_and_in_full_once_it_holds_still() {
         return;
     }
     let opts = options("gimbal");
-    let mut h =
-        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, egui::vec2(640.0, 360.0));
     h.state_mut().set_rough_while_moving(true);
     h.key_press(egui::Key::H); // the picture fills the window
     h.run_steps(3);
@@ -452,8 +457,7 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     }
     let dir = common::scratch_dir("f12");
     let opts = ViewOptions { pictures_dir: Some(dir.clone()), hide_panels: true, ..options("hopf-link") };
-    let mut h =
-        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, egui::vec2(640.0, 360.0));
     h.run_steps(2);
     h.key_press(egui::Key::F12);
     h.run_steps(2);
@@ -518,8 +522,7 @@ fn the_light_background_setting_turns_the_window_light_and_f12_says_so() {
     if !adapter_or_skip("the light theme") {
         return;
     }
-    let opts = ViewOptions { ..options("gimbal-lock-ypr") };
-    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(options("gimbal-lock-ypr"), SIZE);
     h.run_steps(2);
     // the share of the window's pixels that are pale
     let pale = |h: &mut Harness<'_, VersorApp>| {
@@ -556,7 +559,7 @@ fn the_window_matches_its_snapshot() {
         return;
     }
     let opts = ViewOptions { ..options("gimbal-lock-ypr") };
-    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, SIZE);
     // stopped where the pitch passes 90°: the rig, the readouts and the warning at lock
     h.state_mut().playing = false;
     h.state_mut().time = 3.377;
@@ -621,8 +624,7 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
         doc.set(s).unwrap();
     }
     let opts = ViewOptions { doc: Some(doc), source: "hopf".into(), reset_settings: true, ..Default::default() };
-    let mut h =
-        Harness::builder().with_size(egui::vec2(640.0, 360.0)).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, egui::vec2(640.0, 360.0));
     h.state_mut().set_rough_while_moving(true);
     h.key_press(egui::Key::H);
     let settle = |h: &mut Harness<'_, VersorApp>| {
@@ -785,7 +787,7 @@ fn random_input_on_the_drawn_window_never_panics() {
         return;
     }
     let opts = options("nested-tori");
-    let mut h = Harness::builder().with_size(SIZE).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, SIZE);
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
     monkey(&mut h, SIZE, 0xd1ce, 150);
@@ -796,7 +798,7 @@ fn random_input_on_the_drawn_window_never_panics() {
     }
     let opts = ViewOptions { doc: Some(doc), ..options("hopf") };
     let small = egui::vec2(640.0, 400.0);
-    let mut h = Harness::builder().with_size(small).wgpu().build_eframe(move |cc| VersorApp::new(cc, opts));
+    let mut h = gpu_harness(opts, small);
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
     // (spinning, it is drawn rough from the start)

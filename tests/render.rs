@@ -134,6 +134,18 @@ fn compare(name: &str, got: &image::RgbaImage, want: &image::RgbaImage) {
     assert!(mean <= 2.0 && frac <= 0.01, "{name}: mean diff {mean:.2}, {:.2}% pixels off", frac * 100.0);
 }
 
+/// `img` compared with the golden image at `path`, or written there when asked to
+/// (`update`) or when there is none yet.
+fn golden(path: &Path, name: &str, img: &image::RgbaImage, update: bool) {
+    if update || !path.exists() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        img.save(path).unwrap();
+        eprintln!("wrote golden image {}", path.display());
+        return;
+    }
+    compare(name, img, &image::open(path).unwrap().to_rgba8());
+}
+
 #[test]
 fn golden_images_on_the_software_adapter() {
     let Some(gpu) = gpu() else { return };
@@ -157,14 +169,7 @@ fn golden_images_on_the_software_adapter() {
         // not blank: the picture has structure beyond the background gradient
         let distinct: std::collections::BTreeSet<[u8; 4]> = img.pixels().map(|p| p.0).collect();
         assert!(distinct.len() > 200, "{name}: only {} colours", distinct.len());
-        let path = dir.join(format!("{name}.png"));
-        if update || !path.exists() {
-            std::fs::create_dir_all(&dir).unwrap();
-            img.save(&path).unwrap();
-            eprintln!("wrote golden image {}", path.display());
-            continue;
-        }
-        compare(name, &img, &image::open(&path).unwrap().to_rgba8());
+        golden(&dir.join(format!("{name}.png")), name, &img, update);
     }
     // the light theme, for a white slide: a pale background, the same scenes
     let mut light = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
@@ -173,13 +178,7 @@ fn golden_images_on_the_software_adapter() {
         let img = render(&gpu, &light, &SceneDoc::load(name).unwrap(), t);
         let corner = img.get_pixel(W - 1, H - 1).0;
         assert!(corner[..3].iter().all(|&c| c > 180), "{name}: light theme's corner {corner:?}");
-        let path = dir.join(format!("light-{name}.png"));
-        if update || !path.exists() {
-            img.save(&path).unwrap();
-            eprintln!("wrote golden image {}", path.display());
-            continue;
-        }
-        compare(name, &img, &image::open(&path).unwrap().to_rgba8());
+        golden(&dir.join(format!("light-{name}.png")), name, &img, update);
     }
     // determinism: the same frame twice gives the same bytes
     let doc = SceneDoc::load("gimbal").unwrap();

@@ -17,7 +17,7 @@ pub use camera::Camera;
 pub use gpu::Gpu;
 pub use renderer::{
     BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, ViewRect,
-    circle_lod,
+    circle_lod, resolves_by_shader,
 };
 pub use theme::Theme;
 
@@ -81,7 +81,7 @@ fn target_mib(width: u32, height: u32, samples: u32) -> u64 {
 }
 
 /// The shader source of one pipeline with the shared helpers prepended (all but
-/// `picture`, which draws no scene).
+/// `picture` and `resolve`, which draw no scene).
 #[must_use]
 pub fn shader_source(pipeline: &str) -> String {
     let body = match pipeline {
@@ -92,11 +92,14 @@ pub fn shader_source(pipeline: &str) -> String {
         "mesh" => include_str!("../../shaders/mesh.wgsl"),
         // the window's copy of a picture: no scene, no lighting
         "picture" => return include_str!("../../shaders/picture.wgsl").to_owned(),
+        // the mean of a pixel's samples: no scene either
+        "resolve" => return include_str!("../../shaders/resolve.wgsl").to_owned(),
         other => panic!("unknown pipeline {other}"),
     };
     format!("{}\n{}", include_str!("../../shaders/common.wgsl"), body)
 }
 
 /// The names of the pipelines, one shader file each (`picture` is the window's,
-/// which copies a rendered picture into egui's render pass).
-pub const PIPELINES: [&str; 6] = ["background", "circles", "segments", "spheres", "mesh", "picture"];
+/// which copies a rendered picture into egui's render pass; `resolve` averages the
+/// samples of a multisampled picture into the picture).
+pub const PIPELINES: [&str; 7] = ["background", "circles", "segments", "spheres", "mesh", "picture", "resolve"];

@@ -1,6 +1,9 @@
 //! Rendering to an image with no window.
 
-use super::{Camera, RenderError, Renderer, renderer::DEPTH_FORMAT};
+use super::{
+    Camera, RenderError, Renderer,
+    renderer::{DEPTH_FORMAT, resolves_by_shader},
+};
 use crate::scene::Scene;
 
 /// Colour format of offscreen targets (sRGB: the shaders write linear light).
@@ -21,6 +24,9 @@ pub struct Target {
     // none with one sample a pixel: the passes draw into `resolved` itself
     msaa: Option<wgpu::TextureView>,
     samples: u32,
+    // whether `msaa` is averaged into `resolved` by the renderer's shader
+    // ([`resolves_by_shader`]) rather than by the last pass's resolve
+    shader_resolve: bool,
     depth: wgpu::TextureView,
     resolved: wgpu::Texture,
     readback: wgpu::Buffer,
@@ -84,8 +90,15 @@ impl Target {
                     view_formats: &[],
                 })
             };
+            let shader_resolve = resolves_by_shader(device, samples);
             let msaa = (samples > 1).then(|| {
-                tex("msaa", FORMAT, samples, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default())
+                let usage = if shader_resolve {
+                    // bound by the resolve shader
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
+                } else {
+                    wgpu::TextureUsages::RENDER_ATTACHMENT
+                };
+                tex("msaa", FORMAT, samples, usage).create_view(&Default::default())
             });
             let depth = tex("depth", DEPTH_FORMAT, samples, wgpu::TextureUsages::RENDER_ATTACHMENT)
                 .create_view(&Default::default());
@@ -104,7 +117,7 @@ impl Target {
                 usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
                 mapped_at_creation: false,
             });
-            Self { width, height, msaa, samples, depth, resolved, readback, padded_row }
+            Self { width, height, msaa, samples, shader_resolve, depth, resolved, readback, padded_row }
         })
     }
 
@@ -200,9 +213,11 @@ impl Target {
         debug_assert_eq!(renderer.samples, self.samples, "a renderer for another sample count");
         let view = self.resolved.create_view(&Default::default());
         let store = if end { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store };
-        // multisampled: drawn there and resolved into the picture at the end; one
+        // multisampled: drawn there and resolved into the picture at the end, by the
+        // pass or by the renderer's shader (which needs the samples kept); one
         // sample: drawn into the picture, which is kept
         let (color, resolve, color_store) = match &self.msaa {
+            Some(msaa) if self.shader_resolve => (msaa, None, wgpu::StoreOp::Store),
             Some(msaa) => (msaa, end.then_some(&view), store),
             None => (&view, None, wgpu::StoreOp::Store),
         };
@@ -232,6 +247,9 @@ impl Target {
                 multiview_mask: None,
             });
             renderer.draw_part(&mut pass, frame, part);
+        }
+        if let (true, true, Some(msaa)) = (end, self.shader_resolve, &self.msaa) {
+            renderer.record_resolve(device, &mut enc, msaa, &view);
         }
         queue.submit([enc.finish()]);
     }

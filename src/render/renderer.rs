@@ -369,11 +369,15 @@ struct Pipelines {
 pub struct Renderer {
     layout: wgpu::BindGroupLayout,
     background: wgpu::RenderPipeline,
+    // the same, leaving depth alone: the frame's first draw, over the pass's clear
+    background_on_clear: wgpu::RenderPipeline,
     circles: Pipelines,
     segments: Pipelines,
     spheres: Pipelines,
     mesh: Pipelines,
     circle_layout: wgpu::BindGroupLayout,
+    // multisampled only: the pipeline averaging a pixel's samples, and its layout
+    resolve: Option<(wgpu::RenderPipeline, wgpu::BindGroupLayout)>,
     // the (circle × tube) grid of every level of detail, one after the other
     circle_indices: wgpu::Buffer,
     /// Target colour format.
@@ -392,6 +396,19 @@ pub struct Renderer {
     /// The colours the picture is drawn in: the background, and the scene's colours
     /// as [`Theme::color`] maps them.
     pub theme: Theme,
+}
+
+/// Whether a picture of `samples` samples a pixel on `device` is resolved by
+/// [`Renderer::record_resolve`]'s shader rather than by its render pass: only on
+/// Vulkan's software rasterizer (lavapipe), which compiles its own resolve shader
+/// afresh in every process and never caches it (about 100 ms of a 0.3 s
+/// `versor render`). Everywhere else the pass resolves, as a GPU does best (and on
+/// wgpu's GL backend over the same rasterizer the shader read back an empty
+/// picture). The two give the same bytes on lavapipe.
+#[must_use]
+pub fn resolves_by_shader(device: &wgpu::Device, samples: u32) -> bool {
+    let info = device.adapter_info();
+    samples > 1 && info.backend == wgpu::Backend::Vulkan && info.device_type == wgpu::DeviceType::Cpu
 }
 
 /// Depth format of every pass.
@@ -416,8 +433,12 @@ struct ViewBuffers {
 /// cut into several render passes ([`Frame::passes`]).
 #[derive(Debug, Clone, Copy)]
 enum Draw {
-    /// The view's viewport and background.
-    Background,
+    /// The view's viewport and background; `on_clear` for the frame's first draw,
+    /// whose depth the pass has just cleared, so that it need not write depth (a
+    /// software rasterizer saves writing every sample's).
+    Background {
+        on_clear: bool,
+    },
     Mesh(usize),
     /// (variant, first record, end record, level of detail)
     Circles(usize, u32, u32, u32),
@@ -648,9 +669,70 @@ impl Renderer {
             contents: bytemuck::cast_slice(&circle_grid_indices()),
             usage: wgpu::BufferUsages::INDEX,
         });
+        let resolve = resolves_by_shader(device, samples).then(|| {
+            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("resolve"),
+                entries: &[wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: true,
+                    },
+                    count: None,
+                }],
+            });
+            let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("resolve"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            });
+            let m = module("resolve");
+            let constants = [("SAMPLES", f64::from(samples))];
+            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("resolve"),
+                layout: Some(&pl),
+                vertex: wgpu::VertexState {
+                    module: &m,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: Default::default(),
+                depth_stencil: None,
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &m,
+                    entry_point: Some("fs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &constants,
+                        ..Default::default()
+                    },
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            });
+            (pipeline, layout)
+        });
         Self {
+            resolve,
             circle_indices,
             background: make("background", &pl, &[], Output::Opaque, true, wgpu::CompareFunction::Always, None),
+            background_on_clear: make(
+                "background",
+                &pl,
+                &[],
+                Output::Opaque,
+                false,
+                wgpu::CompareFunction::Always,
+                None,
+            ),
             circles: pair("circles", &circle_pl, &[], back, Output::Opaque),
             segments: pair("segments", &pl, &segment_buf, None, Output::Opaque),
             // a billboard's alpha is its coverage of the sphere's disc
@@ -664,6 +746,42 @@ impl Renderer {
             impostors: true,
             theme: Theme::Dark,
         }
+    }
+
+    /// Records the pass that writes into `picture` (single-sampled, of this
+    /// renderer's format) the mean of each pixel's samples in `msaa` (of this
+    /// renderer's sample count, bindable as a texture). Nothing unless
+    /// [`resolves_by_shader`].
+    pub fn record_resolve(
+        &self,
+        device: &wgpu::Device,
+        enc: &mut wgpu::CommandEncoder,
+        msaa: &wgpu::TextureView,
+        picture: &wgpu::TextureView,
+    ) {
+        let Some((pipeline, layout)) = &self.resolve else { return };
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("resolve"),
+            layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(msaa) }],
+        });
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("resolve"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: picture,
+                depth_slice: None,
+                resolve_target: None,
+                // every pixel is written
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.draw(0..3, 0..1);
     }
 
     /// Uploads one frame of `scene`: the main view seen by `camera`, every other view
@@ -884,7 +1002,7 @@ impl Renderer {
         let views: Vec<ViewBuffers> = made.into_iter().map(|m| m.0).collect();
         let mut draws = Vec::new();
         for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
-            draws.push((k, Draw::Background, 1));
+            draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
             for variant in 0..2 {
                 if let Some((_, n)) = &v.mesh[variant] {
                     draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
@@ -929,8 +1047,8 @@ impl Renderer {
                 current = Some(k);
             }
             match draw {
-                Draw::Background => {
-                    pass.set_pipeline(&self.background);
+                Draw::Background { on_clear } => {
+                    pass.set_pipeline(if on_clear { &self.background_on_clear } else { &self.background });
                     pass.draw(0..3, 0..1);
                 }
                 Draw::Mesh(variant) => {

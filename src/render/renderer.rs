@@ -411,6 +411,48 @@ pub fn resolves_by_shader(device: &wgpu::Device, samples: u32) -> bool {
     samples > 1 && info.backend == wgpu::Backend::Vulkan && info.device_type == wgpu::DeviceType::Cpu
 }
 
+/// A pipeline that draws one triangle over the whole target: `vs_main` of `module`
+/// (no vertex buffers), then its fragment entry `fs_entry` with `constants` for its
+/// overrides and the bind group `bind` at 0, into one `format` target of one sample
+/// with no depth and no blending. The resolve and the window's copy of the picture.
+#[must_use]
+pub fn full_target_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    bind: &wgpu::BindGroupLayout,
+    module: &wgpu::ShaderModule,
+    fs_entry: &str,
+    constants: &[(&str, f64)],
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &[Some(bind)],
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some(fs_entry),
+            compilation_options: wgpu::PipelineCompilationOptions { constants, ..Default::default() },
+            targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// Depth format of every pass.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
@@ -683,41 +725,16 @@ impl Renderer {
                     count: None,
                 }],
             });
-            let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("resolve"),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            });
             let m = module("resolve");
-            let constants = [("SAMPLES", f64::from(samples))];
-            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("resolve"),
-                layout: Some(&pl),
-                vertex: wgpu::VertexState {
-                    module: &m,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: Default::default(),
-                depth_stencil: None,
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &m,
-                    entry_point: Some("fs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants: &constants,
-                        ..Default::default()
-                    },
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: None,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
+            let pipeline = full_target_pipeline(
+                device,
+                "resolve",
+                &layout,
+                &m,
+                "fs_main",
+                &[("SAMPLES", f64::from(samples))],
+                format,
+            );
             (pipeline, layout)
         });
         Self {

@@ -11,8 +11,18 @@ pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// MSAA samples of every picture `versor render` makes (and the window's full one).
 pub const SAMPLES: u32 = 4;
 /// About how many triangles one render pass holds before the frame goes on in the
-/// next (see [`super::Frame::passes`]).
+/// next (see [`super::Frame::passes`]) on a software rasterizer: it keeps every
+/// triangle of a pass in memory until the pass is done (100,000 fibers at 1920×1080
+/// took 2.6 GB in one pass, 311 MiB in passes of this size).
 pub const TRIANGLES_PER_PASS: u64 = 500_000;
+
+/// The triangles a render pass on `device` holds: [`TRIANGLES_PER_PASS`] on a
+/// software rasterizer; no bound on a GPU, which streams triangles through, and
+/// where cutting a frame would only make the CPU wait for each pass in turn.
+#[must_use]
+pub fn triangles_per_pass(device: &wgpu::Device) -> u64 {
+    if device.adapter_info().device_type == wgpu::DeviceType::Cpu { TRIANGLES_PER_PASS } else { u64::MAX }
+}
 
 /// An offscreen target of one size: MSAA colour, depth, the resolved image and a
 /// read-back buffer. Reused across frames of an animation; the window draws into
@@ -139,9 +149,9 @@ impl Target {
         &self.resolved
     }
 
-    /// Draws `scene` through `camera` into the resolved texture and submits the work;
-    /// returns the triangles the frame handed to the rasterizer
-    /// ([`super::Frame::triangles`]).
+    /// Draws `scene` through `camera` into the resolved texture, in passes of
+    /// [`triangles_per_pass`], and submits the work; returns the triangles the frame
+    /// handed to the rasterizer ([`super::Frame::triangles`]).
     pub fn draw(
         &self,
         device: &wgpu::Device,
@@ -151,7 +161,7 @@ impl Target {
         camera: &Camera,
     ) -> u64 {
         let frame = renderer.prepare(device, scene, camera, self.width, self.height);
-        self.draw_frame(device, queue, renderer, &frame, TRIANGLES_PER_PASS);
+        self.draw_frame(device, queue, renderer, &frame, triangles_per_pass(device));
         frame.triangles()
     }
 

@@ -401,8 +401,8 @@ pub struct Renderer {
 /// Whether a picture of `samples` samples a pixel on `device` is resolved by
 /// [`Renderer::record_resolve`]'s shader rather than by its render pass: only on
 /// Vulkan's software rasterizer (lavapipe), which compiles its own resolve shader
-/// afresh in every process and never caches it (about 100 ms of a 0.3 s
-/// `versor render`). Everywhere else the pass resolves, as a GPU does best (and on
+/// afresh in every process and never caches it (about 100 ms of every
+/// `versor render`, a quarter of one that draws a single fiber). Everywhere else the pass resolves, as a GPU does best (and on
 /// wgpu's GL backend over the same rasterizer the shader read back an empty
 /// picture). The two give the same bytes on lavapipe.
 #[must_use]

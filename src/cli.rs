@@ -160,6 +160,11 @@ pub struct RenderArgs {
     /// `light` (a pale one, dark text: for a white slide or a page).
     #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_theme)]
     pub theme: crate::render::Theme,
+    /// Leave the background out: a PNG with an alpha channel, for a slide of any
+    /// colour (the scene drawn over black and over white, its coverage taken from the
+    /// difference; the insets keep theirs). PNG and DIR/ only.
+    #[arg(long)]
+    pub transparent: bool,
     /// Say which graphics adapter is used.
     #[arg(long)]
     pub verbose: bool,
@@ -698,6 +703,11 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             )));
         }
     }
+    if args.transparent && matches!(out, RenderOutput::Gif(_)) {
+        return Err(user_error(
+            "--transparent: a GIF has no partial transparency; write -o OUT.png or numbered PNGs (-o DIR/)",
+        ));
+    }
     // check the destination before any GPU work
     let dest = match &out {
         RenderOutput::Png(p) | RenderOutput::Gif(p) => AtomicFile::create(p)?,
@@ -735,13 +745,21 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         check_interrupt()?;
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
+        let labels = |img: &mut image::RgbaImage| {
+            if !args.no_text {
+                crate::render::labels::draw(img, &scene, &camera, args.theme);
+            }
+        };
+        if args.transparent {
+            let img = target.render_transparent(&gpu.device, &gpu.queue, &renderer, &scene, &camera, labels);
+            check_device()?;
+            return Ok(img?);
+        }
         let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
         check_device()?;
         let mut img =
             image::RgbaImage::from_raw(w, h, pixels?).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
-        if !args.no_text {
-            crate::render::labels::draw(&mut img, &scene, &camera, args.theme);
-        }
+        labels(&mut img);
         Ok(img)
     };
     if let Some(n) = args.bench {

@@ -634,6 +634,7 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),
         (&["render", "--scene", "hopf", "--fps", "60", "--frames", "3", "-o", "x.gif"], "a GIF plays 0.002 to 50"),
         (&["render", "--scene", "hopf", "--fps", "0.001", "--frames", "3", "-o", "x.gif"], "a GIF plays"),
+        (&["render", "--scene", "hopf", "--transparent", "-o", "x.gif"], "--transparent: a GIF has no partial"),
         (&["render", "--scene", "hopf", "--samples", "3", "-o", p], "--samples 3: must be 4"),
         (&["render", "--scene", "hopf", "--samples", "0", "-o", p], "--samples 0"),
         (&["render", "--scene", "hopf", "--time", "1e308", "-o", p], "--time 1e308"),
@@ -660,6 +661,57 @@ fn render_refuses_bad_input_without_leaving_a_file() {
     assert!(err.contains("WGPU_BACKEND=\"bogus\" names no backend"), "{err}");
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing left behind");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An sRGB byte in linear light.
+fn linear(v: u8) -> f64 {
+    let c = f64::from(v) / 255.0;
+    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+}
+
+#[test]
+fn a_transparent_picture_laid_over_a_colour_is_the_picture_drawn_over_it() {
+    let Some(gpu) = gpu() else { return };
+    let doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
+    let s = scene::build(&doc, 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let labels = |img: &mut image::RgbaImage| render::labels::draw(img, &s, &cam, r.theme);
+    let cut = target.render_transparent(&gpu.device, &gpu.queue, &r, &s, &cam, labels).unwrap();
+    // the same picture drawn by the GPU over a slide's blue (linear light), labels
+    // and all: a third background, which the matte never saw
+    let blue = [0.012, 0.045, 0.19];
+    let mut over_blue = r.clone();
+    over_blue.backdrop = Some(blue);
+    let mut want = picture(&gpu, &target, &over_blue, &s, &cam);
+    labels(&mut want);
+    // the cut-out laid over the same blue in linear light
+    let (mut total, mut off, mut clear, mut solid) = (0.0, 0, 0, 0);
+    for (c, w) in cut.pixels().zip(want.pixels()) {
+        let a = f64::from(c.0[3]) / 255.0;
+        clear += usize::from(c.0[3] == 0);
+        solid += usize::from(c.0[3] == 255);
+        for ((&cut_c, &want_c), &bg) in c.0.iter().zip(&w.0).zip(&blue) {
+            let laid = a * linear(cut_c) + (1.0 - a) * f64::from(bg);
+            let laid = 255.0 * if laid <= 0.003_130_8 { laid * 12.92 } else { 1.055 * laid.powf(1.0 / 2.4) - 0.055 };
+            let d = (laid - f64::from(want_c)).abs();
+            total += d;
+            off += usize::from(d > 8.0);
+        }
+    }
+    let n = f64::from(W * H);
+    let mean = total / (3.0 * n);
+    assert!(mean < 0.5, "mean difference {mean:.3} of 255");
+    // the labels' text is blended in sRGB, the rest in linear light: only text
+    // edges may be off
+    assert!(f64::from(off as u32) < 0.005 * 3.0 * n, "{off} channels off by more than 8");
+    // most of the main view is background; the insets keep theirs, opaque
+    assert!(clear as f64 > 0.4 * n, "{clear} transparent pixels");
+    let (ix, iy) = (W - 20, 20);
+    assert_eq!(cut.get_pixel(ix, iy).0[3], 255, "an inset's background is kept");
+    assert_eq!(cut.get_pixel(2, H - 2).0[3], 0, "the main view's corner is clear");
+    assert!(solid > 0 && clear + solid < W as usize * H as usize);
 }
 
 #[test]

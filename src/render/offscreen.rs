@@ -338,3 +338,87 @@ pub fn padded_row_bytes(width: u32) -> u32 {
 fn strip_rows(padded_row: u32, height: u32) -> u32 {
     ((64u32 << 20) / padded_row).clamp(1, height)
 }
+
+/// An 8-bit sRGB value to linear light (IEC 61966-2-1).
+fn srgb_to_linear(v: u8) -> f32 {
+    let c = f32::from(v) / 255.0;
+    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+}
+
+/// Linear light in [0, 1] to the nearest 8-bit sRGB value.
+fn linear_to_srgb(l: f32) -> u8 {
+    let l = l.clamp(0.0, 1.0);
+    let c = if l <= 0.003_130_8 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+    (c * 255.0).round() as u8
+}
+
+/// The picture with its background taken out, from the same picture drawn over
+/// black and over white (sRGB, same size): a straight-alpha RGBA image whose every
+/// pixel, laid over black or white in linear light, gives back those two.
+///
+/// Difference matting: a pixel of colour F and coverage α over a background B is
+/// α F + (1 − α) B in linear light, so over black it is α F and over white
+/// α F + 1 − α. Hence α = 1 − (white − black), the mean over the three channels,
+/// and F = black / α. Exact for anything drawn by blending in linear light (the
+/// anti-aliased edges, translucent surfaces); text blended in sRGB is near. A pixel
+/// under 1/510 coverage is transparent black.
+///
+/// # Panics
+/// If the two differ in size.
+///
+/// ```
+/// use image::RgbaImage;
+/// use versor::render::offscreen::matte;
+/// // a background pixel, a red one of full coverage, and a grey one half covered
+/// // (linear 0.5 over black is sRGB 188; over white it is white)
+/// let black = RgbaImage::from_vec(3, 1, vec![0, 0, 0, 255, 200, 0, 0, 255, 188, 188, 188, 255]).unwrap();
+/// let white = RgbaImage::from_vec(3, 1, vec![255, 255, 255, 255, 200, 0, 0, 255, 255, 255, 255, 255]).unwrap();
+/// let m = matte(&black, &white);
+/// assert_eq!(m.get_pixel(0, 0).0, [0, 0, 0, 0]);
+/// assert_eq!(m.get_pixel(1, 0).0, [200, 0, 0, 255]);
+/// assert_eq!(m.get_pixel(2, 0).0, [255, 255, 255, 128]);
+/// ```
+#[must_use]
+pub fn matte(over_black: &image::RgbaImage, over_white: &image::RgbaImage) -> image::RgbaImage {
+    assert_eq!(over_black.dimensions(), over_white.dimensions(), "matte of pictures of two sizes");
+    let mut out = image::RgbaImage::new(over_black.width(), over_black.height());
+    for ((b, w), o) in over_black.pixels().zip(over_white.pixels()).zip(out.pixels_mut()) {
+        let lb = [0, 1, 2].map(|k| srgb_to_linear(b.0[k]));
+        let lw = [0, 1, 2].map(|k| srgb_to_linear(w.0[k]));
+        let alpha = (0..3).map(|k| 1.0 - (lw[k] - lb[k])).sum::<f32>() / 3.0;
+        let alpha = alpha.clamp(0.0, 1.0);
+        if alpha < 1.0 / 510.0 {
+            continue;
+        }
+        let f = lb.map(|c| linear_to_srgb(c / alpha));
+        o.0 = [f[0], f[1], f[2], (alpha * 255.0).round() as u8];
+    }
+    out
+}
+
+impl Target {
+    /// Renders `scene` with the main view's background left out: drawn over black
+    /// and over white ([`Renderer::backdrop`]), `decorate` applied to each (the
+    /// labels, so that they keep their halos), and the two matted ([`matte`]) into
+    /// straight-alpha RGBA (sRGB). The insets keep their own backgrounds.
+    pub fn render_transparent(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+        decorate: impl Fn(&mut image::RgbaImage),
+    ) -> Result<image::RgbaImage, RenderError> {
+        let over = |rgb: [f32; 3]| -> Result<image::RgbaImage, RenderError> {
+            let mut r = renderer.clone();
+            r.backdrop = Some(rgb);
+            let pixels = self.render(device, queue, &r, scene, camera)?;
+            let mut img = image::RgbaImage::from_raw(self.width, self.height, pixels)
+                .ok_or_else(|| RenderError::Readback("size mismatch".into()))?;
+            decorate(&mut img);
+            Ok(img)
+        };
+        Ok(matte(&over([0.0; 3])?, &over([1.0; 3])?))
+    }
+}

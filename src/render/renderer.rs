@@ -359,13 +359,16 @@ enum Output {
     Coverage,
 }
 
+#[derive(Clone)]
 struct Pipelines {
     opaque: wgpu::RenderPipeline,
     translucent: wgpu::RenderPipeline,
 }
 
 /// The long-lived GPU state: one pipeline per shader (opaque and translucent
-/// variants), for one target format and sample count.
+/// variants), for one target format and sample count. A clone shares the GPU
+/// objects (a cheap way to draw with other settings).
+#[derive(Clone)]
 pub struct Renderer {
     layout: wgpu::BindGroupLayout,
     background: wgpu::RenderPipeline,
@@ -396,6 +399,10 @@ pub struct Renderer {
     /// The colours the picture is drawn in: the background, and the scene's colours
     /// as [`Theme::color`] maps them.
     pub theme: Theme,
+    /// A flat colour (linear RGB) in place of the main view's background gradient,
+    /// or `None` for the theme's: [`super::offscreen::Target::render_transparent`]
+    /// draws a picture over black and over white.
+    pub backdrop: Option<[f32; 3]>,
 }
 
 /// Whether a picture of `samples` samples a pixel on `device` is resolved by
@@ -762,6 +769,7 @@ impl Renderer {
             detail: 1.0,
             impostors: true,
             theme: Theme::Dark,
+            backdrop: None,
         }
     }
 
@@ -946,7 +954,10 @@ impl Renderer {
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
-                let (top, bottom) = self.theme.background(k == 0);
+                let (top, bottom) = match self.backdrop {
+                    Some([r, g, b]) if k == 0 => ([r, g, b, 1.0], [r, g, b, 1.0]),
+                    _ => self.theme.background(k == 0),
+                };
                 let globals = Globals {
                     view_proj: vp.to_cols_array_2d(),
                     eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],

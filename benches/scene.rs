@@ -43,7 +43,10 @@ fn prepare(c: &mut Criterion) {
         c.bench_function(&format!("prepare hopf random {count} fibers 1920x1080"), |b| {
             b.iter(|| {
                 let n = r.prepare(&gpu.device, black_box(&s), &cam, 1920, 1080).circle_count;
-                // frees the dropped frames' buffers, as a window's submissions do
+                // a submission, as every window frame makes: the uploads wait in the
+                // queue for one (without it the 100k bench grew to 24 GB and was
+                // killed), and the dropped frames' buffers are freed after it
+                gpu.queue.submit([]);
                 let _ = gpu.device.poll(wgpu::PollType::Poll);
                 n
             })

@@ -807,6 +807,22 @@ fn render_writes_png_gif_and_frames() {
         a.enumerate_pixels().filter(|(x, y, p)| *p != b.get_pixel(*x, *y)).map(|(x, y, _)| (x, y)).collect();
     assert!(changed.len() > 200, "the key is drawn without --no-text ({} pixels)", changed.len());
     assert!(changed.iter().all(|&(x, y)| x < 100 && y < 60), "only the key's corner differs");
+    // --transparent: the background gone, what covers a pixel wholly as drawn over it
+    let cut = dir.join("cut.png");
+    let o = versor(
+        &["render", "--scene", "gimbal", "--width", "160", "--height", "90", "--transparent", "-o"]
+            .into_iter()
+            .chain([cut.to_str().unwrap()])
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (cut, drawn) = (image::open(&cut).unwrap().to_rgba8(), image::open(&png).unwrap().to_rgba8());
+    assert_eq!(cut.get_pixel(1, 88).0[3], 0, "the main view's corner is clear");
+    let solid: Vec<_> = cut.pixels().zip(drawn.pixels()).filter(|(c, _)| c.0[3] == 255).collect();
+    assert!(solid.len() > 500, "{} opaque pixels", solid.len());
+    for (c, d) in solid {
+        assert!((0..3).all(|k| c.0[k].abs_diff(d.0[k]) <= 1), "{c:?} against {d:?}");
+    }
     // a one-sample draft: the same picture save its edges
     let draft = dir.join("draft.png");
     let o = versor(

@@ -381,10 +381,21 @@ fn linear_to_srgb(l: f32) -> u8 {
 #[must_use]
 pub fn matte(over_black: &image::RgbaImage, over_white: &image::RgbaImage) -> image::RgbaImage {
     assert_eq!(over_black.dimensions(), over_white.dimensions(), "matte of pictures of two sizes");
+    // every byte's linear value once (a 1920×1080 picture is six million of them)
+    static LINEAR: std::sync::LazyLock<[f32; 256]> =
+        std::sync::LazyLock::new(|| std::array::from_fn(|v| srgb_to_linear(v as u8)));
     let mut out = image::RgbaImage::new(over_black.width(), over_black.height());
     for ((b, w), o) in over_black.pixels().zip(over_white.pixels()).zip(out.pixels_mut()) {
-        let lb = [0, 1, 2].map(|k| srgb_to_linear(b.0[k]));
-        let lw = [0, 1, 2].map(|k| srgb_to_linear(w.0[k]));
+        // most pixels are wholly covered (the same over both) or bare
+        if b.0[..3] == w.0[..3] {
+            o.0 = [b.0[0], b.0[1], b.0[2], 255];
+            continue;
+        }
+        if b.0[..3] == [0; 3] && w.0[..3] == [255; 3] {
+            continue;
+        }
+        let lb = [0, 1, 2].map(|k| LINEAR[usize::from(b.0[k])]);
+        let lw = [0, 1, 2].map(|k| LINEAR[usize::from(w.0[k])]);
         let alpha = (0..3).map(|k| 1.0 - (lw[k] - lb[k])).sum::<f32>() / 3.0;
         let alpha = alpha.clamp(0.0, 1.0);
         if alpha < 1.0 / 510.0 {

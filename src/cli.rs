@@ -755,10 +755,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             check_device()?;
             return Ok(img?);
         }
-        let pixels = target.render(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
+        let img = target.render_image(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
         check_device()?;
-        let mut img =
-            image::RgbaImage::from_raw(w, h, pixels?).ok_or_else(|| anyhow::anyhow!("image size mismatch"))?;
+        let mut img = img?;
         labels(&mut img);
         Ok(img)
     };

@@ -59,8 +59,7 @@ fn picture(
     s: &scene::Scene,
     cam: &render::Camera,
 ) -> image::RgbaImage {
-    let (w, h) = target.size();
-    image::RgbaImage::from_raw(w, h, target.render(&gpu.device, &gpu.queue, r, s, cam).unwrap()).unwrap()
+    target.render_image(&gpu.device, &gpu.queue, r, s, cam).unwrap()
 }
 
 fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {

@@ -377,7 +377,6 @@ impl Viewport {
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
         let target = offscreen::Target::new(&rs.device, width, height)?;
-        let pixels = target.render(&rs.device, &rs.queue, &self.renderer, scene, camera)?;
-        image::RgbaImage::from_raw(width, height, pixels).ok_or_else(|| RenderError::Readback("size mismatch".into()))
+        target.render_image(&rs.device, &rs.queue, &self.renderer, scene, camera)
     }
 }

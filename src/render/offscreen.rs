@@ -278,6 +278,43 @@ impl Target {
         self.read(device, queue)
     }
 
+    /// [`Target::render`] as an image.
+    pub fn render_image(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+    ) -> Result<image::RgbaImage, RenderError> {
+        let pixels = self.render(device, queue, renderer, scene, camera)?;
+        image::RgbaImage::from_raw(self.width, self.height, pixels)
+            .ok_or_else(|| RenderError::Readback("size mismatch".into()))
+    }
+
+    /// Renders `scene` with the main view's background left out: drawn over black
+    /// and over white ([`Renderer::backdrop`]), `decorate` applied to each (the
+    /// labels, so that they keep their halos), and the two matted ([`matte`]) into
+    /// straight-alpha RGBA (sRGB). The insets keep their own backgrounds.
+    pub fn render_transparent(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        renderer: &Renderer,
+        scene: &Scene,
+        camera: &Camera,
+        decorate: impl Fn(&mut image::RgbaImage),
+    ) -> Result<image::RgbaImage, RenderError> {
+        let over = |rgb: [f32; 3]| -> Result<image::RgbaImage, RenderError> {
+            let mut r = renderer.clone();
+            r.backdrop = Some(rgb);
+            let mut img = self.render_image(device, queue, &r, scene, camera)?;
+            decorate(&mut img);
+            Ok(img)
+        };
+        Ok(matte(&over([0.0; 3])?, &over([1.0; 3])?))
+    }
+
     /// Reads the resolved texture back: RGBA8 (sRGB) pixels, row by row from the top.
     pub fn read(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, RenderError> {
         // in strips of rows that fit the read-back buffer (a 16384² picture is 1 GiB,
@@ -405,31 +442,4 @@ pub fn matte(over_black: &image::RgbaImage, over_white: &image::RgbaImage) -> im
         o.0 = [f[0], f[1], f[2], (alpha * 255.0).round() as u8];
     }
     out
-}
-
-impl Target {
-    /// Renders `scene` with the main view's background left out: drawn over black
-    /// and over white ([`Renderer::backdrop`]), `decorate` applied to each (the
-    /// labels, so that they keep their halos), and the two matted ([`matte`]) into
-    /// straight-alpha RGBA (sRGB). The insets keep their own backgrounds.
-    pub fn render_transparent(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        renderer: &Renderer,
-        scene: &Scene,
-        camera: &Camera,
-        decorate: impl Fn(&mut image::RgbaImage),
-    ) -> Result<image::RgbaImage, RenderError> {
-        let over = |rgb: [f32; 3]| -> Result<image::RgbaImage, RenderError> {
-            let mut r = renderer.clone();
-            r.backdrop = Some(rgb);
-            let pixels = self.render(device, queue, &r, scene, camera)?;
-            let mut img = image::RgbaImage::from_raw(self.width, self.height, pixels)
-                .ok_or_else(|| RenderError::Readback("size mismatch".into()))?;
-            decorate(&mut img);
-            Ok(img)
-        };
-        Ok(matte(&over([0.0; 3])?, &over([1.0; 3])?))
-    }
 }

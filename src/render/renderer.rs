@@ -542,47 +542,85 @@ impl Frame {
     }
 }
 
-/// Sorts `list` by level of detail and, within a level, near to far (or far to near
-/// when `translucent`, for correct blending); returns its runs of one level, at most
-/// [`PER_DRAW`] long, as (start, end, lod), ordered the same way by their first
-/// record. Near to far lets the depth test reject hidden fragments before they are
+/// The order of `list` by level of detail and, within a level, near to far (or far
+/// to near when `translucent`, for correct blending), as indices into it; and its
+/// runs of one level in that order, at most [`PER_DRAW`] long, as (start, end, lod),
+/// ordered the same way by their first record. Near to far lets the depth test reject hidden fragments before they are
 /// shaded, which is most of the work when a thousand tori overlap.
-fn lod_runs<T: Copy>(
-    list: &mut Vec<T>,
+fn lod_runs<T>(
+    list: &[T],
     translucent: bool,
     lod: impl Fn(&T) -> u32,
     near: impl Fn(&T) -> f32,
-) -> Vec<(u32, u32, u32)> {
-    // One key per record, computed once (a comparison sort that recomputes the
-    // distance in every comparison was most of a 100k-circle frame): the level in
-    // the high word, the distance as order-preserving bits in the low one.
-    let depth_bits = |d: f32| {
-        let b = d.to_bits();
-        let k = if b >> 31 == 1 { !b } else { b | 0x8000_0000 };
-        if translucent { !k } else { k }
+) -> (Vec<u32>, Vec<(u32, u32, u32)>) {
+    // One 32-bit key per record, computed once (a comparison sort that recomputed
+    // the distance in every comparison was most of a 100k-circle frame): the level
+    // packed in the high half, the distance in the low one as one of 65,536 steps
+    // between the nearest and the farthest record (a 10-unit scene in steps of
+    // 0.00015; 64-bit keys of exact distances took twice as long to sort).
+    let level_bits = |l: u32| {
+        let (lo, hi) = (l & 0xFFFF, l >> 16);
+        debug_assert!(lo < 512 && hi < 128, "level {l:#x} does not pack in 16 bits");
+        lo | hi << 9
     };
-    let mut keys: Vec<(u64, u32)> = list
-        .iter()
-        .enumerate()
-        .map(|(i, c)| ((u64::from(lod(c)) << 32) | u64::from(depth_bits(near(c))), i as u32))
-        .collect();
+    let (nearest, farthest) =
+        list.iter().map(&near).filter(|d| d.is_finite()).fold((f32::MAX, f32::MIN), |(a, b), d| (a.min(d), b.max(d)));
+    let scale = if farthest > nearest { 65535.0 / (farthest - nearest) } else { 0.0 };
+    // (a cast saturates: a distance beyond the range, or NaN, takes an end step)
+    let step = |d: f32| {
+        let s = ((d - nearest) * scale) as u32;
+        if translucent { 65535 - s } else { s }
+    };
+    let mut keys: Vec<(u32, u32)> =
+        list.iter().enumerate().map(|(i, c)| (level_bits(lod(c)) << 16 | step(near(c)), i as u32)).collect();
     // a stable radix sort by the key (ties keep the index order): a few passes
     // over the list, where a comparison sort of 100k records took milliseconds
     radsort::sort_by_key(&mut keys, |k| k.0);
-    *list = keys.iter().map(|&(_, i)| list[i as usize]).collect();
     let mut runs = Vec::new();
     let mut start = 0;
     while start < keys.len() {
-        let level = (keys[start].0 >> 32) as u32;
-        let end = start + keys[start..].iter().take_while(|k| (k.0 >> 32) as u32 == level).count();
+        let level = keys[start].0 >> 16;
+        let end = start + keys[start..].iter().take_while(|k| k.0 >> 16 == level).count();
         for a in (start..end).step_by(PER_DRAW) {
-            runs.push((a as u32, (a + PER_DRAW).min(end) as u32, level));
+            runs.push((a as u32, (a + PER_DRAW).min(end) as u32, lod(&list[keys[a].1 as usize])));
         }
         start = end;
     }
     let order = |a: f32, b: f32| if translucent { b.total_cmp(&a) } else { a.total_cmp(&b) };
-    runs.sort_by(|a, b| order(near(&list[a.0 as usize]), near(&list[b.0 as usize])));
-    runs
+    let first = |r: &(u32, u32, u32)| near(&list[keys[r.0 as usize].1 as usize]);
+    runs.sort_by(|a, b| order(first(a), first(b)));
+    (keys.into_iter().map(|k| k.1).collect(), runs)
+}
+
+/// A buffer of `usage` holding `list` in `order` (indices into it), written in place
+/// where a sorted copy would be made and then copied again, or `None` when empty.
+fn upload_in_order<T: Pod>(
+    device: &wgpu::Device,
+    label: &str,
+    list: &[T],
+    order: &[u32],
+    usage: wgpu::BufferUsages,
+) -> Option<wgpu::Buffer> {
+    if order.is_empty() {
+        return None;
+    }
+    let size = std::mem::size_of::<T>();
+    let buf = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        // (records are whole words, as a mapped buffer's size must be)
+        size: (size * order.len()) as u64,
+        usage,
+        mapped_at_creation: true,
+    });
+    {
+        // (as wgpu's own `create_buffer_init` does: a buffer made mapped maps)
+        let mut bytes = buf.get_mapped_range_mut(..).expect("a buffer created mapped is mapped");
+        for (k, &i) in order.iter().enumerate() {
+            bytes.slice(k * size..(k + 1) * size).copy_from_slice(bytemuck::bytes_of(&list[i as usize]));
+        }
+    }
+    buf.unmap();
+    Some(buf)
 }
 
 fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
@@ -945,12 +983,12 @@ impl Renderer {
                 let n = circles[0].len() + circles[1].len();
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
-                let [c0, c1] = &mut circles;
-                let circle_draws = [(c0, false), (c1, true)]
-                    .map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| f32::from_bits(c.pad[0])));
-                let [s0, s1] = &mut spheres;
-                let sphere_draws =
-                    [(s0, false), (s1, true)].map(|(list, t)| lod_runs(list, t, |c| c.lod, |c| near(c.center_radius)));
+                let [circle_order, sphere_order] = [0, 1].map(|kind| {
+                    [0, 1].map(|t| match kind {
+                        0 => lod_runs(&circles[t], t == 1, |c| c.lod, |c| f32::from_bits(c.pad[0])),
+                        _ => lod_runs(&spheres[t], t == 1, |c| c.lod, |c| near(c.center_radius)),
+                    })
+                });
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
@@ -1001,24 +1039,29 @@ impl Renderer {
                     ViewBuffers {
                         rect,
                         bind,
-                        circle_draws,
-                        sphere_draws,
                         circles: [0, 1].map(|k| {
-                            (!circles[k].is_empty()).then(|| {
-                                let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                                    label: Some("circles"),
-                                    contents: bytemuck::cast_slice(&circles[k]),
-                                    usage: wgpu::BufferUsages::STORAGE,
-                                });
-                                device.create_bind_group(&wgpu::BindGroupDescriptor {
-                                    label: Some("circles"),
-                                    layout: &self.circle_layout,
-                                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
-                                })
-                            })
+                            let order = &circle_order[k].0;
+                            upload_in_order(device, "circles", &circles[k], order, wgpu::BufferUsages::STORAGE).map(
+                                |buf| {
+                                    device.create_bind_group(&wgpu::BindGroupDescriptor {
+                                        label: Some("circles"),
+                                        layout: &self.circle_layout,
+                                        entries: &[wgpu::BindGroupEntry {
+                                            binding: 0,
+                                            resource: buf.as_entire_binding(),
+                                        }],
+                                    })
+                                },
+                            )
                         }),
                         segments: [upload(device, &segments[0]), upload(device, &segments[1])],
-                        spheres: [upload(device, &spheres[0]), upload(device, &spheres[1])],
+                        spheres: [0, 1].map(|k| {
+                            let order = &sphere_order[k].0;
+                            upload_in_order(device, "spheres", &spheres[k], order, wgpu::BufferUsages::VERTEX)
+                                .map(|b| (b, order.len() as u32))
+                        }),
+                        circle_draws: circle_order.map(|o| o.1),
+                        sphere_draws: sphere_order.map(|o| o.1),
                         mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
                         per_segment: minor * 6,
                     },
@@ -1280,17 +1323,19 @@ mod tests {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (state >> 33) as u32
         };
-        // (level, distance, original index); ties and negative distances included
+        // (level, distance, original index); ties and negative distances included,
+        // levels as circles and spheres pack them (the most segments of each)
+        const LEVELS: [u32; 4] = [16 | RIBBON << 16, 256 | 32 << 16, 48 | 96 << 16, 1 | 1 << 16];
         for (n, translucent) in [(3000, false), (3000, true), (20_000, false), (20_000, true)] {
             let list: Vec<(u32, f32, u32)> =
-                (0..n).map(|i| (next() % 4, (next() % 200) as f32 * 0.25 - 10.0, i)).collect();
+                (0..n).map(|i| (LEVELS[next() as usize % 4], (next() % 200) as f32 * 0.25 - 10.0, i)).collect();
             let mut want = list.clone();
             want.sort_by(|a, b| {
                 let d = if translucent { b.1.total_cmp(&a.1) } else { a.1.total_cmp(&b.1) };
                 a.0.cmp(&b.0).then(d)
             });
-            let mut got = list.clone();
-            let runs = lod_runs(&mut got, translucent, |c| c.0, |c| c.1);
+            let (order, runs) = lod_runs(&list, translucent, |c| c.0, |c| c.1);
+            let got: Vec<_> = order.iter().map(|&i| list[i as usize]).collect();
             assert_eq!(got, want);
             let mut covered = vec![false; got.len()];
             for (start, end, level) in runs {

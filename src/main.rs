@@ -4,7 +4,6 @@
 #![deny(clippy::print_stderr)]
 
 use clap::Parser;
-use std::io::Write;
 use std::process::ExitCode;
 use versor::cli::{Cli, Interrupted, UserError, run};
 
@@ -30,14 +29,13 @@ fn main() -> ExitCode {
     quiet_vulkan_layers();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
-        // help and version to stdout as clap writes them; a usage error through the
-        // same clipping as every other message (a pasted megabyte stays one line)
+        // help and version to stdout as clap writes them; a usage error as one line,
+        // through the same clipping as every other message (a pasted megabyte stays
+        // one short line)
         Err(e) if !e.use_stderr() => e.exit(),
         Err(e) => {
-            use std::io::IsTerminal;
-            let text =
-                if std::io::stderr().is_terminal() { e.render().ansi().to_string() } else { e.render().to_string() };
-            let _ = write!(std::io::stderr(), "{}", versor::text::clip_long_words(&text));
+            let line = versor::text::one_line_usage_error(&e.render().to_string());
+            versor::say!("{}", versor::text::clip_long_words(&line));
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };

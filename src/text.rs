@@ -110,3 +110,48 @@ pub fn without_source_locations(message: &str) -> String {
     out.push_str(rest);
     out
 }
+
+/// A usage error as clap writes it (the error, its tips, a usage line, "For more
+/// information, try '--help'.", over several lines) as one line: the error and its
+/// tips, then where to read more, so that a mistyped flag reads like every other
+/// refusal versor prints.
+///
+/// ```
+/// # use versor::text::one_line_usage_error;
+/// let clap = "error: unexpected argument '--scnee' found\n\n  tip: a similar argument exists: '--scene'\n\n\
+///             Usage: versor render --output <OUT> --scene <NAME|FILE>\n\nFor more information, try '--help'.\n";
+/// assert_eq!(
+///     one_line_usage_error(clap),
+///     "error: unexpected argument '--scnee' found (tip: a similar argument exists: '--scene'); try '--help'"
+/// );
+/// let missing = "error: the following required arguments were not provided:\n  --output <OUT>\n\n\
+///                Usage: versor render --output <OUT>\n\nFor more information, try '--help'.\n";
+/// assert_eq!(
+///     one_line_usage_error(missing),
+///     "error: the following required arguments were not provided: --output <OUT>; try '--help'"
+/// );
+/// ```
+#[must_use]
+pub fn one_line_usage_error(text: &str) -> String {
+    let mut out = String::new();
+    let mut tips = Vec::new();
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if line.starts_with("Usage:") || line.starts_with("For more information") {
+            break;
+        }
+        if let Some(tip) = line.strip_prefix("tip:") {
+            tips.push(format!("tip:{tip}"));
+        } else if out.is_empty() {
+            out.push_str(line);
+        } else {
+            // a list under its heading ("…not provided:" then one flag a line)
+            out.push_str(if out.ends_with(':') { " " } else { ", " });
+            out.push_str(line);
+        }
+    }
+    if !tips.is_empty() {
+        out.push_str(&format!(" ({})", tips.join("; ")));
+    }
+    out.push_str("; try '--help'");
+    out
+}

@@ -35,7 +35,7 @@ fn assert_user_error(o: &Output, needle: &str) {
     let err = stderr(o);
     assert!(err.contains(needle), "expected {needle:?} in {err:?}");
     assert!(!err.contains("panicked"), "{err}");
-    assert!(err.trim().lines().count() <= 3, "one clear line, got {err:?}");
+    assert_eq!(err.lines().count(), 1, "one clear line, got {err:?}");
 }
 
 #[test]
@@ -213,10 +213,14 @@ fn bad_input_names_the_row_or_flag() {
         &versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""),
         "axis is zero",
     );
-    // clap's own usage errors: exit 2, the flag named on the first line
-    let o = versor(&["convert", "--to", "quat"], "");
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--from <KIND>"));
+    // clap's own usage errors: exit 2, one line naming the flag
+    assert_user_error(&versor(&["convert", "--to", "quat"], ""), "not provided: --from <KIND>");
+    assert_user_error(&versor(&["render", "--scnee", "hopf", "-o", "x.png"], ""), "similar argument exists: '--scene'");
+    assert_user_error(&versor(&["render", "--width", "abc", "-o", "x.png"], ""), "'--width <WIDTH>'");
+    assert_user_error(&versor(&["rend"], ""), "'render'");
+    // help is not an error: stdout, exit 0, as clap writes it
+    let o = versor(&["render", "--help"], "");
+    assert!(o.status.success() && stdout(&o).contains("Usage: versor render"));
 }
 
 #[test]

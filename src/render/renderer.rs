@@ -983,12 +983,10 @@ impl Renderer {
                 let n = circles[0].len() + circles[1].len();
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
-                let [circle_order, sphere_order] = [0, 1].map(|kind| {
-                    [0, 1].map(|t| match kind {
-                        0 => lod_runs(&circles[t], t == 1, |c| c.lod, |c| f32::from_bits(c.pad[0])),
-                        _ => lod_runs(&spheres[t], t == 1, |c| c.lod, |c| near(c.center_radius)),
-                    })
-                });
+                // per variant (opaque, translucent): (order, runs)
+                let circle_order =
+                    [0, 1].map(|t| lod_runs(&circles[t], t == 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
+                let sphere_order = [0, 1].map(|t| lod_runs(&spheres[t], t == 1, |c| c.lod, |c| near(c.center_radius)));
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();

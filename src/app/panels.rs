@@ -94,8 +94,8 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                 egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
                     egui::Grid::new("values").num_columns(2).show(ui, |ui| {
                         for v in &app.scene().scalars {
-                            ui.label(v.name.replace('_', " "));
-                            ui.label(RichText::new(format!("{:+.3}", v.value)).monospace());
+                            ui.label(&v.label);
+                            ui.label(RichText::new(format!("{:+.3}{}", v.value, v.unit())).monospace());
                             ui.end_row();
                         }
                     });
@@ -616,10 +616,22 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         lines.push(format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z));
     }
     lines.extend(scene.notes.iter().rev().cloned());
+    // (shrunk a little to fit, then wrapped, as `versor render` fits them)
     let room = main.width() * (1.0 + layout.rects[0].center_x) - 24.0;
-    for (k, line) in lines.iter().enumerate() {
-        let line_font = fitting(line, room);
-        let at = rect.left_bottom() + egui::vec2(12.0, -10.0 - 20.0 * k as f32);
-        halo_text(&painter, at, egui::Align2::LEFT_BOTTOM, line, &line_font, plain);
+    let mut up = 10.0;
+    for note in &lines {
+        let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
+        let line_font = egui::FontId::proportional(font.size * scale);
+        for line in wrapped.iter().rev() {
+            halo_text(
+                &painter,
+                rect.left_bottom() + egui::vec2(12.0, -up),
+                egui::Align2::LEFT_BOTTOM,
+                line,
+                &line_font,
+                plain,
+            );
+            up += 20.0 * scale;
+        }
     }
 }

@@ -16,6 +16,49 @@ pub fn text_px(height: u32) -> f32 {
     (height as f32 / 40.0).clamp(10.0, 48.0)
 }
 
+/// The smallest a note is shrunk to fit its line, as a share of the text size: below
+/// it the note is wrapped onto more lines instead (a long note shrunk to fit a
+/// 1024-pixel-wide window was 8 points tall, too small to read from a seat).
+pub const NOTE_MIN_SCALE: f32 = 0.75;
+
+/// `text` as one line at the largest scale of 1 down to [`NOTE_MIN_SCALE`] at which
+/// it fits `room` (`width` measures text at scale 1), or else as lines at
+/// `NOTE_MIN_SCALE`, broken between words, each within `room` where a word allows:
+/// (scale, lines).
+///
+/// ```
+/// # use versor::render::labels::fit_note;
+/// // one unit a character: 10 fits 10 whole, 12 shrunk, 40 broken into lines
+/// let w = |t: &str| t.chars().count() as f32;
+/// assert_eq!(fit_note("aaaa bbbbb", 10.0, w), (1.0, vec!["aaaa bbbbb".to_owned()]));
+/// assert_eq!(fit_note("aaaaa bbbbbb", 10.0, w), (10.0 / 12.0, vec!["aaaaa bbbbbb".to_owned()]));
+/// let (scale, lines) = fit_note("aaaa bbbb cccc dddd eeee ffff gggg hhhh", 10.0, w);
+/// assert_eq!(scale, 0.75);
+/// assert_eq!(lines, ["aaaa bbbb", "cccc dddd", "eeee ffff", "gggg hhhh"]);
+/// ```
+#[must_use]
+pub fn fit_note(text: &str, room: f32, width: impl Fn(&str) -> f32) -> (f32, Vec<String>) {
+    let whole = width(text);
+    if whole <= room {
+        return (1.0, vec![text.to_owned()]);
+    }
+    if whole * NOTE_MIN_SCALE <= room {
+        return (room / whole, vec![text.to_owned()]);
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let longer = if line.is_empty() { word.to_owned() } else { format!("{line} {word}") };
+        if line.is_empty() || width(&longer) * NOTE_MIN_SCALE <= room {
+            line = longer;
+        } else {
+            lines.push(std::mem::replace(&mut line, word.to_owned()));
+        }
+    }
+    lines.push(line);
+    (NOTE_MIN_SCALE, lines)
+}
+
 /// How a piece of text is drawn.
 #[derive(Clone, Copy)]
 struct Style {
@@ -157,14 +200,18 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     }
     // the scene's notes (what the picture is at this moment: the belt trick's turn and
     // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
-    // the room left of the insets, smaller where a line would not fit
+    // the room left of the insets, smaller or wrapped where a line would not fit
     let main = layout.rects[0];
     let room = main.w * (1.0 + main.center_x) - px * 1.4;
-    for (k, note) in scene.notes.iter().rev().enumerate() {
-        let size = (px * room / width(note).max(1.0)).min(px).max(px * 0.5);
-        let at = (main.x + px * 0.7, main.y + main.h - px * (1.6 + 1.3 * k as f32));
-        let style = Style { px: size, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-        draw_text(img, &font, note, at, style);
+    let mut bottom = main.y + main.h - px * 0.3;
+    for note in scene.notes.iter().rev() {
+        let (scale, lines) = fit_note(note, room, width);
+        let size = px * scale;
+        for line in lines.iter().rev() {
+            bottom -= size * 1.3;
+            let style = Style { px: size, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
+            draw_text(img, &font, line, (main.x + px * 0.7, bottom), style);
+        }
     }
     if !scene.legend.is_empty() {
         // on a card, so that the circles running through the corner do not

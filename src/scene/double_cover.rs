@@ -46,10 +46,18 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
     sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(120));
     add_plus_minus_q(&mut scene, q, true, 0.12, 0.3);
     let deg = theta.to_degrees();
-    scene.scalar("turn/angle_deg", deg);
-    scene.scalar("turn/q_w", q.w);
-    scene.scalar("turn/s3_distance_from_start_deg", quat::s3_distance(DQuat::IDENTITY, q).to_degrees());
-    scene.scalar("turn/so3_distance_from_start_deg", quat::angle_between(DQuat::IDENTITY, q).to_degrees());
+    scene.scalar("turn/angle_deg", "turned", deg);
+    scene.scalar("turn/q_w", "w of q", q.w);
+    scene.scalar(
+        "turn/s3_distance_from_start_deg",
+        "q from its start, on S³",
+        quat::s3_distance(DQuat::IDENTITY, q).to_degrees(),
+    );
+    scene.scalar(
+        "turn/so3_distance_from_start_deg",
+        "the rotation from its start",
+        quat::angle_between(DQuat::IDENTITY, q).to_degrees(),
+    );
     scene.notes.push(format!(
         "turned {deg:.0}°: q = ({:.3}, {:.3}, {:.3}, {:.3}){}",
         q.w,

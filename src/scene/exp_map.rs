@@ -237,7 +237,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
             Content::Mesh(aircraft(1.0, NAIVE_COLOR.with_alpha(120), q_added, DVec3::ZERO)),
         );
         let off = quat::angle_between(q, q_added).to_degrees();
-        scene.scalar("log/added_off_deg", off);
+        scene.scalar("log/added_off_deg", "exp(φ₀ + t n) off by", off);
         off_note = format!("; exp(φ₀ + t n) is {off:.0}° off");
     }
 
@@ -260,8 +260,8 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     add_plus_minus_q(&mut scene, q, true, 0.1, 0.28);
 
     let deg = theta.to_degrees();
-    scene.scalar("log/angle_deg", deg);
-    scene.scalar("log/turned_deg", s.to_degrees());
+    scene.scalar("log/angle_deg", "|φ|", deg);
+    scene.scalar("log/turned_deg", "turned", s.to_degrees());
     let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
     scene.notes.push(format!(
         "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){off_note}{}",

@@ -196,11 +196,11 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     }
 
     for k in 0..3 {
-        scene.scalar(&format!("euler/{}_deg", names[k]), angles[k].to_degrees());
+        scene.scalar(&format!("euler/{}_deg", names[k]), &names[k], angles[k].to_degrees());
     }
-    scene.scalar("lock/distance_deg", dist_deg);
+    scene.scalar("lock/distance_deg", "from gimbal lock", dist_deg);
     let cond = euler::rates_condition_number(seq, angles);
-    scene.scalar("condition/euler_rate_matrix", cond.min(1e3));
+    scene.scalar("condition/euler_rate_matrix", "condition number of the Euler-rate matrix", cond.min(1e3));
     scene
 }
 
@@ -253,7 +253,11 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
             Point { position: qs * nose, color: slerp_color, radius: 0.06 },
         ]),
     );
-    scene.scalar("interpolation/euler_vs_slerp_deg", quat::angle_between(euler_at(u), qs).to_degrees());
+    scene.scalar(
+        "interpolation/euler_vs_slerp_deg",
+        "Euler-angle path from slerp",
+        quat::angle_between(euler_at(u), qs).to_degrees(),
+    );
 }
 
 /// ±q on S³ (stereographic), the fiber through q, and h(q) on S².

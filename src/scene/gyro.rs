@@ -167,9 +167,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
             Label { position: qe * NOSE - lift, text: format!("estimate, {err:.1}° off"), color: ESTIMATE_COLOR },
         ]),
     );
-    scene.scalar("gyro/error_deg", err);
+    scene.scalar("gyro/error_deg", "estimate off by", err);
     let bias = DVec3::from_array(p.bias_deg_per_s).length();
-    scene.scalar("gyro/bias_only_bound_deg", bias * time_secs.clamp(0.0, p.duration_s));
+    scene.scalar(
+        "gyro/bias_only_bound_deg",
+        "bias alone would give at most",
+        bias * time_secs.clamp(0.0, p.duration_s),
+    );
     scene
 }
 

@@ -277,10 +277,27 @@ pub struct View {
 /// A named number at this time, plotted over time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scalar {
-    /// Plot name, `/`-separated (e.g. `euler/pitch_deg`).
+    /// Plot name, `/`-separated, its unit last (e.g. `euler/pitch_deg`).
     pub name: String,
+    /// What a reader calls it, without its unit (e.g. "pitch"): the window's
+    /// Values panel.
+    pub label: String,
     /// Value.
     pub value: f64,
+}
+
+impl Scalar {
+    /// The unit its value is written with: "°" for a name ending `_deg`, else none.
+    ///
+    /// ```
+    /// # use versor::scene::Scalar;
+    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0 };
+    /// assert_eq!(s.unit(), "°");
+    /// ```
+    #[must_use]
+    pub fn unit(&self) -> &'static str {
+        if self.name.ends_with("_deg") { "°" } else { "" }
+    }
 }
 
 /// One frame of a scene: everything it shows at one time.
@@ -333,8 +350,8 @@ impl Scene {
         self.layers.push(Layer { path: path.to_owned(), view, animated, content });
     }
 
-    fn scalar(&mut self, name: &str, value: f64) {
-        self.scalars.push(Scalar { name: name.to_owned(), value });
+    fn scalar(&mut self, name: &str, label: &str, value: f64) {
+        self.scalars.push(Scalar { name: name.to_owned(), label: label.to_owned(), value });
     }
 
     fn finish(mut self) -> Self {

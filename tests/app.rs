@@ -50,6 +50,21 @@ fn choosing_a_scene_in_the_picker_shows_it() {
     assert!(h.query_by_label("linked views (±q on S³, its fiber, S²)").is_some());
 }
 
+#[test]
+fn the_values_panel_names_each_number_as_a_reader_would() {
+    let h = harness("belt-trick");
+    assert!(h.query_by_label("q from its start, on S³").is_some());
+    assert!(h.query_by_label("the rotation from its start").is_some());
+    assert!(h.query_by_label_contains("turn/").is_none(), "no plot paths");
+    // on the rig the angles and the lock are in Orientation, not again in Values;
+    // what Euler vs slerp measures is in Values
+    let h = harness("gimbal-lock-ypr");
+    assert!(h.query_by_label("Values").is_none());
+    assert!(h.query_by_label("from gimbal lock").is_none());
+    let h = harness("euler-vs-slerp");
+    assert!(h.query_by_label("Euler-angle path from slerp").is_some());
+}
+
 fn q_readout(h: &Harness<'_, VersorApp>) -> String {
     // the first readout is q, the second −q
     h.query_all_by_label_contains("q = (").next().and_then(|n| n.value()).unwrap_or_default()

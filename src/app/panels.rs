@@ -89,11 +89,17 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             if let Some(e) = &app.param_error {
                 ui.colored_label(WARNING, format!("not shown: {e}"));
             }
-            // (the rig's values are in Orientation, with more digits)
-            if !app.scene().scalars.is_empty() && app.doc.scene != SceneName::Gimbal {
+            // (the rig's angles, its distance from lock and the condition number are in
+            // Orientation, with more digits; what Euler vs slerp measures is not)
+            let in_orientation = |name: &str| {
+                app.doc.scene == SceneName::Gimbal
+                    && ["euler/", "lock/", "condition/"].iter().any(|p| name.starts_with(p))
+            };
+            let values: Vec<_> = app.scene().scalars.iter().filter(|v| !in_orientation(&v.name)).cloned().collect();
+            if !values.is_empty() {
                 egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
                     egui::Grid::new("values").num_columns(2).show(ui, |ui| {
-                        for v in &app.scene().scalars {
+                        for v in &values {
                             ui.label(&v.label);
                             ui.label(RichText::new(format!("{:+.3}{}", v.value, v.unit())).monospace());
                             ui.end_row();

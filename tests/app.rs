@@ -676,7 +676,7 @@ fn every_text_a_scene_shows_has_glyphs_in_the_window_fonts() {
         let s = versor::scene::build(&SceneDoc::load(name).unwrap(), 1.0);
         texts.extend([s.title.clone(), s.description.clone()]);
         texts.extend(s.views.iter().map(|v| v.title.clone()));
-        texts.extend(s.scalars.iter().map(|v| v.name.clone()));
+        texts.extend(s.scalars.iter().flat_map(|v| [v.name.clone(), format!("{} {}", v.label, v.unit())]));
         texts.extend(s.notes.iter().cloned());
         for layer in &s.layers {
             if let Content::Labels(ls) = &layer.content {

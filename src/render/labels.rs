@@ -23,8 +23,8 @@ pub const NOTE_MIN_SCALE: f32 = 0.75;
 
 /// `text` as one line at the largest scale of 1 down to [`NOTE_MIN_SCALE`] at which
 /// it fits `room` (`width` measures text at scale 1), or else as lines at
-/// `NOTE_MIN_SCALE`, broken between words, each within `room` where a word allows:
-/// (scale, lines).
+/// `NOTE_MIN_SCALE`, broken between words (after a clause's end where one falls in a
+/// line's second half), each within `room` where a word allows: (scale, lines).
 ///
 /// ```
 /// # use versor::render::labels::fit_note;
@@ -35,6 +35,9 @@ pub const NOTE_MIN_SCALE: f32 = 0.75;
 /// let (scale, lines) = fit_note("aaaa bbbb cccc dddd eeee ffff gggg hhhh", 10.0, w);
 /// assert_eq!(scale, 0.75);
 /// assert_eq!(lines, ["aaaa bbbb", "cccc dddd", "eeee ffff", "gggg hhhh"]);
+/// // broken after a clause's end where one falls in a line's second half
+/// let (_, lines) = fit_note("aaaa bb; cc dd eeee ffff", 10.0, w);
+/// assert_eq!(lines, ["aaaa bb;", "cc dd eeee", "ffff"]);
 /// ```
 #[must_use]
 pub fn fit_note(text: &str, room: f32, width: impl Fn(&str) -> f32) -> (f32, Vec<String>) {
@@ -45,17 +48,31 @@ pub fn fit_note(text: &str, room: f32, width: impl Fn(&str) -> f32) -> (f32, Vec
     if whole * NOTE_MIN_SCALE <= room {
         return (room / whole, vec![text.to_owned()]);
     }
-    let mut lines: Vec<String> = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        let longer = if line.is_empty() { word.to_owned() } else { format!("{line} {word}") };
-        if line.is_empty() || width(&longer) * NOTE_MIN_SCALE <= room {
-            line = longer;
-        } else {
-            lines.push(std::mem::replace(&mut line, word.to_owned()));
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let fits = |ws: &[&str]| width(&ws.join(" ")) * NOTE_MIN_SCALE <= room;
+    // a clause ends after a word ending in , ; or :, or after a dash
+    let clause_end = |w: &str| w == "—" || w.ends_with([',', ';', ':']);
+    let mut lines = Vec::new();
+    let mut start = 0;
+    while start < words.len() {
+        // the most words that fit (one at least), then back to a clause's end if
+        // one falls in the line's second half
+        let mut end = start + 1;
+        while end < words.len() && fits(&words[start..=end]) {
+            end += 1;
         }
+        if end < words.len() {
+            let full = width(&words[start..end].join(" "));
+            if let Some(k) = (start + 1..end)
+                .rev()
+                .find(|&k| clause_end(words[k - 1]) && width(&words[start..k].join(" ")) >= full * 0.5)
+            {
+                end = k;
+            }
+        }
+        lines.push(words[start..end].join(" "));
+        start = end;
     }
-    lines.push(line);
     (NOTE_MIN_SCALE, lines)
 }
 

@@ -545,8 +545,9 @@ impl Frame {
 /// The order of `list` by level of detail and, within a level, near to far (or far
 /// to near when `translucent`, for correct blending), as indices into it; and its
 /// runs of one level in that order, at most [`PER_DRAW`] long, as (start, end, lod),
-/// ordered the same way by their first record. Near to far lets the depth test reject hidden fragments before they are
-/// shaded, which is most of the work when a thousand tori overlap.
+/// ordered the same way by their first record. Near to far lets the depth test
+/// reject hidden fragments before they are shaded, which is most of the work when a
+/// thousand tori overlap.
 fn lod_runs<T>(
     list: &[T],
     translucent: bool,
@@ -558,11 +559,9 @@ fn lod_runs<T>(
     // packed in the high half, the distance in the low one as one of 65,536 steps
     // between the nearest and the farthest record (a 10-unit scene in steps of
     // 0.00015; 64-bit keys of exact distances took twice as long to sort).
-    let level_bits = |l: u32| {
-        let (lo, hi) = (l & 0xFFFF, l >> 16);
-        debug_assert!(lo < 512 && hi < 128, "level {l:#x} does not pack in 16 bits");
-        lo | hi << 9
-    };
+    // (every level packs: the most segments of a circle or a sphere are checked
+    // against the field widths where the tables are, at compile time)
+    let level_bits = |l: u32| (l & 0x1FF) | (l >> 16 & 0x7F) << 9;
     let (nearest, farthest) =
         list.iter().map(&near).filter(|d| d.is_finite()).fold((f32::MAX, f32::MIN), |(a, b), d| (a.min(d), b.max(d)));
     let scale = if farthest > nearest { 65535.0 / (farthest - nearest) } else { 0.0 };
@@ -622,6 +621,16 @@ fn upload_in_order<T: Pod>(
     buf.unmap();
     Some(buf)
 }
+
+// A level of detail packs into 16 bits for the draw-order keys of `lod_runs`: 9 bits
+// for its low half (segments along a circle, a sphere's rings), 7 for its high half
+// (around a tube, a sphere's segments).
+const _: () = assert!(
+    LOD_MAJOR[LOD_MAJOR.len() - 1] < 512
+        && FAT_SIDES[FAT_SIDES.len() - 1] < 128
+        && SPHERE_LOD[SPHERE_LOD.len() - 1].0 < 512
+        && SPHERE_LOD[SPHERE_LOD.len() - 1].1 < 128
+);
 
 fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
     wgpu::VertexBufferLayout {

@@ -590,11 +590,13 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
-    if !scene.legend.is_empty() {
-        // on a card, as `versor render` draws it
+    let top = main.left_top() + egui::vec2(8.0, 32.0);
+    let card = (!scene.legend.is_empty()).then(|| {
         let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
-        let top = main.left_top() + egui::vec2(8.0, 32.0);
-        let card = egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0));
+        egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0))
+    });
+    if let Some(card) = card {
+        // on a card, as `versor render` draws it
         let [r, g, b] = theme.card_rgb();
         painter.rect_filled(card, 4.0, Color32::from_rgba_unmultiplied(r, g, b, 170));
         for (k, (text, color)) in scene.legend.iter().enumerate() {
@@ -604,7 +606,17 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     // (measured in the picture's pixels, as the labels are placed)
     let label_px = |t: &str| text_width(t) * ppp;
-    for p in crate::render::labels::placed(scene, &app.orbit.to_camera(), layout, label_px, font.size * 1.15 * ppp) {
+    // (the card in the picture's pixels, which the labels keep off)
+    let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
+    let avoid: Vec<[f32; 4]> = card
+        .map(|c| {
+            let (a, b) = (to_pixels(c.min), to_pixels(c.max));
+            [a.x, a.y, b.x, b.y]
+        })
+        .into_iter()
+        .collect();
+    let camera = app.orbit.to_camera();
+    for p in crate::render::labels::placed(scene, &camera, layout, label_px, font.size * 1.15 * ppp, &avoid) {
         halo_text(
             &painter,
             to_points(p.px),

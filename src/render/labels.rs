@@ -153,7 +153,10 @@ pub struct Placed<'a> {
 /// high, moved across as far as it takes to stay inside its view (a label near an
 /// inset's edge ran out of its frame); one that would cover a label placed before it
 /// moves down or up by whole lines (at most three) to the nearest place where it
-/// covers none, so that two labels meeting on the screen both stay legible.
+/// covers none, so that two labels meeting on the screen both stay legible. The
+/// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as
+/// labels placed first; a label that no move of whole lines takes off them moves
+/// across, just past the one it covers, if that keeps it in its view and clear.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -161,6 +164,7 @@ pub fn placed<'a>(
     layout: &Layout,
     width: impl Fn(&str) -> f32,
     line: f32,
+    avoid: &[[f32; 4]],
 ) -> Vec<Placed<'a>> {
     let mut out = Vec::new();
     for (k, view) in scene.views.iter().enumerate() {
@@ -176,24 +180,47 @@ pub fn placed<'a>(
             }
         }
     }
-    // (centre, half extents) of the labels placed so far
-    let mut taken: Vec<([f32; 2], [f32; 2])> = Vec::with_capacity(out.len());
+    // (centre, half extents) of the labels placed so far, the avoided ones first
+    let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
+    let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
+    let mut taken = boxes.clone();
     for p in &mut out {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
         let r = layout.rects[p.view];
-        p.px[0] = p.px[0].clamp(r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
-        let clear = |c: [f32; 2]| {
-            taken.iter().all(|(o, h)| (c[0] - o[0]).abs() >= half[0] + h[0] || (c[1] - o[1]).abs() >= half[1] + h[1])
+        let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
+        p.px[0] = p.px[0].clamp(left, right);
+        let covers = |c: [f32; 2], (o, h): &([f32; 2], [f32; 2])| {
+            (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
         };
-        let shift = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
+        let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t));
+        let down_or_up = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
             .into_iter()
-            .map(|k| k * line)
-            .find(|dy| clear([p.px[0], p.px[1] + dy]))
-            .unwrap_or(0.0);
-        p.px[1] += shift;
+            .map(|k| [p.px[0], p.px[1] + k * line])
+            .find(|&c| clear(c));
+        // just past an avoided box it covers, on its nearer side
+        let across = || {
+            boxes.iter().filter(|b| covers(p.px, b)).find_map(|(o, h)| {
+                let mut sides = [o[0] + h[0] + half[0], o[0] - h[0] - half[0]].map(|x| [x, p.px[1]]);
+                sides.sort_by(|a, b| (a[0] - p.px[0]).abs().total_cmp(&(b[0] - p.px[0]).abs()));
+                sides.into_iter().find(|&c| (left..=right).contains(&c[0]) && clear(c))
+            })
+        };
+        p.px = down_or_up.or_else(across).unwrap_or(p.px);
         taken.push((p.px, half));
     }
     out
+}
+
+/// The card `[x0, y0, x1, y1]` (pixels) that [`draw`] puts the scene's colour key on,
+/// in the main view's top-left corner, for text `px` high that `width` measures; `None`
+/// when the scene has no key.
+fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32) -> Option<[f32; 4]> {
+    let main = layout.rects[0];
+    (!scene.legend.is_empty()).then(|| {
+        let widest = scene.legend.iter().map(|(t, _)| width(t)).fold(0.0, f32::max);
+        let (x0, y0) = (main.x + px * 0.4, main.y + px * 0.3);
+        [x0, y0, x0 + widest + px * 0.6, y0 + px * (0.4 + 1.25 * scene.legend.len() as f32)]
+    })
 }
 
 /// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
@@ -211,14 +238,17 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     }
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
-    for p in placed(scene, camera, &layout, width, px * 1.15) {
+    let main = layout.rects[0];
+    // the colour key, top left, on a card (so that the circles running through the
+    // corner do not cross it), which the labels keep off
+    let card = legend_card(scene, &layout, px, width);
+    for p in placed(scene, camera, &layout, width, px * 1.15, card.as_slice()) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
     // the scene's notes (what the picture is at this moment: the belt trick's turn and
     // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
     // the room left of the insets, smaller or wrapped where a line would not fit
-    let main = layout.rects[0];
     let room = main.w * (1.0 + main.center_x) - px * 1.4;
     let mut bottom = main.y + main.h - px * 0.3;
     for note in scene.notes.iter().rev() {
@@ -230,12 +260,7 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
             draw_text(img, &font, line, (main.x + px * 0.7, bottom), style);
         }
     }
-    if !scene.legend.is_empty() {
-        // on a card, so that the circles running through the corner do not
-        // cross the key
-        let widest = scene.legend.iter().map(|(t, _)| width(t)).fold(0.0, f32::max);
-        let (x0, y0) = (main.x + px * 0.4, main.y + px * 0.3);
-        let (x1, y1) = (x0 + widest + px * 0.6, y0 + px * (0.4 + 1.25 * scene.legend.len() as f32));
+    if let Some([x0, y0, x1, y1]) = card {
         for y in (y0.max(0.0) as u32)..(y1.min(h as f32) as u32) {
             for x in (x0.max(0.0) as u32)..(x1.min(w as f32) as u32) {
                 let p = img.get_pixel_mut(x, y);
@@ -292,8 +317,8 @@ mod tests {
                 let scene = build(&doc, t);
                 let layout = Layout::new(scene.views.len(), w, h);
                 let camera = Camera::for_view(&scene.views[0]);
-                let apart = placed(&scene, &camera, &layout, width, line);
-                let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0);
+                let apart = placed(&scene, &camera, &layout, width, line, &[]);
+                let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[]);
                 assert_eq!(apart.len(), anchors.len());
                 for (i, (a, p)) in apart.iter().zip(&anchors).enumerate() {
                     // inside its view across, moved there only if it had to be
@@ -322,5 +347,34 @@ mod tests {
         }
         // (the exponential map's φ meets its half-turn's label)
         assert!(moved > 0, "no label met another");
+    }
+
+    #[test]
+    fn labels_keep_off_the_colour_key() {
+        use crate::scene::{SceneDoc, SceneName, build};
+        let width = |t: &str| 0.5 * 10.0 * t.chars().count() as f32;
+        let mut checked = 0;
+        // at 320x180 exp-map's key covered its "−π u, the same half-turn" label
+        for (w, h) in [(320, 180), (640, 360), (1280, 720)] {
+            let px = text_px(h);
+            let line = px * 1.15;
+            for name in SceneName::ALL {
+                let scene = build(&SceneDoc::new(name), 2.0);
+                let layout = Layout::new(scene.views.len(), w, h);
+                let Some([x0, y0, x1, y1]) = legend_card(&scene, &layout, px, width) else { continue };
+                let camera = Camera::for_view(&scene.views[0]);
+                let was = placed(&scene, &camera, &layout, width, line, &[]);
+                for p in placed(&scene, &camera, &layout, width, line, &[[x0, y0, x1, y1]]) {
+                    let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
+                    let off = p.px[0] + half[0] <= x0 + 1e-3
+                        || p.px[0] - half[0] >= x1 - 1e-3
+                        || p.px[1] + half[1] <= y0 + 1e-3
+                        || p.px[1] - half[1] >= y1 - 1e-3;
+                    assert!(off, "{name:?} at {w}x{h}: {:?} on the key", p.label.text);
+                }
+                checked += was.len();
+            }
+        }
+        assert!(checked > 0);
     }
 }

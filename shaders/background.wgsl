@@ -1,5 +1,7 @@
 // Background: a full-viewport triangle with a vertical gradient, written at the far
-// plane so that it also clears the depth of an inset view.
+// plane so that it also clears the depth of an inset view. (Where the picture is
+// resolved by resolve.wgsl, the main view's is composited there instead, to the
+// same gradient.)
 
 struct BgOut {
     @builtin(position) pos: vec4<f32>,

@@ -240,7 +240,8 @@ impl Target {
                     depth_slice: None,
                     resolve_target: resolve,
                     ops: wgpu::Operations {
-                        load: if first { wgpu::LoadOp::Clear(wgpu::Color::BLACK) } else { wgpu::LoadOp::Load },
+                        // (transparent where the resolve composites the background)
+                        load: if first { wgpu::LoadOp::Clear(renderer.clear_color()) } else { wgpu::LoadOp::Load },
                         store: color_store,
                     },
                 })],
@@ -259,7 +260,7 @@ impl Target {
             renderer.draw_part(&mut pass, frame, part);
         }
         if let (true, true, Some(msaa)) = (end, self.shader_resolve, &self.msaa) {
-            renderer.record_resolve(device, &mut enc, msaa, &view);
+            renderer.record_resolve(device, &mut enc, frame, msaa, &view);
         }
         queue.submit([enc.finish()]);
     }

@@ -21,6 +21,16 @@ struct Globals {
     bg_bottom: [f32; 4],
 }
 
+/// The main view's background as the resolve composites it (shaders/resolve.wgsl).
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct Backdrop {
+    top: [f32; 4],
+    bottom: [f32; 4],
+    // x, y, width, height in pixels
+    rect: [f32; 4],
+}
+
 /// One circle: 48 bytes, all the GPU needs to build its tube (40 read by the shader;
 /// the first pad word holds the distance of its nearest point, for the draw order).
 #[repr(C)]
@@ -502,6 +512,9 @@ pub struct Frame {
     views: Vec<ViewBuffers>,
     // (view, draw, triangles), in drawing order
     draws: Vec<(usize, Draw, u64)>,
+    // where the resolve composites the main view's background: its colours and
+    // place (see `Renderer::record_resolve`)
+    backdrop: Option<wgpu::Buffer>,
     /// Circle records uploaded this frame.
     pub circle_count: usize,
 }
@@ -644,6 +657,8 @@ impl Renderer {
     /// Builds every pipeline for `format` with `samples` MSAA samples.
     #[must_use]
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
+        // the main view's background composited by the resolve, not drawn
+        let composited = resolves_by_shader(device, samples);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -723,9 +738,24 @@ impl Renderer {
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
-                        blend: (out == Output::Blend).then_some(wgpu::BlendState::ALPHA_BLENDING),
-                        // a coverage's alpha is not the picture's: that stays opaque
-                        write_mask: if out == Output::Coverage {
+                        blend: match out {
+                            Output::Blend => Some(wgpu::BlendState::ALPHA_BLENDING),
+                            // where the background is composited after the picture
+                            // (see `Renderer::record_resolve`), a covered sample over
+                            // an empty one takes the coverage as its alpha (its colour
+                            // replaced), over a drawn one keeps that one's
+                            Output::Coverage if composited => Some(wgpu::BlendState {
+                                color: wgpu::BlendComponent::REPLACE,
+                                alpha: wgpu::BlendComponent {
+                                    src_factor: wgpu::BlendFactor::One,
+                                    dst_factor: wgpu::BlendFactor::One,
+                                    operation: wgpu::BlendOperation::Max,
+                                },
+                            }),
+                            _ => None,
+                        },
+                        // else a coverage's alpha is not the picture's: that stays opaque
+                        write_mask: if out == Output::Coverage && !composited {
                             wgpu::ColorWrites::COLOR
                         } else {
                             wgpu::ColorWrites::ALL
@@ -765,19 +795,31 @@ impl Renderer {
             contents: bytemuck::cast_slice(&circle_grid_indices()),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let resolve = resolves_by_shader(device, samples).then(|| {
+        let resolve = composited.then(|| {
             let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("resolve"),
-                entries: &[wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: true,
+                entries: &[
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: true,
+                        },
+                        count: None,
                     },
-                    count: None,
-                }],
+                    wgpu::BindGroupLayoutEntry {
+                        binding: 1,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            has_dynamic_offset: false,
+                            min_binding_size: None,
+                        },
+                        count: None,
+                    },
+                ],
             });
             let m = module("resolve");
             let pipeline = full_target_pipeline(
@@ -820,22 +862,46 @@ impl Renderer {
         }
     }
 
+    /// The colour a frame's first pass clears its target to: transparent where the
+    /// resolve composites the main view's background ([`Renderer::record_resolve`]),
+    /// else opaque black (every view draws its own background over it).
+    #[must_use]
+    pub fn clear_color(&self) -> wgpu::Color {
+        if self.resolve.is_some() { wgpu::Color::TRANSPARENT } else { wgpu::Color::BLACK }
+    }
+
+    /// The background of view `k` (0 the main one): its gradient's (top, bottom)
+    /// colours, linear RGBA.
+    fn view_background(&self, k: usize) -> ([f32; 4], [f32; 4]) {
+        match self.backdrop {
+            Some([r, g, b]) if k == 0 => ([r, g, b, 1.0], [r, g, b, 1.0]),
+            _ => self.theme.background(k == 0),
+        }
+    }
+
     /// Records the pass that writes into `picture` (single-sampled, of this
     /// renderer's format) the mean of each pixel's samples in `msaa` (of this
-    /// renderer's sample count, bindable as a texture). Nothing unless
-    /// [`resolves_by_shader`].
+    /// renderer's sample count, bindable as a texture) of `frame`, with the main
+    /// view's background composited under it: that background is not drawn where
+    /// the renderer resolves (a full-picture pass that a software rasterizer writes
+    /// sample by sample, 43 of a one-fiber 1080p frame's 97 ms), and the samples it
+    /// would have shown are left transparent. Nothing unless [`resolves_by_shader`].
     pub fn record_resolve(
         &self,
         device: &wgpu::Device,
         enc: &mut wgpu::CommandEncoder,
+        frame: &Frame,
         msaa: &wgpu::TextureView,
         picture: &wgpu::TextureView,
     ) {
-        let Some((pipeline, layout)) = &self.resolve else { return };
+        let (Some((pipeline, layout)), Some(backdrop)) = (&self.resolve, &frame.backdrop) else { return };
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("resolve"),
             layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(msaa) }],
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(msaa) },
+                wgpu::BindGroupEntry { binding: 1, resource: backdrop.as_entire_binding() },
+            ],
         });
         let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("resolve"),
@@ -999,10 +1065,7 @@ impl Renderer {
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
-                let (top, bottom) = match self.backdrop {
-                    Some([r, g, b]) if k == 0 => ([r, g, b, 1.0], [r, g, b, 1.0]),
-                    _ => self.theme.background(k == 0),
-                };
+                let (top, bottom) = self.view_background(k);
                 let globals = Globals {
                     view_proj: vp.to_cols_array_2d(),
                     eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
@@ -1078,9 +1141,23 @@ impl Renderer {
             .collect();
         let circle_count = made.iter().map(|m| m.1).sum();
         let views: Vec<ViewBuffers> = made.into_iter().map(|m| m.0).collect();
+        // (composited by the resolve instead of drawn: see `record_resolve`)
+        let composited = self.resolve.is_some();
+        let backdrop = composited.then(|| {
+            let (top, bottom) = self.view_background(0);
+            let r = layout.rects[0];
+            let b = Backdrop { top, bottom, rect: [r.x, r.y, r.w, r.h] };
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("backdrop"),
+                contents: bytemuck::bytes_of(&b),
+                usage: wgpu::BufferUsages::UNIFORM,
+            })
+        });
         let mut draws = Vec::new();
         for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
-            draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
+            if !(composited && k == 0) {
+                draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
+            }
             for variant in 0..2 {
                 if let Some((_, n)) = &v.mesh[variant] {
                     draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
@@ -1104,7 +1181,7 @@ impl Renderer {
                 }
             }
         }
-        Frame { views, draws, circle_count }
+        Frame { views, draws, backdrop, circle_count }
     }
 
     /// Records the draws `part` of `frame` (one of [`Frame::passes`]) into a render

@@ -55,7 +55,8 @@ def main():
     print("| size | fibers | frame (median) | fastest | fps | triangles | peak memory |")
     print("|---|---|---|---|---|---|---|")
     for size, count, median, fastest, fps, tris, mib in rows:
-        print(f"| {size} | {count:,} | {median:.2f} ms | {fastest:.2f} ms | {fps:.0f} | {tris:,} | {mib} MiB |")
+        rate = f"{fps:.1f}" if fps < 10 else f"{fps:.0f}"
+        print(f"| {size} | {count:,} | {median:.2f} ms | {fastest:.2f} ms | {rate} | {tris:,} | {mib} MiB |")
 
 
 if __name__ == "__main__":

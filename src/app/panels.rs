@@ -95,11 +95,11 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                 app.doc.scene == SceneName::Gimbal
                     && ["euler/", "lock/", "condition/"].iter().any(|p| name.starts_with(p))
             };
-            let values: Vec<_> = app.scene().scalars.iter().filter(|v| !in_orientation(&v.name)).cloned().collect();
+            let values: Vec<_> = app.scene().scalars.iter().filter(|v| !in_orientation(&v.name)).collect();
             if !values.is_empty() {
                 egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
                     egui::Grid::new("values").num_columns(2).show(ui, |ui| {
-                        for v in &values {
+                        for v in values {
                             ui.label(&v.label);
                             ui.label(RichText::new(format!("{:+.3}{}", v.value, v.unit())).monospace());
                             ui.end_row();
@@ -608,15 +608,12 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     let label_px = |t: &str| text_width(t) * ppp;
     // (the card in the picture's pixels, which the labels keep off)
     let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
-    let avoid: Vec<[f32; 4]> = card
-        .map(|c| {
-            let (a, b) = (to_pixels(c.min), to_pixels(c.max));
-            [a.x, a.y, b.x, b.y]
-        })
-        .into_iter()
-        .collect();
+    let avoid = card.map(|c| {
+        let (a, b) = (to_pixels(c.min), to_pixels(c.max));
+        [a.x, a.y, b.x, b.y]
+    });
     let camera = app.orbit.to_camera();
-    for p in crate::render::labels::placed(scene, &camera, layout, label_px, font.size * 1.15 * ppp, &avoid) {
+    for p in crate::render::labels::placed(scene, &camera, layout, label_px, font.size * 1.15 * ppp, avoid.as_slice()) {
         halo_text(
             &painter,
             to_points(p.px),

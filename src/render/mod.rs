@@ -101,5 +101,6 @@ pub fn shader_source(pipeline: &str) -> String {
 
 /// The names of the pipelines, one shader file each (`picture` is the window's,
 /// which copies a rendered picture into egui's render pass; `resolve` averages the
-/// samples of a multisampled picture into the picture).
+/// samples of a multisampled picture into the picture, over the main view's
+/// background).
 pub const PIPELINES: [&str; 7] = ["background", "circles", "segments", "spheres", "mesh", "picture", "resolve"];

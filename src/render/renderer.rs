@@ -389,7 +389,8 @@ pub struct Renderer {
     spheres: Pipelines,
     mesh: Pipelines,
     circle_layout: wgpu::BindGroupLayout,
-    // multisampled only: the pipeline averaging a pixel's samples, and its layout
+    // where `resolves_by_shader`: the pipeline averaging a pixel's samples over the
+    // main view's background, and its layout
     resolve: Option<(wgpu::RenderPipeline, wgpu::BindGroupLayout)>,
     // the (circle × tube) grid of every level of detail, one after the other
     circle_indices: wgpu::Buffer,
@@ -419,9 +420,11 @@ pub struct Renderer {
 /// [`Renderer::record_resolve`]'s shader rather than by its render pass: only on
 /// Vulkan's software rasterizer (lavapipe), which compiles its own resolve shader
 /// afresh in every process and never caches it (about 100 ms of every
-/// `versor render`, a quarter of one that draws a single fiber). Everywhere else the pass resolves, as a GPU does best (and on
-/// wgpu's GL backend over the same rasterizer the shader read back an empty
-/// picture). The two give the same bytes on lavapipe.
+/// `versor render`, a quarter of one that draws a single fiber). Everywhere else
+/// the pass resolves, as a GPU does best (and on wgpu's GL backend over the same
+/// rasterizer the shader read back an empty picture). The shader also composites
+/// the main view's background ([`Renderer::record_resolve`]); the pictures agree
+/// with the pass's within 1 of 255 but at some billboard and translucent edges.
 #[must_use]
 pub fn resolves_by_shader(device: &wgpu::Device, samples: u32) -> bool {
     let info = device.adapter_info();

@@ -347,6 +347,42 @@ fn subgroups_scene_obeys_the_helical_law() {
 }
 
 #[test]
+fn subgroups_joints_keep_clear_of_their_supports_and_stay_on_them() {
+    use versor::scene::Content;
+    let d = doc("subgroups", &[]);
+    for k in 0..48 {
+        let s = scene::build(&d, k as f64 * 6.0 / 48.0);
+        let mesh = |path: &str| match &s.layer("world", path).unwrap().content {
+            Content::Mesh(m) => m.world_positions(),
+            _ => panic!("{path} is not a mesh"),
+        };
+        let Content::Polylines(axes) = &s.layer("world", "axes").unwrap().content else { panic!("axes") };
+        // the prismatic slider, on the rail's line, between its two posts
+        let slider = mesh("joints/1_link");
+        let posts: Vec<_> =
+            axes.iter().filter(|p| p.points.len() == 2 && (p.points[1] - p.points[0]).normalize().z > 0.99).collect();
+        let rail =
+            axes.iter().find(|p| p.points.len() == 2 && (p.points[1] - p.points[0]).normalize().x > 0.99).unwrap();
+        let (back, front) = (rail.points[0].x, rail.points[1].x);
+        let near = |x: f64| {
+            posts.iter().any(|p| (p.points[1].x - x).abs() < 1e-9 && (p.points[1].y - rail.points[0].y).abs() < 1e-9)
+        };
+        assert!(near(back) && near(front), "t #{k}: the rail's ends stand on posts");
+        let (lo, hi) = slider.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.x), hi.max(p.x)));
+        assert!(
+            lo > back + 0.05 && hi < front - 0.05,
+            "t #{k}: the slider spans {lo}..{hi}, the posts stand at {back}, {front}"
+        );
+        // the ball joint's link turns about the ball's centre and reaches into it
+        let Content::Points(balls) = &s.layer("world", "joints/ball").unwrap().content else { panic!("ball") };
+        let [ball] = balls.as_slice() else { panic!("one ball") };
+        let arm = mesh("joints/5_link");
+        let nearest = arm.iter().map(|p| p.distance(ball.position)).fold(f64::INFINITY, f64::min);
+        assert!(nearest < ball.radius, "t #{k}: the arm's nearest corner is {nearest} from the ball's centre");
+    }
+}
+
+#[test]
 fn frames_of_a_gyro_run_in_order_or_not_are_the_scenes_built_alone() {
     let d = doc("gyro", &["gyro.rate_hz=200"]);
     let frames = scene::Frames::new(&d);

@@ -2,7 +2,7 @@
 
 use super::params::SubgroupParams;
 use super::shapes::{AXIS_COLORS, MeshBuilder, body_axes};
-use super::{Color, Content, Label, Polyline, Scene, SceneName, main_view};
+use super::{Color, Content, Label, Point, Polyline, Scene, SceneName, main_view};
 use crate::math::se3::Se3;
 use crate::math::{quat, so3};
 use glam::{DQuat, DVec3};
@@ -12,6 +12,19 @@ const DESCRIPTION: &str = "Every lower-pair joint of a mechanism is a subgroup o
 SE(3): revolute SO(2) (turn about a line), prismatic T(1) (slide along a line), cylindrical \
 SO(2)×T(1) (turn and slide independently), helical H(1) (turn and slide locked together by the pitch \
 h: A(θ₁)A(θ₂) = A(θ₁+θ₂)), planar SE(2) (move in a plane), and spherical SO(3) (turn about a point).";
+
+// the joints' places in `build`'s list
+const PRISMATIC: usize = 1;
+const PLANAR: usize = 4;
+const SPHERICAL: usize = 5;
+// the prismatic rail runs from RAIL_START behind its joint's origin to RAIL_END in
+// front, past where the slider's bar reaches (0.8 + 1.0)
+const RAIL_START: f64 = 1.2;
+const RAIL_END: f64 = 2.0;
+// the top of a joint's base, below its origin
+const BASE_TOP: f64 = -0.82;
+const BALL_RADIUS: f64 = 0.24;
+const AXLE_COLOR: Color = Color::rgb(90, 90, 100);
 
 struct Joint {
     name: &'static str,
@@ -81,16 +94,27 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
     let mut axles = Vec::new();
     let mut labels = Vec::new();
     let mut arrows = Vec::new();
+    let mut balls = Vec::new();
     for (i, j) in joints.iter().enumerate() {
         let rot = quat::from_matrix(j.motion.rotation);
         let at = j.origin + j.motion.translation;
         let mut link = MeshBuilder::default();
         link.cuboid(DVec3::new(0.45, 0.0, 0.0), DVec3::new(0.55, 0.14, 0.14));
-        link.cuboid(DVec3::ZERO, DVec3::splat(0.2));
+        // a ball joint's link turns on a ball, the others' on a block
+        if i == SPHERICAL {
+            balls.push(Point { position: at, color: link_color, radius: BALL_RADIUS });
+        } else {
+            link.cuboid(DVec3::ZERO, DVec3::splat(0.2));
+        }
         scene.add("world", &format!("joints/{i}_link"), true, Content::Mesh(link.build(link_color, rot, at)));
         let mut base = MeshBuilder::default();
         match i {
-            4 => base.cuboid(DVec3::new(0.0, 0.0, -0.25), DVec3::new(1.4, 1.1, 0.04)),
+            PLANAR => base.cuboid(DVec3::new(0.0, 0.0, -0.25), DVec3::new(1.4, 1.1, 0.04)),
+            // long enough to carry the rail's two posts
+            PRISMATIC => base.cuboid(
+                DVec3::new(0.5 * (RAIL_END - RAIL_START), 0.0, -0.9),
+                DVec3::new(0.5 * (RAIL_START + RAIL_END) + 0.15, 0.35, 0.08),
+            ),
             _ => base.cuboid(DVec3::new(0.0, 0.0, -0.9), DVec3::new(0.5, 0.5, 0.08)),
         }
         scene.add(
@@ -99,12 +123,23 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             false,
             Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)),
         );
-        if let Some(a) = j.axis {
-            axles.push(Polyline {
+        let post = |from: DVec3, to: DVec3| Polyline { points: vec![from, to], color: AXLE_COLOR, tube_radius: 0.05 };
+        match (i, j.axis) {
+            // a rail held at both ends above its base, clear of the slider
+            (PRISMATIC, Some(a)) => {
+                let (back, front) = (j.origin - a * RAIL_START, j.origin + a * RAIL_END);
+                axles.push(Polyline { points: vec![back, front], color: AXLE_COLOR, tube_radius: 0.03 });
+                axles.push(post(back + BASE_TOP * z, back));
+                axles.push(post(front + BASE_TOP * z, front));
+            }
+            (_, Some(a)) => axles.push(Polyline {
                 points: vec![j.origin - a * 1.0, j.origin + a * 1.4],
-                color: Color::rgb(90, 90, 100),
+                color: AXLE_COLOR,
                 tube_radius: 0.03,
-            });
+            }),
+            // the ball's fixed point stands on a post
+            (SPHERICAL, None) => axles.push(post(j.origin + BASE_TOP * z, j.origin - 0.8 * BALL_RADIUS * z)),
+            _ => {}
         }
         arrows.extend(body_axes(rot, at, 0.6, 0.018));
         labels.push(Label {
@@ -123,6 +158,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         .collect();
     axles.push(Polyline { points: helix, color: AXIS_COLORS[2].with_alpha(200), tube_radius: 0.015 });
     scene.add("world", "axes", false, Content::Polylines(axles));
+    scene.add("world", "joints/ball", false, Content::Points(balls));
     scene.add("world", "frames", true, Content::Arrows(arrows));
     scene.add("world", "labels", false, Content::Labels(labels));
     let helical = joints[3].motion;

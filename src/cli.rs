@@ -439,7 +439,8 @@ pub fn scenes_listing() -> String {
     s.push_str(
         "\nA scene file (--scene FILE.toml) holds `scene = \"NAME\"`, optionally `title` and `description`,\n\
          a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
-         [camera] azimuth_deg = …, elevation_deg = …, distance = … (the presets in assets/ are examples).\n",
+         [camera] azimuth_deg = …, elevation_deg = …, distance = … (a key left out keeps the scene's own;\n\
+         the presets in assets/ are examples). --set camera.distance=20 and the like change it too.\n",
     );
     s
 }

@@ -416,19 +416,39 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
     // the insets and what is drawn are the scene's own
     assert_eq!(with.views[1..], without.views[1..]);
     assert_eq!(with.layers, without.layers);
-    // --set changes a [camera] there is, and says where to give one
+    // --set changes a [camera] there is
     let mut d = SceneDoc::from_toml(text, "c.toml").unwrap();
     d.set("camera.distance=6").unwrap();
     assert_eq!(scene::build(&d, 0.0).views[0].eye_distance, 6.0);
-    let e = SceneDoc::load("gimbal").unwrap().set("camera.distance=6").unwrap_err().0;
-    assert!(e.contains("no [camera]") && e.contains("--camera"), "{e}");
-    // a camera table with a key left out, or one too many, is refused
-    for bad in [
-        "[camera]\nazimuth_deg = 90\nelevation_deg = 30\n",
-        "[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n",
-    ] {
-        assert!(SceneDoc::from_toml(&format!("scene = \"hopf\"\n{bad}"), "c.toml").is_err(), "{bad}");
+    // a key left out (or every key: no [camera]) keeps the scene's own
+    let own = &without.views[0];
+    let own_dir = own.eye_direction.normalize();
+    let mut stepped = SceneDoc::load("gimbal").unwrap();
+    stepped.set("camera.distance=20").unwrap();
+    let partial = SceneDoc::from_toml("scene = \"gimbal\"\n[camera]\ndistance = 20\n", "c.toml").unwrap();
+    for d in [&stepped, &partial] {
+        let v = &scene::build(d, 0.0).views[0];
+        assert!(v.eye_distance == 20.0 && v.eye_direction == own.eye_direction, "{v:?}");
     }
+    // the elevation alone: the scene's own azimuth kept, 10° up
+    let high = SceneDoc::from_toml("scene = \"gimbal\"\n[camera]\nelevation_deg = 10\n", "c.toml").unwrap();
+    let v = &scene::build(&high, 0.0).views[0];
+    let (d, flat_own) = (v.eye_direction, glam::DVec3::new(own_dir.x, own_dir.y, 0.0).normalize());
+    assert!((d.z - 10f64.to_radians().sin()).abs() < 1e-12 && v.eye_distance == own.eye_distance, "{d}");
+    assert!((glam::DVec3::new(d.x, d.y, 0.0).normalize() - flat_own).length() < 1e-12, "{d} {flat_own}");
+    // an unknown key, a bad value, a distance out of range: refused, the key named
+    for (bad, says) in [
+        ("[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n", "fov"),
+        ("[camera]\nelevation_deg = 91\n", "elevation_deg"),
+        ("[camera]\ndistance = 0\n", "distance"),
+    ] {
+        let e = SceneDoc::from_toml(&format!("scene = \"hopf\"\n{bad}"), "c.toml").unwrap_err().0;
+        assert!(e.contains(says), "{bad}: {e}");
+    }
+    let e = SceneDoc::load("gimbal").unwrap().set("camera.fov=6").unwrap_err().0;
+    assert!(e.contains("unknown key \"fov\"") && e.contains("azimuth_deg, distance, elevation_deg"), "{e}");
+    let mut d = SceneDoc::load("gimbal").unwrap();
+    assert!(d.set("camera.distance=1e9").is_err() && d.camera.is_none(), "a refused --set leaves no [camera]");
 }
 
 #[test]

@@ -495,8 +495,7 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
         scene.description.clone_from(d);
     }
     if let (Some(c), Some(main)) = (&doc.camera, scene.views.first_mut()) {
-        main.eye_direction = c.eye_direction();
-        main.eye_distance = c.distance;
+        (main.eye_direction, main.eye_distance) = c.placed(main.eye_direction, main.eye_distance);
     }
     scene
 }

@@ -314,31 +314,52 @@ impl Default for GyroParams {
 }
 
 /// Where the main view's camera stands, as a scene file's `[camera]` gives it (a
-/// preset's best side): it orbits the view's target, z up.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// preset's best side): it orbits the view's target, z up. A key left out keeps the
+/// scene's own (`[camera] distance = 20` steps back from where the scene looks).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraSpec {
     /// Azimuth of the eye, degrees from +x toward +y.
-    pub azimuth_deg: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub azimuth_deg: Option<f64>,
     /// Elevation of the eye above the xy plane, degrees in [−90, 90].
-    pub elevation_deg: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub elevation_deg: Option<f64>,
     /// Distance from the target, scene units, in [`bounds::CAMERA_DISTANCE`].
-    pub distance: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distance: Option<f64>,
 }
 
 impl CameraSpec {
-    /// The unit direction from the target to the eye:
-    /// (cos el cos az, cos el sin az, sin el).
+    /// Its keys, as a scene file and `--set camera.KEY=VALUE` name them.
+    pub const KEYS: [&'static str; 3] = ["azimuth_deg", "distance", "elevation_deg"];
+
+    /// The eye's direction from the target and its distance, from a view's own
+    /// (`own_direction`, any length but zero; `own_distance`) with the keys given
+    /// put in their place. The direction is (cos el cos az, cos el sin az, sin el),
+    /// unit; it is `own_direction` itself when neither angle is given.
     ///
     /// ```
     /// # use versor::scene::params::CameraSpec;
-    /// let c = CameraSpec { azimuth_deg: 90.0, elevation_deg: 0.0, distance: 5.0 };
-    /// assert!((c.eye_direction() - glam::DVec3::Y).length() < 1e-15);
+    /// # use glam::DVec3;
+    /// let c = CameraSpec { azimuth_deg: Some(90.0), elevation_deg: Some(0.0), distance: None };
+    /// let (d, r) = c.placed(DVec3::new(1.0, 0.0, 1.0), 8.0);
+    /// assert!((d - DVec3::Y).length() < 1e-15 && r == 8.0);
+    /// // the elevation alone: the scene's own azimuth (here +x) kept
+    /// let c = CameraSpec { elevation_deg: Some(30.0), ..CameraSpec::default() };
+    /// let (d, _) = c.placed(DVec3::new(2.0, 0.0, 0.0), 8.0);
+    /// assert!((d - DVec3::new(0.75f64.sqrt(), 0.0, 0.5)).length() < 1e-15);
     /// ```
     #[must_use]
-    pub fn eye_direction(&self) -> DVec3 {
-        let (az, el) = (self.azimuth_deg.to_radians(), self.elevation_deg.to_radians());
-        DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin())
+    pub fn placed(&self, own_direction: DVec3, own_distance: f64) -> (DVec3, f64) {
+        let distance = self.distance.unwrap_or(own_distance);
+        if self.azimuth_deg.is_none() && self.elevation_deg.is_none() {
+            return (own_direction, distance);
+        }
+        let own = own_direction.normalize_or(DVec3::X);
+        let az = self.azimuth_deg.map_or(own.y.atan2(own.x), f64::to_radians);
+        let el = self.elevation_deg.map_or(own.z.clamp(-1.0, 1.0).asin(), f64::to_radians);
+        (DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin()), distance)
     }
 }
 
@@ -384,7 +405,8 @@ pub struct SceneDoc {
     /// `[gyro]`
     #[serde(default)]
     pub gyro: GyroParams,
-    /// `[camera]`: where the main view is seen from, in place of the scene's own.
+    /// `[camera]`: where the main view is seen from, in place of the scene's own
+    /// (each key left out keeps the scene's own).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera: Option<CameraSpec>,
 }
@@ -607,22 +629,24 @@ impl SceneDoc {
             Ok(mut t) => t.remove("v").expect("parsed key"),
             Err(_) => toml::Value::String(value_text.to_owned()),
         };
-        if table == "camera" && self.camera.is_none() {
-            return Err(fail(
-                "there is no [camera] here to change: give all three of its keys in a scene file \
-                 (versor render takes --camera AZ,EL,DIST)"
-                    .into(),
-            ));
+        // a camera key is set on the scene's own camera where there is no [camera]
+        let mut base = self.clone();
+        if table == "camera" {
+            base.camera.get_or_insert_with(CameraSpec::default);
         }
-        let mut whole = toml::Table::try_from(&*self).map_err(|e| fail(e.to_string()))?;
+        let mut whole = toml::Table::try_from(&base).map_err(|e| fail(e.to_string()))?;
         let Some(toml::Value::Table(section)) = whole.get_mut(table) else {
             let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
             return Err(fail(format!("unknown scene {table:?}: expected one of {}", names.join(", "))));
         };
-        if !section.contains_key(field) {
-            let mut keys: Vec<&String> = section.keys().collect();
-            keys.sort();
-            let keys: Vec<&str> = keys.into_iter().map(String::as_str).collect();
+        let known = if table == "camera" { CameraSpec::KEYS.contains(&field) } else { section.contains_key(field) };
+        if !known {
+            let mut keys: Vec<&str> = if table == "camera" {
+                CameraSpec::KEYS.to_vec()
+            } else {
+                section.keys().map(String::as_str).collect()
+            };
+            keys.sort_unstable();
             return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
         }
         section.insert(field.to_owned(), value);
@@ -740,13 +764,13 @@ impl SceneDoc {
             )));
         }
         if let Some(c) = &self.camera {
-            within("camera.azimuth_deg", &[c.azimuth_deg], MAX_ANGLE_DEG)?;
-            within("camera.elevation_deg", &[c.elevation_deg], 90.0)?;
+            within("camera.azimuth_deg", c.azimuth_deg.as_slice(), MAX_ANGLE_DEG)?;
+            within("camera.elevation_deg", c.elevation_deg.as_slice(), 90.0)?;
             let (near, far) = CAMERA_DISTANCE;
-            if !(near..=far).contains(&c.distance) {
+            if let Some(d) = c.distance.filter(|d| !(near..=far).contains(d)) {
                 return Err(err(format!(
                     "camera.distance = {} is outside [{near}, {far}]",
-                    crate::text::short_number(c.distance)
+                    crate::text::short_number(d)
                 )));
             }
         }

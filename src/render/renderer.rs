@@ -656,6 +656,47 @@ fn instance_layout(stride: usize, attrs: &[wgpu::VertexAttribute]) -> wgpu::Vert
     }
 }
 
+/// The pipeline of [`Renderer::record_resolve`] and its bind group's layout (the
+/// multisampled picture, the backdrop's uniform).
+fn resolve_pipeline(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+    samples: u32,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("resolve"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: true,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            },
+        ],
+    });
+    let m = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("resolve"),
+        source: wgpu::ShaderSource::Wgsl(shader_source("resolve").into()),
+    });
+    let pipeline =
+        full_target_pipeline(device, "resolve", &layout, &m, "fs_main", &[("SAMPLES", f64::from(samples))], format);
+    (pipeline, layout)
+}
+
 impl Renderer {
     /// Builds every pipeline for `format` with `samples` MSAA samples.
     #[must_use]
@@ -785,75 +826,60 @@ impl Renderer {
         // the rasterizer. Segments are open cylinders and the mesh is not known to be
         // closed, so they keep both faces.
         let back = Some(wgpu::Face::Back);
-        let pair = |name: &str,
-                    pl: &wgpu::PipelineLayout,
-                    b: &[wgpu::VertexBufferLayout<'_>],
-                    cull: Option<wgpu::Face>,
-                    opaque: Output| Pipelines {
-            opaque: make(name, pl, b, opaque, true, less, cull),
-            translucent: make(name, pl, b, Output::Blend, false, less, cull),
+        // (shader, layout, vertex buffers, output, depth write, depth test, culled face)
+        type Spec<'a> = (
+            &'a str,
+            &'a wgpu::PipelineLayout,
+            &'a [wgpu::VertexBufferLayout<'a>],
+            Output,
+            bool,
+            wgpu::CompareFunction,
+            Option<wgpu::Face>,
+        );
+        let both = |name: &'static str, pl, b, cull, opaque| -> [Spec<'_>; 2] {
+            [(name, pl, b, opaque, true, less, cull), (name, pl, b, Output::Blend, false, less, cull)]
         };
+        let always = wgpu::CompareFunction::Always;
+        let specs: Vec<Spec<'_>> = [
+            [
+                ("background", &pl, &[][..], Output::Opaque, true, always, None),
+                ("background", &pl, &[][..], Output::Opaque, false, always, None),
+            ],
+            both("circles", &circle_pl, &[][..], back, Output::Opaque),
+            both("segments", &pl, &segment_buf[..], None, Output::Opaque),
+            // a billboard's alpha is its coverage of the sphere's disc
+            both("spheres", &pl, &sphere_buf[..], back, Output::Coverage),
+            both("mesh", &pl, &mesh_buf[..], None, Output::Opaque),
+        ]
+        .concat();
+        // built on the cores side by side: each is a shader translated and compiled
+        // (on a software rasterizer 5 ms or so each, most of a window's or a
+        // picture's start: 60 -> 26-34 ms in all here)
+        let (resolve, built) = rayon::join(
+            || composited.then(|| resolve_pipeline(device, format, samples)),
+            || specs.into_par_iter().map(|(n, pl, b, o, w, c, f)| make(n, pl, b, o, w, c, f)).collect::<Vec<_>>(),
+        );
+        // in the order of `specs`
+        let mut built = built.into_iter();
+        let mut next = || built.next().expect("one pipeline per spec");
+        let (background, background_on_clear) = (next(), next());
+        let mut pair = || Pipelines { opaque: next(), translucent: next() };
+        let (circles, segments, spheres, mesh) = (pair(), pair(), pair(), pair());
         let circle_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("circle grids"),
             contents: bytemuck::cast_slice(&circle_grid_indices()),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let resolve = composited.then(|| {
-            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("resolve"),
-                entries: &[
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                            view_dimension: wgpu::TextureViewDimension::D2,
-                            multisampled: true,
-                        },
-                        count: None,
-                    },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 1,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Buffer {
-                            ty: wgpu::BufferBindingType::Uniform,
-                            has_dynamic_offset: false,
-                            min_binding_size: None,
-                        },
-                        count: None,
-                    },
-                ],
-            });
-            let m = module("resolve");
-            let pipeline = full_target_pipeline(
-                device,
-                "resolve",
-                &layout,
-                &m,
-                "fs_main",
-                &[("SAMPLES", f64::from(samples))],
-                format,
-            );
-            (pipeline, layout)
-        });
+
         Self {
             resolve,
             circle_indices,
-            background: make("background", &pl, &[], Output::Opaque, true, wgpu::CompareFunction::Always, None),
-            background_on_clear: make(
-                "background",
-                &pl,
-                &[],
-                Output::Opaque,
-                false,
-                wgpu::CompareFunction::Always,
-                None,
-            ),
-            circles: pair("circles", &circle_pl, &[], back, Output::Opaque),
-            segments: pair("segments", &pl, &segment_buf, None, Output::Opaque),
-            // a billboard's alpha is its coverage of the sphere's disc
-            spheres: pair("spheres", &pl, &sphere_buf, back, Output::Coverage),
-            mesh: pair("mesh", &pl, &mesh_buf, None, Output::Opaque),
+            background,
+            background_on_clear,
+            circles,
+            segments,
+            spheres,
+            mesh,
             circle_layout,
             layout,
             format,

@@ -347,7 +347,7 @@ fn subgroups_scene_obeys_the_helical_law() {
 }
 
 #[test]
-fn subgroups_joints_keep_clear_of_their_supports_and_stay_on_them() {
+fn subgroups_joints_stand_on_the_floor_clear_of_their_supports_and_on_them() {
     use versor::scene::Content;
     let d = doc("subgroups", &[]);
     for k in 0..48 {
@@ -373,6 +373,18 @@ fn subgroups_joints_keep_clear_of_their_supports_and_stay_on_them() {
             lo > back + 0.05 && hi < front - 0.05,
             "t #{k}: the slider spans {lo}..{hi}, the posts stand at {back}, {front}"
         );
+        // every base stands on the floor, the planar joint's table on four legs that do
+        let Content::Polylines(floor) = &s.layer("world", "floor").unwrap().content else { panic!("floor") };
+        let floor_z = floor[0].points[0].z;
+        assert!(floor.iter().flat_map(|l| &l.points).all(|p| p.z == floor_z), "a flat floor");
+        let lowest = |path: &str| mesh(path).iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
+        for i in [0, 1, 2, 3, 5] {
+            let gap = lowest(&format!("joints/{i}_base")) - floor_z;
+            assert!((0.0..0.02).contains(&gap), "t #{k}: base {i} is {gap} above the floor");
+        }
+        let table = lowest("joints/4_base");
+        let legs = posts.iter().filter(|p| p.points[0].z == floor_z && (p.points[1].z - table).abs() < 1e-9).count();
+        assert_eq!(legs, 4, "t #{k}: the table's legs");
         // the ball joint's link turns about the ball's centre and reaches into it
         let Content::Points(balls) = &s.layer("world", "joints/ball").unwrap().content else { panic!("ball") };
         let [ball] = balls.as_slice() else { panic!("one ball") };

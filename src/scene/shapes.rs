@@ -1,6 +1,7 @@
-//! Small meshes and helpers shared by the scenes: an aircraft, boxes, body axes.
+//! Small meshes and helpers shared by the scenes: an aircraft, boxes, body axes, a
+//! floor's grid.
 
-use super::{Arrow, Color, Mesh};
+use super::{Arrow, Color, Mesh, Polyline};
 use glam::{DQuat, DVec3};
 
 /// Colours of the x, y, z axes (red, green, blue, softened for projectors).
@@ -105,3 +106,22 @@ pub fn body_axes(rotation: DQuat, origin: DVec3, len: f64, tube_radius: f64) -> 
         .map(|k| Arrow { origin, vector: rotation * (DVec3::AXES[k] * len), color: AXIS_COLORS[k], tube_radius })
         .collect()
 }
+
+/// A subtle floor: the lines x = k and y = k (k whole) of the rectangle |x| ≤ `half_x`,
+/// |y| ≤ `half_y` in the plane z = `z`, translucent, so that things standing on it
+/// read as standing somewhere.
+#[must_use]
+pub fn floor_grid(half_x: u32, half_y: u32, z: f64) -> Vec<Polyline> {
+    let (hx, hy) = (f64::from(half_x), f64::from(half_y));
+    let line = |a: DVec3, b: DVec3| Polyline { points: vec![a, b], color: FLOOR_COLOR, tube_radius: 0.008 };
+    let across = (-i64::from(half_x)..=i64::from(half_x))
+        .map(|k| k as f64)
+        .map(|x| line(DVec3::new(x, -hy, z), DVec3::new(x, hy, z)));
+    let along = (-i64::from(half_y)..=i64::from(half_y))
+        .map(|k| k as f64)
+        .map(|y| line(DVec3::new(-hx, y, z), DVec3::new(hx, y, z)));
+    across.chain(along).collect()
+}
+
+/// The floor grid's colour: light, and mostly transparent.
+const FLOOR_COLOR: Color = Color([110, 115, 130, 30]);

@@ -1,7 +1,7 @@
 //! The subgroups of SE(3) as animated joints.
 
 use super::params::SubgroupParams;
-use super::shapes::{AXIS_COLORS, MeshBuilder, body_axes};
+use super::shapes::{AXIS_COLORS, MeshBuilder, body_axes, floor_grid};
 use super::{Color, Content, Label, Point, Polyline, Scene, SceneName, main_view};
 use crate::math::se3::Se3;
 use crate::math::{quat, so3};
@@ -24,6 +24,10 @@ const RAIL_END: f64 = 2.0;
 // the top of a joint's base, below its origin
 const BASE_TOP: f64 = -0.82;
 const BALL_RADIUS: f64 = 0.24;
+// the floor, under the bases (their bottom is at BASE_TOP - 0.16)
+const FLOOR: f64 = -0.99;
+// the planar joint's table top: half its sides and thickness
+const TABLE: DVec3 = DVec3::new(1.4, 1.1, 0.04);
 const AXLE_COLOR: Color = Color::rgb(90, 90, 100);
 
 struct Joint {
@@ -109,7 +113,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         scene.add("world", &format!("joints/{i}_link"), true, Content::Mesh(link.build(link_color, rot, at)));
         let mut base = MeshBuilder::default();
         match i {
-            PLANAR => base.cuboid(DVec3::new(0.0, 0.0, -0.25), DVec3::new(1.4, 1.1, 0.04)),
+            PLANAR => base.cuboid(DVec3::new(0.0, 0.0, -0.25), TABLE),
             // long enough to carry the rail's two posts
             PRISMATIC => base.cuboid(
                 DVec3::new(0.5 * (RAIL_END - RAIL_START), 0.0, -0.9),
@@ -139,6 +143,13 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             }),
             // the ball's fixed point stands on a post
             (SPHERICAL, None) => axles.push(post(j.origin + BASE_TOP * z, j.origin - 0.8 * BALL_RADIUS * z)),
+            // the plane of motion is a table on four legs
+            (PLANAR, None) => {
+                for (sx, sy) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    let foot = j.origin + DVec3::new(sx * (TABLE.x - 0.12), sy * (TABLE.y - 0.12), FLOOR);
+                    axles.push(post(foot, DVec3::new(foot.x, foot.y, j.origin.z - 0.25 - TABLE.z)));
+                }
+            }
             _ => {}
         }
         arrows.extend(body_axes(rot, at, 0.6, 0.018));
@@ -158,6 +169,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         .collect();
     axles.push(Polyline { points: helix, color: AXIS_COLORS[2].with_alpha(200), tube_radius: 0.015 });
     scene.add("world", "axes", false, Content::Polylines(axles));
+    scene.add("world", "floor", false, Content::Polylines(floor_grid(7, 5, FLOOR)));
     scene.add("world", "joints/ball", false, Content::Points(balls));
     scene.add("world", "frames", true, Content::Arrows(arrows));
     scene.add("world", "labels", false, Content::Labels(labels));

@@ -377,20 +377,23 @@ fn a_camera_given_on_the_command_line_opens_the_window_and_r_returns_to_the_scen
 }
 
 #[test]
-fn an_untouched_camera_fits_a_window_of_a_new_shape_and_a_moved_one_stays() {
+fn a_narrow_window_draws_the_scene_smaller_and_a_moved_camera_stays() {
     let mut h = harness("hopf");
     let wide = h.state().orbit;
-    // narrower than 16:9: the fit steps back so that the scene still fits across
+    // narrower than 16:9: the camera stays where the scene asks, the picture is
+    // drawn smaller so that the scene still fits across the room the inset leaves
     h.set_size(egui::vec2(700.0, 800.0));
     h.run_steps(2);
-    let narrow = h.state().orbit;
-    assert!(narrow.distance > wide.distance * 1.2, "{} after {}", narrow.distance, wide.distance);
-    assert_eq!((narrow.azimuth_rad, narrow.elevation_rad), (wide.azimuth_rad, wide.elevation_rad));
+    assert_eq!(h.state().orbit, wide);
+    let (w, ht) = h.state().picture_px;
+    let layout = versor::render::Layout::new(h.state().scene().views.len(), w, ht);
+    let main = layout.rects[0];
+    assert!(main.zoom < 0.9 && main.room().0 >= main.zoom * versor::render::CONTENT_ACROSS * main.h - 0.5, "{main:?}");
     // once the user has moved the camera, a new shape leaves it where it is
     drag(&mut h, egui::pos2(500.0, 400.0), egui::vec2(60.0, 20.0));
     h.run_steps(1);
     let moved = h.state().orbit;
-    assert_ne!(moved, narrow);
+    assert_ne!(moved, wide);
     h.set_size(SIZE);
     h.run_steps(2);
     assert_eq!(h.state().orbit, moved);

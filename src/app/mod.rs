@@ -170,7 +170,7 @@ pub struct VersorApp {
     /// than the one it settles at.
     fitted: Option<(f64, OrbitCamera)>,
     /// The picture's size in pixels last frame.
-    picture_px: (u32, u32),
+    pub picture_px: (u32, u32),
     /// The graphics adapter, in words.
     adapter: String,
     /// Whether it is a software rasterizer (big scenes are then slow to draw).
@@ -294,11 +294,11 @@ impl VersorApp {
         self.status = Some(format!("loaded {source}"));
     }
 
-    /// Puts the camera back where the scene's main view asks for it, moved back on
-    /// a picture narrower than 16:9 so that the scene still fits across.
+    /// Puts the camera back where the scene's main view asks for it (on a narrow
+    /// picture the layout draws it smaller, as `versor render` does: see
+    /// [`crate::render::Layout`]).
     pub fn reset_camera(&mut self) {
-        let mut orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
-        orbit.distance *= (16.0 / 9.0 / self.aspect).max(1.0).powf(0.75);
+        let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
         self.orbit = orbit;
         self.fitted = Some((self.aspect, orbit));
     }

@@ -632,7 +632,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     lines.extend(scene.notes.iter().rev().cloned());
     // (shrunk a little to fit, then wrapped, as `versor render` fits them)
-    let room = main.width() * (1.0 + layout.rects[0].center_x) - 24.0;
+    let (room_w, room_h) = layout.rects[0].room();
+    let room = main.width() * room_w / layout.rects[0].w.max(1.0) - 24.0;
+    // (above the insets where they run along the bottom)
+    let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
     let mut up = 10.0;
     for note in &lines {
         let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
@@ -640,7 +643,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         for line in wrapped.iter().rev() {
             halo_text(
                 &painter,
-                rect.left_bottom() + egui::vec2(12.0, -up),
+                egui::pos2(rect.left() + 12.0, bottom - up),
                 egui::Align2::LEFT_BOTTOM,
                 line,
                 &line_font,

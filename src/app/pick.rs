@@ -215,7 +215,8 @@ pub(super) fn interact(
             || (response.dragged_by(egui::PointerButton::Primary) && shift)
         {
             let d = response.drag_delta();
-            app.orbit.pan(f64::from(d.x), f64::from(d.y), f64::from(rect.height()));
+            // (the picture's height as drawn: smaller where the main view is zoomed out)
+            app.orbit.pan(f64::from(d.x), f64::from(d.y), f64::from(rect.height() * layout.rects[0].zoom));
         }
     }
     if response.hovered() {
@@ -247,7 +248,7 @@ mod tests {
     #[test]
     fn a_ray_through_the_centre_of_the_view_hits_the_near_side_of_the_sphere() {
         let cam = Camera::orbit(DVec3::ZERO, 0.3, 0.4, 3.6);
-        let rect = ViewRect { x: 10.0, y: 20.0, w: 200.0, h: 150.0, center_x: 0.0 };
+        let rect = ViewRect::new(10.0, 20.0, 200.0, 150.0);
         let hit = sphere_hit(&cam, &rect, [110.0, 95.0]).unwrap();
         let toward_eye = cam.eye.normalize();
         assert!((hit - toward_eye).length() < 1e-4, "{hit} vs {toward_eye}");
@@ -259,7 +260,7 @@ mod tests {
     #[test]
     fn a_ray_beside_the_sphere_misses() {
         let cam = Camera::orbit(DVec3::ZERO, 0.0, 0.0, 3.6);
-        let rect = ViewRect { x: 0.0, y: 0.0, w: 200.0, h: 200.0, center_x: 0.0 };
+        let rect = ViewRect::new(0.0, 0.0, 200.0, 200.0);
         assert!(sphere_hit(&cam, &rect, [2.0, 2.0]).is_none());
     }
 }

@@ -9,11 +9,18 @@ use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
 
 const FONT: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light.ttf");
 
-/// Text height in pixels for an image `height` pixels tall: 18 px at 720, never
-/// below 10 px.
+/// Text height in pixels for a `width` × `height` image: a 40th of its smaller side
+/// (18 px at 1280×720 and at 720×1280), from 10 to 48 px.
+///
+/// ```
+/// # use versor::render::labels::text_px;
+/// assert_eq!(text_px(1280, 720), 18.0);
+/// assert_eq!(text_px(720, 1280), 18.0);
+/// assert_eq!(text_px(160, 90), 10.0);
+/// ```
 #[must_use]
-pub fn text_px(height: u32) -> f32 {
-    (height as f32 / 40.0).clamp(10.0, 48.0)
+pub fn text_px(width: u32, height: u32) -> f32 {
+    (width.min(height) as f32 / 40.0).clamp(10.0, 48.0)
 }
 
 /// The smallest a note is shrunk to fit its line, as a share of the text size: below
@@ -231,13 +238,18 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
     let (w, h) = img.dimensions();
     let layout = Layout::new(scene.views.len(), w, h);
-    let px = text_px(h);
-    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty()) {
-        let style = Style { px: px * 0.9, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-        draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
-    }
+    let px = text_px(w, h);
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
+    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty()) {
+        // smaller where the inset is too narrow for it (as the window does)
+        let size = px * 0.9;
+        let room = r.w - px * 0.8;
+        let fit = (room / (width(&view.title) * 0.9)).min(1.0);
+        let style =
+            Style { px: (size * fit).max(8.0), centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
+        draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
+    }
     let main = layout.rects[0];
     // the colour key, top left, on a card (so that the circles running through the
     // corner do not cross it), which the labels keep off
@@ -249,8 +261,9 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     // the scene's notes (what the picture is at this moment: the belt trick's turn and
     // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
     // the room left of the insets, smaller or wrapped where a line would not fit
-    let room = main.w * (1.0 + main.center_x) - px * 1.4;
-    let mut bottom = main.y + main.h - px * 0.3;
+    let (room_w, room_h) = main.room();
+    let room = room_w - px * 1.4;
+    let mut bottom = main.y + room_h - px * 0.3;
     for note in scene.notes.iter().rev() {
         let (scale, lines) = fit_note(note, room, width);
         let size = px * scale;
@@ -356,7 +369,7 @@ mod tests {
         let mut checked = 0;
         // at 320x180 exp-map's key covered its "−π u, the same half-turn" label
         for (w, h) in [(320, 180), (640, 360), (1280, 720)] {
-            let px = text_px(h);
+            let px = text_px(w, h);
             let line = px * 1.15;
             for name in SceneName::ALL {
                 let scene = build(&SceneDoc::new(name), 2.0);

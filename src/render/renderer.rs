@@ -274,6 +274,13 @@ pub struct ViewRect {
     /// across: −1 at its left edge, 0 at its centre, 1 at its right edge. The main
     /// view is centred on the room its insets leave it, not under them.
     pub center_x: f32,
+    /// The same up the rectangle: −1 at its bottom edge, 0 at its centre, 1 at its
+    /// top (a picture taller than wide has its insets along the bottom).
+    pub center_y: f32,
+    /// How large the picture is drawn, at most 1: a main view whose room (beside or
+    /// above its insets) is narrow or low shows what a landscape one would, smaller,
+    /// rather than cutting its sides off.
+    pub zoom: f32,
 }
 
 impl ViewRect {
@@ -283,12 +290,29 @@ impl ViewRect {
         f64::from(self.w / self.h)
     }
 
-    /// The view-projection matrix of `camera` in this rectangle: its shape, and its
-    /// line of sight through [`ViewRect::center_x`] (a shift of the picture across,
-    /// after the perspective, so every point moves the same number of pixels).
+    /// The view-projection matrix of `camera` in this rectangle: its shape, its
+    /// [`ViewRect::zoom`] and its line of sight through [`ViewRect::center_x`] and
+    /// [`ViewRect::center_y`] (a scale and a shift of the picture, after the
+    /// perspective, so every point moves the same number of pixels).
     #[must_use]
     pub fn view_proj(&self, camera: &Camera) -> glam::Mat4 {
-        glam::Mat4::from_translation(glam::Vec3::new(self.center_x, 0.0, 0.0)) * camera.view_proj(self.aspect())
+        glam::Mat4::from_translation(glam::Vec3::new(self.center_x, self.center_y, 0.0))
+            * glam::Mat4::from_scale(glam::Vec3::new(self.zoom, self.zoom, 1.0))
+            * camera.view_proj(self.aspect())
+    }
+
+    /// The rectangle `x`, `y`, `w` × `h` with its line of sight through its centre,
+    /// drawn at full size.
+    #[must_use]
+    pub fn new(x: f32, y: f32, w: f32, h: f32) -> Self {
+        Self { x, y, w, h, center_x: 0.0, center_y: 0.0, zoom: 1.0 }
+    }
+
+    /// The width and height of the room the insets leave, from the top left: the
+    /// part of the rectangle whose middle the line of sight runs through.
+    #[must_use]
+    pub fn room(&self) -> (f32, f32) {
+        (self.w * (1.0 + self.center_x), self.h * (1.0 - self.center_y))
     }
 
     /// Where scene point `p` lands in target pixels through this view's
@@ -319,9 +343,10 @@ impl ViewRect {
 }
 
 /// Where each view of a scene goes: the main view fills the target, the others are
-/// insets stacked down the right-hand side, and the main view's centre is that of
-/// the room left of them (so that what it shows is not drawn under them). Every
-/// rectangle lies inside the target;
+/// insets stacked down the right-hand side (side by side along the bottom of a
+/// target taller than wide), and the main view's centre is that of the room they
+/// leave it, its picture smaller where that room is narrow (so that what it shows is
+/// not drawn under them, nor cut off). Every rectangle lies inside the target;
 /// an inset with no room (a target a few pixels high) is empty (see
 /// [`ViewRect::is_empty`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -330,28 +355,58 @@ pub struct Layout {
     pub rects: Vec<ViewRect>,
 }
 
+/// How wide what a scene's main view shows is at most, in view heights (its camera
+/// set for a landscape picture): the room [`Layout`] leaves the main view is fitted
+/// to it.
+pub const CONTENT_ACROSS: f32 = 1.1;
+
 impl Layout {
     /// The layout for `views` views on a `width` × `height` target.
     #[must_use]
     pub fn new(views: usize, width: u32, height: u32) -> Self {
         let (w, h) = (width as f32, height as f32);
-        let mut rects = vec![ViewRect { x: 0.0, y: 0.0, w, h, center_x: 0.0 }];
+        let mut rects = vec![ViewRect::new(0.0, 0.0, w, h)];
         let insets = views.saturating_sub(1);
+        // the room the insets leave the main view, from its top left
+        let (mut room_w, mut room_h) = (w, h);
         if insets > 0 {
-            let margin = (h * 0.02).round().max(2.0);
-            let iw = (w * 0.27).round();
-            let ih = ((h - margin * (insets as f32 + 1.0)) / insets as f32).min(iw * 0.8).round();
-            for k in 0..insets {
-                let r =
-                    ViewRect { x: w - iw - margin, y: margin + k as f32 * (ih + margin), w: iw, h: ih, center_x: 0.0 };
-                let fits = r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
-                rects.push(if fits { r } else { ViewRect { x: 0.0, y: 0.0, w: 0.0, h: 0.0, center_x: 0.0 } });
+            let margin = (w.min(h) * 0.02).round().max(2.0);
+            let n = insets as f32;
+            let placed: Vec<ViewRect> = if w >= h {
+                // stacked down the right-hand side
+                let iw = (w * 0.27).round();
+                let ih = ((h - margin * (n + 1.0)) / n).min(iw * 0.8).round();
+                (0..insets).map(|k| ViewRect::new(w - iw - margin, margin + k as f32 * (ih + margin), iw, ih)).collect()
+            } else {
+                // taller than wide: side by side along the bottom
+                let iw = ((w - margin * (n + 1.0)) / n).min(w * 0.45).round();
+                let ih = (iw * 0.8).min(h * 0.3).round();
+                (0..insets)
+                    .map(|k| ViewRect::new(w - (n - k as f32) * (iw + margin), h - ih - margin, iw, ih))
+                    .collect()
+            };
+            for r in placed {
+                let fits = r.w >= 1.0 && r.h >= 1.0 && r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
+                rects.push(if fits { r } else { ViewRect::new(0.0, 0.0, 0.0, 0.0) });
             }
-            // the centre of [0, inset's left − margin]: half of (inset + two margins)
-            // left of the middle, in units of the half width
             if !rects[1].is_empty() {
-                rects[0].center_x = -(iw + 2.0 * margin) / w;
+                if w >= h {
+                    room_w = rects[1].x - margin;
+                } else {
+                    room_h = rects[1].y - margin;
+                }
             }
+        }
+        let main = &mut rects[0];
+        if w > 0.0 && h > 0.0 {
+            // the line of sight through the room's middle
+            main.center_x = room_w / w - 1.0;
+            main.center_y = 1.0 - room_h / h;
+            // a scene's camera is set for a landscape picture: what it shows fills
+            // most of the view's height and up to 1.1 of it across (the gimbal rig
+            // 0.7, the nested tori 1.07): where the room is narrower than that, or
+            // less tall than the view, the picture is drawn smaller to fit
+            main.zoom = (room_w / (CONTENT_ACROSS * h)).min(room_h / h).clamp(0.05, 1.0);
         }
         Self { rects }
     }
@@ -975,7 +1030,7 @@ impl Renderer {
                 let pack = |c: Color| pack(self.theme.color(c));
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
                 // (for the levels of detail only)
-                let focal_px = f64::from(rect.h) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
+                let focal_px = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
                 let px_per_unit = |center: DVec3, radius: f64| {
                     let dist = (center - cam.eye).length().max(radius).max(1e-6);
                     focal_px / dist
@@ -1290,23 +1345,67 @@ mod tests {
     #[test]
     fn the_main_view_looks_at_the_middle_of_the_room_its_insets_leave() {
         let cam = Camera::orbit(DVec3::new(0.2, -0.1, 0.3), 0.3, 0.2, 6.0);
-        for (views, w, h) in [(1, 1280, 720), (2, 1280, 720), (3, 640, 360), (3, 720, 1280)] {
+        for (views, w, h) in [
+            (1, 1280, 720),
+            (2, 1280, 720),
+            (3, 640, 360),
+            (3, 720, 1280),
+            (2, 900, 900),
+            (2, 800, 1000),
+            (1, 500, 900),
+        ] {
             let l = Layout::new(views, w, h);
             let main = l.rects[0];
             let [x, y] = main.project(&main.view_proj(&cam), cam.target).unwrap();
-            // the free room runs from the left edge to an inset's margin before it
-            let right = match l.rects.get(1) {
-                Some(inset) => inset.x - (w as f32 - inset.x - inset.w),
-                None => w as f32,
+            // the free room runs from the top left to an inset's margin before it:
+            // left of the insets, or above them on a target taller than wide
+            let (right, bottom) = match l.rects.get(1) {
+                Some(inset) if w >= h => (inset.x - (w as f32 - inset.x - inset.w), h as f32),
+                Some(inset) => (w as f32, inset.y - (h as f32 - inset.y - inset.h)),
+                None => (w as f32, h as f32),
             };
-            assert!((x - right / 2.0).abs() < 0.01 && (y - h as f32 / 2.0).abs() < 0.01, "{views} {w}x{h}: {x} {y}");
+            assert_eq!(main.room(), (right, bottom), "{views} {w}x{h}");
+            assert!((x - right / 2.0).abs() < 0.01 && (y - bottom / 2.0).abs() < 0.01, "{views} {w}x{h}: {x} {y}");
+            // no inset lies in the room
+            for r in &l.rects[1..] {
+                assert!(r.x >= right - 0.5 || r.y >= bottom - 0.5, "{views} {w}x{h}: {r:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn what_a_landscape_view_shows_fits_the_room_of_any_shape() {
+        // CONTENT_ACROSS view heights across and 0.9 of one up and down, seen from 6
+        let cam = Camera::orbit(DVec3::ZERO, 0.4, 0.3, 6.0);
+        let height = 2.0 * 6.0 * (0.5 * cam.fov_y_rad).tan();
+        let forward = (cam.target - cam.eye).normalize();
+        let right = forward.cross(DVec3::Z).normalize();
+        let up = right.cross(forward);
+        let across = right * height * f64::from(CONTENT_ACROSS) * 0.5;
+        for (views, w, h) in
+            [(1, 1280, 720), (2, 1920, 1080), (3, 1024, 768), (2, 900, 900), (3, 720, 1280), (1, 400, 1000)]
+        {
+            let l = Layout::new(views, w, h);
+            let main = l.rects[0];
+            let (room_w, room_h) = main.room();
+            let vp = main.view_proj(&cam);
+            for d in [across, -across, up * height * 0.45, -up * height * 0.45] {
+                let [x, y] = main.project(&vp, d).unwrap();
+                // (within a hundredth of a pixel: at the edge where the room is narrow)
+                let inside = (-0.01..=room_w + 0.01).contains(&x) && (-0.01..=room_h + 0.01).contains(&y);
+                assert!(inside, "{views} {w}x{h}: {x} {y}");
+            }
+            // drawn at full size where the room allows
+            if w * 9 >= h * 16 {
+                assert_eq!(main.zoom, 1.0, "{views} {w}x{h}");
+            }
         }
     }
 
     #[test]
     fn a_point_nearer_than_the_near_plane_projects_nowhere() {
         let cam = Camera { eye: DVec3::new(0.0, -8.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
-        let rect = ViewRect { x: 0.0, y: 0.0, w: 640.0, h: 360.0, center_x: 0.0 };
+        let rect = ViewRect::new(0.0, 0.0, 640.0, 360.0);
         let vp = rect.view_proj(&cam);
         let near = 8.0 * f64::from(crate::render::camera::NEAR_FRACTION);
         let at = |ahead: f64| rect.project(&vp, DVec3::new(0.0, -8.0 + ahead, 0.0));

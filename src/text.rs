@@ -139,8 +139,8 @@ pub fn one_line_usage_error(text: &str) -> String {
         if line.starts_with("Usage:") || line.starts_with("For more information") {
             break;
         }
-        if let Some(tip) = line.strip_prefix("tip:") {
-            tips.push(format!("tip:{tip}"));
+        if line.starts_with("tip:") {
+            tips.push(line);
         } else if out.is_empty() {
             out.push_str(line);
         } else {

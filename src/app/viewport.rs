@@ -6,7 +6,7 @@
 //! once it holds still, a pass of the full picture per window frame so that the
 //! window keeps answering meanwhile.
 
-use crate::render::{Camera, Frame, RenderError, Renderer, Theme, full_target_pipeline, offscreen, shader_source};
+use crate::render::{Camera, Frame, RenderError, Renderer, Theme, full_target_pipeline, offscreen, shader_module};
 use crate::scene::Scene;
 use eframe::egui_wgpu::{self, RenderState};
 
@@ -51,10 +51,7 @@ impl PicturePipelines {
                 },
             ],
         });
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("picture"),
-            source: wgpu::ShaderSource::Wgsl(shader_source("picture").into()),
-        });
+        let module = shader_module(device, "picture");
         let pipeline = |entry: &str| full_target_pipeline(device, "picture", &layout, &module, entry, &[], format);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("picture"),

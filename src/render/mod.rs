@@ -99,6 +99,15 @@ pub fn shader_source(pipeline: &str) -> String {
     format!("{}\n{}", include_str!("../../shaders/common.wgsl"), body)
 }
 
+/// The shader module of `pipeline` (see [`shader_source`]), labelled with its name.
+#[must_use]
+pub fn shader_module(device: &wgpu::Device, pipeline: &str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(pipeline),
+        source: wgpu::ShaderSource::Wgsl(shader_source(pipeline).into()),
+    })
+}
+
 /// The names of the pipelines, one shader file each (`picture` is the window's,
 /// which copies a rendered picture into egui's render pass; `resolve` averages the
 /// samples of a multisampled picture into the picture, over the main view's

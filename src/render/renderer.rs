@@ -2,7 +2,7 @@
 
 use super::Theme;
 use super::camera::Camera;
-use super::shader_source;
+use super::shader_module;
 use crate::scene::{Color, Content, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec4};
@@ -386,7 +386,7 @@ impl Layout {
                     .collect()
             };
             for r in placed {
-                let fits = r.w >= 1.0 && r.h >= 1.0 && r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
+                let fits = !r.is_empty() && r.x >= 0.0 && r.y >= 0.0 && r.x + r.w <= w && r.y + r.h <= h;
                 rects.push(if fits { r } else { ViewRect::new(0.0, 0.0, 0.0, 0.0) });
             }
             if !rects[1].is_empty() {
@@ -743,10 +743,7 @@ fn resolve_pipeline(
             },
         ],
     });
-    let m = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("resolve"),
-        source: wgpu::ShaderSource::Wgsl(shader_source("resolve").into()),
-    });
+    let m = shader_module(device, "resolve");
     let pipeline =
         full_target_pipeline(device, "resolve", &layout, &m, "fs_main", &[("SAMPLES", f64::from(samples))], format);
     (pipeline, layout)
@@ -794,12 +791,6 @@ impl Renderer {
             bind_group_layouts: &[Some(&layout), Some(&circle_layout)],
             immediate_size: 0,
         });
-        let module = |name: &str| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(name),
-                source: wgpu::ShaderSource::Wgsl(shader_source(name).into()),
-            })
-        };
         let make = |name: &str,
                     pl: &wgpu::PipelineLayout,
                     buffers: &[wgpu::VertexBufferLayout<'_>],
@@ -807,7 +798,7 @@ impl Renderer {
                     depth_write: bool,
                     depth_compare: wgpu::CompareFunction,
                     cull: Option<wgpu::Face>| {
-            let m = module(name);
+            let m = shader_module(device, name);
             let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = buffers.iter().cloned().map(Some).collect();
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(name),

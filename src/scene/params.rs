@@ -639,13 +639,10 @@ impl SceneDoc {
             let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
             return Err(fail(format!("unknown scene {table:?}: expected one of {}", names.join(", "))));
         };
-        let known = if table == "camera" { CameraSpec::KEYS.contains(&field) } else { section.contains_key(field) };
-        if !known {
-            let mut keys: Vec<&str> = if table == "camera" {
-                CameraSpec::KEYS.to_vec()
-            } else {
-                section.keys().map(String::as_str).collect()
-            };
+        // (a [camera] holds only the keys given: its own list names them all)
+        let mut keys: Vec<&str> =
+            if table == "camera" { CameraSpec::KEYS.to_vec() } else { section.keys().map(String::as_str).collect() };
+        if !keys.contains(&field) {
             keys.sort_unstable();
             return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
         }

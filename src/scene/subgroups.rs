@@ -26,7 +26,9 @@ const BASE_TOP: f64 = -0.82;
 const BALL_RADIUS: f64 = 0.24;
 // the floor, under the bases (their bottom is at BASE_TOP - 0.16)
 const FLOOR: f64 = -0.99;
-// the planar joint's table top: half its sides and thickness
+// the planar joint's table top: the height of its middle below the joint's origin,
+// and half its sides and thickness
+const TABLE_Z: f64 = -0.25;
 const TABLE: DVec3 = DVec3::new(1.4, 1.1, 0.04);
 const AXLE_COLOR: Color = Color::rgb(90, 90, 100);
 
@@ -113,7 +115,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         scene.add("world", &format!("joints/{i}_link"), true, Content::Mesh(link.build(link_color, rot, at)));
         let mut base = MeshBuilder::default();
         match i {
-            PLANAR => base.cuboid(DVec3::new(0.0, 0.0, -0.25), TABLE),
+            PLANAR => base.cuboid(DVec3::new(0.0, 0.0, TABLE_Z), TABLE),
             // long enough to carry the rail's two posts
             PRISMATIC => base.cuboid(
                 DVec3::new(0.5 * (RAIL_END - RAIL_START), 0.0, -0.9),
@@ -147,7 +149,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             (PLANAR, None) => {
                 for (sx, sy) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
                     let foot = j.origin + DVec3::new(sx * (TABLE.x - 0.12), sy * (TABLE.y - 0.12), FLOOR);
-                    axles.push(post(foot, DVec3::new(foot.x, foot.y, j.origin.z - 0.25 - TABLE.z)));
+                    axles.push(post(foot, DVec3::new(foot.x, foot.y, j.origin.z + TABLE_Z - TABLE.z)));
                 }
             }
             _ => {}

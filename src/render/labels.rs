@@ -156,8 +156,8 @@ pub struct Placed<'a> {
 /// The scene's labels at their projected positions, each view through its own camera
 /// (`camera` for the main view, the view's default for the insets) and laid out as
 /// `layout` lays out the views; labels behind the camera or outside their view are
-/// left out. Each is centred on its anchor, `width(text)` pixels wide and `line`
-/// high, moved across as far as it takes to stay inside its view (a label near an
+/// left out. Each is centred on its anchor (or beside its line, see [`beside`] and
+/// [`Label::along`]), `width(text)` pixels wide and `line` high, moved across as far as it takes to stay inside its view (a label near an
 /// inset's edge ran out of its frame); one that would cover a label placed before it
 /// moves down or up by whole lines (at most three) to the nearest place where it
 /// covers none, so that two labels meeting on the screen both stay legible. The
@@ -174,6 +174,8 @@ pub fn placed<'a>(
     avoid: &[[f32; 4]],
 ) -> Vec<Placed<'a>> {
     let mut out = Vec::new();
+    // each label's line (`Label::along`) as it runs on the screen: a unit direction
+    let mut lines: Vec<Option<[f32; 2]>> = Vec::new();
     for (k, view) in scene.views.iter().enumerate() {
         let Some(r) = layout.rects.get(k) else { continue };
         let cam = if k == 0 { *camera } else { Camera::for_view(view) };
@@ -182,6 +184,12 @@ pub fn placed<'a>(
             let Content::Labels(labels) = &layer.content else { continue };
             for label in labels {
                 if let Some(px) = r.project(&vp, label.position).filter(|px| r.contains(*px)) {
+                    let ahead = label.along.and_then(|a| r.project(&vp, label.position + a.normalize_or_zero() * 0.1));
+                    lines.push(ahead.and_then(|q| {
+                        let (dx, dy) = (q[0] - px[0], q[1] - px[1]);
+                        let len = dx.hypot(dy);
+                        (len > 1e-3).then(|| [dx / len, dy / len])
+                    }));
                     out.push(Placed { label, px, view: k });
                 }
             }
@@ -191,8 +199,11 @@ pub fn placed<'a>(
     let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
     let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
     let mut taken = boxes.clone();
-    for p in &mut out {
+    for (p, along) in out.iter_mut().zip(lines) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
+        if let Some(d) = along {
+            p.px = beside(p.px, d, half, line * 0.25);
+        }
         let r = layout.rects[p.view];
         let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
         p.px[0] = p.px[0].clamp(left, right);
@@ -216,6 +227,29 @@ pub fn placed<'a>(
         taken.push((p.px, half));
     }
     out
+}
+
+/// Where the centre of a label `half` (half width, half height, pixels) goes to stand
+/// `gap` pixels beside a line through `anchor` that runs along the unit `dir` on the
+/// screen: moved square to the line by as much as the label reaches across it, to
+/// the right of a line that runs up or down, above one that runs across (y down).
+///
+/// ```
+/// # use versor::render::labels::beside;
+/// // a vertical line: the label's left edge 2 px right of it
+/// assert_eq!(beside([100.0, 50.0], [0.0, 1.0], [30.0, 9.0], 2.0), [132.0, 50.0]);
+/// // a horizontal line: its bottom edge 2 px above it
+/// assert_eq!(beside([100.0, 50.0], [-1.0, 0.0], [30.0, 9.0], 2.0), [100.0, 39.0]);
+/// ```
+#[must_use]
+pub fn beside(anchor: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [f32; 2] {
+    let mut n = [-dir[1], dir[0]];
+    // right before up: a tie (a line at 45°) goes to the lower right
+    if n[0] - 0.9 * n[1] < 0.0 {
+        n = [-n[0], -n[1]];
+    }
+    let reach = half[0] * n[0].abs() + half[1] * n[1].abs() + gap;
+    [anchor[0] + n[0] * reach, anchor[1] + n[1] * reach]
 }
 
 /// The card `[x0, y0, x1, y1]` (pixels) that [`draw`] puts the scene's colour key on,
@@ -338,11 +372,13 @@ mod tests {
                     let (r, half) = (layout.rects[a.view], width(&a.label.text) * 0.5 + line * 0.2);
                     assert!(a.px[0] - half >= r.x - 1e-3 && a.px[0] + half <= r.x + r.w + 1e-3, "{:?}", a.label.text);
                     let at_edge = (a.px[0] - half - r.x).abs() < 1e-3 || (a.px[0] + half - r.x - r.w).abs() < 1e-3;
-                    assert!(a.px[0] == p.px[0] || at_edge, "{:?} moved across", a.label.text);
+                    // (one beside its line starts off its anchor: see the next test)
+                    let beside = a.label.along.is_some();
+                    assert!(a.px[0] == p.px[0] || at_edge || beside, "{:?} moved across", a.label.text);
                     // and down or up only by whole lines
                     let dy = (a.px[1] - p.px[1]) / line;
-                    assert!(dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
-                    moved += usize::from(dy != 0.0);
+                    assert!(beside || dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
+                    moved += usize::from(dy != 0.0 && !beside);
                     // and clear of every label before it, where three lines were enough
                     for b in &apart[..i] {
                         let apart_x = (a.px[0] - b.px[0]).abs() >= (width(&a.label.text) + width(&b.label.text)) * 0.5;
@@ -360,6 +396,40 @@ mod tests {
         }
         // (the exponential map's φ meets its half-turn's label)
         assert!(moved > 0, "no label met another");
+    }
+
+    #[test]
+    fn a_gimbal_label_stands_beside_its_axle_not_on_it() {
+        use crate::scene::{SceneDoc, SceneName, build};
+        let (w, h) = (1280, 720);
+        let line = 18.0;
+        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        let mut checked = 0;
+        for seq in ["ZYX", "zxz", "XYZ", "yxy"] {
+            let mut doc = SceneDoc::new(SceneName::Gimbal);
+            doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
+            doc.set("gimbal.demo=\"into-lock\"").unwrap();
+            for t in [0.0, 1.5, 3.0, 4.5, 6.0, 8.0] {
+                let scene = build(&doc, t);
+                let layout = Layout::new(scene.views.len(), w, h);
+                let camera = Camera::for_view(&scene.views[0]);
+                let vp = layout.rects[0].view_proj(&camera);
+                for p in placed(&scene, &camera, &layout, width, line, &[]) {
+                    let Some(along) = p.label.along else { continue };
+                    // the axle's line on the screen, through the label's anchor
+                    let project = |x| layout.rects[0].project(&vp, x).unwrap();
+                    let (a, b) = (project(p.label.position), project(p.label.position + along));
+                    let half = [width(&p.label.text) * 0.5, line * 0.5];
+                    // every corner of the label's box on one side of it
+                    let side = |x: f32, y: f32| ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])).signum();
+                    let corners = [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
+                        .map(|(sx, sy)| side(p.px[0] + sx * half[0], p.px[1] + sy * half[1]));
+                    assert!(corners.iter().all(|&c| c == corners[0]), "{seq} t = {t}: {:?} on its axle", p.label.text);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked >= 60, "{checked} labels checked");
     }
 
     #[test]

@@ -126,7 +126,12 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         Content::Labels(
             axes.iter()
                 .zip(["x", "y", "z"])
-                .map(|((v, c), text)| Label { position: *v * (PI + 0.8), text: text.to_owned(), color: *c })
+                .map(|((v, c), text)| Label {
+                    position: *v * (PI + 0.8),
+                    text: text.to_owned(),
+                    color: *c,
+                    along: None,
+                })
                 .collect(),
         ),
     );
@@ -193,15 +198,17 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     );
     let lift = DVec3::Z * 0.35;
     let mut labels = vec![
-        Label { position: enter + lift, text: "a half-turn, π u".to_owned(), color: PATH_COLOR },
-        Label { position: leave + lift, text: "−π u, the same half-turn".to_owned(), color: PATH_COLOR },
+        Label { position: enter + lift, text: "a half-turn, π u".to_owned(), color: PATH_COLOR, along: None },
+        Label {
+            position: leave + lift, text: "−π u, the same half-turn".to_owned(), color: PATH_COLOR, along: None
+        },
     ];
     // φ's own label, but where it would sit on a half-turn's (the note says it then)
     if (phi - enter).length().min((phi - leave).length()) > 0.9 {
-        labels.push(Label { position: phi + lift, text: "φ = log R".to_owned(), color: NOW_COLOR });
+        labels.push(Label { position: phi + lift, text: "φ = log R".to_owned(), color: NOW_COLOR, along: None });
     }
     if phi0.length() > 1e-9 {
-        labels.push(Label { position: phi0 + lift, text: "φ₀".to_owned(), color: NAIVE_COLOR });
+        labels.push(Label { position: phi0 + lift, text: "φ₀".to_owned(), color: NAIVE_COLOR, along: None });
         scene.add(
             "world",
             "start",

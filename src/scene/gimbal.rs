@@ -174,6 +174,8 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
                 position: pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64,
                 text: format!("{name} {:.1}°", value.to_degrees()),
                 color: colors[k],
+                // beside its axle, not over it
+                along: Some(pivots[k].0),
             }
         })
         .collect();
@@ -182,6 +184,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             position: DVec3::new(0.0, 0.0, RING_RADII[0] + 0.5),
             text: format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
             color: WARNING,
+            along: None,
         });
         scene.notes.push("gimbal lock: only a combination of the first and third angles is determined".to_owned());
     }
@@ -232,8 +235,8 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
         "interpolation/labels",
         false,
         Content::Labels(vec![
-            Label { position: halfway(&euler_at), text: "Euler angles".to_owned(), color: euler_color },
-            Label { position: halfway(&slerp_at), text: "slerp".to_owned(), color: slerp_color },
+            Label { position: halfway(&euler_at), text: "Euler angles".to_owned(), color: euler_color, along: None },
+            Label { position: halfway(&slerp_at), text: "slerp".to_owned(), color: slerp_color, along: None },
         ]),
     );
     let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos());

@@ -224,6 +224,11 @@ pub struct Label {
     pub text: String,
     /// Colour.
     pub color: Color,
+    /// The direction (world frame, any length) of a line through the anchor that the
+    /// label names and should not cover, such as a gimbal's axle: the picture puts the
+    /// label beside the line as it runs on the screen, not centred on it. `None`: the
+    /// label is centred on its anchor.
+    pub along: Option<DVec3>,
 }
 
 /// What a layer holds.
@@ -577,7 +582,7 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, la
         let x = crate::math::s3::project(q * sign, crate::math::s3::DEFAULT_POLE);
         if x.is_finite() && x.length() < 40.0 {
             points.push(Point { position: x, color, radius });
-            labels.push(Label { position: x + DVec3::Z * label_lift, text: name.to_owned(), color });
+            labels.push(Label { position: x + DVec3::Z * label_lift, text: name.to_owned(), color, along: None });
         }
     }
     scene.add("s3", "q", animated, Content::Points(points));

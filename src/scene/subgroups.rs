@@ -159,6 +159,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             position: j.origin + DVec3::new(0.0, 0.0, -1.3),
             text: j.name.to_owned(),
             color: Color::rgb(235, 235, 240),
+            along: None,
         });
     }
     // the helix traced by the helical joint's link tip over one cycle

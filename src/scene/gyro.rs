@@ -10,8 +10,9 @@ use glam::{DMat3, DVec3};
 const DESCRIPTION: &str = "A strapdown gyro measures the body's angular velocity and the attitude is \
 integrated step by step, C(t+Δt) = C(t) exp([ω Δt]×). The true motion (grey body, blue nose trail) \
 is integrated from the true rates; the estimate (orange) from measurements y = ω + b + n with a \
-constant bias b and white noise n. The error grows without bound: mostly linearly, from the bias, \
-with a random walk from the noise on top.";
+constant bias b and white noise n. Both noses' trails run on the faint sphere of pointing \
+directions. The error grows without bound: mostly linearly, from the bias, with a random walk from \
+the noise on top.";
 
 /// The true body rate at time t (rad/s): a slow rocking motion with no net spin, so the bias error accumulates.
 #[must_use]
@@ -116,6 +117,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         "estimate/body",
         true,
         Content::Mesh(aircraft(1.0, ESTIMATE_COLOR.with_alpha(150), qe, DVec3::ZERO)),
+    );
+    // the sphere the noses' trails run on, faint: what a trail's turns are turns on
+    scene.add(
+        "world",
+        "nose_sphere",
+        false,
+        Content::Circles(super::sphere_wire_circles(NOSE.length(), Color::rgb(150, 150, 160).with_alpha(45), 0.004)),
     );
     // the trail's points so far, and the nose now
     let trail = |points: &[DVec3], now: DMat3| {

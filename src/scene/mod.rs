@@ -640,15 +640,21 @@ fn s2_view() -> View {
 /// The unit sphere as a light wire frame (latitude and longitude circles) for the S²
 /// view.
 fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) {
+    scene.add(view, path, false, Content::Circles(sphere_wire_circles(1.0, color, 0.006)));
+}
+
+/// The sphere of `radius` about the origin as latitude circles every 30° and
+/// longitude circles every 30°, tubes `tube_radius` thick.
+fn sphere_wire_circles(radius: f64, color: Color, tube_radius: f64) -> Vec<Circle> {
     let mut circles = Vec::new();
     for k in -2..=2 {
         let lat = k as f64 * std::f64::consts::PI / 6.0;
         circles.push(Circle {
-            center: DVec3::Z * lat.sin(),
+            center: DVec3::Z * (radius * lat.sin()),
             normal: DVec3::Z,
-            radius: lat.cos(),
+            radius: radius * lat.cos(),
             color,
-            tube_radius: 0.006,
+            tube_radius,
         });
     }
     for k in 0..6 {
@@ -656,12 +662,12 @@ fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) 
         circles.push(Circle {
             center: DVec3::ZERO,
             normal: DVec3::new(-lon.sin(), lon.cos(), 0.0),
-            radius: 1.0,
+            radius,
             color,
-            tube_radius: 0.006,
+            tube_radius,
         });
     }
-    scene.add(view, path, false, Content::Circles(circles));
+    circles
 }
 
 /// Colour of a base point of S²: hue from longitude, lightness from latitude

@@ -63,6 +63,14 @@ fn the_values_panel_names_each_number_as_a_reader_would() {
     assert!(h.query_by_label("from gimbal lock").is_none());
     let h = harness("euler-vs-slerp");
     assert!(h.query_by_label("Euler-angle path from slerp").is_some());
+    // in the order the scene states them, not by plot name: the gyro's error before
+    // the bound the bias alone sets it, the exponential map's turn before |φ|
+    let row = |h: &Harness<'_, VersorApp>, label: &str| h.get_by_label(label).rect().min.y;
+    let h = harness("gyro-drift");
+    assert!(row(&h, "estimate off by") < row(&h, "bias alone would give at most"));
+    let h = harness("exp-map");
+    assert!(row(&h, "turned") < row(&h, "|φ|"));
+    assert!(row(&h, "|φ|") < row(&h, "exp(φ₀ + t n) off by"));
 }
 
 fn q_readout(h: &Harness<'_, VersorApp>) -> String {

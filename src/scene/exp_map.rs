@@ -225,6 +225,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     // and where they are now: φ₀ + s n (in the ball while it is), the body it would
     // turn, and how far that is from R(t)
     let mut off_note = String::new();
+    let mut added_off = None;
     if added_differs {
         scene.legend.push(("φ₀ + t n: rotation vectors added".to_owned(), NAIVE_COLOR));
         let added = phi0 + s * n;
@@ -244,7 +245,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
             Content::Mesh(aircraft(1.0, NAIVE_COLOR.with_alpha(120), q_added, DVec3::ZERO)),
         );
         let off = quat::angle_between(q, q_added).to_degrees();
-        scene.scalar("log/added_off_deg", "exp(φ₀ + t n) off by", off);
+        added_off = Some(off);
         off_note = format!("; exp(φ₀ + t n) is {off:.0}° off");
     }
 
@@ -267,8 +268,12 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     add_plus_minus_q(&mut scene, q, true, 0.1, 0.28);
 
     let deg = theta.to_degrees();
-    scene.scalar("log/angle_deg", "|φ|", deg);
+    // as the note reads: the turn, |φ|, and how far the added vectors are off
     scene.scalar("log/turned_deg", "turned", s.to_degrees());
+    scene.scalar("log/angle_deg", "|φ|", deg);
+    if let Some(off) = added_off {
+        scene.scalar("log/added_off_deg", "exp(φ₀ + t n) off by", off);
+    }
     let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
     scene.notes.push(format!(
         "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){off_note}{}",

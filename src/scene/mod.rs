@@ -289,6 +289,9 @@ pub struct Scalar {
     pub label: String,
     /// Value.
     pub value: f64,
+    /// Where a reader meets it among the scene's values: the order the scene states
+    /// them in, 0 first (the list itself is sorted by name, as a recording's plots are).
+    pub rank: usize,
 }
 
 impl Scalar {
@@ -296,7 +299,7 @@ impl Scalar {
     ///
     /// ```
     /// # use versor::scene::Scalar;
-    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0 };
+    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0 };
     /// assert_eq!(s.unit(), "°");
     /// ```
     #[must_use]
@@ -356,7 +359,8 @@ impl Scene {
     }
 
     fn scalar(&mut self, name: &str, label: &str, value: f64) {
-        self.scalars.push(Scalar { name: name.to_owned(), label: label.to_owned(), value });
+        let rank = self.scalars.len();
+        self.scalars.push(Scalar { name: name.to_owned(), label: label.to_owned(), value, rank });
     }
 
     fn finish(mut self) -> Self {

@@ -219,7 +219,7 @@ fn drag(h: &mut Harness<'_, VersorApp>, from: egui::Pos2, by: egui::Vec2) {
 
 /// Clicks the middle of the S² inset (the picture filling the window).
 fn click_s2(h: &mut Harness<'_, VersorApp>) {
-    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
+    let layout = versor::render::Layout::new(&h.state().scene().views, SIZE.x as u32, SIZE.y as u32);
     let r = layout.rects[1];
     let centre = egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0);
     h.hover_at(centre);
@@ -277,7 +277,7 @@ fn hovering_a_fiber_swaps_only_the_highlight() {
     let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
     let k = (0..bases.len()).max_by(|&a, &b| bases[a].dot(cam.eye).total_cmp(&bases[b].dot(cam.eye))).unwrap();
     let base = bases[k];
-    let layout = versor::render::Layout::new(h.state().scene().views.len(), SIZE.x as u32, SIZE.y as u32);
+    let layout = versor::render::Layout::new(&h.state().scene().views, SIZE.x as u32, SIZE.y as u32);
     let r = layout.rects[1];
     let [x, y] = r.project(&r.view_proj(&cam), base).unwrap();
     h.hover_at(egui::pos2(x, y));
@@ -394,9 +394,12 @@ fn a_narrow_window_draws_the_scene_smaller_and_a_moved_camera_stays() {
     h.run_steps(2);
     assert_eq!(h.state().orbit, wide);
     let (w, ht) = h.state().picture_px;
-    let layout = versor::render::Layout::new(h.state().scene().views.len(), w, ht);
+    let layout = versor::render::Layout::new(&h.state().scene().views, w, ht);
     let main = layout.rects[0];
-    assert!(main.zoom < 0.9 && main.room().0 >= main.zoom * versor::render::CONTENT_ACROSS * main.h - 0.5, "{main:?}");
+    assert!(
+        main.zoom < 0.9 && main.room().0 >= main.zoom * h.state().scene().views[0].across as f32 * main.h - 0.5,
+        "{main:?}"
+    );
     // once the user has moved the camera, a new shape leaves it where it is
     drag(&mut h, egui::pos2(500.0, 400.0), egui::vec2(60.0, 20.0));
     h.run_steps(1);

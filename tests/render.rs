@@ -604,7 +604,7 @@ fn a_target_too_small_for_the_insets_draws_without_them() {
     let cam = render::Camera::for_view(&s.views[0]);
     // the S² inset has no room on these (wgpu refuses a viewport outside the target)
     for (w, h) in [(1, 1), (3, 3), (100, 1), (1, 100), (7, 5)] {
-        let layout = render::Layout::new(s.views.len(), w, h);
+        let layout = render::Layout::new(&s.views, w, h);
         assert!(layout.rects.iter().all(|r| r.w < 1.0 || (r.x + r.w <= w as f32 && r.y + r.h <= h as f32)));
         let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
         target.draw_in_passes(&gpu.device, &gpu.queue, &r, &s, &cam, u64::MAX);
@@ -925,4 +925,34 @@ fn render_writes_png_gif_and_frames() {
         assert_eq!(nearest, Some(k), "GIF frame {k} is closest to PNG frame {nearest:?}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_joint_of_the_subgroups_stays_in_the_picture_of_any_shape() {
+    // (the joints stand 1.6 view heights across: in a window beside its panels,
+    // 957×750, the helical joint was cut off at the left and the spherical at the right)
+    for t in [0.0, 1.0, 2.5, 4.0] {
+        let s = scene::build(&SceneDoc::load("subgroups").unwrap(), t);
+        let cam = render::Camera::for_view(&s.views[0]);
+        for (w, h) in [(1280, 720), (957, 750), (900, 900), (720, 1280), (1920, 1080)] {
+            let layout = render::Layout::new(&s.views, w, h);
+            let main = layout.rects[0];
+            let vp = main.view_proj(&cam);
+            let (room_w, room_h) = main.room();
+            let mut seen = 0;
+            for layer in s.layers.iter().filter(|l| l.path.starts_with("joints/")) {
+                let scene::Content::Mesh(m) = &layer.content else { continue };
+                for p in m.world_positions() {
+                    let [x, y] = main.project(&vp, p).unwrap();
+                    assert!(
+                        (0.0..=room_w).contains(&x) && (0.0..=room_h).contains(&y),
+                        "{} at {w}x{h}, t = {t}: {x} {y}",
+                        layer.path
+                    );
+                    seen += 1;
+                }
+            }
+            assert!(seen > 100, "{seen} vertices");
+        }
+    }
 }

@@ -661,7 +661,7 @@ impl VersorApp {
                     egui::Color32::LIGHT_RED,
                 );
             }
-            let layout = crate::render::Layout::new(self.scene.views.len(), size_px.0, size_px.1);
+            let layout = crate::render::Layout::new(&self.scene.views, size_px.0, size_px.1);
             // picking first: it brings the cache of base points up to date for the overlay
             pick::interact(self, ui, &response, rect, &layout, ppp);
             panels::overlay_labels(self, ui, rect, &layout, ppp);

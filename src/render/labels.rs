@@ -271,7 +271,7 @@ fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> 
 pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: Theme) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
     let (w, h) = img.dimensions();
-    let layout = Layout::new(scene.views.len(), w, h);
+    let layout = Layout::new(&scene.views, w, h);
     let px = text_px(w, h);
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
@@ -362,7 +362,7 @@ mod tests {
         for doc in docs {
             for t in [0.0, 1.0, 2.0, 2.5, 4.0, 6.0] {
                 let scene = build(&doc, t);
-                let layout = Layout::new(scene.views.len(), w, h);
+                let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
                 let apart = placed(&scene, &camera, &layout, width, line, &[]);
                 let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[]);
@@ -411,7 +411,7 @@ mod tests {
             doc.set("gimbal.demo=\"into-lock\"").unwrap();
             for t in [0.0, 1.5, 3.0, 4.5, 6.0, 8.0] {
                 let scene = build(&doc, t);
-                let layout = Layout::new(scene.views.len(), w, h);
+                let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
                 let vp = layout.rects[0].view_proj(&camera);
                 for p in placed(&scene, &camera, &layout, width, line, &[]) {
@@ -443,7 +443,7 @@ mod tests {
             let line = px * 1.15;
             for name in SceneName::ALL {
                 let scene = build(&SceneDoc::new(name), 2.0);
-                let layout = Layout::new(scene.views.len(), w, h);
+                let layout = Layout::new(&scene.views, w, h);
                 let Some([x0, y0, x1, y1]) = legend_card(&scene, &layout, px, width) else { continue };
                 let camera = Camera::for_view(&scene.views[0]);
                 let was = placed(&scene, &camera, &layout, width, line, &[]);

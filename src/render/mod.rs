@@ -16,8 +16,8 @@ pub mod theme;
 pub use camera::Camera;
 pub use gpu::Gpu;
 pub use renderer::{
-    BILLBOARD, BILLBOARD_MAX_PX, CONTENT_ACROSS, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX,
-    Renderer, ViewRect, circle_lod, full_target_pipeline, resolves_by_shader,
+    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, ViewRect,
+    circle_lod, full_target_pipeline, resolves_by_shader,
 };
 pub use theme::Theme;
 

@@ -3,7 +3,7 @@
 use super::Theme;
 use super::camera::Camera;
 use super::shader_module;
-use crate::scene::{Color, Content, Scene};
+use crate::scene::{Color, Content, Scene, View};
 use bytemuck::{Pod, Zeroable};
 use glam::{DVec3, Vec4};
 use rayon::prelude::*;
@@ -355,18 +355,15 @@ pub struct Layout {
     pub rects: Vec<ViewRect>,
 }
 
-/// How wide what a scene's main view shows is at most, in view heights (its camera
-/// set for a landscape picture): the room [`Layout`] leaves the main view is fitted
-/// to it.
-pub const CONTENT_ACROSS: f32 = 1.1;
-
 impl Layout {
-    /// The layout for `views` views on a `width` × `height` target.
+    /// The layout for a scene's `views` (the main one first) on a `width` × `height`
+    /// target: the main view's picture fitted to its room by its [`View::across`].
     #[must_use]
-    pub fn new(views: usize, width: u32, height: u32) -> Self {
+    pub fn new(views: &[View], width: u32, height: u32) -> Self {
         let (w, h) = (width as f32, height as f32);
         let mut rects = vec![ViewRect::new(0.0, 0.0, w, h)];
-        let insets = views.saturating_sub(1);
+        let insets = views.len().saturating_sub(1);
+        let across = views.first().map_or(crate::scene::CONTENT_ACROSS, |v| v.across) as f32;
         // the room the insets leave the main view, from its top left
         let (mut room_w, mut room_h) = (w, h);
         if insets > 0 {
@@ -403,10 +400,10 @@ impl Layout {
             main.center_x = room_w / w - 1.0;
             main.center_y = 1.0 - room_h / h;
             // a scene's camera is set for a landscape picture: what it shows fills
-            // most of the view's height and up to 1.1 of it across (the gimbal rig
-            // 0.7, the nested tori 1.07): where the room is narrower than that, or
-            // less tall than the view, the picture is drawn smaller to fit
-            main.zoom = (room_w / (CONTENT_ACROSS * h)).min(room_h / h).clamp(0.05, 1.0);
+            // most of the view's height and `across` of it across: where the room is
+            // narrower than that, or less tall than the view, the picture is drawn
+            // smaller to fit
+            main.zoom = (room_w / (across * h)).min(room_h / h).clamp(0.05, 1.0);
         }
         Self { rects }
     }
@@ -1002,7 +999,7 @@ impl Renderer {
     /// target.
     #[must_use]
     pub fn prepare(&self, device: &wgpu::Device, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Frame {
-        let layout = Layout::new(scene.views.len(), width, height);
+        let layout = Layout::new(&scene.views, width, height);
         // the views on the cores side by side (the 100k fibers of the main view and
         // their 100k base points in the S² inset are independent)
         let made: Vec<(ViewBuffers, usize)> = scene
@@ -1345,7 +1342,7 @@ mod tests {
             (2, 800, 1000),
             (1, 500, 900),
         ] {
-            let l = Layout::new(views, w, h);
+            let l = Layout::new(&views_of(views, crate::scene::CONTENT_ACROSS), w, h);
             let main = l.rects[0];
             let [x, y] = main.project(&main.view_proj(&cam), cam.target).unwrap();
             // the free room runs from the top left to an inset's margin before it:
@@ -1364,19 +1361,41 @@ mod tests {
         }
     }
 
+    /// `n` views whose main one shows `across` view heights across.
+    fn views_of(n: usize, across: f64) -> Vec<View> {
+        (0..n)
+            .map(|k| View {
+                name: "v",
+                title: String::new(),
+                eye_direction: DVec3::X,
+                eye_distance: 6.0,
+                target: DVec3::ZERO,
+                main: k == 0,
+                across: if k == 0 { across } else { 1.0 },
+            })
+            .collect()
+    }
+
     #[test]
     fn what_a_landscape_view_shows_fits_the_room_of_any_shape() {
-        // CONTENT_ACROSS view heights across and 0.9 of one up and down, seen from 6
+        // `across` view heights across and 0.9 of one up and down, seen from 6: the
+        // most scenes' width, and the subgroups' joints
+        for across in [crate::scene::CONTENT_ACROSS, 1.65] {
+            fits_the_room_of_any_shape(across);
+        }
+    }
+
+    fn fits_the_room_of_any_shape(across_views: f64) {
         let cam = Camera::orbit(DVec3::ZERO, 0.4, 0.3, 6.0);
         let height = 2.0 * 6.0 * (0.5 * cam.fov_y_rad).tan();
         let forward = (cam.target - cam.eye).normalize();
         let right = forward.cross(DVec3::Z).normalize();
         let up = right.cross(forward);
-        let across = right * height * f64::from(CONTENT_ACROSS) * 0.5;
+        let across = right * height * across_views * 0.5;
         for (views, w, h) in
             [(1, 1280, 720), (2, 1920, 1080), (3, 1024, 768), (2, 900, 900), (3, 720, 1280), (1, 400, 1000)]
         {
-            let l = Layout::new(views, w, h);
+            let l = Layout::new(&views_of(views, across_views), w, h);
             let main = l.rects[0];
             let (room_w, room_h) = main.room();
             let vp = main.view_proj(&cam);
@@ -1384,11 +1403,11 @@ mod tests {
                 let [x, y] = main.project(&vp, d).unwrap();
                 // (within a hundredth of a pixel: at the edge where the room is narrow)
                 let inside = (-0.01..=room_w + 0.01).contains(&x) && (-0.01..=room_h + 0.01).contains(&y);
-                assert!(inside, "{views} {w}x{h}: {x} {y}");
+                assert!(inside, "{across_views} {views} {w}x{h}: {x} {y}");
             }
             // drawn at full size where the room allows
-            if w * 9 >= h * 16 {
-                assert_eq!(main.zoom, 1.0, "{views} {w}x{h}");
+            if f64::from(main.room().0) >= across_views * f64::from(h) && main.room().1 >= h as f32 {
+                assert_eq!(main.zoom, 1.0, "{across_views} {views} {w}x{h}");
             }
         }
     }

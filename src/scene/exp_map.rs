@@ -82,6 +82,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
                 eye_distance: 4.8,
                 target: DVec3::ZERO,
                 main: false,
+                across: super::CONTENT_ACROSS,
             },
             plus_minus_q_view(),
         ],

@@ -106,6 +106,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             eye_distance: 6.5,
             target: DVec3::ZERO,
             main: false,
+            across: super::CONTENT_ACROSS,
         });
         views.push(s2_view());
     }

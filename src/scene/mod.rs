@@ -277,7 +277,16 @@ pub struct View {
     pub target: DVec3,
     /// Whether the view is the main picture (the others are insets).
     pub main: bool,
+    /// How wide what the view shows is at most, in view heights, seen from its own
+    /// camera (which a scene sets for a landscape picture): where the room a picture
+    /// leaves its main view is narrower than that, the renderer draws it smaller, so
+    /// that nothing is cut off at the sides. [`CONTENT_ACROSS`] for most views.
+    pub across: f64,
 }
+
+/// How wide most scenes' main views are at most, in view heights ([`View::across`]):
+/// the gimbal rig 0.7 of its height, the nested tori 1.07.
+pub const CONTENT_ACROSS: f64 = 1.1;
 
 /// A named number at this time, plotted over time.
 #[derive(Debug, Clone, PartialEq)]
@@ -615,6 +624,7 @@ fn main_view(title: &str, eye: DVec3, distance: f64) -> View {
         eye_distance: distance,
         target: DVec3::ZERO,
         main: true,
+        across: CONTENT_ACROSS,
     }
 }
 
@@ -627,6 +637,7 @@ fn plus_minus_q_view() -> View {
         eye_distance: 7.0,
         target: DVec3::ZERO,
         main: false,
+        across: CONTENT_ACROSS,
     }
 }
 
@@ -638,6 +649,7 @@ fn s2_view() -> View {
         eye_distance: 4.4,
         target: DVec3::ZERO,
         main: false,
+        across: CONTENT_ACROSS,
     }
 }
 

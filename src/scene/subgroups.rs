@@ -44,7 +44,8 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         SceneName::Subgroups,
         "Subgroups of SE(3)",
         DESCRIPTION,
-        vec![main_view("Joints", DVec3::new(0.2, -1.6, 1.1), 12.0)],
+        // six joints in two rows of three: 1.6 view heights across, the floor more
+        vec![super::View { across: 1.65, ..main_view("Joints", DVec3::new(0.2, -1.6, 1.1), 12.0) }],
     );
     scene.animated = true;
     scene.period_secs = p.period_s;

@@ -157,8 +157,9 @@ pub struct Placed<'a> {
 /// (`camera` for the main view, the view's default for the insets) and laid out as
 /// `layout` lays out the views; labels behind the camera or outside their view are
 /// left out. Each is centred on its anchor (or beside its line, see [`beside`] and
-/// [`Label::along`]), `width(text)` pixels wide and `line` high, moved across as far as it takes to stay inside its view (a label near an
-/// inset's edge ran out of its frame); one that would cover a label placed before it
+/// [`Label::along`]), `width(text)` pixels wide and `line` high, moved across as far
+/// as it takes to stay inside its view (a label near an inset's edge ran out of its
+/// frame); one that would cover a label placed before it
 /// moves down or up by whole lines (at most three) to the nearest place where it
 /// covers none, so that two labels meeting on the screen both stay legible. The
 /// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as

@@ -125,15 +125,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         "ball/axis_labels",
         false,
         Content::Labels(
-            axes.iter()
-                .zip(["x", "y", "z"])
-                .map(|((v, c), text)| Label {
-                    position: *v * (PI + 0.8),
-                    text: text.to_owned(),
-                    color: *c,
-                    along: None,
-                })
-                .collect(),
+            axes.iter().zip(["x", "y", "z"]).map(|((v, c), text)| Label::new(*v * (PI + 0.8), text, *c)).collect(),
         ),
     );
     // the path of the turn, and where it crosses the surface
@@ -199,17 +191,15 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     );
     let lift = DVec3::Z * 0.35;
     let mut labels = vec![
-        Label { position: enter + lift, text: "a half-turn, π u".to_owned(), color: PATH_COLOR, along: None },
-        Label {
-            position: leave + lift, text: "−π u, the same half-turn".to_owned(), color: PATH_COLOR, along: None
-        },
+        Label::new(enter + lift, "a half-turn, π u", PATH_COLOR),
+        Label::new(leave + lift, "−π u, the same half-turn", PATH_COLOR),
     ];
     // φ's own label, but where it would sit on a half-turn's (the note says it then)
     if (phi - enter).length().min((phi - leave).length()) > 0.9 {
-        labels.push(Label { position: phi + lift, text: "φ = log R".to_owned(), color: NOW_COLOR, along: None });
+        labels.push(Label::new(phi + lift, "φ = log R", NOW_COLOR));
     }
     if phi0.length() > 1e-9 {
-        labels.push(Label { position: phi0 + lift, text: "φ₀".to_owned(), color: NAIVE_COLOR, along: None });
+        labels.push(Label::new(phi0 + lift, "φ₀", NAIVE_COLOR));
         scene.add(
             "world",
             "start",

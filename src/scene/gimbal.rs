@@ -171,22 +171,20 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
                 Frame::Intrinsic => (&names[k], angles[k]),
                 Frame::Extrinsic => (&names[2 - k], angles[2 - k]),
             };
+            let at = pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64;
+            // beside its axle, not over it
             Label {
-                position: pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64,
-                text: format!("{name} {:.1}°", value.to_degrees()),
-                color: colors[k],
-                // beside its axle, not over it
                 along: Some(pivots[k].0),
+                ..Label::new(at, format!("{name} {:.1}°", value.to_degrees()), colors[k])
             }
         })
         .collect();
     if locked {
-        labels.push(Label {
-            position: DVec3::new(0.0, 0.0, RING_RADII[0] + 0.5),
-            text: format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
-            color: WARNING,
-            along: None,
-        });
+        labels.push(Label::new(
+            DVec3::new(0.0, 0.0, RING_RADII[0] + 0.5),
+            format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
+            WARNING,
+        ));
         scene.notes.push("gimbal lock: only a combination of the first and third angles is determined".to_owned());
     }
     scene.add("world", "labels", anim, Content::Labels(labels));
@@ -236,8 +234,8 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
         "interpolation/labels",
         false,
         Content::Labels(vec![
-            Label { position: halfway(&euler_at), text: "Euler angles".to_owned(), color: euler_color, along: None },
-            Label { position: halfway(&slerp_at), text: "slerp".to_owned(), color: slerp_color, along: None },
+            Label::new(halfway(&euler_at), "Euler angles", euler_color),
+            Label::new(halfway(&slerp_at), "slerp", slerp_color),
         ]),
     );
     let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos());

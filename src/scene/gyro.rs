@@ -171,13 +171,8 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         "labels",
         true,
         Content::Labels(vec![
-            Label { position: qt * NOSE + lift, text: "true".to_owned(), color: TRUE_COLOR, along: None },
-            Label {
-                position: qe * NOSE - lift,
-                text: format!("estimate, {err:.1}° off"),
-                color: ESTIMATE_COLOR,
-                along: None,
-            },
+            Label::new(qt * NOSE + lift, "true", TRUE_COLOR),
+            Label::new(qe * NOSE - lift, format!("estimate, {err:.1}° off"), ESTIMATE_COLOR),
         ]),
     );
     scene.scalar("gyro/error_deg", "estimate off by", err);

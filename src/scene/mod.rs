@@ -231,6 +231,20 @@ pub struct Label {
     pub along: Option<DVec3>,
 }
 
+impl Label {
+    /// A label centred on `position` (no line to stand beside).
+    ///
+    /// ```
+    /// # use versor::scene::{Color, Label};
+    /// let l = Label::new(glam::DVec3::Z, "q", Color::rgb(60, 200, 90));
+    /// assert_eq!((l.text.as_str(), l.along), ("q", None));
+    /// ```
+    #[must_use]
+    pub fn new(position: DVec3, text: impl Into<String>, color: Color) -> Self {
+        Self { position, text: text.into(), color, along: None }
+    }
+}
+
 /// What a layer holds.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Content {
@@ -595,7 +609,7 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, la
         let x = crate::math::s3::project(q * sign, crate::math::s3::DEFAULT_POLE);
         if x.is_finite() && x.length() < 40.0 {
             points.push(Point { position: x, color, radius });
-            labels.push(Label { position: x + DVec3::Z * label_lift, text: name.to_owned(), color, along: None });
+            labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
         }
     }
     scene.add("s3", "q", animated, Content::Points(points));

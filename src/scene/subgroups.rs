@@ -156,12 +156,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             _ => {}
         }
         arrows.extend(body_axes(rot, at, 0.6, 0.018));
-        labels.push(Label {
-            position: j.origin + DVec3::new(0.0, 0.0, -1.3),
-            text: j.name.to_owned(),
-            color: Color::rgb(235, 235, 240),
-            along: None,
-        });
+        labels.push(Label::new(j.origin + DVec3::new(0.0, 0.0, -1.3), j.name, Color::rgb(235, 235, 240)));
     }
     // the helix traced by the helical joint's link tip over one cycle
     let tip = DVec3::new(1.0, 0.0, 0.0);

@@ -417,7 +417,8 @@ mod tests {
                 let vp = layout.rects[0].view_proj(&camera);
                 for p in placed(&scene, &camera, &layout, width, line, &[]) {
                     let Some(along) = p.label.along else { continue };
-                    // the axle's line on the screen, through the label's anchor
+                    // the axle's line on the screen, through the label's anchor (which
+                    // the scene lifts 0.15 a ring off the axle itself)
                     let project = |x| layout.rects[0].project(&vp, x).unwrap();
                     let (a, b) = (project(p.label.position), project(p.label.position + along));
                     let half = [width(&p.label.text) * 0.5, line * 0.5];

@@ -159,12 +159,13 @@ pub struct Placed<'a> {
 /// left out. Each is centred on its anchor (or beside its line, see [`beside`] and
 /// [`Label::along`]), `width(text)` pixels wide and `line` high, moved across as far
 /// as it takes to stay inside its view (a label near an inset's edge ran out of its
-/// frame); one that would cover a label placed before it
-/// moves down or up by whole lines (at most three) to the nearest place where it
-/// covers none, so that two labels meeting on the screen both stay legible. The
-/// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as
-/// labels placed first; a label that no move of whole lines takes off them moves
-/// across, just past the one it covers, if that keeps it in its view and clear.
+/// frame); one that would cover a label placed before it moves down or up by whole
+/// lines (at most three) to the nearest place where it covers none (and is off its
+/// own line, where a move allows), so that two labels meeting on the screen both
+/// stay legible. The rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour
+/// key's card) count as labels placed first; a label that no move of whole lines
+/// takes off them moves across, just past the one it covers, if that keeps it in its
+/// view and clear.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -175,8 +176,9 @@ pub fn placed<'a>(
     avoid: &[[f32; 4]],
 ) -> Vec<Placed<'a>> {
     let mut out = Vec::new();
-    // each label's line (`Label::along`) as it runs on the screen: a unit direction
-    let mut lines: Vec<Option<[f32; 2]>> = Vec::new();
+    // each label's line (`Label::along`) as it runs on the screen: a point on it and
+    // its unit direction
+    let mut lines: Vec<Option<([f32; 2], [f32; 2])>> = Vec::new();
     for (k, view) in scene.views.iter().enumerate() {
         let Some(r) = layout.rects.get(k) else { continue };
         let cam = if k == 0 { *camera } else { Camera::for_view(view) };
@@ -185,11 +187,12 @@ pub fn placed<'a>(
             let Content::Labels(labels) = &layer.content else { continue };
             for label in labels {
                 if let Some(px) = r.project(&vp, label.position).filter(|px| r.contains(*px)) {
-                    let ahead = label.along.and_then(|a| r.project(&vp, label.position + a.normalize_or_zero() * 0.1));
-                    lines.push(ahead.and_then(|q| {
-                        let (dx, dy) = (q[0] - px[0], q[1] - px[1]);
+                    lines.push(label.along.and_then(|line| {
+                        let a = r.project(&vp, line.point)?;
+                        let b = r.project(&vp, line.point + line.direction.normalize_or_zero() * 0.1)?;
+                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
                         let len = dx.hypot(dy);
-                        (len > 1e-3).then(|| [dx / len, dy / len])
+                        (len > 1e-3).then(|| (a, [dx / len, dy / len]))
                     }));
                     out.push(Placed { label, px, view: k });
                 }
@@ -202,8 +205,8 @@ pub fn placed<'a>(
     let mut taken = boxes.clone();
     for (p, along) in out.iter_mut().zip(lines) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
-        if let Some(d) = along {
-            p.px = beside(p.px, d, half, line * 0.25);
+        if let Some((through, dir)) = along {
+            p.px = beside(p.px, through, dir, half, line * 0.25);
         }
         let r = layout.rects[p.view];
         let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
@@ -212,10 +215,18 @@ pub fn placed<'a>(
             (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
         };
         let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t));
-        let down_or_up = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
-            .into_iter()
-            .map(|k| [p.px[0], p.px[1] + k * line])
-            .find(|&c| clear(c));
+        // off its own line, where it has one
+        let off_line = |c: [f32; 2]| {
+            along.is_none_or(|(through, dir)| {
+                let n = [-dir[1], dir[0]];
+                let off = n[0] * (c[0] - through[0]) + n[1] * (c[1] - through[1]);
+                off.abs() >= half[0] * n[0].abs() + half[1] * n[1].abs()
+            })
+        };
+        let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], p.px[1] + k * line]);
+        // clear of the others and off its line; else clear of the others
+        let down_or_up =
+            moves.into_iter().find(|&c| clear(c) && off_line(c)).or_else(|| moves.into_iter().find(|&c| clear(c)));
         // just past an avoided box it covers, on its nearer side
         let across = || {
             boxes.iter().filter(|b| covers(p.px, b)).find_map(|(o, h)| {
@@ -230,27 +241,39 @@ pub fn placed<'a>(
     out
 }
 
-/// Where the centre of a label `half` (half width, half height, pixels) goes to stand
-/// `gap` pixels beside a line through `anchor` that runs along the unit `dir` on the
-/// screen: moved square to the line by as much as the label reaches across it, to
-/// the right of a line that runs up or down, above one that runs across (y down).
+/// Where the centre of a label `half` (half width, half height, pixels) anchored at
+/// `anchor` goes to stand at least `gap` pixels clear of the line through `through`
+/// that runs along the unit `dir` on the screen (y down): on the side the anchor is
+/// on, moved square to the line no further than it takes; from an anchor on the line
+/// (within half a pixel), to the right of a line that runs up or down and above one
+/// that runs across.
 ///
 /// ```
 /// # use versor::render::labels::beside;
-/// // a vertical line: the label's left edge 2 px right of it
-/// assert_eq!(beside([100.0, 50.0], [0.0, 1.0], [30.0, 9.0], 2.0), [132.0, 50.0]);
-/// // a horizontal line: its bottom edge 2 px above it
-/// assert_eq!(beside([100.0, 50.0], [-1.0, 0.0], [30.0, 9.0], 2.0), [100.0, 39.0]);
+/// let (half, gap) = ([30.0, 9.0], 2.0);
+/// // on a vertical line: its left edge 2 px right of it
+/// assert_eq!(beside([100.0, 50.0], [100.0, 0.0], [0.0, 1.0], half, gap), [132.0, 50.0]);
+/// // on a horizontal line: its bottom edge 2 px above it
+/// assert_eq!(beside([100.0, 50.0], [0.0, 50.0], [-1.0, 0.0], half, gap), [100.0, 39.0]);
+/// // 5 px below one: moved on down, to 2 px below it
+/// assert_eq!(beside([100.0, 55.0], [0.0, 50.0], [1.0, 0.0], half, gap), [100.0, 61.0]);
+/// // clear of it already: left where it is
+/// assert_eq!(beside([100.0, 80.0], [0.0, 50.0], [1.0, 0.0], half, gap), [100.0, 80.0]);
 /// ```
 #[must_use]
-pub fn beside(anchor: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [f32; 2] {
+pub fn beside(anchor: [f32; 2], through: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [f32; 2] {
     let mut n = [-dir[1], dir[0]];
-    // right before up: a tie (a line at 45°) goes to the lower right
-    if n[0] - 0.9 * n[1] < 0.0 {
+    let off = n[0] * (anchor[0] - through[0]) + n[1] * (anchor[1] - through[1]);
+    // the anchor's side; from on the line, right before up (a line at 45° goes to
+    // the lower right)
+    let flip = if off.abs() >= 0.5 { off < 0.0 } else { n[0] - 0.9 * n[1] < 0.0 };
+    if flip {
         n = [-n[0], -n[1]];
     }
+    let off = if off.abs() >= 0.5 { off.abs() } else { 0.0 };
     let reach = half[0] * n[0].abs() + half[1] * n[1].abs() + gap;
-    [anchor[0] + n[0] * reach, anchor[1] + n[1] * reach]
+    let by = (reach - off).max(0.0);
+    [anchor[0] + n[0] * by, anchor[1] + n[1] * by]
 }
 
 /// The card `[x0, y0, x1, y1]` (pixels) that [`draw`] puts the scene's colour key on,
@@ -400,38 +423,49 @@ mod tests {
     }
 
     #[test]
-    fn a_gimbal_label_stands_beside_its_axle_not_on_it() {
+    fn a_label_stands_beside_the_line_it_names_on_its_anchors_side() {
         use crate::scene::{SceneDoc, SceneName, build};
         let (w, h) = (1280, 720);
         let line = 18.0;
         let width = |t: &str| 9.0 * t.chars().count() as f32;
         let mut checked = 0;
-        for seq in ["ZYX", "zxz", "XYZ", "yxy"] {
+        let mut outside = 0;
+        let a_to_b = |a: [f32; 2], b: [f32; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
+        // the rig's angles beside their axles, and Euler vs slerp's two paths' names
+        // beside their paths
+        for (seq, demo) in [("ZYX", "into-lock"), ("zxz", "into-lock"), ("XYZ", "interpolate"), ("yxy", "interpolate")]
+        {
             let mut doc = SceneDoc::new(SceneName::Gimbal);
             doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
-            doc.set("gimbal.demo=\"into-lock\"").unwrap();
+            doc.set(&format!("gimbal.demo=\"{demo}\"")).unwrap();
             for t in [0.0, 1.5, 3.0, 4.5, 6.0, 8.0] {
                 let scene = build(&doc, t);
                 let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
                 let vp = layout.rects[0].view_proj(&camera);
                 for p in placed(&scene, &camera, &layout, width, line, &[]) {
-                    let Some(along) = p.label.along else { continue };
-                    // the axle's line on the screen, through the label's anchor (which
-                    // the scene lifts 0.15 a ring off the axle itself)
+                    let Some(axle) = p.label.along else { continue };
+                    // the axle on the screen
                     let project = |x| layout.rects[0].project(&vp, x).unwrap();
-                    let (a, b) = (project(p.label.position), project(p.label.position + along));
+                    let (a, b) = (project(axle.point), project(axle.point + axle.direction));
                     let half = [width(&p.label.text) * 0.5, line * 0.5];
                     // every corner of the label's box on one side of it
                     let side = |x: f32, y: f32| ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])).signum();
                     let corners = [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
                         .map(|(sx, sy)| side(p.px[0] + sx * half[0], p.px[1] + sy * half[1]));
-                    assert!(corners.iter().all(|&c| c == corners[0]), "{seq} t = {t}: {:?} on its axle", p.label.text);
+                    assert!(corners.iter().all(|&c| c == corners[0]), "{seq} t = {t}: {:?} on its line", p.label.text);
+                    // on the side its anchor is on, where that is off the line
+                    let anchor = project(p.label.position);
+                    let from = ((b[0] - a[0]) * (anchor[1] - a[1]) - (b[1] - a[1]) * (anchor[0] - a[0])) / a_to_b(a, b);
+                    if from.abs() > 2.0 {
+                        assert_eq!(corners[0], from.signum(), "{seq} t = {t}: {:?} across its line", p.label.text);
+                        outside += 1;
+                    }
                     checked += 1;
                 }
             }
         }
-        assert!(checked >= 60, "{checked} labels checked");
+        assert!(checked >= 60 && outside >= 12, "{checked} labels checked, {outside} off their line");
     }
 
     #[test]

@@ -3,8 +3,8 @@
 use super::params::{GimbalDemo, GimbalParams};
 use super::shapes::{AXIS_COLORS, aircraft, body_axes};
 use super::{
-    Arrow, Circle, Color, Content, Label, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected,
-    main_view, s2_view, sphere_wire,
+    Arrow, Circle, Color, Content, Label, Line, Point, Polyline, Scene, SceneName, View, add_plus_minus_q,
+    add_projected, main_view, s2_view, sphere_wire,
 };
 use crate::math::euler::{self, Axis, EulerSequence, Frame};
 use crate::math::{hopf, quat, s3};
@@ -172,9 +172,11 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
                 Frame::Extrinsic => (&names[2 - k], angles[2 - k]),
             };
             let at = pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64;
-            // beside its axle, not over it
+            // beside its axle, not over it: clear of the axle's direction through the
+            // label (lifted off the axle itself, the inner ones, so that they part
+            // where the axles meet on the screen)
             Label {
-                along: Some(pivots[k].0),
+                along: Some(Line { point: at, direction: pivots[k].0 }),
                 ..Label::new(at, format!("{name} {:.1}°", value.to_degrees()), colors[k])
             }
         })
@@ -227,16 +229,21 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
             Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02 },
         ]),
     );
-    // each path named halfway along, a little outside it, where the two part most
-    let halfway = |f: &dyn Fn(f64) -> DQuat| f(0.5) * nose * 1.18;
+    // each path named halfway along, a little outside it, where the two part most,
+    // and kept off it on that side
+    let halfway = |f: &dyn Fn(f64) -> DQuat| {
+        let (at, ahead) = (f(0.5) * nose, f(0.51) * nose);
+        (at * 1.18, Line { point: at, direction: ahead - at })
+    };
+    let named = |f: &dyn Fn(f64) -> DQuat, text: &str, color| {
+        let (at, line) = halfway(f);
+        Label { along: Some(line), ..Label::new(at, text, color) }
+    };
     scene.add(
         "world",
         "interpolation/labels",
         false,
-        Content::Labels(vec![
-            Label::new(halfway(&euler_at), "Euler angles", euler_color),
-            Label::new(halfway(&slerp_at), "slerp", slerp_color),
-        ]),
+        Content::Labels(vec![named(&euler_at, "Euler angles", euler_color), named(&slerp_at, "slerp", slerp_color)]),
     );
     let u = 0.5 * (1.0 - (TAU * time_secs / p.period_s).cos());
     let qs = slerp_at(u);

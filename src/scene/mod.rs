@@ -224,11 +224,22 @@ pub struct Label {
     pub text: String,
     /// Colour.
     pub color: Color,
-    /// The direction (world frame, any length) of a line through the anchor that the
-    /// label names and should not cover, such as a gimbal's axle: the picture puts the
-    /// label beside the line as it runs on the screen, not centred on it. `None`: the
-    /// label is centred on its anchor.
-    pub along: Option<DVec3>,
+    /// A line the label names and should not cover, such as a gimbal's axle or a
+    /// path's tangent where the label names the path: the picture keeps the label
+    /// clear of it as it runs on the screen, on the side its anchor is on (right of a
+    /// line running up the screen, above one running across, when the anchor is on
+    /// it). `None`: the label is centred on its anchor.
+    pub along: Option<Line>,
+}
+
+/// A straight line in the world frame: through `point`, along `direction` (any
+/// length, not zero).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Line {
+    /// A point on it.
+    pub point: DVec3,
+    /// Its direction.
+    pub direction: DVec3,
 }
 
 impl Label {

@@ -1011,8 +1011,9 @@ fn hopf_fibers_lie_over_their_base_points() {
     assert!((mirror - hopf::hopf(q)).length() > 0.5);
 }
 
-/// Gauss linking integral of two closed polylines.
-fn linking_number(a: &[DVec3], b: &[DVec3]) -> f64 {
+/// Gauss linking integral of two closed polylines: the independent reference for
+/// `s3::linking_number`.
+fn gauss_linking_integral(a: &[DVec3], b: &[DVec3]) -> f64 {
     let mut sum = 0.0;
     for i in 0..a.len() {
         let (a0, a1) = (a[i], a[(i + 1) % a.len()]);
@@ -1024,21 +1025,6 @@ fn linking_number(a: &[DVec3], b: &[DVec3]) -> f64 {
         }
     }
     sum / (4.0 * PI)
-}
-
-#[test]
-fn two_fibers_link_once() {
-    let mut r = rng();
-    for _ in 0..5 {
-        let (p, q) = (random_unit(&mut r), random_unit(&mut r));
-        let sample = |b: DVec3| {
-            (0..400)
-                .map(|k| s3::project(hopf::fiber_point(b, k as f64 * 2.0 * PI / 400.0), s3::DEFAULT_POLE))
-                .collect::<Vec<_>>()
-        };
-        let lk = linking_number(&sample(p), &sample(q));
-        assert!((lk.abs() - 1.0).abs() < 0.02, "linking number {lk}");
-    }
 }
 
 // ---------------------------------------------------------------- gyro
@@ -1077,6 +1063,85 @@ fn gyro_measurements_are_seeded_and_biased() {
     let sigma = (var / (3.0 * n as f64)).sqrt();
     assert!(mean.length() < 4.0 * 0.05 / (n as f64).sqrt() * 3f64.sqrt());
     assert!((sigma - 0.05).abs() < 0.002, "σ = {sigma}");
+}
+
+/// `n` points around a circle, in the direction its normal orients it.
+fn circle_points(c: &s3::Circle3, n: usize) -> Vec<DVec3> {
+    let e1 = c.normal.any_orthonormal_vector();
+    let e2 = c.normal.cross(e1);
+    (0..n)
+        .map(|k| {
+            let t = k as f64 / n as f64 * 2.0 * PI;
+            c.center + (e1 * t.cos() + e2 * t.sin()) * c.radius
+        })
+        .collect()
+}
+
+#[test]
+fn the_linking_number_of_two_circles_is_the_gauss_integral() {
+    let mut r = rng();
+    let (mut linked, mut apart) = (0, 0);
+    for _ in 0..200 {
+        let mut random_circle = || s3::Circle3 {
+            center: DVec3::new(r.random_range(-1.0..1.0), r.random_range(-1.0..1.0), r.random_range(-1.0..1.0)),
+            normal: random_unit(&mut r),
+            radius: r.random_range(0.5..1.5),
+        };
+        let (a, b) = (random_circle(), random_circle());
+        let (pa, pb) = (circle_points(&a, 300), circle_points(&b, 300));
+        // (well apart, where the midpoint rule is good to a hundredth)
+        let gap = pa.iter().flat_map(|x| pb.iter().map(move |y| (*x - *y).length())).fold(f64::MAX, f64::min);
+        if gap < 0.15 {
+            continue;
+        }
+        let (ca, cb) = (s3::ProjectedCircle::Circle(a), s3::ProjectedCircle::Circle(b));
+        let lk = s3::linking_number(&ca, &cb).unwrap();
+        let gauss = gauss_linking_integral(&pa, &pb);
+        assert!((gauss - f64::from(lk)).abs() < 0.02, "{a:?} {b:?}: {lk} against {gauss}");
+        // symmetric, and turned round with either orientation
+        assert_eq!(s3::linking_number(&cb, &ca), Some(lk));
+        let b_back = s3::ProjectedCircle::Circle(s3::Circle3 { normal: -b.normal, ..b });
+        assert_eq!(s3::linking_number(&ca, &b_back), Some(-lk));
+        if lk == 0 { apart += 1 } else { linked += 1 }
+    }
+    assert!(linked >= 20 && apart >= 20, "{linked} linked, {apart} apart");
+}
+
+#[test]
+fn any_two_hopf_fibers_link_once_and_the_same_way_round() {
+    let mut r = rng();
+    let mut poles = vec![s3::DEFAULT_POLE];
+    poles.extend((0..3).map(|_| random_quat(&mut r)));
+    for pole in poles {
+        for k in 0..200 {
+            let (p, q) = (random_unit(&mut r), random_unit(&mut r));
+            let (a, b) = (hopf::projected_fiber(p, pole), hopf::projected_fiber(q, pole));
+            assert_eq!(s3::linking_number(&a, &b), Some(-1), "{p:?} {q:?} from {pole:?}");
+            // the fibers' own points, projected and summed by Gauss, agree (their
+            // orientation as the circles' normals give it), for a few
+            if k < 5 {
+                let points = |p: DVec3| -> Vec<DVec3> {
+                    (0..400).map(|i| s3::project(hopf::fiber_point(p, i as f64 / 400.0 * 2.0 * PI), pole)).collect()
+                };
+                let (pa, pb) = (points(p), points(q));
+                let far = pa.iter().chain(&pb).any(|x| x.length() > 30.0);
+                if !far {
+                    let gauss = gauss_linking_integral(&pa, &pb);
+                    assert!((gauss + 1.0).abs() < 0.05, "{p:?} {q:?}: Gauss {gauss}");
+                }
+            }
+        }
+    }
+    // the fiber through the pole is a line, and links the others too
+    let line = hopf::projected_fiber(DVec3::Z, s3::DEFAULT_POLE);
+    assert!(matches!(line, s3::ProjectedCircle::Line { .. }));
+    for _ in 0..50 {
+        let fiber = hopf::projected_fiber(random_unit(&mut r), s3::DEFAULT_POLE);
+        assert_eq!(s3::linking_number(&fiber, &line), Some(-1));
+    }
+    // a fiber with itself meets itself
+    let f = hopf::projected_fiber(DVec3::X, s3::DEFAULT_POLE);
+    assert_eq!(s3::linking_number(&f, &f), None);
 }
 
 // ---------------------------------------------------------------- proptest

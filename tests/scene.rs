@@ -152,6 +152,18 @@ fn the_hopf_link_preset_links_once() {
     assert_eq!(cs.len(), 2);
     let lk = linking(&cs[0].sample(600), &cs[1].sample(600));
     assert!((lk.abs() - 1.0).abs() < 0.01, "linking number {lk}");
+    // the scene counts it itself, the same, for the circles it draws (oriented as
+    // drawn); and again while S³ spins, and for the first two of a random pattern
+    let counted = |s: &scene::Scene| s.scalars.iter().find(|v| v.name == "hopf/linking_number").map(|v| v.value);
+    assert_eq!(counted(&s), Some(lk.round()));
+    let spinning = doc("hopf-link", &["hopf.spin_deg_per_s=40"]);
+    assert_eq!(counted(&scene::build(&spinning, 2.7)), Some(lk.round()));
+    assert_eq!(counted(&scene::build(&doc("hopf", &["hopf.pattern=\"random\""]), 0.0)), Some(lk.round()));
+    // one fiber: nothing to count
+    assert_eq!(
+        counted(&scene::build(&doc("hopf", &["hopf.pattern=\"points\"", "hopf.points=[[0, 0, 1]]"]), 0.0)),
+        None
+    );
     // and two concentric unlinked circles give 0: the integral can fail
     let far = Circle { center: DVec3::new(10.0, 0.0, 0.0), ..cs[0] };
     assert!(linking(&cs[0].sample(300), &far.sample(300)).abs() < 0.01);

@@ -103,7 +103,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                     egui::Grid::new("values").num_columns(2).show(ui, |ui| {
                         for v in values {
                             ui.label(&v.label);
-                            ui.label(RichText::new(format!("{:+.3}{}", v.value, v.unit())).monospace());
+                            ui.label(RichText::new(v.shown()).monospace());
                             ui.end_row();
                         }
                     });

@@ -313,6 +313,92 @@ pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle 
     ProjectedCircle::Circle(Circle3 { center: -u * (m / s), normal: n / n.length(), radius: 1.0 / s })
 }
 
+/// The linking number of two disjoint oriented curves of R³ that are each a circle or
+/// a line (a line is a circle through infinity, as a stereographic image may be), exactly:
+/// the signed count of the points where `b` passes through the disc that `a` bounds, +1
+/// where it passes the way `a`'s normal points (a circle's orientation follows its
+/// normal by the right-hand rule, a line's its direction). It is symmetric, flips with
+/// either orientation, and is the Gauss linking integral's value. `None` where the two
+/// meet (within 10⁻⁹ of `a`'s radius, or of 1) or are both lines (which meet at infinity).
+///
+/// ```
+/// # use versor::math::s3::{linking_number, Circle3, ProjectedCircle};
+/// # use glam::DVec3;
+/// let a = ProjectedCircle::Circle(Circle3 { center: DVec3::ZERO, normal: DVec3::Z, radius: 1.0 });
+/// // the Hopf link: a second unit circle through a's centre, in the xz plane
+/// let b = ProjectedCircle::Circle(Circle3 { center: DVec3::X, normal: DVec3::Y, radius: 1.0 });
+/// assert_eq!(linking_number(&a, &b), Some(1));
+/// assert_eq!(linking_number(&b, &a), Some(1));
+/// // the z axis through a's disc, upwards
+/// let z = ProjectedCircle::Line { point: DVec3::ZERO, direction: DVec3::Z };
+/// assert_eq!(linking_number(&a, &z), Some(1));
+/// // the same circle moved clear of a
+/// let far = ProjectedCircle::Circle(Circle3 { center: DVec3::X * 3.0, normal: DVec3::Y, radius: 1.0 });
+/// assert_eq!(linking_number(&a, &far), Some(0));
+/// ```
+#[must_use]
+pub fn linking_number(a: &ProjectedCircle, b: &ProjectedCircle) -> Option<i32> {
+    let ProjectedCircle::Circle(disc) = *a else {
+        return match b {
+            ProjectedCircle::Circle(_) => linking_number(b, a),
+            ProjectedCircle::Line { .. } => None,
+        };
+    };
+    let n = disc.normal;
+    let tol = 1e-9 * disc.radius.max(1.0);
+    // b at p in a's plane, moving along v: +1 or −1 inside the disc, 0 outside or
+    // moving along the plane, none on the rim (where the two meet)
+    let crossing = |p: DVec3, v: DVec3| {
+        let from_centre = (p - disc.center).length();
+        if (from_centre - disc.radius).abs() <= tol {
+            return None;
+        }
+        let along = n.dot(v);
+        Some(if from_centre > disc.radius || along == 0.0 {
+            0
+        } else if along > 0.0 {
+            1
+        } else {
+            -1
+        })
+    };
+    match *b {
+        ProjectedCircle::Line { point, direction } => {
+            let across = n.dot(direction);
+            if across == 0.0 {
+                // along the plane: no crossing, unless in the plane (then it cuts the rim)
+                return if n.dot(point - disc.center).abs() <= tol { None } else { Some(0) };
+            }
+            crossing(point + direction * (n.dot(disc.center - point) / across), direction)
+        }
+        ProjectedCircle::Circle(c) => {
+            // b(t) = centre + r (e1 cos t + e2 sin t), e1 × e2 = b's normal; in a's plane
+            // where α cos t + β sin t = −γ
+            let e1 = c.normal.any_orthonormal_vector();
+            let e2 = c.normal.cross(e1);
+            let (alpha, beta, gamma) = (c.radius * n.dot(e1), c.radius * n.dot(e2), n.dot(c.center - disc.center));
+            let rho = alpha.hypot(beta);
+            if rho <= tol && gamma.abs() <= tol {
+                // in a's plane: apart, one inside the other, or meeting
+                let d = (c.center - disc.center).length();
+                let meet = d <= disc.radius + c.radius + tol && d + tol >= (disc.radius - c.radius).abs();
+                return (!meet).then_some(0);
+            }
+            if rho < gamma.abs() || rho <= tol {
+                return Some(0);
+            }
+            let (phase, spread) = (beta.atan2(alpha), (-gamma / rho).clamp(-1.0, 1.0).acos());
+            let mut sum = 0;
+            for t in [phase + spread, phase - spread] {
+                let (sin, cos) = t.sin_cos();
+                let p = c.center + (e1 * cos + e2 * sin) * c.radius;
+                sum += crossing(p, (e2 * cos - e1 * sin) * c.radius)?;
+            }
+            Some(sum)
+        }
+    }
+}
+
 /// The circle through three non-collinear points (orientation `a → b → c`).
 ///
 /// ```

@@ -5,7 +5,7 @@ use super::{
     Content, Point, Scene, SceneName, base_point_color, clip_projected, color_from_lon_z, main_view, s2_view,
     sphere_wire, split_projected,
 };
-use crate::math::{hopf, quat};
+use crate::math::{hopf, quat, s3};
 use glam::{DQuat, DVec3};
 use rand::{RngCore, SeedableRng};
 use rayon::prelude::*;
@@ -244,6 +244,14 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
     }
     scene.add("s2", "base_points", animated, Content::Points(points));
     sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
+    // any two fibers link once (−1 as versor orients them): counted, exactly, for the
+    // first two (none where they are one fiber)
+    if let [a, b, ..] = bases[..] {
+        let fiber = |base: DVec3| hopf::projected_fiber(turn * base, pole);
+        if let Some(lk) = s3::linking_number(&fiber(a), &fiber(b)) {
+            scene.scalar("hopf/linking_number", "linking number of the first two fibers", f64::from(lk));
+        }
+    }
     scene
 }
 

@@ -340,6 +340,25 @@ impl Scalar {
     pub fn unit(&self) -> &'static str {
         if self.name.ends_with("_deg") { "°" } else { "" }
     }
+
+    /// The value as a reader sees it: with its sign, three decimals and its unit, or
+    /// as a whole number for a count (a name ending `_number`).
+    ///
+    /// ```
+    /// # use versor::scene::Scalar;
+    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0 };
+    /// assert_eq!(s.shown(), "+3.000°");
+    /// let n = Scalar { name: "hopf/linking_number".into(), label: "linking number".into(), value: -1.0, rank: 0 };
+    /// assert_eq!(n.shown(), "-1");
+    /// ```
+    #[must_use]
+    pub fn shown(&self) -> String {
+        if self.name.ends_with("_number") {
+            format!("{:+}", self.value.round() as i64)
+        } else {
+            format!("{:+.3}{}", self.value, self.unit())
+        }
+    }
 }
 
 /// One frame of a scene: everything it shows at one time.

@@ -319,7 +319,8 @@ pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle 
 /// where it passes the way `a`'s normal points (a circle's orientation follows its
 /// normal by the right-hand rule, a line's its direction). It is symmetric, flips with
 /// either orientation, and is the Gauss linking integral's value. `None` where the two
-/// meet (within 10⁻⁹ of `a`'s radius, or of 1) or are both lines (which meet at infinity).
+/// meet (within 10⁻⁹ of `a`'s radius, or of 1), are both lines (which meet at infinity),
+/// or are not finite.
 ///
 /// ```
 /// # use versor::math::s3::{linking_number, Circle3, ProjectedCircle};
@@ -335,6 +336,8 @@ pub fn project_great_circle(a: DQuat, b: DQuat, pole: DQuat) -> ProjectedCircle 
 /// // the same circle moved clear of a
 /// let far = ProjectedCircle::Circle(Circle3 { center: DVec3::X * 3.0, normal: DVec3::Y, radius: 1.0 });
 /// assert_eq!(linking_number(&a, &far), Some(0));
+/// // a circle with itself: they meet
+/// assert_eq!(linking_number(&a, &a), None);
 /// ```
 #[must_use]
 pub fn linking_number(a: &ProjectedCircle, b: &ProjectedCircle) -> Option<i32> {
@@ -350,7 +353,8 @@ pub fn linking_number(a: &ProjectedCircle, b: &ProjectedCircle) -> Option<i32> {
     // moving along the plane, none on the rim (where the two meet)
     let crossing = |p: DVec3, v: DVec3| {
         let from_centre = (p - disc.center).length();
-        if (from_centre - disc.radius).abs() <= tol {
+        // (not a number: a curve of NaN or infinite parts, which has no count)
+        if !from_centre.is_finite() || (from_centre - disc.radius).abs() <= tol {
             return None;
         }
         let along = n.dot(v);

@@ -219,8 +219,7 @@ pub fn placed<'a>(
         let off_line = |c: [f32; 2]| {
             along.is_none_or(|(through, dir)| {
                 let n = [-dir[1], dir[0]];
-                let off = n[0] * (c[0] - through[0]) + n[1] * (c[1] - through[1]);
-                off.abs() >= half[0] * n[0].abs() + half[1] * n[1].abs()
+                offset(c, through, n).abs() >= reach(half, n)
             })
         };
         let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], p.px[1] + k * line]);
@@ -263,7 +262,7 @@ pub fn placed<'a>(
 #[must_use]
 pub fn beside(anchor: [f32; 2], through: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [f32; 2] {
     let mut n = [-dir[1], dir[0]];
-    let off = n[0] * (anchor[0] - through[0]) + n[1] * (anchor[1] - through[1]);
+    let off = offset(anchor, through, n);
     // the anchor's side; from on the line, right before up (a line at 45° goes to
     // the lower right)
     let flip = if off.abs() >= 0.5 { off < 0.0 } else { n[0] - 0.9 * n[1] < 0.0 };
@@ -271,9 +270,20 @@ pub fn beside(anchor: [f32; 2], through: [f32; 2], dir: [f32; 2], half: [f32; 2]
         n = [-n[0], -n[1]];
     }
     let off = if off.abs() >= 0.5 { off.abs() } else { 0.0 };
-    let reach = half[0] * n[0].abs() + half[1] * n[1].abs() + gap;
-    let by = (reach - off).max(0.0);
+    let by = (reach(half, n) + gap - off).max(0.0);
     [anchor[0] + n[0] * by, anchor[1] + n[1] * by]
+}
+
+/// How far `p` is from the line through `through` square to it, along its unit normal
+/// `n` (signed: positive on `n`'s side).
+fn offset(p: [f32; 2], through: [f32; 2], n: [f32; 2]) -> f32 {
+    n[0] * (p[0] - through[0]) + n[1] * (p[1] - through[1])
+}
+
+/// How far a label `half` (half width, half height) reaches from its centre along the
+/// unit `n`: the least offset from a line square to `n` that keeps it off the line.
+fn reach(half: [f32; 2], n: [f32; 2]) -> f32 {
+    half[0] * n[0].abs() + half[1] * n[1].abs()
 }
 
 /// The card `[x0, y0, x1, y1]` (pixels) that [`draw`] puts the scene's colour key on,

@@ -21,10 +21,13 @@ const SPHERICAL: usize = 5;
 // front, past where the slider's bar reaches (0.8 + 1.0)
 const RAIL_START: f64 = 1.2;
 const RAIL_END: f64 = 2.0;
-// the top of a joint's base, below its origin
-const BASE_TOP: f64 = -0.82;
+// a joint's base: the height of its middle below the joint's origin, half its
+// thickness, and its top
+const BASE_Z: f64 = -0.9;
+const BASE_HALF: f64 = 0.08;
+const BASE_TOP: f64 = BASE_Z + BASE_HALF;
 const BALL_RADIUS: f64 = 0.24;
-// the floor, under the bases (their bottom is at BASE_TOP - 0.16)
+// the floor, under the bases (their bottom is at BASE_Z - BASE_HALF)
 const FLOOR: f64 = -0.99;
 // the planar joint's table top: the height of its middle below the joint's origin,
 // and half its sides and thickness
@@ -119,10 +122,10 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             PLANAR => base.cuboid(DVec3::new(0.0, 0.0, TABLE_Z), TABLE),
             // long enough to carry the rail's two posts
             PRISMATIC => base.cuboid(
-                DVec3::new(0.5 * (RAIL_END - RAIL_START), 0.0, -0.9),
-                DVec3::new(0.5 * (RAIL_START + RAIL_END) + 0.15, 0.35, 0.08),
+                DVec3::new(0.5 * (RAIL_END - RAIL_START), 0.0, BASE_Z),
+                DVec3::new(0.5 * (RAIL_START + RAIL_END) + 0.15, 0.35, BASE_HALF),
             ),
-            _ => base.cuboid(DVec3::new(0.0, 0.0, -0.9), DVec3::new(0.5, 0.5, 0.08)),
+            _ => base.cuboid(DVec3::new(0.0, 0.0, BASE_Z), DVec3::new(0.5, 0.5, BASE_HALF)),
         }
         scene.add(
             "world",

@@ -1,6 +1,9 @@
 //! The math core: identity suites over seeded random inputs and named edge
 //! fixtures, run for each group; proptest round trips; scipy reference vectors.
 
+mod common;
+
+use common::gauss_linking_integral;
 use glam::{DMat3, DQuat, DVec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -1009,22 +1012,6 @@ fn hopf_fibers_lie_over_their_base_points() {
     let q = quat::from_axis_angle(DVec3::X, 1.0);
     let mirror = quat::rotate(quat::conjugate(q), DVec3::Z);
     assert!((mirror - hopf::hopf(q)).length() > 0.5);
-}
-
-/// Gauss linking integral of two closed polylines: the independent reference for
-/// `s3::linking_number`.
-fn gauss_linking_integral(a: &[DVec3], b: &[DVec3]) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..a.len() {
-        let (a0, a1) = (a[i], a[(i + 1) % a.len()]);
-        for j in 0..b.len() {
-            let (b0, b1) = (b[j], b[(j + 1) % b.len()]);
-            let (da, db) = (a1 - a0, b1 - b0);
-            let rr = (a0 + a1) * 0.5 - (b0 + b1) * 0.5;
-            sum += da.cross(db).dot(rr) / rr.length().powi(3);
-        }
-    }
-    sum / (4.0 * PI)
 }
 
 // ---------------------------------------------------------------- gyro

@@ -1,6 +1,9 @@
 //! Scene invariants on the plain data: fibers on S³ over their base points, exact
 //! circles, linking, torus radii, grid orthogonality, gimbal lock flags, parameters.
 
+mod common;
+
+use common::gauss_linking_integral;
 use glam::{DQuat, DVec3};
 use std::f64::consts::PI;
 use versor::math::euler::{self, EulerSequence};
@@ -133,24 +136,12 @@ fn fibers_over_a_latitude_form_the_predicted_torus() {
     }
 }
 
-fn linking(a: &[DVec3], b: &[DVec3]) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..a.len() - 1 {
-        for j in 0..b.len() - 1 {
-            let (da, db) = (a[i + 1] - a[i], b[j + 1] - b[j]);
-            let r = (a[i] + a[i + 1]) * 0.5 - (b[j] + b[j + 1]) * 0.5;
-            sum += da.cross(db).dot(r) / r.length().powi(3);
-        }
-    }
-    sum / (4.0 * PI)
-}
-
 #[test]
 fn the_hopf_link_preset_links_once() {
     let s = scene::build(&doc("hopf-link", &[]), 0.0);
     let cs = circles(&s, "world", "fibers/circles");
     assert_eq!(cs.len(), 2);
-    let lk = linking(&cs[0].sample(600), &cs[1].sample(600));
+    let lk = gauss_linking_integral(&cs[0].sample(600), &cs[1].sample(600));
     assert!((lk.abs() - 1.0).abs() < 0.01, "linking number {lk}");
     // the scene counts it itself, the same, for the circles it draws (oriented as
     // drawn); and again while S³ spins, and for the first two of a random pattern
@@ -166,7 +157,7 @@ fn the_hopf_link_preset_links_once() {
     );
     // and two concentric unlinked circles give 0: the integral can fail
     let far = Circle { center: DVec3::new(10.0, 0.0, 0.0), ..cs[0] };
-    assert!(linking(&cs[0].sample(300), &far.sample(300)).abs() < 0.01);
+    assert!(gauss_linking_integral(&cs[0].sample(300), &far.sample(300)).abs() < 0.01);
 }
 
 #[test]

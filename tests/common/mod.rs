@@ -1,6 +1,7 @@
 //! What several test binaries share (each uses its own part of it).
 #![allow(dead_code)]
 
+use glam::DVec3;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -15,4 +16,22 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 /// Runs the versor binary with `args` to completion, capturing its output.
 pub fn versor(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()
+}
+
+/// The Gauss linking integral (1/4π) ∮∮ (da × db)·(a − b) / |a − b|³ of two closed
+/// polygons (each point joined to the next and the last to the first; a repeated
+/// closing point adds nothing), by the midpoint rule: the independent reference for
+/// the linking number.
+pub fn gauss_linking_integral(a: &[DVec3], b: &[DVec3]) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..a.len() {
+        let (a0, a1) = (a[i], a[(i + 1) % a.len()]);
+        for j in 0..b.len() {
+            let (b0, b1) = (b[j], b[(j + 1) % b.len()]);
+            let (da, db) = (a1 - a0, b1 - b0);
+            let rr = (a0 + a1) * 0.5 - (b0 + b1) * 0.5;
+            sum += da.cross(db).dot(rr) / rr.length().powi(3);
+        }
+    }
+    sum / (4.0 * std::f64::consts::PI)
 }

@@ -157,7 +157,11 @@ pub struct Placed<'a> {
 /// (`camera` for the main view, the view's default for the insets) and laid out as
 /// `layout` lays out the views; labels behind the camera or outside their view are
 /// left out. Each is centred on its anchor (or beside its line, see [`beside`] and
-/// [`Label::along`]), `width(text)` pixels wide and `line` high, moved across as far
+/// [`Label::along`], and slid along it, by up to three lines, and away from it, by
+/// up to one and a half, to the place clear of the labels before it and off its
+/// line with the least length of the view's drawn lines under it, a pixel of
+/// slide counted as a quarter pixel of line), `width(text)` pixels wide
+/// and `line` high, moved across as far
 /// as it takes to stay inside its view (a label near an inset's edge ran out of its
 /// frame); one that would cover a label placed before it moves down or up by whole
 /// lines (at most three) to the nearest place where it covers none (and is off its
@@ -199,6 +203,18 @@ pub fn placed<'a>(
             }
         }
     }
+    // the drawn lines of each view that has a label naming a line, as they run on
+    // the screen (see `ink`)
+    let inks: Vec<Vec<Ink>> = (0..scene.views.len())
+        .map(|k| {
+            let wanted = out.iter().zip(&lines).any(|(p, l)| p.view == k && l.is_some());
+            let cam = if k == 0 { *camera } else { Camera::for_view(&scene.views[k]) };
+            match layout.rects.get(k) {
+                Some(r) if wanted => ink(scene, k, r, &r.view_proj(&cam)),
+                _ => Vec::new(),
+            }
+        })
+        .collect();
     // (centre, half extents) of the labels placed so far, the avoided ones first
     let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
     let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
@@ -222,6 +238,39 @@ pub fn placed<'a>(
                 offset(c, through, n).abs() >= reach(half, n)
             })
         };
+        // one that names a line slides along it (which keeps it beside the line and
+        // says the same) to where the fewest of the picture's other lines run under it,
+        // a few lines' height at most: the rig's "pitch" stood on the yaw ring, Euler
+        // vs slerp's "Euler angles" across the pitch axle
+        if let Some((_, dir)) = along {
+            let pad = line * 0.35;
+            let cost = |c: [f32; 2], s: f32| {
+                let (lo, hi) =
+                    ([c[0] - half[0] - pad, c[1] - half[1] - pad], [c[0] + half[0] + pad, c[1] + half[1] + pad]);
+                inks[p.view].iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
+                    + SLIDE_COST * (s * line).abs()
+            };
+            // (and away from the line, by up to a line: square to it, on the side
+            // `beside` put it)
+            let away = along.map_or([0.0, 0.0], |(through, _)| {
+                let n = [-dir[1], dir[0]];
+                if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n }
+            });
+            let slid = [0.0, 0.5, 1.0, 1.5]
+                .into_iter()
+                .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
+                .map(|(s, o)| {
+                    let c = [p.px[0] + (s * dir[0] + o * away[0]) * line, p.px[1] + (s * dir[1] + o * away[1]) * line];
+                    ([c[0].clamp(left, right), c[1]], s.hypot(o))
+                })
+                .filter(|&(c, _)| clear(c) && off_line(c))
+                .min_by(|a, b| cost(a.0, a.1).total_cmp(&cost(b.0, b.1)));
+            if let Some((c, _)) = slid {
+                p.px = c;
+                taken.push((p.px, half));
+                continue;
+            }
+        }
         let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], p.px[1] + k * line]);
         // clear of the others and off its line; else clear of the others
         let down_or_up =
@@ -238,6 +287,98 @@ pub fn placed<'a>(
         taken.push((p.px, half));
     }
     out
+}
+
+/// How far, in line heights, a label that names a line may slide along it to keep
+/// off the picture's other lines (see [`placed`]); the order breaks ties.
+const SLIDES: [f32; 13] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0, 2.5, -2.5, 3.0, -3.0];
+
+/// What a pixel of slide costs, in pixels of another line under the label: a slide
+/// of two lines (36 px at 1280×720) is worth taking off a ring that crosses it (about
+/// 25 px of ring), not off a corner.
+const SLIDE_COST: f32 = 0.25;
+
+/// A piece of a drawn line on the screen: its ends in target pixels and how much it
+/// counts (its opacity).
+type Ink = ([f32; 2], [f32; 2], f32);
+
+/// The lines drawn in view `k` of `scene` (circles as 64-gons, polylines, arrows,
+/// the edges of meshes at a quarter, since text over a filled surface reads and a
+/// mesh has edges everywhere, a point as a short stroke across its centre), projected
+/// through `view_proj` into the rectangle `r`; pieces with an end behind the camera
+/// are left out.
+fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> Vec<Ink> {
+    use glam::DVec3;
+    let mut out = Vec::new();
+    let mut piece = |a: DVec3, b: DVec3, alpha: u8| {
+        if let (Some(a), Some(b)) = (r.project(view_proj, a), r.project(view_proj, b)) {
+            out.push((a, b, f32::from(alpha) / 255.0));
+        }
+    };
+    for layer in scene.layers.iter().filter(|l| l.view == scene.views[k].name) {
+        match &layer.content {
+            Content::Circles(circles) => {
+                for c in circles {
+                    let (e1, e2) = c.normal.normalize_or_zero().any_orthonormal_pair();
+                    let at = |i: usize| {
+                        let u = std::f64::consts::TAU * i as f64 / 64.0;
+                        c.center + c.radius * (e1 * u.cos() + e2 * u.sin())
+                    };
+                    for i in 0..64 {
+                        piece(at(i), at(i + 1), c.color.0[3]);
+                    }
+                }
+            }
+            Content::Polylines(lines) => {
+                for l in lines {
+                    for w in l.points.windows(2) {
+                        piece(w[0], w[1], l.color.0[3]);
+                    }
+                }
+            }
+            Content::Arrows(arrows) => {
+                for a in arrows {
+                    piece(a.origin, a.origin + a.vector, a.color.0[3]);
+                }
+            }
+            Content::Points(points) => {
+                for p in points {
+                    let across = DVec3::new(p.radius, 0.0, 0.0);
+                    piece(p.position - across, p.position + across, p.color.0[3]);
+                }
+            }
+            Content::Mesh(m) => {
+                let world =
+                    |i: u32| m.world_from_body_translation + m.world_from_body_rotation * m.positions[i as usize];
+                for t in &m.triangles {
+                    for e in 0..3 {
+                        piece(world(t[e]), world(t[(e + 1) % 3]), m.color.0[3] / 4);
+                    }
+                }
+            }
+            Content::Labels(_) => {}
+        }
+    }
+    out
+}
+
+/// The length of the part of the segment from `a` to `b` inside the box from `lo` to
+/// `hi` (Liang–Barsky clipping).
+fn clipped_length(a: [f32; 2], b: [f32; 2], lo: [f32; 2], hi: [f32; 2]) -> f32 {
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for axis in 0..2 {
+        let d = b[axis] - a[axis];
+        if d.abs() < 1e-9 {
+            if a[axis] < lo[axis] || a[axis] > hi[axis] {
+                return 0.0;
+            }
+            continue;
+        }
+        let (ta, tb) = ((lo[axis] - a[axis]) / d, (hi[axis] - a[axis]) / d);
+        t0 = t0.max(ta.min(tb));
+        t1 = t1.min(ta.max(tb));
+    }
+    if t1 <= t0 { 0.0 } else { (t1 - t0) * (b[0] - a[0]).hypot(b[1] - a[1]) }
 }
 
 /// Where the centre of a label `half` (half width, half height, pixels) anchored at
@@ -476,6 +617,58 @@ mod tests {
             }
         }
         assert!(checked >= 60 && outside >= 12, "{checked} labels checked, {outside} off their line");
+    }
+
+    #[test]
+    fn a_label_that_names_a_line_mostly_keeps_off_the_rings() {
+        use crate::scene::{SceneDoc, SceneName, build};
+        let (w, h) = (1280, 720);
+        let line = 18.0;
+        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        let (mut checked, mut on_a_ring) = (0, Vec::new());
+        for seq in ["ZYX", "XYZ", "zxz", "yxy", "ZXY", "xzx"] {
+            for demo in ["into-lock", "interpolate", "none"] {
+                let mut doc = SceneDoc::new(SceneName::Gimbal);
+                doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
+                doc.set(&format!("gimbal.demo=\"{demo}\"")).unwrap();
+                for t in [0.0, 0.7, 1.5, 2.2, 3.0, 4.5, 6.0, 8.0] {
+                    let scene = build(&doc, t);
+                    let layout = Layout::new(&scene.views, w, h);
+                    let camera = Camera::for_view(&scene.views[0]);
+                    let r = layout.rects[0];
+                    let vp = r.view_proj(&camera);
+                    // the rings' centrelines, finely, as points on the screen
+                    let mut ring_px = Vec::new();
+                    for layer in scene.layers.iter().filter(|l| l.path == "rig/rings") {
+                        let Content::Circles(rings) = &layer.content else { continue };
+                        for c in rings {
+                            let (e1, e2) = c.normal.any_orthonormal_pair();
+                            for i in 0..2000 {
+                                let u = std::f64::consts::TAU * f64::from(i) / 2000.0;
+                                ring_px.extend(r.project(&vp, c.center + c.radius * (e1 * u.cos() + e2 * u.sin())));
+                            }
+                        }
+                    }
+                    for p in placed(&scene, &camera, &layout, width, line, &[]) {
+                        if p.view != 0 || p.label.along.is_none() {
+                            continue;
+                        }
+                        let half = [width(&p.label.text) * 0.5, line * 0.5];
+                        let inside =
+                            |q: &&[f32; 2]| (q[0] - p.px[0]).abs() < half[0] && (q[1] - p.px[1]).abs() < half[1];
+                        if ring_px.iter().any(|q| inside(&q)) {
+                            on_a_ring.push(format!("{seq} {demo} t = {t}: {:?}", p.label.text));
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        // (without the slide 318 of the 528 stood on a ring, three in five; the rest
+        // now are mostly in the rig's crowded middle, where no slide of a few lines
+        // finds a clear place)
+        assert!(checked >= 500, "{checked} labels checked");
+        assert!(on_a_ring.len() * 7 <= checked, "{} of {checked} on a ring: {on_a_ring:#?}", on_a_ring.len());
     }
 
     #[test]

@@ -54,7 +54,22 @@ fn prepare(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, hopf, prepare);
+/// Placing a frame's labels, as the window does on every frame: Euler vs slerp, whose
+/// path and angle labels slide to where the fewest drawn lines run under them.
+fn labels(c: &mut Criterion) {
+    use versor::render::{Camera, Layout, labels};
+    for name in ["euler-vs-slerp", "gimbal-lock-ypr"] {
+        let s = scene::build(&SceneDoc::load(name).unwrap(), 2.0);
+        let layout = Layout::new(&s.views, 1280, 720);
+        let cam = Camera::for_view(&s.views[0]);
+        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        c.bench_function(&format!("place the labels of {name} 1280x720"), |b| {
+            b.iter(|| labels::placed(black_box(&s), &cam, &layout, width, 20.7, &[]).len())
+        });
+    }
+}
+
+criterion_group!(benches, hopf, prepare, labels);
 
 // criterion_main!, with the allocator set as the `versor` binary sets it first
 fn main() {

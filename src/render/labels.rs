@@ -244,19 +244,13 @@ pub fn placed<'a>(
         // vs slerp's "Euler angles" across the pitch axle
         if let Some((_, dir)) = along {
             let pad = line * 0.35;
-            let cost = |c: [f32; 2], s: f32| {
-                let (lo, hi) =
-                    ([c[0] - half[0] - pad, c[1] - half[1] - pad], [c[0] + half[0] + pad, c[1] + half[1] + pad]);
-                inks[p.view].iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
-                    + SLIDE_COST * (s * line).abs()
-            };
-            // (and away from the line, by up to a line: square to it, on the side
-            // `beside` put it)
+            // (and away from the line, by up to a line and a half: square to it, on
+            // the side `beside` put it)
             let away = along.map_or([0.0, 0.0], |(through, _)| {
                 let n = [-dir[1], dir[0]];
                 if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n }
             });
-            let slid = [0.0, 0.5, 1.0, 1.5]
+            let candidates: Vec<([f32; 2], f32)> = [0.0, 0.5, 1.0, 1.5]
                 .into_iter()
                 .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
                 .map(|(s, o)| {
@@ -264,7 +258,24 @@ pub fn placed<'a>(
                     ([c[0].clamp(left, right), c[1]], s.hypot(o))
                 })
                 .filter(|&(c, _)| clear(c) && off_line(c))
-                .min_by(|a, b| cost(a.0, a.1).total_cmp(&cost(b.0, b.1)));
+                .collect();
+            let reach = [half[0] + pad, half[1] + pad];
+            let within = |c: [f32; 2]| ([c[0] - reach[0], c[1] - reach[1]], [c[0] + reach[0], c[1] + reach[1]]);
+            // only the pieces of line that some candidate's box meets (a rig with its
+            // ghosts has thousands)
+            let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+            for (c, _) in &candidates {
+                let (a, b) = within(*c);
+                (lo, hi) = ([lo[0].min(a[0]), lo[1].min(a[1])], [hi[0].max(b[0]), hi[1].max(b[1])]);
+            }
+            let near: Vec<Ink> =
+                inks[p.view].iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect();
+            let cost = |(c, d): ([f32; 2], f32)| {
+                let (lo, hi) = within(c);
+                near.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
+                    + SLIDE_COST * d * line
+            };
+            let slid = candidates.into_iter().map(|c| (c.0, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((c, _)) = slid {
                 p.px = c;
                 taken.push((p.px, half));
@@ -310,49 +321,67 @@ type Ink = ([f32; 2], [f32; 2], f32);
 fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> Vec<Ink> {
     use glam::DVec3;
     let mut out = Vec::new();
-    let mut piece = |a: DVec3, b: DVec3, alpha: u8| {
-        if let (Some(a), Some(b)) = (r.project(view_proj, a), r.project(view_proj, b)) {
-            out.push((a, b, f32::from(alpha) / 255.0));
+    let project = |p: DVec3| r.project(view_proj, p);
+    // the pieces between consecutive projected points (each projected once), where
+    // both ends are in front of the camera
+    fn run(
+        out: &mut Vec<Ink>,
+        project: impl Fn(DVec3) -> Option<[f32; 2]>,
+        points: impl Iterator<Item = DVec3>,
+        alpha: u8,
+    ) {
+        let mut last = None;
+        for p in points {
+            let now = project(p);
+            if let (Some(a), Some(b)) = (last, now) {
+                out.push((a, b, f32::from(alpha) / 255.0));
+            }
+            last = now;
         }
-    };
+    }
     for layer in scene.layers.iter().filter(|l| l.view == scene.views[k].name) {
         match &layer.content {
             Content::Circles(circles) => {
                 for c in circles {
                     let (e1, e2) = c.normal.normalize_or_zero().any_orthonormal_pair();
-                    let at = |i: usize| {
-                        let u = std::f64::consts::TAU * i as f64 / 64.0;
+                    let at = |i: u32| {
+                        let u = std::f64::consts::TAU * f64::from(i) / 64.0;
                         c.center + c.radius * (e1 * u.cos() + e2 * u.sin())
                     };
-                    for i in 0..64 {
-                        piece(at(i), at(i + 1), c.color.0[3]);
-                    }
+                    run(&mut out, project, (0..=64).map(at), c.color.0[3]);
                 }
             }
             Content::Polylines(lines) => {
                 for l in lines {
-                    for w in l.points.windows(2) {
-                        piece(w[0], w[1], l.color.0[3]);
-                    }
+                    run(&mut out, project, l.points.iter().copied(), l.color.0[3]);
                 }
             }
             Content::Arrows(arrows) => {
                 for a in arrows {
-                    piece(a.origin, a.origin + a.vector, a.color.0[3]);
+                    run(&mut out, project, [a.origin, a.origin + a.vector].into_iter(), a.color.0[3]);
                 }
             }
             Content::Points(points) => {
                 for p in points {
                     let across = DVec3::new(p.radius, 0.0, 0.0);
-                    piece(p.position - across, p.position + across, p.color.0[3]);
+                    run(&mut out, project, [p.position - across, p.position + across].into_iter(), p.color.0[3]);
                 }
             }
             Content::Mesh(m) => {
-                let world =
-                    |i: u32| m.world_from_body_translation + m.world_from_body_rotation * m.positions[i as usize];
+                let at: Vec<_> = m
+                    .positions
+                    .iter()
+                    .map(|&x| project(m.world_from_body_translation + m.world_from_body_rotation * x))
+                    .collect();
                 for t in &m.triangles {
                     for e in 0..3 {
-                        piece(world(t[e]), world(t[(e + 1) % 3]), m.color.0[3] / 4);
+                        let ends = (
+                            at.get(t[e] as usize).copied().flatten(),
+                            at.get(t[(e + 1) % 3] as usize).copied().flatten(),
+                        );
+                        if let (Some(a), Some(b)) = ends {
+                            out.push((a, b, f32::from(m.color.0[3] / 4) / 255.0));
+                        }
                     }
                 }
             }

@@ -64,7 +64,7 @@ fn labels(c: &mut Criterion) {
         let cam = Camera::for_view(&s.views[0]);
         let width = |t: &str| 9.0 * t.chars().count() as f32;
         c.bench_function(&format!("place the labels of {name} 1280x720"), |b| {
-            b.iter(|| labels::placed(black_box(&s), &cam, &layout, width, 20.7, &[]).len())
+            b.iter(|| labels::placed(black_box(&s), &cam, &layout, width, 20.7, &[], None).len())
         });
     }
 }

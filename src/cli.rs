@@ -742,13 +742,20 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // the labels' places from frame to frame (see `labels::Memory`)
+    let memory = std::cell::RefCell::new(crate::render::labels::Memory::default());
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
         check_interrupt()?;
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
+        // (each drawing of the frame's labels from the frames before's places: a
+        // transparent frame draws them twice, over black and over white)
+        let before = memory.borrow().clone();
         let labels = |img: &mut image::RgbaImage| {
             if !args.no_text {
-                crate::render::labels::draw(img, &scene, &camera, args.theme);
+                let mut m = before.clone();
+                crate::render::labels::draw(img, &scene, &camera, args.theme, Some(&mut m));
+                *memory.borrow_mut() = m;
             }
         };
         if args.transparent {

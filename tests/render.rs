@@ -67,7 +67,7 @@ fn render(gpu: &Gpu, r: &Renderer, doc: &SceneDoc, t: f64) -> image::RgbaImage {
     let cam = render::Camera::for_view(&s.views[0]);
     let mut img = picture(gpu, &offscreen::Target::new(&gpu.device, W, H).unwrap(), r, &s, &cam);
     // the text `versor render` draws over the picture, in the renderer's theme
-    render::labels::draw(&mut img, &s, &cam, r.theme);
+    render::labels::draw(&mut img, &s, &cam, r.theme, None);
     img
 }
 
@@ -676,7 +676,7 @@ fn a_transparent_picture_laid_over_a_colour_is_the_picture_drawn_over_it() {
     let cam = render::Camera::for_view(&s.views[0]);
     let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
-    let labels = |img: &mut image::RgbaImage| render::labels::draw(img, &s, &cam, r.theme);
+    let labels = |img: &mut image::RgbaImage| render::labels::draw(img, &s, &cam, r.theme, None);
     let cut = target.render_transparent(&gpu.device, &gpu.queue, &r, &s, &cam, labels).unwrap();
     // the same picture drawn by the GPU over a slide's blue (linear light), labels
     // and all: a third background, which the matte never saw

@@ -175,6 +175,9 @@ pub struct VersorApp {
     adapter: String,
     /// Whether it is a software rasterizer (big scenes are then slow to draw).
     software_adapter: bool,
+    /// Where the labels stood last frame, so that an animated rig's labels keep their
+    /// places (a cell: they are drawn from `&self`).
+    labels_memory: std::cell::RefCell<crate::render::labels::Memory>,
 }
 
 impl VersorApp {
@@ -255,6 +258,7 @@ impl VersorApp {
             fit_pending: true,
             fitted: None,
             picture_px: (0, 0),
+            labels_memory: std::cell::RefCell::default(),
             adapter: cc
                 .wgpu_render_state
                 .as_ref()
@@ -454,7 +458,7 @@ impl VersorApp {
             .render_image(rs, &self.scene, &camera, size.0.max(1), size.1.max(1))
             .map_err(|e| e.to_string())
             .and_then(|mut img| {
-                crate::render::labels::draw(&mut img, &self.scene, &camera, self.theme);
+                crate::render::labels::draw(&mut img, &self.scene, &camera, self.theme, None);
                 save_png_atomically(&path, &img)
             });
         self.status = Some(match result {

@@ -615,7 +615,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         [a.x, a.y, b.x, b.y]
     });
     let camera = app.orbit.to_camera();
-    for p in crate::render::labels::placed(scene, &camera, layout, label_px, font.size * 1.15 * ppp, avoid.as_slice()) {
+    let mut memory = app.labels_memory.borrow_mut();
+    let line = font.size * 1.15 * ppp;
+    for p in crate::render::labels::placed(scene, &camera, layout, label_px, line, avoid.as_slice(), Some(&mut memory))
+    {
         halo_text(
             &painter,
             to_points(p.px),

@@ -169,7 +169,9 @@ pub struct Placed<'a> {
 /// stay legible. The rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour
 /// key's card) count as labels placed first; a label that no move of whole lines
 /// takes off them moves across, just past the one it covers, if that keeps it in its
-/// view and clear.
+/// view and clear. With the `memory` of the frames before (an animation's, the
+/// window's), a label that names a line keeps its place or glides to a new one (see
+/// [`Memory`]); without it each picture is placed afresh, as a still is.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -178,6 +180,7 @@ pub fn placed<'a>(
     width: impl Fn(&str) -> f32,
     line: f32,
     avoid: &[[f32; 4]],
+    mut memory: Option<&mut Memory>,
 ) -> Vec<Placed<'a>> {
     let mut out = Vec::new();
     // each label's line (`Label::along`) as it runs on the screen: a point on it and
@@ -219,6 +222,14 @@ pub fn placed<'a>(
     let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
     let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
     let mut taken = boxes.clone();
+    // each view's labels that name a line, counted (what `memory` keeps their places by)
+    let mut naming = vec![0usize; scene.views.len()];
+    if let Some(m) = memory.as_deref_mut() {
+        let rects: Vec<[f32; 4]> = layout.rects.iter().map(|r| [r.x, r.y, r.w, r.h]).collect();
+        if m.rects != rects {
+            *m = Memory { chosen: Default::default(), rects };
+        }
+    }
     for (p, along) in out.iter_mut().zip(lines) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
         if let Some((through, dir)) = along {
@@ -250,12 +261,16 @@ pub fn placed<'a>(
                 let n = [-dir[1], dir[0]];
                 if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n }
             });
-            let candidates: Vec<([f32; 2], f32)> = [0.0, 0.5, 1.0, 1.5]
+            let key = (p.view, naming[p.view]);
+            naming[p.view] += 1;
+            let kept = memory.as_deref().and_then(|m| m.chosen.get(&key).copied());
+            let before = kept.map(|k| k.0);
+            let candidates: Vec<([f32; 2], (f32, f32))> = [0.0, 0.5, 1.0, 1.5]
                 .into_iter()
                 .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
                 .map(|(s, o)| {
                     let c = [p.px[0] + (s * dir[0] + o * away[0]) * line, p.px[1] + (s * dir[1] + o * away[1]) * line];
-                    ([c[0].clamp(left, right), c[1]], s.hypot(o))
+                    ([c[0].clamp(left, right), c[1]], (s, o))
                 })
                 .filter(|&(c, _)| clear(c) && off_line(c))
                 .collect();
@@ -270,14 +285,27 @@ pub fn placed<'a>(
             }
             let near: Vec<Ink> =
                 inks[p.view].iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect();
-            let cost = |(c, d): ([f32; 2], f32)| {
+            let cost = |(c, (s, o)): ([f32; 2], (f32, f32))| {
                 let (lo, hi) = within(c);
                 near.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
-                    + SLIDE_COST * d * line
+                    + SLIDE_COST * s.hypot(o) * line
+                    - if before == Some((s, o)) { STAY * line } else { 0.0 }
             };
-            let slid = candidates.into_iter().map(|c| (c.0, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some((c, _)) = slid {
-                p.px = c;
+            let slid = candidates.into_iter().map(|c| (c, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some(((c, so), _)) = slid {
+                // from the frame before's place, a share of the way to this one (so
+                // that a move to another place is a glide, not a jump)
+                let target = [c[0] - p.px[0], c[1] - p.px[1]];
+                let shown = kept.map_or(target, |(_, was)| {
+                    let d = [target[0] - was[0], target[1] - was[1]];
+                    let far = d[0].hypot(d[1]);
+                    let by = (GLIDE * far).min(GLIDE_MAX * line) / far.max(1e-6);
+                    if far <= 0.5 { target } else { [was[0] + by * d[0], was[1] + by * d[1]] }
+                });
+                if let Some(m) = memory.as_deref_mut() {
+                    m.chosen.insert(key, (so, shown));
+                }
+                p.px = [(p.px[0] + shown[0]).clamp(left, right), p.px[1] + shown[1]];
                 taken.push((p.px, half));
                 continue;
             }
@@ -299,6 +327,39 @@ pub fn placed<'a>(
     }
     out
 }
+
+/// Where [`placed`] put each label that names a line on the frame before, for a
+/// sequence of frames (an animation, the window): such a label keeps its place
+/// along its line unless another is better by [`STAY`] lines' length of drawn line
+/// under it, and glides to a new one, [`GLIDE`] of the way a frame (at most
+/// [`GLIDE_MAX`] lines), rather than jumping there. Without it, an animated rig's
+/// labels jumped back and forth between places of about the same cost.
+#[derive(Debug, Clone, Default)]
+pub struct Memory {
+    /// (view, the label's count among the view's labels that name a line) → the
+    /// place it chose, (slide, away) in lines, and its offset from its place beside
+    /// its line as shown, in pixels
+    chosen: std::collections::HashMap<(usize, usize), Kept>,
+    /// The views' rectangles they were chosen in: in others (a window resized) the
+    /// labels start afresh.
+    rects: Vec<[f32; 4]>,
+}
+
+/// A label's place in [`Memory`]: (slide, away) in lines, and its offset as shown.
+type Kept = ((f32, f32), [f32; 2]);
+
+/// The share of the way from the place a label was shown on the frame before to the
+/// place it chose that it is shown at (see [`Memory`]), [`GLIDE_MAX`] lines at most:
+/// most of the way in five frames, from a place up to three lines off.
+pub const GLIDE: f32 = 0.3;
+
+/// The furthest a label glides in a frame, in line heights (see [`GLIDE`]).
+pub const GLIDE_MAX: f32 = 0.75;
+
+/// How much better, in line heights of drawn line under it, another place must be
+/// for a label that names a line to leave the place it had on the frame before (see
+/// [`Memory`]).
+pub const STAY: f32 = 2.0;
 
 /// How far, in line heights, a label that names a line may slide along it to keep
 /// off the picture's other lines (see [`placed`]); the order breaks ties.
@@ -471,8 +532,8 @@ fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> 
 /// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
 /// (bottom left) and the inset titles over `img`,
 /// laid out as [`Layout`] lays the views out on an image of its size, in `theme`'s
-/// colours.
-pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: Theme) {
+/// colours; with the `memory` of the frames before, for an animation's frames.
+pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: Theme, memory: Option<&mut Memory>) {
     let Ok(font) = FontRef::try_from_slice(FONT) else { return };
     let (w, h) = img.dimensions();
     let layout = Layout::new(&scene.views, w, h);
@@ -492,7 +553,7 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     // the colour key, top left, on a card (so that the circles running through the
     // corner do not cross it), which the labels keep off
     let card = legend_card(scene, &layout, px, width);
-    for p in placed(scene, camera, &layout, width, px * 1.15, card.as_slice()) {
+    for p in placed(scene, camera, &layout, width, px * 1.15, card.as_slice(), memory) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
@@ -568,8 +629,8 @@ mod tests {
                 let scene = build(&doc, t);
                 let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
-                let apart = placed(&scene, &camera, &layout, width, line, &[]);
-                let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[]);
+                let apart = placed(&scene, &camera, &layout, width, line, &[], None);
+                let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[], None);
                 assert_eq!(apart.len(), anchors.len());
                 for (i, (a, p)) in apart.iter().zip(&anchors).enumerate() {
                     // inside its view across, moved there only if it had to be
@@ -623,7 +684,7 @@ mod tests {
                 let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
                 let vp = layout.rects[0].view_proj(&camera);
-                for p in placed(&scene, &camera, &layout, width, line, &[]) {
+                for p in placed(&scene, &camera, &layout, width, line, &[], None) {
                     let Some(axle) = p.label.along else { continue };
                     // the axle on the screen
                     let project = |x| layout.rects[0].project(&vp, x).unwrap();
@@ -678,7 +739,7 @@ mod tests {
                             }
                         }
                     }
-                    for p in placed(&scene, &camera, &layout, width, line, &[]) {
+                    for p in placed(&scene, &camera, &layout, width, line, &[], None) {
                         if p.view != 0 || p.label.along.is_none() {
                             continue;
                         }
@@ -701,6 +762,47 @@ mod tests {
     }
 
     #[test]
+    fn an_animations_labels_keep_their_places_from_frame_to_frame() {
+        use crate::scene::{SceneDoc, build};
+        let (w, h) = (1280, 720);
+        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        for name in ["euler-vs-slerp", "gimbal-lock-ypr"] {
+            let doc = SceneDoc::load(name).unwrap();
+            // how often a label that names a line moves 20 px or more in a frame of 30
+            // fps, against where its anchor moves, over ten seconds
+            let jumps = |mut memory: Option<Memory>| {
+                let (mut last, mut jumps, mut seen): (Vec<[f32; 2]>, usize, usize) = (Vec::new(), 0, 0);
+                for f in 0..300 {
+                    let scene = build(&doc, f64::from(f) / 30.0);
+                    let layout = Layout::new(&scene.views, w, h);
+                    let camera = Camera::for_view(&scene.views[0]);
+                    let at = placed(&scene, &camera, &layout, width, 20.7, &[], memory.as_mut());
+                    let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[], None);
+                    let offsets: Vec<_> = at
+                        .iter()
+                        .zip(&anchors)
+                        .filter(|(a, _)| a.label.along.is_some())
+                        .map(|(a, b)| [a.px[0] - b.px[0], a.px[1] - b.px[1]])
+                        .collect();
+                    if offsets.len() == last.len() {
+                        for (o, l) in offsets.iter().zip(&last) {
+                            jumps += usize::from((o[0] - l[0]).hypot(o[1] - l[1]) >= 20.0);
+                            seen += 1;
+                        }
+                    }
+                    last = offsets;
+                }
+                (jumps, seen)
+            };
+            let (without, seen) = jumps(None);
+            let (with, _) = jumps(Some(Memory::default()));
+            // (105 and 16 without, 3 and 0 with, of 1,495 and 897 label-frames; 3 and 0
+            // before labels slid at all)
+            assert!(seen >= 800 && with * 3 <= without, "{name}: {without} jumps without memory, {with} with");
+        }
+    }
+
+    #[test]
     fn labels_keep_off_the_colour_key() {
         use crate::scene::{SceneDoc, SceneName, build};
         let width = |t: &str| 0.5 * 10.0 * t.chars().count() as f32;
@@ -714,8 +816,8 @@ mod tests {
                 let layout = Layout::new(&scene.views, w, h);
                 let Some([x0, y0, x1, y1]) = legend_card(&scene, &layout, px, width) else { continue };
                 let camera = Camera::for_view(&scene.views[0]);
-                let was = placed(&scene, &camera, &layout, width, line, &[]);
-                for p in placed(&scene, &camera, &layout, width, line, &[[x0, y0, x1, y1]]) {
+                let was = placed(&scene, &camera, &layout, width, line, &[], None);
+                for p in placed(&scene, &camera, &layout, width, line, &[[x0, y0, x1, y1]], None) {
                     let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
                     let off = p.px[0] + half[0] <= x0 + 1e-3
                         || p.px[0] - half[0] >= x1 - 1e-3

@@ -226,8 +226,8 @@ pub fn placed<'a>(
     let mut naming = vec![0usize; scene.views.len()];
     if let Some(m) = memory.as_deref_mut() {
         let rects: Vec<[f32; 4]> = layout.rects.iter().map(|r| [r.x, r.y, r.w, r.h]).collect();
-        if m.rects != rects {
-            *m = Memory { chosen: Default::default(), rects };
+        if m.chosen_in.0 != scene.title || m.chosen_in.1 != rects {
+            *m = Memory { chosen: Default::default(), chosen_in: (scene.title.clone(), rects) };
         }
     }
     for (p, along) in out.iter_mut().zip(lines) {
@@ -340,9 +340,10 @@ pub struct Memory {
     /// place it chose, (slide, away) in lines, and its offset from its place beside
     /// its line as shown, in pixels
     chosen: std::collections::HashMap<(usize, usize), Kept>,
-    /// The views' rectangles they were chosen in: in others (a window resized) the
-    /// labels start afresh.
-    rects: Vec<[f32; 4]>,
+    /// The scene's title and the views' rectangles they were chosen in: in another
+    /// scene or preset, or another shape of picture (a window resized), the labels
+    /// start afresh rather than glide in from the places of other labels.
+    chosen_in: (String, Vec<[f32; 4]>),
 }
 
 /// A label's place in [`Memory`]: (slide, away) in lines, and its offset as shown.
@@ -794,6 +795,29 @@ mod tests {
                 }
                 (jumps, seen)
             };
+            // and a memory of another scene, or of another shape of picture, is no
+            // memory: the labels stand where they would afresh
+            let scene = build(&doc, 1.0);
+            let camera = Camera::for_view(&scene.views[0]);
+            for (other, (ow, oh)) in [("belt-trick", (w, h)), ("gimbal-lock-ypr", (w, h)), (name, (w - 200, h))] {
+                let mut memory = Memory::default();
+                for t in [2.0, 4.0] {
+                    let o = build(&SceneDoc::load(other).unwrap(), t);
+                    let olayout = Layout::new(&o.views, ow, oh);
+                    let _ = placed(&o, &Camera::for_view(&o.views[0]), &olayout, width, 20.7, &[], Some(&mut memory));
+                }
+                if other == name && (ow, oh) == (w, h) {
+                    continue;
+                }
+                let layout = Layout::new(&scene.views, w, h);
+                let fresh: Vec<_> =
+                    placed(&scene, &camera, &layout, width, 20.7, &[], None).iter().map(|p| p.px).collect();
+                let kept: Vec<_> = placed(&scene, &camera, &layout, width, 20.7, &[], Some(&mut memory))
+                    .iter()
+                    .map(|p| p.px)
+                    .collect();
+                assert_eq!(fresh, kept, "{name} after {other} at {ow}x{oh}");
+            }
             let (without, seen) = jumps(None);
             let (with, _) = jumps(Some(Memory::default()));
             // (105 and 16 without, 3 and 0 with, of 1,495 and 897 label-frames; 3 and 0

@@ -250,17 +250,15 @@ pub fn placed<'a>(
             })
         };
         // one that names a line slides along it (which keeps it beside the line and
-        // says the same) to where the fewest of the picture's other lines run under it,
+        // says the same) to where the fewest of the picture's lines run under it,
         // a few lines' height at most: the rig's "pitch" stood on the yaw ring, Euler
         // vs slerp's "Euler angles" across the pitch axle
-        if let Some((_, dir)) = along {
+        if let Some((through, dir)) = along {
             let pad = line * 0.35;
             // (and away from the line, by up to a line and a half: square to it, on
             // the side `beside` put it)
-            let away = along.map_or([0.0, 0.0], |(through, _)| {
-                let n = [-dir[1], dir[0]];
-                if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n }
-            });
+            let n = [-dir[1], dir[0]];
+            let away = if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n };
             let key = (p.view, naming[p.view]);
             naming[p.view] += 1;
             let kept = memory.as_deref().and_then(|m| m.chosen.get(&key).copied());

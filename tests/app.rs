@@ -365,6 +365,22 @@ fn a_time_given_on_the_command_line_opens_the_window_there_paused() {
 }
 
 #[test]
+fn a_still_window_draws_on_until_its_labels_come_to_rest() {
+    // paused at the lock, then put at another moment: the rig's labels move to new
+    // places, gliding there over some frames, and the window asks for each of them
+    // (a window that draws only on change would leave a label halfway)
+    let opts = ViewOptions { time: Some(3.38), ..options("gimbal-lock-ypr") };
+    let mut h = Harness::builder().with_size(SIZE).with_max_steps(60).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(3);
+    let at_rest = h.try_run().expect("a paused window comes to rest");
+    h.state_mut().time = 1.0;
+    // (11 frames; 3 when the window did not ask)
+    let steps = h.try_run().expect("the labels come to rest");
+    assert!(steps >= 6 && steps > at_rest + 4, "{steps} frames after the move, {at_rest} before it");
+    assert!(!h.state().playing);
+}
+
+#[test]
 fn a_camera_given_on_the_command_line_opens_the_window_and_r_returns_to_the_scenes() {
     let opts = ViewOptions { camera: Some((20.0, 35.0, Some(7.5))), ..options("hopf-link") };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));

@@ -628,6 +628,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             coloured(p.label.color),
         );
     }
+    // (a still window draws only on change: a label on its way needs the next frame)
+    if memory.is_gliding() {
+        ui.ctx().request_repaint();
+    }
     // the hovered fiber's base point, then the scene's notes, up from the bottom left
     let mut lines: Vec<String> = Vec::new();
     if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)

@@ -227,8 +227,9 @@ pub fn placed<'a>(
     if let Some(m) = memory.as_deref_mut() {
         let rects: Vec<[f32; 4]> = layout.rects.iter().map(|r| [r.x, r.y, r.w, r.h]).collect();
         if m.chosen_in.0 != scene.title || m.chosen_in.1 != rects {
-            *m = Memory { chosen: Default::default(), chosen_in: (scene.title.clone(), rects) };
+            *m = Memory { chosen: Default::default(), chosen_in: (scene.title.clone(), rects), gliding: false };
         }
+        m.gliding = false;
     }
     for (p, along) in out.iter_mut().zip(lines) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
@@ -302,6 +303,7 @@ pub fn placed<'a>(
                 });
                 if let Some(m) = memory.as_deref_mut() {
                     m.chosen.insert(key, (so, shown));
+                    m.gliding |= shown != target;
                 }
                 p.px = [(p.px[0] + shown[0]).clamp(left, right), p.px[1] + shown[1]];
                 taken.push((p.px, half));
@@ -342,6 +344,18 @@ pub struct Memory {
     /// scene or preset, or another shape of picture (a window resized), the labels
     /// start afresh rather than glide in from the places of other labels.
     chosen_in: (String, Vec<[f32; 4]>),
+    /// Whether a label was shown short of its place on the last frame.
+    gliding: bool,
+}
+
+impl Memory {
+    /// Whether a label is still on its way to its place: a window that draws only on
+    /// change has to draw another frame (a label moved by the last edit would stop
+    /// halfway).
+    #[must_use]
+    pub fn is_gliding(&self) -> bool {
+        self.gliding
+    }
 }
 
 /// A label's place in [`Memory`]: (slide, away) in lines, and its offset as shown.
@@ -816,6 +830,24 @@ mod tests {
                     .collect();
                 assert_eq!(fresh, kept, "{name} after {other} at {ow}x{oh}");
             }
+            // a label moved by a jump in time glides to its new place, then rests
+            let mut memory = Memory::default();
+            let layout = Layout::new(&scene.views, w, h);
+            let _ = placed(&scene, &camera, &layout, width, 20.7, &[], Some(&mut memory));
+            assert!(!memory.is_gliding(), "{name}: placed afresh, a label glides");
+            let later = build(&doc, 3.5);
+            let at = |m: &mut Memory| {
+                placed(&later, &camera, &layout, width, 20.7, &[], Some(m)).iter().map(|p| p.px).collect::<Vec<_>>()
+            };
+            let first = at(&mut memory);
+            assert!(memory.is_gliding(), "{name}: no label glides after a jump of 2.5 s");
+            let mut frames = 1;
+            while memory.is_gliding() && frames < 100 {
+                let _ = at(&mut memory);
+                frames += 1;
+            }
+            let fresh: Vec<_> = placed(&later, &camera, &layout, width, 20.7, &[], None).iter().map(|p| p.px).collect();
+            assert!(frames < 40 && first != fresh, "{name}: {frames} frames to come to rest");
             let (without, seen) = jumps(None);
             let (with, _) = jumps(Some(Memory::default()));
             // (105 and 16 without, 3 and 0 with, of 1,495 and 897 label-frames; 3 and 0

@@ -3,8 +3,8 @@
 use super::params::{ExpMapParams, unit3};
 use super::shapes::{aircraft, body_axes};
 use super::{
-    Arrow, Color, Content, Label, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected, main_view,
-    plus_minus_q_view, sphere_wire,
+    Arrow, Color, Content, Label, Line, Point, Polyline, Scene, SceneName, View, add_plus_minus_q, add_projected,
+    main_view, plus_minus_q_view, sphere_wire,
 };
 use crate::math::{quat, s3};
 use glam::{DQuat, DVec3};
@@ -199,7 +199,9 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         labels.push(Label::new(phi + lift, "φ = log R", NOW_COLOR));
     }
     if phi0.length() > 1e-9 {
-        labels.push(Label::new(phi0 + lift, "φ₀", NAIVE_COLOR));
+        // beside the line of rotation vectors added, which starts there
+        let along = added_differs.then_some(Line { point: phi0, direction: n });
+        labels.push(Label { along, ..Label::new(phi0 + lift, "φ₀", NAIVE_COLOR) });
         scene.add(
             "world",
             "start",

@@ -155,23 +155,22 @@ pub struct Placed<'a> {
 
 /// The scene's labels at their projected positions, each view through its own camera
 /// (`camera` for the main view, the view's default for the insets) and laid out as
-/// `layout` lays out the views; labels behind the camera or outside their view are
-/// left out. Each is centred on its anchor (or beside its line, see [`beside`] and
-/// [`Label::along`], and slid along it, by up to three lines, and away from it, by
-/// up to one and a half, to the place clear of the labels before it and off its
-/// line with the least length of the view's drawn lines under it, a pixel of
-/// slide counted as a quarter pixel of line), `width(text)` pixels wide
-/// and `line` high, moved across as far
-/// as it takes to stay inside its view (a label near an inset's edge ran out of its
-/// frame); one that would cover a label placed before it moves down or up by whole
-/// lines (at most three) to the nearest place where it covers none (and is off its
-/// own line, where a move allows), so that two labels meeting on the screen both
-/// stay legible. The rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour
-/// key's card) count as labels placed first; a label that no move of whole lines
-/// takes off them moves across, just past the one it covers, if that keeps it in its
-/// view and clear. With the `memory` of the frames before (an animation's, the
-/// window's), a label that names a line keeps its place or glides to a new one (see
-/// [`Memory`]); without it each picture is placed afresh, as a still is.
+/// `layout` lays out the views; labels behind the camera or outside their view are left
+/// out. Each is centred on its anchor (or beside its line, see [`beside`] and
+/// [`Label::along`], and slid along it, by up to three lines, and away from it, by up to
+/// one and a half, to the place clear of the labels before it and off its line with the
+/// least length of the view's drawn lines under it, a pixel of slide counted as a quarter
+/// pixel of line), `width(text)` pixels wide and `line` high, moved across as far as it
+/// takes to stay inside its view (a label near an inset's edge ran out of its frame); one
+/// that would cover a label placed before it moves down or up by whole lines (at most
+/// three) to the nearest place where it covers none (and is off its own line, where a
+/// move allows), so that two labels meeting on the screen both stay legible. The
+/// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as
+/// labels placed first; a label that no move of whole lines takes off them moves across,
+/// just past the one it covers, if that keeps it in its view and clear. With the `memory`
+/// of the frames before (an animation's, the window's), a label that names a line keeps
+/// its place or glides to a new one (see [`Memory`]); without it each picture is placed
+/// afresh, as a still is.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -375,7 +374,7 @@ pub const GLIDE_MAX: f32 = 0.75;
 pub const STAY: f32 = 2.0;
 
 /// How far, in line heights, a label that names a line may slide along it to keep
-/// off the picture's other lines (see [`placed`]); the order breaks ties.
+/// off the picture's lines (see [`placed`]); the order breaks ties.
 const SLIDES: [f32; 13] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0, 2.5, -2.5, 3.0, -3.0];
 
 /// What a pixel of slide costs, in pixels of another line under the label: a slide

@@ -185,17 +185,22 @@ pub fn placed<'a>(
     // each label's line (`Label::along`) as it runs on the screen: a point on it and
     // its unit direction
     let mut lines: Vec<Option<([f32; 2], [f32; 2])>> = Vec::new();
-    for (k, view) in scene.views.iter().enumerate() {
-        let Some(r) = layout.rects.get(k) else { continue };
-        let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-        let vp = r.view_proj(&cam);
+    // each view's view-projection matrix, through its own camera
+    let vps: Vec<glam::Mat4> = scene
+        .views
+        .iter()
+        .zip(&layout.rects)
+        .enumerate()
+        .map(|(k, (view, r))| r.view_proj(&if k == 0 { *camera } else { Camera::for_view(view) }))
+        .collect();
+    for (k, (view, (r, vp))) in scene.views.iter().zip(layout.rects.iter().zip(&vps)).enumerate() {
         for layer in scene.layers.iter().filter(|l| l.view == view.name) {
             let Content::Labels(labels) = &layer.content else { continue };
             for label in labels {
-                if let Some(px) = r.project(&vp, label.position).filter(|px| r.contains(*px)) {
+                if let Some(px) = r.project(vp, label.position).filter(|px| r.contains(*px)) {
                     lines.push(label.along.and_then(|line| {
-                        let a = r.project(&vp, line.point)?;
-                        let b = r.project(&vp, line.point + line.direction.normalize_or_zero() * 0.1)?;
+                        let a = r.project(vp, line.point)?;
+                        let b = r.project(vp, line.point + line.direction.normalize_or_zero() * 0.1)?;
                         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
                         let len = dx.hypot(dy);
                         (len > 1e-3).then(|| (a, [dx / len, dy / len]))
@@ -210,9 +215,8 @@ pub fn placed<'a>(
     let inks: Vec<Vec<Ink>> = (0..scene.views.len())
         .map(|k| {
             let wanted = out.iter().zip(&lines).any(|(p, l)| p.view == k && l.is_some());
-            let cam = if k == 0 { *camera } else { Camera::for_view(&scene.views[k]) };
-            match layout.rects.get(k) {
-                Some(r) if wanted => ink(scene, k, r, &r.view_proj(&cam)),
+            match (layout.rects.get(k), vps.get(k)) {
+                (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp),
                 _ => Vec::new(),
             }
         })
@@ -416,12 +420,7 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
         match &layer.content {
             Content::Circles(circles) => {
                 for c in circles {
-                    let (e1, e2) = c.normal.normalize_or_zero().any_orthonormal_pair();
-                    let at = |i: u32| {
-                        let u = std::f64::consts::TAU * f64::from(i) / 64.0;
-                        c.center + c.radius * (e1 * u.cos() + e2 * u.sin())
-                    };
-                    run(&mut out, project, (0..=64).map(at), c.color.0[3]);
+                    run(&mut out, project, c.sample(64).into_iter(), c.color.0[3]);
                 }
             }
             Content::Polylines(lines) => {
@@ -744,11 +743,7 @@ mod tests {
                     for layer in scene.layers.iter().filter(|l| l.path == "rig/rings") {
                         let Content::Circles(rings) = &layer.content else { continue };
                         for c in rings {
-                            let (e1, e2) = c.normal.any_orthonormal_pair();
-                            for i in 0..2000 {
-                                let u = std::f64::consts::TAU * f64::from(i) / 2000.0;
-                                ring_px.extend(r.project(&vp, c.center + c.radius * (e1 * u.cos() + e2 * u.sin())));
-                            }
+                            ring_px.extend(c.sample(2000).into_iter().filter_map(|x| r.project(&vp, x)));
                         }
                     }
                     for p in placed(&scene, &camera, &layout, width, line, &[], None) {

@@ -603,6 +603,24 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::SceneDoc;
+
+    /// The picture the placement tests lay labels out on, and its line height.
+    const PICTURE: (u32, u32) = (1280, 720);
+    const LINE: f32 = 18.0;
+
+    /// Text measured at 9 px a character.
+    fn width(t: &str) -> f32 {
+        9.0 * t.chars().count() as f32
+    }
+
+    /// The gimbal rig in Euler sequence `seq`, playing `demo`.
+    fn rig(seq: &str, demo: &str) -> SceneDoc {
+        let mut doc = SceneDoc::new(crate::scene::SceneName::Gimbal);
+        doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
+        doc.set(&format!("gimbal.demo=\"{demo}\"")).unwrap();
+        doc
+    }
 
     #[test]
     fn the_font_loads_and_text_changes_pixels_where_it_is_drawn() {
@@ -624,10 +642,8 @@ mod tests {
 
     #[test]
     fn labels_stay_inside_their_view_and_apart_by_whole_lines() {
-        use crate::scene::{SceneDoc, SceneName, build};
-        let (w, h) = (1280, 720);
-        let line = 18.0;
-        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        use crate::scene::{SceneName, build};
+        let ((w, h), line) = (PICTURE, LINE);
         let mut moved = 0;
         let mut docs: Vec<SceneDoc> = SceneName::ALL.into_iter().map(SceneDoc::new).collect();
         docs.extend(crate::scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
@@ -676,10 +692,8 @@ mod tests {
 
     #[test]
     fn a_label_stands_beside_the_line_it_names_on_its_anchors_side() {
-        use crate::scene::{SceneDoc, SceneName, build};
-        let (w, h) = (1280, 720);
-        let line = 18.0;
-        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        use crate::scene::build;
+        let ((w, h), line) = (PICTURE, LINE);
         let mut checked = 0;
         let mut outside = 0;
         let a_to_b = |a: [f32; 2], b: [f32; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
@@ -687,9 +701,7 @@ mod tests {
         // beside their paths
         for (seq, demo) in [("ZYX", "into-lock"), ("zxz", "into-lock"), ("XYZ", "interpolate"), ("yxy", "interpolate")]
         {
-            let mut doc = SceneDoc::new(SceneName::Gimbal);
-            doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
-            doc.set(&format!("gimbal.demo=\"{demo}\"")).unwrap();
+            let doc = rig(seq, demo);
             for t in [0.0, 1.5, 3.0, 4.5, 6.0, 8.0] {
                 let scene = build(&doc, t);
                 let layout = Layout::new(&scene.views, w, h);
@@ -722,16 +734,12 @@ mod tests {
 
     #[test]
     fn a_label_that_names_a_line_mostly_keeps_off_the_rings() {
-        use crate::scene::{SceneDoc, SceneName, build};
-        let (w, h) = (1280, 720);
-        let line = 18.0;
-        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        use crate::scene::build;
+        let ((w, h), line) = (PICTURE, LINE);
         let (mut checked, mut on_a_ring) = (0, Vec::new());
         for seq in ["ZYX", "XYZ", "zxz", "yxy", "ZXY", "xzx"] {
             for demo in ["into-lock", "interpolate", "none"] {
-                let mut doc = SceneDoc::new(SceneName::Gimbal);
-                doc.set(&format!("gimbal.sequence=\"{seq}\"")).unwrap();
-                doc.set(&format!("gimbal.demo=\"{demo}\"")).unwrap();
+                let doc = rig(seq, demo);
                 for t in [0.0, 0.7, 1.5, 2.2, 3.0, 4.5, 6.0, 8.0] {
                     let scene = build(&doc, t);
                     let layout = Layout::new(&scene.views, w, h);
@@ -770,9 +778,8 @@ mod tests {
 
     #[test]
     fn an_animations_labels_keep_their_places_from_frame_to_frame() {
-        use crate::scene::{SceneDoc, build};
-        let (w, h) = (1280, 720);
-        let width = |t: &str| 9.0 * t.chars().count() as f32;
+        use crate::scene::build;
+        let (w, h) = PICTURE;
         for name in ["euler-vs-slerp", "gimbal-lock-ypr"] {
             let doc = SceneDoc::load(name).unwrap();
             // how often a label that names a line moves 20 px or more in a frame of 30
@@ -852,7 +859,7 @@ mod tests {
 
     #[test]
     fn labels_keep_off_the_colour_key() {
-        use crate::scene::{SceneDoc, SceneName, build};
+        use crate::scene::{SceneName, build};
         let width = |t: &str| 0.5 * 10.0 * t.chars().count() as f32;
         let mut checked = 0;
         // at 320x180 exp-map's key covered its "−π u, the same half-turn" label

@@ -133,20 +133,18 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             false,
             Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)),
         );
-        let post = |from: DVec3, to: DVec3| Polyline { points: vec![from, to], color: AXLE_COLOR, tube_radius: 0.05 };
+        let rod =
+            |from: DVec3, to: DVec3, tube_radius| Polyline { points: vec![from, to], color: AXLE_COLOR, tube_radius };
+        let post = |from, to| rod(from, to, 0.05);
         match (i, j.axis) {
             // a rail held at both ends above its base, clear of the slider
             (PRISMATIC, Some(a)) => {
                 let (back, front) = (j.origin - a * RAIL_START, j.origin + a * RAIL_END);
-                axles.push(Polyline { points: vec![back, front], color: AXLE_COLOR, tube_radius: 0.03 });
+                axles.push(rod(back, front, 0.03));
                 axles.push(post(back + BASE_TOP * z, back));
                 axles.push(post(front + BASE_TOP * z, front));
             }
-            (_, Some(a)) => axles.push(Polyline {
-                points: vec![j.origin - a * 1.0, j.origin + a * 1.4],
-                color: AXLE_COLOR,
-                tube_radius: 0.03,
-            }),
+            (_, Some(a)) => axles.push(rod(j.origin - a * 1.0, j.origin + a * 1.4, 0.03)),
             // the ball's fixed point stands on a post
             (SPHERICAL, None) => axles.push(post(j.origin + BASE_TOP * z, j.origin - 0.8 * BALL_RADIUS * z)),
             // the plane of motion is a table on four legs

@@ -8,10 +8,17 @@
 
 use crate::scene::{self, Color, Content, Layer, Point, Scene, SceneDoc};
 use rerun::RecordingStream;
+use rerun::blueprint::components::{Eye3DKind, LoopMode, PanelState, PlayState};
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Horizontal, Spatial3DView, TextDocumentView, TextLogView,
-    TimeSeriesView, Vertical,
+    Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial3DView, Tabs,
+    TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
+use rerun::external::re_sdk_types::blueprint::archetypes::EyeControls3D;
+
+/// Rerun's eye stands this much nearer than versor's camera: Rerun sees 55° from top
+/// to bottom where versor sees 35°, so at tan(17.5°) / tan(27.5°) of the distance a
+/// view shows what versor's picture does.
+const EYE_DISTANCE_SCALE: f64 = 0.606;
 
 /// How many frames a recording takes and how fast.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -147,9 +154,20 @@ fn log_layer(
     Ok(strips)
 }
 
-/// The description document: title, text, and the scene's parameters.
+/// The description document: title, text, a still scene's values, and the scene's parameters.
 fn description(doc: &SceneDoc, scene: &Scene) -> String {
-    let mut s = format!("# {}\n\n{}\n\n## Parameters (`{}`)\n\n", scene.title, scene.description, scene.name);
+    let mut s = format!("# {}\n\n{}\n\n", scene.title, scene.description);
+    // (an animated scene plots them instead)
+    if !scene.animated && !scene.scalars.is_empty() {
+        let mut values: Vec<&scene::Scalar> = scene.scalars.iter().collect();
+        values.sort_by_key(|v| v.rank);
+        s.push_str("## Values\n\n");
+        for v in values {
+            s.push_str(&format!("- {}: {}\n", v.label, v.shown()));
+        }
+        s.push('\n');
+    }
+    s.push_str(&format!("## Parameters (`{}`)\n\n", scene.name));
     for (k, v) in doc.parameters() {
         s.push_str(&format!("- `{k}` = `{v}`\n"));
     }
@@ -158,35 +176,121 @@ fn description(doc: &SceneDoc, scene: &Scene) -> String {
     s
 }
 
-/// The layout: the main 3D view large on the left; the other 3D views, the plots and
-/// the description stacked on the right.
+/// The layout, for a lecture on one screen: the main 3D view large at the top left,
+/// the other 3D views (the insets) stacked beside it, and along the bottom the plots
+/// side by side with the notes and the description as tabs. The blueprint and
+/// selection panels start collapsed, so the views have the screen; the time panel
+/// shows the `time` timeline, and an animated scene plays and loops from the start.
+/// ([`record`] sends it with each 3D view's eye where the scene's camera stands.)
 #[must_use]
 pub fn blueprint(scene: &Scene) -> Blueprint {
-    let mut side: Vec<ContainerLike> = Vec::new();
-    let mut main: Option<ContainerLike> = None;
-    for v in &scene.views {
-        let view = Spatial3DView::new(v.title.clone()).with_origin(v.name);
-        if v.main {
-            main = Some(view.into());
-        } else {
-            side.push(view.into());
+    layout(scene).0
+}
+
+/// [`blueprint`], and the blueprint path of each 3D view with the view it shows.
+fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
+    let mut views = Vec::new();
+    let mut view = |v: &'_ scene::View| -> ContainerLike {
+        let c: ContainerLike = Spatial3DView::new(v.title.clone()).with_origin(v.name).into();
+        if let ContainerLike::View(inner) = &c {
+            views.push(inner.blueprint_path().to_string());
         }
-    }
+        c
+    };
+    let main = scene
+        .views
+        .iter()
+        .find(|v| v.main)
+        .map_or_else(|| Spatial3DView::new("World").with_origin("world").into(), &mut view);
+    let insets: Vec<ContainerLike> = scene.views.iter().filter(|v| !v.main).map(&mut view).collect();
+    let top: ContainerLike = if insets.is_empty() {
+        main
+    } else {
+        Horizontal::new([main, Vertical::new(insets).into()]).with_column_shares([2.2, 1.0]).into()
+    };
     // one plot per group (`euler/…`, `lock/…`) so that quantities of different
-    // scales do not share an axis
-    let mut groups: Vec<&str> = scene.scalars.iter().map(|s| s.name.split('/').next().unwrap_or("plots")).collect();
+    // scales do not share an axis; a still scene's values, one point each, are
+    // written in the description instead
+    let mut groups: Vec<&str> = if scene.animated {
+        scene.scalars.iter().map(|s| s.name.split('/').next().unwrap_or("plots")).collect()
+    } else {
+        Vec::new()
+    };
     groups.dedup();
-    for g in groups {
-        side.push(TimeSeriesView::new(g.to_owned()).with_origin(format!("plots/{g}")).into());
-    }
+    let mut bottom: Vec<ContainerLike> =
+        groups.iter().map(|g| TimeSeriesView::new(*g).with_origin(format!("plots/{g}")).into()).collect();
+    let mut texts: Vec<ContainerLike> = Vec::new();
     if scene.name.has_notes() {
-        side.push(TextLogView::new("Notes").with_origin("notes").into());
+        texts.push(TextLogView::new("Notes").with_origin("notes").into());
     }
-    side.push(TextDocumentView::new("About").with_origin("description").into());
-    let main = main.unwrap_or_else(|| Spatial3DView::new("World").with_origin("world").into());
-    Blueprint::new(Horizontal::new([main, Vertical::new(side).into()]).with_column_shares([2.2, 1.0]))
+    texts.push(TextDocumentView::new("About").with_origin("description").into());
+    bottom.push(Tabs::new(texts).into());
+    // (the bottom row is for reading values off: a quarter of the height, a third
+    // where there are plots to read)
+    let bottom_share = if groups.is_empty() { 0.34 } else { 0.5 };
+    let time = TimePanel::new().with_timeline("time").with_state(PanelState::Collapsed);
+    let time = if scene.animated {
+        time.with_play_state(PlayState::Playing).with_loop_mode(LoopMode::All)
+    } else {
+        time.with_play_state(PlayState::Paused)
+    };
+    let bp = Blueprint::new(Vertical::new([top, Horizontal::new(bottom).into()]).with_row_shares([1.0, bottom_share]))
         .with_auto_views(false)
         .with_auto_layout(false)
+        .with_blueprint_panel(BlueprintPanel::from_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::from_state(PanelState::Collapsed))
+        .with_time_panel(time);
+    // (main first, then the insets in the scene's order, as the paths were taken)
+    let shown: Vec<&scene::View> =
+        scene.views.iter().filter(|v| v.main).take(1).chain(scene.views.iter().filter(|v| !v.main)).collect();
+    (bp, views.into_iter().zip(shown).collect())
+}
+
+/// Where Rerun's eye stands for `view`: the scene's camera, its distance scaled for
+/// Rerun's wider field of view so that the view shows what versor's picture shows.
+fn eye(view: &scene::View) -> EyeControls3D {
+    let position =
+        view.target + view.eye_direction.normalize_or(glam::DVec3::X) * view.eye_distance * EYE_DISTANCE_SCALE;
+    EyeControls3D::new()
+        .with_kind(Eye3DKind::Orbital)
+        .with_position(v3(position))
+        .with_look_target(v3(view.target))
+        .with_eye_up([0.0f32, 0.0, 1.0])
+}
+
+/// Sends [`blueprint`] to `rec`, with each 3D view's [`eye`]. The Rust SDK's builder
+/// sets no 3D view property, so its messages are taken from a scratch stream and the
+/// eyes, logged to the same blueprint store, go with them.
+fn send_blueprint(rec: &RecordingStream, scene: &Scene) -> rerun::RecordingStreamResult<()> {
+    use rerun::external::re_log_types::LogMsg;
+    let (bp, views) = layout(scene);
+    let app = rec.store_info().map_or_else(|| "versor".into(), |i| i.application_id().clone());
+    let (scratch, taken) = rerun::RecordingStreamBuilder::new(app.clone()).memory()?;
+    bp.send(&scratch, BlueprintActivation { make_active: true, make_default: true })?;
+    let (mut msgs, mut activation) = (Vec::new(), None);
+    for m in taken.take() {
+        match m {
+            LogMsg::BlueprintActivationCommand(c) => activation = Some(c),
+            m if m.store_id().is_blueprint() => msgs.push(m),
+            _ => {}
+        }
+    }
+    let Some(activation) = activation else {
+        // (what the builder always sends; without it, the plain blueprint)
+        return blueprint(scene).send(rec, BlueprintActivation { make_active: true, make_default: true });
+    };
+    let (eyes, eyes_taken) = rerun::RecordingStreamBuilder::new(app)
+        .recording_id(activation.blueprint_id.recording_id().clone())
+        .blueprint()
+        .memory()?;
+    // (the timeline blueprint data is logged on, as the builder's)
+    eyes.set_time_sequence("blueprint", 0);
+    for (path, view) in views {
+        eyes.log(format!("{path}/EyeControls3D"), &eye(view))?;
+    }
+    msgs.extend(eyes_taken.take().into_iter().filter(|m| matches!(m, LogMsg::ArrowMsg(..))));
+    rec.send_blueprint(msgs, activation);
+    Ok(())
 }
 
 /// Records `doc` to `rec`: description, view coordinates, static layers once, then
@@ -206,7 +310,7 @@ pub fn record_until(
 ) -> rerun::RecordingStreamResult<RecordStats> {
     let frames_of = scene::Frames::new(doc);
     let first = frames_of.at(0.0);
-    blueprint(&first).send(rec, BlueprintActivation { make_active: true, make_default: true })?;
+    send_blueprint(rec, &first)?;
     rec.log_static("description", &rerun::TextDocument::from_markdown(description(doc, &first)))?;
     for v in &first.views {
         rec.log_static(v.name, &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())?;

@@ -130,6 +130,96 @@ fn every_scene_records() {
     }
 }
 
+/// The blueprint's chunks, sent with a recording of `doc`, by entity path.
+fn blueprint_chunks(doc: &SceneDoc) -> BTreeMap<String, Vec<rerun::log::Chunk>> {
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
+    rerun_sink::record(&rec, doc, Timing { duration_secs: 0.2, fps: 10.0 }).unwrap();
+    let mut out: BTreeMap<String, Vec<rerun::log::Chunk>> = BTreeMap::new();
+    for msg in storage.take() {
+        if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
+            && store.kind() == rerun::StoreKind::Blueprint
+        {
+            let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).expect("chunk");
+            out.entry(chunk.entity_path().to_string()).or_default().push(chunk);
+        }
+    }
+    out
+}
+
+/// The one value of component `C` (at `field`) logged at `path`.
+fn one<C: rerun::Component + Clone>(
+    chunks: &BTreeMap<String, Vec<rerun::log::Chunk>>,
+    path: &str,
+    field: rerun::ComponentDescriptor,
+) -> Option<C> {
+    chunks.get(path)?.iter().flat_map(|c| c.iter_component::<C>(field.component).flat_map(|v| v.to_vec())).next()
+}
+
+#[test]
+fn the_recording_opens_on_versors_views_playing() {
+    use rerun::blueprint::components::{LoopMode, PanelState, PlayState, ViewClass};
+    use rerun::external::re_sdk_types::blueprint::archetypes::{
+        EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
+    };
+    for (name, animated) in [("gimbal-lock-ypr", true), ("nested-tori", false)] {
+        let doc = SceneDoc::load(name).unwrap();
+        let scene = versor::scene::build(&doc, 0.0);
+        assert_eq!(scene.animated, animated, "{name}");
+        let bp = blueprint_chunks(&doc);
+        let views: Vec<&String> =
+            bp.keys().filter(|p| p.starts_with("/view/") && p.matches('/').count() == 2).collect();
+        let class =
+            |p: &str| one::<ViewClass>(&bp, p, ViewBlueprint::descriptor_class_identifier()).unwrap().to_string();
+        // every 3D view of the scene, each with an eye where versor's camera looks from
+        let spatial: Vec<&&String> = views.iter().filter(|p| class(p) == "3D").collect();
+        assert_eq!(spatial.len(), scene.views.len(), "{name}: {views:?}");
+        let mut seen = Vec::new();
+        for p in spatial {
+            let eye = format!("{p}/EyeControls3D");
+            let at = one::<rerun::components::Position3D>(&bp, &eye, EyeControls3D::descriptor_position())
+                .unwrap_or_else(|| panic!("{name}: {eye} has no eye"));
+            let target =
+                one::<rerun::components::Position3D>(&bp, &eye, EyeControls3D::descriptor_look_target()).unwrap();
+            let (at, target) = (glam::Vec3::from(at.0).as_dvec3(), glam::Vec3::from(target.0).as_dvec3());
+            let v = scene
+                .views
+                .iter()
+                .find(|v| {
+                    (v.target - target).length() < 1e-5
+                        && (at - target).normalize().dot(v.eye_direction.normalize()) > 1.0 - 1e-6
+                })
+                .unwrap_or_else(|| panic!("{name}: {p} looks from {at} at {target}, from no view's side"));
+            // nearer than versor's camera: Rerun's field of view is the wider
+            let d = (at - target).length();
+            assert!(
+                d < v.eye_distance && d > 0.4 * v.eye_distance,
+                "{name} {}: {d} against {}",
+                v.name,
+                v.eye_distance
+            );
+            seen.push(v.name);
+        }
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen.len(), scene.views.len(), "{name}: one eye a view");
+        // a plot a group of values while the scene moves; a still one writes its values out
+        let plots = views.iter().filter(|p| class(p) == "TimeSeries").count();
+        assert_eq!(plots > 0, animated, "{name}: {plots} plots");
+        // the views have the screen, and an animation plays on and on
+        for panel in ["/blueprint_panel", "/selection_panel"] {
+            let state = one::<PanelState>(&bp, panel, PanelBlueprint::descriptor_state());
+            assert_eq!(state, Some(PanelState::Collapsed), "{name}: {panel}");
+        }
+        let play = one::<PlayState>(&bp, "/time_panel", TimePanelBlueprint::descriptor_play_state());
+        let looping = one::<LoopMode>(&bp, "/time_panel", TimePanelBlueprint::descriptor_loop_mode());
+        if animated {
+            assert_eq!((play, looping), (Some(PlayState::Playing), Some(LoopMode::All)), "{name}");
+        } else {
+            assert_eq!(play, Some(PlayState::Paused), "{name}");
+        }
+    }
+}
+
 fn read_rrd(path: &std::path::Path) -> (Summary, bool) {
     let f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let msgs: Vec<_> = rerun::external::re_log_encoding::rrd::DecoderApp::decode_eager(f)

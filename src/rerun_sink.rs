@@ -11,7 +11,7 @@ use rerun::RecordingStream;
 use rerun::blueprint::components::{Eye3DKind, LoopMode, PanelState, PlayState};
 use rerun::blueprint::{
     Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial3DView, Tabs,
-    TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+    TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::external::re_sdk_types::blueprint::archetypes::EyeControls3D;
 
@@ -211,17 +211,20 @@ fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
     // one plot per group (`euler/…`, `lock/…`) so that quantities of different
     // scales do not share an axis; a still scene's values, one point each, are
     // written in the description instead
-    let mut groups: Vec<&str> = if scene.animated {
-        scene.scalars.iter().map(|s| s.name.split('/').next().unwrap_or("plots")).collect()
-    } else {
-        Vec::new()
-    };
-    groups.dedup();
+    let mut values: Vec<&scene::Scalar> = scene.scalars.iter().filter(|_| scene.animated).collect();
+    // (in the order the scene states them, as the window's Values panel)
+    values.sort_by_key(|v| v.rank);
+    let mut groups: Vec<&str> = Vec::new();
+    for g in values.iter().map(|s| s.name.split('/').next().unwrap_or("plots")) {
+        if !groups.contains(&g) {
+            groups.push(g);
+        }
+    }
     let mut bottom: Vec<ContainerLike> =
         groups.iter().map(|g| TimeSeriesView::new(*g).with_origin(format!("plots/{g}")).into()).collect();
     let mut texts: Vec<ContainerLike> = Vec::new();
     if scene.name.has_notes() {
-        texts.push(TextLogView::new("Notes").with_origin("notes").into());
+        texts.push(TextDocumentView::new("Notes").with_origin("notes").into());
     }
     texts.push(TextDocumentView::new("About").with_origin("description").into());
     bottom.push(Tabs::new(texts).into());
@@ -343,10 +346,12 @@ pub fn record_until(
         for s in &scene.scalars {
             rec.log(format!("plots/{}", s.name), &rerun::Scalars::new([s.value]))?;
         }
-        // the notes as a log, a line when they change (the window and `render` draw
-        // them along the bottom of the picture)
-        if !scene.notes.is_empty() && scene.notes != last_notes {
-            rec.log("notes", &rerun::TextLog::new(scene.notes.join("\n")))?;
+        // the notes of the moment, as the window and `render` write them along the
+        // bottom of the picture: a document the time cursor shows (a log of them was
+        // a line a frame where they name the angle turned), logged when they change,
+        // emptied when they end
+        if scene.notes != last_notes {
+            rec.log("notes", &rerun::TextDocument::new(scene.notes.join("\n")))?;
         }
         last_notes.clone_from(&scene.notes);
     }

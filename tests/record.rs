@@ -105,9 +105,34 @@ fn animated_scenes_use_the_time_and_frame_timelines() {
 #[test]
 fn notes_are_logged_where_the_scene_writes_them() {
     let (s, _, _) = record_memory(&SceneDoc::load("belt-trick").unwrap(), Timing { duration_secs: 0.5, fps: 10.0 });
-    assert!(has(&s, "/notes", "TextLog"), "{:?}", s.keys().collect::<Vec<_>>());
+    assert!(has(&s, "/notes", "TextDocument"), "{:?}", s.keys().collect::<Vec<_>>());
     let (s, _, _) = record_memory(&SceneDoc::load("nested-tori").unwrap(), Timing { duration_secs: 0.5, fps: 10.0 });
     assert!(!s.contains_key("/notes"));
+    // the lock preset's note comes at the lock and goes after it, as in the window
+    let doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
+    rerun_sink::record(&rec, &doc, Timing { duration_secs: 8.0, fps: 10.0 }).unwrap();
+    let mut texts: Vec<(i64, String)> = Vec::new();
+    for msg in storage.take() {
+        if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
+            && store.kind() == rerun::StoreKind::Recording
+        {
+            let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).unwrap();
+            if chunk.entity_path().to_string() == "/notes" {
+                let frames = chunk.timelines()[&rerun::TimelineName::from("frame")].times_raw().to_vec();
+                let field = rerun::TextDocument::descriptor_text().component;
+                for (f, t) in frames.into_iter().zip(chunk.iter_component::<rerun::components::Text>(field)) {
+                    texts.push((f, t.iter().map(|t| t.as_str().to_owned()).collect()));
+                }
+            }
+        }
+    }
+    texts.sort();
+    let at_lock = texts.iter().position(|(_, t)| t.contains("gimbal lock")).expect("a note at the lock");
+    let scene_at = |f: i64| versor::scene::build(&doc, f as f64 / 10.0).notes.join("\n");
+    assert_eq!(texts[at_lock].1, scene_at(texts[at_lock].0));
+    let after = texts[at_lock..].iter().find(|(_, t)| t.is_empty()).expect("the note ends");
+    assert!(scene_at(after.0).is_empty() && !scene_at(after.0 - 1).is_empty(), "{after:?}");
     // the scenes that keep a place for notes are those that write some, at some time of
     // a preset or of their defaults
     for name in versor::scene::SceneName::ALL {
@@ -127,6 +152,30 @@ fn every_scene_records() {
         let doc = SceneDoc::load(name).unwrap();
         let (s, bp, stats) = record_memory(&doc, Timing { duration_secs: 0.2, fps: 10.0 });
         assert!(bp && stats.frames >= 1 && s.len() > 3, "{name}");
+    }
+}
+
+#[test]
+fn values_that_share_a_plot_share_a_scale() {
+    // a recording plots `group/name` values one plot a group: a value a hundred times
+    // smaller than the others there would be a flat line along its axis
+    let docs = versor::scene::SceneName::ALL
+        .into_iter()
+        .map(SceneDoc::new)
+        .chain(versor::scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
+    for doc in docs {
+        let mut largest: BTreeMap<String, f64> = BTreeMap::new();
+        for k in 0..200 {
+            for s in versor::scene::build(&doc, f64::from(k) * 0.1).scalars {
+                let m = largest.entry(s.name).or_default();
+                *m = m.max(s.value.abs());
+            }
+        }
+        let group = |name: &str| name.split('/').next().unwrap_or_default().to_owned();
+        for (name, m) in &largest {
+            let most = largest.iter().filter(|(n, _)| group(n) == group(name)).map(|(_, v)| *v).fold(0.0, f64::max);
+            assert!(*m >= most / 50.0, "{}: {name} reaches {m}, its plot {most}", doc.scene);
+        }
     }
 }
 

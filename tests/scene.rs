@@ -279,7 +279,7 @@ fn the_lock_demo_passes_through_lock() {
 fn double_cover_turns_q_into_minus_q() {
     let d = doc("double-cover", &[]);
     let t = d.double_cover.period_s;
-    let w = |time: f64| scene::build(&d, time).scalars.iter().find(|s| s.name == "turn/q_w").unwrap().value;
+    let w = |time: f64| scene::build(&d, time).scalars.iter().find(|s| s.name == "q/w").unwrap().value;
     assert!((w(0.0) - 1.0).abs() < 1e-12);
     assert!((w(t / 2.0) + 1.0).abs() < 1e-12, "after 360°, q = −1");
     assert!((w(t * 0.999_999) - 1.0).abs() < 1e-9, "after 720°, q is back");
@@ -345,7 +345,7 @@ fn subgroups_scene_obeys_the_helical_law() {
     for k in 0..10 {
         let s = scene::build(&d, k as f64 * 0.37);
         let get = |n: &str| s.scalars.iter().find(|x| x.name == n).unwrap().value;
-        assert!((get("helical/rise") - 0.2 * get("helical/angle_deg").to_radians()).abs() < 1e-12);
+        assert!((get("rise/helical") - 0.2 * get("turn/helical_deg").to_radians()).abs() < 1e-12);
     }
 }
 

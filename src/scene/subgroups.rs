@@ -174,7 +174,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
     scene.add("world", "frames", true, Content::Arrows(arrows));
     scene.add("world", "labels", false, Content::Labels(labels));
     let helical = joints[3].motion;
-    scene.scalar("helical/angle_deg", "helical joint turned", helix_angle.to_degrees());
-    scene.scalar("helical/rise", "helical joint risen", helical.translation.z);
+    scene.scalar("turn/helical_deg", "helical joint turned", helix_angle.to_degrees());
+    scene.scalar("rise/helical", "helical joint risen", helical.translation.z);
     scene
 }

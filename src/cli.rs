@@ -533,14 +533,18 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         drop(rec); // writes the footer
         check_interrupt()?;
         tmp.commit()?;
+        // (a still scene is its one frame, whatever --duration asked)
+        let span = if natural.animated {
+            format!("{} s at {} fps", short_fixed(timing.duration_secs), short(timing.fps))
+        } else {
+            "a still scene".to_owned()
+        };
         crate::say!(
-            "wrote {}: scene {}, {} frame{} ({} s at {} fps), {} strips per frame",
+            "wrote {}: scene {}, {} frame{} ({span}), {} strips per frame",
             path.display(),
             doc.scene,
             stats.frames,
             if stats.frames == 1 { "" } else { "s" },
-            short_fixed(timing.duration_secs),
-            short(timing.fps),
             stats.strips
         );
         return Ok(());

@@ -446,6 +446,11 @@ pub fn scenes_listing() -> String {
 }
 
 /// `x` with two decimals, or in exponent form where that would be a long row of digits.
+/// `n` and the noun, plural unless `n` is 1: "1 frame", "3 frames".
+fn count(n: u64, noun: &str) -> String {
+    format!("{n} {noun}{}", if n == 1 { "" } else { "s" })
+}
+
 fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
 }
@@ -540,11 +545,10 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             "a still scene".to_owned()
         };
         crate::say!(
-            "wrote {}: scene {}, {} frame{} ({span}), {} strips per frame",
+            "wrote {}: scene {}, {} ({span}), {} strips per frame",
             path.display(),
             doc.scene,
-            stats.frames,
-            if stats.frames == 1 { "" } else { "s" },
+            count(stats.frames, "frame"),
             stats.strips
         );
         return Ok(());
@@ -602,7 +606,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         None if args.spawn => user_error(format!("--spawn: the Rerun viewer did not take the recording: {e}")),
         None => anyhow::anyhow!("rerun: {e}"),
     })?;
-    crate::say!("sent {} frame{} of {}", stats.frames, if stats.frames == 1 { "" } else { "s" }, doc.scene);
+    crate::say!("sent {} of {}", count(stats.frames, "frame"), doc.scene);
     if let Some(host) = serve_host {
         let url = format!("rerun+http://{host}:{}/proxy", args.port);
         crate::say!("serving on {url} — connect with `rerun --connect {url}`; Ctrl-C to stop");
@@ -787,8 +791,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         times.sort_by(f64::total_cmp);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
         crate::say!(
-            "frame time over {} frames at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
-            times.len(),
+            "frame time over {} at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
+            count(times.len() as u64, "frame"),
             times[times.len() / 2],
             times[0],
             first.circle_count(),
@@ -837,7 +841,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             enc.into_inner().and_then(|mut out| Ok(out.flush()?)).context("writing the gif")?;
             dest.commit()?;
             bar.finish_and_clear();
-            crate::say!("wrote {} ({frames} frames, {w}x{h}, {} fps)", p.display(), short(args.fps));
+            crate::say!("wrote {} ({}, {w}x{h}, {} fps)", p.display(), count(frames, "frame"), short(args.fps));
         }
         RenderOutput::Dir(d) => {
             let tmp = dest.path().to_path_buf();
@@ -860,7 +864,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             }
             result?;
             bar.finish_and_clear();
-            crate::say!("wrote {frames} frames to {} ({w}x{h}, {} fps)", d.display(), short(args.fps));
+            crate::say!("wrote {} to {} ({w}x{h}, {} fps)", count(frames, "frame"), d.display(), short(args.fps));
         }
     }
     Ok(())

@@ -865,6 +865,12 @@ fn render_writes_png_gif_and_frames() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(gif_delays(&std::fs::read(&slow).unwrap()), [40, 40]);
+    // a still scene's GIF is its one frame, and says so in the singular
+    let one = dir.join("one.gif");
+    let o =
+        versor(&["render", "--scene", "nested-tori", "--width", "32", "--height", "18", "-o", one.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && said.contains("(1 frame, 32x18"), "{said}");
     let frames = dir.join("frames");
     let o = versor(&[
         "render",

@@ -406,10 +406,13 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         })
     })?;
     if let Some(first) = summary.first_locked_row {
+        let rows = if summary.rows == 1 {
+            "the one row".to_owned()
+        } else {
+            format!("{} of {} rows (first: row {first})", summary.locked_rows, summary.rows)
+        };
         crate::say!(
-            "warning: gimbal lock in {} of {} rows (first: row {first}): the third angle was set to 0; the angles still reproduce the rotation",
-            summary.locked_rows,
-            summary.rows
+            "warning: gimbal lock in {rows}: the third angle was set to 0; the angles still reproduce the rotation"
         );
     }
     Ok(())

@@ -121,6 +121,9 @@ fn gimbal_lock_warns_once_and_still_reproduces() {
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("gimbal lock in 3 of 4 rows") && err.contains("first: row 1"), "{err}");
+    // a file of one row: no count of one
+    let one = stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--degrees"], "0 90 10\n"));
+    assert!(one.contains("warning: gimbal lock in the one row: "), "{one}");
     let out = stdout(&o);
     let lines: Vec<&str> = out.lines().collect();
     // ZYX at pitch 90°: only yaw − roll is determined; roll set to 0

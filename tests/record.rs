@@ -350,6 +350,8 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     let txt = dir.join("x.txt");
     let cases: &[(&[&str], &str)] = &[
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
+        (&["record", "--scene", "lectures/torus.toml", "-o", o], "lectures/torus.toml: no such scene file"),
+        (&["record", "--scene", "Torus.TOML", "-o", o], "Torus.TOML: no such scene file"),
         (&["record", "--scene", "hopf", "--set", "hopf.cont=3", "-o", o], "unknown key \"cont\""),
         (&["record", "--scene", "hopf", "--set", "hopf.count=abc", "-o", o], "hopf.count=abc"),
         (

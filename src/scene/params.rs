@@ -607,6 +607,10 @@ impl SceneDoc {
         if path.is_dir() {
             return Err(err(format!("{scene}: is a folder, not a scene file (TOML)")));
         }
+        // a path (a folder in it, or a .toml name) was meant as a file
+        if scene.contains(['/', '\\']) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
+            return Err(err(format!("{scene}: no such scene file")));
+        }
         let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
         let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
         Err(err(format!(

@@ -448,12 +448,12 @@ pub fn scenes_listing() -> String {
     s
 }
 
-/// `x` with two decimals, or in exponent form where that would be a long row of digits.
 /// `n` and the noun, plural unless `n` is 1: "1 frame", "3 frames".
 fn count(n: u64, noun: &str) -> String {
     format!("{n} {noun}{}", if n == 1 { "" } else { "s" })
 }
 
+/// `x` with two decimals, or in exponent form where that would be a long row of digits.
 fn short_fixed(x: f64) -> String {
     if x.abs() < 1e9 { format!("{x:.2}") } else { format!("{x:e}") }
 }

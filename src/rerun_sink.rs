@@ -318,6 +318,19 @@ pub fn record_until(
     for v in &first.views {
         rec.log_static(v.name, &rerun::ViewCoordinates::RIGHT_HAND_Z_UP())?;
     }
+    // each plotted value's line named as a reader names it (the window's Values panel),
+    // in the colour of what it measures where it has one (a rig angle, its ring's)
+    if first.animated {
+        for s in &first.scalars {
+            let name = if s.unit().is_empty() { s.label.clone() } else { format!("{} ({})", s.label, s.unit()) };
+            let lines = rerun::SeriesLines::new().with_names([name]);
+            let lines = match s.color {
+                Some(c) => lines.with_colors([color(c)]),
+                None => lines,
+            };
+            rec.log_static(format!("plots/{}", s.name), &lines)?;
+        }
+    }
     let mut stats = RecordStats::default();
     let animated = first.animated;
     for layer in first.layers.iter().filter(|l| !l.animated || !animated) {

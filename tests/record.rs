@@ -179,6 +179,49 @@ fn values_that_share_a_plot_share_a_scale() {
     }
 }
 
+#[test]
+fn a_rig_angles_plot_line_takes_its_rings_colour_and_its_name() {
+    // (Tait–Bryan sequences, whose rings at t = 0 are far from lock and not yet warmed
+    // towards its orange; a plot line keeps the ring's own colour)
+    for sequence in ["ZYX", "zyx", "XZY"] {
+        let mut doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
+        doc.set(&format!("gimbal.sequence=\"{sequence}\"")).unwrap();
+        let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
+        rerun_sink::record(&rec, &doc, Timing { duration_secs: 0.1, fps: 10.0 }).unwrap();
+        // name → colour of each plotted line
+        let mut lines: BTreeMap<String, [u8; 4]> = BTreeMap::new();
+        for msg in storage.take() {
+            if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
+                && store.kind() == rerun::StoreKind::Recording
+            {
+                let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).unwrap();
+                if !chunk.entity_path().to_string().starts_with("/plots/euler/") {
+                    continue;
+                }
+                let names = rerun::SeriesLines::descriptor_names().component;
+                let colors = rerun::SeriesLines::descriptor_colors().component;
+                for (n, c) in chunk
+                    .iter_component::<rerun::components::Name>(names)
+                    .zip(chunk.iter_component::<rerun::components::Color>(colors))
+                {
+                    lines.insert(n[0].as_str().to_owned(), c[0].0.to_array());
+                }
+            }
+        }
+        // the rig labels each ring with its angle's name, in the ring's colour
+        let scene = versor::scene::build(&doc, 0.0);
+        let Some(versor::scene::Content::Labels(labels)) = scene.layer("world", "labels").map(|l| &l.content) else {
+            panic!("the rig's labels")
+        };
+        assert_eq!(lines.len(), 3, "{sequence}: {lines:?}");
+        for (name, rgba) in &lines {
+            let angle = name.trim_end_matches(" (°)");
+            let label = labels.iter().find(|l| l.text.starts_with(&format!("{angle} "))).unwrap();
+            assert_eq!(*rgba, label.color.0, "{sequence}: {name} against its ring's label {:?}", label.text);
+        }
+    }
+}
+
 /// The blueprint's chunks, sent with a recording of `doc`, by entity path.
 fn blueprint_chunks(doc: &SceneDoc) -> BTreeMap<String, Vec<rerun::log::Chunk>> {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();

@@ -199,8 +199,13 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
         add_linked_views(&mut scene, q, anim);
     }
 
-    for k in 0..3 {
-        scene.scalar(&format!("euler/{}_deg", names[k]), &names[k], angles[k].to_degrees());
+    for i in 0..3 {
+        // in its ring's colour (the rings are in rig order, the angles in the sequence's)
+        let ring = match seq.frame {
+            Frame::Intrinsic => i,
+            Frame::Extrinsic => 2 - i,
+        };
+        scene.scalar_colored(&format!("euler/{}_deg", names[i]), &names[i], angles[i].to_degrees(), base_colors[ring]);
     }
     scene.scalar("lock/distance_deg", "from gimbal lock", dist_deg);
     let cond = euler::rates_condition_number(seq, angles);

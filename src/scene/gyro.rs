@@ -175,12 +175,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
             Label::new(qe * NOSE - lift, format!("estimate, {err:.1}° off"), ESTIMATE_COLOR),
         ]),
     );
-    scene.scalar("gyro/error_deg", "estimate off by", err);
+    scene.scalar_colored("gyro/error_deg", "estimate off by", err, ESTIMATE_COLOR);
     let bias = DVec3::from_array(p.bias_deg_per_s).length();
-    scene.scalar(
+    scene.scalar_colored(
         "gyro/bias_only_bound_deg",
         "bias alone would give at most",
         bias * time_secs.clamp(0.0, p.duration_s),
+        Color::rgb(160, 160, 170),
     );
     scene
 }

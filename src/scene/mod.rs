@@ -326,6 +326,9 @@ pub struct Scalar {
     /// Where a reader meets it among the scene's values: the order the scene states
     /// them in, 0 first (the list itself is sorted by name, as a recording's plots are).
     pub rank: usize,
+    /// The colour of what it measures in the picture, for its line in a plot (a rig
+    /// angle takes its ring's); `None`: the plot's own.
+    pub color: Option<Color>,
 }
 
 impl Scalar {
@@ -333,7 +336,7 @@ impl Scalar {
     ///
     /// ```
     /// # use versor::scene::Scalar;
-    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0 };
+    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0, color: None };
     /// assert_eq!(s.unit(), "°");
     /// ```
     #[must_use]
@@ -346,9 +349,9 @@ impl Scalar {
     ///
     /// ```
     /// # use versor::scene::Scalar;
-    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0 };
+    /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0, color: None };
     /// assert_eq!(s.shown(), "+3.000°");
-    /// let n = Scalar { name: "hopf/linking_number".into(), label: "linking number".into(), value: -1.0, rank: 0 };
+    /// let n = Scalar { name: "hopf/linking_number".into(), label: "linking number".into(), value: -1.0, rank: 0, color: None };
     /// assert_eq!(n.shown(), "-1");
     /// ```
     #[must_use]
@@ -413,7 +416,15 @@ impl Scene {
 
     fn scalar(&mut self, name: &str, label: &str, value: f64) {
         let rank = self.scalars.len();
-        self.scalars.push(Scalar { name: name.to_owned(), label: label.to_owned(), value, rank });
+        self.scalars.push(Scalar { name: name.to_owned(), label: label.to_owned(), value, rank, color: None });
+    }
+
+    /// [`Scene::scalar`], plotted in `color`.
+    fn scalar_colored(&mut self, name: &str, label: &str, value: f64, color: Color) {
+        self.scalar(name, label, value);
+        if let Some(s) = self.scalars.last_mut() {
+            s.color = Some(color);
+        }
     }
 
     fn finish(mut self) -> Self {

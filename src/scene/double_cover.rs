@@ -47,7 +47,8 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
     add_plus_minus_q(&mut scene, q, true, 0.12, 0.3);
     let deg = theta.to_degrees();
     scene.scalar("turn/angle_deg", "turned", deg);
-    scene.scalar("q/w", "w of q", q.w);
+    // (in the colour of q's point on S³)
+    scene.scalar_colored("q/w", "w of q", q.w, super::Q_COLOR);
     scene.scalar(
         "turn/s3_distance_from_start_deg",
         "q from its start, on S³",

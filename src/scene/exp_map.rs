@@ -262,10 +262,12 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
 
     let deg = theta.to_degrees();
     // as the note reads: the turn, |φ|, and how far the added vectors are off
-    scene.scalar("log/turned_deg", "turned", s.to_degrees());
-    scene.scalar("log/angle_deg", "|φ|", deg);
+    // (each in the colour of what it measures: the turn's path of log R(t), φ's
+    // arrow, the line of the vectors added)
+    scene.scalar_colored("log/turned_deg", "turned", s.to_degrees(), PATH_COLOR);
+    scene.scalar_colored("log/angle_deg", "|φ|", deg, NOW_COLOR);
     if let Some(off) = added_off {
-        scene.scalar("log/added_off_deg", "exp(φ₀ + t n) off by", off);
+        scene.scalar_colored("log/added_off_deg", "exp(φ₀ + t n) off by", off, NAIVE_COLOR);
     }
     let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
     scene.notes.push(format!(

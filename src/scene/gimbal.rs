@@ -267,10 +267,11 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
             Point { position: qs * nose, color: slerp_color, radius: 0.06 },
         ]),
     );
-    scene.scalar(
+    scene.scalar_colored(
         "interpolation/euler_vs_slerp_deg",
         "Euler-angle path from slerp",
         quat::angle_between(euler_at(u), qs).to_degrees(),
+        euler_color,
     );
 }
 

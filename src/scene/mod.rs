@@ -640,13 +640,16 @@ fn add_projected(
     }
 }
 
+/// The colour of q on S³ (green; −q is magenta), which a value of q's is plotted in.
+const Q_COLOR: Color = Color::rgb(60, 190, 100);
+
 /// Adds `q` (green) and `−q` (magenta) in stereographic projection from −1 to the
 /// `s3` view, as points of `radius` labelled `label_lift` above them (`s3/q`,
 /// `s3/labels`); a point near the pole, out at infinity, is left out.
 fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, label_lift: f64) {
     let mut points = Vec::new();
     let mut labels = Vec::new();
-    for (sign, color, name) in [(1.0, Color::rgb(60, 190, 100), "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
+    for (sign, color, name) in [(1.0, Q_COLOR, "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
         let x = crate::math::s3::project(q * sign, crate::math::s3::DEFAULT_POLE);
         if x.is_finite() && x.length() < 40.0 {
             points.push(Point { position: x, color, radius });

@@ -110,21 +110,13 @@ fn notes_are_logged_where_the_scene_writes_them() {
     assert!(!s.contains_key("/notes"));
     // the lock preset's note comes at the lock and goes after it, as in the window
     let doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
-    let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
-    rerun_sink::record(&rec, &doc, Timing { duration_secs: 8.0, fps: 10.0 }).unwrap();
+    let recorded = chunks(&doc, Timing { duration_secs: 8.0, fps: 10.0 }, rerun::StoreKind::Recording);
     let mut texts: Vec<(i64, String)> = Vec::new();
-    for msg in storage.take() {
-        if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
-            && store.kind() == rerun::StoreKind::Recording
-        {
-            let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).unwrap();
-            if chunk.entity_path().to_string() == "/notes" {
-                let frames = chunk.timelines()[&rerun::TimelineName::from("frame")].times_raw().to_vec();
-                let field = rerun::TextDocument::descriptor_text().component;
-                for (f, t) in frames.into_iter().zip(chunk.iter_component::<rerun::components::Text>(field)) {
-                    texts.push((f, t.iter().map(|t| t.as_str().to_owned()).collect()));
-                }
-            }
+    for chunk in &recorded["/notes"] {
+        let frames = chunk.timelines()[&rerun::TimelineName::from("frame")].times_raw().to_vec();
+        let field = rerun::TextDocument::descriptor_text().component;
+        for (f, t) in frames.into_iter().zip(chunk.iter_component::<rerun::components::Text>(field)) {
+            texts.push((f, t.iter().map(|t| t.as_str().to_owned()).collect()));
         }
     }
     texts.sort();
@@ -186,26 +178,17 @@ fn a_rig_angles_plot_line_takes_its_rings_colour_and_its_name() {
     for sequence in ["ZYX", "zyx", "XZY"] {
         let mut doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
         doc.set(&format!("gimbal.sequence=\"{sequence}\"")).unwrap();
-        let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
-        rerun_sink::record(&rec, &doc, Timing { duration_secs: 0.1, fps: 10.0 }).unwrap();
+        let recorded = chunks(&doc, Timing { duration_secs: 0.1, fps: 10.0 }, rerun::StoreKind::Recording);
         // name → colour of each plotted line
         let mut lines: BTreeMap<String, [u8; 4]> = BTreeMap::new();
-        for msg in storage.take() {
-            if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
-                && store.kind() == rerun::StoreKind::Recording
+        for chunk in recorded.iter().filter(|(p, _)| p.starts_with("/plots/euler/")).flat_map(|(_, c)| c) {
+            let names = rerun::SeriesLines::descriptor_names().component;
+            let colors = rerun::SeriesLines::descriptor_colors().component;
+            for (n, c) in chunk
+                .iter_component::<rerun::components::Name>(names)
+                .zip(chunk.iter_component::<rerun::components::Color>(colors))
             {
-                let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).unwrap();
-                if !chunk.entity_path().to_string().starts_with("/plots/euler/") {
-                    continue;
-                }
-                let names = rerun::SeriesLines::descriptor_names().component;
-                let colors = rerun::SeriesLines::descriptor_colors().component;
-                for (n, c) in chunk
-                    .iter_component::<rerun::components::Name>(names)
-                    .zip(chunk.iter_component::<rerun::components::Color>(colors))
-                {
-                    lines.insert(n[0].as_str().to_owned(), c[0].0.to_array());
-                }
+                lines.insert(n[0].as_str().to_owned(), c[0].0.to_array());
             }
         }
         // the rig labels each ring with its angle's name, in the ring's colour
@@ -222,14 +205,15 @@ fn a_rig_angles_plot_line_takes_its_rings_colour_and_its_name() {
     }
 }
 
-/// The blueprint's chunks, sent with a recording of `doc`, by entity path.
-fn blueprint_chunks(doc: &SceneDoc) -> BTreeMap<String, Vec<rerun::log::Chunk>> {
+/// The chunks of a recording of `doc` over `timing`, in the `kind` store (the recording
+/// or its blueprint), by entity path.
+fn chunks(doc: &SceneDoc, timing: Timing, kind: rerun::StoreKind) -> BTreeMap<String, Vec<rerun::log::Chunk>> {
     let (rec, storage) = rerun::RecordingStreamBuilder::new("versor-test").memory().unwrap();
-    rerun_sink::record(&rec, doc, Timing { duration_secs: 0.2, fps: 10.0 }).unwrap();
+    rerun_sink::record(&rec, doc, timing).unwrap();
     let mut out: BTreeMap<String, Vec<rerun::log::Chunk>> = BTreeMap::new();
     for msg in storage.take() {
         if let rerun::log::LogMsg::ArrowMsg(store, arrow) = msg
-            && store.kind() == rerun::StoreKind::Blueprint
+            && store.kind() == kind
         {
             let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).expect("chunk");
             out.entry(chunk.entity_path().to_string()).or_default().push(chunk);
@@ -257,7 +241,7 @@ fn the_recording_opens_on_versors_views_playing() {
         let doc = SceneDoc::load(name).unwrap();
         let scene = versor::scene::build(&doc, 0.0);
         assert_eq!(scene.animated, animated, "{name}");
-        let bp = blueprint_chunks(&doc);
+        let bp = chunks(&doc, Timing { duration_secs: 0.2, fps: 10.0 }, rerun::StoreKind::Blueprint);
         let views: Vec<&String> =
             bp.keys().filter(|p| p.starts_with("/view/") && p.matches('/').count() == 2).collect();
         let class =

@@ -548,11 +548,12 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             "a still scene".to_owned()
         };
         crate::say!(
-            "wrote {}: scene {}, {} ({span}), {} strips per frame",
+            "wrote {}: scene {}, {} ({span}), {} strips per frame; open it with `rerun {}`",
             path.display(),
             doc.scene,
             count(stats.frames, "frame"),
-            stats.strips
+            stats.strips,
+            crate::text::shell_word(&path.to_string_lossy())
         );
         return Ok(());
     }

@@ -35,6 +35,27 @@ pub fn short_text(text: &str) -> String {
     }
 }
 
+/// `word` as a POSIX shell reads it back: as it is when it holds only letters,
+/// digits and `_ - . / , : + = @ %`, else in single quotes (a quote inside written
+/// `'\''`), for a command a message suggests to paste.
+///
+/// ```
+/// # use versor::text::shell_word;
+/// assert_eq!(shell_word("talks/lock.rrd"), "talks/lock.rrd");
+/// assert_eq!(shell_word("my talk.rrd"), "'my talk.rrd'");
+/// assert_eq!(shell_word("it's.rrd"), "'it'\\''s.rrd'");
+/// assert_eq!(shell_word(""), "''");
+/// ```
+#[must_use]
+pub fn shell_word(word: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "_-./,:+=@%".contains(c);
+    if !word.is_empty() && word.chars().all(plain) {
+        word.to_owned()
+    } else {
+        format!("'{}'", word.replace('\'', "'\\''"))
+    }
+}
+
 /// Longest run of non-blank characters a printed message keeps whole.
 pub const LONGEST_WORD: usize = 200;
 

@@ -334,11 +334,13 @@ fn record_writes_a_complete_rrd_that_reads_back() {
     // nothing but the file is left behind
     let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(names.len(), 1, "{names:?}");
-    // a still scene is one frame whatever the duration, and says so
-    let still = dir.join("still.rrd");
+    // a still scene is one frame whatever the duration, and says so; and how to open
+    // the file, quoted for the shell where its name needs it
+    let still = dir.join("a still.rrd");
     let o = versor(&["record", "--scene", "nested-tori", "--duration", "3", "-o", still.to_str().unwrap()]);
     let said = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success() && said.contains(": scene hopf, 1 frame (a still scene),"), "{said}");
+    assert!(said.trim_end().ends_with(&format!("open it with `rerun '{}'`", still.display())), "{said}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -10,7 +10,7 @@ use crate::scene::{self, Color, Content, Layer, Point, Scene, SceneDoc};
 use rerun::RecordingStream;
 use rerun::blueprint::components::{Eye3DKind, LoopMode, PanelState, PlayState};
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial3DView, Tabs,
+    Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial3DView,
     TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::external::re_sdk_types::blueprint::archetypes::EyeControls3D;
@@ -178,7 +178,7 @@ fn description(doc: &SceneDoc, scene: &Scene) -> String {
 
 /// The layout, for a lecture on one screen: the main 3D view large at the top left,
 /// the other 3D views (the insets) stacked beside it, and along the bottom the plots
-/// side by side with the notes and the description as tabs. The blueprint and
+/// side by side with the notes above the description. The blueprint and
 /// selection panels start collapsed, so the views have the screen; the time panel
 /// shows the `time` timeline, and an animated scene plays and loops from the start.
 /// ([`record`] sends it with each 3D view's eye where the scene's camera stands.)
@@ -222,12 +222,14 @@ fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
     }
     let mut bottom: Vec<ContainerLike> =
         groups.iter().map(|g| TimeSeriesView::new(*g).with_origin(format!("plots/{g}")).into()).collect();
-    let mut texts: Vec<ContainerLike> = Vec::new();
-    if scene.name.has_notes() {
-        texts.push(TextDocumentView::new("Notes").with_origin("notes").into());
-    }
-    texts.push(TextDocumentView::new("About").with_origin("description").into());
-    bottom.push(Tabs::new(texts).into());
+    // the notes of the moment (a line or two) above the description, both in sight
+    let about: ContainerLike = TextDocumentView::new("About").with_origin("description").into();
+    bottom.push(if scene.name.has_notes() {
+        let notes: ContainerLike = TextDocumentView::new("Notes").with_origin("notes").into();
+        Vertical::new([notes, about]).with_row_shares([0.4, 1.0]).into()
+    } else {
+        about
+    });
     // (the bottom row is for reading values off: a quarter of the height, a third
     // where there are plots to read)
     let bottom_share = if groups.is_empty() { 0.34 } else { 0.5 };

@@ -233,9 +233,9 @@ fn one<C: rerun::Component + Clone>(
 
 #[test]
 fn the_recording_opens_on_versors_views_playing() {
-    use rerun::blueprint::components::{LoopMode, PanelState, PlayState, ViewClass};
+    use rerun::blueprint::components::{ContainerKind, LoopMode, PanelState, PlayState, ViewClass};
     use rerun::external::re_sdk_types::blueprint::archetypes::{
-        EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
+        ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
     };
     for (name, animated) in [("gimbal-lock-ypr", true), ("nested-tori", false)] {
         let doc = SceneDoc::load(name).unwrap();
@@ -281,6 +281,12 @@ fn the_recording_opens_on_versors_views_playing() {
         // a plot a group of values while the scene moves; a still one writes its values out
         let plots = views.iter().filter(|p| class(p) == "TimeSeries").count();
         assert_eq!(plots > 0, animated, "{name}: {plots} plots");
+        // the description, and the notes where the scene writes some, side by side in sight
+        let texts = views.iter().filter(|p| class(p) == "TextDocument").count();
+        assert_eq!(texts, 1 + usize::from(scene.name.has_notes()), "{name}");
+        let kind = |p: &str| one::<ContainerKind>(&bp, p, ContainerBlueprint::descriptor_container_kind());
+        let tabs = bp.keys().filter(|p| p.starts_with("/container/") && kind(p) == Some(ContainerKind::Tabs)).count();
+        assert_eq!(tabs, 0, "{name}: no tabs to hide a view behind");
         // the views have the screen, and an animation plays on and on
         for panel in ["/blueprint_panel", "/selection_panel"] {
             let state = one::<PanelState>(&bp, panel, PanelBlueprint::descriptor_state());

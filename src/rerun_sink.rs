@@ -8,12 +8,15 @@
 
 use crate::scene::{self, Color, Content, Layer, Point, Scene, SceneDoc};
 use rerun::RecordingStream;
-use rerun::blueprint::components::{Eye3DKind, LoopMode, PanelState, PlayState};
+use rerun::blueprint::components::{BackgroundKind, Eye3DKind, LoopMode, PanelState, PlayState};
 use rerun::blueprint::{
     Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial3DView,
     TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
-use rerun::external::re_sdk_types::blueprint::archetypes::EyeControls3D;
+use rerun::external::re_sdk_types::blueprint::archetypes::{Background, EyeControls3D, LineGrid3D};
+
+/// The background of every 3D view: the mean of versor's dark main-view gradient (sRGB).
+const SLATE: [u8; 3] = [52, 55, 63];
 
 /// Rerun's eye stands this much nearer than versor's camera: Rerun sees 55° from top
 /// to bottom where versor sees 35°, so at tan(17.5°) / tan(27.5°) of the distance a
@@ -263,9 +266,10 @@ fn eye(view: &scene::View) -> EyeControls3D {
         .with_eye_up([0.0f32, 0.0, 1.0])
 }
 
-/// Sends [`blueprint`] to `rec`, with each 3D view's [`eye`]. The Rust SDK's builder
-/// sets no 3D view property, so its messages are taken from a scratch stream and the
-/// eyes, logged to the same blueprint store, go with them.
+/// Sends [`blueprint`] to `rec`, with each 3D view's [`eye`], background and (no)
+/// ground grid. The Rust SDK's builder sets no 3D view property, so its messages are
+/// taken from a scratch stream and the properties, logged to the same blueprint store,
+/// go with them.
 fn send_blueprint(rec: &RecordingStream, scene: &Scene) -> rerun::RecordingStreamResult<()> {
     use rerun::external::re_log_types::LogMsg;
     let (bp, views) = layout(scene);
@@ -292,6 +296,11 @@ fn send_blueprint(rec: &RecordingStream, scene: &Scene) -> rerun::RecordingStrea
     eyes.set_time_sequence("blueprint", 0);
     for (path, view) in views {
         eyes.log(format!("{path}/EyeControls3D"), &eye(view))?;
+        // versor's slate behind the scene and no ground grid (a scene that wants a
+        // floor draws its own), as in versor's pictures: Rerun's own sky is tinted by
+        // the direction of view, and its grid is a floor in stereographic space too
+        eyes.log(format!("{path}/Background"), &Background::new(BackgroundKind::SolidColor).with_color(SLATE))?;
+        eyes.log(format!("{path}/LineGrid3D"), &LineGrid3D::new().with_visible(false))?;
     }
     msgs.extend(eyes_taken.take().into_iter().filter(|m| matches!(m, LogMsg::ArrowMsg(..))));
     rec.send_blueprint(msgs, activation);

@@ -233,9 +233,10 @@ fn one<C: rerun::Component + Clone>(
 
 #[test]
 fn the_recording_opens_on_versors_views_playing() {
-    use rerun::blueprint::components::{ContainerKind, LoopMode, PanelState, PlayState, ViewClass};
+    use rerun::blueprint::components::{BackgroundKind, ContainerKind, LoopMode, PanelState, PlayState, ViewClass};
+    use rerun::components::Visible;
     use rerun::external::re_sdk_types::blueprint::archetypes::{
-        ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
+        Background, ContainerBlueprint, EyeControls3D, LineGrid3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint,
     };
     for (name, animated) in [("gimbal-lock-ypr", true), ("nested-tori", false)] {
         let doc = SceneDoc::load(name).unwrap();
@@ -251,6 +252,10 @@ fn the_recording_opens_on_versors_views_playing() {
         assert_eq!(spatial.len(), scene.views.len(), "{name}: {views:?}");
         let mut seen = Vec::new();
         for p in spatial {
+            // versor's plain background and no ground grid of Rerun's own
+            let grid = one::<Visible>(&bp, &format!("{p}/LineGrid3D"), LineGrid3D::descriptor_visible());
+            let sky = one::<BackgroundKind>(&bp, &format!("{p}/Background"), Background::descriptor_kind());
+            assert_eq!((grid, sky), (Some(Visible::from(false)), Some(BackgroundKind::SolidColor)), "{name}: {p}");
             let eye = format!("{p}/EyeControls3D");
             let at = one::<rerun::components::Position3D>(&bp, &eye, EyeControls3D::descriptor_position())
                 .unwrap_or_else(|| panic!("{name}: {eye} has no eye"));

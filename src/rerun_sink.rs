@@ -184,7 +184,8 @@ fn description(doc: &SceneDoc, scene: &Scene) -> String {
 /// side by side with the notes above the description. The blueprint and
 /// selection panels start collapsed, so the views have the screen; the time panel
 /// shows the `time` timeline, and an animated scene plays and loops from the start.
-/// ([`record`] sends it with each 3D view's eye where the scene's camera stands.)
+/// ([`record`] sends it with each 3D view's eye where the scene's camera stands, on
+/// versor's slate, with no ground grid.)
 #[must_use]
 pub fn blueprint(scene: &Scene) -> Blueprint {
     layout(scene).0

@@ -762,7 +762,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
         // (each drawing of the frame's labels from the frames before's places: a
         // transparent frame draws them twice, over black and over white)
-        let before = memory.borrow().clone();
+        let before = memory.take();
         let labels = |img: &mut image::RgbaImage| {
             if !args.no_text {
                 let mut m = before.clone();

@@ -162,10 +162,8 @@ fn description(doc: &SceneDoc, scene: &Scene) -> String {
     let mut s = format!("# {}\n\n{}\n\n", scene.title, scene.description);
     // (an animated scene plots them instead)
     if !scene.animated && !scene.scalars.is_empty() {
-        let mut values: Vec<&scene::Scalar> = scene.scalars.iter().collect();
-        values.sort_by_key(|v| v.rank);
         s.push_str("## Values\n\n");
-        for v in values {
+        for v in scene.stated_scalars() {
             s.push_str(&format!("- {}: {}\n", v.label, v.shown()));
         }
         s.push('\n');
@@ -192,12 +190,12 @@ pub fn blueprint(scene: &Scene) -> Blueprint {
 }
 
 /// [`blueprint`], and the blueprint path of each 3D view with the view it shows.
-fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
+fn layout<'a>(scene: &'a Scene) -> (Blueprint, Vec<(String, &'a scene::View)>) {
     let mut views = Vec::new();
-    let mut view = |v: &'_ scene::View| -> ContainerLike {
+    let mut view = |v: &'a scene::View| -> ContainerLike {
         let c: ContainerLike = Spatial3DView::new(v.title.clone()).with_origin(v.name).into();
         if let ContainerLike::View(inner) = &c {
-            views.push(inner.blueprint_path().to_string());
+            views.push((inner.blueprint_path().to_string(), v));
         }
         c
     };
@@ -215,11 +213,10 @@ fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
     // one plot per group (`euler/…`, `lock/…`) so that quantities of different
     // scales do not share an axis; a still scene's values, one point each, are
     // written in the description instead
-    let mut values: Vec<&scene::Scalar> = scene.scalars.iter().filter(|_| scene.animated).collect();
-    // (in the order the scene states them, as the window's Values panel)
-    values.sort_by_key(|v| v.rank);
     let mut groups: Vec<&str> = Vec::new();
-    for g in values.iter().map(|s| s.name.split('/').next().unwrap_or("plots")) {
+    // (in the order the scene states them, as the window's Values panel)
+    let plotted = if scene.animated { scene.stated_scalars() } else { Vec::new() };
+    for g in plotted.iter().map(|s| s.name.split('/').next().unwrap_or("plots")) {
         if !groups.contains(&g) {
             groups.push(g);
         }
@@ -249,10 +246,7 @@ fn layout(scene: &Scene) -> (Blueprint, Vec<(String, &scene::View)>) {
         .with_blueprint_panel(BlueprintPanel::from_state(PanelState::Collapsed))
         .with_selection_panel(SelectionPanel::from_state(PanelState::Collapsed))
         .with_time_panel(time);
-    // (main first, then the insets in the scene's order, as the paths were taken)
-    let shown: Vec<&scene::View> =
-        scene.views.iter().filter(|v| v.main).take(1).chain(scene.views.iter().filter(|v| !v.main)).collect();
-    (bp, views.into_iter().zip(shown).collect())
+    (bp, views)
 }
 
 /// Where Rerun's eye stands for `view`: the scene's camera, its distance scaled for
@@ -275,8 +269,9 @@ fn send_blueprint(rec: &RecordingStream, scene: &Scene) -> rerun::RecordingStrea
     use rerun::external::re_log_types::LogMsg;
     let (bp, views) = layout(scene);
     let app = rec.store_info().map_or_else(|| "versor".into(), |i| i.application_id().clone());
+    let wanted = BlueprintActivation { make_active: true, make_default: true };
     let (scratch, taken) = rerun::RecordingStreamBuilder::new(app.clone()).memory()?;
-    bp.send(&scratch, BlueprintActivation { make_active: true, make_default: true })?;
+    bp.send(&scratch, wanted)?;
     let (mut msgs, mut activation) = (Vec::new(), None);
     for m in taken.take() {
         match m {
@@ -287,7 +282,7 @@ fn send_blueprint(rec: &RecordingStream, scene: &Scene) -> rerun::RecordingStrea
     }
     let Some(activation) = activation else {
         // (what the builder always sends; without it, the plain blueprint)
-        return blueprint(scene).send(rec, BlueprintActivation { make_active: true, make_default: true });
+        return bp.send(rec, wanted);
     };
     let (eyes, eyes_taken) = rerun::RecordingStreamBuilder::new(app)
         .recording_id(activation.blueprint_id.recording_id().clone())

@@ -95,9 +95,9 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                 app.doc.scene == SceneName::Gimbal
                     && ["euler/", "lock/", "condition/"].iter().any(|p| name.starts_with(p))
             };
-            let mut values: Vec<_> = app.scene().scalars.iter().filter(|v| !in_orientation(&v.name)).collect();
             // in the order the scene states them (a value before the bound it is held to)
-            values.sort_by_key(|v| v.rank);
+            let values: Vec<_> =
+                app.scene().stated_scalars().into_iter().filter(|v| !in_orientation(&v.name)).collect();
             if !values.is_empty() {
                 egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
                     egui::Grid::new("values").num_columns(2).show(ui, |ui| {

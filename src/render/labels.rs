@@ -276,8 +276,8 @@ pub fn placed<'a>(
                 })
                 .filter(|&(c, _)| clear(c) && off_line(c))
                 .collect();
-            let reach = [half[0] + pad, half[1] + pad];
-            let within = |c: [f32; 2]| ([c[0] - reach[0], c[1] - reach[1]], [c[0] + reach[0], c[1] + reach[1]]);
+            let padded = [half[0] + pad, half[1] + pad];
+            let within = |c: [f32; 2]| ([c[0] - padded[0], c[1] - padded[1]], [c[0] + padded[0], c[1] + padded[1]]);
             // only the pieces of line that some candidate's box meets (a rig with its
             // ghosts has thousands)
             let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
@@ -440,11 +440,7 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
                 }
             }
             Content::Mesh(m) => {
-                let at: Vec<_> = m
-                    .positions
-                    .iter()
-                    .map(|&x| project(m.world_from_body_translation + m.world_from_body_rotation * x))
-                    .collect();
+                let at: Vec<_> = m.world_positions().into_iter().map(project).collect();
                 for t in &m.triangles {
                     for e in 0..3 {
                         let ends = (

@@ -164,13 +164,16 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     scene.add("world", "body/axes", anim, Content::Arrows(body_axes(q, DVec3::ZERO, 1.15, 0.018)));
 
     let names = angle_names(seq);
+    // the angle of ring k (the rings are in rig order, the angles in the sequence's),
+    // and, the same swap, the ring of angle k
+    let swap = |k: usize| match seq.frame {
+        Frame::Intrinsic => k,
+        Frame::Extrinsic => 2 - k,
+    };
     let mut labels: Vec<Label> = (0..3)
         .map(|k| {
             // label each ring at its angle, in rig order
-            let (name, value) = match seq.frame {
-                Frame::Intrinsic => (&names[k], angles[k]),
-                Frame::Extrinsic => (&names[2 - k], angles[2 - k]),
-            };
+            let (name, value) = (&names[swap(k)], angles[swap(k)]);
             let at = pivots[k].0 * (RING_RADII[k] + 0.25) + DVec3::Z * 0.15 * k as f64;
             // beside its axle, not over it: clear of the axle's direction through the
             // label (lifted off the axle itself, the inner ones, so that they part
@@ -200,12 +203,13 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     }
 
     for i in 0..3 {
-        // in its ring's colour (the rings are in rig order, the angles in the sequence's)
-        let ring = match seq.frame {
-            Frame::Intrinsic => i,
-            Frame::Extrinsic => 2 - i,
-        };
-        scene.scalar_colored(&format!("euler/{}_deg", names[i]), &names[i], angles[i].to_degrees(), base_colors[ring]);
+        // in its ring's colour
+        scene.scalar_colored(
+            &format!("euler/{}_deg", names[i]),
+            &names[i],
+            angles[i].to_degrees(),
+            base_colors[swap(i)],
+        );
     }
     scene.scalar("lock/distance_deg", "from gimbal lock", dist_deg);
     let cond = euler::rates_condition_number(seq, angles);

@@ -437,6 +437,21 @@ impl Scene {
         self
     }
 
+    /// The scene's values in the order it states them ([`Scalar::rank`]; the list
+    /// itself is sorted by name), as a reader meets them.
+    ///
+    /// ```
+    /// # use versor::scene::{build, SceneDoc};
+    /// let s = build(&SceneDoc::load("belt-trick").unwrap(), 1.0);
+    /// assert_eq!(s.stated_scalars()[0].label, "turned");
+    /// ```
+    #[must_use]
+    pub fn stated_scalars(&self) -> Vec<&Scalar> {
+        let mut values: Vec<&Scalar> = self.scalars.iter().collect();
+        values.sort_by_key(|v| v.rank);
+        values
+    }
+
     /// The layer at `view/path`, if any.
     #[must_use]
     pub fn layer(&self, view: &str, path: &str) -> Option<&Layer> {

@@ -225,7 +225,9 @@ fn layout<'a>(scene: &'a Scene) -> (Blueprint, Vec<(String, &'a scene::View)>) {
         groups.iter().map(|g| TimeSeriesView::new(*g).with_origin(format!("plots/{g}")).into()).collect();
     // the notes of the moment (a line or two) above the description, both in sight
     let about: ContainerLike = TextDocumentView::new("About").with_origin("description").into();
-    bottom.push(if scene.name.has_notes() {
+    // (a still scene's notes are known: a rig away from lock has none to show)
+    let has_notes = if scene.animated { scene.name.has_notes() } else { !scene.notes.is_empty() };
+    bottom.push(if has_notes {
         let notes: ContainerLike = TextDocumentView::new("Notes").with_origin("notes").into();
         Vertical::new([notes, about]).with_row_shares([0.4, 1.0]).into()
     } else {
@@ -369,8 +371,9 @@ pub fn record_until(
         // the notes of the moment, as the window and `render` write them along the
         // bottom of the picture: a document the time cursor shows (a log of them was
         // a line a frame where they name the angle turned), logged when they change,
-        // emptied when they end
-        if scene.notes != last_notes {
+        // emptied when they end (and empty from the start, which Rerun shows blank
+        // where it would write "(empty)" over a view with nothing logged yet)
+        if scene.notes != last_notes || (i == 0 && animated && scene.name.has_notes()) {
             rec.log("notes", &rerun::TextDocument::new(scene.notes.join("\n")))?;
         }
         last_notes.clone_from(&scene.notes);

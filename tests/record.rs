@@ -120,6 +120,8 @@ fn notes_are_logged_where_the_scene_writes_them() {
         }
     }
     texts.sort();
+    // empty from the first frame (a view with nothing logged yet says "(empty)")
+    assert_eq!(texts.first(), Some(&(0, String::new())));
     let at_lock = texts.iter().position(|(_, t)| t.contains("gimbal lock")).expect("a note at the lock");
     let scene_at = |f: i64| versor::scene::build(&doc, f as f64 / 10.0).notes.join("\n");
     assert_eq!(texts[at_lock].1, scene_at(texts[at_lock].0));
@@ -135,6 +137,21 @@ fn notes_are_logged_where_the_scene_writes_them() {
             .into_iter()
             .any(|d| (0..400).any(|k| !versor::scene::build(&d, f64::from(k) * 0.025).notes.is_empty()));
         assert_eq!(name.has_notes(), writes, "{name}");
+    }
+    // a still rig has a place for notes only where it has some: at lock
+    use rerun::external::re_sdk_types::blueprint::archetypes::ViewBlueprint;
+    for (angles, notes) in [("[30, 25, 15]", false), ("[10, 90, 0]", true)] {
+        let mut doc = SceneDoc::new(versor::scene::SceneName::Gimbal);
+        doc.set(&format!("gimbal.angles_deg={angles}")).unwrap();
+        let timing = Timing { duration_secs: 1.0, fps: 10.0 };
+        let bp = chunks(&doc, timing, rerun::StoreKind::Blueprint);
+        let names: Vec<String> = bp
+            .keys()
+            .filter_map(|p| one::<rerun::components::Name>(&bp, p, ViewBlueprint::descriptor_display_name()))
+            .map(|n| n.to_string())
+            .collect();
+        assert_eq!(names.iter().any(|n| n == "Notes"), notes, "{angles}: {names:?}");
+        assert_eq!(chunks(&doc, timing, rerun::StoreKind::Recording).contains_key("/notes"), notes, "{angles}");
     }
 }
 

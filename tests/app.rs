@@ -336,6 +336,18 @@ fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
 }
 
 #[test]
+fn a_still_scene_greys_its_play_controls_until_it_moves() {
+    use egui_kittest::kittest::NodeT;
+    let mut h = harness("nested-tori");
+    let greyed = |h: &Harness<'_, VersorApp>, label: &str| h.get_by_label(label).accesskit_node().is_disabled();
+    assert!(greyed(&h, "Pause") && greyed(&h, "loop"), "nothing plays in a still scene");
+    h.get_by_label("spin S³").click();
+    h.run_steps(2);
+    assert!(h.state().scene().animated);
+    assert!(!greyed(&h, "Pause") && !greyed(&h, "loop"), "S³ turning plays");
+}
+
+#[test]
 fn dragging_the_picture_orbits_and_double_click_resets() {
     let mut h = harness("gimbal");
     let start = h.state().orbit;

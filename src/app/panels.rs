@@ -58,8 +58,11 @@ fn preset_label(source: &str) -> String {
 pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
     egui::Panel::bottom("time").show(ui, |ui| {
         ui.horizontal(|ui| {
+            // (greyed on a still scene: nothing to play, and what it says is kept for
+            // when the scene moves, as spin S³ makes the fibration do)
+            let animated = app.scene().animated;
             let label = if app.playing { "Pause" } else { "Play" };
-            if ui.button(label).on_hover_text("Space").clicked() {
+            if ui.add_enabled(animated, egui::Button::new(label)).on_hover_text("Space").clicked() {
                 app.playing = !app.playing;
             }
             let period = app.scene().period_secs;
@@ -72,8 +75,11 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             } else {
                 ui.label(RichText::new("a still scene").weak());
             }
-            ui.add(egui::Slider::new(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"));
-            ui.checkbox(&mut app.looping, "loop");
+            ui.add_enabled(
+                animated,
+                egui::Slider::new(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"),
+            );
+            ui.add_enabled(animated, egui::Checkbox::new(&mut app.looping, "loop"));
         });
     });
 }

@@ -375,3 +375,163 @@ fn a_huge_pasted_value_comes_back_as_a_short_line() {
         assert!(err.contains("characters)"), "the clipped value says how long it was: {err}");
     }
 }
+
+/// A command line split into words as a POSIX shell splits it, for the quoting the
+/// README uses (single and double quotes, no expansions).
+fn shell_words(line: &str) -> Vec<String> {
+    let (mut words, mut word, mut quote, mut started) = (Vec::new(), String::new(), None, false);
+    for c in line.chars() {
+        match (quote, c) {
+            (None, '\'' | '"') => (quote, started) = (Some(c), true),
+            (Some(q), _) if c == q => quote = None,
+            (None, c) if c.is_whitespace() => {
+                if started {
+                    words.push(std::mem::take(&mut word));
+                }
+                started = false;
+            }
+            _ => (word, started) = (word + &c.to_string(), true),
+        }
+    }
+    if started {
+        words.push(word);
+    }
+    words
+}
+
+/// Every versor command the README and `--help` show (code lines, the gallery's and the
+/// text's whole commands in backticks, each subcommand's examples), with where it stands;
+/// the synopsis lines (`NAME|FILE`, `...`) are not commands.
+fn documented_commands() -> Vec<(String, String)> {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let mut out = Vec::new();
+    let mut push = |place: String, line: &str| {
+        // a comment, and the shell's redirections and what follows `&&` or a pipe's left
+        let line = line.split(" #").next().unwrap().split("&&").next().unwrap();
+        let line = line.rsplit("| ").next().unwrap().split(" < ").next().unwrap().split(" > ").next().unwrap();
+        let line = line.split("  (").next().unwrap().trim();
+        // (and a template: `--set hopf.count=N --width W`)
+        let placeholder = |w: &str| w.len() == 1 && w.chars().all(|c| c.is_ascii_uppercase());
+        let template = line.split([' ', '=']).any(placeholder);
+        let synopsis = template || ["NAME|FILE", "KIND ", "...", "[--"].iter().any(|s| line.contains(s));
+        if line.starts_with("versor") && !synopsis {
+            out.push((place, line.to_owned()));
+        }
+    };
+    let mut in_code = false;
+    // a code line continued with `\`, or a paragraph (a command in backticks may
+    // run over a line's end), with the line it starts on
+    let (mut joined, mut from) = (String::new(), 0);
+    let prose = |from: usize, text: &str, push: &mut dyn FnMut(String, &str)| {
+        let mut line = from;
+        for (k, span) in text.split('`').enumerate() {
+            // (a whole command names its scene; `versor render --theme light` in a
+            // sentence names a flag)
+            if k % 2 == 1 && span.starts_with("versor ") && span.contains("--scene ") {
+                push(format!("README.md:{line}"), &span.replace('\n', " "));
+            }
+            line += span.matches('\n').count();
+        }
+    };
+    for (i, line) in readme.lines().chain([""]).enumerate() {
+        if joined.is_empty() {
+            from = i + 1;
+        }
+        if line.starts_with("```") || (!in_code && line.trim().is_empty()) {
+            prose(from, &std::mem::take(&mut joined), &mut push);
+            in_code ^= line.starts_with("```");
+        } else if in_code {
+            joined.push_str(line.trim_start_matches("$ ").trim_end_matches('\\'));
+            if !line.ends_with('\\') {
+                push(format!("README.md:{from}"), &std::mem::take(&mut joined));
+            }
+        } else {
+            joined.push_str(line);
+            joined.push('\n');
+        }
+    }
+    for sub in ["view", "render", "record", "convert"] {
+        let help = stdout(&versor(&[sub, "--help"], ""));
+        for line in help.lines().filter(|l| l.starts_with("  versor ")) {
+            push(format!("versor {sub} --help"), line);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
+    use clap::Parser;
+    use versor::cli::{Cli, Command, SceneArgs};
+    let commands = documented_commands();
+    // (so that a change in how they are found cannot pass by finding none)
+    assert!(commands.len() > 60, "{} commands found", commands.len());
+    for sub in ["view", "render", "record", "convert", "scenes"] {
+        assert!(commands.iter().any(|(_, c)| shell_words(c).get(1).is_some_and(|w| w == sub)), "no {sub} shown");
+    }
+    for (place, line) in &commands {
+        let cli = Cli::try_parse_from(shell_words(line))
+            .unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.to_string().lines().next().unwrap_or("")));
+        // the scene, its --set values and the camera, as the command would take them
+        let (scene, camera) = match &cli.command {
+            Some(Command::View(a)) => {
+                let scene = a.scene.clone().map(|scene| SceneArgs { scene, sets: a.sets.clone() });
+                (scene, a.camera.as_deref())
+            }
+            Some(Command::Render(a)) => (Some(a.scene.clone()), a.camera.as_deref()),
+            Some(Command::Record(a)) => (Some(a.scene.clone()), None),
+            _ => (None, None),
+        };
+        if let Some(scene) = scene {
+            let doc = scene.load().unwrap_or_else(|e| panic!("{place}: `{line}`: {e}"));
+            let built = versor::scene::build(&doc, 0.0);
+            let main = built.views.iter().find(|v| v.main).unwrap();
+            versor::cli::parse_camera(camera, main).unwrap_or_else(|e| panic!("{place}: `{line}`: {e}"));
+        }
+    }
+}
+
+#[test]
+fn the_readmes_convert_examples_print_what_it_shows() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let lines: Vec<&str> = readme.lines().collect();
+    let mut checked = 0;
+    for (i, line) in lines.iter().enumerate() {
+        let Some(cmd) = line.strip_prefix("$ ").filter(|c| c.contains("versor convert") && !c.contains('<')) else {
+            continue;
+        };
+        // what the README prints under it, up to the next prompt or the block's end
+        let shown: Vec<&str> =
+            lines[i + 1..].iter().take_while(|l| !l.starts_with("$ ") && !l.starts_with("```")).copied().collect();
+        let (stdin, cmd) = match cmd.split_once(" | ") {
+            Some((printf, cmd)) => {
+                let text = shell_words(printf).pop().unwrap();
+                (text.replace("\\n", "\n"), cmd)
+            }
+            None => (String::new(), cmd),
+        };
+        let words = shell_words(cmd);
+        let args: Vec<&str> = words[1..].iter().map(String::as_str).collect();
+        let o = versor(&args, &stdin);
+        assert!(o.status.success(), "README.md:{}: {}", i + 1, stderr(&o));
+        let printed = format!("{}{}", stdout(&o), stderr(&o));
+        assert_eq!(printed.lines().collect::<Vec<_>>(), shown, "README.md:{}: `{cmd}`", i + 1);
+        checked += 1;
+    }
+    assert!(checked >= 5, "{checked} examples");
+}
+
+#[test]
+fn the_readmes_scene_file_is_one_versor_loads() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let files: Vec<&str> = readme.split("```toml\n").skip(1).map(|b| b.split("```").next().unwrap()).collect();
+    assert!(!files.is_empty(), "no scene file shown");
+    let dir = common::scratch_dir("readme-scene");
+    for (k, text) in files.iter().enumerate() {
+        let path = dir.join(format!("shown-{k}.toml"));
+        std::fs::write(&path, text).unwrap();
+        // (a key versor does not know is refused, so each of them is taken)
+        versor::scene::SceneDoc::load(path.to_str().unwrap()).unwrap_or_else(|e| panic!("{text}\n{}", e.0));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

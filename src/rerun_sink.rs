@@ -189,6 +189,12 @@ pub fn blueprint(scene: &Scene) -> Blueprint {
     layout(scene).0
 }
 
+/// Whether the layout has a Notes view: a moving scene of a kind that writes notes
+/// at some time, a still one where it has some (a still rig away from lock has none).
+fn has_notes_view(scene: &Scene) -> bool {
+    if scene.animated { scene.name.has_notes() } else { !scene.notes.is_empty() }
+}
+
 /// [`blueprint`], and the blueprint path of each 3D view with the view it shows.
 fn layout<'a>(scene: &'a Scene) -> (Blueprint, Vec<(String, &'a scene::View)>) {
     let mut views = Vec::new();
@@ -225,9 +231,7 @@ fn layout<'a>(scene: &'a Scene) -> (Blueprint, Vec<(String, &'a scene::View)>) {
         groups.iter().map(|g| TimeSeriesView::new(*g).with_origin(format!("plots/{g}")).into()).collect();
     // the notes of the moment (a line or two) above the description, both in sight
     let about: ContainerLike = TextDocumentView::new("About").with_origin("description").into();
-    // (a still scene's notes are known: a rig away from lock has none to show)
-    let has_notes = if scene.animated { scene.name.has_notes() } else { !scene.notes.is_empty() };
-    bottom.push(if has_notes {
+    bottom.push(if has_notes_view(scene) {
         let notes: ContainerLike = TextDocumentView::new("Notes").with_origin("notes").into();
         Vertical::new([notes, about]).with_row_shares([0.4, 1.0]).into()
     } else {
@@ -373,7 +377,7 @@ pub fn record_until(
         // a line a frame where they name the angle turned), logged when they change,
         // emptied when they end (and empty from the start, which Rerun shows blank
         // where it would write "(empty)" over a view with nothing logged yet)
-        if scene.notes != last_notes || (i == 0 && animated && scene.name.has_notes()) {
+        if scene.notes != last_notes || (i == 0 && has_notes_view(&scene)) {
             rec.log("notes", &rerun::TextDocument::new(scene.notes.join("\n")))?;
         }
         last_notes.clone_from(&scene.notes);

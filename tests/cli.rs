@@ -376,6 +376,11 @@ fn a_huge_pasted_value_comes_back_as_a_short_line() {
     }
 }
 
+/// The README, as the repository holds it.
+fn readme() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap()
+}
+
 /// A command line split into words as a POSIX shell splits it, for the quoting the
 /// README uses (single and double quotes, no expansions).
 fn shell_words(line: &str) -> Vec<String> {
@@ -390,7 +395,10 @@ fn shell_words(line: &str) -> Vec<String> {
                 }
                 started = false;
             }
-            _ => (word, started) = (word + &c.to_string(), true),
+            _ => {
+                word.push(c);
+                started = true;
+            }
         }
     }
     if started {
@@ -403,7 +411,7 @@ fn shell_words(line: &str) -> Vec<String> {
 /// text's whole commands in backticks, each subcommand's examples), with where it stands;
 /// the synopsis lines (`NAME|FILE`, `...`) are not commands.
 fn documented_commands() -> Vec<(String, String)> {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let readme = readme();
     let mut out = Vec::new();
     let mut push = |place: String, line: &str| {
         // a comment, and the shell's redirections and what follows `&&` or a pipe's left
@@ -425,6 +433,7 @@ fn documented_commands() -> Vec<(String, String)> {
     let prose = |from: usize, text: &str, push: &mut dyn FnMut(String, &str)| {
         let mut line = from;
         for (k, span) in text.split('`').enumerate() {
+            let span = span.strip_prefix("target/release/").unwrap_or(span);
             // (a whole command names its scene; `versor render --theme light` in a
             // sentence names a flag)
             if k % 2 == 1 && span.starts_with("versor ") && span.contains("--scene ") {
@@ -493,7 +502,7 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
 
 #[test]
 fn the_readmes_convert_examples_print_what_it_shows() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let readme = readme();
     let lines: Vec<&str> = readme.lines().collect();
     let mut checked = 0;
     for (i, line) in lines.iter().enumerate() {
@@ -523,7 +532,7 @@ fn the_readmes_convert_examples_print_what_it_shows() {
 
 #[test]
 fn the_readmes_scene_file_is_one_versor_loads() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let readme = readme();
     let files: Vec<&str> = readme.split("```toml\n").skip(1).map(|b| b.split("```").next().unwrap()).collect();
     assert!(!files.is_empty(), "no scene file shown");
     let dir = common::scratch_dir("readme-scene");

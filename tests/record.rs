@@ -409,6 +409,10 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
         (&["record", "--scene", "lectures/torus.toml", "-o", o], "lectures/torus.toml: no such scene file"),
         (&["record", "--scene", "Torus.TOML", "-o", o], "Torus.TOML: no such scene file"),
+        (
+            &["record", "--scene", "slides/belt-trick.toml", "-o", o],
+            "the preset belt-trick is built in: --scene belt-trick",
+        ),
         (&["record", "--scene", "hopf", "--set", "hopf.cont=3", "-o", o], "unknown key \"cont\""),
         (&["record", "--scene", "hopf", "--set", "hopf.count=abc", "-o", o], "hopf.count=abc"),
         (

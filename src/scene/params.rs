@@ -609,7 +609,12 @@ impl SceneDoc {
         }
         // a path (a folder in it, or a .toml name) was meant as a file
         if scene.contains(['/', '\\']) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
-            return Err(err(format!("{scene}: no such scene file")));
+            // `assets/belt-trick.toml` from another folder: the preset is built in
+            let stem = path.file_stem().and_then(|s| s.to_str());
+            return Err(err(match PRESETS.iter().find(|p| Some(p.name) == stem) {
+                Some(p) => format!("{scene}: no such scene file (the preset {0} is built in: --scene {0})", p.name),
+                None => format!("{scene}: no such scene file"),
+            }));
         }
         let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
         let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();

@@ -182,6 +182,22 @@ fn near(c: &Circle, x: DVec3) -> (f64, DVec3) {
 }
 
 #[test]
+fn the_camera_stands_back_from_many_random_fibers() {
+    // the tubes that pass within half the camera's distance from it: they look twice
+    // as thick as at the target and more (thinned, but still across the picture)
+    let near_the_eye = |count: u32| {
+        let scene = scene::build(&doc("hopf", &["hopf.pattern=random", &format!("hopf.count={count}")]), 0.0);
+        let v = &scene.views[0];
+        let eye = v.target + v.eye_direction.normalize() * v.eye_distance;
+        let near = circles(&scene, "world", "fibers/circles").iter().filter(|c| near(c, eye).0 < v.eye_distance / 2.0);
+        near.count()
+    };
+    let (few, many) = (near_the_eye(1000), near_the_eye(100_000));
+    // (at 16, a thousand put 9 there and a hundred thousand 681; at 74, 26)
+    assert!(few > 0 && many < 10 * few, "{few} of 1,000 near the eye, {many} of 100,000");
+}
+
+#[test]
 fn the_grid_legend_names_the_families_shown_in_their_colours() {
     let names = |sets: &[&str]| {
         let s = scene::build(&doc("s3-grid", sets), 0.0);

@@ -178,6 +178,24 @@ pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {
     }
 }
 
+/// How far the main view stands back from `count` random fibers: 16 up to a
+/// thousand, and from there as the cube root of the count (34.5 for 10,000, 74 for
+/// 100,000), so the fibers in the view's volume stay about as many as a thousand
+/// at 16.
+///
+/// Random fibers run through all of space: from 8 the camera stands among a
+/// thousand of them, and from 16 among a hundred thousand, facing a wall of tubes.
+///
+/// ```
+/// # use versor::scene::hopf_random_view_distance;
+/// assert_eq!(hopf_random_view_distance(64), 16.0);
+/// assert!((hopf_random_view_distance(8000) - 32.0).abs() < 1e-12);
+/// ```
+#[must_use]
+pub fn random_view_distance(count: u32) -> f64 {
+    16.0 * (f64::from(count) / 1000.0).max(1.0).cbrt()
+}
+
 pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     build_from_bases(p, time_secs, &HopfBases::new(p))
 }
@@ -187,12 +205,10 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
 /// or tube edit need not draw them again.
 pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases) -> Scene {
     let bases = &kept.points;
-    // far enough to see the pattern whole: random fibers run through all of space,
-    // and from 8 the camera stands among them, facing a wall of tubes
     let distance = match p.pattern {
         HopfPattern::Latitudes | HopfPattern::Points => 8.0,
         HopfPattern::GreatCircle => 12.5,
-        HopfPattern::Random => 16.0,
+        HopfPattern::Random => random_view_distance(p.count),
     };
     let mut scene = Scene::new(
         SceneName::Hopf,

@@ -26,8 +26,8 @@ pub use gimbal::{
 };
 pub use hopf::{
     HopfBases, add_highlight as add_hopf_highlight, base_points as hopf_base_points,
-    remove_highlight as remove_hopf_highlight, same_base_points as hopf_same_base_points,
-    set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
+    random_view_distance as hopf_random_view_distance, remove_highlight as remove_hopf_highlight,
+    same_base_points as hopf_same_base_points, set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
 };
 pub use params::{SceneDoc, SceneName};
 

@@ -348,6 +348,29 @@ fn a_still_scene_greys_its_play_controls_until_it_moves() {
 }
 
 #[test]
+fn the_camera_follows_the_scenes_own_until_it_is_moved() {
+    let mut h = harness("hopf");
+    assert_eq!(h.state().orbit.distance, 8.0, "the nested tori's");
+    // many random fibers stand the scene's camera back, and the window's with it
+    h.state_mut().doc.hopf.pattern = HopfPattern::Random;
+    h.state_mut().doc.hopf.count = 10_000;
+    h.run_steps(2);
+    let far = versor::scene::hopf_random_view_distance(10_000);
+    assert!((h.state().orbit.distance - far).abs() < 1e-9, "{:?}", h.state().orbit);
+    // a camera the user moved stays where it was put
+    drag(&mut h, egui::pos2(700.0, 400.0), egui::vec2(120.0, 40.0));
+    h.run_steps(1);
+    let moved = h.state().orbit;
+    h.state_mut().doc.hopf.count = 1000;
+    h.run_steps(2);
+    assert_eq!(h.state().orbit, moved);
+    // and R puts it back where the scene looks from
+    h.key_press(egui::Key::R);
+    h.run_steps(1);
+    assert_eq!(h.state().orbit.distance, 16.0);
+}
+
+#[test]
 fn dragging_the_picture_orbits_and_double_click_resets() {
     let mut h = harness("gimbal");
     let start = h.state().orbit;

@@ -166,8 +166,9 @@ pub struct VersorApp {
     fit_pending: bool,
     /// The picture's aspect and the orbit of the last fit: while the camera is still
     /// there, a picture of another shape (the window resized, panels shown or
-    /// hidden) is fitted again. The first frames of a window can be of another size
-    /// than the one it settles at.
+    /// hidden) is fitted again, and a scene whose own camera moved is seen from
+    /// there. The first frames of a window can be of another size than the one it
+    /// settles at.
     fitted: Option<(f64, OrbitCamera)>,
     /// The picture's size in pixels last frame.
     pub picture_px: (u32, u32),
@@ -627,7 +628,10 @@ impl VersorApp {
             size_px = (px(rect.min.x, rect.max.x), px(rect.min.y, rect.max.y));
             self.aspect = f64::from(size_px.0) / f64::from(size_px.1);
             self.picture_px = size_px;
-            let still_fitted = self.fitted.is_some_and(|(a, o)| o == self.orbit && a != self.aspect);
+            // (and while it is still there, it follows the scene's own camera when an
+            // edit moves it: many random fibers stand it back)
+            let own = OrbitCamera::from_camera(&crate::render::Camera::for_view(&self.scene.views[0]));
+            let still_fitted = self.fitted.is_some_and(|(a, o)| o == self.orbit && (a != self.aspect || o != own));
             if std::mem::take(&mut self.fit_pending) || still_fitted {
                 self.reset_camera();
                 // the first fit only: the camera asked for on the command line

@@ -234,12 +234,12 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                             .accessible_name("seed")
                             .on_hover_text(help("seed"));
                     }
-                    // (a full 960×720 picture of 4,000 random fibers takes 0.9 s on lavapipe
-                    // with 2 cores, of 5,000 1.15 s)
-                    if app.software_adapter && h.count > 4000 {
+                    // (a full 960×720 picture of 16,000 random fibers takes 0.84 s on lavapipe
+                    // with 2 cores, of 20,000 1.0 s, from the camera that stands back)
+                    if app.software_adapter && h.count > 20_000 {
                         ui.colored_label(
                             Color32::from_rgb(230, 180, 60),
-                            "software renderer: above ~4,000 fibers the full picture takes a second or more",
+                            "software renderer: above ~20,000 fibers the full picture takes a second or more",
                         );
                     }
                 }

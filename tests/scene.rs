@@ -198,6 +198,26 @@ fn the_camera_stands_back_from_many_random_fibers() {
 }
 
 #[test]
+fn fibers_that_run_off_far_are_cut_beyond_the_camera() {
+    // near the projection pole a fiber is a huge circle or a line, drawn as its part
+    // in a ball; from a camera standing back, an end well within it would show (the
+    // ends at 9 showed, from 74, around the bundle)
+    for count in [1000u32, 100_000] {
+        let s = scene::build(&doc("hopf", &["hopf.pattern=random", &format!("hopf.count={count}")]), 0.0);
+        let d = s.views[0].eye_distance;
+        let Some(Content::Polylines(lines)) = s.layer("world", "fibers/lines").map(|l| &l.content) else {
+            assert_eq!(count, 1000, "100,000 random fibers have some through or near the pole");
+            continue;
+        };
+        for l in lines {
+            let (a, b) = (l.points[0], *l.points.last().unwrap());
+            let closed = (a - b).length() < 1e-6;
+            assert!(closed || a.length().min(b.length()) > 1.4 * d, "{count}: ends at {a} and {b}, the camera at {d}");
+        }
+    }
+}
+
+#[test]
 fn the_grid_legend_names_the_families_shown_in_their_colours() {
     let names = |sets: &[&str]| {
         let s = scene::build(&doc("s3-grid", sets), 0.0);

@@ -62,9 +62,10 @@ impl Cache {
         self.fibers.clear();
         if bases.len() <= MAX_HOVER_FIBERS {
             let pole = unit_quat(p.pole);
+            let reach = scene::hopf_fiber_reach(p);
             for b in bases {
                 let pc = hopf::projected_fiber(turn * *b, pole);
-                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius) {
+                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
                     Some(Ok(c)) => c.sample(48),
                     Some(Err(l)) => l.points,
                     None => Vec::new(),

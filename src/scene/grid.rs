@@ -1,7 +1,7 @@
 //! Coordinate circles of S³ under stereographic projection.
 
 use super::params::{GridParams, unit_quat, unit3};
-use super::{Color, Content, Point, Scene, SceneName, VIEW_RADIUS, main_view, split_projected};
+use super::{Color, Content, Point, Scene, SceneName, VIEW_REACH, main_view, split_projected};
 use crate::math::{quat, s3};
 use std::f64::consts::PI;
 
@@ -42,8 +42,10 @@ pub(super) fn build(p: &GridParams, time_secs: f64) -> Scene {
             return;
         }
         scene.legend.push((path.to_owned(), color));
-        let (c, lines) =
-            split_projected(circles.iter().map(|c| (s3::project_circle(&c.rotated(l, r), pole), color, tube)));
+        let (c, lines) = split_projected(
+            circles.iter().map(|c| (s3::project_circle(&c.rotated(l, r), pole), color, tube)),
+            VIEW_REACH,
+        );
         scene.add("world", &format!("{path}/circles"), animated, Content::Circles(c));
         if !lines.is_empty() {
             scene.add("world", &format!("{path}/lines"), animated, Content::Polylines(lines));
@@ -76,7 +78,7 @@ pub(super) fn build(p: &GridParams, time_secs: f64) -> Scene {
                     for phi in [*ph, *ph + PI] {
                         let q = s3::rotate4(l, s3::from_hyperspherical(*psi, *th, phi), r);
                         let x = s3::project(q, pole);
-                        if x.is_finite() && x.length() < VIEW_RADIUS * 1.5 {
+                        if x.is_finite() && x.length() < VIEW_REACH {
                             points.push(Point { position: x, color: FAMILY_COLORS[3], radius: tube * 2.2 });
                         }
                     }

@@ -196,6 +196,32 @@ pub fn random_view_distance(count: u32) -> f64 {
     16.0 * (f64::from(count) / 1000.0).max(1.0).cbrt()
 }
 
+/// How far the main view stands from what it looks at.
+fn view_distance(p: &HopfParams) -> f64 {
+    match p.pattern {
+        HopfPattern::Latitudes | HopfPattern::Points => 8.0,
+        HopfPattern::GreatCircle => 12.5,
+        HopfPattern::Random => random_view_distance(p.count),
+    }
+}
+
+/// The radius of the ball about the origin that the scene's fibers are clipped to
+/// where they run off far (through or near the projection pole): one and a half
+/// times the camera's distance, and at least [`super::VIEW_REACH`], so that the
+/// clipped ends are out of the picture where the camera stands back (or so far
+/// behind what it looks at that their tubes are under a pixel; cut farther, the
+/// tubes ran on as dotted threads).
+///
+/// ```
+/// # use versor::scene::{SceneDoc, SceneName, hopf_fiber_reach};
+/// let doc = SceneDoc::new(SceneName::Hopf);
+/// assert_eq!(hopf_fiber_reach(&doc.hopf), 12.0); // the camera at 8
+/// ```
+#[must_use]
+pub fn fiber_reach(p: &HopfParams) -> f64 {
+    (1.5 * view_distance(p)).max(super::VIEW_REACH)
+}
+
 pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
     build_from_bases(p, time_secs, &HopfBases::new(p))
 }
@@ -205,11 +231,7 @@ pub(super) fn build(p: &HopfParams, time_secs: f64) -> Scene {
 /// or tube edit need not draw them again.
 pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases) -> Scene {
     let bases = &kept.points;
-    let distance = match p.pattern {
-        HopfPattern::Latitudes | HopfPattern::Points => 8.0,
-        HopfPattern::GreatCircle => 12.5,
-        HopfPattern::Random => random_view_distance(p.count),
-    };
+    let distance = view_distance(p);
     let mut scene = Scene::new(
         SceneName::Hopf,
         "The Hopf fibration",
@@ -226,6 +248,7 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
     // fiber that is not a circle on screen (through or near the pole, so rare) is
     // marked with a NaN radius, drawn as its line below, then dropped.
     let tube = p.tube_radius;
+    let reach = fiber_reach(p);
     // base points big enough to see when there are few (the Hopf link's two), small
     // enough not to merge when there are thousands
     let radius = match bases.len() {
@@ -240,7 +263,7 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
         .with_min_len(2048)
         .map(|(b, &color)| {
             let base = turn * *b;
-            let circle = match clip_projected(&hopf::projected_fiber(base, pole), color, tube) {
+            let circle = match clip_projected(&hopf::projected_fiber(base, pole), color, tube, reach) {
                 Some(Ok(c)) => c,
                 _ => {
                     super::Circle { center: DVec3::ZERO, normal: DVec3::Z, radius: f64::NAN, color, tube_radius: tube }
@@ -251,7 +274,9 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
         .unzip_into_vecs(&mut circles, &mut points);
     let lines: Vec<super::Polyline> = (0..bases.len())
         .filter(|&k| circles[k].radius.is_nan())
-        .filter_map(|k| clip_projected(&hopf::projected_fiber(turn * bases[k], pole), circles[k].color, tube)?.err())
+        .filter_map(|k| {
+            clip_projected(&hopf::projected_fiber(turn * bases[k], pole), circles[k].color, tube, reach)?.err()
+        })
         .collect();
     circles.retain(|c| !c.radius.is_nan());
     scene.add("world", "fibers/circles", animated, Content::Circles(circles));
@@ -291,7 +316,7 @@ pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DV
     let light =
         super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
     let pc = hopf::projected_fiber(b, unit_quat(p.pole));
-    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)]);
+    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)], fiber_reach(p));
     scene.add(HIGHLIGHT_LAYERS[0].0, HIGHLIGHT_LAYERS[0].1, true, Content::Circles(circles));
     if !lines.is_empty() {
         scene.add(HIGHLIGHT_LAYERS[1].0, HIGHLIGHT_LAYERS[1].1, true, Content::Polylines(lines));

@@ -25,7 +25,7 @@ pub use gimbal::{
     lock_distance as gimbal_lock_distance,
 };
 pub use hopf::{
-    HopfBases, add_highlight as add_hopf_highlight, base_points as hopf_base_points,
+    HopfBases, add_highlight as add_hopf_highlight, base_points as hopf_base_points, fiber_reach as hopf_fiber_reach,
     random_view_distance as hopf_random_view_distance, remove_highlight as remove_hopf_highlight,
     same_base_points as hopf_same_base_points, set_tube_radius as set_hopf_tube_radius, spin as hopf_spin,
 };
@@ -40,6 +40,11 @@ pub const VIEW_RADIUS: f64 = 6.0;
 
 /// A circle with more radius than this is drawn as its arc inside the view ball.
 pub const MAX_CIRCLE_RADIUS: f64 = 40.0;
+
+/// The radius of the ball that lines and huge circles are clipped to, for a view that
+/// stands within [`VIEW_RADIUS`] or so of the origin (every scene's but that of many
+/// random fibers, which passes its own to [`clip_projected`]).
+pub const VIEW_REACH: f64 = VIEW_RADIUS * 1.5;
 
 /// An sRGB colour with alpha, 0–255 per channel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -589,11 +594,18 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
 }
 
 /// Turns a projected circle into drawable geometry: a [`Circle`] when its radius is
-/// moderate, otherwise (a line, or a huge circle) the part of it inside the view
-/// ball as a [`Polyline`]. Returns `None` when nothing of it is in view.
+/// moderate, otherwise (a line, or a huge circle) the part of it inside the ball of
+/// radius `reach` about the origin ([`VIEW_REACH`] for most views) as a
+/// [`Polyline`], an arc's points close enough that its chords stray from it by at
+/// most half the tube's radius. Returns `None` when nothing of it is in that ball.
 #[must_use]
-pub fn clip_projected(pc: &ProjectedCircle, color: Color, tube_radius: f64) -> Option<Result<Circle, Polyline>> {
-    let r_view = VIEW_RADIUS * 1.5;
+pub fn clip_projected(
+    pc: &ProjectedCircle,
+    color: Color,
+    tube_radius: f64,
+    reach: f64,
+) -> Option<Result<Circle, Polyline>> {
+    let r_view = reach;
     match *pc {
         ProjectedCircle::Circle(c) if c.radius <= MAX_CIRCLE_RADIUS => {
             Some(Ok(Circle { center: c.center, normal: c.normal, radius: c.radius, color, tube_radius }))
@@ -613,7 +625,10 @@ pub fn clip_projected(pc: &ProjectedCircle, color: Color, tube_radius: f64) -> O
                 return None;
             }
             let half = (2.0 * r_view / c.radius).min(std::f64::consts::PI);
-            let n = 96;
+            // a chord of angle Δ strays r Δ²/8 from the arc (at least 96 of them, as
+            // a view's own arcs take; a far-reaching one takes more)
+            let step = (8.0 * (0.5 * tube_radius).max(0.005) / c.radius).sqrt();
+            let n = ((2.0 * half / step).ceil() as usize).clamp(96, 2048);
             let points = (0..=n)
                 .map(|k| {
                     let t = -half + 2.0 * half * k as f64 / n as f64;
@@ -648,7 +663,7 @@ fn add_projected(
     color: Color,
     tube_radius: f64,
 ) {
-    match clip_projected(pc, color, tube_radius) {
+    match clip_projected(pc, color, tube_radius, VIEW_REACH) {
         Some(Ok(c)) => scene.add(view, path, animated, Content::Circles(vec![c])),
         Some(Err(l)) => scene.add(view, path, animated, Content::Polylines(vec![l])),
         None => {}
@@ -675,12 +690,16 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, la
     scene.add("s3", "labels", animated, Content::Labels(labels));
 }
 
-/// Splits projected circles into the circles and the clipped polylines.
-fn split_projected(items: impl IntoIterator<Item = (ProjectedCircle, Color, f64)>) -> (Vec<Circle>, Vec<Polyline>) {
+/// Splits projected circles into the circles and the polylines clipped to the ball
+/// of radius `reach`.
+fn split_projected(
+    items: impl IntoIterator<Item = (ProjectedCircle, Color, f64)>,
+    reach: f64,
+) -> (Vec<Circle>, Vec<Polyline>) {
     let mut circles = Vec::new();
     let mut lines = Vec::new();
     for (pc, color, tube) in items {
-        match clip_projected(&pc, color, tube) {
+        match clip_projected(&pc, color, tube, reach) {
             Some(Ok(c)) => circles.push(c),
             Some(Err(l)) => lines.push(l),
             None => {}

@@ -605,7 +605,6 @@ pub fn clip_projected(
     tube_radius: f64,
     reach: f64,
 ) -> Option<Result<Circle, Polyline>> {
-    let r_view = reach;
     match *pc {
         ProjectedCircle::Circle(c) if c.radius <= MAX_CIRCLE_RADIUS => {
             Some(Ok(Circle { center: c.center, normal: c.normal, radius: c.radius, color, tube_radius }))
@@ -621,10 +620,10 @@ pub fn clip_projected(
             let u = in_plane.normalize();
             let v = c.normal.cross(u);
             let nearest = c.center + u * c.radius;
-            if nearest.length() > r_view {
+            if nearest.length() > reach {
                 return None;
             }
-            let half = (2.0 * r_view / c.radius).min(std::f64::consts::PI);
+            let half = (2.0 * reach / c.radius).min(std::f64::consts::PI);
             // a chord of angle Δ strays r Δ²/8 from the arc (at least 96 of them, as
             // a view's own arcs take; a far-reaching one takes more)
             let step = (8.0 * (0.5 * tube_radius).max(0.005) / c.radius).sqrt();
@@ -634,18 +633,18 @@ pub fn clip_projected(
                     let t = -half + 2.0 * half * k as f64 / n as f64;
                     c.center + c.radius * (u * t.cos() + v * t.sin())
                 })
-                .filter(|p| p.length() <= r_view * 1.05)
+                .filter(|p| p.length() <= reach * 1.05)
                 .collect::<Vec<_>>();
             (points.len() >= 2).then_some(Err(Polyline { points, color, tube_radius }))
         }
         ProjectedCircle::Line { point, direction } => {
-            // The chord of the line inside the ball of radius r_view.
+            // The chord of the line inside the ball of radius reach.
             let closest = point - direction * point.dot(direction);
             let d2 = closest.length_squared();
-            if d2 >= r_view * r_view {
+            if d2 >= reach * reach {
                 return None;
             }
-            let half = (r_view * r_view - d2).sqrt();
+            let half = (reach * reach - d2).sqrt();
             let points = vec![closest - direction * half, closest + direction * half];
             Some(Err(Polyline { points, color, tube_radius }))
         }

@@ -264,6 +264,75 @@ fn a_click_on_s2_keeps_a_pattern_too_big_for_the_points_list() {
     assert!(status.contains("fewer than 10000") && status.contains("20000"), "{status}");
 }
 
+/// Fiber `base`'s points on the main view, close together (under a pixel apart on
+/// the screen for the scenes here), each with its distance from the eye.
+fn fiber_on_screen(h: &Harness<'_, VersorApp>, base: glam::DVec3) -> Vec<([f32; 2], f64)> {
+    let app = h.state();
+    let p = &app.doc.hopf;
+    let cam = app.orbit.to_camera();
+    let layout = versor::render::Layout::new(&app.scene().views, SIZE.x as u32, SIZE.y as u32);
+    let (r, vp) = (layout.rects[0], layout.rects[0].view_proj(&cam));
+    let pc = versor::math::hopf::projected_fiber(base, versor::scene::params::unit_quat(p.pole));
+    let black = versor::scene::Color::rgb(0, 0, 0);
+    let reach = versor::scene::hopf_fiber_reach(p);
+    let points = match versor::scene::clip_projected(&pc, black, p.tube_radius, reach) {
+        Some(Ok(c)) => c.sample(8192),
+        Some(Err(l)) => {
+            l.points.windows(2).flat_map(|w| (0..256).map(move |k| w[0].lerp(w[1], k as f64 / 256.0))).collect()
+        }
+        None => Vec::new(),
+    };
+    points.into_iter().filter_map(|x| Some((r.project(&vp, x)?, cam.eye.distance(x)))).collect()
+}
+
+#[test]
+fn hovering_where_two_fibers_cross_lights_the_one_in_front() {
+    let mut h = harness("hopf-link");
+    h.key_press(egui::Key::H); // the picture fills the window
+    h.run_steps(2);
+    let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
+    let (a, b) = (fiber_on_screen(&h, bases[0]), fiber_on_screen(&h, bases[1]));
+    // where the two cross on the screen, and which is nearer the eye there
+    let mut crossings: Vec<([f32; 2], usize)> = Vec::new();
+    for (pa, da) in &a {
+        for (pb, db) in &b {
+            let d2 = (pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2);
+            let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0];
+            let seen = crossings.iter().any(|(c, _)| (c[0] - mid[0]).powi(2) + (c[1] - mid[1]).powi(2) < 400.0);
+            if d2 < 0.25 && !seen {
+                crossings.push((mid, if da < db { 0 } else { 1 }));
+            }
+        }
+    }
+    let fronts: Vec<usize> = crossings.iter().map(|c| c.1).collect();
+    assert!(fronts.contains(&0) && fronts.contains(&1), "linked: each is in front at a crossing ({crossings:?})");
+    for (at, front) in crossings {
+        h.hover_at(egui::pos2(at[0], at[1]));
+        h.run_steps(2);
+        assert_eq!(h.state().hover, Some(front), "the fiber seen at {at:?}");
+    }
+}
+
+#[test]
+fn hovering_one_of_ten_thousand_fibers_lights_one_under_the_pointer() {
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=random", "hopf.count=10000"] {
+        h.state_mut().doc.set(s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    h.run_steps(3);
+    let at = [500.0f32, 420.0];
+    h.hover_at(egui::pos2(at[0], at[1]));
+    h.run_steps(2);
+    let k = h.state().hover.expect("a fiber under the pointer among 10,000");
+    let base = versor::scene::hopf_base_points(&h.state().doc.hopf)[k];
+    let near = fiber_on_screen(&h, base)
+        .iter()
+        .map(|(p, _)| ((p[0] - at[0]).powi(2) + (p[1] - at[1]).powi(2)).sqrt())
+        .fold(f32::INFINITY, f32::min);
+    assert!(near < 6.0, "fiber {k} passes {near} px from the pointer");
+}
+
 #[test]
 fn hovering_a_fiber_swaps_only_the_highlight() {
     let mut h = harness("hopf-link");

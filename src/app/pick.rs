@@ -8,14 +8,19 @@ use crate::render::{Camera, Layout, ViewRect};
 use crate::scene::{self, Color, SceneName, params::HopfPattern, params::unit_quat};
 use glam::{DVec3, Vec4};
 
-/// Above this many fibers, hovering does not search them.
-const MAX_HOVER_FIBERS: usize = 3000;
+/// Above this many fibers, hovering does not search them (as many as the software
+/// renderer draws in a second; 20,000 fibers are 1M points to project, 5 ms).
+const MAX_HOVER_FIBERS: usize = 20_000;
 
 /// Screen positions of the fibers and base points, kept while the picture is the same.
 #[derive(Default)]
 pub(super) struct Cache {
     key: Option<(u64, [f64; 7], (u32, u32))>,
-    fibers: Vec<Vec<[f32; 2]>>,
+    /// Each fiber's points on the main view: target pixel, and the tube's radius on
+    /// the screen there in pixels (the larger, the nearer the eye).
+    /// Made when the pointer is first over the main view (while S³ spins, that is a
+    /// frame's worth of work every frame).
+    fibers: Option<Vec<Vec<[f32; 3]>>>,
     bases: Vec<Option<[f32; 2]>>,
 }
 
@@ -54,25 +59,9 @@ impl Cache {
             return;
         }
         self.key = Some(key);
-        let p = &app.doc.hopf;
         let bases = app.bases.points();
-        let turn = scene::hopf_spin(p, app.time);
-        let main = &layout.rects[0];
-        let vp = main.view_proj(&o.to_camera());
-        self.fibers.clear();
-        if bases.len() <= MAX_HOVER_FIBERS {
-            let pole = unit_quat(p.pole);
-            let reach = scene::hopf_fiber_reach(p);
-            for b in bases {
-                let pc = hopf::projected_fiber(turn * *b, pole);
-                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
-                    Some(Ok(c)) => c.sample(48),
-                    Some(Err(l)) => l.points,
-                    None => Vec::new(),
-                };
-                self.fibers.push(pts.into_iter().filter_map(|x| main.project(&vp, x)).collect());
-            }
-        }
+        let turn = scene::hopf_spin(&app.doc.hopf, app.time);
+        self.fibers = None;
         self.bases = match s2 {
             Some(k) => {
                 let r = &layout.rects[k];
@@ -92,6 +81,41 @@ impl Cache {
         };
     }
 
+    /// Projects the fibers onto the main view, if not yet done for this picture.
+    fn project_fibers(&mut self, app: &VersorApp, layout: &Layout) {
+        if self.fibers.is_some() {
+            return;
+        }
+        let p = &app.doc.hopf;
+        let bases = app.bases.points();
+        let turn = scene::hopf_spin(p, app.time);
+        let main = &layout.rects[0];
+        let cam = app.orbit.to_camera();
+        let vp = main.view_proj(&cam);
+        // pixels a unit at unit distance from the eye
+        let focal_px = 0.5 * main.h * main.zoom / (0.5 * cam.fov_y_rad).tan() as f32;
+        let tube = p.tube_radius as f32;
+        let mut fibers = Vec::new();
+        if bases.len() <= MAX_HOVER_FIBERS {
+            let pole = unit_quat(p.pole);
+            let reach = scene::hopf_fiber_reach(p);
+            for b in bases {
+                let pc = hopf::projected_fiber(turn * *b, pole);
+                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
+                    Some(Ok(c)) => c.sample(48),
+                    Some(Err(l)) => l.points,
+                    None => Vec::new(),
+                };
+                let on_screen = pts.into_iter().filter_map(|x| {
+                    let [px, py] = main.project(&vp, x)?;
+                    Some([px, py, tube * focal_px / cam.eye.distance(x) as f32])
+                });
+                fibers.push(on_screen.collect());
+            }
+        }
+        self.fibers = Some(fibers);
+    }
+
     fn nearest_base(&self, px: [f32; 2], within: f32) -> Option<usize> {
         self.bases
             .iter()
@@ -102,25 +126,39 @@ impl Cache {
             .map(|(i, _)| i)
     }
 
-    fn nearest_fiber(&self, px: [f32; 2], within: f32) -> Option<usize> {
-        let mut best: Option<(usize, f32)> = None;
-        for (i, pts) in self.fibers.iter().enumerate() {
+    /// The fiber under pixel `px`: of those whose tube covers it (or passes within
+    /// `slack` pixels), the one nearest the eye there, which is the one seen among
+    /// many; failing that, the nearest on the screen within `within` pixels.
+    fn nearest_fiber(&self, px: [f32; 2], slack: f32, within: f32) -> Option<usize> {
+        // (fiber, squared distance on the screen) and (fiber, tube radius on the screen)
+        let mut nearest: Option<(usize, f32)> = None;
+        let mut front: Option<(usize, f32)> = None;
+        for (i, pts) in self.fibers.iter().flatten().enumerate() {
             for w in pts.windows(2) {
-                let d = segment_dist2(px, w[0], w[1]);
-                if d <= within * within && best.is_none_or(|b| d < b.1) {
-                    best = Some((i, d));
+                let (d, t) = segment_dist2(px, [w[0][0], w[0][1]], [w[1][0], w[1][1]]);
+                if d > within * within {
+                    continue;
+                }
+                if nearest.is_none_or(|b| d < b.1) {
+                    nearest = Some((i, d));
+                }
+                let r = w[0][2] + t * (w[1][2] - w[0][2]);
+                if d <= (r + slack).powi(2) && front.is_none_or(|b| r > b.1) {
+                    front = Some((i, r));
                 }
             }
         }
-        best.map(|b| b.0)
+        front.or(nearest).map(|b| b.0)
     }
 }
 
-fn segment_dist2(p: [f32; 2], a: [f32; 2], b: [f32; 2]) -> f32 {
+/// The squared distance from `p` to the segment from `a` to `b`, and where along it
+/// (0 at `a`, 1 at `b`) the nearest point is.
+fn segment_dist2(p: [f32; 2], a: [f32; 2], b: [f32; 2]) -> (f32, f32) {
     let ab = [b[0] - a[0], b[1] - a[1]];
     let len2 = ab[0] * ab[0] + ab[1] * ab[1];
     let t = if len2 > 0.0 { (((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / len2).clamp(0.0, 1.0) } else { 0.0 };
-    dist2(p, [a[0] + t * ab[0], a[1] + t * ab[1]])
+    (dist2(p, [a[0] + t * ab[0], a[1] + t * ab[1]]), t)
 }
 
 /// Makes the hopf pattern an explicit list of points (so that one can be added or
@@ -235,7 +273,10 @@ pub(super) fn interact(
     if hopf_scene && app.dragging_point.is_none() {
         app.hover = match response.hover_pos().map(to_px) {
             Some(px) if in_s2(px) => cache.nearest_base(px, 10.0 * ppp),
-            Some(px) => cache.nearest_fiber(px, 6.0 * ppp),
+            Some(px) => {
+                cache.project_fibers(app, layout);
+                cache.nearest_fiber(px, ppp, 6.0 * ppp)
+            }
             None => None,
         };
     }

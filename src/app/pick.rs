@@ -7,9 +7,11 @@ use crate::math::hopf;
 use crate::render::{Camera, Layout, ViewRect};
 use crate::scene::{self, Color, SceneName, params::HopfPattern, params::unit_quat};
 use glam::{DVec3, Vec4};
+use rayon::prelude::*;
 
-/// Above this many fibers, hovering does not search them (as many as the software
-/// renderer draws in a second; 20,000 fibers are 1M points to project, 5 ms).
+/// Above this many fibers, hovering does not search them: as many as the software
+/// renderer draws in a second, and 1M points to project (22 ms a frame with S³
+/// spinning, 9 for 10,000, on 2 cores beside the software renderer).
 const MAX_HOVER_FIBERS: usize = 20_000;
 
 /// Screen positions of the fibers and base points, kept while the picture is the same.
@@ -99,19 +101,24 @@ impl Cache {
         if bases.len() <= MAX_HOVER_FIBERS {
             let pole = unit_quat(p.pole);
             let reach = scene::hopf_fiber_reach(p);
-            for b in bases {
-                let pc = hopf::projected_fiber(turn * *b, pole);
-                let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
-                    Some(Ok(c)) => c.sample(48),
-                    Some(Err(l)) => l.points,
-                    None => Vec::new(),
-                };
-                let on_screen = pts.into_iter().filter_map(|x| {
-                    let [px, py] = main.project(&vp, x)?;
-                    Some([px, py, tube * focal_px / cam.eye.distance(x) as f32])
-                });
-                fibers.push(on_screen.collect());
-            }
+            // (on the cores side by side: while S³ spins this is every frame's)
+            bases
+                .par_iter()
+                .with_min_len(512)
+                .map(|b| {
+                    let pc = hopf::projected_fiber(turn * *b, pole);
+                    let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
+                        Some(Ok(c)) => c.sample(48),
+                        Some(Err(l)) => l.points,
+                        None => Vec::new(),
+                    };
+                    let on_screen = pts.into_iter().filter_map(|x| {
+                        let [px, py] = main.project(&vp, x)?;
+                        Some([px, py, tube * focal_px / cam.eye.distance(x) as f32])
+                    });
+                    on_screen.collect()
+                })
+                .collect_into_vec(&mut fibers);
         }
         self.fibers = Some(fibers);
     }

@@ -353,7 +353,7 @@ fn only(content: scene::Content) -> scene::Scene {
     let mut s = scene::build(&SceneDoc::load("hopf").unwrap(), 0.0);
     s.views.truncate(1);
     let view = s.views[0].name;
-    s.layers = vec![scene::Layer { path: "only".into(), view, animated: false, content }];
+    s.layers = vec![scene::Layer { path: "only".into(), view, animated: false, content, show_hidden: false }];
     s
 }
 
@@ -594,6 +594,67 @@ fn a_fatter_tube_around_a_circle_hides_it() {
         // (none here; 536 at 4 units while ribbons stood at their axis' depth)
         assert!(greenish == 0, "at {distance}: {greenish} pixels of the thin tube show through the fat one");
     }
+}
+
+#[test]
+fn a_layer_that_shows_its_hidden_parts_shows_them_faintly_through_what_hides_them() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (320u32, 180u32);
+    // a pale ring around a blue ball, seen from a little above: its far side passes
+    // behind the ball, its near side in front of it
+    let cam = render::Camera { eye: DVec3::new(6.0, 0.0, 2.2), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+    let ball = scene::Point { position: DVec3::ZERO, color: scene::Color::rgb(40, 60, 200), radius: 1.0 };
+    let ring = scene::Circle {
+        center: DVec3::ZERO,
+        normal: DVec3::Z,
+        radius: 1.5,
+        color: scene::Color::rgb(240, 240, 240),
+        tube_radius: 0.06,
+    };
+    let with_ring = |show_hidden| {
+        let mut s = only(scene::Content::Points(vec![ball]));
+        let view = s.views[0].name;
+        let content = scene::Content::Circles(vec![ring]);
+        s.layers.push(scene::Layer { path: "ring".into(), view, animated: false, content, show_hidden });
+        s
+    };
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let (plain, shown) =
+        (picture(&gpu, &target, &r, &with_ring(false), &cam), picture(&gpu, &target, &r, &with_ring(true), &cam));
+    let s = with_ring(false);
+    let rect = render::Layout::new(&s.views, w, h).rects[0];
+    let at = |img: &image::RgbaImage, p: DVec3| {
+        let [x, y] = rect.project(&rect.view_proj(&cam), p).unwrap();
+        img.get_pixel(x as u32, y as u32).0
+    };
+    let (far, near) = (DVec3::new(-1.5, 0.0, 0.0), DVec3::new(1.5, 0.0, 0.0));
+    // behind the ball: the ball's blue, lightened by the ring but still the ball's
+    let (a, b) = (at(&plain, far), at(&shown, far));
+    assert!(a[2] > a[0] + 100, "the ball hides the far side: {a:?}");
+    assert!(b[0] > a[0] + 30 && b[2] > b[0] + 40, "its far side faintly through the ball: {a:?} then {b:?}");
+    // in front: the ring as it was
+    let (a, b) = (at(&plain, near), at(&shown, near));
+    assert!(a[0] > 180 && (0..3).all(|k| a[k].abs_diff(b[k]) <= 2), "the near side as drawn: {a:?} then {b:?}");
+    // and nothing else changed: where the two differ the ball is drawn, in the pixel
+    // or beside it (at its edge, partly)
+    let ball_alone = picture(&gpu, &target, &r, &only(scene::Content::Points(vec![ball])), &cam);
+    let empty = picture(&gpu, &target, &r, &only(scene::Content::Points(Vec::new())), &cam);
+    let differ = |p: &image::Rgba<u8>, q: &image::Rgba<u8>| (0..3).any(|k| p.0[k].abs_diff(q.0[k]) > 8);
+    let on_ball = |x: u32, y: u32| {
+        (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| {
+            (y.saturating_sub(1)..=(y + 1).min(h - 1))
+                .any(|y| differ(ball_alone.get_pixel(x, y), empty.get_pixel(x, y)))
+        })
+    };
+    let changed: Vec<(u32, u32)> = plain
+        .enumerate_pixels()
+        .filter(|(x, y, p)| differ(p, shown.get_pixel(*x, *y)))
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    assert!(changed.len() > 20, "{} pixels changed", changed.len());
+    let off = changed.iter().find(|&&(x, y)| !on_ball(x, y));
+    assert!(off.is_none(), "a pixel changed off the ball: {off:?}");
 }
 
 #[test]

@@ -425,7 +425,13 @@ enum Output {
 struct Pipelines {
     opaque: wgpu::RenderPipeline,
     translucent: wgpu::RenderPipeline,
+    /// Blending where something nearer was drawn: a layer's hidden parts (see
+    /// `Layer::show_hidden`), for circles and segments.
+    hidden: Option<wgpu::RenderPipeline>,
 }
+
+/// The alpha of a layer's hidden parts drawn over what hides them.
+const HIDDEN_ALPHA: u8 = 90;
 
 /// The long-lived GPU state: one pipeline per shader (opaque and translucent
 /// variants), for one target format and sample count. A clone shares the GPU
@@ -528,18 +534,22 @@ pub fn full_target_pipeline(
 /// Depth format of every pass.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// A frame's draws of each kind in three variants, drawn in this order: opaque,
+/// translucent, and the hidden parts of layers that show them.
+const VARIANTS: usize = 3;
+
 struct ViewBuffers {
     rect: ViewRect,
     bind: wgpu::BindGroup,
     // per variant: (start, end, lod) runs of the circle and sphere buffers
-    circle_draws: [Vec<(u32, u32, u32)>; 2],
-    sphere_draws: [Vec<(u32, u32, u32)>; 2],
-    // per variant (opaque, translucent): the circle records' bind group, and
-    // (buffer, instance or vertex count) of the others
-    circles: [Option<wgpu::BindGroup>; 2],
-    segments: [Option<(wgpu::Buffer, u32)>; 2],
-    spheres: [Option<(wgpu::Buffer, u32)>; 2],
-    mesh: [Option<(wgpu::Buffer, u32)>; 2],
+    circle_draws: [Vec<(u32, u32, u32)>; VARIANTS],
+    sphere_draws: [Vec<(u32, u32, u32)>; VARIANTS],
+    // per variant (opaque, translucent, hidden parts): the circle records' bind
+    // group, and (buffer, instance or vertex count) of the others
+    circles: [Option<wgpu::BindGroup>; VARIANTS],
+    segments: [Option<(wgpu::Buffer, u32)>; VARIANTS],
+    spheres: [Option<(wgpu::Buffer, u32)>; VARIANTS],
+    mesh: [Option<(wgpu::Buffer, u32)>; VARIANTS],
     per_segment: u32,
 }
 
@@ -883,6 +893,7 @@ impl Renderer {
             [(name, pl, b, opaque, true, less, cull), (name, pl, b, Output::Blend, false, less, cull)]
         };
         let always = wgpu::CompareFunction::Always;
+        let greater = wgpu::CompareFunction::Greater;
         let specs: Vec<Spec<'_>> = [
             [
                 ("background", &pl, &[][..], Output::Opaque, true, always, None),
@@ -893,6 +904,11 @@ impl Renderer {
             // a billboard's alpha is its coverage of the sphere's disc
             both("spheres", &pl, &sphere_buf[..], back, Output::Coverage),
             both("mesh", &pl, &mesh_buf[..], None, Output::Opaque),
+            // a layer's hidden parts: where something nearer was drawn
+            [
+                ("circles", &circle_pl, &[][..], Output::Blend, false, greater, back),
+                ("segments", &pl, &segment_buf[..], Output::Blend, false, greater, None),
+            ],
         ]
         .concat();
         // built on the cores side by side: each is a shader translated and compiled
@@ -906,8 +922,9 @@ impl Renderer {
         let mut built = built.into_iter();
         let mut next = || built.next().expect("one pipeline per spec");
         let (background, background_on_clear) = (next(), next());
-        let mut pair = || Pipelines { opaque: next(), translucent: next() };
-        let (circles, segments, spheres, mesh) = (pair(), pair(), pair(), pair());
+        let mut pair = || Pipelines { opaque: next(), translucent: next(), hidden: None };
+        let (mut circles, mut segments, spheres, mesh) = (pair(), pair(), pair(), pair());
+        (circles.hidden, segments.hidden) = (Some(next()), Some(next()));
         let circle_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("circle grids"),
             contents: bytemuck::cast_slice(&circle_grid_indices()),
@@ -1009,13 +1026,18 @@ impl Renderer {
             .map(|(k, view)| {
                 let rect = layout.rects[k];
                 let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-                let mut circles: [Vec<CircleRecord>; 2] = Default::default();
-                let mut segments: [Vec<SegmentRecord>; 2] = Default::default();
-                let mut spheres: [Vec<SphereRecord>; 2] = Default::default();
-                let mut mesh: [Vec<MeshVertex>; 2] = Default::default();
+                let mut circles: [Vec<CircleRecord>; VARIANTS] = Default::default();
+                let mut segments: [Vec<SegmentRecord>; VARIANTS] = Default::default();
+                let mut spheres: [Vec<SphereRecord>; VARIANTS] = Default::default();
+                let mut mesh: [Vec<MeshVertex>; VARIANTS] = Default::default();
                 let slot = |c: Color| usize::from(c.0[3] < 255);
                 // every colour through the theme
                 let pack = |c: Color| pack(self.theme.color(c));
+                let pack_hidden = |c: Color| {
+                    let mut t = self.theme.color(c);
+                    t.0[3] = HIDDEN_ALPHA;
+                    pack(t)
+                };
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
                 // (for the levels of detail only)
                 let focal_px = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
@@ -1063,17 +1085,26 @@ impl Renderer {
                             circles[0].reserve(cs.len());
                             for c in cs {
                                 circles[slot(c.color)].push(record(c));
+                                if layer.show_hidden {
+                                    circles[2].push(CircleRecord { color: pack_hidden(c.color), ..record(c) });
+                                }
                             }
                         }
                         Content::Polylines(ls) => {
                             for l in ls {
                                 let s = slot(l.color);
                                 for w in l.points.windows(2) {
-                                    segments[s].push(SegmentRecord {
+                                    let record = |color| SegmentRecord {
                                         a_r0: f4(w[0], l.tube_radius),
                                         b_r1: f4(w[1], l.tube_radius),
-                                        color: pack(l.color),
-                                    });
+                                        color,
+                                    };
+                                    segments[s].push(record(pack(l.color)));
+                                    // (the joints' spheres not: blended twice over a
+                                    // segment's end, each would show as a bead)
+                                    if layer.show_hidden {
+                                        segments[2].push(record(pack_hidden(l.color)));
+                                    }
                                 }
                                 for w in l.points.windows(3) {
                                     // the tube's direction at the joint: between its two segments'
@@ -1132,8 +1163,9 @@ impl Renderer {
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
                 // per variant (opaque, translucent): (order, runs)
                 let circle_order =
-                    [0, 1].map(|t| lod_runs(&circles[t], t == 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
-                let sphere_order = [0, 1].map(|t| lod_runs(&spheres[t], t == 1, |c| c.lod, |c| near(c.center_radius)));
+                    [0, 1, 2].map(|t| lod_runs(&circles[t], t >= 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
+                let sphere_order =
+                    [0, 1, 2].map(|t| lod_runs(&spheres[t], t >= 1, |c| c.lod, |c| near(c.center_radius)));
                 let minor = SEGMENT_SIDES;
                 let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
@@ -1181,7 +1213,7 @@ impl Renderer {
                     ViewBuffers {
                         rect,
                         bind,
-                        circles: [0, 1].map(|k| {
+                        circles: [0, 1, 2].map(|k| {
                             let order = &circle_order[k].0;
                             upload_in_order(device, "circles", &circles[k], order, wgpu::BufferUsages::STORAGE).map(
                                 |buf| {
@@ -1196,15 +1228,15 @@ impl Renderer {
                                 },
                             )
                         }),
-                        segments: [upload(device, &segments[0]), upload(device, &segments[1])],
-                        spheres: [0, 1].map(|k| {
+                        segments: [0, 1, 2].map(|k| upload(device, &segments[k])),
+                        spheres: [0, 1, 2].map(|k| {
                             let order = &sphere_order[k].0;
                             upload_in_order(device, "spheres", &spheres[k], order, wgpu::BufferUsages::VERTEX)
                                 .map(|b| (b, order.len() as u32))
                         }),
                         circle_draws: circle_order.map(|o| o.1),
                         sphere_draws: sphere_order.map(|o| o.1),
-                        mesh: [upload(device, &mesh[0]), upload(device, &mesh[1])],
+                        mesh: [0, 1, 2].map(|k| upload(device, &mesh[k])),
                         per_segment: minor * 6,
                     },
                     n,
@@ -1230,7 +1262,7 @@ impl Renderer {
             if !(composited && k == 0) {
                 draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
             }
-            for variant in 0..2 {
+            for variant in 0..VARIANTS {
                 if let Some((_, n)) = &v.mesh[variant] {
                     draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
                 }
@@ -1260,7 +1292,12 @@ impl Renderer {
     /// pass that keeps what the earlier parts drew.
     pub fn draw_part(&self, pass: &mut wgpu::RenderPass<'_>, frame: &Frame, part: std::ops::Range<usize>) {
         fn pick(p: &Pipelines, variant: usize) -> &wgpu::RenderPipeline {
-            if variant == 0 { &p.opaque } else { &p.translucent }
+            match variant {
+                0 => &p.opaque,
+                1 => &p.translucent,
+                // (only circles and segments have hidden parts drawn)
+                _ => p.hidden.as_ref().unwrap_or(&p.translucent),
+            }
         }
         let mut current = None;
         for &(k, draw, _) in frame.draws.get(part).unwrap_or_default() {

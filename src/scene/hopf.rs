@@ -307,7 +307,8 @@ pub fn remove_highlight(scene: &mut Scene) {
 
 /// Adds a highlight of the fiber over `base` (a base point of the pattern, before
 /// spin) to a built hopf scene: the fiber drawn thicker and lighter at
-/// `fibers/highlight`, its base point larger at `base_points/highlight`.
+/// `fibers/highlight` (its hidden parts faintly through what hides them), its base
+/// point larger at `base_points/highlight`.
 pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DVec3) {
     let turn = spin(p, time_secs);
     let base = unit3(base.to_array());
@@ -317,9 +318,10 @@ pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DV
         super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
     let pc = hopf::projected_fiber(b, unit_quat(p.pole));
     let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)], fiber_reach(p));
-    scene.add(HIGHLIGHT_LAYERS[0].0, HIGHLIGHT_LAYERS[0].1, true, Content::Circles(circles));
+    // (seen whole: where it passes behind other fibers, faintly through them)
+    scene.add(HIGHLIGHT_LAYERS[0].0, HIGHLIGHT_LAYERS[0].1, true, Content::Circles(circles)).show_hidden = true;
     if !lines.is_empty() {
-        scene.add(HIGHLIGHT_LAYERS[1].0, HIGHLIGHT_LAYERS[1].1, true, Content::Polylines(lines));
+        scene.add(HIGHLIGHT_LAYERS[1].0, HIGHLIGHT_LAYERS[1].1, true, Content::Polylines(lines)).show_hidden = true;
     }
     scene.add(
         HIGHLIGHT_LAYERS[2].0,

@@ -289,6 +289,9 @@ pub struct Layer {
     pub animated: bool,
     /// The primitives.
     pub content: Content,
+    /// Whether its parts hidden behind others show faintly through them (a
+    /// highlighted fiber among thousands, seen whole). Circles and polylines only.
+    pub show_hidden: bool,
 }
 
 /// A 3D view of a scene.
@@ -415,8 +418,9 @@ impl Scene {
         }
     }
 
-    fn add(&mut self, view: &'static str, path: &str, animated: bool, content: Content) {
-        self.layers.push(Layer { path: path.to_owned(), view, animated, content });
+    fn add(&mut self, view: &'static str, path: &str, animated: bool, content: Content) -> &mut Layer {
+        self.layers.push(Layer { path: path.to_owned(), view, animated, content, show_hidden: false });
+        self.layers.last_mut().expect("just pushed")
     }
 
     fn scalar(&mut self, name: &str, label: &str, value: f64) {
@@ -663,8 +667,8 @@ fn add_projected(
     tube_radius: f64,
 ) {
     match clip_projected(pc, color, tube_radius, VIEW_REACH) {
-        Some(Ok(c)) => scene.add(view, path, animated, Content::Circles(vec![c])),
-        Some(Err(l)) => scene.add(view, path, animated, Content::Polylines(vec![l])),
+        Some(Ok(c)) => _ = scene.add(view, path, animated, Content::Circles(vec![c])),
+        Some(Err(l)) => _ = scene.add(view, path, animated, Content::Polylines(vec![l])),
         None => {}
     }
 }

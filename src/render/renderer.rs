@@ -434,7 +434,8 @@ struct Pipelines {
 const HIDDEN_ALPHA: u8 = 90;
 
 /// The long-lived GPU state: one pipeline per shader (opaque and translucent
-/// variants), for one target format and sample count. A clone shares the GPU
+/// variants, and for circles and segments one drawing hidden parts), for one target
+/// format and sample count. A clone shares the GPU
 /// objects (a cheap way to draw with other settings).
 #[derive(Clone)]
 pub struct Renderer {
@@ -1161,7 +1162,8 @@ impl Renderer {
                 let n = circles[0].len() + circles[1].len();
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
-                // per variant (opaque, translucent): (order, runs)
+                // per variant (opaque, translucent, hidden parts): (order, runs), the
+                // last two far to near, for blending
                 let circle_order =
                     [0, 1, 2].map(|t| lod_runs(&circles[t], t >= 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
                 let sphere_order =

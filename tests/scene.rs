@@ -198,6 +198,39 @@ fn the_camera_stands_back_from_many_random_fibers() {
 }
 
 #[test]
+fn a_highlighted_fiber_is_the_fiber_over_its_base_point_seen_whole() {
+    // two base points, the second +z, whose fiber runs through the projection pole
+    // −1 and so is a line
+    let sets = ["hopf.highlight=[[0, 1.2, 1.6], [0, 0, 1]]", "hopf.tube_radius=0.04"];
+    let d = doc("nested-tori", &sets);
+    let s = scene::build(&d, 0.0);
+    let base = DVec3::new(0.0, 0.6, 0.8);
+    let lit = circles(&s, "world", "fibers/highlighted");
+    assert_eq!(lit.len(), 1, "one circle and one line");
+    // on S³ over its base point: every point of it maps to the base by the Hopf map
+    for x in lit[0].sample(64) {
+        let q = s3::unproject(x, s3::DEFAULT_POLE);
+        assert!((hopf::hopf(q) - base).length() < 1e-9, "{x} is over {}", hopf::hopf(q));
+    }
+    assert!((lit[0].tube_radius - 0.04 * 1.8).abs() < 1e-12, "thicker: {}", lit[0].tube_radius);
+    let layer = |path| s.layer("world", path).unwrap_or_else(|| panic!("{path}"));
+    assert!(layer("fibers/highlighted").show_hidden && layer("fibers/highlighted_lines").show_hidden);
+    let Some(Content::Points(p)) = s.layer("s2", "base_points/highlighted").map(|l| &l.content) else {
+        panic!("the base points")
+    };
+    assert!((p[0].position - base).length() < 1e-12 && (p[1].position - DVec3::Z).length() < 1e-12);
+    // the plain fibers are as without it
+    let plain = scene::build(&doc("nested-tori", &sets[1..]), 0.0);
+    assert_eq!(s.layer("world", "fibers/circles"), plain.layer("world", "fibers/circles"));
+    // and a tube radius set on the built scene is the one a build gives
+    let mut thin = s.clone();
+    scene::set_hopf_tube_radius(&mut thin, 0.01);
+    let mut d2 = d.clone();
+    d2.set("hopf.tube_radius=0.01").unwrap();
+    assert_eq!(thin, scene::build(&d2, 0.0));
+}
+
+#[test]
 fn fibers_that_run_off_far_are_cut_beyond_the_camera() {
     // near the projection pole a fiber is a huge circle or a line, drawn as its part
     // in a ball; from a camera standing back, an end well within it would show (the

@@ -167,9 +167,18 @@ const TUBE_LAYERS: [(&str, &str); 2] = [("world", "fibers/circles"), ("world", "
 
 /// Sets the tube radius of a built hopf scene's fibers: the scene a build would
 /// make with `tube_radius` changed and nothing else, without projecting a fiber
-/// again. The highlight is not touched (remove and add it again).
+/// again. The pointer's highlight is not touched (remove and add it again); the
+/// fibers `hopf.highlight` names are.
 pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {
-    for layer in scene.layers.iter_mut().filter(|l| TUBE_LAYERS.contains(&(l.view, l.path.as_str()))) {
+    for layer in &mut scene.layers {
+        let at = (layer.view, layer.path.as_str());
+        let tube_radius = if TUBE_LAYERS.contains(&at) {
+            tube_radius
+        } else if PARAMETER_HIGHLIGHT_LAYERS[..2].contains(&at) {
+            tube_radius * HIGHLIGHT_TUBE
+        } else {
+            continue;
+        };
         match &mut layer.content {
             Content::Circles(cs) => cs.iter_mut().for_each(|c| c.tube_radius = tube_radius),
             Content::Polylines(ls) => ls.iter_mut().for_each(|l| l.tube_radius = tube_radius),
@@ -293,8 +302,20 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
             scene.scalar("hopf/linking_number", "linking number of the first two fibers", f64::from(lk));
         }
     }
+    if !p.highlight.is_empty() {
+        let bases: Vec<DVec3> = p.highlight.iter().map(|b| unit3(*b)).collect();
+        add_highlights(&mut scene, p, time_secs, &bases, PARAMETER_HIGHLIGHT_LAYERS, animated);
+    }
     scene
 }
+
+/// How much thicker a highlighted fiber's tube is.
+const HIGHLIGHT_TUBE: f64 = 1.8;
+
+/// The layers of the fibers `hopf.highlight` names: (view, path), as
+/// [`HIGHLIGHT_LAYERS`] (kept apart, so that the pointer's comes and goes alone).
+const PARAMETER_HIGHLIGHT_LAYERS: [(&str, &str); 3] =
+    [("world", "fibers/highlighted"), ("world", "fibers/highlighted_lines"), ("s2", "base_points/highlighted")];
 
 /// The layers [`add_highlight`] adds: (view, path).
 const HIGHLIGHT_LAYERS: [(&str, &str); 3] =
@@ -310,25 +331,40 @@ pub fn remove_highlight(scene: &mut Scene) {
 /// `fibers/highlight` (its hidden parts faintly through what hides them), its base
 /// point larger at `base_points/highlight`.
 pub fn add_highlight(scene: &mut Scene, p: &HopfParams, time_secs: f64, base: DVec3) {
+    add_highlights(scene, p, time_secs, &[unit3(base.to_array())], HIGHLIGHT_LAYERS, true);
+}
+
+/// The fibers over the unit `bases` (before spin) highlighted at `layers`: circles,
+/// lines (through the pole) and base points, `animated` or not.
+fn add_highlights(
+    scene: &mut Scene,
+    p: &HopfParams,
+    time_secs: f64,
+    bases: &[DVec3],
+    layers: [(&'static str, &str); 3],
+    animated: bool,
+) {
     let turn = spin(p, time_secs);
-    let base = unit3(base.to_array());
-    let b = turn * base;
-    let color = base_point_color(base);
-    let light =
-        super::Color::rgb(color.0[0].saturating_add(60), color.0[1].saturating_add(60), color.0[2].saturating_add(60));
-    let pc = hopf::projected_fiber(b, unit_quat(p.pole));
-    let (circles, lines) = split_projected([(pc, light, p.tube_radius * 1.8)], fiber_reach(p));
-    // (seen whole: where it passes behind other fibers, faintly through them)
-    scene.add(HIGHLIGHT_LAYERS[0].0, HIGHLIGHT_LAYERS[0].1, true, Content::Circles(circles)).show_hidden = true;
+    let pole = unit_quat(p.pole);
+    let mut points = Vec::new();
+    let items: Vec<_> = bases
+        .iter()
+        .map(|&base| {
+            let b = turn * base;
+            let c = base_point_color(base);
+            let light =
+                super::Color::rgb(c.0[0].saturating_add(60), c.0[1].saturating_add(60), c.0[2].saturating_add(60));
+            points.push(Point { position: b, color: light, radius: 0.08 });
+            (hopf::projected_fiber(b, pole), light, p.tube_radius * HIGHLIGHT_TUBE)
+        })
+        .collect();
+    let (circles, lines) = split_projected(items, fiber_reach(p));
+    // (seen whole: where they pass behind other fibers, faintly through them)
+    scene.add(layers[0].0, layers[0].1, animated, Content::Circles(circles)).show_hidden = true;
     if !lines.is_empty() {
-        scene.add(HIGHLIGHT_LAYERS[1].0, HIGHLIGHT_LAYERS[1].1, true, Content::Polylines(lines)).show_hidden = true;
+        scene.add(layers[1].0, layers[1].1, animated, Content::Polylines(lines)).show_hidden = true;
     }
-    scene.add(
-        HIGHLIGHT_LAYERS[2].0,
-        HIGHLIGHT_LAYERS[2].1,
-        true,
-        Content::Points(vec![Point { position: b, color: light, radius: 0.08 }]),
-    );
+    scene.add(layers[2].0, layers[2].1, animated, Content::Points(points));
 }
 
 #[cfg(test)]

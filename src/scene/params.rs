@@ -125,6 +125,9 @@ pub struct HopfParams {
     pub samples: u32,
     /// Tube radius of the fibers.
     pub tube_radius: f64,
+    /// Base points whose fibers are drawn highlighted: thicker, lighter, and seen
+    /// whole through the fibers in front (normalized; need not be of the pattern).
+    pub highlight: Vec<[f64; 3]>,
 }
 
 impl Default for HopfParams {
@@ -140,6 +143,7 @@ impl Default for HopfParams {
             pole: [-1.0, 0.0, 0.0, 0.0],
             samples: 0,
             tube_radius: 0.025,
+            highlight: Vec::new(),
         }
     }
 }
@@ -419,6 +423,8 @@ pub mod bounds {
     pub const MAX_LATITUDES: usize = 64;
     /// Most explicit points.
     pub const MAX_POINTS: usize = 10_000;
+    /// Most highlighted fibers (`hopf.highlight`).
+    pub const MAX_HIGHLIGHTS: usize = 16;
     /// Most samples per fiber in exports.
     pub const MAX_SAMPLES: u32 = 4096;
     /// Most coordinate values per family in `s3-grid`.
@@ -470,6 +476,10 @@ pub const PARAMETER_HELP: &[(&str, &str)] = &[
     ("gyro.rate_hz", "sample rate, Hz (> 0)"),
     ("gyro.seed", "seed of the noise"),
     ("hopf.count", "fibers of the \"great-circle\" and \"random\" patterns (at most 200000)"),
+    (
+        "hopf.highlight",
+        "fibers drawn highlighted, seen whole through the others, over these base points, [x, y, z] each (normalized; at most 16)",
+    ),
     ("hopf.latitudes_deg", "latitudes of the \"latitudes\" pattern, degrees in [-90, 90] (at most 64)"),
     ("hopf.pattern", "base points: \"latitudes\" (nested tori), \"great-circle\", \"random\" or \"points\""),
     ("hopf.per_ring", "fibers per latitude of the \"latitudes\" pattern"),
@@ -721,6 +731,15 @@ impl SceneDoc {
         }
         for (i, p) in h.points.iter().enumerate() {
             nonzero(&format!("hopf.points[{i}]"), p)?;
+        }
+        if h.highlight.len() > MAX_HIGHLIGHTS {
+            return Err(err(format!(
+                "hopf.highlight has {} entries, above the bound of {MAX_HIGHLIGHTS}",
+                h.highlight.len()
+            )));
+        }
+        for (i, p) in h.highlight.iter().enumerate() {
+            nonzero(&format!("hopf.highlight[{i}]"), p)?;
         }
         if h.samples > MAX_SAMPLES || (h.samples != 0 && h.samples < 3) {
             return Err(err(format!("hopf.samples = {} must be 0 (adaptive) or in 3..={MAX_SAMPLES}", h.samples)));

@@ -221,12 +221,16 @@ fn drag(h: &mut Harness<'_, VersorApp>, from: egui::Pos2, by: egui::Vec2) {
 fn click_s2(h: &mut Harness<'_, VersorApp>) {
     let layout = versor::render::Layout::new(&h.state().scene().views, SIZE.x as u32, SIZE.y as u32);
     let r = layout.rects[1];
-    let centre = egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0);
-    h.hover_at(centre);
+    click_at(h, egui::pos2(r.x + r.w / 2.0, r.y + r.h / 2.0));
+}
+
+/// Moves the pointer to `at` and clicks there.
+fn click_at(h: &mut Harness<'_, VersorApp>, at: egui::Pos2) {
+    h.hover_at(at);
     h.run_steps(1);
     for pressed in [true, false] {
         let button = egui::PointerButton::Primary;
-        h.event(egui::Event::PointerButton { pos: centre, button, pressed, modifiers: Default::default() });
+        h.event(egui::Event::PointerButton { pos: at, button, pressed, modifiers: Default::default() });
         h.run_steps(1);
     }
     h.run_steps(1);
@@ -314,6 +318,38 @@ fn hovering_where_two_fibers_cross_lights_the_one_in_front() {
 }
 
 #[test]
+fn clicking_a_fiber_keeps_it_lit_and_clicking_again_lets_it_go() {
+    let mut h = harness("hopf-link");
+    h.key_press(egui::Key::H);
+    h.run_steps(2);
+    let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
+    let (a, b) = (fiber_on_screen(&h, bases[0]), fiber_on_screen(&h, bases[1]));
+    // a point of the first fiber well away from the second
+    let (at, _) = a
+        .iter()
+        .copied()
+        .find(|(p, _)| b.iter().all(|(q, _)| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) > 900.0))
+        .expect("apart somewhere");
+    let at = egui::pos2(at[0], at[1]);
+    click_at(&mut h, at);
+    let lit = h.state().doc.hopf.highlight.clone();
+    assert_eq!(lit.len(), 1, "{:?}", h.state().status);
+    assert!((glam::DVec3::from_array(lit[0]).normalize() - bases[0]).length() < 1e-9, "the fiber clicked");
+    // kept when the pointer leaves it, and drawn once, not again as the pointer's
+    h.hover_at(egui::pos2(5.0, 5.0));
+    h.run_steps(2);
+    assert!(h.state().scene().layer("world", "fibers/highlighted").is_some());
+    h.hover_at(at);
+    h.run_steps(2);
+    assert_eq!(h.state().hover, Some(0));
+    assert!(h.state().scene().layer("world", "fibers/highlight").is_none(), "lit once");
+    click_at(&mut h, at);
+    assert!(h.state().doc.hopf.highlight.is_empty(), "let go: {:?}", h.state().status);
+    h.run_steps(2);
+    assert!(h.state().scene().layer("world", "fibers/highlighted").is_none());
+}
+
+#[test]
 fn hovering_one_of_ten_thousand_fibers_lights_one_under_the_pointer() {
     let mut h = harness("hopf");
     for s in ["hopf.pattern=random", "hopf.count=10000"] {
@@ -359,6 +395,17 @@ fn hovering_a_fiber_swaps_only_the_highlight() {
     let versor::math::s3::ProjectedCircle::Circle(want) = want else { panic!("not through the pole") };
     assert!((c[0].center - want.center).length() < 1e-9 && (c[0].radius - want.radius).abs() < 1e-9);
     assert!(h.state().scene().layer("s2", "base_points/highlight").is_some());
+    // F12's flags name it, and `versor render` given them lights the same fiber
+    let flags = h.state().render_flags();
+    let set = flags.split(' ').find_map(|w| w.strip_prefix("'hopf.highlight=")).expect(&flags);
+    let mut d = h.state().doc.clone();
+    d.set(&format!("hopf.highlight={}", set.trim_end_matches('\''))).unwrap();
+    let named = versor::scene::build(&d, h.state().time);
+    let Some(versor::scene::Content::Circles(n)) = named.layer("world", "fibers/highlighted").map(|l| &l.content)
+    else {
+        panic!("{flags}: no fiber lit")
+    };
+    assert!((n[0].center - c[0].center).length() < 1e-5 && (n[0].tube_radius - c[0].tube_radius).abs() < 1e-12);
     // nothing else was rebuilt
     assert_eq!(h.state().content_generation, generation);
     assert_eq!(circles(&h), before);
@@ -642,7 +689,8 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     let again = dir.join("again.png");
     let mut args = vec!["render", "--scene", "hopf-link", "--width", "640", "--height", "360", "-o"];
     args.push(again.to_str().unwrap());
-    args.extend(flags.split(' '));
+    // (a word quoted for the shell, a highlighted fiber's list, taken unquoted)
+    args.extend(flags.split(' ').map(|w| w.trim_matches('\'')));
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_versor")).args(&args).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (a, b) =

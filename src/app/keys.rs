@@ -4,7 +4,7 @@ use super::VersorApp;
 use crate::scene::params::PRESETS;
 
 /// The keys and what they do, as the overlay and README list them.
-pub const KEYS: [(&str, &str); 12] = [
+pub const KEYS: [(&str, &str); 13] = [
     ("1 – 9", "load the lecture presets in order"),
     ("Space", "play / pause"),
     ("R", "reset the camera"),
@@ -17,6 +17,7 @@ pub const KEYS: [(&str, &str); 12] = [
     ("drag", "orbit; scroll or pinch: zoom; right- or shift-drag: pan"),
     ("double-click", "reset the camera"),
     ("click on S²", "(hopf) add a fiber there; drag a base point to move it"),
+    ("click a fiber", "(hopf) keep it lit; click it again to let it go"),
 ];
 
 /// Handles the lecture keys (not while a text field has the keyboard). Returns

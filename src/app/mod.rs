@@ -352,7 +352,12 @@ impl VersorApp {
             // only the hover moved: swap the highlight, keep the rest of the scene
             scene::remove_hopf_highlight(&mut self.scene);
         }
-        if hopf && let Some(b) = self.hover.and_then(|k| self.bases.points().get(k)) {
+        // (a fiber kept lit is lit already: drawn twice, its hidden part showed twice as
+        // strong)
+        if hopf
+            && let Some(b) = self.hover.and_then(|k| self.bases.points().get(k))
+            && !self.is_kept_lit(*b)
+        {
             scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
         self.built = Some((self.doc.clone(), self.time, self.hover));
@@ -422,6 +427,12 @@ impl VersorApp {
 
     /// The `versor render` flags that draw the picture shown now (its camera and
     /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
+    /// Whether the fiber over `base` is one `hopf.highlight` keeps lit.
+    fn is_kept_lit(&self, base: glam::DVec3) -> bool {
+        let b = base.normalize();
+        self.doc.hopf.highlight.iter().any(|p| (glam::DVec3::from_array(*p).normalize() - b).length() < 1e-9)
+    }
+
     /// A camera panned off the view's target cannot be said with `--camera`, and
     /// the flags say so.
     #[must_use]
@@ -433,6 +444,14 @@ impl VersorApp {
         let mut flags = format!("--camera {az:.1},{:.1},{:.2} --time {time}", o.elevation_rad.to_degrees(), o.distance);
         if self.theme != Theme::Dark {
             flags.push_str(&format!(" --theme {}", self.theme));
+        }
+        // the fibers lit: those the scene names and the one under the pointer
+        let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| !self.is_kept_lit(**b));
+        let hovered = hovered.map(|b| b.to_array());
+        let lit: Vec<[f64; 3]> = self.doc.hopf.highlight.iter().copied().chain(hovered).collect();
+        if self.doc.scene == scene::SceneName::Hopf && !lit.is_empty() {
+            let list: Vec<String> = lit.iter().map(|p| format!("[{:.6},{:.6},{:.6}]", p[0], p[1], p[2])).collect();
+            flags.push_str(&format!(" --set 'hopf.highlight=[{}]'", list.join(",")));
         }
         if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
             flags.push_str(" (panned, which --camera cannot say)");

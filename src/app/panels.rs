@@ -252,6 +252,16 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                     });
                 }
             }
+            if !h.highlight.is_empty() {
+                ui.horizontal(|ui| {
+                    let n = h.highlight.len();
+                    ui.label(format!("{n} fiber{} highlighted", if n == 1 { "" } else { "s" }))
+                        .on_hover_text(help("highlight"));
+                    if ui.button("Clear highlight").clicked() {
+                        h.highlight.clear();
+                    }
+                });
+            }
             ui.label(RichText::new("Click on the S² view to add a fiber; drag a base point to move it.").weak());
             spin(ui, &mut h.spin_deg_per_s);
             pole(ui, &mut h.pole);

@@ -190,6 +190,24 @@ fn explicit_points(app: &mut VersorApp) -> bool {
     true
 }
 
+/// Keeps the fiber over `base` lit (`hopf.highlight`), or lets it go if it is,
+/// saying which in the status line.
+fn keep_lit(app: &mut VersorApp, base: DVec3) {
+    let lit = &mut app.doc.hopf.highlight;
+    let b = base.normalize();
+    let same = |p: &[f64; 3]| (DVec3::from_array(*p).normalize() - b).length() < 1e-9;
+    let at = format!("({:.2}, {:.2}, {:.2})", b.x, b.y, b.z);
+    app.status = Some(if let Some(i) = lit.iter().position(same) {
+        lit.remove(i);
+        format!("let go of the fiber over {at}")
+    } else if lit.len() < scene::params::bounds::MAX_HIGHLIGHTS {
+        lit.push(b.to_array());
+        format!("keeping the fiber over {at} lit (click it again to let go)")
+    } else {
+        format!("at most {} fibers are kept lit", scene::params::bounds::MAX_HIGHLIGHTS)
+    });
+}
+
 pub(super) fn interact(
     app: &mut VersorApp,
     ui: &egui::Ui,
@@ -251,6 +269,16 @@ pub(super) fn interact(
                 app.status = Some(format!("the points pattern holds at most {max} fibers"));
             }
         }
+    } else if hopf_scene
+        && response.clicked()
+        && let Some(px) = pointer
+        && let Some(k) = {
+            cache.project_fibers(app, layout);
+            cache.nearest_fiber(px, ppp, 6.0 * ppp)
+        }
+        && let Some(base) = app.bases.points().get(k).copied()
+    {
+        keep_lit(app, base);
     } else {
         if response.dragged_by(egui::PointerButton::Primary) && !shift {
             let d = response.drag_delta();

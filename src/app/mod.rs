@@ -356,7 +356,7 @@ impl VersorApp {
         // strong)
         if hopf
             && let Some(b) = self.hover.and_then(|k| self.bases.points().get(k))
-            && !self.is_kept_lit(*b)
+            && self.kept_lit(*b).is_none()
         {
             scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
         }
@@ -427,10 +427,10 @@ impl VersorApp {
 
     /// The `versor render` flags that draw the picture shown now (its camera and
     /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
-    /// Whether the fiber over `base` is one `hopf.highlight` keeps lit.
-    fn is_kept_lit(&self, base: glam::DVec3) -> bool {
+    /// Where the fiber over `base` is in the list `hopf.highlight` keeps lit.
+    pub(super) fn kept_lit(&self, base: glam::DVec3) -> Option<usize> {
         let b = base.normalize();
-        self.doc.hopf.highlight.iter().any(|p| (glam::DVec3::from_array(*p).normalize() - b).length() < 1e-9)
+        self.doc.hopf.highlight.iter().position(|p| (glam::DVec3::from_array(*p).normalize() - b).length() < 1e-9)
     }
 
     /// A camera panned off the view's target cannot be said with `--camera`, and
@@ -446,7 +446,7 @@ impl VersorApp {
             flags.push_str(&format!(" --theme {}", self.theme));
         }
         // the fibers lit: those the scene names and the one under the pointer
-        let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| !self.is_kept_lit(**b));
+        let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| self.kept_lit(**b).is_none());
         let hovered = hovered.map(|b| b.to_array());
         let lit: Vec<[f64; 3]> = self.doc.hopf.highlight.iter().copied().chain(hovered).collect();
         if self.doc.scene == scene::SceneName::Hopf && !lit.is_empty() {

@@ -193,11 +193,11 @@ fn explicit_points(app: &mut VersorApp) -> bool {
 /// Keeps the fiber over `base` lit (`hopf.highlight`), or lets it go if it is,
 /// saying which in the status line.
 fn keep_lit(app: &mut VersorApp, base: DVec3) {
-    let lit = &mut app.doc.hopf.highlight;
     let b = base.normalize();
-    let same = |p: &[f64; 3]| (DVec3::from_array(*p).normalize() - b).length() < 1e-9;
     let at = format!("({:.2}, {:.2}, {:.2})", b.x, b.y, b.z);
-    app.status = Some(if let Some(i) = lit.iter().position(same) {
+    let kept = app.kept_lit(b);
+    let lit = &mut app.doc.hopf.highlight;
+    app.status = Some(if let Some(i) = kept {
         lit.remove(i);
         format!("let go of the fiber over {at}")
     } else if lit.len() < scene::params::bounds::MAX_HIGHLIGHTS {

@@ -170,12 +170,13 @@ const TUBE_LAYERS: [(&str, &str); 2] = [("world", "fibers/circles"), ("world", "
 /// again. The pointer's highlight is not touched (remove and add it again); the
 /// fibers `hopf.highlight` names are.
 pub fn set_tube_radius(scene: &mut Scene, tube_radius: f64) {
+    let distance = scene.views[0].eye_distance;
     for layer in &mut scene.layers {
         let at = (layer.view, layer.path.as_str());
         let tube_radius = if TUBE_LAYERS.contains(&at) {
             tube_radius
         } else if PARAMETER_HIGHLIGHT_LAYERS[..2].contains(&at) {
-            tube_radius * HIGHLIGHT_TUBE
+            highlight_tube(tube_radius, distance)
         } else {
             continue;
         };
@@ -309,8 +310,12 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
     scene
 }
 
-/// How much thicker a highlighted fiber's tube is.
-const HIGHLIGHT_TUBE: f64 = 1.8;
+/// A highlighted fiber's tube radius, for fibers of `tube_radius` seen from
+/// `distance`: 1.8 times theirs, and at least some 4 pixels across at that distance
+/// (where the camera stands back from many fibers, theirs are a pixel or two).
+fn highlight_tube(tube_radius: f64, distance: f64) -> f64 {
+    (tube_radius * 1.8).max(0.004 * distance)
+}
 
 /// The layers of the fibers `hopf.highlight` names: (view, path), as
 /// [`HIGHLIGHT_LAYERS`] (kept apart, so that the pointer's comes and goes alone).
@@ -352,10 +357,12 @@ fn add_highlights(
         .map(|&base| {
             let b = turn * base;
             let c = base_point_color(base);
-            let light =
-                super::Color::rgb(c.0[0].saturating_add(60), c.0[1].saturating_add(60), c.0[2].saturating_add(60));
+            // (its own hue, pale: among thousands of its neighbours' colours, a
+            // lighter shade of theirs was lost)
+            let mix = |v: u8| (f64::from(v) + (255.0 - f64::from(v)) * 0.55).round() as u8;
+            let light = super::Color::rgb(mix(c.0[0]), mix(c.0[1]), mix(c.0[2]));
             points.push(Point { position: b, color: light, radius: 0.08 });
-            (hopf::projected_fiber(b, pole), light, p.tube_radius * HIGHLIGHT_TUBE)
+            (hopf::projected_fiber(b, pole), light, highlight_tube(p.tube_radius, view_distance(p)))
         })
         .collect();
     let (circles, lines) = split_projected(items, fiber_reach(p));

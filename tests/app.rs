@@ -350,6 +350,19 @@ fn clicking_a_fiber_keeps_it_lit_and_clicking_again_lets_it_go() {
 }
 
 #[test]
+fn the_panel_says_where_the_pointer_stops_finding_fibers() {
+    let mut h = harness("hopf");
+    let says =
+        |h: &Harness<'_, VersorApp>| h.query_by_label_contains("the pointer finds fibers among at most").is_some();
+    h.state_mut().doc.set("hopf.pattern=random").unwrap();
+    h.run_steps(2);
+    assert!(!says(&h), "64 fibers: every one answers");
+    h.state_mut().doc.set("hopf.count=30000").unwrap();
+    h.run_steps(2);
+    assert!(says(&h), "30,000 fibers: more than the pointer searches");
+}
+
+#[test]
 fn hovering_one_of_ten_thousand_fibers_lights_one_under_the_pointer() {
     let mut h = harness("hopf");
     for s in ["hopf.pattern=random", "hopf.count=10000"] {

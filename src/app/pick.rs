@@ -12,7 +12,7 @@ use rayon::prelude::*;
 /// Above this many fibers, hovering does not search them: as many as the software
 /// renderer draws in a second, and 1M points to project (22 ms a frame with S³
 /// spinning, 9 for 10,000, on 2 cores beside the software renderer).
-const MAX_HOVER_FIBERS: usize = 20_000;
+pub(super) const MAX_HOVER_FIBERS: usize = 20_000;
 
 /// Screen positions of the fibers and base points, kept while the picture is the same.
 #[derive(Default)]

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 pub use crate::output::{AtomicFile, Interrupted, UserError, user_error};
 use crate::output::{check_interrupt, interrupted, stop_on_interrupt};
-use crate::text::short_number as short;
+use crate::text::{count, short_number as short};
 
 /// versor: make 3D rotations visible. With no command, opens the window.
 #[derive(Debug, Parser)]
@@ -446,11 +446,6 @@ pub fn scenes_listing() -> String {
          the presets in assets/ are examples). --set camera.distance=20 and the like change it too.\n",
     );
     s
-}
-
-/// `n` and the noun, plural unless `n` is 1: "1 frame", "3 frames".
-fn count(n: u64, noun: &str) -> String {
-    format!("{n} {noun}{}", if n == 1 { "" } else { "s" })
 }
 
 /// `x` with two decimals, or in exponent form where that would be a long row of digits.

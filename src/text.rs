@@ -56,6 +56,18 @@ pub fn shell_word(word: &str) -> String {
     }
 }
 
+/// `n` and the noun, plural unless `n` is 1: "1 frame", "3 frames".
+///
+/// ```
+/// # use versor::text::count;
+/// assert_eq!(count(1, "frame"), "1 frame");
+/// assert_eq!(count(3, "fiber"), "3 fibers");
+/// ```
+#[must_use]
+pub fn count(n: u64, noun: &str) -> String {
+    format!("{n} {noun}{}", if n == 1 { "" } else { "s" })
+}
+
 /// Longest run of non-blank characters a printed message keeps whole.
 pub const LONGEST_WORD: usize = 200;
 

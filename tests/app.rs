@@ -252,15 +252,21 @@ fn clicking_on_the_s2_view_adds_a_fiber_there() {
     assert!((added.length() - 1.0).abs() < 1e-9 && added.dot(eye) > 0.95, "{added}");
 }
 
+/// The hopf scene with `count` random fibers, the picture filling the window.
+fn random_fibers(count: u32) -> Harness<'static, VersorApp> {
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=random".to_owned(), format!("hopf.count={count}")] {
+        h.state_mut().doc.set(&s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    h.run_steps(3);
+    h
+}
+
 #[test]
 fn a_click_on_s2_keeps_a_pattern_too_big_for_the_points_list() {
     // 20,000 random fibers: turned into explicit points, half would be dropped
-    let mut h = harness("hopf");
-    for s in ["hopf.pattern=random", "hopf.count=20000"] {
-        h.state_mut().doc.set(s).unwrap();
-    }
-    h.key_press(egui::Key::H);
-    h.run_steps(2);
+    let mut h = random_fibers(20000);
     click_s2(&mut h);
     let p = &h.state().doc.hopf;
     assert_eq!((p.pattern, p.count), (HopfPattern::Random, 20000), "the pattern is kept whole");
@@ -364,12 +370,7 @@ fn the_panel_says_where_the_pointer_stops_finding_fibers() {
 
 #[test]
 fn hovering_one_of_ten_thousand_fibers_lights_one_under_the_pointer() {
-    let mut h = harness("hopf");
-    for s in ["hopf.pattern=random", "hopf.count=10000"] {
-        h.state_mut().doc.set(s).unwrap();
-    }
-    h.key_press(egui::Key::H);
-    h.run_steps(3);
+    let mut h = random_fibers(10000);
     let at = [500.0f32, 420.0];
     h.hover_at(egui::pos2(at[0], at[1]));
     h.run_steps(2);

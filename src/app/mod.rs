@@ -425,14 +425,14 @@ impl VersorApp {
         ctx.set_visuals(visuals(theme));
     }
 
-    /// The `versor render` flags that draw the picture shown now (its camera and
-    /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
     /// Where the fiber over `base` is in the list `hopf.highlight` keeps lit.
     pub(super) fn kept_lit(&self, base: glam::DVec3) -> Option<usize> {
         let b = base.normalize();
         self.doc.hopf.highlight.iter().position(|p| (glam::DVec3::from_array(*p).normalize() - b).length() < 1e-9)
     }
 
+    /// The `versor render` flags that draw the picture shown now (its camera and
+    /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
     /// A camera panned off the view's target cannot be said with `--camera`, and
     /// the flags say so.
     #[must_use]
@@ -451,7 +451,8 @@ impl VersorApp {
         let lit: Vec<[f64; 3]> = self.doc.hopf.highlight.iter().copied().chain(hovered).collect();
         if self.doc.scene == scene::SceneName::Hopf && !lit.is_empty() {
             let list: Vec<String> = lit.iter().map(|p| format!("[{:.6},{:.6},{:.6}]", p[0], p[1], p[2])).collect();
-            flags.push_str(&format!(" --set 'hopf.highlight=[{}]'", list.join(",")));
+            let set = crate::text::shell_word(&format!("hopf.highlight=[{}]", list.join(",")));
+            flags.push_str(&format!(" --set {set}"));
         }
         if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
             flags.push_str(" (panned, which --camera cannot say)");

@@ -263,8 +263,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
             if !h.highlight.is_empty() {
                 ui.horizontal(|ui| {
-                    let n = h.highlight.len();
-                    ui.label(format!("{n} fiber{} highlighted", if n == 1 { "" } else { "s" }))
+                    ui.label(format!("{} highlighted", crate::text::count(h.highlight.len() as u64, "fiber")))
                         .on_hover_text(help("highlight"));
                     if ui.button("Clear highlight").clicked() {
                         h.highlight.clear();

@@ -351,6 +351,8 @@ fn add_highlights(
 ) {
     let turn = spin(p, time_secs);
     let pole = unit_quat(p.pole);
+    // (the distance `set_tube_radius` reads too)
+    let tube = highlight_tube(p.tube_radius, scene.views[0].eye_distance);
     let mut points = Vec::new();
     let items: Vec<_> = bases
         .iter()
@@ -362,7 +364,7 @@ fn add_highlights(
             let mix = |v: u8| (f64::from(v) + (255.0 - f64::from(v)) * 0.55).round() as u8;
             let light = super::Color::rgb(mix(c.0[0]), mix(c.0[1]), mix(c.0[2]));
             points.push(Point { position: b, color: light, radius: 0.08 });
-            (hopf::projected_fiber(b, pole), light, highlight_tube(p.tube_radius, view_distance(p)))
+            (hopf::projected_fiber(b, pole), light, tube)
         })
         .collect();
     let (circles, lines) = split_projected(items, fiber_reach(p));

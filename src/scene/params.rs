@@ -726,21 +726,15 @@ impl SceneDoc {
         if let Some(l) = h.latitudes_deg.iter().find(|l| l.abs() > 90.0) {
             return Err(err(format!("hopf.latitudes_deg: {} is outside [-90, 90]", crate::text::short_number(*l))));
         }
-        if h.points.len() > MAX_POINTS {
-            return Err(err(format!("hopf.points has {} entries, above the bound of {MAX_POINTS}", h.points.len())));
-        }
-        for (i, p) in h.points.iter().enumerate() {
-            nonzero(&format!("hopf.points[{i}]"), p)?;
-        }
-        if h.highlight.len() > MAX_HIGHLIGHTS {
-            return Err(err(format!(
-                "hopf.highlight has {} entries, above the bound of {MAX_HIGHLIGHTS}",
-                h.highlight.len()
-            )));
-        }
-        for (i, p) in h.highlight.iter().enumerate() {
-            nonzero(&format!("hopf.highlight[{i}]"), p)?;
-        }
+        // base points: at most `max`, none zero
+        let points = |name: &str, list: &[[f64; 3]], max: usize| -> Result<(), ParamError> {
+            if list.len() > max {
+                return Err(err(format!("{name} has {} entries, above the bound of {max}", list.len())));
+            }
+            list.iter().enumerate().try_for_each(|(i, p)| nonzero(&format!("{name}[{i}]"), p))
+        };
+        points("hopf.points", &h.points, MAX_POINTS)?;
+        points("hopf.highlight", &h.highlight, MAX_HIGHLIGHTS)?;
         if h.samples > MAX_SAMPLES || (h.samples != 0 && h.samples < 3) {
             return Err(err(format!("hopf.samples = {} must be 0 (adaptive) or in 3..={MAX_SAMPLES}", h.samples)));
         }

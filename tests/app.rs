@@ -198,6 +198,27 @@ fn the_demonstration_buttons_play_the_classics() {
     assert!(h.state().playing);
     assert_eq!(h.state().doc.gimbal.demo, versor::scene::params::GimbalDemo::IntoLock);
     assert!(h.state().scene().animated);
+    // and out of it: the same rig, the demonstration that turns out of lock
+    h.get_by_label("… and out of it").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.gimbal.demo, versor::scene::params::GimbalDemo::OutOfLock);
+    assert!(h.state().playing && h.state().scene().animated);
+    // half way through: the quarter turn that moves the rings and not the body
+    let period = h.state().doc.gimbal.period_s;
+    h.state_mut().time = 0.5 * period;
+    h.run_steps(2);
+    let notes = h.state().scene().notes.join(" ");
+    assert!(notes.contains("the rings move, the body does not"), "{notes}");
+    assert!(h.state().scene().layer("world", "rig/lost_axis").is_some());
+    // F12's flags say what the button changed in the preset: read back, they make
+    // the scene shown
+    let flags = h.state().render_flags();
+    let mut again = versor::scene::SceneDoc::load(&h.state().source).unwrap();
+    for set in flags.split(" --set ").skip(1) {
+        again.set(set.trim_matches('\'')).unwrap();
+    }
+    assert_eq!(again, h.state().doc, "{flags}");
+    assert!(flags.contains("gimbal.demo=\"out-of-lock\"") && flags.contains("gimbal.period_s=16"), "{flags}");
     h.get_by_label("Belt trick: 720°").click();
     h.run_steps(2);
     assert_eq!(h.state().doc.scene, SceneName::DoubleCover);

@@ -345,6 +345,105 @@ fn the_lock_demo_passes_through_lock() {
 }
 
 #[test]
+fn the_out_of_lock_demo_turns_the_body_about_the_axis_lock_lost() {
+    use versor::math::quat;
+    use versor::scene::{Arrow, GIMBAL_OUT_OF_LOCK_STEPS as STEPS};
+    let steps_of = |u: f64| STEPS.iter().rposition(|s| u >= *s).unwrap();
+    for seq in EulerSequence::all() {
+        let lock: f64 = if seq.is_proper() { 0.0 } else { 90.0 };
+        for middle in [lock + 50.0, lock - 50.0] {
+            let d = doc(
+                "gimbal",
+                &[
+                    &format!("gimbal.sequence={seq}"),
+                    &format!("gimbal.angles_deg=[40, {middle}, -25]"),
+                    "gimbal.demo=\"out-of-lock\"",
+                    "gimbal.period_s=10",
+                ],
+            );
+            let names = scene::gimbal_angle_names(seq);
+            let at = |u: f64| {
+                let s = scene::build(&d, u * 10.0);
+                let value = |name: &str| s.scalars.iter().find(|x| x.name == name).unwrap().value;
+                let angles: [f64; 3] = std::array::from_fn(|k| value(&format!("euler/{}_deg", names[k])).to_radians());
+                let arrows: Vec<Arrow> = match &s.layer("world", "rig/lost_axis").expect("the arrow's layer").content {
+                    Content::Arrows(a) => a.clone(),
+                    other => panic!("{other:?}"),
+                };
+                (euler::from_euler(seq, angles), angles, value("lock/distance_deg"), arrows, s)
+            };
+            // at lock: the outer and inner axles (the rig's own, drawn) in line, and
+            // the arrow across all three of them
+            let (q_lock, _, dist, arrows, s) = at(STEPS[1]);
+            assert!(dist < 1e-9, "{seq} {middle}: {dist}° from lock");
+            let axles: Vec<DVec3> = match &s.layer("world", "rig/axles").unwrap().content {
+                Content::Polylines(ls) => ls.iter().map(|l| (l.points[1] - l.points[0]).normalize()).collect(),
+                other => panic!("{other:?}"),
+            };
+            assert!(axles[0].cross(axles[2]).length() < 1e-9, "{seq}: outer and inner axes in line at lock");
+            let lost = arrows[0].vector.normalize();
+            for a in &axles {
+                assert!(lost.dot(*a).abs() < 1e-9, "{seq} {middle}: the lost axis {lost} across the axle {a}");
+            }
+            let rel_axis = |q: DQuat| {
+                let r = q * q_lock.conjugate();
+                let r = if r.w < 0.0 { -r } else { r };
+                (DVec3::new(r.x, r.y, r.z), quat::angle_between(q, q_lock).to_degrees())
+            };
+            let mut last: Option<(DQuat, [f64; 3])> = None;
+            for k in 0..=800 {
+                let u = f64::from(k) / 800.0 * 0.999_999;
+                let (q, angles, dist, arrows, _) = at(u);
+                let step = steps_of(u);
+                assert_eq!(!arrows.is_empty(), (1..=4).contains(&step), "{seq}: the arrow at u = {u}");
+                let (axis, turned) = rel_axis(q);
+                match step {
+                    // yaw, then roll, at lock: the body about the outer axis only
+                    1 | 2 => {
+                        assert!(dist < 1e-9);
+                        assert!(axis.cross(axles[0]).length() < 1e-9, "{seq} u = {u}: turned about {axis}");
+                    }
+                    // the quarter turn: the rings move and the body does not
+                    3 => assert!(turned < 1e-9, "{seq} {middle} u = {u}: the body moved {turned}°"),
+                    // out of lock: about the lost axis, the way the arrow points
+                    4 => {
+                        assert!(axis.cross(lost).length() < 1e-9, "{seq} {middle} u = {u}: turned about {axis}");
+                        assert!(
+                            turned < 1e-9 || axis.dot(lost) > 0.0,
+                            "{seq} {middle} u = {u}: turned against the arrow"
+                        );
+                        assert!((dist - turned).abs() < 1e-6, "{seq}: {dist}° from lock after a {turned}° turn");
+                    }
+                    _ => {}
+                }
+                // no jump: every step eases in and out
+                if let Some((q0, a0)) = last {
+                    assert!(quat::angle_between(q0, q).to_degrees() < 2.0, "{seq} {middle} u = {u}: the body jumps");
+                    for i in 0..3 {
+                        assert!(
+                            (angles[i] - a0[i]).abs().to_degrees() < 2.0,
+                            "{seq} {middle} u = {u}: angle {i} jumps"
+                        );
+                    }
+                }
+                last = Some((q, angles));
+            }
+            // the end of the way out, 35° from lock; and the loop closes
+            let (q_out, _, dist, _, _) = at(STEPS[5]);
+            assert!((dist - 35.0).abs() < 1e-6 && (rel_axis(q_out).1 - 35.0).abs() < 1e-6, "{seq}: {dist}");
+            let (start, end) = (at(0.0).0, at(0.999_999).0);
+            assert!(quat::angle_between(start, end) < 1e-6);
+            // the quarter turn's end: the outer and inner angles a quarter turn off
+            let (_, turned, _, _, _) = at(STEPS[4]);
+            let (_, at_lock, _, _, _) = at(STEPS[1]);
+            for i in [0, 2] {
+                assert!(((turned[i] - at_lock[i]).abs().to_degrees() - 90.0).abs() < 1e-9, "{seq}: angle {i}");
+            }
+        }
+    }
+}
+
+#[test]
 fn double_cover_turns_q_into_minus_q() {
     let d = doc("double-cover", &[]);
     let t = d.double_cover.period_s;

@@ -431,10 +431,12 @@ impl VersorApp {
         self.doc.hopf.highlight.iter().position(|p| (glam::DVec3::from_array(*p).normalize() - b).length() < 1e-9)
     }
 
-    /// The `versor render` flags that draw the picture shown now (its camera and
-    /// time; the scene is the caller's), e.g. `--camera 20.0,30.0,9.00 --time 3.38`.
-    /// A camera panned off the view's target cannot be said with `--camera`, and
-    /// the flags say so.
+    /// The flags with which `versor render --scene SOURCE` (the scene, preset or
+    /// file the window loaded, [`VersorApp::source`]) draws the picture shown now:
+    /// its camera and time, and a `--set` for each parameter edited since it was
+    /// loaded and for the fibers lit, e.g. `--camera 20.0,30.0,9.00 --time 3.38
+    /// --set gimbal.period_s=16.0`. A camera panned off the view's target cannot
+    /// be said with `--camera`, and the flags say so.
     #[must_use]
     pub fn render_flags(&self) -> String {
         let o = &self.orbit;
@@ -445,14 +447,28 @@ impl VersorApp {
         if self.theme != Theme::Dark {
             flags.push_str(&format!(" --theme {}", self.theme));
         }
-        // the fibers lit: those the scene names and the one under the pointer
-        let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| self.kept_lit(**b).is_none());
-        let hovered = hovered.map(|b| b.to_array());
-        let lit: Vec<[f64; 3]> = self.doc.hopf.highlight.iter().copied().chain(hovered).collect();
-        if self.doc.scene == scene::SceneName::Hopf && !lit.is_empty() {
-            let list: Vec<String> = lit.iter().map(|p| format!("[{:.6},{:.6},{:.6}]", p[0], p[1], p[2])).collect();
-            let set = crate::text::shell_word(&format!("hopf.highlight=[{}]", list.join(",")));
-            flags.push_str(&format!(" --set {set}"));
+        // the parameters edited since the scene was loaded, and the fibers lit (those
+        // the scene names and the one under the pointer, to a millionth)
+        let mut shown = self.doc.clone();
+        if shown.scene == scene::SceneName::Hopf {
+            let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| self.kept_lit(**b).is_none());
+            let round = |p: [f64; 3]| p.map(|x| (x * 1e6).round() / 1e6);
+            shown.hopf.highlight.extend(hovered.map(|b| b.to_array()));
+            shown.hopf.highlight = shown.hopf.highlight.iter().map(|p| round(*p)).collect();
+        }
+        let loaded = SceneDoc::load(&self.source)
+            .ok()
+            .filter(|d| d.scene == shown.scene)
+            .or_else(|| SceneDoc::load(shown.scene.as_str()).ok())
+            .map(|d| d.parameters())
+            .unwrap_or_default();
+        for (key, value) in shown.parameters() {
+            if !loaded.iter().any(|(k, v)| *k == key && *v == value) {
+                // (a list as one word, where TOML writes it with spaces)
+                let value = if value.starts_with('[') { value.replace(", ", ",") } else { value };
+                let set = crate::text::shell_word(&format!("{}.{key}={value}", shown.scene.as_str()));
+                flags.push_str(&format!(" --set {set}"));
+            }
         }
         if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
             flags.push_str(" (panned, which --camera cannot say)");
@@ -486,7 +502,12 @@ impl VersorApp {
             Ok(()) => {
                 // how to draw it again with `versor render` (say, at another size, or
                 // as an animation from here)
-                crate::say!("saved {}; the same view: {}", path.display(), self.render_flags());
+                crate::say!(
+                    "saved {}; the same view: versor render --scene {} {}",
+                    path.display(),
+                    crate::text::shell_word(&self.source),
+                    self.render_flags()
+                );
                 format!("saved {}", path.display())
             }
             Err(e) => format!("screenshot failed: {e}"),

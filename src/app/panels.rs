@@ -303,6 +303,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.label("plays");
                 ui.selectable_value(&mut g.demo, GimbalDemo::None, "nothing");
                 ui.selectable_value(&mut g.demo, GimbalDemo::IntoLock, "into lock");
+                ui.selectable_value(&mut g.demo, GimbalDemo::OutOfLock, "out of lock");
                 ui.selectable_value(&mut g.demo, GimbalDemo::Interpolate, "Euler vs slerp");
             });
             if g.demo == GimbalDemo::Interpolate {
@@ -536,13 +537,30 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     }
 }
 
+/// The period of the out-of-lock demonstration its button plays (seconds): five
+/// steps, each slow enough to follow.
+pub const OUT_OF_LOCK_PERIOD_S: f64 = 16.0;
+
 fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
+    let hover = "at lock no angle turns the body about the lost axis; yaw and roll turn a quarter turn against each \
+                 other, the body still, and pitch then turns it about the lost axis";
+    ui.horizontal(|ui| {
+        if ui
+            .button("Drive into gimbal lock")
+            .on_hover_text("pitch swings through 90°: yaw and roll turn about the same axis")
+            .clicked()
+        {
+            let _ = app.load("gimbal-lock-ypr");
+        }
+        if ui.button("… and out of it").on_hover_text(hover).clicked()
+            && let Ok(mut doc) = SceneDoc::load("gimbal-lock-ypr")
+        {
+            doc.gimbal.demo = GimbalDemo::OutOfLock;
+            doc.gimbal.period_s = OUT_OF_LOCK_PERIOD_S;
+            app.set_doc(doc, "gimbal-lock-ypr");
+        }
+    });
     for (label, preset, what) in [
-        (
-            "Drive into gimbal lock",
-            "gimbal-lock-ypr",
-            "pitch swings through 90°: yaw and roll turn about the same axis",
-        ),
         ("Euler angles vs slerp", "euler-vs-slerp", "linear Euler angles wander; slerp takes the great circle"),
         ("Belt trick: 720°", "belt-trick", "after 360° the body is back but q is −q; after 720° q is back"),
         ("Hopf link", "hopf-link", "two fibers link once"),

@@ -695,8 +695,14 @@ mod tests {
         let a_to_b = |a: [f32; 2], b: [f32; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
         // the rig's angles beside their axles, and Euler vs slerp's two paths' names
         // beside their paths
-        for (seq, demo) in [("ZYX", "into-lock"), ("zxz", "into-lock"), ("XYZ", "interpolate"), ("yxy", "interpolate")]
-        {
+        for (seq, demo) in [
+            ("ZYX", "into-lock"),
+            ("zxz", "into-lock"),
+            ("XYZ", "interpolate"),
+            ("yxy", "interpolate"),
+            ("ZYX", "out-of-lock"),
+            ("xzx", "out-of-lock"),
+        ] {
             let doc = rig(seq, demo);
             for t in [0.0, 1.5, 3.0, 4.5, 6.0, 8.0] {
                 let scene = build(&doc, t);
@@ -734,7 +740,7 @@ mod tests {
         let ((w, h), line) = (PICTURE, LINE);
         let (mut checked, mut on_a_ring) = (0, Vec::new());
         for seq in ["ZYX", "XYZ", "zxz", "yxy", "ZXY", "xzx"] {
-            for demo in ["into-lock", "interpolate", "none"] {
+            for demo in ["into-lock", "out-of-lock", "interpolate", "none"] {
                 let doc = rig(seq, demo);
                 for t in [0.0, 0.7, 1.5, 2.2, 3.0, 4.5, 6.0, 8.0] {
                     let scene = build(&doc, t);

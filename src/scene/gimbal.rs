@@ -27,6 +27,8 @@ pub const LOCK_WARNING_DEG: f64 = 2.0;
 /// Within this distance (degrees) the rig starts to blend toward the warning.
 pub const LOCK_NEAR_DEG: f64 = 20.0;
 const WARNING: Color = Color::rgb(240, 90, 40);
+/// The lost axis of the out-of-lock demonstration: a colour of no ring's axis.
+const LOST_AXIS: Color = Color::rgb(245, 215, 80);
 
 /// The angles (radians) the rig shows at time t, for the chosen demonstration.
 #[must_use]
@@ -44,7 +46,121 @@ pub fn angles_at(p: &GimbalParams, seq: EulerSequence, time_secs: f64) -> [f64; 
             let (a, b) = (p.from_deg.map(f64::to_radians), p.to_deg.map(f64::to_radians));
             std::array::from_fn(|k| a[k] + (b[k] - a[k]) * u)
         }
+        GimbalDemo::OutOfLock => out_of_lock(p, seq, time_secs).angles,
     }
+}
+
+/// Where the out-of-lock demonstration starts each of its steps, as fractions of
+/// the period (see [`OutOfLockStep`]); the last one ends at 1.
+pub const OUT_OF_LOCK_STEPS: [f64; 6] = [0.0, 0.15, 0.275, 0.40, 0.60, 0.80];
+
+/// How far the outer, then the inner, angle turns and back at lock (radians).
+const TRY_TURN: f64 = 30.0 * std::f64::consts::PI / 180.0;
+/// How far the middle angle leaves lock on the way out (radians).
+const OUT_TURN: f64 = 35.0 * std::f64::consts::PI / 180.0;
+
+/// The steps of [`GimbalDemo::OutOfLock`], in order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutOfLockStep {
+    /// The middle angle eases from its value into the nearest lock.
+    IntoLock,
+    /// At lock, the outer angle turns and back: the body turns about the outer axis.
+    TurnOuter,
+    /// At lock, the inner angle turns and back: the body turns about that same axis.
+    TurnInner,
+    /// The outer and inner angles a quarter turn against each other: the rings move
+    /// and the body holds still.
+    QuarterTurn,
+    /// The middle angle leaves lock: the body turns about the lost axis.
+    OutOfLock,
+    /// Every angle eases back to where it started.
+    Back,
+}
+
+/// One moment of the out-of-lock demonstration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OutOfLock {
+    /// The rig's angles (radians), in the order of the sequence.
+    pub angles: [f64; 3],
+    /// The step under way.
+    pub step: OutOfLockStep,
+    /// The lost axis at lock (world, unit): perpendicular to the three gimbal axes,
+    /// which there span only a plane, so no angle rate turns the body about it.
+    /// Oriented so that the way out turns the body positively about it.
+    pub lost_axis: DVec3,
+}
+
+/// The out-of-lock demonstration at `time_secs` ([`GimbalDemo::OutOfLock`]): in the
+/// order the rings nest (outer a, middle m, inner c: an extrinsic sequence's angles
+/// reversed) from the angles `angles_deg` (a₀, m₀, c₀), over one period
+/// ([`OUT_OF_LOCK_STEPS`]):
+///
+/// 1. m eases from m₀ to the nearest lock m_L (±90° for Tait–Bryan sequences, 0° or
+///    180° for proper Euler ones);
+/// 2. a turns 30° and back, then c does: both turn the body about the outer axis A;
+/// 3. a turns +90° and c turns −s·90°, where s = ±1 says whether the inner axis lies
+///    along A or against it: R = R_A(a + s c) R_B(m_L) at lock, so the body holds still;
+/// 4. m eases from m_L 35° back towards m₀: the middle axis is now R_A(a₀ + 90°) B =
+///    A × R_A(a₀) B, the axis that was lost, and the body turns about it;
+/// 5. every angle eases back to (a₀, m₀, c₀).
+///
+/// Each step eases in and out (3x² − 2x³), so the angles move on without a jump.
+///
+/// ```
+/// use versor::math::euler::{self, EulerSequence};
+/// use versor::math::quat;
+/// use versor::scene::{gimbal_out_of_lock, params::{GimbalDemo, GimbalParams}};
+/// let p = GimbalParams {
+///     demo: GimbalDemo::OutOfLock,
+///     angles_deg: [30.0, 10.0, 20.0],
+///     period_s: 10.0,
+///     ..Default::default()
+/// };
+/// let seq: EulerSequence = "ZYX".parse().unwrap();
+/// // at lock (step 2), and after the quarter turn (step 3): the same orientation
+/// let (at_lock, turned) = (gimbal_out_of_lock(&p, seq, 1.5), gimbal_out_of_lock(&p, seq, 6.0));
+/// assert!((at_lock.angles[1].to_degrees() - 90.0).abs() < 1e-9);
+/// assert!((turned.angles[0] - at_lock.angles[0]).to_degrees() > 89.9);
+/// let (q0, q1) = (euler::from_euler(seq, at_lock.angles), euler::from_euler(seq, turned.angles));
+/// assert!(quat::angle_between(q0, q1) < 1e-9);
+/// ```
+#[must_use]
+pub fn out_of_lock(p: &GimbalParams, seq: EulerSequence, time_secs: f64) -> OutOfLock {
+    const QUARTER: f64 = std::f64::consts::FRAC_PI_2;
+    let (axes, [a0, m0, c0]) = rig_order(seq, p.angles_deg.map(f64::to_radians));
+    // the nearest lock: 90° + k·180° (Tait–Bryan) or k·180° (proper Euler)
+    let offset = if seq.is_proper() { 0.0 } else { QUARTER };
+    let m_lock = offset + std::f64::consts::PI * ((m0 - offset) / std::f64::consts::PI).round();
+    // out of lock back towards the start (either way from a start at lock)
+    let out = if m0 > m_lock { OUT_TURN } else { -OUT_TURN };
+    let (a_axis, b_axis, c_axis) = (axes[0].unit(), axes[1].unit(), axes[2].unit());
+    let at_lock = quat::from_axis_angle(a_axis, a0) * quat::from_axis_angle(b_axis, m_lock);
+    let s = if (at_lock * c_axis).dot(a_axis) >= 0.0 { 1.0 } else { -1.0 };
+    let lost_axis = a_axis.cross(quat::from_axis_angle(a_axis, a0) * b_axis) * out.signum();
+
+    let u = (time_secs / p.period_s).rem_euclid(1.0);
+    let k = OUT_OF_LOCK_STEPS.iter().rposition(|start| u >= *start).unwrap_or(0);
+    let end = OUT_OF_LOCK_STEPS.get(k + 1).copied().unwrap_or(1.0);
+    let x = ((u - OUT_OF_LOCK_STEPS[k]) / (end - OUT_OF_LOCK_STEPS[k])).clamp(0.0, 1.0);
+    let ease = x * x * (3.0 - 2.0 * x);
+    // there and back, easing in and out
+    let bump = 0.5 * (1.0 - (TAU * x).cos());
+    let turned = [a0 + QUARTER, m_lock, c0 - s * QUARTER];
+    let (step, rig) = match k {
+        0 => (OutOfLockStep::IntoLock, [a0, m0 + (m_lock - m0) * ease, c0]),
+        1 => (OutOfLockStep::TurnOuter, [a0 + TRY_TURN * bump, m_lock, c0]),
+        2 => (OutOfLockStep::TurnInner, [a0, m_lock, c0 + TRY_TURN * bump]),
+        3 => (OutOfLockStep::QuarterTurn, [a0 + QUARTER * ease, m_lock, c0 - s * QUARTER * ease]),
+        4 => (OutOfLockStep::OutOfLock, [turned[0], m_lock + out * ease, turned[2]]),
+        _ => {
+            let from = [turned[0], m_lock + out, turned[2]];
+            let to = [a0, m0, c0];
+            (OutOfLockStep::Back, std::array::from_fn(|i| from[i] + (to[i] - from[i]) * ease))
+        }
+    };
+    // (the reversal of extrinsic sequences is its own inverse)
+    let (_, angles) = rig_order(seq, rig);
+    OutOfLock { angles, step, lost_axis }
 }
 
 /// The rig in gimbal order (outer first) for any sequence: intrinsic `ABC` is outer
@@ -190,7 +306,47 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
             WARNING,
         ));
-        scene.notes.push("gimbal lock: only a combination of the first and third angles is determined".to_owned());
+        // (the out-of-lock demonstration says what each of its steps shows instead)
+        if p.demo != GimbalDemo::OutOfLock {
+            scene.notes.push("gimbal lock: only a combination of the first and third angles is determined".to_owned());
+        }
+    }
+    if p.demo == GimbalDemo::OutOfLock {
+        let demo = out_of_lock(p, seq, time_secs);
+        let [outer, middle, inner] = [0, 1, 2].map(|k| names[swap(k)].as_str());
+        let (note, shown) = match demo.step {
+            OutOfLockStep::IntoLock => (format!("{middle} into gimbal lock"), false),
+            OutOfLockStep::TurnOuter | OutOfLockStep::TurnInner => (
+                format!(
+                    "at lock {outer} and {inner} turn the body about one and the same axis: \
+                     no angle turns it about the lost axis (the arrow)"
+                ),
+                true,
+            ),
+            OutOfLockStep::QuarterTurn => (
+                format!("{outer} and {inner} a quarter turn against each other: the rings move, the body does not"),
+                true,
+            ),
+            OutOfLockStep::OutOfLock => {
+                (format!("now the {middle} ring turns about the lost axis: the body turns out of lock"), true)
+            }
+            OutOfLockStep::Back => ("back to the start".to_owned(), false),
+        };
+        scene.notes.push(note);
+        // the layer is there at every step (empty where the arrow is not shown), so
+        // that a recording clears the arrow rather than keeping its last place
+        let reach = RING_RADII[0] + 0.6;
+        let arrows = if shown {
+            let tip = demo.lost_axis * reach;
+            labels.push(Label {
+                along: Some(Line { point: tip, direction: demo.lost_axis }),
+                ..Label::new(tip * 1.08, "lost axis", LOST_AXIS)
+            });
+            vec![Arrow { origin: -tip, vector: 2.0 * tip, color: LOST_AXIS, tube_radius: 0.03 }]
+        } else {
+            Vec::new()
+        };
+        scene.add("world", "rig/lost_axis", anim, Content::Arrows(arrows));
     }
     scene.add("world", "labels", anim, Content::Labels(labels));
 

@@ -21,8 +21,9 @@ pub mod shapes;
 mod subgroups;
 
 pub use gimbal::{
-    LOCK_WARNING_DEG as GIMBAL_LOCK_WARNING_DEG, angle_names as gimbal_angle_names, angles_at as gimbal_angles_at,
-    lock_distance as gimbal_lock_distance,
+    LOCK_WARNING_DEG as GIMBAL_LOCK_WARNING_DEG, OUT_OF_LOCK_STEPS as GIMBAL_OUT_OF_LOCK_STEPS, OutOfLock,
+    OutOfLockStep, angle_names as gimbal_angle_names, angles_at as gimbal_angles_at,
+    lock_distance as gimbal_lock_distance, out_of_lock as gimbal_out_of_lock,
 };
 pub use hopf::{
     HopfBases, add_highlight as add_hopf_highlight, base_points as hopf_base_points, fiber_reach as hopf_fiber_reach,

@@ -205,6 +205,12 @@ pub enum GimbalDemo {
     None,
     /// The middle angle swings from `angles_deg` into and through lock and back.
     IntoLock,
+    /// Into lock, and then out of it about the lost axis: at lock the outer and
+    /// inner angles turn the body about one axis and none turns it about the lost
+    /// one; the two turn a quarter turn against each other (the body holds still)
+    /// and the middle angle then turns the body about the lost axis. See
+    /// [`crate::scene::gimbal_out_of_lock`].
+    OutOfLock,
     /// Euler-angle interpolation against slerp, from `from_deg` to `to_deg`.
     Interpolate,
 }
@@ -464,7 +470,10 @@ pub const PARAMETER_HELP: &[(&str, &str)] = &[
         "the start R₀ as a rotation vector θ n, θ in degrees (within ±1e6; [0, 0, 0] = the identity)",
     ),
     ("gimbal.angles_deg", "the three Euler angles, degrees, in the order of the sequence (within ±1e6)"),
-    ("gimbal.demo", "what plays over time: \"none\", \"into-lock\" or \"interpolate\" (Euler against slerp)"),
+    (
+        "gimbal.demo",
+        "what plays: \"none\", \"into-lock\", \"out-of-lock\" (in, then out about the lost axis) or \"interpolate\" (Euler vs slerp)",
+    ),
     ("gimbal.from_deg", "start of the interpolation demo, degrees (within ±1e6)"),
     ("gimbal.linked_views", "show ±q on S³, its Hopf fiber and its pointing direction on S²"),
     ("gimbal.period_s", "seconds of one demonstration cycle, 0.001 to 1e6"),

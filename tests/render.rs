@@ -221,7 +221,7 @@ fn a_frame_cut_into_many_passes_draws_the_same_picture() {
     let cam = render::Camera::for_view(&s.views[0]);
     let target = offscreen::Target::new(&gpu.device, W, H).unwrap();
     let picture = |max_triangles| {
-        let passes = target.draw_in_passes(&gpu.device, &gpu.queue, &r, &s, &cam, max_triangles);
+        let (passes, _) = target.draw_in_passes(&gpu.device, &gpu.queue, &r, &s, &cam, max_triangles);
         let img = image::RgbaImage::from_raw(W, H, target.read(&gpu.device, &gpu.queue).unwrap()).unwrap();
         (passes, img)
     };

@@ -160,13 +160,11 @@ impl Target {
         scene: &Scene,
         camera: &Camera,
     ) -> u64 {
-        let frame = renderer.prepare(device, scene, camera, self.width, self.height);
-        self.draw_frame(device, queue, renderer, &frame, triangles_per_pass(device));
-        frame.triangles()
+        self.draw_in_passes(device, queue, renderer, scene, camera, triangles_per_pass(device)).1
     }
 
     /// [`Target::draw`] with render passes of about `max_triangles` each; returns
-    /// how many passes it took.
+    /// how many passes it took and the triangles drawn.
     pub fn draw_in_passes(
         &self,
         device: &wgpu::Device,
@@ -175,9 +173,9 @@ impl Target {
         scene: &Scene,
         camera: &Camera,
         max_triangles: u64,
-    ) -> usize {
+    ) -> (usize, u64) {
         let frame = renderer.prepare(device, scene, camera, self.width, self.height);
-        self.draw_frame(device, queue, renderer, &frame, max_triangles)
+        (self.draw_frame(device, queue, renderer, &frame, max_triangles), frame.triangles())
     }
 
     /// Draws a prepared `frame` in passes of about `max_triangles`; returns how many.

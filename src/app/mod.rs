@@ -85,11 +85,15 @@ struct Settings {
     /// The light theme (for a bright room); absent from older settings.
     #[serde(default)]
     light: bool,
+    /// What the last scene was loaded from (a preset, a scene, a file), so that F12
+    /// names it and only the edits since; absent from older settings.
+    #[serde(default)]
+    source: Option<String>,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { scene_toml: None, ui_scale: 1.0, light: false }
+        Self { scene_toml: None, ui_scale: 1.0, light: false, source: None }
     }
 }
 
@@ -197,7 +201,13 @@ impl VersorApp {
                 .as_deref()
                 .and_then(|t| SceneDoc::from_toml(t, "settings").ok())
                 .map(|d| {
-                    let s = d.scene.as_str().to_owned();
+                    // the source saved with it while it still loads that scene, else the
+                    // scene's name
+                    let s = saved
+                        .source
+                        .clone()
+                        .filter(|s| SceneDoc::load(s).is_ok_and(|from| from.scene == d.scene))
+                        .unwrap_or_else(|| d.scene.as_str().to_owned());
                     (d, s)
                 })
                 .unwrap_or_else(|| (default_doc(), "nested-tori".to_owned())),
@@ -407,6 +417,7 @@ impl VersorApp {
             scene_toml: toml::to_string(&self.doc).ok(),
             ui_scale: self.ui_scale,
             light: self.theme == Theme::Light,
+            source: Some(self.source.clone()),
         }
     }
 
@@ -834,8 +845,14 @@ mod tests {
     fn settings_saved_before_the_theme_existed_still_load() {
         // (serde's defaults are the same in eframe's RON as in TOML)
         let old: Settings = toml::from_str("scene_toml = \"scene = 'hopf'\"\nui_scale = 1.5").unwrap();
-        assert_eq!(old, Settings { scene_toml: Some("scene = 'hopf'".into()), ui_scale: 1.5, light: false });
+        assert_eq!(
+            old,
+            Settings { scene_toml: Some("scene = 'hopf'".into()), ui_scale: 1.5, light: false, source: None }
+        );
         let new: Settings = toml::from_str("ui_scale = 1.0\nlight = true").unwrap();
         assert!(new.light && new.scene_toml.is_none());
+        // (and what the last scene was loaded from, from this version on)
+        let with: Settings = toml::from_str("ui_scale = 1.0\nsource = 'hopf-link'").unwrap();
+        assert_eq!(with.source.as_deref(), Some("hopf-link"));
     }
 }

@@ -102,6 +102,78 @@ fn pitch_ninety_in_zyx_shows_the_lock_warning_and_it_goes_away_again() {
     assert!(h.query_by_label_contains("45.0° from gimbal lock").is_some());
 }
 
+#[test]
+fn a_new_sequence_keeps_the_rotation_or_the_angles_as_asked() {
+    use versor::math::{euler, quat};
+    let mut h = harness("gimbal");
+    let rotation = |h: &Harness<'_, VersorApp>| {
+        let g = &h.state().doc.gimbal;
+        euler::from_euler(g.sequence.parse().unwrap(), g.angles_deg.map(f64::to_radians))
+    };
+    let (q, angles) = (rotation(&h), h.state().doc.gimbal.angles_deg);
+    // intrinsic ZYX to extrinsic zyx: the same rotation, other angles (scipy's
+    // from_euler('zyx', [15, 25, 30], degrees=True) is ZYX [30, 25, 15]'s rotation
+    // reversed in order, so the angles do change)
+    h.get_by_label("extrinsic").click();
+    h.run_steps(3);
+    assert_eq!(h.state().doc.gimbal.sequence, "zyx");
+    assert!(quat::angle_between(rotation(&h), q) < 1e-9, "the body stays where it is");
+    assert_ne!(h.state().doc.gimbal.angles_deg, angles);
+    // and without: the angle values stay, the body turns
+    h.get_by_label("same rotation").click();
+    h.run_steps(2);
+    assert!(!h.state().keep_rotation);
+    let (q, angles) = (rotation(&h), h.state().doc.gimbal.angles_deg);
+    h.get_by_label("intrinsic").click();
+    h.run_steps(3);
+    assert_eq!(h.state().doc.gimbal.sequence, "ZYX");
+    assert_eq!(h.state().doc.gimbal.angles_deg, angles);
+    assert!(quat::angle_between(rotation(&h), q) > 1e-3, "the same angles in another sequence");
+}
+
+#[test]
+fn the_panels_leave_a_value_beyond_their_sliders_as_it_is() {
+    // a scene's values may lie beyond a slider's travel, or between its steps; showing
+    // them must not change them (a slider that clamped and rounded what it showed
+    // turned a typed quaternion by 0.05° and cut a 120 s period to 60 s)
+    let mut doc = SceneDoc::load("gimbal").unwrap();
+    for set in ["gimbal.period_s=120", "gimbal.angles_deg=[200.123456, 17.654321, -190.5]"] {
+        doc.set(set).unwrap();
+    }
+    let opts = ViewOptions { doc: Some(doc.clone()), source: "gimbal".into(), ..options("gimbal") };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(4);
+    assert_eq!(h.state().doc, doc);
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.tube_radius=0.5").unwrap();
+    let opts = ViewOptions { doc: Some(doc.clone()), source: "hopf".into(), ..options("hopf") };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(4);
+    assert_eq!(h.state().doc, doc);
+    // and a typed quaternion is the rotation shown, not the nearest tenth of a degree
+    let mut h = harness("gimbal");
+    type_and_set(&mut h, "quaternion (w x y z)", "0.9 0.1 0.2 0.3", "Set quaternion");
+    h.run_steps(3);
+    let g = &h.state().doc.gimbal;
+    let q = versor::math::euler::from_euler(g.sequence.parse().unwrap(), g.angles_deg.map(f64::to_radians));
+    let typed = glam::DQuat::from_xyzw(0.1, 0.2, 0.3, 0.9).normalize();
+    assert!(versor::math::quat::angle_between(q, typed) < 1e-9, "{:?}", g.angles_deg);
+}
+
+#[test]
+fn an_animation_plays_at_a_high_frame_rate_too() {
+    // frames of 1/240 s: the time slider once rounded the time to its 0.01 s shown
+    // every frame, so that at this rate an animation never moved
+    let opts = options("belt-trick");
+    let mut h =
+        Harness::builder().with_size(SIZE).with_step_dt(1.0 / 240.0).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    let start = h.state().time;
+    h.run_steps(48);
+    let played = h.state().time - start;
+    assert!((played - 0.2).abs() < 0.02, "{played} s played in 48 frames of 1/240 s");
+}
+
 /// Types `text` into the field labelled `field` and presses the button labelled `set`.
 fn type_and_set(h: &mut Harness<'_, VersorApp>, field: &str, text: &str, set: &str) {
     h.get_by_label(field).click();

@@ -146,6 +146,9 @@ pub struct VersorApp {
     pub ui_scale: f32,
     /// The colours of the picture and the panels (Settings, `--theme`).
     pub theme: Theme,
+    /// Whether a change of the Euler sequence keeps the rotation (its angles
+    /// converted to the new sequence) rather than the three angle values.
+    pub keep_rotation: bool,
     typed_quat: String,
     typed_matrix: String,
     /// What the last typed rotation did (or why it was refused).
@@ -251,6 +254,7 @@ impl VersorApp {
             help: false,
             ui_scale,
             theme,
+            keep_rotation: true,
             typed_quat: String::new(),
             typed_matrix: String::new(),
             typed_message: None,

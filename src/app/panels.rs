@@ -3,7 +3,7 @@
 
 use super::VersorApp;
 use super::orientation::{self, AXIS_ORDERS, Readouts, Typed};
-use crate::math::euler::{EulerSequence, Frame};
+use crate::math::euler::{self, EulerSequence, Frame};
 use crate::render::Layout;
 use crate::scene::params::{GimbalDemo, HopfPattern, PRESETS, bounds};
 use crate::scene::{self, SceneDoc, SceneName};
@@ -67,7 +67,7 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
             let period = app.scene().period_secs;
             if app.scene().animated && period > 0.0 {
-                ui.add(egui::Slider::new(&mut app.time, 0.0..=period).text("time").suffix(" s").fixed_decimals(2));
+                ui.add(slider(&mut app.time, 0.0..=period).text("time").suffix(" s").fixed_decimals(2));
             } else if app.scene().animated {
                 ui.add(egui::DragValue::new(&mut app.time).speed(0.05).range(0.0..=1e6).suffix(" s"))
                     .accessible_name("time");
@@ -75,10 +75,7 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             } else {
                 ui.label(RichText::new("a still scene").weak());
             }
-            ui.add_enabled(
-                animated,
-                egui::Slider::new(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"),
-            );
+            ui.add_enabled(animated, slider(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"));
             ui.add_enabled(animated, egui::Checkbox::new(&mut app.looping, "loop"));
         });
     });
@@ -124,7 +121,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
             egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
                 let mut scale = app.ui_scale;
-                if ui.add(egui::Slider::new(&mut scale, 0.5..=3.0).text("UI scale")).changed() {
+                if ui.add(slider(&mut scale, 0.5..=3.0).text("UI scale")).changed() {
                     app.ui_scale = scale;
                     ui.ctx().set_zoom_factor(scale);
                 }
@@ -180,7 +177,7 @@ fn spin(ui: &mut egui::Ui, deg_per_s: &mut f64) {
             *deg_per_s = if on { 20.0 } else { 0.0 };
         }
         if on {
-            ui.add(egui::Slider::new(deg_per_s, -90.0..=90.0).text("°/s"));
+            ui.add(slider(deg_per_s, -90.0..=90.0).text("°/s"));
         }
     });
 }
@@ -221,14 +218,11 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                             h.latitudes_deg.pop();
                         }
                     });
-                    ui.add(egui::Slider::new(&mut h.per_ring, 1..=360).text("fibers per ring"))
-                        .on_hover_text(help("per_ring"));
+                    ui.add(slider(&mut h.per_ring, 1..=360).text("fibers per ring")).on_hover_text(help("per_ring"));
                 }
                 HopfPattern::GreatCircle | HopfPattern::Random => {
-                    ui.add(
-                        egui::Slider::new(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true).text("fibers"),
-                    )
-                    .on_hover_text(help("count"));
+                    ui.add(slider(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true).text("fibers"))
+                        .on_hover_text(help("count"));
                     if h.pattern == HopfPattern::Random {
                         ui.add(egui::DragValue::new(&mut h.seed).prefix("seed "))
                             .accessible_name("seed")
@@ -273,13 +267,12 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             ui.label(RichText::new("Click on the S² view to add a fiber; drag a base point to move it.").weak());
             spin(ui, &mut h.spin_deg_per_s);
             pole(ui, &mut h.pole);
-            ui.add(egui::Slider::new(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+            ui.add(slider(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
                 .on_hover_text(help("tube_radius"));
         }
         SceneName::S3Grid => {
             let g = &mut doc.s3_grid;
-            ui.add(egui::Slider::new(&mut g.density, 1..=bounds::MAX_DENSITY).text("density"))
-                .on_hover_text(help("density"));
+            ui.add(slider(&mut g.density, 1..=bounds::MAX_DENSITY).text("density")).on_hover_text(help("density"));
             ui.horizontal_wrapped(|ui| {
                 ui.checkbox(&mut g.parallels, "parallels");
                 ui.checkbox(&mut g.meridians, "meridians");
@@ -287,14 +280,14 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.checkbox(&mut g.crossings, "crossings");
             });
             vec3(ui, "left axis", &mut g.left_axis, 0.01);
-            ui.add(egui::Slider::new(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"))
+            ui.add(slider(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"))
                 .on_hover_text(help("left_deg"));
             vec3(ui, "right axis", &mut g.right_axis, 0.01);
-            ui.add(egui::Slider::new(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"))
+            ui.add(slider(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"))
                 .on_hover_text(help("right_deg"));
             spin(ui, &mut g.spin_deg_per_s);
             pole(ui, &mut g.pole);
-            ui.add(egui::Slider::new(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+            ui.add(slider(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
                 .on_hover_text(help("tube_radius"));
         }
         SceneName::Gimbal => {
@@ -310,8 +303,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 vec3(ui, "from (°)", &mut g.from_deg, 0.5);
                 vec3(ui, "to (°)", &mut g.to_deg, 0.5);
             }
-            ui.add(egui::Slider::new(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s"))
-                .on_hover_text(help("period_s"));
+            ui.add(slider(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s")).on_hover_text(help("period_s"));
             ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)")
                 .on_hover_text(help("linked_views"));
             ui.label(RichText::new("Angles and sequence: see Orientation.").weak());
@@ -319,7 +311,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
         SceneName::DoubleCover => {
             let d = &mut doc.double_cover;
             vec3(ui, "axis", &mut d.axis, 0.01);
-            ui.add(egui::Slider::new(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"))
+            ui.add(slider(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"))
                 .on_hover_text(help("period_s"));
             ui.checkbox(&mut d.belt, "belt").on_hover_text(help("belt"));
         }
@@ -327,27 +319,25 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             let e = &mut doc.exp_map;
             vec3(ui, "axis n", &mut e.axis, 0.01);
             vec3(ui, "start R₀ (rotation vector, °)", &mut e.start_deg, 0.5);
-            ui.add(egui::Slider::new(&mut e.period_s, 1.0..=60.0).text("period (360°)").suffix(" s"))
+            ui.add(slider(&mut e.period_s, 1.0..=60.0).text("period (360°)").suffix(" s"))
                 .on_hover_text(help("period_s"));
         }
         SceneName::Subgroups => {
             let s = &mut doc.subgroups;
-            ui.add(egui::Slider::new(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)"))
-                .on_hover_text(help("pitch"));
-            ui.add(egui::Slider::new(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s"))
-                .on_hover_text(help("period_s"));
+            ui.add(slider(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)")).on_hover_text(help("pitch"));
+            ui.add(slider(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s")).on_hover_text(help("period_s"));
         }
         SceneName::Gyro => {
             let g = &mut doc.gyro;
             vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05);
-            ui.add(egui::Slider::new(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"))
+            ui.add(slider(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"))
                 .on_hover_text(help("noise_deg_per_s"));
-            ui.add(egui::Slider::new(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"))
+            ui.add(slider(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"))
                 .on_hover_text(help("rate_hz"));
             ui.add(egui::DragValue::new(&mut g.seed).prefix("seed "))
                 .accessible_name("seed")
                 .on_hover_text(help("seed"));
-            ui.add(egui::Slider::new(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"))
+            ui.add(slider(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"))
                 .on_hover_text(help("duration_s"));
         }
     }
@@ -378,30 +368,36 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
         });
         ui.radio_value(&mut frame, Frame::Intrinsic, "intrinsic");
         ui.radio_value(&mut frame, Frame::Extrinsic, "extrinsic");
+        ui.checkbox(&mut app.keep_rotation, "same rotation").on_hover_text(
+            "on: a new sequence keeps the body where it is, its angles converted to the new sequence; \
+             off: the three angle values stay and the body turns",
+        );
     });
-    let seq = orientation::sequence(&order, frame).unwrap_or(seq);
-    if seq.to_string() != app.doc.gimbal.sequence {
-        app.doc.gimbal.sequence = seq.to_string();
+    let new_seq = orientation::sequence(&order, frame).unwrap_or(seq);
+    if new_seq != seq {
+        if app.keep_rotation {
+            // the rotation shown now (a demonstration's too, which stops there) in the
+            // new sequence's angles
+            let q = euler::from_euler(seq, current_angles(app, seq).map(f64::to_radians));
+            app.doc.gimbal.angles_deg = euler::to_euler(new_seq, q).angles.map(f64::to_degrees);
+            app.doc.gimbal.demo = GimbalDemo::None;
+        }
+        app.doc.gimbal.sequence = new_seq.to_string();
     }
+    let seq = new_seq;
     let mut angles = current_angles(app, seq);
     let names = scene::gimbal_angle_names(seq);
-    let before = angles;
     let mut moved = false;
     for k in 0..3 {
         let axis = seq.to_string().chars().nth(k).unwrap_or('?');
         moved |= ui
             .add(
-                egui::Slider::new(&mut angles[k], -180.0..=180.0)
+                slider(&mut angles[k], -180.0..=180.0)
                     .text(format!("{} (about {axis})", names[k]))
                     .suffix("°")
                     .fixed_decimals(1),
             )
             .changed();
-    }
-    // a slider rounds what it shows to its 0.1° and reports that as a change; while
-    // a demonstration plays, only a real move (more than the rounding) takes over
-    if app.doc.gimbal.demo != GimbalDemo::None {
-        moved &= (0..3).any(|k| (angles[k] - before[k]).abs() > 0.051);
     }
     if moved {
         app.doc.gimbal.angles_deg = angles;
@@ -540,6 +536,14 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
 /// The period of the out-of-lock demonstration its button plays (seconds): five
 /// steps, each slow enough to follow.
 pub const OUT_OF_LOCK_PERIOD_S: f64 = 16.0;
+
+/// A slider over `range` that changes `value` only when it is moved: a value
+/// beyond its travel (a 120 s period, a yaw of 200°) or between its steps (a typed
+/// quaternion's angles) is shown at the end or the nearest step and left as it is
+/// (egui's default clamps and rounds the value itself every frame).
+fn slider<N: egui::emath::Numeric>(value: &mut N, range: std::ops::RangeInclusive<N>) -> egui::Slider<'_> {
+    egui::Slider::new(value, range).clamping(egui::SliderClamping::Edits)
+}
 
 fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
     let hover = "at lock no angle turns the body about the lost axis; yaw and roll turn a quarter turn against each \

@@ -119,6 +119,14 @@ fn a_new_sequence_keeps_the_rotation_or_the_angles_as_asked() {
     assert_eq!(h.state().doc.gimbal.sequence, "zyx");
     assert!(quat::angle_between(rotation(&h), q) < 1e-9, "the body stays where it is");
     assert_ne!(h.state().doc.gimbal.angles_deg, angles);
+    // as do the two orientations Euler vs slerp runs between
+    let g = &h.state().doc.gimbal;
+    let to = euler::from_euler("zyx".parse().unwrap(), g.to_deg.map(f64::to_radians));
+    let was = euler::from_euler(
+        "ZYX".parse().unwrap(),
+        versor::scene::params::GimbalParams::default().to_deg.map(f64::to_radians),
+    );
+    assert!(quat::angle_between(to, was) < 1e-9);
     // and without: the angle values stay, the body turns
     h.get_by_label("same rotation").click();
     h.run_steps(2);

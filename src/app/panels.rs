@@ -378,9 +378,15 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
         if app.keep_rotation {
             // the rotation shown now (a demonstration's too, which stops there) in the
             // new sequence's angles
-            let q = euler::from_euler(seq, current_angles(app, seq).map(f64::to_radians));
-            app.doc.gimbal.angles_deg = euler::to_euler(new_seq, q).angles.map(f64::to_degrees);
+            let convert = |deg: [f64; 3]| {
+                let q = euler::from_euler(seq, deg.map(f64::to_radians));
+                euler::to_euler(new_seq, q).angles.map(f64::to_degrees)
+            };
+            app.doc.gimbal.angles_deg = convert(current_angles(app, seq));
             app.doc.gimbal.demo = GimbalDemo::None;
+            // (and the interpolation's two orientations, for when it plays again)
+            let g = &mut app.doc.gimbal;
+            (g.from_deg, g.to_deg) = (convert(g.from_deg), convert(g.to_deg));
         }
         app.doc.gimbal.sequence = new_seq.to_string();
     }

@@ -166,6 +166,8 @@ fn the_panels_leave_a_value_beyond_their_sliders_as_it_is() {
     let q = versor::math::euler::from_euler(g.sequence.parse().unwrap(), g.angles_deg.map(f64::to_radians));
     let typed = glam::DQuat::from_xyzw(0.1, 0.2, 0.3, 0.9).normalize();
     assert!(versor::math::quat::angle_between(q, typed) < 1e-9, "{:?}", g.angles_deg);
+    // and the readouts are of it (they were of the angles the sliders showed)
+    assert!(q_readout(&h).contains("+0.9234, +0.1026, +0.2052, +0.3078"), "{}", q_readout(&h));
 }
 
 #[test]

@@ -14,6 +14,32 @@ pub fn short_number(x: f64) -> String {
     if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
+/// `x` to `places` decimals, with a `+` before a positive one where `signed`, and a
+/// value that rounds to zero written without a minus (a readout of −1e-17, a product
+/// of sines at gimbal lock, is 0.0000, not −0.0000).
+///
+/// ```
+/// # use versor::text::fixed;
+/// assert_eq!(fixed(-1e-17, 4, true), "+0.0000");
+/// assert_eq!(fixed(-0.00004, 2, false), "0.00");
+/// assert_eq!(fixed(-0.25, 2, true), "-0.25");
+/// assert_eq!(fixed(30.0, 2, false), "30.00");
+/// ```
+#[must_use]
+pub fn fixed(x: f64, places: usize, signed: bool) -> String {
+    let s = if signed { format!("{x:+.places$}") } else { format!("{x:.places$}") };
+    match s.strip_prefix('-') {
+        Some(digits) if digits.chars().all(|c| c == '0' || c == '.') => {
+            if signed {
+                format!("+{digits}")
+            } else {
+                digits.to_owned()
+            }
+        }
+        _ => s,
+    }
+}
+
 /// Most characters of typed text a message quotes.
 pub const QUOTED_CHARS: usize = 80;
 

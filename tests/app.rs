@@ -229,6 +229,9 @@ fn a_typed_matrix_at_lock_says_which_solution_was_picked() {
     assert!((a[1] - 90.0).abs() < 1e-6 && a[2] == 0.0, "{a:?}");
     assert!(h.state().typed_message.as_deref().unwrap_or("").contains("at gimbal lock"));
     assert!(h.query_by_label_contains("GIMBAL LOCK").is_some());
+    // its readouts exact where they are 0: no −0.0000 from a product of sines
+    assert!(h.query_by_label_contains("-0.0000").is_none());
+    assert!(h.query_by_label_contains("+0.0000 +0.0000 +1.0000").is_some());
 }
 
 #[test]

@@ -462,29 +462,26 @@ fn readouts(ui: &mut egui::Ui, r: &Readouts) {
     let q = crate::math::quat::to_wxyz(r.q);
     let m = r.matrix;
     let mono = |s: String| RichText::new(s).monospace();
+    // (the matrix at lock had −0.0000 where a product of sines came out at −1e-17)
+    let list = |xs: &[f64], sep: &str| xs.iter().map(|x| crate::text::fixed(*x, 4, true)).collect::<Vec<_>>().join(sep);
     egui::Grid::new("readouts").num_columns(2).show(ui, |ui| {
         ui.label("quaternion");
-        ui.label(mono(format!("q = ({:+.4}, {:+.4}, {:+.4}, {:+.4})", q[0], q[1], q[2], q[3])));
+        ui.label(mono(format!("q = ({})", list(&q, ", "))));
         ui.end_row();
         ui.label("antipode");
-        ui.label(mono(format!("−q = ({:+.4}, {:+.4}, {:+.4}, {:+.4})", -q[0], -q[1], -q[2], -q[3])));
+        ui.label(mono(format!("−q = ({})", list(&q.map(|x| -x), ", "))));
         ui.end_row();
         ui.label("matrix");
-        ui.label(mono(
-            (0..3)
-                .map(|i| format!("{:+.4} {:+.4} {:+.4}", m.row(i).x, m.row(i).y, m.row(i).z))
-                .collect::<Vec<_>>()
-                .join("\n"),
-        ));
+        ui.label(mono((0..3).map(|i| list(&m.row(i).to_array(), " ")).collect::<Vec<_>>().join("\n")));
         ui.end_row();
         ui.label("axis, angle");
-        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4}), {:.2}°", r.axis.x, r.axis.y, r.axis.z, r.angle_deg)));
+        ui.label(mono(format!("({}), {:.2}°", list(&r.axis.to_array(), ", "), r.angle_deg)));
         ui.end_row();
         ui.label("rotation vector");
-        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4}) rad", r.rotvec.x, r.rotvec.y, r.rotvec.z)));
+        ui.label(mono(format!("({}) rad", list(&r.rotvec.to_array(), ", "))));
         ui.end_row();
         ui.label("MRP");
-        ui.label(mono(format!("({:+.4}, {:+.4}, {:+.4})", r.mrp.x, r.mrp.y, r.mrp.z)));
+        ui.label(mono(format!("({})", list(&r.mrp.to_array(), ", "))));
         ui.end_row();
     });
 }
@@ -517,16 +514,17 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                 app.doc.gimbal.angles_deg = angles;
                 app.doc.gimbal.demo = GimbalDemo::None;
                 let range = if seq.is_proper() { "[0°, 180°]" } else { "[−90°, 90°]" };
+                let deg = angles.map(|a| crate::text::fixed(a, 2, false));
                 if lock {
                     format!(
                         "at gimbal lock: only the sum (or difference) of the outer and inner angles is defined; \
-                         picked the inner angle 0 and put the whole turn in the first: ({:.2}°, {:.2}°, {:.2}°)",
-                        angles[0], angles[1], angles[2]
+                         picked the inner angle 0 and put the whole turn in the first: ({}°, {}°, {}°)",
+                        deg[0], deg[1], deg[2]
                     )
                 } else {
                     format!(
-                        "angles ({:.2}°, {:.2}°, {:.2}°): the solution with the middle angle in {range}",
-                        angles[0], angles[1], angles[2]
+                        "angles ({}°, {}°, {}°): the solution with the middle angle in {range}",
+                        deg[0], deg[1], deg[2]
                     )
                 }
             }

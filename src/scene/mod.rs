@@ -353,13 +353,16 @@ impl Scalar {
         if self.name.ends_with("_deg") { "°" } else { "" }
     }
 
-    /// The value as a reader sees it: with its sign, three decimals and its unit, or
-    /// as a whole number for a count (a name ending `_number`).
+    /// The value as a reader sees it: with its sign, three decimals and its unit (a
+    /// value that rounds to zero as +0.000, whatever the sign of its rounding error),
+    /// or as a whole number for a count (a name ending `_number`).
     ///
     /// ```
     /// # use versor::scene::Scalar;
     /// let s = Scalar { name: "lock/distance_deg".into(), label: "from gimbal lock".into(), value: 3.0, rank: 0, color: None };
     /// assert_eq!(s.shown(), "+3.000°");
+    /// let z = Scalar { value: -1e-15, ..s };
+    /// assert_eq!(z.shown(), "+0.000°");
     /// let n = Scalar { name: "hopf/linking_number".into(), label: "linking number".into(), value: -1.0, rank: 0, color: None };
     /// assert_eq!(n.shown(), "-1");
     /// ```
@@ -368,7 +371,7 @@ impl Scalar {
         if self.name.ends_with("_number") {
             format!("{:+}", self.value.round() as i64)
         } else {
-            format!("{:+.3}{}", self.value, self.unit())
+            format!("{}{}", crate::text::fixed(self.value, 3, true), self.unit())
         }
     }
 }

@@ -270,12 +270,13 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         scene.scalar_colored("log/added_off_deg", "exp(φ₀ + t n) off by", off, NAIVE_COLOR);
     }
     let axis = if theta > 0.0 { phi / theta } else { DVec3::ZERO };
+    let fixed = |x: f64| crate::text::fixed(x, 2, false);
     scene.notes.push(format!(
-        "turned {:.0}° about n: φ = {deg:.1}° × ({:.2}, {:.2}, {:.2}){off_note}{}",
+        "turned {:.0}° about n: φ = {deg:.1}° × ({}, {}, {}){off_note}{}",
         s.to_degrees(),
-        axis.x,
-        axis.y,
-        axis.z,
+        fixed(axis.x),
+        fixed(axis.y),
+        fixed(axis.z),
         if deg > 170.0 { " — near a half-turn: φ and −φ are the same rotation" } else { "" }
     ));
     scene

@@ -296,7 +296,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             // where the axles meet on the screen)
             Label {
                 along: Some(Line { point: at, direction: pivots[k].0 }),
-                ..Label::new(at, format!("{name} {:.1}°", value.to_degrees()), colors[k])
+                ..Label::new(at, format!("{name} {}°", crate::text::fixed(value.to_degrees(), 1, false)), colors[k])
             }
         })
         .collect();

@@ -153,7 +153,10 @@ fn the_panels_leave_a_value_beyond_their_sliders_as_it_is() {
     h.run_steps(4);
     assert_eq!(h.state().doc, doc);
     let mut doc = SceneDoc::load("hopf").unwrap();
-    doc.set("hopf.tube_radius=0.5").unwrap();
+    // (and a pole written unnormalized, which a field of -1 to 1 once cut to [1, 1, 0, 0])
+    for set in ["hopf.tube_radius=0.5", "hopf.pole=[2, 3, 0, 0]"] {
+        doc.set(set).unwrap();
+    }
     let opts = ViewOptions { doc: Some(doc.clone()), source: "hopf".into(), ..options("hopf") };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
     h.run_steps(4);

@@ -161,8 +161,12 @@ fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64) {
 fn pole(ui: &mut egui::Ui, pole: &mut [f64; 4]) {
     ui.horizontal(|ui| {
         for (x, c) in pole.iter_mut().zip(["w", "x", "y", "z"]) {
-            ui.add(egui::DragValue::new(x).speed(0.01).range(-1.0..=1.0).max_decimals(3))
-                .accessible_name(format!("pole {c}"));
+            // (a pole is normalized where it is used: one typed as [2, 3, 0, 0] keeps
+            // its direction until it is dragged)
+            ui.add(
+                egui::DragValue::new(x).speed(0.01).range(-1.0..=1.0).clamp_existing_to_range(false).max_decimals(3),
+            )
+            .accessible_name(format!("pole {c}"));
         }
         ui.label("pole (w x y z)");
     })

@@ -315,7 +315,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
         let demo = out_of_lock(p, seq, time_secs);
         let [outer, middle, inner] = [0, 1, 2].map(|k| names[swap(k)].as_str());
         let (note, shown) = match demo.step {
-            OutOfLockStep::IntoLock => (format!("{middle} into gimbal lock"), false),
+            OutOfLockStep::IntoLock => (format!("{middle} driven into gimbal lock"), false),
             OutOfLockStep::TurnOuter | OutOfLockStep::TurnInner => (
                 format!(
                     "at lock {outer} and {inner} turn the body about one and the same axis: \

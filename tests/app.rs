@@ -127,6 +127,25 @@ fn a_new_sequence_keeps_the_rotation_or_the_angles_as_asked() {
         versor::scene::params::GimbalParams::default().to_deg.map(f64::to_radians),
     );
     assert!(quat::angle_between(to, was) < 1e-9);
+    // a demonstration playing plays on, between the same orientations
+    h.get_by_label("Euler vs slerp").click();
+    h.run_steps(2);
+    let ends = |h: &Harness<'_, VersorApp>| {
+        let g = &h.state().doc.gimbal;
+        let seq = g.sequence.parse().unwrap();
+        [g.from_deg, g.to_deg].map(|d| euler::from_euler(seq, d.map(f64::to_radians)))
+    };
+    let before = ends(&h);
+    h.get_by_label("intrinsic").click();
+    h.run_steps(3);
+    assert_eq!(h.state().doc.gimbal.sequence, "ZYX");
+    assert_eq!(h.state().doc.gimbal.demo, versor::scene::params::GimbalDemo::Interpolate);
+    for (a, b) in before.iter().zip(ends(&h)) {
+        assert!(quat::angle_between(*a, b) < 1e-9);
+    }
+    h.get_by_label("extrinsic").click();
+    h.run_steps(3);
+    assert_eq!(h.state().doc.gimbal.sequence, "zyx");
     // and without: the angle values stay, the body turns
     h.get_by_label("same rotation").click();
     h.run_steps(2);

@@ -380,17 +380,16 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     let new_seq = orientation::sequence(&order, frame).unwrap_or(seq);
     if new_seq != seq {
         if app.keep_rotation {
-            // the rotation shown now (a demonstration's too, which stops there) in the
-            // new sequence's angles
+            // the scene's orientations in the new sequence's angles: the body's (where
+            // a demonstration starts from) and the two Euler vs slerp runs between, so
+            // that a still body stays where it is and a demonstration plays on from
+            // the same orientations
             let convert = |deg: [f64; 3]| {
                 let q = euler::from_euler(seq, deg.map(f64::to_radians));
                 euler::to_euler(new_seq, q).angles.map(f64::to_degrees)
             };
-            app.doc.gimbal.angles_deg = convert(current_angles(app, seq));
-            app.doc.gimbal.demo = GimbalDemo::None;
-            // (and the interpolation's two orientations, for when it plays again)
             let g = &mut app.doc.gimbal;
-            (g.from_deg, g.to_deg) = (convert(g.from_deg), convert(g.to_deg));
+            (g.angles_deg, g.from_deg, g.to_deg) = (convert(g.angles_deg), convert(g.from_deg), convert(g.to_deg));
         }
         app.doc.gimbal.sequence = new_seq.to_string();
     }

@@ -163,23 +163,20 @@ fn the_panels_leave_a_value_beyond_their_sliders_as_it_is() {
     // a scene's values may lie beyond a slider's travel, or between its steps; showing
     // them must not change them (a slider that clamped and rounded what it showed
     // turned a typed quaternion by 0.05° and cut a 120 s period to 60 s)
-    let mut doc = SceneDoc::load("gimbal").unwrap();
-    for set in ["gimbal.period_s=120", "gimbal.angles_deg=[200.123456, 17.654321, -190.5]"] {
-        doc.set(set).unwrap();
+    for (scene, sets) in [
+        ("gimbal", &["gimbal.period_s=120", "gimbal.angles_deg=[200.123456, 17.654321, -190.5]"][..]),
+        // (and a pole written unnormalized, which a field of -1 to 1 once cut to [1, 1, 0, 0])
+        ("hopf", &["hopf.tube_radius=0.5", "hopf.pole=[2, 3, 0, 0]"]),
+    ] {
+        let mut doc = SceneDoc::load(scene).unwrap();
+        for set in sets {
+            doc.set(set).unwrap();
+        }
+        let opts = ViewOptions { doc: Some(doc.clone()), ..options(scene) };
+        let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+        h.run_steps(4);
+        assert_eq!(h.state().doc, doc, "{scene}");
     }
-    let opts = ViewOptions { doc: Some(doc.clone()), source: "gimbal".into(), ..options("gimbal") };
-    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
-    h.run_steps(4);
-    assert_eq!(h.state().doc, doc);
-    let mut doc = SceneDoc::load("hopf").unwrap();
-    // (and a pole written unnormalized, which a field of -1 to 1 once cut to [1, 1, 0, 0])
-    for set in ["hopf.tube_radius=0.5", "hopf.pole=[2, 3, 0, 0]"] {
-        doc.set(set).unwrap();
-    }
-    let opts = ViewOptions { doc: Some(doc.clone()), source: "hopf".into(), ..options("hopf") };
-    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
-    h.run_steps(4);
-    assert_eq!(h.state().doc, doc);
     // and a typed quaternion is the rotation shown, not the nearest tenth of a degree
     let mut h = harness("gimbal");
     type_and_set(&mut h, "quaternion (w x y z)", "0.9 0.1 0.2 0.3", "Set quaternion");

@@ -368,11 +368,8 @@ impl VersorApp {
         }
         // (a fiber kept lit is lit already: drawn twice, its hidden part showed twice as
         // strong)
-        if hopf
-            && let Some(b) = self.hover.and_then(|k| self.bases.points().get(k))
-            && self.kept_lit(*b).is_none()
-        {
-            scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, *b);
+        if hopf && let Some(b) = self.lit_by_pointer() {
+            scene::add_hopf_highlight(&mut self.scene, &self.doc.hopf, self.time, b);
         }
         self.built = Some((self.doc.clone(), self.time, self.hover));
         self.generation += 1;
@@ -440,6 +437,12 @@ impl VersorApp {
         ctx.set_visuals(visuals(theme));
     }
 
+    /// The base point whose fiber the pointer lights, unless `hopf.highlight` keeps
+    /// it lit already.
+    fn lit_by_pointer(&self) -> Option<glam::DVec3> {
+        self.hover.and_then(|k| self.bases.points().get(k)).copied().filter(|b| self.kept_lit(*b).is_none())
+    }
+
     /// Where the fiber over `base` is in the list `hopf.highlight` keeps lit.
     pub(super) fn kept_lit(&self, base: glam::DVec3) -> Option<usize> {
         let b = base.normalize();
@@ -466,9 +469,8 @@ impl VersorApp {
         // the scene names and the one under the pointer, to a millionth)
         let mut shown = self.doc.clone();
         if shown.scene == scene::SceneName::Hopf {
-            let hovered = self.hover.and_then(|k| self.bases.points().get(k)).filter(|b| self.kept_lit(**b).is_none());
             let round = |p: [f64; 3]| p.map(|x| (x * 1e6).round() / 1e6);
-            shown.hopf.highlight.extend(hovered.map(|b| b.to_array()));
+            shown.hopf.highlight.extend(self.lit_by_pointer().map(|b| b.to_array()));
             shown.hopf.highlight = shown.hopf.highlight.iter().map(|p| round(*p)).collect();
         }
         let loaded = SceneDoc::load(&self.source)

@@ -86,17 +86,23 @@ fn contrast(a: [u8; 3], b: [u8; 3]) -> f64 {
 
 #[test]
 fn every_label_reads_on_its_halo_in_both_themes() {
-    // the contrast WCAG asks of large text, 3:1, for every label, legend entry and
-    // plain line of every scene and preset, in either theme
+    // the contrast WCAG asks of body text, 4.5:1, for every label, legend entry and
+    // plain line of every scene, preset and demonstration, in either theme
     assert!((contrast([0, 0, 0], [255, 255, 255]) - 21.0).abs() < 1e-9);
     let mut docs: Vec<SceneDoc> = scene::SceneName::ALL.into_iter().map(SceneDoc::new).collect();
     docs.extend(scene::params::PRESETS.iter().map(|p| SceneDoc::load(p.name).unwrap()));
+    for demo in ["into-lock", "out-of-lock", "interpolate"] {
+        let mut doc = SceneDoc::load("gimbal-lock-ypr").unwrap();
+        doc.set(&format!("gimbal.demo={demo}")).unwrap();
+        docs.push(doc);
+    }
     let mut checked = 0;
     for theme in render::Theme::ALL {
         let halo = theme.halo_rgb();
         assert!(contrast(theme.plain_text_rgb(), halo) >= 7.0, "{theme}: plain text");
         for doc in &docs {
-            for t in [0.0, 2.5, 5.0] {
+            // (every step of every demonstration, the lock's lost axis among them)
+            for t in (0..20).map(|k| f64::from(k) * 0.8) {
                 let s = scene::build(doc, t);
                 let labels = s.layers.iter().flat_map(|l| match &l.content {
                     scene::Content::Labels(v) => v.iter().map(|l| (l.text.clone(), l.color)).collect(),
@@ -104,7 +110,12 @@ fn every_label_reads_on_its_halo_in_both_themes() {
                 });
                 for (text, color) in labels.chain(s.legend.iter().cloned()) {
                     let c = contrast(theme.text_rgb(color), halo);
-                    assert!(c >= 3.0, "{theme}: {:?} {text:?} in {:?} is {c:.2}:1 on its halo", doc.scene, color.0);
+                    assert!(
+                        c >= f64::from(render::theme::TEXT_CONTRAST),
+                        "{theme}: {:?} {text:?} in {:?} is {c:.2}:1 on its halo",
+                        doc.scene,
+                        color.0
+                    );
                     checked += 1;
                 }
             }

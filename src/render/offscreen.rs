@@ -1,5 +1,6 @@
 //! Rendering to an image with no window.
 
+use super::theme::{linear_to_srgb, srgb_to_linear};
 use super::{
     Camera, RenderError, Renderer,
     renderer::{DEPTH_FORMAT, resolves_by_shader},
@@ -373,19 +374,6 @@ pub fn padded_row_bytes(width: u32) -> u32 {
 /// 64 MiB (below every device's largest buffer), at least one, at most `height`.
 fn strip_rows(padded_row: u32, height: u32) -> u32 {
     ((64u32 << 20) / padded_row).clamp(1, height)
-}
-
-/// An 8-bit sRGB value to linear light (IEC 61966-2-1).
-fn srgb_to_linear(v: u8) -> f32 {
-    let c = f32::from(v) / 255.0;
-    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
-}
-
-/// Linear light in [0, 1] to the nearest 8-bit sRGB value.
-fn linear_to_srgb(l: f32) -> u8 {
-    let l = l.clamp(0.0, 1.0);
-    let c = if l <= 0.003_130_8 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
-    (c * 255.0).round() as u8
 }
 
 /// The picture with its background taken out, from the same picture drawn over

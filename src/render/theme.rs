@@ -97,19 +97,26 @@ impl Theme {
     /// The colour a label's text is drawn in (sRGB), from its scene colour. Dark:
     /// a third of the way to white, so that a dark hue (the yaw ring's blue) still
     /// reads on the dark background while keeping its hue. Light: the theme's
-    /// colour at 0.75 of its value, so that it reads on the pale one.
+    /// colour at 0.75 of its value, so that it reads on the pale one. Either way, a
+    /// colour that would stand less than [`TEXT_CONTRAST`] : 1 from its halo (WCAG's
+    /// contrast of relative luminances, (L₁ + 0.05) / (L₂ + 0.05)) is taken, in
+    /// linear light and keeping its hue, to the luminance that gives it: a pale yellow
+    /// darkened on the light theme, a deep blue lightened on the dark one.
     ///
     /// ```
     /// # use versor::render::Theme;
     /// # use versor::scene::Color;
-    /// assert_eq!(Theme::Dark.text_rgb(Color::rgb(0, 0, 0)), [85, 85, 85]);
     /// assert_eq!(Theme::Dark.text_rgb(Color::rgb(255, 255, 255)), [255, 255, 255]);
     /// assert_eq!(Theme::Dark.text_rgb(Color::rgb(60, 100, 220)), [125, 152, 232]);
     /// assert_eq!(Theme::Light.text_rgb(Color::rgb(60, 100, 220)), [36, 60, 132]);
+    /// // black lightened to a grey that reads on the dark halo, yellow darkened to an
+    /// // ochre that reads on the pale one
+    /// assert_eq!(Theme::Dark.text_rgb(Color::rgb(0, 0, 0)), [121, 121, 121]);
+    /// assert_eq!(Theme::Light.text_rgb(Color::rgb(245, 215, 80)), [123, 108, 39]);
     /// ```
     #[must_use]
     pub fn text_rgb(self, c: Color) -> [u8; 3] {
-        match self {
+        let rgb = match self {
             Theme::Dark => {
                 let [r, g, b, _] = c.0;
                 [r, g, b].map(|v| (f32::from(v) + (255.0 - f32::from(v)) / 3.0).round() as u8)
@@ -117,6 +124,28 @@ impl Theme {
             Theme::Light => {
                 let [r, g, b, _] = self.color(c).0;
                 [r, g, b].map(|v| (f32::from(v) * 0.75).round() as u8)
+            }
+        };
+        // (a little past the contrast asked, so that rounding to 8 bits keeps it)
+        let halo = luminance(self.halo_rgb());
+        let linear = rgb.map(srgb_to_linear);
+        let l = luminance(rgb);
+        match self {
+            Theme::Dark => {
+                let least = (TEXT_CONTRAST + 0.05) * (halo + 0.05) - 0.05;
+                if l >= least {
+                    return rgb;
+                }
+                // towards white: L + t (1 − L) = least
+                let t = (least - l) / (1.0 - l);
+                linear.map(|v| linear_to_srgb(v + t * (1.0 - v)))
+            }
+            Theme::Light => {
+                let most = (halo + 0.05) / (TEXT_CONTRAST + 0.05) - 0.05;
+                if l <= most {
+                    return rgb;
+                }
+                linear.map(|v| linear_to_srgb(v * most / l))
             }
         }
     }
@@ -149,6 +178,29 @@ impl Theme {
             Theme::Light => [236, 237, 240],
         }
     }
+}
+
+/// The least contrast a label's text stands from its halo, WCAG's for body text.
+pub const TEXT_CONTRAST: f32 = 4.5;
+
+/// WCAG's relative luminance of an sRGB colour: 0.2126 R + 0.7152 G + 0.0722 B of
+/// its linear channels.
+fn luminance(rgb: [u8; 3]) -> f32 {
+    let [r, g, b] = rgb.map(srgb_to_linear);
+    0.2126 * r + 0.7152 * g + 0.0722 * b
+}
+
+/// An 8-bit sRGB value to linear light, [0, 1] (IEC 61966-2-1).
+pub(crate) fn srgb_to_linear(v: u8) -> f32 {
+    let c = f32::from(v) / 255.0;
+    if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+}
+
+/// Linear light in [0, 1] to the nearest 8-bit sRGB value.
+pub(crate) fn linear_to_srgb(l: f32) -> u8 {
+    let l = l.clamp(0.0, 1.0);
+    let c = if l <= 0.003_130_8 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+    (c * 255.0).round() as u8
 }
 
 impl std::fmt::Display for Theme {

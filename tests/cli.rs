@@ -286,23 +286,18 @@ fn a_closed_stderr_or_a_full_stdout_is_no_panic() {
 
 #[test]
 fn view_without_a_display_says_what_needs_none() {
-    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
-        .args(["view", "--scene", "hopf"])
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .env_remove("WAYLAND_SOCKET")
-        .output()
-        .unwrap();
-    assert_user_error(&o, "cannot open a window");
-    assert!(stderr(&o).contains("versor render") && stderr(&o).contains("versor record"));
-    // and with no command at all, the same
-    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .env_remove("WAYLAND_SOCKET")
-        .output()
-        .unwrap();
-    assert_user_error(&o, "cannot open a window");
+    // (and with no command at all, the same)
+    for args in [&["view", "--scene", "hopf"][..], &[]] {
+        let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+            .args(args)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .env_remove("WAYLAND_SOCKET")
+            .output()
+            .unwrap();
+        assert_user_error(&o, "cannot open a window");
+        assert!(stderr(&o).contains("versor render") && stderr(&o).contains("versor record"), "{args:?}");
+    }
     // set but empty is no display either; and a display that cannot be reached is said
     // in winit's words, without a source file of the machine versor was built on
     for (display, wayland) in [("", ""), (":987", "")] {

@@ -133,26 +133,13 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         }
         pts
     };
-    scene.add(
-        "world",
-        "truth/trail",
-        true,
-        Content::Polylines(vec![Polyline {
-            points: trail(&run.trails.0, run.truth),
-            color: TRUE_COLOR,
-            tube_radius: 0.012,
-        }]),
-    );
-    scene.add(
-        "world",
-        "estimate/trail",
-        true,
-        Content::Polylines(vec![Polyline {
-            points: trail(&run.trails.1, run.est),
-            color: ESTIMATE_COLOR,
-            tube_radius: 0.012,
-        }]),
-    );
+    for (path, points, now, color) in [
+        ("truth/trail", &run.trails.0, run.truth, TRUE_COLOR),
+        ("estimate/trail", &run.trails.1, run.est, ESTIMATE_COLOR),
+    ] {
+        let line = Polyline { points: trail(points, now), color, tube_radius: 0.012 };
+        scene.add("world", path, true, Content::Polylines(vec![line]));
+    }
     let err = quat::angle_between(qt, qe).to_degrees();
     // which body is which, at the noses (one above, one below: at the start they
     // are one)

@@ -14,15 +14,6 @@
 // segment instead of one ring of them, and rounder shading than a 3- or 5-sided
 // prism; its depth is that of the tube's front all across.
 
-struct CircleRec {
-    center_radius: vec4<f32>,
-    normal_tube: vec4<f32>,
-    color: u32,
-    lod: u32,
-    pad0: u32,
-    pad1: u32,
-};
-
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 
 @vertex

@@ -23,6 +23,42 @@ struct Globals {
 
 const TAU: f32 = 6.283185307179586;
 
+// One circle (circles.wgsl's tubes, splat.wgsl's curves of points): centre + radius,
+// unit normal + tube radius, packed sRGB colour, a level of detail (segments along |
+// around << 16), and two words the tube's shader does not read: its nearest point's
+// distance (for the draw order, on the CPU) and the points a splat takes along it.
+struct CircleRec {
+    center_radius: vec4<f32>,
+    normal_tube: vec4<f32>,
+    color: u32,
+    lod: u32,
+    near: u32,
+    points: u32,
+};
+
+// How a view's circles are splatted (splat.wgsl) and composited
+// (splat_composite.wgsl): into one 32-bit key a pixel, the nearest point's depth
+// in the high bits and its circle's index + 1 in the low `index_bits` (0: none).
+struct SplatView {
+    // the view's rectangle on the target: x, y, width, height in pixels
+    rect: vec4<f32>,
+    // x, y: the distances along the line of sight (clip w) that the depth steps
+    // span, nearest first; z, w: a and b of the depth buffer's value a + b / w
+    depth: vec4<f32>,
+    // x: the low bits that hold the index; y, z: the view's width and height in
+    // pixels, a key each
+    bits_width: vec4<u32>,
+};
+
+// The key of a point of circle `index` at clip w `w` (nearer: larger), or of its
+// depth step alone with `index` 0.
+fn splat_key(view: SplatView, w: f32, index: u32) -> u32 {
+    let bits = view.bits_width.x;
+    let steps = (1u << (32u - bits)) - 1u;
+    let t = clamp((w - view.depth.x) / max(view.depth.y - view.depth.x, 1e-9), 0.0, 1.0);
+    return (u32(round((1.0 - t) * f32(steps))) << bits) | index;
+}
+
 // sRGB-encoded 8-bit colour to linear RGB (alpha unchanged).
 fn srgb_to_linear(c: vec4<f32>) -> vec4<f32> {
     let lo = c.rgb / 12.92;

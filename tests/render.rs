@@ -19,8 +19,10 @@ fn every_shader_parses_and_validates() {
         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
             .validate(&module)
             .unwrap_or_else(|e| panic!("{name}.wgsl: {e:?}"));
-        for entry in ["vs_main", "fs_main"] {
-            assert!(module.entry_points.iter().any(|e| e.name == entry), "{name}: no {entry}");
+        // (the splat is a compute pass)
+        let entries: &[&str] = if name == "splat" { &["cs_main"] } else { &["vs_main", "fs_main"] };
+        for entry in entries {
+            assert!(module.entry_points.iter().any(|e| e.name == *entry), "{name}: no {entry}");
         }
     }
     // one shader file per pipeline, plus the shared helpers
@@ -357,6 +359,100 @@ fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_tria
             assert!(mean < bound, "{name}, {samples} samples: the impostors differ by {mean:.2} in 4×4 blocks");
         }
     }
+}
+
+#[test]
+fn splats_draw_the_rough_picture_of_many_fibers_with_few_triangles() {
+    let Some(gpu) = gpu() else { return };
+    // the window's rough picture of a big scene: one sample a pixel, without and with
+    // thin circles and small points splatted
+    let tubes = Renderer::new(&gpu.device, offscreen::FORMAT, 1);
+    let splats = tubes.clone().splatting(&gpu.device);
+    assert!(splats.is_splatting() && !tubes.is_splatting());
+    // (only with one sample a pixel)
+    let smooth = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    assert!(!smooth.splatting(&gpu.device).is_splatting());
+    let (w, h) = (640, 360);
+    let target = offscreen::Target::with_samples(&gpu.device, w, h, 1).unwrap();
+    let mut doc = SceneDoc::load("hopf").unwrap();
+    doc.set("hopf.pattern=random").unwrap();
+    doc.set("hopf.count=3000").unwrap();
+    let s = scene::build(&doc, 0.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let (by_tubes, by_splats) =
+        (tubes.prepare(&gpu.device, &s, &cam, w, h), splats.prepare(&gpu.device, &s, &cam, w, h));
+    assert_eq!(by_tubes.splat_count, 0);
+    assert_eq!(by_splats.circle_count, by_tubes.circle_count);
+    // most of the 3,000 fibers and their 3,000 base points
+    assert!(by_splats.splat_count > 5000, "{} splatted", by_splats.splat_count);
+    assert!(
+        by_splats.triangles() * 5 < by_tubes.triangles(),
+        "{} triangles against {} ({} splatted of {} circles)",
+        by_splats.triangles(),
+        by_tubes.triangles(),
+        by_splats.splat_count,
+        by_splats.circle_count
+    );
+    let a = picture(&gpu, &target, &tubes, &s, &cam);
+    let b = picture(&gpu, &target, &splats, &s, &cam);
+    let mean = block_difference(&a, &b);
+    // (2.7 here: a pixel-wide curve of one colour where a ribbon shades across;
+    // the picture without its fibers is 54 off)
+    assert!(mean < 5.0, "the splatted picture's 4×4 blocks are {mean:.2} off the tubes'");
+    let bare = {
+        let mut s = s.clone();
+        s.layers.retain(|l| !matches!(l.content, scene::Content::Circles(_)) || l.view != s.views[0].name);
+        picture(&gpu, &target, &splats, &s, &cam)
+    };
+    assert!(block_difference(&bare, &b) > 20.0, "the comparison sees the fibers");
+    // whatever order the points land in, the same picture
+    assert_eq!(picture(&gpu, &target, &splats, &s, &cam), b);
+}
+
+#[test]
+fn splatted_circles_stand_in_depth_among_the_triangles() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (320u32, 180u32);
+    let cam = render::Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, fov_y_rad: 35f64.to_radians() };
+    // seen face on: a thin red circle in front of a big grey sphere (too big to
+    // splat: drawn as triangles) and a thin blue one behind it, which the sphere
+    // hides (0.005 thick, a third of a pixel)
+    let thin = |y: f64, color| scene::Circle {
+        center: DVec3::new(0.0, y, 0.0),
+        normal: DVec3::Y,
+        radius: 1.0,
+        color,
+        tube_radius: 0.005,
+    };
+    let red = scene::Color::rgb(230, 30, 30);
+    let blue = scene::Color::rgb(30, 30, 230);
+    let mut s = only(scene::Content::Circles(vec![thin(-2.0, red), thin(3.0, blue)]));
+    s.layers.push(scene::Layer {
+        path: "ball".into(),
+        view: s.views[0].name,
+        animated: false,
+        content: scene::Content::Points(vec![scene::Point {
+            position: DVec3::ZERO,
+            radius: 1.5,
+            color: scene::Color::rgb(128, 128, 128),
+        }]),
+        show_hidden: false,
+    });
+    let splats = Renderer::new(&gpu.device, offscreen::FORMAT, 1).splatting(&gpu.device);
+    assert_eq!(splats.prepare(&gpu.device, &s, &cam, w, h).splat_count, 2);
+    let target = offscreen::Target::with_samples(&gpu.device, w, h, 1).unwrap();
+    let img = picture(&gpu, &target, &splats, &s, &cam);
+    let count = |f: &dyn Fn([u8; 4]) -> bool| img.pixels().filter(|p| f(p.0)).count();
+    let reddish = count(&|p| p[0] > 100 && p[1] < 90 && p[2] < 90);
+    let bluish = count(&|p| p[2] > 100 && p[0] < 90 && p[1] < 90);
+    // the red ring all round (2π · 1 / 8 · 285 px ≈ 220 pixels of it), the blue none
+    assert!(reddish > 150, "{reddish} red pixels");
+    assert_eq!(bluish, 0, "the ring behind the ball shows");
+    // and without the ball the blue ring shows: it was the depth test
+    s.layers.pop();
+    let img = picture(&gpu, &target, &splats, &s, &cam);
+    let bluish = img.pixels().filter(|p| p.0[2] > 100 && p.0[0] < 90 && p.0[1] < 90).count();
+    assert!(bluish > 80, "{bluish} blue pixels without the ball");
 }
 
 /// A scene of one view, the main one, holding only `content`.

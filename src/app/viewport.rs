@@ -292,7 +292,8 @@ impl Viewport {
             let renderer = if scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM {
                 let theme = self.renderer.theme;
                 self.renderer_one_sample.get_or_insert_with(|| {
-                    let mut r = Renderer::new(&rs.device, offscreen::FORMAT, 1);
+                    // thin fibers and small points splatted (see `Renderer::splatting`)
+                    let mut r = Renderer::new(&rs.device, offscreen::FORMAT, 1).splatting(&rs.device);
                     r.detail = ROUGH_DETAIL;
                     r.theme = theme;
                     r

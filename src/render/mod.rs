@@ -16,8 +16,8 @@ pub mod theme;
 pub use camera::Camera;
 pub use gpu::Gpu;
 pub use renderer::{
-    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, ViewRect,
-    circle_lod, full_target_pipeline, resolves_by_shader,
+    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer,
+    SPLAT_MAX_POINTS, SPLAT_MAX_TUBE_PX, ViewRect, circle_lod, full_target_pipeline, resolves_by_shader,
 };
 pub use theme::Theme;
 
@@ -94,6 +94,9 @@ pub fn shader_source(pipeline: &str) -> String {
         "picture" => return include_str!("../../shaders/picture.wgsl").to_owned(),
         // the mean of a pixel's samples: no scene either
         "resolve" => return include_str!("../../shaders/resolve.wgsl").to_owned(),
+        // thin circles as curves of points (a compute pass), and their keys drawn
+        "splat" => include_str!("../../shaders/splat.wgsl"),
+        "splat_composite" => include_str!("../../shaders/splat_composite.wgsl"),
         other => panic!("unknown pipeline {other}"),
     };
     format!("{}\n{}", include_str!("../../shaders/common.wgsl"), body)
@@ -111,5 +114,7 @@ pub fn shader_module(device: &wgpu::Device, pipeline: &str) -> wgpu::ShaderModul
 /// The names of the pipelines, one shader file each (`picture` is the window's,
 /// which copies a rendered picture into egui's render pass; `resolve` averages the
 /// samples of a multisampled picture into the picture, over the main view's
-/// background).
-pub const PIPELINES: [&str; 7] = ["background", "circles", "segments", "spheres", "mesh", "picture", "resolve"];
+/// background; `splat` is a compute pipeline that draws thin circles as points
+/// and `splat_composite` draws what it found, see [`Renderer::splatting`]).
+pub const PIPELINES: [&str; 9] =
+    ["background", "circles", "segments", "spheres", "mesh", "picture", "resolve", "splat", "splat_composite"];

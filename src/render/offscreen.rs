@@ -231,6 +231,9 @@ impl Target {
             None => (&view, None, wgpu::StoreOp::Store),
         };
         let mut enc = device.create_command_encoder(&Default::default());
+        if first {
+            renderer.record_splats(&mut enc, frame);
+        }
         {
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),

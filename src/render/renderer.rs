@@ -32,7 +32,8 @@ struct Backdrop {
 }
 
 /// One circle: 48 bytes, all the GPU needs to build its tube (40 read by the shader;
-/// the first pad word holds the distance of its nearest point, for the draw order).
+/// the first pad word holds the distance of its nearest point, for the draw order,
+/// the second the points a splat takes along it: see [`Renderer::splatting`]).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable, Debug, PartialEq)]
 pub struct CircleRecord {
@@ -118,6 +119,17 @@ pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
     (major, minor)
 }
 
+/// The fewest points, evenly spaced in angle, that draw a circle of `radius_px`
+/// pixels seen any way (an ellipse of semi-axes a = `radius_px` ≥ b, turned any way
+/// on the screen) as a curve without gaps: each step at most a pixel across and a
+/// pixel down, so that the next point lands in the same pixel or a neighbour. At
+/// angle u the point is (a cos u, b sin u) turned by φ; its x moves at most
+/// √(a² cos² φ + b² sin² φ) ≤ a a radian, and so does its y: 2π a points. (Seen
+/// edge-on and along a pixel row, the middle of the segment needs them all.)
+fn splat_points_for(radius_px: f64) -> f64 {
+    std::f64::consts::TAU * radius_px
+}
+
 /// Rows of cells of a level's grid: a ring of `minor` around a tube, one strip for a
 /// ribbon.
 fn grid_rows(minor: u32) -> u32 {
@@ -150,6 +162,36 @@ pub const SPHERE_LOD: [(u32, u32); 9] =
 pub const BILLBOARD: (u32, u32) = (1, 1);
 /// The largest sphere, in pixels of radius, drawn as a [`BILLBOARD`].
 pub const BILLBOARD_MAX_PX: f64 = 12.0;
+/// The widest tube, in pixels of radius where it is nearest, that a
+/// [`Renderer::splatting`] draws as a curve of points: one a pixel wide.
+pub const SPLAT_MAX_TUBE_PX: f64 = 0.75;
+/// The most points a splatted circle takes (one a pixel of its circumference where
+/// it is largest on the screen); a circle that would need more is drawn as a tube.
+pub const SPLAT_MAX_POINTS: u32 = 4096;
+/// The largest point, in pixels of radius, that a [`Renderer::splatting`] draws as
+/// a disc of pixels.
+pub const SPLAT_MAX_DOT_PX: f64 = 2.5;
+
+/// How a view's circles are splatted (shaders/common.wgsl's `SplatView`).
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct SplatView {
+    rect: [f32; 4],
+    // the clip w the depth steps span, nearest first; a and b of depth = a + b / w
+    depth: [f32; 4],
+    // the key's index bits, the view's width and height in pixels
+    bits_width: [u32; 4],
+}
+
+/// The pipelines of [`Renderer::splatting`]: the compute pass that splats, the
+/// pipeline that draws its keys, and their bind groups' layouts.
+#[derive(Clone)]
+struct Splatter {
+    compute: wgpu::ComputePipeline,
+    composite: wgpu::RenderPipeline,
+    compute_layout: wgpu::BindGroupLayout,
+    composite_layout: wgpu::BindGroupLayout,
+}
 
 /// Rings and segments for a sphere of `radius_px` pixels on screen: enough that its
 /// outline stays within half a pixel, and within 8 % of its radius, of the true
@@ -453,6 +495,8 @@ pub struct Renderer {
     resolve: Option<(wgpu::RenderPipeline, wgpu::BindGroupLayout)>,
     // the (circle × tube) grid of every level of detail, one after the other
     circle_indices: wgpu::Buffer,
+    // where made by `splatting`: thin circles drawn as points
+    splat: Option<Splatter>,
     /// Target colour format.
     pub format: wgpu::TextureFormat,
     /// MSAA sample count.
@@ -552,6 +596,26 @@ struct ViewBuffers {
     spheres: [Option<(wgpu::Buffer, u32)>; VARIANTS],
     mesh: [Option<(wgpu::Buffer, u32)>; VARIANTS],
     per_segment: u32,
+    // the circles splatted (see `Renderer::splatting`)
+    splat: Option<ViewSplat>,
+}
+
+/// A view's splats as uploaded, before their bind groups are made: the records,
+/// the [`SplatView`] uniform, how many, and the keys.
+struct SplatUpload {
+    records: wgpu::Buffer,
+    view: wgpu::Buffer,
+    count: u32,
+    keys: wgpu::Buffer,
+}
+
+/// A view's splatted circles and points: the bind groups of the compute pass and
+/// of the composite, how many, and their keys, a pixel of the view each.
+struct ViewSplat {
+    compute: wgpu::BindGroup,
+    composite: wgpu::BindGroup,
+    count: u32,
+    keys: wgpu::Buffer,
 }
 
 /// One draw of a frame, in drawing order. Kept as a list so that a frame can be
@@ -571,6 +635,8 @@ enum Draw {
     Segments(usize, u32, u32),
     /// (variant, first record, end record, level of detail)
     Spheres(usize, u32, u32, u32),
+    /// The view's splatted circles, drawn from their keys.
+    Splat,
 }
 
 /// The buffers of one frame, ready to draw.
@@ -583,6 +649,8 @@ pub struct Frame {
     backdrop: Option<wgpu::Buffer>,
     /// Circle records uploaded this frame.
     pub circle_count: usize,
+    /// Circles and points of it splatted (see [`Renderer::splatting`]).
+    pub splat_count: usize,
 }
 
 /// Records in one instanced draw at most. A software rasterizer (lavapipe) shades
@@ -767,7 +835,8 @@ impl Renderer {
             label: Some("globals"),
             entries: &[wgpu::BindGroupLayoutEntry {
                 binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                // (and the splat's compute pass)
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT.union(wgpu::ShaderStages::COMPUTE),
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
                     has_dynamic_offset: false,
@@ -935,6 +1004,7 @@ impl Renderer {
         Self {
             resolve,
             circle_indices,
+            splat: None,
             background,
             background_on_clear,
             circles,
@@ -958,6 +1028,130 @@ impl Renderer {
     #[must_use]
     pub fn clear_color(&self) -> wgpu::Color {
         if self.resolve.is_some() { wgpu::Color::TRANSPARENT } else { wgpu::Color::BLACK }
+    }
+
+    /// This renderer, drawing a thin opaque circle (its tube at most
+    /// [`SPLAT_MAX_TUBE_PX`] in radius where it is nearest, and not one whose hidden
+    /// parts are shown) as a curve of points a pixel wide instead of a tube: a compute
+    /// pass (shaders/splat.wgsl) projects points a pixel apart along it and keeps
+    /// each pixel's nearest, and one triangle over the view draws them, lit as a
+    /// tube seen face on, at their depth among the triangles
+    /// (shaders/splat_composite.wgsl). No anti-aliasing and no tube's shading across:
+    /// a rough picture's way, where a software rasterizer's cost is each triangle's
+    /// set-up (10,000 fibers at 640×360: see README). Only with one sample a pixel
+    /// and on a device that runs compute passes of the size it dispatches; else this
+    /// renderer is returned as it is.
+    #[must_use]
+    pub fn splatting(mut self, device: &wgpu::Device) -> Self {
+        let limits = device.limits();
+        if self.samples != 1
+            || limits.max_compute_workgroups_per_dimension < 65_535
+            || limits.max_compute_invocations_per_workgroup < 8
+            || limits.max_storage_buffers_per_shader_stage < 2
+        {
+            return self;
+        }
+        let storage = |read_only| wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        };
+        let uniform = wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        };
+        // (the records, the view, the keys: written by the compute pass, read by the composite)
+        let layout = |label, visibility, keys_read_only| {
+            let entry = |binding, ty| wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None };
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(label),
+                entries: &[entry(0, storage(true)), entry(1, uniform), entry(2, storage(keys_read_only))],
+            })
+        };
+        let compute_layout = layout("splat", wgpu::ShaderStages::COMPUTE, false);
+        let composite_layout = layout("splat composite", wgpu::ShaderStages::FRAGMENT, true);
+        let pipeline_layout = |label, l: &wgpu::BindGroupLayout| {
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(label),
+                bind_group_layouts: &[Some(&self.layout), Some(l)],
+                immediate_size: 0,
+            })
+        };
+        let compute = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("splat"),
+            layout: Some(&pipeline_layout("splat", &compute_layout)),
+            module: &shader_module(device, "splat"),
+            entry_point: Some("cs_main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        let m = shader_module(device, "splat_composite");
+        let composite = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("splat composite"),
+            layout: Some(&pipeline_layout("splat composite", &composite_layout)),
+            vertex: wgpu::VertexState {
+                module: &m,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &m,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: self.format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        self.splat = Some(Splatter { compute, composite, compute_layout, composite_layout });
+        self
+    }
+
+    /// Whether thin circles are splatted (see [`Renderer::splatting`]).
+    #[must_use]
+    pub fn is_splatting(&self) -> bool {
+        self.splat.is_some()
+    }
+
+    /// Records the compute pass that splats `frame`'s thin circles (see
+    /// [`Renderer::splatting`]), to be submitted before the render pass that draws
+    /// them: the frame's first. Nothing where it has none.
+    pub fn record_splats(&self, enc: &mut wgpu::CommandEncoder, frame: &Frame) {
+        let Some(sp) = &self.splat else { return };
+        let splats: Vec<&ViewSplat> = frame.views.iter().filter_map(|v| v.splat.as_ref()).collect();
+        if splats.is_empty() {
+            return;
+        }
+        for s in &splats {
+            enc.clear_buffer(&s.keys, 0, None);
+        }
+        let mut pass =
+            enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("splat"), timestamp_writes: None });
+        pass.set_pipeline(&sp.compute);
+        for v in &frame.views {
+            if let Some(splat) = &v.splat {
+                pass.set_bind_group(0, &v.bind, &[]);
+                pass.set_bind_group(1, &splat.compute, &[]);
+                // (at most 65,535 groups a dimension: the shader counts rows of them)
+                let across = splat.count.min(65_535);
+                pass.dispatch_workgroups(across, splat.count.div_ceil(across), 1);
+            }
+        }
     }
 
     /// The background of view `k` (0 the main one): its gradient's (top, bottom)
@@ -1020,7 +1214,7 @@ impl Renderer {
         let layout = Layout::new(&scene.views, width, height);
         // the views on the cores side by side (the 100k fibers of the main view and
         // their 100k base points in the S² inset are independent)
-        let made: Vec<(ViewBuffers, usize)> = scene
+        let made: Vec<(ViewBuffers, usize, Option<SplatUpload>)> = scene
             .views
             .par_iter()
             .enumerate()
@@ -1042,6 +1236,53 @@ impl Renderer {
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
                 // (for the levels of detail only)
                 let focal_px = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
+                let vp = rect.view_proj(&cam);
+                // splatting: the depth buffer's value at clip w is a + b / w (clip z is
+                // affine in clip w along every line of sight); where the camera gives
+                // none (an eye on its target), nothing is splatted
+                let splat_depth = self.splat.as_ref().and_then(|_| {
+                    let forward = (cam.target - cam.eye).normalize_or_zero();
+                    let clip = |d: f64| vp * (cam.eye + forward * d).as_vec3().extend(1.0);
+                    let (c1, c2) = (clip(1.0), clip(2.0));
+                    let a = (c2.z - c1.z) / (c2.w - c1.w);
+                    let b = c1.z - a * c1.w;
+                    (a.is_finite() && b.is_finite()).then_some((a, b))
+                });
+                let focal_true = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan();
+                let cam_dist = (cam.eye - cam.target).length();
+                let near_plane = (cam_dist * f64::from(super::camera::NEAR_FRACTION)).max(1e-3);
+                // the points a thin opaque circle takes as a splat, or `None` for a tube:
+                // its tube at most SPLAT_MAX_TUBE_PX where nearest (thinned as the tube
+                // shader thins it, see `near_thinned`), and at most SPLAT_MAX_POINTS for
+                // its radius in pixels where nearest
+                let splat_points = |c: &crate::scene::Circle| -> Option<u32> {
+                    splat_depth?;
+                    let dist = (c.center - cam.eye).length();
+                    let nearest = dist - c.radius;
+                    let tube_px = c.tube_radius * focal_true / nearest.max(0.5 * cam_dist).max(1e-9);
+                    let radius_px = c.radius * focal_true / nearest.max(near_plane);
+                    let points = splat_points_for(radius_px).ceil();
+                    (c.radius > 0.0 && tube_px <= SPLAT_MAX_TUBE_PX && points <= f64::from(SPLAT_MAX_POINTS))
+                        .then(|| (points as u32).max(8))
+                };
+                // a small opaque point splatted as a disc, or `None` for a sphere: its
+                // record a circle of radius 0 whose level of detail holds the disc's
+                // radius in pixels (as f32 bits) and whose points are the side of the
+                // square of pixels it covers
+                let splat_dot = |p: &crate::scene::Point| -> Option<CircleRecord> {
+                    splat_depth?;
+                    let dist = (p.position - cam.eye).length();
+                    // (thinned as the sphere shader thins it)
+                    let px = p.radius * focal_true / dist.max(0.5 * cam_dist).max(1e-9);
+                    (dist - p.radius > near_plane && px <= SPLAT_MAX_DOT_PX).then(|| CircleRecord {
+                        center_radius: f4(p.position, 0.0),
+                        normal_tube: f4(DVec3::Z, p.radius),
+                        color: pack(p.color),
+                        lod: (px as f32).to_bits(),
+                        pad: [0, 2 * (px + 0.5).ceil() as u32 + 1],
+                    })
+                };
+                let mut splats: Vec<CircleRecord> = Vec::new();
                 let px_per_unit = |center: DVec3, radius: f64| {
                     let dist = (center - cam.eye).length().max(radius).max(1e-6);
                     focal_px / dist
@@ -1085,6 +1326,14 @@ impl Renderer {
                             };
                             circles[0].reserve(cs.len());
                             for c in cs {
+                                if slot(c.color) == 0
+                                    && !layer.show_hidden
+                                    && let Some(points) = splat_points(c)
+                                {
+                                    let r = record(c);
+                                    splats.push(CircleRecord { pad: [r.pad[0], points], ..r });
+                                    continue;
+                                }
                                 circles[slot(c.color)].push(record(c));
                                 if layer.show_hidden {
                                     circles[2].push(CircleRecord { color: pack_hidden(c.color), ..record(c) });
@@ -1118,6 +1367,12 @@ impl Renderer {
                         Content::Points(ps) => {
                             spheres[0].reserve(ps.len());
                             for p in ps {
+                                if slot(p.color) == 0
+                                    && let Some(dot) = splat_dot(p)
+                                {
+                                    splats.push(dot);
+                                    continue;
+                                }
                                 spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color, 1.0, DVec3::ZERO));
                             }
                         }
@@ -1159,7 +1414,9 @@ impl Renderer {
                         Content::Labels(_) => {} // text is drawn by the caller's overlay
                     }
                 }
-                let n = circles[0].len() + circles[1].len();
+                // (a splatted point is a circle of radius 0)
+                let n =
+                    circles[0].len() + circles[1].len() + splats.iter().filter(|c| c.center_radius[3] > 0.0).count();
                 // one draw per run of a level of detail, near to far
                 let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
                 // per variant (opaque, translucent, hidden parts): (order, runs), the
@@ -1169,7 +1426,6 @@ impl Renderer {
                 let sphere_order =
                     [0, 1, 2].map(|t| lod_runs(&spheres[t], t >= 1, |c| c.lod, |c| near(c.center_radius)));
                 let minor = SEGMENT_SIDES;
-                let vp = rect.view_proj(&cam);
                 let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
                 let (top, bottom) = self.view_background(k);
                 let globals = Globals {
@@ -1240,13 +1496,78 @@ impl Renderer {
                         sphere_draws: sphere_order.map(|o| o.1),
                         mesh: [0, 1, 2].map(|k| upload(device, &mesh[k])),
                         per_segment: minor * 6,
+                        splat: None,
                     },
                     n,
+                    splat_depth.filter(|_| !splats.is_empty()).map(|(a, b)| {
+                        // the keys' depth steps from the near plane to the farthest point
+                        let far = splats
+                            .iter()
+                            .map(|c| {
+                                let [x, y, z, r] = c.center_radius;
+                                (glam::Vec3::new(x, y, z) - cam.eye.as_vec3()).length() + r
+                            })
+                            .fold(near_plane as f32, f32::max);
+                        let count = splats.len() as u32;
+                        // (the keys a pixel of the view's rectangle)
+                        let (w, h) = (rect.w.ceil() as u32, rect.h.ceil() as u32);
+                        let view = SplatView {
+                            rect: [rect.x, rect.y, rect.w, rect.h],
+                            depth: [near_plane as f32, far, a, b],
+                            // (index + 1 up to the count: its bits)
+                            bits_width: [u32::BITS - count.leading_zeros(), w, h, 0],
+                        };
+                        let buf = |label, contents: &[u8], usage| {
+                            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                                label: Some(label),
+                                contents,
+                                usage,
+                            })
+                        };
+                        let keys = device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("splat keys"),
+                            size: u64::from(w) * u64::from(h) * 4,
+                            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        });
+                        SplatUpload {
+                            records: buf("splats", bytemuck::cast_slice(&splats), wgpu::BufferUsages::STORAGE),
+                            view: buf("splat view", bytemuck::bytes_of(&view), wgpu::BufferUsages::UNIFORM),
+                            count,
+                            keys,
+                        }
+                    }),
                 )
             })
             .collect();
         let circle_count = made.iter().map(|m| m.1).sum();
-        let views: Vec<ViewBuffers> = made.into_iter().map(|m| m.0).collect();
+        let splat_count = made.iter().filter_map(|m| m.2.as_ref()).map(|s| s.count as usize).sum();
+        // each view's splats' bind groups
+        let views: Vec<ViewBuffers> = made
+            .into_iter()
+            .map(|(mut v, _, splat)| {
+                if let (Some(sp), Some(SplatUpload { records, view, count, keys })) = (&self.splat, splat) {
+                    let bind = |layout: &wgpu::BindGroupLayout| {
+                        device.create_bind_group(&wgpu::BindGroupDescriptor {
+                            label: Some("splat"),
+                            layout,
+                            entries: &[
+                                wgpu::BindGroupEntry { binding: 0, resource: records.as_entire_binding() },
+                                wgpu::BindGroupEntry { binding: 1, resource: view.as_entire_binding() },
+                                wgpu::BindGroupEntry { binding: 2, resource: keys.as_entire_binding() },
+                            ],
+                        })
+                    };
+                    v.splat = Some(ViewSplat {
+                        compute: bind(&sp.compute_layout),
+                        composite: bind(&sp.composite_layout),
+                        count,
+                        keys,
+                    });
+                }
+                v
+            })
+            .collect();
         // (composited by the resolve instead of drawn: see `record_resolve`)
         let composited = self.resolve.is_some();
         let backdrop = composited.then(|| {
@@ -1285,9 +1606,13 @@ impl Renderer {
                     let per = u64::from(sphere_vertices(lod) / 3);
                     draws.push((k, Draw::Spheres(variant, start, end, lod), per * u64::from(end - start)));
                 }
+                // the splatted circles among the opaque things, before anything blends
+                if variant == 0 && v.splat.is_some() {
+                    draws.push((k, Draw::Splat, 1));
+                }
             }
         }
-        Frame { views, draws, backdrop, circle_count }
+        Frame { views, draws, backdrop, circle_count, splat_count }
     }
 
     /// Records the draws `part` of `frame` (one of [`Frame::passes`]) into a render
@@ -1345,6 +1670,13 @@ impl Renderer {
                         pass.set_pipeline(pick(&self.spheres, variant));
                         pass.set_vertex_buffer(0, buf.slice(..));
                         pass.draw(0..sphere_vertices(lod), start..end);
+                    }
+                }
+                Draw::Splat => {
+                    if let (Some(sp), Some(splat)) = (&self.splat, &v.splat) {
+                        pass.set_pipeline(&sp.composite);
+                        pass.set_bind_group(1, &splat.composite, &[]);
+                        pass.draw(0..3, 0..1);
                     }
                 }
             }
@@ -1608,6 +1940,31 @@ mod tests {
             }
             assert!(covered.iter().all(|c| *c));
         }
+    }
+
+    #[test]
+    fn a_splat_steps_at_most_a_pixel_across_and_down_around_any_ellipse() {
+        // every step of the points between neighbouring pixels, for ellipses of every
+        // shape turned every way; and no more points than the edge-on one needs
+        let mut worst: f64 = 0.0;
+        for (a, b) in [(40.0, 40.0), (40.0, 20.0), (60.0, 3.0), (25.0, 0.0), (1.5, 0.5)] {
+            let n = splat_points_for(a).ceil() as usize;
+            for k in 0..=36 {
+                let phi = f64::from(k) * std::f64::consts::PI / 36.0;
+                let at = |i: usize| {
+                    let u = std::f64::consts::TAU * i as f64 / n as f64;
+                    let (x, y) = (a * u.cos(), b * u.sin());
+                    (x * phi.cos() - y * phi.sin(), x * phi.sin() + y * phi.cos())
+                };
+                for i in 0..n {
+                    let (p, q) = (at(i), at(i + 1));
+                    worst = worst.max((q.0 - p.0).abs()).max((q.1 - p.1).abs());
+                }
+            }
+        }
+        assert!(worst <= 1.0, "a step of {worst} px");
+        // (seen edge-on along a row the bound is met: a step of close to a pixel)
+        assert!(worst > 0.99, "{worst}: more points than needed");
     }
 
     #[test]

@@ -1,0 +1,56 @@
+// The splatted circles (splat.wgsl) drawn into the picture: one triangle over the
+// view; where a pixel holds a key, the circle's colour, lit as a tube seen face on,
+// at the depth of its point, so that the depth test orders it among everything
+// drawn as triangles.
+
+@group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
+@group(1) @binding(1) var<uniform> view: SplatView;
+@group(1) @binding(2) var<storage, read> keys: array<u32>;
+
+struct Splat {
+    @location(0) color: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+};
+
+@vertex
+fn vs_main(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
+    // (-1,-1), (3,-1), (-1,3): one triangle over the whole viewport
+    let x = f32(i32(vi & 1u) * 4 - 1);
+    let y = f32(i32(vi >> 1u) * 4 - 1);
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
+    // (the view's own pixels: its keys are its own)
+    let size = view.bits_width.yz;
+    let px = min(vec2<u32>(max(pos.xy - view.rect.xy, vec2<f32>(0.0))), size - 1u);
+    let key = keys[px.y * size.x + px.x];
+    let bits = view.bits_width.x;
+    let index = key & ((1u << bits) - 1u);
+    if index == 0u {
+        discard;
+    }
+    let c = circles[index - 1u];
+    // the depth step back to a distance along the line of sight (clip w)
+    let steps = f32((1u << (32u - bits)) - 1u);
+    let t = 1.0 - f32(key >> bits) / steps;
+    let w = mix(view.depth.x, view.depth.y, t);
+    // a pixel-wide tube's colour: the mean of its shading across it, here of the
+    // normal towards the eye (from the circle's centre: the point is not kept) and
+    // four tilted 60° from it either way, for a tube in any direction
+    let to_eye = normalize(globals.eye.xyz - c.center_radius.xyz);
+    let e1 = orthogonal(to_eye);
+    let e2 = cross(to_eye, e1);
+    let base = unpack_color(c.color);
+    let p = c.center_radius.xyz;
+    let front = 0.5;
+    let side = 0.8660254;
+    var lit = shade(base.rgb, to_eye, p);
+    lit += shade(base.rgb, front * to_eye + side * e1, p) + shade(base.rgb, front * to_eye - side * e1, p);
+    lit += shade(base.rgb, front * to_eye + side * e2, p) + shade(base.rgb, front * to_eye - side * e2, p);
+    var out: Splat;
+    out.color = vec4<f32>(lit / 5.0, base.a);
+    out.depth = clamp(view.depth.z + view.depth.w / w, 0.0, 1.0);
+    return out;
+}

@@ -1239,8 +1239,12 @@ impl Renderer {
                 let vp = rect.view_proj(&cam);
                 // splatting: the depth buffer's value at clip w is a + b / w (clip z is
                 // affine in clip w along every line of sight); where the camera gives
-                // none (an eye on its target), nothing is splatted
-                let splat_depth = self.splat.as_ref().and_then(|_| {
+                // none (an eye on its target), or the view's keys would not fit in one
+                // storage buffer, nothing is splatted
+                let keys_bytes = u64::from(rect.w.ceil() as u32) * u64::from(rect.h.ceil() as u32) * 4;
+                let limits = device.limits();
+                let keys_fit = keys_bytes <= limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+                let splat_depth = self.splat.as_ref().filter(|_| keys_fit).and_then(|_| {
                     let forward = (cam.target - cam.eye).normalize_or_zero();
                     let clip = |d: f64| vp * (cam.eye + forward * d).as_vec3().extend(1.0);
                     let (c1, c2) = (clip(1.0), clip(2.0));

@@ -15,6 +15,16 @@
 // small circle's few points do not leave most of a wider group idle
 const LANES: u32 = 8u;
 
+// The larger of the pixel's key and `key` kept in it. A plain load first: a key only
+// grows, so one already as large needs no atomic (which a software rasterizer runs
+// as a compare-and-swap loop, lane by lane), and most points of a dense picture are
+// behind another or in a pixel their own circle's point before them took.
+fn keep_nearest(pixel: u32, key: u32) {
+    if atomicLoad(&keys[pixel]) < key {
+        atomicMax(&keys[pixel], key);
+    }
+}
+
 @compute @workgroup_size(LANES)
 fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>,
            @builtin(local_invocation_index) lane: u32) {
@@ -48,7 +58,7 @@ fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) gro
             if !inside || any(p < vec2<i32>(0)) || any(p >= vec2<i32>(size)) {
                 continue;
             }
-            atomicMax(&keys[u32(p.y) * size.x + u32(p.x)], key);
+            keep_nearest(u32(p.y) * size.x + u32(p.x), key);
         }
         return;
     }
@@ -77,6 +87,6 @@ fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) gro
         }
         // (the view's own pixels: its keys are its own)
         let p = min(vec2<u32>((ndc * vec2<f32>(0.5, -0.5) + 0.5) * r.zw), size - 1u);
-        atomicMax(&keys[p.y * size.x + p.x], splat_key(view, clip.w, ci + 1u));
+        keep_nearest(p.y * size.x + p.x, splat_key(view, clip.w, ci + 1u));
     }
 }

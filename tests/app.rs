@@ -977,8 +977,9 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     drag(&mut h, egui::pos2(320.0, 200.0), egui::vec2(30.0, 5.0));
     let (f, r, showing) = h.state().picture_draws();
     assert!(showing && r > rough && f == full, "rough while it moved");
-    // a big scene's rough picture takes one sample a pixel
+    // a big scene's rough picture takes one sample a pixel, its thin fibers splatted
     assert_eq!(h.state().rough_samples(), Some(1));
+    assert!(h.state().rough_splats(), "the rough picture splats");
     let frames = settle(&mut h).expect("the full picture once it holds still");
     let (f, _, _) = h.state().picture_draws();
     assert_eq!(f, full + 1, "one full picture");

@@ -389,6 +389,13 @@ impl VersorApp {
         self.viewport.as_ref().and_then(viewport::Viewport::rough_samples)
     }
 
+    /// Whether the rough picture, taking one sample a pixel, splats its thin fibers
+    /// and small points (see [`crate::render::Renderer::splatting`]).
+    #[must_use]
+    pub fn rough_splats(&self) -> bool {
+        self.viewport.as_ref().is_some_and(viewport::Viewport::rough_splats)
+    }
+
     /// Whether a picture that keeps changing is drawn rough until it holds still (on
     /// by default on a software renderer; a setting in the panel).
     pub fn set_rough_while_moving(&mut self, on: bool) {

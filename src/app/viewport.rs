@@ -364,6 +364,13 @@ impl Viewport {
         self.rough.as_ref().map(|r| r.target.samples())
     }
 
+    /// Whether the rough picture, when it takes one sample a pixel, splats its thin
+    /// fibers and small points (see [`Renderer::splatting`]).
+    #[must_use]
+    pub fn rough_splats(&self) -> bool {
+        self.rough_samples() == Some(1) && self.renderer_one_sample.as_ref().is_some_and(Renderer::is_splatting)
+    }
+
     /// The picture as `versor render` makes it: `scene` through `camera` at `width` ×
     /// `height`, read back as an image.
     pub fn render_image(

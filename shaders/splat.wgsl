@@ -1,11 +1,12 @@
 // Thin circles as curves of points: a compute pass, one workgroup a circle, that
-// projects points along it (as many as its record says: a pixel apart or closer
-// where it is largest on the screen) and keeps, in each pixel of the view, the key
-// of the nearest (`splat_key`: depth, then circle) by an atomic max. A small point
-// comes as a circle of radius 0 and is splatted as a disc of pixels. No triangles: on a
-// software rasterizer each of a fine curve's triangles costs its set-up and its
-// binning, where a point costs a few instructions. Order free: the max of a set is
-// the same whatever order its members come in. splat_composite.wgsl draws the keys.
+// projects points along it (as many as its record says: each step at most a pixel
+// across and a pixel down where it is largest on the screen) and keeps, in each
+// pixel of the view, the key of the nearest (`splat_key`: depth, then circle) by an
+// atomic max. A small point comes as a circle of radius 0 and is splatted as a disc
+// of pixels. No triangles: on a software rasterizer each of a fine curve's
+// triangles costs its set-up and its binning, where a point costs a few
+// instructions. Order free: the max of a set is the same whatever order its
+// members come in. splat_composite.wgsl draws the keys.
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 @group(1) @binding(1) var<uniform> view: SplatView;

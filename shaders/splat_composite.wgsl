@@ -1,7 +1,7 @@
 // The splatted circles (splat.wgsl) drawn into the picture: one triangle over the
-// view; where a pixel holds a key, the circle's colour, lit as a tube seen face on,
-// at the depth of its point, so that the depth test orders it among everything
-// drawn as triangles.
+// view; where a pixel holds a key, the circle's colour shaded as the mean across a
+// pixel-wide tube, at the depth of its point, so that the depth test orders it
+// among everything drawn as triangles.
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 @group(1) @binding(1) var<uniform> view: SplatView;

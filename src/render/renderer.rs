@@ -1034,9 +1034,10 @@ impl Renderer {
     /// [`SPLAT_MAX_TUBE_PX`] in radius where it is nearest, and not one whose hidden
     /// parts are shown) as a curve of points a pixel wide instead of a tube: a compute
     /// pass (shaders/splat.wgsl) projects points a pixel apart along it and keeps
-    /// each pixel's nearest, and one triangle over the view draws them, lit as a
-    /// tube seen face on, at their depth among the triangles
-    /// (shaders/splat_composite.wgsl). No anti-aliasing and no tube's shading across:
+    /// each pixel's nearest, and one triangle over the view draws them, shaded as
+    /// the mean across a thin tube, at their depth among the triangles
+    /// (shaders/splat_composite.wgsl). A small opaque point (at most
+    /// [`SPLAT_MAX_DOT_PX`] in radius) is splatted as a disc of pixels the same way. No anti-aliasing and no tube's shading across:
     /// a rough picture's way, where a software rasterizer's cost is each triangle's
     /// set-up (10,000 fibers at 640×360: see README). Only with one sample a pixel
     /// and on a device that runs compute passes of the size it dispatches; else this

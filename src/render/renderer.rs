@@ -1280,7 +1280,7 @@ impl Renderer {
                     let dist = (p.position - cam.eye).length();
                     // (thinned as the sphere shader thins it)
                     let px = p.radius * focal_true / dist.max(0.5 * cam_dist).max(1e-9);
-                    (dist - p.radius > near_plane && px <= SPLAT_MAX_DOT_PX).then(|| CircleRecord {
+                    (p.radius > 0.0 && dist - p.radius > near_plane && px <= SPLAT_MAX_DOT_PX).then(|| CircleRecord {
                         center_radius: f4(p.position, 0.0),
                         normal_tube: f4(DVec3::Z, p.radius),
                         color: pack(p.color),

@@ -407,6 +407,13 @@ fn splats_draw_the_rough_picture_of_many_fibers_with_few_triangles() {
     assert!(block_difference(&bare, &b) > 20.0, "the comparison sees the fibers");
     // whatever order the points land in, the same picture
     assert_eq!(picture(&gpu, &target, &splats, &s, &cam), b);
+    // and on targets with no room for the inset, or hardly any for anything (the
+    // window made tiny), a picture and no fault
+    for (w, h) in [(40, 20), (3, 2), (1, 1)] {
+        let tiny = offscreen::Target::with_samples(&gpu.device, w, h, 1).unwrap();
+        let img = picture(&gpu, &tiny, &splats, &s, &cam);
+        assert_eq!(img.dimensions(), (w, h));
+    }
 }
 
 #[test]

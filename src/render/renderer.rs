@@ -1245,7 +1245,10 @@ impl Renderer {
                 // storage buffer, nothing is splatted
                 let keys_bytes = u64::from(rect.w.ceil() as u32) * u64::from(rect.h.ceil() as u32) * 4;
                 let limits = device.limits();
-                let keys_fit = keys_bytes <= limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+                // (nor in a view with no room, which draws nothing: its keys would be
+                // an empty buffer)
+                let keys_fit = !rect.is_empty()
+                    && keys_bytes <= limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
                 let splat_depth = self.splat.as_ref().filter(|_| keys_fit).and_then(|_| {
                     let forward = (cam.target - cam.eye).normalize_or_zero();
                     let clip = |d: f64| vp * (cam.eye + forward * d).as_vec3().extend(1.0);

@@ -40,6 +40,8 @@ struct CircleRec {
 // (splat_composite.wgsl): into one 32-bit key a pixel, the nearest point's depth
 // in the high bits and its circle's index + 1 in the low `index_bits` (0: none).
 struct SplatView {
+    // clip space back to the world: where a pixel's point is
+    world_from_clip: mat4x4<f32>,
     // the view's rectangle on the target: x, y, width, height in pixels
     rect: vec4<f32>,
     // x, y: the distances along the line of sight (clip w) that the depth steps

@@ -1,7 +1,8 @@
 // The splatted circles (splat.wgsl) drawn into the picture: one triangle over the
 // view; where a pixel holds a key, the circle's colour shaded as the mean across a
-// pixel-wide tube, at the depth of its point, so that the depth test orders it
-// among everything drawn as triangles.
+// pixel-wide tube through the point there (found again from the pixel and its
+// depth), at that depth, so that the depth test orders it among everything drawn
+// as triangles.
 
 @group(1) @binding(0) var<storage, read> circles: array<CircleRec>;
 @group(1) @binding(1) var<uniform> view: SplatView;
@@ -36,21 +37,42 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
     let steps = f32((1u << (32u - bits)) - 1u);
     let t = 1.0 - f32(key >> bits) / steps;
     let w = mix(view.depth.x, view.depth.y, t);
-    // a pixel-wide tube's colour: the mean of its shading across it, here of the
-    // normal towards the eye (from the circle's centre: the point is not kept) and
-    // four tilted 60° from it either way, for a tube in any direction
-    let to_eye = normalize(globals.eye.xyz - c.center_radius.xyz);
-    let e1 = orthogonal(to_eye);
-    let e2 = cross(to_eye, e1);
+    let depth = clamp(view.depth.z + view.depth.w / w, 0.0, 1.0);
     let base = unpack_color(c.color);
-    let p = c.center_radius.xyz;
-    let front = 0.5;
-    let side = 0.8660254;
-    var lit = shade(base.rgb, to_eye, p);
-    lit += shade(base.rgb, front * to_eye + side * e1, p) + shade(base.rgb, front * to_eye - side * e1, p);
-    lit += shade(base.rgb, front * to_eye + side * e2, p) + shade(base.rgb, front * to_eye - side * e2, p);
+    // the point itself, from the pixel's centre at that depth
+    let ndc = (pos.xy - view.rect.xy) / view.rect.zw * vec2<f32>(2.0, -2.0) + vec2<f32>(-1.0, 1.0);
+    let h = view.world_from_clip * vec4<f32>(ndc, depth, 1.0);
+    let p = h.xyz / h.w;
+    let to_eye = normalize(globals.eye.xyz - p);
+    var lit: vec3<f32>;
+    if c.center_radius.w > 0.0 {
+        // a pixel-wide tube's colour: the mean of its shading across its silhouette,
+        // at four places evenly across it (the normal there s · side + √(1 − s²) ·
+        // facing, s from −1 to 1), the tube running along the circle's tangent here
+        let radial = p - c.center_radius.xyz;
+        let tangent = normalize(cross(c.normal_tube.xyz, radial) + vec3<f32>(1e-12));
+        let facing = normalize(to_eye - dot(to_eye, tangent) * tangent + vec3<f32>(1e-12));
+        let side = cross(facing, tangent);
+        lit = vec3<f32>(0.0);
+        for (var k = 0; k < 4; k++) {
+            let s = (f32(k) - 1.5) * 0.5;
+            lit += shade(base.rgb, s * side + sqrt(1.0 - s * s) * facing, p);
+        }
+        lit /= 4.0;
+    } else {
+        // a dot: the mean over its sphere's disc, the normal towards the eye and four
+        // tilted 60° from it either way
+        let e1 = orthogonal(to_eye);
+        let e2 = cross(to_eye, e1);
+        let front = 0.5;
+        let tilt = 0.8660254;
+        lit = shade(base.rgb, to_eye, p);
+        lit += shade(base.rgb, front * to_eye + tilt * e1, p) + shade(base.rgb, front * to_eye - tilt * e1, p);
+        lit += shade(base.rgb, front * to_eye + tilt * e2, p) + shade(base.rgb, front * to_eye - tilt * e2, p);
+        lit /= 5.0;
+    }
     var out: Splat;
-    out.color = vec4<f32>(lit / 5.0, base.a);
-    out.depth = clamp(view.depth.z + view.depth.w / w, 0.0, 1.0);
+    out.color = vec4<f32>(lit, base.a);
+    out.depth = depth;
     return out;
 }

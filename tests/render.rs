@@ -396,9 +396,10 @@ fn splats_draw_the_rough_picture_of_many_fibers_with_few_triangles() {
     let a = picture(&gpu, &target, &tubes, &s, &cam);
     let b = picture(&gpu, &target, &splats, &s, &cam);
     let mean = block_difference(&a, &b);
-    // (2.7 here: a pixel-wide curve of one colour where a ribbon shades across;
-    // the picture without its fibers is 54 off)
-    assert!(mean < 5.0, "the splatted picture's 4×4 blocks are {mean:.2} off the tubes'");
+    // (2.0 here, the pixel-wide curve shaded as the mean across the tube through its
+    // point; one colour a circle, the mean at its centre, was 2.7; the picture
+    // without its fibers is 54 off)
+    assert!(mean < 2.5, "the splatted picture's 4×4 blocks are {mean:.2} off the tubes'");
     let bare = {
         let mut s = s.clone();
         s.layers.retain(|l| !matches!(l.content, scene::Content::Circles(_)) || l.view != s.views[0].name);

@@ -176,6 +176,7 @@ pub const SPLAT_MAX_DOT_PX: f64 = 2.5;
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct SplatView {
+    world_from_clip: [[f32; 4]; 4],
     rect: [f32; 4],
     // the clip w the depth steps span, nearest first; a and b of depth = a + b / w
     depth: [f32; 4],
@@ -1521,6 +1522,7 @@ impl Renderer {
                         // (the keys a pixel of the view's rectangle)
                         let (w, h) = (rect.w.ceil() as u32, rect.h.ceil() as u32);
                         let view = SplatView {
+                            world_from_clip: vp.inverse().to_cols_array_2d(),
                             rect: [rect.x, rect.y, rect.w, rect.h],
                             depth: [near_plane as f32, far, a, b],
                             // (index + 1 up to the count: its bits)

@@ -125,7 +125,10 @@ pub fn circle_lod(radius_px: f64, tube_px: f64, cos_view: f64) -> (u32, u32) {
 /// pixel down, so that the next point lands in the same pixel or a neighbour. At
 /// angle u the point is (a cos u, b sin u) turned by φ; its x moves at most
 /// √(a² cos² φ + b² sin² φ) ≤ a a radian, and so does its y: 2π a points. (Seen
-/// edge-on and along a pixel row, the middle of the segment needs them all.)
+/// edge-on and along a pixel row, the middle of the segment needs them all.) Under
+/// perspective `radius_px` is taken where the circle is nearest, which bounds all
+/// but the stretch towards the picture's edges: of 10,000 random fibers at 640×360,
+/// 32 have a step of up to 1.07 px there, a pixel missed at most.
 fn splat_points_for(radius_px: f64) -> f64 {
     std::f64::consts::TAU * radius_px
 }

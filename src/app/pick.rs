@@ -107,16 +107,22 @@ impl Cache {
                 .with_min_len(512)
                 .map(|b| {
                     let pc = hopf::projected_fiber(turn * *b, pole);
-                    let pts = match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
-                        Some(Ok(c)) => c.sample(48),
-                        Some(Err(l)) => l.points,
-                        None => Vec::new(),
-                    };
-                    let on_screen = pts.into_iter().filter_map(|x| {
+                    let on_screen = |x: DVec3| {
                         let [px, py] = main.project(&vp, x)?;
                         Some([px, py, tube * focal_px / cam.eye.distance(x) as f32])
-                    });
-                    on_screen.collect()
+                    };
+                    // (one allocation a fiber, of its size: while S³ spins this is
+                    // 10,000 fibers' every frame)
+                    match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
+                        Some(Ok(c)) => {
+                            let pts = c.points(48);
+                            let mut out = Vec::with_capacity(pts.len());
+                            out.extend(pts.filter_map(on_screen));
+                            out
+                        }
+                        Some(Err(l)) => l.points.into_iter().filter_map(on_screen).collect(),
+                        None => Vec::new(),
+                    }
                 })
                 .collect_into_vec(&mut fibers);
         }

@@ -139,19 +139,40 @@ impl Circle {
     /// `n` points around the circle, the first repeated at the end (a closed strip).
     #[must_use]
     pub fn sample(&self, n: usize) -> Vec<DVec3> {
+        self.points(n).collect()
+    }
+
+    /// [`Circle::sample`] as an iterator, for a caller that keeps only some of the
+    /// points or only what it makes of them: `n` (at least 3) points evenly round
+    /// the circle from angle 0, then the first again.
+    ///
+    /// ```
+    /// # use versor::scene::{Circle, Color};
+    /// # use glam::DVec3;
+    /// let c = Circle { center: DVec3::ZERO, normal: DVec3::Z, radius: 2.0, color: Color::rgb(0, 0, 0), tube_radius: 0.1 };
+    /// let pts: Vec<DVec3> = c.points(4).collect();
+    /// assert_eq!(pts.len(), 5);
+    /// assert!(pts.iter().all(|p| (p.length() - 2.0).abs() < 1e-12 && p.z == 0.0));
+    /// assert_eq!(pts[0], pts[4]);
+    /// // a quarter turn a step
+    /// assert!(pts[0].dot(pts[1]).abs() < 1e-12);
+    /// ```
+    pub fn points(&self, n: usize) -> impl ExactSizeIterator<Item = DVec3> + '_ {
         let n = n.max(3);
         let (u, v) = self.basis();
         // one sin_cos for the step, then exact rotations by it (error ~1e-15 over
         // a few thousand steps, far below any tube radius)
         let (s, c) = (std::f64::consts::TAU / n as f64).sin_cos();
-        let (mut x, mut y) = (1.0f64, 0.0f64);
-        let mut out = Vec::with_capacity(n + 1);
-        for _ in 0..n {
-            out.push(self.center + u * x + v * y);
-            (x, y) = (x * c - y * s, x * s + y * c);
-        }
-        out.push(out[0]);
-        out
+        let mut at = (1.0f64, 0.0f64);
+        (0..n + 1).map(move |k| {
+            if k == n {
+                // the first again, exactly
+                return self.center + u;
+            }
+            let (x, y) = at;
+            at = (x * c - y * s, x * s + y * c);
+            self.center + u * x + v * y
+        })
     }
 }
 

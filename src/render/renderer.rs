@@ -1280,8 +1280,9 @@ impl Renderer {
                 };
                 // a small opaque point splatted as a disc, or `None` for a sphere: its
                 // record a circle of radius 0 whose level of detail holds the disc's
-                // radius in pixels (as f32 bits) and whose points are the side of the
-                // square of pixels it covers
+                // radius r in pixels (as f32 bits) and whose points are the side of the
+                // square of pixels it covers (a pixel whose centre is within r of the
+                // disc's is at most ⌊r + ½⌋ from the one that centre is in, either way)
                 let splat_dot = |p: &crate::scene::Point| -> Option<CircleRecord> {
                     splat_depth?;
                     let dist = (p.position - cam.eye).length();
@@ -1292,7 +1293,7 @@ impl Renderer {
                         normal_tube: f4(DVec3::Z, p.radius),
                         color: pack(p.color),
                         lod: (px as f32).to_bits(),
-                        pad: [0, 2 * (px + 0.5).ceil() as u32 + 1],
+                        pad: [0, 2 * (px + 0.5).floor() as u32 + 1],
                     })
                 };
                 let mut splats: Vec<CircleRecord> = Vec::new();

@@ -10,11 +10,10 @@ struct BgOut {
 
 @vertex
 fn vs_main(@builtin(vertex_index) vi: u32) -> BgOut {
-    let x = f32(i32(vi & 1u) * 4 - 1);
-    let y = f32(i32(vi >> 1u) * 4 - 1);
+    let corner = covering_triangle(vi);
     var out: BgOut;
-    out.pos = vec4<f32>(x, y, 1.0, 1.0);
-    out.t = clamp(y * 0.5 + 0.5, 0.0, 1.0);
+    out.pos = vec4<f32>(corner, 1.0, 1.0);
+    out.t = clamp(corner.y * 0.5 + 0.5, 0.0, 1.0);
     return out;
 }
 

@@ -52,13 +52,33 @@ struct SplatView {
     bits_width: vec4<u32>,
 };
 
+// The depth steps of a view's keys: all the high bits can hold.
+fn splat_steps(view: SplatView) -> u32 {
+    return (1u << (32u - view.bits_width.x)) - 1u;
+}
+
 // The key of a point of circle `index` at clip w `w` (nearer: larger), or of its
 // depth step alone with `index` 0.
 fn splat_key(view: SplatView, w: f32, index: u32) -> u32 {
-    let bits = view.bits_width.x;
-    let steps = (1u << (32u - bits)) - 1u;
     let t = clamp((w - view.depth.x) / max(view.depth.y - view.depth.x, 1e-9), 0.0, 1.0);
-    return (u32(round((1.0 - t) * f32(steps))) << bits) | index;
+    return (u32(round((1.0 - t) * f32(splat_steps(view)))) << view.bits_width.x) | index;
+}
+
+// The circle index + 1 a key holds (0: no point there).
+fn splat_index(view: SplatView, key: u32) -> u32 {
+    return key & ((1u << view.bits_width.x) - 1u);
+}
+
+// The clip w of a key's depth step: `splat_key` undone.
+fn splat_w(view: SplatView, key: u32) -> f32 {
+    let t = 1.0 - f32(key >> view.bits_width.x) / f32(splat_steps(view));
+    return mix(view.depth.x, view.depth.y, t);
+}
+
+// A corner of the one triangle that covers the viewport, (-1,-1), (3,-1), (-1,3) in
+// clip space for vertices 0, 1, 2.
+fn covering_triangle(vi: u32) -> vec2<f32> {
+    return vec2<f32>(f32(i32(vi & 1u) * 4 - 1), f32(i32(vi >> 1u) * 4 - 1));
 }
 
 // sRGB-encoded 8-bit colour to linear RGB (alpha unchanged).

@@ -15,10 +15,7 @@ struct Splat {
 
 @vertex
 fn vs_main(@builtin(vertex_index) vi: u32) -> @builtin(position) vec4<f32> {
-    // (-1,-1), (3,-1), (-1,3): one triangle over the whole viewport
-    let x = f32(i32(vi & 1u) * 4 - 1);
-    let y = f32(i32(vi >> 1u) * 4 - 1);
-    return vec4<f32>(x, y, 0.0, 1.0);
+    return vec4<f32>(covering_triangle(vi), 0.0, 1.0);
 }
 
 @fragment
@@ -27,16 +24,13 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
     let size = view.bits_width.yz;
     let px = min(vec2<u32>(max(pos.xy - view.rect.xy, vec2<f32>(0.0))), size - 1u);
     let key = keys[px.y * size.x + px.x];
-    let bits = view.bits_width.x;
-    let index = key & ((1u << bits) - 1u);
+    let index = splat_index(view, key);
     if index == 0u {
         discard;
     }
     let c = circles[index - 1u];
     // the depth step back to a distance along the line of sight (clip w)
-    let steps = f32((1u << (32u - bits)) - 1u);
-    let t = 1.0 - f32(key >> bits) / steps;
-    let w = mix(view.depth.x, view.depth.y, t);
+    let w = splat_w(view, key);
     let depth = clamp(view.depth.z + view.depth.w / w, 0.0, 1.0);
     let base = unpack_color(c.color);
     // the point itself, from the pixel's centre at that depth

@@ -52,7 +52,8 @@ impl PicturePipelines {
             ],
         });
         let module = shader_module(device, "picture");
-        let pipeline = |entry: &str| full_target_pipeline(device, "picture", &layout, &module, entry, &[], format);
+        let pipeline =
+            |entry: &str| full_target_pipeline(device, "picture", &[&layout], &module, entry, &[], format, None);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("picture"),
             mag_filter: wgpu::FilterMode::Linear,

@@ -86,8 +86,21 @@ impl Camera {
         let up = if forward.cross(Vec3::Z).length() < 1e-4 { Vec3::Y } else { Vec3::Z };
         let view = Mat4::look_at_rh(eye, target, up);
         let dist = (self.eye - self.target).length() as f32;
-        let near = (dist * NEAR_FRACTION).max(1e-3);
-        let proj = Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, near, dist * 20.0 + 50.0);
+        let proj = Mat4::perspective_rh(self.fov_y_rad as f32, aspect as f32, self.near_plane(), dist * 20.0 + 50.0);
         proj * view
+    }
+
+    /// The near clipping plane's distance from the eye: [`NEAR_FRACTION`] of the
+    /// eye's distance from the target, at least 0.001.
+    ///
+    /// ```
+    /// # use versor::render::Camera;
+    /// # use glam::DVec3;
+    /// let cam = Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, fov_y_rad: 0.6 };
+    /// assert!((cam.near_plane() - 0.2).abs() < 1e-6);
+    /// ```
+    #[must_use]
+    pub fn near_plane(&self) -> f32 {
+        ((self.eye - self.target).length() as f32 * NEAR_FRACTION).max(1e-3)
     }
 }

@@ -538,23 +538,28 @@ pub fn resolves_by_shader(device: &wgpu::Device, samples: u32) -> bool {
     samples > 1 && info.backend == wgpu::Backend::Vulkan && info.device_type == wgpu::DeviceType::Cpu
 }
 
-/// A pipeline that draws one triangle over the whole target: `vs_main` of `module`
-/// (no vertex buffers), then its fragment entry `fs_entry` with `constants` for its
-/// overrides and the bind group `bind` at 0, into one `format` target of one sample
-/// with no depth and no blending. The resolve and the window's copy of the picture.
+/// A pipeline that draws one triangle over the whole target (or viewport): `vs_main`
+/// of `module` (no vertex buffers), then its fragment entry `fs_entry` with
+/// `constants` for its overrides and the bind groups `binds` from 0, into one
+/// `format` target of one sample with no blending, and with no depth or the
+/// `depth` given. The resolve, the window's copy of the picture, and the splats'
+/// composite.
 #[must_use]
+#[allow(clippy::too_many_arguments)]
 pub fn full_target_pipeline(
     device: &wgpu::Device,
     label: &str,
-    bind: &wgpu::BindGroupLayout,
+    binds: &[&wgpu::BindGroupLayout],
     module: &wgpu::ShaderModule,
     fs_entry: &str,
     constants: &[(&str, f64)],
     format: wgpu::TextureFormat,
+    depth: Option<wgpu::DepthStencilState>,
 ) -> wgpu::RenderPipeline {
+    let binds: Vec<Option<&wgpu::BindGroupLayout>> = binds.iter().copied().map(Some).collect();
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(label),
-        bind_group_layouts: &[Some(bind)],
+        bind_group_layouts: &binds,
         immediate_size: 0,
     });
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -567,7 +572,7 @@ pub fn full_target_pipeline(
             buffers: &[],
         },
         primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
+        depth_stencil: depth,
         multisample: wgpu::MultisampleState::default(),
         fragment: Some(wgpu::FragmentState {
             module,
@@ -824,8 +829,16 @@ fn resolve_pipeline(
         ],
     });
     let m = shader_module(device, "resolve");
-    let pipeline =
-        full_target_pipeline(device, "resolve", &layout, &m, "fs_main", &[("SAMPLES", f64::from(samples))], format);
+    let pipeline = full_target_pipeline(
+        device,
+        "resolve",
+        &[&layout],
+        &m,
+        "fs_main",
+        &[("SAMPLES", f64::from(samples))],
+        format,
+        None,
+    );
     (pipeline, layout)
 }
 
@@ -1077,53 +1090,36 @@ impl Renderer {
         };
         let compute_layout = layout("splat", wgpu::ShaderStages::COMPUTE, false);
         let composite_layout = layout("splat composite", wgpu::ShaderStages::FRAGMENT, true);
-        let pipeline_layout = |label, l: &wgpu::BindGroupLayout| {
-            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(label),
-                bind_group_layouts: &[Some(&self.layout), Some(l)],
-                immediate_size: 0,
-            })
-        };
         let compute = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some("splat"),
-            layout: Some(&pipeline_layout("splat", &compute_layout)),
+            layout: Some(&device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("splat"),
+                bind_group_layouts: &[Some(&self.layout), Some(&compute_layout)],
+                immediate_size: 0,
+            })),
             module: &shader_module(device, "splat"),
             entry_point: Some("cs_main"),
             compilation_options: Default::default(),
             cache: None,
         });
-        let m = shader_module(device, "splat_composite");
-        let composite = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("splat composite"),
-            layout: Some(&pipeline_layout("splat composite", &composite_layout)),
-            vertex: wgpu::VertexState {
-                module: &m,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &m,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: self.format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        // (depth tested and written: the splats among the triangles)
+        let depth = wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        };
+        let composite = full_target_pipeline(
+            device,
+            "splat composite",
+            &[&self.layout, &composite_layout],
+            &shader_module(device, "splat_composite"),
+            "fs_main",
+            &[],
+            self.format,
+            Some(depth),
+        );
         self.splat = Some(Splatter { compute, composite, compute_layout, composite_layout });
         self
     }
@@ -1241,7 +1237,10 @@ impl Renderer {
                 };
                 // pixels per scene unit at the distance of a thing at `center` of `radius`
                 // (for the levels of detail only)
-                let focal_px = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan() * self.detail;
+                // (and as the picture has it: for splatting, and for the levels of detail
+                // with `detail` times its pixels across)
+                let focal_true = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan();
+                let focal_px = focal_true * self.detail;
                 let vp = rect.view_proj(&cam);
                 // splatting: the depth buffer's value at clip w is a + b / w (clip z is
                 // affine in clip w along every line of sight); where the camera gives
@@ -1261,9 +1260,8 @@ impl Renderer {
                     let b = c1.z - a * c1.w;
                     (a.is_finite() && b.is_finite()).then_some((a, b))
                 });
-                let focal_true = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan();
                 let cam_dist = (cam.eye - cam.target).length();
-                let near_plane = (cam_dist * f64::from(super::camera::NEAR_FRACTION)).max(1e-3);
+                let near_plane = f64::from(cam.near_plane());
                 // the points a thin opaque circle takes as a splat, or `None` for a tube:
                 // its tube at most SPLAT_MAX_TUBE_PX where nearest (thinned as the tube
                 // shader thins it, see `near_thinned`), and at most SPLAT_MAX_POINTS for

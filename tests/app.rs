@@ -767,8 +767,9 @@ fn a_moving_picture_is_drawn_rough_and_in_full_once_it_holds_still() {
         assert_eq!(f, full, "no full picture while it moves");
         assert!(r > rough);
     }
-    // a small scene's rough picture keeps its 4× MSAA
+    // a small scene's rough picture keeps its 4× MSAA, and the full picture's polygons
     assert_eq!(h.state().rough_samples(), Some(4));
+    assert_eq!(h.state().rough_detail(), Some(versor::app::SMOOTH_ROUGH_DETAIL));
     h.drop_at(c + egui::vec2(100.0, 20.0));
     h.run_steps(3);
     let (f, _, showing) = h.state().picture_draws();
@@ -979,6 +980,7 @@ fn a_big_picture_is_drawn_in_full_a_pass_per_frame_once_it_holds_still() {
     assert!(showing && r > rough && f == full, "rough while it moved");
     // a big scene's rough picture takes one sample a pixel, its thin fibers splatted
     assert_eq!(h.state().rough_samples(), Some(1));
+    assert_eq!(h.state().rough_detail(), Some(versor::app::ROUGH_DETAIL));
     assert!(h.state().rough_splats(), "the rough picture splats");
     let frames = settle(&mut h).expect("the full picture once it holds still");
     let (f, _, _) = h.state().picture_draws();

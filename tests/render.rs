@@ -315,6 +315,35 @@ fn a_rough_level_of_detail_takes_fewer_triangles_and_keeps_the_picture() {
 }
 
 #[test]
+fn a_half_size_picture_at_twice_the_detail_takes_the_full_pictures_polygons() {
+    let Some(gpu) = gpu() else { return };
+    // the window's rough picture of a small scene: half the pixels each way, at the
+    // detail of the full picture (`versor::app::SMOOTH_ROUGH_DETAIL`) or at its own
+    let full = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let mut twice = full.clone();
+    twice.detail = versor::app::SMOOTH_ROUGH_DETAIL;
+    let (w, h) = (4 * W, 4 * H);
+    // the rig in lock, its rings large
+    let s = scene::build(&SceneDoc::load("gimbal-lock-ypr").unwrap(), 5.0);
+    let cam = render::Camera::for_view(&s.views[0]);
+    let triangles = |r: &Renderer, w, h| r.prepare(&gpu.device, &s, &cam, w, h).triangles();
+    let (n_full, n_own, n_twice) =
+        (triangles(&full, w, h), triangles(&full, w / 2, h / 2), triangles(&twice, w / 2, h / 2));
+    assert!(n_own * 5 < n_full * 4, "at its own detail the half picture has fewer: {n_own} against {n_full}");
+    assert!(n_twice.abs_diff(n_full) * 50 < n_full, "{n_twice} triangles against the full picture's {n_full}");
+    // and, scaled up as the window shows it (bilinearly), nearer the full picture:
+    // its rings round where its own detail left their corners (0.64 against 0.72
+    // here; the blur of half the pixels is most of either)
+    let big = picture(&gpu, &offscreen::Target::new(&gpu.device, w, h).unwrap(), &full, &s, &cam);
+    let target = offscreen::Target::new(&gpu.device, w / 2, h / 2).unwrap();
+    let shown = |r: &Renderer| {
+        image::imageops::resize(&picture(&gpu, &target, r, &s, &cam), w, h, image::imageops::FilterType::Triangle)
+    };
+    let (d_own, d_twice) = (block_difference(&big, &shown(&full)), block_difference(&big, &shown(&twice)));
+    assert!(d_twice < d_own * 0.95, "twice the detail {d_twice:.2} off the full picture, its own {d_own:.2}");
+}
+
+#[test]
 fn ribbons_and_billboards_draw_the_picture_tubes_and_meshes_draw_with_fewer_triangles() {
     let Some(gpu) = gpu() else { return };
     let (w, h) = (2 * W, 2 * H);

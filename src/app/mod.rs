@@ -12,7 +12,7 @@ mod viewport;
 
 pub use keys::KEYS;
 pub use orbit::OrbitCamera;
-pub use viewport::{ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM};
+pub use viewport::{ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM, SMOOTH_ROUGH_DETAIL};
 
 use crate::render::Theme;
 use crate::scene::{self, Scene, SceneDoc};
@@ -387,6 +387,15 @@ impl VersorApp {
     #[must_use]
     pub fn rough_samples(&self) -> Option<u32> {
         self.viewport.as_ref().and_then(viewport::Viewport::rough_samples)
+    }
+
+    /// The level of detail ([`crate::render::Renderer::detail`]) of the rough picture
+    /// last drawn, if one was: [`ROUGH_DETAIL`] for scenes of
+    /// [`ROUGH_ONE_SAMPLE_FROM`] circles or more, [`SMOOTH_ROUGH_DETAIL`] for smaller
+    /// ones.
+    #[must_use]
+    pub fn rough_detail(&self) -> Option<f64> {
+        self.viewport.as_ref().and_then(viewport::Viewport::rough_detail)
     }
 
     /// Whether the rough picture, taking one sample a pixel, splats its thin fibers

@@ -222,9 +222,20 @@ pub const ROUGH_ONE_SAMPLE_FROM: usize = 500;
 /// are ribbons.
 pub const ROUGH_DETAIL: f64 = 0.5;
 
+/// [`Renderer::detail`] of a small scene's rough picture (fewer than
+/// [`ROUGH_ONE_SAMPLE_FROM`] circles): the full picture's polygons, as if the half
+/// size picture had the window's pixels. At half the pixels' own detail a circle's
+/// polygon is within a window pixel, not half of one, and scaled up its corners
+/// showed as lumps along the gimbal's rings; those few triangles cost little (the
+/// gimbal lock and belt trick demonstrations in a 1280×720 window: the same frame
+/// rates within the noise).
+pub const SMOOTH_ROUGH_DETAIL: f64 = 2.0;
+
 /// The renderers, their targets and the paint callbacks showing them.
 pub struct Viewport {
     renderer: Renderer,
+    // the same at SMOOTH_ROUGH_DETAIL: small scenes' rough pictures
+    renderer_smooth_rough: Renderer,
     // one sample a pixel, made for the first big scene's rough picture (its
     // pipelines take a while to compile on a software rasterizer, and a hardware
     // one never draws rough)
@@ -248,6 +259,8 @@ pub struct Viewport {
     pub draws: u64,
     /// How many times the rough picture was drawn.
     pub rough_draws: u64,
+    // the level of detail the rough picture was last drawn at
+    rough_detail: Option<f64>,
 }
 
 impl Viewport {
@@ -256,8 +269,12 @@ impl Viewport {
     #[must_use]
     pub fn new(rs: &RenderState) -> Self {
         rs.renderer.write().callback_resources.insert(PicturePipelines::new(&rs.device, rs.target_format));
+        let renderer = Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES);
+        let mut renderer_smooth_rough = renderer.clone();
+        renderer_smooth_rough.detail = SMOOTH_ROUGH_DETAIL;
         Self {
-            renderer: Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES),
+            renderer,
+            renderer_smooth_rough,
             renderer_one_sample: None,
             full: None,
             rough: None,
@@ -267,6 +284,7 @@ impl Viewport {
             showing_rough: false,
             draws: 0,
             rough_draws: 0,
+            rough_detail: None,
         }
     }
 
@@ -300,11 +318,12 @@ impl Viewport {
                     r
                 })
             } else {
-                &self.renderer
+                &self.renderer_smooth_rough
             };
             let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)), renderer.samples)?;
             if shown.show(rs, renderer, scene, camera, want) {
                 self.rough_draws += 1;
+                self.rough_detail = Some(renderer.detail);
             }
             self.showing_rough = true;
             return Ok(shown.paint(size));
@@ -351,6 +370,7 @@ impl Viewport {
     pub fn set_theme(&mut self, theme: Theme) -> &mut Self {
         if self.renderer.theme != theme {
             self.renderer.theme = theme;
+            self.renderer_smooth_rough.theme = theme;
             if let Some(r) = &mut self.renderer_one_sample {
                 r.theme = theme;
             }
@@ -363,6 +383,14 @@ impl Viewport {
     #[must_use]
     pub fn rough_samples(&self) -> Option<u32> {
         self.rough.as_ref().map(|r| r.target.samples())
+    }
+
+    /// The [`Renderer::detail`] the rough picture was last drawn at, if it was:
+    /// [`ROUGH_DETAIL`] for scenes of [`ROUGH_ONE_SAMPLE_FROM`] circles or more,
+    /// [`SMOOTH_ROUGH_DETAIL`] for smaller ones.
+    #[must_use]
+    pub fn rough_detail(&self) -> Option<f64> {
+        self.rough_detail
     }
 
     /// Whether the rough picture, when it takes one sample a pixel, splats its thin

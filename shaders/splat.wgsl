@@ -26,6 +26,17 @@ fn keep_nearest(pixel: u32, key: u32) {
     }
 }
 
+// Whether a point at `clip` is behind the eye, or nearer than the near plane or
+// beyond the far one (wgpu's depth runs from 0 at the near plane to 1 at the far one).
+fn out_of_depth(clip: vec4<f32>) -> bool {
+    return clip.w <= 0.0 || clip.z < 0.0 || clip.z > clip.w;
+}
+
+// Normalized device coordinates to the view's pixels, from its top left corner.
+fn to_pixels(ndc: vec2<f32>) -> vec2<f32> {
+    return (ndc * vec2<f32>(0.5, -0.5) + 0.5) * view.rect.zw;
+}
+
 @compute @workgroup_size(LANES)
 fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>,
            @builtin(local_invocation_index) lane: u32) {
@@ -34,19 +45,18 @@ fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) gro
         return;
     }
     let c = circles[ci];
-    let r = view.rect;
     let size = view.bits_width.yz;
     let rad = c.center_radius.w;
     let centre = globals.view_proj * vec4<f32>(c.center_radius.xyz, 1.0);
     if rad == 0.0 {
         // a point: a disc of `lod` pixels' radius (f32 bits) at the sphere's front,
         // over the square of `points` pixels a side about its centre
-        if centre.w <= 0.0 || centre.z < 0.0 || centre.z > centre.w {
+        if out_of_depth(centre) {
             return;
         }
         let radius_px = bitcast<f32>(c.lod);
         let side = max(c.points, 1u);
-        let middle = (centre.xy / centre.w * vec2<f32>(0.5, -0.5) + 0.5) * r.zw;
+        let middle = to_pixels(centre.xy / centre.w);
         let key = splat_key(view, centre.w - c.normal_tube.w, ci + 1u);
         let reach = radius_px * radius_px;
         for (var k = lane; k < side * side; k += LANES) {
@@ -78,8 +88,7 @@ fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) gro
     for (var k = lane; k < count; k += LANES) {
         let clip = centre + at.x * axis1 + at.y * axis2;
         at = vec2<f32>(at.x * turn.x - at.y * turn.y, at.y * turn.x + at.x * turn.y);
-        // (wgpu's depth runs from 0 at the near plane to 1 at the far one)
-        if clip.w <= 0.0 || clip.z < 0.0 || clip.z > clip.w {
+        if out_of_depth(clip) {
             continue;
         }
         let ndc = clip.xy / clip.w;
@@ -87,7 +96,7 @@ fn cs_main(@builtin(workgroup_id) group: vec3<u32>, @builtin(num_workgroups) gro
             continue;
         }
         // (the view's own pixels: its keys are its own)
-        let p = min(vec2<u32>((ndc * vec2<f32>(0.5, -0.5) + 0.5) * r.zw), size - 1u);
+        let p = min(vec2<u32>(to_pixels(ndc)), size - 1u);
         keep_nearest(p.y * size.x + p.x, splat_key(view, clip.w, ci + 1u));
     }
 }

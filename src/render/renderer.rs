@@ -1135,24 +1135,22 @@ impl Renderer {
     /// them: the frame's first. Nothing where it has none.
     pub fn record_splats(&self, enc: &mut wgpu::CommandEncoder, frame: &Frame) {
         let Some(sp) = &self.splat else { return };
-        let splats: Vec<&ViewSplat> = frame.views.iter().filter_map(|v| v.splat.as_ref()).collect();
-        if splats.is_empty() {
+        let splats = || frame.views.iter().filter_map(|v| Some((v, v.splat.as_ref()?)));
+        if splats().next().is_none() {
             return;
         }
-        for s in &splats {
-            enc.clear_buffer(&s.keys, 0, None);
+        for (_, splat) in splats() {
+            enc.clear_buffer(&splat.keys, 0, None);
         }
         let mut pass =
             enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("splat"), timestamp_writes: None });
         pass.set_pipeline(&sp.compute);
-        for v in &frame.views {
-            if let Some(splat) = &v.splat {
-                pass.set_bind_group(0, &v.bind, &[]);
-                pass.set_bind_group(1, &splat.compute, &[]);
-                // (at most 65,535 groups a dimension: the shader counts rows of them)
-                let across = splat.count.min(65_535);
-                pass.dispatch_workgroups(across, splat.count.div_ceil(across), 1);
-            }
+        for (v, splat) in splats() {
+            pass.set_bind_group(0, &v.bind, &[]);
+            pass.set_bind_group(1, &splat.compute, &[]);
+            // (at most 65,535 groups a dimension: the shader counts rows of them)
+            let across = splat.count.min(65_535);
+            pass.dispatch_workgroups(across, splat.count.div_ceil(across), 1);
         }
     }
 
@@ -1260,7 +1258,9 @@ impl Renderer {
                     let b = c1.z - a * c1.w;
                     (a.is_finite() && b.is_finite()).then_some((a, b))
                 });
-                let cam_dist = (cam.eye - cam.target).length();
+                // within this distance of the eye tubes and spheres thin (see
+                // `near_thinned` in common.wgsl): half the camera's from its target
+                let thin_within = 0.5 * (cam.eye - cam.target).length();
                 let near_plane = f64::from(cam.near_plane());
                 // the points a thin opaque circle takes as a splat, or `None` for a tube:
                 // its tube at most SPLAT_MAX_TUBE_PX where nearest (thinned as the tube
@@ -1270,7 +1270,7 @@ impl Renderer {
                     splat_depth?;
                     let dist = (c.center - cam.eye).length();
                     let nearest = dist - c.radius;
-                    let tube_px = c.tube_radius * focal_true / nearest.max(0.5 * cam_dist).max(1e-9);
+                    let tube_px = c.tube_radius * focal_true / nearest.max(thin_within).max(1e-9);
                     let radius_px = c.radius * focal_true / nearest.max(near_plane);
                     let points = splat_points_for(radius_px).ceil();
                     (c.radius > 0.0 && tube_px <= SPLAT_MAX_TUBE_PX && points <= f64::from(SPLAT_MAX_POINTS))
@@ -1285,7 +1285,7 @@ impl Renderer {
                     splat_depth?;
                     let dist = (p.position - cam.eye).length();
                     // (thinned as the sphere shader thins it)
-                    let px = p.radius * focal_true / dist.max(0.5 * cam_dist).max(1e-9);
+                    let px = p.radius * focal_true / dist.max(thin_within).max(1e-9);
                     (p.radius > 0.0 && dist - p.radius > near_plane && px <= SPLAT_MAX_DOT_PX).then(|| CircleRecord {
                         center_radius: f4(p.position, 0.0),
                         normal_tube: f4(DVec3::Z, p.radius),
@@ -1448,14 +1448,8 @@ impl Renderer {
                     fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
                     // z: the coverage of a billboard's disc at or below which a fragment
                     // is dropped (with one sample a pixel, a half-covered one)
-                    // w: within this distance of the eye, tubes and spheres thin (see
-                    // `near_thinned` in common.wgsl)
-                    segments: [
-                        0.0,
-                        minor as f32,
-                        if self.samples == 1 { 0.5 } else { 0.0 },
-                        (0.5 * (cam.eye - cam.target).length()) as f32,
-                    ],
+                    // w: within this distance of the eye, tubes and spheres thin
+                    segments: [0.0, minor as f32, if self.samples == 1 { 0.5 } else { 0.0 }, thin_within as f32],
                     bg_top: top,
                     bg_bottom: bottom,
                 };

@@ -127,9 +127,9 @@ impl Theme {
             }
         };
         // (a little past the contrast asked, so that rounding to 8 bits keeps it)
-        let halo = luminance(self.halo_rgb());
+        let halo = luminance(self.halo_rgb().map(srgb_to_linear));
         let linear = rgb.map(srgb_to_linear);
-        let l = luminance(rgb);
+        let l = luminance(linear);
         match self {
             Theme::Dark => {
                 let least = (TEXT_CONTRAST + 0.05) * (halo + 0.05) - 0.05;
@@ -183,10 +183,9 @@ impl Theme {
 /// The least contrast a label's text stands from its halo, WCAG's for body text.
 pub const TEXT_CONTRAST: f32 = 4.5;
 
-/// WCAG's relative luminance of an sRGB colour: 0.2126 R + 0.7152 G + 0.0722 B of
-/// its linear channels.
-fn luminance(rgb: [u8; 3]) -> f32 {
-    let [r, g, b] = rgb.map(srgb_to_linear);
+/// WCAG's relative luminance of a colour's linear channels: 0.2126 R + 0.7152 G +
+/// 0.0722 B.
+fn luminance([r, g, b]: [f32; 3]) -> f32 {
     0.2126 * r + 0.7152 * g + 0.0722 * b
 }
 

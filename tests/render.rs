@@ -1141,8 +1141,11 @@ fn render_writes_png_gif_and_frames() {
 #[test]
 fn every_joint_of_the_subgroups_stays_in_the_picture_of_any_shape() {
     // (the joints stand 1.6 view heights across: in a window beside its panels,
-    // 957×750, the helical joint was cut off at the left and the spherical at the right)
-    for t in [0.0, 1.0, 2.5, 4.0] {
+    // 957×750, the helical joint was cut off at the left and the spherical at the right;
+    // then the helical joint's arm, swung out towards the eye, touched the left edge)
+    let period = SceneDoc::load("subgroups").unwrap().subgroups.period_s;
+    for k in 0..24 {
+        let t = period * f64::from(k) / 24.0;
         let s = scene::build(&SceneDoc::load("subgroups").unwrap(), t);
         let cam = render::Camera::for_view(&s.views[0]);
         for (w, h) in [(1280, 720), (957, 750), (900, 900), (720, 1280), (1920, 1080)] {
@@ -1150,14 +1153,23 @@ fn every_joint_of_the_subgroups_stays_in_the_picture_of_any_shape() {
             let main = layout.rects[0];
             let vp = main.view_proj(&cam);
             let (room_w, room_h) = main.room();
+            // clear of the edges by a hundredth of the room, not touching them
+            let (mx, my) = (0.01 * room_w, 0.01 * room_h);
             let mut seen = 0;
-            for layer in s.layers.iter().filter(|l| l.path.starts_with("joints/")) {
-                let scene::Content::Mesh(m) = &layer.content else { continue };
-                for p in m.world_positions() {
+            for layer in &s.layers {
+                let points: Vec<glam::DVec3> = match &layer.content {
+                    scene::Content::Mesh(m) if layer.path.starts_with("joints/") => m.world_positions(),
+                    // the axles, the rail, the posts and the helical joint's path
+                    scene::Content::Polylines(v) if layer.path == "axes" => {
+                        v.iter().flat_map(|l| l.points.iter().copied()).collect()
+                    }
+                    _ => continue,
+                };
+                for p in points {
                     let [x, y] = main.project(&vp, p).unwrap();
                     assert!(
-                        (0.0..=room_w).contains(&x) && (0.0..=room_h).contains(&y),
-                        "{} at {w}x{h}, t = {t}: {x} {y}",
+                        (mx..=room_w - mx).contains(&x) && (my..=room_h - my).contains(&y),
+                        "{} at {w}x{h}, t = {t}: {x} {y} in {room_w}x{room_h}",
                         layer.path
                     );
                     seen += 1;

@@ -47,8 +47,9 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
         SceneName::Subgroups,
         "Subgroups of SE(3)",
         DESCRIPTION,
-        // six joints in two rows of three: 1.6 view heights across, the floor more
-        vec![super::View { across: 1.65, ..main_view("Joints", DVec3::new(0.2, -1.6, 1.1), 12.0) }],
+        // six joints in two rows of three: 1.8 view heights across with the helical
+        // joint's arm swung out towards the eye (at the front left), the floor more
+        vec![super::View { across: 1.85, ..main_view("Joints", DVec3::new(0.2, -1.6, 1.1), 12.0) }],
     );
     scene.animated = true;
     scene.period_secs = p.period_s;

@@ -1143,10 +1143,10 @@ fn every_joint_of_the_subgroups_stays_in_the_picture_of_any_shape() {
     // (the joints stand 1.6 view heights across: in a window beside its panels,
     // 957×750, the helical joint was cut off at the left and the spherical at the right;
     // then the helical joint's arm, swung out towards the eye, touched the left edge)
-    let period = SceneDoc::load("subgroups").unwrap().subgroups.period_s;
+    let doc = SceneDoc::load("subgroups").unwrap();
     for k in 0..24 {
-        let t = period * f64::from(k) / 24.0;
-        let s = scene::build(&SceneDoc::load("subgroups").unwrap(), t);
+        let t = doc.subgroups.period_s * f64::from(k) / 24.0;
+        let s = scene::build(&doc, t);
         let cam = render::Camera::for_view(&s.views[0]);
         for (w, h) in [(1280, 720), (957, 750), (900, 900), (720, 1280), (1920, 1080)] {
             let layout = render::Layout::new(&s.views, w, h);

@@ -79,7 +79,7 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
             }
             _ => continue,
         };
-        app.ui_scale = (app.ui_scale * step).clamp(0.5, 3.0);
+        app.ui_scale = super::sane_ui_scale(app.ui_scale * step);
         ctx.set_zoom_factor(app.ui_scale);
     }
     save

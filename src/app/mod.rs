@@ -99,6 +99,16 @@ impl Default for Settings {
 
 const SETTINGS_KEY: &str = "versor-settings";
 
+/// The UI scales the window offers (`+`/`−`, *Settings → UI scale*): from half size
+/// for a small screen to three times for the back of a hall.
+const UI_SCALES: std::ops::RangeInclusive<f32> = 0.5..=3.0;
+
+/// `scale` within [`UI_SCALES`], and 1 for one that is not a number (a settings file
+/// edited by hand: a NaN zoom makes winit panic, and `f32::clamp` keeps NaN).
+fn sane_ui_scale(scale: f32) -> f32 {
+    if scale.is_nan() { 1.0 } else { scale.clamp(*UI_SCALES.start(), *UI_SCALES.end()) }
+}
+
 /// Frame timing for `--frame-stats`.
 #[derive(Debug, Default)]
 struct Stats {
@@ -226,7 +236,7 @@ impl VersorApp {
         if options.frame_stats {
             stats.rss_start_mib = crate::process::memory_mib("VmRSS");
         }
-        let ui_scale = saved.ui_scale.clamp(0.5, 3.0);
+        let ui_scale = sane_ui_scale(saved.ui_scale);
         cc.egui_ctx.set_zoom_factor(ui_scale);
         let theme = options.theme.unwrap_or(if saved.light { Theme::Light } else { Theme::Dark });
         cc.egui_ctx.set_visuals(visuals(theme));
@@ -782,6 +792,43 @@ pub fn forget_stored_state(path: &std::path::Path) -> Result<(), String> {
     }
 }
 
+/// eframe's key for egui's memory in its stored state.
+const EGUI_MEMORY_KEY: &str = "egui";
+
+/// Mends the stored state at `path` where eframe would trust it to a panic: egui's
+/// zoom factor, kept in egui's memory, sizes the window before the app exists, and
+/// winit panics on a zoom of 0 or NaN, or one so large that the window's pixels
+/// overflow (a settings file edited by hand). A zoom outside [`UI_SCALES`] is set
+/// within them, or to 1 if it is not a number; the file is then written again (to a
+/// temporary name, renamed). Everything else is left as it is: eframe checks the
+/// window's own size and place, our settings are checked as they are read, and a
+/// file it cannot read eframe ignores.
+///
+/// # Errors
+/// A file that needs mending but cannot be written, in one line naming it.
+fn mend_stored_state(path: &std::path::Path) -> Result<(), String> {
+    use std::collections::HashMap;
+    use std::io::Write;
+    let Ok(text) = std::fs::read_to_string(path) else { return Ok(()) };
+    let Ok(mut stored) = ron::from_str::<HashMap<String, String>>(&text) else { return Ok(()) };
+    let Some(mut memory) = stored.get(EGUI_MEMORY_KEY).and_then(|m| ron::from_str::<egui::Memory>(m).ok()) else {
+        return Ok(());
+    };
+    let zoom = memory.options.zoom_factor;
+    if UI_SCALES.contains(&zoom) {
+        return Ok(());
+    }
+    memory.options.zoom_factor = sane_ui_scale(zoom);
+    let cannot = |e: &dyn std::fmt::Display| format!("{}: cannot mend the stored settings: {e}", path.display());
+    stored.insert(EGUI_MEMORY_KEY.to_owned(), ron::ser::to_string(&memory).map_err(|e| cannot(&e))?);
+    let text = ron::ser::to_string_pretty(&stored, ron::ser::PrettyConfig::default()).map_err(|e| cannot(&e))?;
+    // (these errors name the file already)
+    let io = |e: anyhow::Error| format!("cannot mend the stored settings: {e}");
+    let out = crate::output::AtomicFile::create(path).map_err(io)?;
+    out.file().and_then(|mut f| Ok(f.write_all(text.as_bytes())?)).map_err(io)?;
+    out.commit().map_err(io)
+}
+
 /// Opens the window and runs until it is closed.
 pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if !crate::process::has_display() {
@@ -811,6 +858,8 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
         // eframe restores the window's size, place and fullscreen from its own file
         // before the app exists: forgetting the settings forgets that too
         forget_stored_state(&dir.join(STORAGE_FILE)).map_err(AppError::Settings)?;
+    } else if let Some(dir) = eframe::storage_dir(APP_ID) {
+        mend_stored_state(&dir.join(STORAGE_FILE)).map_err(AppError::Settings)?;
     }
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -861,7 +910,60 @@ fn visuals(theme: Theme) -> egui::Visuals {
 
 #[cfg(test)]
 mod tests {
-    use super::Settings;
+    use super::{EGUI_MEMORY_KEY, Settings, mend_stored_state, sane_ui_scale};
+    use std::collections::HashMap;
+
+    #[test]
+    fn a_ui_scale_out_of_reach_is_brought_within_it() {
+        assert_eq!(sane_ui_scale(1.5), 1.5);
+        assert_eq!(sane_ui_scale(f32::NAN), 1.0);
+        assert_eq!(sane_ui_scale(f32::INFINITY), 3.0);
+        assert_eq!(sane_ui_scale(0.0), 0.5);
+        assert_eq!(sane_ui_scale(-2.0), 0.5);
+    }
+
+    /// A stored state as eframe writes it, with egui's memory at `zoom`.
+    fn stored_with_zoom(zoom: f32) -> String {
+        let mut memory = egui::Memory::default();
+        memory.options.zoom_factor = zoom;
+        let stored: HashMap<String, String> = [
+            (EGUI_MEMORY_KEY.to_owned(), ron::ser::to_string(&memory).unwrap()),
+            ("versor-settings".to_owned(), "(ui_scale:2.0)".to_owned()),
+        ]
+        .into();
+        ron::ser::to_string_pretty(&stored, ron::ser::PrettyConfig::default()).unwrap()
+    }
+
+    fn stored_zoom(text: &str) -> f32 {
+        let stored: HashMap<String, String> = ron::from_str(text).unwrap();
+        ron::from_str::<egui::Memory>(&stored[EGUI_MEMORY_KEY]).unwrap().options.zoom_factor
+    }
+
+    #[test]
+    fn a_stored_zoom_that_would_panic_winit_is_mended_and_the_rest_kept() {
+        let dir = std::env::temp_dir().join(format!("versor-mend-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("app.ron");
+        // (ron writes NaN and inf as such, and eframe reads them back)
+        for (zoom, mended) in [(f32::NAN, 1.0), (0.0, 0.5), (1e9, 3.0), (f32::INFINITY, 3.0), (-1.0, 0.5)] {
+            std::fs::write(&path, stored_with_zoom(zoom)).unwrap();
+            mend_stored_state(&path).unwrap();
+            let text = std::fs::read_to_string(&path).unwrap();
+            assert_eq!(stored_zoom(&text), mended, "zoom {zoom}");
+            let stored: HashMap<String, String> = ron::from_str(&text).unwrap();
+            assert_eq!(stored["versor-settings"], "(ui_scale:2.0)");
+        }
+        // a sound one, a file eframe cannot read and none at all are left as they are
+        for text in [stored_with_zoom(1.25), "not ron".to_owned(), "{\"egui\": \"(options:5)\"}".to_owned()] {
+            std::fs::write(&path, &text).unwrap();
+            mend_stored_state(&path).unwrap();
+            assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
+        }
+        std::fs::remove_file(&path).unwrap();
+        mend_stored_state(&path).unwrap();
+        assert!(!path.exists());
+        std::fs::remove_dir(&dir).unwrap();
+    }
 
     #[test]
     fn settings_saved_before_the_theme_existed_still_load() {

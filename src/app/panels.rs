@@ -121,7 +121,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
             egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
                 let mut scale = app.ui_scale;
-                if ui.add(slider(&mut scale, 0.5..=3.0).text("UI scale")).changed() {
+                if ui.add(slider(&mut scale, super::UI_SCALES).text("UI scale")).changed() {
                     app.ui_scale = scale;
                     ui.ctx().set_zoom_factor(scale);
                 }

@@ -1160,3 +1160,92 @@ fn reset_settings_removes_the_stored_window_state_and_says_why_it_cannot() {
     assert!(err.starts_with("--reset-settings: cannot remove ") && err.contains("app.ron"), "{err}");
     assert!(!err.contains('\n'));
 }
+
+#[test]
+fn any_typed_rotation_is_set_or_refused_and_the_angles_stay_finite() {
+    let mut h = harness("gimbal");
+    let quats = [
+        "nan 0 0 0",
+        "inf 0 0 0",
+        "0 0 0 0",
+        "1e-320 0 0 0",
+        "1e-45 1e-45 1e-45 1e-45",
+        "1e308 1e308 1e308 1e308",
+        "3.4e38 3.4e38 -3.4e38 3.4e38",
+        "1 0 0",
+        "1 0 0 0 0",
+        "",
+        "1,2,3,4",
+        "-0 -0 -0 -1",
+        "0.7071068 0 0.7071068 0",
+        "x y z w",
+        "−0.5 0.5 0.5 0.5",
+        "0.5; 0.5; 0.5; 0.5",
+        "(0.5, 0.5, 0.5, 0.5)",
+        "[0.5 0.5 0.5 0.5]",
+    ];
+    let matrices = [
+        "nan 0 0 0 1 0 0 0 1",
+        "0 0 0 0 0 0 0 0 0",
+        "1e308 0 0 0 1e308 0 0 0 1e308",
+        "1 1e-7 0 -1e-7 1 0 0 0 1",
+        "-1 0 0 0 -1 0 0 0 1",
+        "1 0 0 0 1 0 0 0 -1",
+        "1 0 0 0 1 0",
+        "1 0 0 0 1 0 0 0 1 0",
+        "0 0 1 0 1 0 -1 0 0.9999999",
+    ];
+    let long = "1".repeat(5000);
+    let cases = quats
+        .iter()
+        .map(|q| ("quaternion (w x y z)", *q, "Set quaternion"))
+        .chain(matrices.iter().map(|m| ("matrix (9 numbers, row-major)", *m, "Set matrix")))
+        .chain([("quaternion (w x y z)", long.as_str(), "Set quaternion")]);
+    for (field, text, set) in cases {
+        let before = h.state().doc.gimbal.angles_deg;
+        // (the field keeps what was typed before: select it all and type over it)
+        h.get_by_label(field).click();
+        h.run_steps(1);
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run_steps(1);
+        h.get_by_label(field).type_text(text);
+        h.run_steps(1);
+        h.get_by_label(set).click();
+        h.run_steps(3);
+        let after = h.state().doc.gimbal.angles_deg;
+        let message = h.state().typed_message.clone().unwrap_or_default();
+        assert!(after.iter().all(|a| a.is_finite()), "{text:?}: {after:?}");
+        assert!(!message.is_empty(), "{text:?}: no word");
+        if message.starts_with("not ") {
+            assert_eq!(after, before, "{text:?} refused ({message}) but the angles moved");
+        }
+    }
+}
+
+#[test]
+fn a_rotation_pasted_from_a_slide_python_or_matlab_is_taken() {
+    let mut h = harness("gimbal");
+    // each R_z(30°) (yaw 30° in ZYX), as a slide, numpy, a tuple and MATLAB write it
+    let (c, s) = (0.8660254037844387, 0.5);
+    let cases = [
+        ("quaternion (w x y z)", "(0.9659258, 0, 0, 0.2588190)".to_owned(), "Set quaternion"),
+        ("quaternion (w x y z)", "[0.9659258 0. 0. 0.258819]".to_owned(), "Set quaternion"),
+        ("quaternion (w x y z)", "[−0.9659258, 0, 0, −0.2588190]".to_owned(), "Set quaternion"),
+        ("matrix (9 numbers, row-major)", format!("[[{c}, -{s}, 0.], [{s}, {c}, 0.], [0., 0., 1.]]"), "Set matrix"),
+        ("matrix (9 numbers, row-major)", format!("[{c} −{s} 0; {s} {c} 0; 0 0 1]"), "Set matrix"),
+    ];
+    for (field, text, set) in cases {
+        h.state_mut().doc.gimbal.angles_deg = [0.0; 3];
+        h.get_by_label(field).click();
+        h.run_steps(1);
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run_steps(1);
+        h.get_by_label(field).type_text(&text);
+        h.run_steps(1);
+        h.get_by_label(set).click();
+        h.run_steps(3);
+        let a = h.state().doc.gimbal.angles_deg;
+        let message = h.state().typed_message.clone().unwrap_or_default();
+        assert!((a[0] - 30.0).abs() < 1e-4 && a[1].abs() < 1e-4 && a[2].abs() < 1e-4, "{text}: {a:?} ({message})");
+    }
+}

@@ -87,13 +87,18 @@ pub enum Typed {
     Matrix,
 }
 
-/// Parses a typed rotation (numbers separated by spaces or commas).
+/// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
+/// slide, Python or MATLAB too (see [`plain_numbers`]).
 ///
 /// ```
 /// # use versor::app::orientation::{parse_rotation, Typed};
 /// let q = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
 /// assert!((q.z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
 /// assert!(parse_rotation(Typed::Matrix, "1 0 0 0 1 0 0 0 2").is_err());
+/// // numpy's nested lists and MATLAB's rows: R_x(90°)
+/// let numpy = parse_rotation(Typed::Matrix, "[[1., 0., 0.], [0., 0., -1.], [0., 1., 0.]]").unwrap();
+/// let matlab = parse_rotation(Typed::Matrix, "[1 0 0; 0 0 -1; 0 1 0]").unwrap();
+/// assert!((numpy.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
     let from = match kind {
@@ -101,8 +106,30 @@ pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
         Typed::Matrix => Kind::Matrix,
     };
     let mut values = Vec::new();
-    parse_numbers(text.trim(), &mut values).map_err(|e| e.to_string())?;
+    parse_numbers(plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
     Converter { from, to: Kind::Quat, degrees: true }.read(&values).map_err(|e| e.to_string())
+}
+
+/// `text` with what a pasted vector or matrix brings with it made plain: brackets
+/// and parentheses (a Python list, numpy's print, a tuple on a slide) and MATLAB's
+/// `;` between rows become spaces, and the minus sign U+2212 (as typeset slides and
+/// versor's own messages print it) becomes `-`. Commas keep their meaning: between
+/// values, none left out.
+///
+/// ```
+/// # use versor::app::orientation::plain_numbers;
+/// assert_eq!(plain_numbers("(−0.5, 0.5)"), " -0.5, 0.5 ");
+/// assert_eq!(plain_numbers("[1 0; 0 1]"), " 1 0  0 1 ");
+/// ```
+#[must_use]
+pub fn plain_numbers(text: &str) -> String {
+    text.chars()
+        .map(|c| match c {
+            '[' | ']' | '(' | ')' | ';' => ' ',
+            '\u{2212}' => '-',
+            c => c,
+        })
+        .collect()
 }
 
 /// The Euler angles (degrees) of `q` in `seq`, and whether they were at lock, where

@@ -501,7 +501,13 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                 Typed::Matrix => &mut app.typed_matrix,
             };
             let l = ui.label(label);
-            let edit = ui.add(egui::TextEdit::singleline(text).hint_text(hint).desired_width(150.0)).labelled_by(l.id);
+            let edit = ui
+                .add(egui::TextEdit::singleline(text).hint_text(hint).desired_width(150.0))
+                .labelled_by(l.id)
+                .on_hover_text(
+                    "numbers separated by spaces or commas; pasted from Python, numpy or MATLAB as they \
+                     print them (brackets, ; between rows, the − sign) is fine too",
+                );
             let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             if ui.button(format!("Set {}", if kind == Typed::Quat { "quaternion" } else { "matrix" })).clicked()
                 || enter

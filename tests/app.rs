@@ -1249,3 +1249,29 @@ fn a_rotation_pasted_from_a_slide_python_or_matlab_is_taken() {
         assert!((a[0] - 30.0).abs() < 1e-4 && a[1].abs() < 1e-4 && a[2].abs() < 1e-4, "{text}: {a:?} ({message})");
     }
 }
+
+#[test]
+fn egui_s_own_zoom_keys_move_the_ui_scale_the_slider_shows_and_keeps() {
+    let mut h = harness("hopf");
+    let zoom = |h: &Harness<'_, VersorApp>| (h.ctx.zoom_factor(), h.state().ui_scale);
+    for _ in 0..12 {
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Plus);
+        h.run_steps(2);
+    }
+    let (z, s) = zoom(&h);
+    assert!(z > 1.5 && (z - s).abs() < 1e-6, "Ctrl + zoomed to {z}, the UI scale says {s}");
+    // and + goes on from there, not from where it was before
+    h.event(egui::Event::Text("+".into()));
+    h.run_steps(2);
+    assert!((h.state().ui_scale - s * 1.1).abs() < 1e-3, "{} after {s}", h.state().ui_scale);
+    // no further down than the UI scales offered (egui's own goes to 0.2)
+    for _ in 0..30 {
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Minus);
+        h.run_steps(2);
+    }
+    let (z, s) = zoom(&h);
+    assert!(z == 0.5 && s == 0.5, "zoom {z}, UI scale {s}");
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Num0);
+    h.run_steps(2);
+    assert_eq!(zoom(&h), (1.0, 1.0));
+}

@@ -9,7 +9,7 @@ pub const KEYS: [(&str, &str); 13] = [
     ("Space", "play / pause"),
     ("R", "reset the camera"),
     ("H", "hide / show every panel"),
-    ("+ / −", "scale the UI up / down (for a projector)"),
+    ("+ / −", "scale the UI up / down (for a projector); Ctrl+0: back to 1"),
     ("F11", "fullscreen on / off"),
     ("F12", "save the picture as versor-SCENE-N.png (as `versor render` draws it)"),
     ("?", "show / hide this list"),

@@ -323,6 +323,20 @@ impl VersorApp {
         self.status = Some(format!("loaded {source}"));
     }
 
+    /// Takes egui's own zoom (Ctrl with `+`, `−` or `0`, as in a browser) as the UI
+    /// scale, within [`UI_SCALES`], so that the slider shows it, `+`/`−` go on from
+    /// it and the settings keep it (it had gone its own way: the UI at 2.3 with the
+    /// slider and the next run at 1.1, and down to egui's 0.2).
+    fn follow_zoom(&mut self, ctx: &egui::Context) {
+        let zoom = ctx.zoom_factor();
+        if zoom != self.ui_scale {
+            self.ui_scale = sane_ui_scale(zoom);
+            if self.ui_scale != zoom {
+                ctx.set_zoom_factor(self.ui_scale);
+            }
+        }
+    }
+
     /// Puts the camera back where the scene's main view asks for it (on a narrow
     /// picture the layout draws it smaller, as `versor render` does: see
     /// [`crate::render::Layout`]).
@@ -664,6 +678,7 @@ impl eframe::App for VersorApp {
         self.stats.last = Some(now);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
         self.advance_time(dt);
+        self.follow_zoom(&ctx);
         let screenshot_size = keys::handle(self, &ctx);
         self.rebuild();
         if self.panels {

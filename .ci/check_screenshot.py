@@ -3,6 +3,7 @@
 pixels take many distinct colours, with no single colour covering almost all of it.
 
     python3 .ci/check_screenshot.py window.png
+    python3 .ci/check_screenshot.py window.png 960x600    (and of this size)
 """
 import struct
 import sys
@@ -63,6 +64,8 @@ def main():
     print(f"{path}: {w}x{h}, {len(counts)} distinct colours in a sample of {total}, the commonest covers {top:.0%}")
     if w < 320 or h < 200 or len(counts) < 50 or top > 0.9:
         raise SystemExit(f"{path}: looks blank")
+    if len(sys.argv) > 2 and f"{w}x{h}" != sys.argv[2]:
+        raise SystemExit(f"{path}: {w}x{h}, expected {sys.argv[2]}")
 
 
 main()

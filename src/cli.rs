@@ -83,10 +83,10 @@ pub struct ViewArgs {
     /// Forget the saved settings (last scene, UI scale, the window's size, place and fullscreen)
     #[arg(long)]
     pub reset_settings: bool,
-    /// Window width in points: pixels at UI scale 1, more at a larger one (default: as last time, else 1280).
+    /// Window width in pixels, at any UI scale (default: as last time, else 1280).
     #[arg(long, value_parser = clap::value_parser!(u32).range(320..=16384), requires = "height")]
     pub width: Option<u32>,
-    /// Window height in points, as the width (default: as last time, else 800).
+    /// Window height in pixels, at any UI scale (default: as last time, else 800).
     #[arg(long, value_parser = clap::value_parser!(u32).range(240..=16384), requires = "width")]
     pub height: Option<u32>,
     /// Start with every panel hidden (H shows them).

@@ -667,8 +667,11 @@ impl eframe::App for VersorApp {
                 ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
             }
             if let Some([w, h]) = self.options.window_size {
-                // eframe restores the last window size over the builder's; a size asked for wins
-                ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(egui::vec2(w, h)));
+                // eframe restores the last window size over the builder's; a size asked
+                // for wins, in pixels whatever the UI scale (egui's sizes are points,
+                // its zoom more pixels each: at UI scale 2, 1920×1080 was 3840×2160)
+                let points = egui::vec2(w, h) / ctx.zoom_factor();
+                ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(points));
             }
         }
         let now = Instant::now();

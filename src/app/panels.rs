@@ -82,7 +82,12 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
 }
 
 pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
-    egui::Panel::left("controls").default_size(340.0).show(ui, |ui| {
+    // as wide as its rows, but at most 45 % of the window, so that the picture stays
+    // the main thing at any UI scale (at 3 in a 1280×800 window the panel had taken
+    // all of it); there what does not fit across is cut off (a sideways scroll would
+    // no longer let the rows widen the panel at all)
+    let most = ui.available_width() * 0.45;
+    egui::Panel::left("controls").default_size(340.0_f32.min(most)).max_size(most).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading(app.scene().title.clone());
             egui::CollapsingHeader::new("About this scene").default_open(false).show(ui, |ui| {
@@ -624,7 +629,14 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let [r, g, b] = theme.text_rgb(c);
         (Color32::from_rgb(r, g, b), halo)
     };
-    let font = egui::FontId::proportional(16.0);
+    // sizes in points, which the UI scale enlarges, but text no taller than a 25th of
+    // the picture's smaller side, twice what `versor render` draws (at UI scale 3 in
+    // a 1280×800 window the labels were 48 px in a picture 585 px tall, over the rig
+    // and one another)
+    // (and never 0: egui's text panics at a size of 0)
+    let shrink = (rect.width().min(rect.height()) / 25.0 / 16.0).clamp(0.25, 1.0);
+    let pt = |points: f32| points * shrink;
+    let font = egui::FontId::proportional(pt(16.0));
     let to_points = |px: [f32; 2]| rect.min + egui::vec2(px[0], px[1]) / ppp;
     let view_rect = |r: &crate::render::ViewRect| {
         egui::Rect::from_min_max(to_points([r.x, r.y]), to_points([r.x + r.w, r.y + r.h]))
@@ -634,7 +646,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     // large UI scale (or in a small window) it shrinks to fit
     let fitting = |text: &str, room: f32| {
         let width = text_width(text);
-        if width > room { egui::FontId::proportional((16.0 * room / width).max(8.0)) } else { font.clone() }
+        if width > room { egui::FontId::proportional((font.size * room / width).max(pt(8.0))) } else { font.clone() }
     };
     for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
         let vr = view_rect(r);
@@ -642,26 +654,26 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             painter.rect_stroke(vr, 4.0, egui::Stroke::new(1.0, Color32::from_gray(110)), egui::StrokeKind::Inside);
         }
         let (title_at, margin) = if k == 0 {
-            (vr.left_top() + egui::vec2(12.0, 10.0), 24.0)
+            (vr.left_top() + egui::vec2(pt(12.0), pt(10.0)), pt(24.0))
         } else {
-            (vr.left_top() + egui::vec2(6.0, 4.0), 12.0)
+            (vr.left_top() + egui::vec2(pt(6.0), pt(4.0)), pt(12.0))
         };
         let title_font = fitting(&view.title, vr.width() - margin);
         halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
     }
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
-    let top = main.left_top() + egui::vec2(8.0, 32.0);
+    let top = main.left_top() + egui::vec2(pt(8.0), pt(32.0));
     let card = (!scene.legend.is_empty()).then(|| {
         let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
-        egui::Rect::from_min_size(top, egui::vec2(widest + 12.0, 20.0 * scene.legend.len() as f32 + 8.0))
+        egui::Rect::from_min_size(top, egui::vec2(widest + pt(12.0), pt(20.0) * scene.legend.len() as f32 + pt(8.0)))
     });
     if let Some(card) = card {
         // on a card, as `versor render` draws it
         let [r, g, b] = theme.card_rgb();
         painter.rect_filled(card, 4.0, Color32::from_rgba_unmultiplied(r, g, b, 170));
-        for (k, (text, color)) in scene.legend.iter().enumerate() {
-            let at = top + egui::vec2(6.0, 4.0 + 20.0 * k as f32);
+        for (row, (text, color)) in scene.legend.iter().enumerate() {
+            let at = top + egui::vec2(pt(6.0), pt(4.0) + pt(20.0) * row as f32);
             halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, coloured(*color));
         }
     }
@@ -701,23 +713,23 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     lines.extend(scene.notes.iter().rev().cloned());
     // (shrunk a little to fit, then wrapped, as `versor render` fits them)
     let (room_w, room_h) = layout.rects[0].room();
-    let room = main.width() * room_w / layout.rects[0].w.max(1.0) - 24.0;
+    let room = main.width() * room_w / layout.rects[0].w.max(1.0) - pt(24.0);
     // (above the insets where they run along the bottom)
     let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
-    let mut up = 10.0;
+    let mut up = pt(10.0);
     for note in &lines {
         let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
         let line_font = egui::FontId::proportional(font.size * scale);
         for line in wrapped.iter().rev() {
             halo_text(
                 &painter,
-                egui::pos2(rect.left() + 12.0, bottom - up),
+                egui::pos2(rect.left() + pt(12.0), bottom - up),
                 egui::Align2::LEFT_BOTTOM,
                 line,
                 &line_font,
                 plain,
             );
-            up += 20.0 * scale;
+            up += pt(20.0) * scale;
         }
     }
 }

@@ -1295,3 +1295,22 @@ fn at_the_largest_ui_scale_the_picture_keeps_most_of_the_window() {
     let (w, ht) = h.state().picture_px;
     assert!(w > 0 && ht > 0, "{w}×{ht}");
 }
+
+#[test]
+fn the_key_list_fits_the_window_at_any_ui_scale() {
+    let mut h = harness("hopf");
+    for _ in 0..12 {
+        h.event(egui::Event::Text("+".into()));
+        h.run_steps(1);
+    }
+    h.event(egui::Event::Text("?".into()));
+    h.run_steps(4);
+    assert!(h.state().help && h.state().ui_scale == 3.0);
+    // its first key and its title bar on the screen (at 3 the list had been twice the
+    // window's height, centred, its top off the screen), the rest a scroll away
+    let screen = h.ctx.content_rect();
+    let first = h.get_by_label("load the lecture presets in order").rect();
+    assert!(screen.contains_rect(first), "{first:?} off {screen:?}");
+    let close = h.get_by_label("Close window").rect();
+    assert!(screen.contains_rect(close), "the close button {close:?} off {screen:?}");
+}

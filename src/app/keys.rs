@@ -88,24 +88,41 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
 /// The `?` overlay.
 pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
     let mut open = app.help;
+    // as large as the list, but within the window, scrolling what does not fit (at
+    // UI scale 3 the list was twice the window's height, its title bar and first
+    // keys off the top); the room left for the title bar and the frame
+    let room = ctx.content_rect().size() * 0.9 - egui::vec2(16.0, 48.0);
     egui::Window::new("Keys")
         .open(&mut open)
         .collapsible(false)
         .resizable(false)
         .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
         .show(ctx, |ui| {
-            egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
-                for (k, what) in KEYS {
-                    ui.strong(k);
-                    ui.label(what);
-                    ui.end_row();
-                }
-                for (n, p) in PRESETS.iter().enumerate() {
-                    ui.label(format!("{}", n + 1));
-                    ui.label(p.name);
-                    ui.end_row();
-                }
-            });
+            // (a window starts small and grows to what its content asks: a scroll
+            // area asks for all of the room when its content is larger)
+            let room = room.max(egui::vec2(64.0, 64.0));
+            egui::ScrollArea::both()
+                .max_width(room.x)
+                .max_height(room.y)
+                .min_scrolled_width(room.x)
+                .min_scrolled_height(room.y)
+                .show(ui, keys_grid);
         });
     app.help = open && app.help;
+}
+
+/// The keys and the presets, a row each.
+fn keys_grid(ui: &mut egui::Ui) {
+    egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+        for (k, what) in KEYS {
+            ui.strong(k);
+            ui.label(what);
+            ui.end_row();
+        }
+        for (n, p) in PRESETS.iter().enumerate() {
+            ui.label(format!("{}", n + 1));
+            ui.label(p.name);
+            ui.end_row();
+        }
+    });
 }

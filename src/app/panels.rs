@@ -664,17 +664,26 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
     let top = main.left_top() + egui::vec2(pt(8.0), pt(32.0));
+    // the room across the main view that the insets leave
+    let (room_w, room_h) = layout.rects[0].room();
+    let across = main.width() * room_w / layout.rects[0].w.max(1.0);
+    // (its text smaller where its widest row would reach the insets: the exponential
+    // map's card ran over them at UI scale 2 in a 1280×800 window)
+    let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
+    let legend_scale = ((across - pt(28.0)) / widest.max(1.0)).clamp(0.6, 1.0);
+    let legend_font = egui::FontId::proportional(font.size * legend_scale);
+    let row_step = pt(20.0) * legend_scale;
     let card = (!scene.legend.is_empty()).then(|| {
-        let widest = scene.legend.iter().map(|(t, _)| text_width(t)).fold(0.0, f32::max);
-        egui::Rect::from_min_size(top, egui::vec2(widest + pt(12.0), pt(20.0) * scene.legend.len() as f32 + pt(8.0)))
+        let size = egui::vec2(widest * legend_scale + pt(12.0), row_step * scene.legend.len() as f32 + pt(8.0));
+        egui::Rect::from_min_size(top, size)
     });
     if let Some(card) = card {
         // on a card, as `versor render` draws it
         let [r, g, b] = theme.card_rgb();
         painter.rect_filled(card, 4.0, Color32::from_rgba_unmultiplied(r, g, b, 170));
         for (row, (text, color)) in scene.legend.iter().enumerate() {
-            let at = top + egui::vec2(pt(6.0), pt(4.0) + pt(20.0) * row as f32);
-            halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &font, coloured(*color));
+            let at = top + egui::vec2(pt(6.0), pt(4.0) + row_step * row as f32);
+            halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &legend_font, coloured(*color));
         }
     }
     // (measured in the picture's pixels, as the labels are placed)
@@ -712,8 +721,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     lines.extend(scene.notes.iter().rev().cloned());
     // (shrunk a little to fit, then wrapped, as `versor render` fits them)
-    let (room_w, room_h) = layout.rects[0].room();
-    let room = main.width() * room_w / layout.rects[0].w.max(1.0) - pt(24.0);
+    let room = across - pt(24.0);
     // (above the insets where they run along the bottom)
     let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
     let mut up = pt(10.0);

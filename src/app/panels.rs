@@ -57,7 +57,8 @@ fn preset_label(source: &str) -> String {
 
 pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
     egui::Panel::bottom("time").show(ui, |ui| {
-        ui.horizontal(|ui| {
+        // (wrapped, as the top bar is: at a large UI scale its end was cut off)
+        ui.horizontal_wrapped(|ui| {
             // (greyed on a still scene: nothing to play, and what it says is kept for
             // when the scene moves, as spin S³ makes the fibration do)
             let animated = app.scene().animated;

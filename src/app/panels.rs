@@ -633,8 +633,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     // sizes in points, which the UI scale enlarges, but text no taller than a 25th of
     // the picture's smaller side, twice what `versor render` draws (at UI scale 3 in
     // a 1280×800 window the labels were 48 px in a picture 585 px tall, over the rig
-    // and one another)
-    // (and never 0: egui's text panics at a size of 0)
+    // and one another), and never 0 (egui's text panics at a size of 0)
     let shrink = (rect.width().min(rect.height()) / 25.0 / 16.0).clamp(0.25, 1.0);
     let pt = |points: f32| points * shrink;
     let font = egui::FontId::proportional(pt(16.0));

@@ -83,11 +83,12 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
 }
 
 pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
-    // as wide as its rows, but at most 45 % of the window, so that the picture stays
-    // the main thing at any UI scale (at 3 in a 1280×800 window the panel had taken
-    // all of it); there what does not fit across is cut off (a sideways scroll would
-    // no longer let the rows widen the panel at all)
-    let most = ui.available_width() * 0.45;
+    // as wide as its rows, but at most 60 % of the window, so that the picture keeps
+    // the rest at any UI scale (at 3 in a 1280×800 window the panel had taken all of
+    // it); there what does not fit across is cut off (a sideways scroll would no
+    // longer let the rows widen the panel at all). 60, not less: at UI scale 1 an
+    // 800-pixel window still shows the rig's readouts whole, as it did
+    let most = ui.available_width() * 0.6;
     egui::Panel::left("controls").default_size(340.0_f32.min(most)).max_size(most).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading(app.scene().title.clone());

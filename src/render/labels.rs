@@ -241,6 +241,9 @@ pub fn placed<'a>(
         }
         let r = layout.rects[p.view];
         let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
+        // (and within its height: in a short window the rig's lock warning, above the
+        // rig, stood half off the top)
+        let (top, bottom) = (r.y + half[1], (r.y + r.h - half[1]).max(r.y + half[1]));
         p.px[0] = p.px[0].clamp(left, right);
         let covers = |c: [f32; 2], (o, h): &([f32; 2], [f32; 2])| {
             (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
@@ -272,7 +275,7 @@ pub fn placed<'a>(
                 .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
                 .map(|(s, o)| {
                     let c = [p.px[0] + (s * dir[0] + o * away[0]) * line, p.px[1] + (s * dir[1] + o * away[1]) * line];
-                    ([c[0].clamp(left, right), c[1]], (s, o))
+                    ([c[0].clamp(left, right), c[1].clamp(top, bottom)], (s, o))
                 })
                 .filter(|&(c, _)| clear(c) && off_line(c))
                 .collect();
@@ -308,12 +311,12 @@ pub fn placed<'a>(
                     m.chosen.insert(key, (so, shown));
                     m.gliding |= shown != target;
                 }
-                p.px = [(p.px[0] + shown[0]).clamp(left, right), p.px[1] + shown[1]];
+                p.px = [(p.px[0] + shown[0]).clamp(left, right), (p.px[1] + shown[1]).clamp(top, bottom)];
                 taken.push((p.px, half));
                 continue;
             }
         }
-        let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], p.px[1] + k * line]);
+        let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], (p.px[1] + k * line).clamp(top, bottom)]);
         // clear of the others and off its line; else clear of the others
         let down_or_up =
             moves.into_iter().find(|&c| clear(c) && off_line(c)).or_else(|| moves.into_iter().find(|&c| clear(c)));
@@ -326,6 +329,7 @@ pub fn placed<'a>(
             })
         };
         p.px = down_or_up.or_else(across).unwrap_or(p.px);
+        p.px[1] = p.px[1].clamp(top, bottom);
         taken.push((p.px, half));
     }
     out
@@ -857,6 +861,39 @@ mod tests {
             // before labels slid at all)
             assert!(seen >= 800 && with * 3 <= without, "{name}: {without} jumps without memory, {with} with");
         }
+    }
+
+    #[test]
+    fn labels_stay_within_their_view_top_to_bottom() {
+        use crate::scene::{SceneName, build};
+        let width = |t: &str| 0.5 * 10.0 * t.chars().count() as f32;
+        let mut checked = 0;
+        // at 400x225 exp-map's "z" stood above the picture, pushed up off its key
+        for (w, h) in [(320, 180), (400, 225), (300, 500), (640, 360)] {
+            let px = text_px(w, h);
+            let line = px * 1.15;
+            for name in SceneName::ALL {
+                for t in [0.0, 2.0, 5.0] {
+                    let scene = build(&SceneDoc::new(name), t);
+                    let layout = Layout::new(&scene.views, w, h);
+                    let key = legend_card(&scene, &layout, px, width);
+                    let camera = Camera::for_view(&scene.views[0]);
+                    for p in placed(&scene, &camera, &layout, width, line, key.as_slice(), None) {
+                        let r = layout.rects[p.view];
+                        let (top, bottom) = (p.px[1] - line * 0.5, p.px[1] + line * 0.5);
+                        assert!(
+                            top >= r.y - 1e-3 && bottom <= r.y + r.h + 1e-3,
+                            "{name:?} at {w}x{h}, t = {t}: {:?} from {top} to {bottom}, the view from {} to {}",
+                            p.label.text,
+                            r.y,
+                            r.y + r.h
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 0);
     }
 
     #[test]

@@ -602,7 +602,7 @@ fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
 }
 
 /// Text inside a dark halo, as `versor render` draws it, so that it reads over any
-/// part of the picture.
+/// part of the picture; returns where the text went.
 fn halo_text(
     painter: &egui::Painter,
     at: egui::Pos2,
@@ -610,12 +610,12 @@ fn halo_text(
     text: &str,
     font: &egui::FontId,
     (c, halo): (Color32, [u8; 3]),
-) {
+) -> egui::Rect {
     let shade = Color32::from_rgba_unmultiplied(halo[0], halo[1], halo[2], 150);
     for d in [egui::vec2(-1.0, -1.0), egui::vec2(1.0, -1.0), egui::vec2(-1.0, 1.0), egui::vec2(1.0, 1.0)] {
         painter.text(at + d, align, text, font.clone(), shade);
     }
-    painter.text(at, align, text, font.clone(), c);
+    painter.text(at, align, text, font.clone(), c)
 }
 
 /// The scene's labels, the view titles and the frames of the insets, drawn by egui
@@ -649,6 +649,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let width = text_width(text);
         if width > room { egui::FontId::proportional((font.size * room / width).max(pt(8.0))) } else { font.clone() }
     };
+    let mut main_title = None;
     for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
         let vr = view_rect(r);
         if k > 0 {
@@ -660,7 +661,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             (vr.left_top() + egui::vec2(pt(6.0), pt(4.0)), pt(12.0))
         };
         let title_font = fitting(&view.title, vr.width() - margin);
-        halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
+        let at = halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
+        if k == 0 {
+            main_title = Some(at);
+        }
     }
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
@@ -689,12 +693,18 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     // (measured in the picture's pixels, as the labels are placed)
     let label_px = |t: &str| text_width(t) * ppp;
-    // (the card in the picture's pixels, which the labels keep off)
+    // (the card and the main view's title in the picture's pixels, which the labels
+    // keep off: in a short window the rig's lock warning, kept below the picture's
+    // top, lay over the title)
     let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
-    let avoid = card.map(|c| {
-        let (a, b) = (to_pixels(c.min), to_pixels(c.max));
-        [a.x, a.y, b.x, b.y]
-    });
+    let avoid: Vec<[f32; 4]> = card
+        .into_iter()
+        .chain(main_title)
+        .map(|c| {
+            let (a, b) = (to_pixels(c.min), to_pixels(c.max));
+            [a.x, a.y, b.x, b.y]
+        })
+        .collect();
     let camera = app.orbit.to_camera();
     let mut memory = app.labels_memory.borrow_mut();
     let line = font.size * 1.15 * ppp;

@@ -91,7 +91,7 @@ pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
     // as large as the list, but within the window, scrolling what does not fit (at
     // UI scale 3 the list was twice the window's height, its title bar and first
     // keys off the top); the room left for the title bar and the frame
-    let room = ctx.content_rect().size() * 0.9 - egui::vec2(16.0, 48.0);
+    let room = (ctx.content_rect().size() * 0.9 - egui::vec2(16.0, 48.0)).max(egui::vec2(64.0, 64.0));
     egui::Window::new("Keys")
         .open(&mut open)
         .collapsible(false)
@@ -100,7 +100,6 @@ pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
         .show(ctx, |ui| {
             // (a window starts small and grows to what its content asks: a scroll
             // area asks for all of the room when its content is larger)
-            let room = room.max(egui::vec2(64.0, 64.0));
             egui::ScrollArea::both()
                 .max_width(room.x)
                 .max_height(room.y)

@@ -870,14 +870,16 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
             ..Default::default()
         });
     }
-    if options.reset_settings
-        && let Some(dir) = eframe::storage_dir(APP_ID)
-    {
-        // eframe restores the window's size, place and fullscreen from its own file
-        // before the app exists: forgetting the settings forgets that too
-        forget_stored_state(&dir.join(STORAGE_FILE)).map_err(AppError::Settings)?;
-    } else if let Some(dir) = eframe::storage_dir(APP_ID) {
-        mend_stored_state(&dir.join(STORAGE_FILE)).map_err(AppError::Settings)?;
+    if let Some(dir) = eframe::storage_dir(APP_ID) {
+        let stored = dir.join(STORAGE_FILE);
+        if options.reset_settings {
+            // eframe restores the window's size, place and fullscreen from its own
+            // file before the app exists: forgetting the settings forgets that too
+            forget_stored_state(&stored)
+        } else {
+            mend_stored_state(&stored)
+        }
+        .map_err(AppError::Settings)?;
     }
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

@@ -1055,11 +1055,10 @@ impl Renderer {
     /// the mean across a thin tube, at their depth among the triangles
     /// (shaders/splat_composite.wgsl). A small opaque point (at most
     /// [`SPLAT_MAX_DOT_PX`] in radius) is splatted as a disc of pixels the same way.
-    /// No anti-aliasing and no tube's shading across: a rough picture's way, where a
-    /// software rasterizer's cost is each triangle's set-up (10,000 fibers at
-    /// 640×360: see README). Only with one sample a pixel
-    /// and on a device that runs compute passes of the size it dispatches; else this
-    /// renderer is returned as it is.
+    /// No anti-aliasing: a rough picture's way, where a software rasterizer's cost is
+    /// each triangle's set-up (10,000 fibers at 640×360: see README). Only with one
+    /// sample a pixel and on a device that runs compute passes of the size it
+    /// dispatches; else this renderer is returned as it is.
     #[must_use]
     pub fn splatting(mut self, device: &wgpu::Device) -> Self {
         let limits = device.limits();

@@ -203,9 +203,15 @@ fn an_animation_plays_at_a_high_frame_rate_too() {
     assert!((played - 0.2).abs() < 0.02, "{played} s played in 48 frames of 1/240 s");
 }
 
-/// Types `text` into the field labelled `field` and presses the button labelled `set`.
+/// Types `text` into the field labelled `field` over what it held and presses the
+/// button labelled `set`.
 fn type_and_set(h: &mut Harness<'_, VersorApp>, field: &str, text: &str, set: &str) {
     h.get_by_label(field).click();
+    h.run_steps(1);
+    // (the field keeps what was typed before: select it all and clear it)
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run_steps(1);
+    h.key_press(egui::Key::Delete);
     h.run_steps(1);
     h.get_by_label(field).type_text(text);
     h.run_steps(1);
@@ -1203,15 +1209,7 @@ fn any_typed_rotation_is_set_or_refused_and_the_angles_stay_finite() {
         .chain([("quaternion (w x y z)", long.as_str(), "Set quaternion")]);
     for (field, text, set) in cases {
         let before = h.state().doc.gimbal.angles_deg;
-        // (the field keeps what was typed before: select it all and type over it)
-        h.get_by_label(field).click();
-        h.run_steps(1);
-        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-        h.run_steps(1);
-        h.get_by_label(field).type_text(text);
-        h.run_steps(1);
-        h.get_by_label(set).click();
-        h.run_steps(3);
+        type_and_set(&mut h, field, text, set);
         let after = h.state().doc.gimbal.angles_deg;
         let message = h.state().typed_message.clone().unwrap_or_default();
         assert!(after.iter().all(|a| a.is_finite()), "{text:?}: {after:?}");
@@ -1236,14 +1234,7 @@ fn a_rotation_pasted_from_a_slide_python_or_matlab_is_taken() {
     ];
     for (field, text, set) in cases {
         h.state_mut().doc.gimbal.angles_deg = [0.0; 3];
-        h.get_by_label(field).click();
-        h.run_steps(1);
-        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-        h.run_steps(1);
-        h.get_by_label(field).type_text(&text);
-        h.run_steps(1);
-        h.get_by_label(set).click();
-        h.run_steps(3);
+        type_and_set(&mut h, field, &text, set);
         let a = h.state().doc.gimbal.angles_deg;
         let message = h.state().typed_message.clone().unwrap_or_default();
         assert!((a[0] - 30.0).abs() < 1e-4 && a[1].abs() < 1e-4 && a[2].abs() < 1e-4, "{text}: {a:?} ({message})");
@@ -1276,14 +1267,19 @@ fn egui_s_own_zoom_keys_move_the_ui_scale_the_slider_shows_and_keeps() {
     assert_eq!(zoom(&h), (1.0, 1.0));
 }
 
-#[test]
-fn at_the_largest_ui_scale_the_picture_keeps_its_share_of_the_window() {
-    let mut h = harness("gimbal-lock-ypr");
-    let (w1, _) = h.state().picture_px;
+/// Presses `+` until the UI scale is at its largest (3: twelve steps of 1.1 from 1).
+fn ui_scale_to_the_largest(h: &mut Harness<'_, VersorApp>) {
     for _ in 0..12 {
         h.event(egui::Event::Text("+".into()));
         h.run_steps(1);
     }
+}
+
+#[test]
+fn at_the_largest_ui_scale_the_picture_keeps_its_share_of_the_window() {
+    let mut h = harness("gimbal-lock-ypr");
+    let (w1, _) = h.state().picture_px;
+    ui_scale_to_the_largest(&mut h);
     h.run_steps(3);
     assert_eq!(h.state().ui_scale, 3.0);
     // the side panel at most 60 % of the window (it had taken all of a 1280×800 one)
@@ -1299,10 +1295,7 @@ fn at_the_largest_ui_scale_the_picture_keeps_its_share_of_the_window() {
 #[test]
 fn the_key_list_fits_the_window_at_any_ui_scale() {
     let mut h = harness("hopf");
-    for _ in 0..12 {
-        h.event(egui::Event::Text("+".into()));
-        h.run_steps(1);
-    }
+    ui_scale_to_the_largest(&mut h);
     h.event(egui::Event::Text("?".into()));
     h.run_steps(4);
     assert!(h.state().help && h.state().ui_scale == 3.0);

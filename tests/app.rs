@@ -487,25 +487,13 @@ fn clicking_a_fiber_keeps_it_lit_and_clicking_again_lets_it_go() {
 }
 
 #[test]
-fn the_panel_says_where_the_pointer_stops_finding_fibers() {
-    let mut h = harness("hopf");
-    let says =
-        |h: &Harness<'_, VersorApp>| h.query_by_label_contains("the pointer finds fibers among at most").is_some();
-    h.state_mut().doc.set("hopf.pattern=random").unwrap();
-    h.run_steps(2);
-    assert!(!says(&h), "64 fibers: every one answers");
-    h.state_mut().doc.set("hopf.count=30000").unwrap();
-    h.run_steps(2);
-    assert!(says(&h), "30,000 fibers: more than the pointer searches");
-}
-
-#[test]
-fn hovering_one_of_ten_thousand_fibers_lights_one_under_the_pointer() {
-    let mut h = random_fibers(10000);
+fn hovering_one_of_thirty_thousand_fibers_lights_one_under_the_pointer() {
+    // (more than the 20,000 the pointer once searched at most)
+    let mut h = random_fibers(30000);
     let at = [500.0f32, 420.0];
     h.hover_at(egui::pos2(at[0], at[1]));
     h.run_steps(2);
-    let k = h.state().hover.expect("a fiber under the pointer among 10,000");
+    let k = h.state().hover.expect("a fiber under the pointer among 30,000");
     let base = versor::scene::hopf_base_points(&h.state().doc.hopf)[k];
     let near = fiber_on_screen(&h, base)
         .iter()

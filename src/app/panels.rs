@@ -247,15 +247,6 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                             "software renderer: above ~20,000 fibers the full picture takes a second or more",
                         );
                     }
-                    if h.count as usize > super::pick::MAX_HOVER_FIBERS {
-                        ui.label(
-                            RichText::new(format!(
-                                "the pointer finds fibers among at most {}; base points on S² still answer",
-                                super::pick::MAX_HOVER_FIBERS
-                            ))
-                            .weak(),
-                        );
-                    }
                 }
                 HopfPattern::Points => {
                     ui.horizontal(|ui| {

@@ -9,23 +9,6 @@ use crate::scene::{self, Color, SceneName, params::HopfPattern, params::unit_qua
 use glam::{DVec3, Vec4};
 use rayon::prelude::*;
 
-/// Above this many fibers, hovering does not search them: as many as the software
-/// renderer draws in a second, and 1M points to project (22 ms a frame with S³
-/// spinning, 9 for 10,000, on 2 cores beside the software renderer).
-pub(super) const MAX_HOVER_FIBERS: usize = 20_000;
-
-/// Screen positions of the fibers and base points, kept while the picture is the same.
-#[derive(Default)]
-pub(super) struct Cache {
-    key: Option<(u64, [f64; 7], (u32, u32))>,
-    /// Each fiber's points on the main view: target pixel, and the tube's radius on
-    /// the screen there in pixels (the larger, the nearer the eye).
-    /// Made when the pointer is first over the main view (while S³ spins, that is a
-    /// frame's worth of work every frame).
-    fibers: Option<Vec<Vec<[f32; 3]>>>,
-    bases: Vec<Option<[f32; 2]>>,
-}
-
 /// Where the ray through target pixel `px` meets the unit sphere (nearest hit).
 fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
     let vp = rect.view_proj(cam);
@@ -50,6 +33,143 @@ fn sphere_hit(cam: &Camera, rect: &ViewRect, px: [f32; 2]) -> Option<DVec3> {
 
 fn dist2(a: [f32; 2], b: [f32; 2]) -> f32 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+}
+
+/// The points a hovered fiber's circle is searched at: a 48-gon, whose chords stray
+/// from the circle by 0.2 % of its radius (under a pixel for a circle 450 px across).
+const RING_POINTS: usize = 48;
+
+/// A fiber as the pointer is searched against on the main view.
+enum Shape {
+    /// A circle, kept whole: its points are projected only when the pointer may be
+    /// near it (see [`Ring::farther_than`]).
+    Ring(Ring),
+    /// A line or a huge circle, clipped to an open polyline: its points on the view
+    /// (target pixel, and the tube's radius on the screen there in pixels).
+    Path(Vec<[f32; 3]>),
+}
+
+/// A fiber's circle in the main view's clip space, `c + cos u · a1 + sin u · a2`
+/// (the projection is linear before the divide), and from the eye in the world the
+/// same way: enough to bound how near its polygon comes to a pixel, and to project
+/// its points, with a few multiply-adds each.
+struct Ring {
+    clip: [Vec4; 3],
+    from_eye: [glam::Vec3; 3],
+}
+
+/// The cosines and sines of the turns of a [`RING_POINTS`]-gon, its first point again
+/// at the end (exactly, so that the polygon closes).
+static RING_TURNS: std::sync::LazyLock<Vec<(f32, f32)>> = std::sync::LazyLock::new(|| {
+    let mut turns: Vec<(f32, f32)> = (0..RING_POINTS)
+        .map(|k| {
+            let (s, c) = (std::f64::consts::TAU * k as f64 / RING_POINTS as f64).sin_cos();
+            (c as f32, s as f32)
+        })
+        .collect();
+    turns.push(turns[0]);
+    turns
+});
+
+impl Ring {
+    fn new(circle: &scene::Circle, view_proj: &glam::Mat4, eye: DVec3) -> Self {
+        let (u, v) = circle.basis();
+        let (c, u, v) = (circle.center.as_vec3(), u.as_vec3(), v.as_vec3());
+        let clip = [*view_proj * c.extend(1.0), *view_proj * u.extend(0.0), *view_proj * v.extend(0.0)];
+        Self { clip, from_eye: [c - eye.as_vec3(), u, v] }
+    }
+
+    /// The [`RING_POINTS`]-gon's points on the view `rect` (as [`Fibers::on_screen`]
+    /// places them, leaving out those nearer than the near plane) into `out`.
+    fn points(&self, rect: &ViewRect, tube_px: f32, out: &mut Vec<[f32; 3]>) {
+        let [c, a1, a2] = self.clip;
+        let [e0, e1, e2] = self.from_eye;
+        out.clear();
+        out.extend(RING_TURNS.iter().filter_map(|&(cos, sin)| {
+            let x = c + cos * a1 + sin * a2;
+            // (as `ViewRect::project`)
+            if x.w <= 1e-6 || x.z < 0.0 {
+                return None;
+            }
+            let from_eye = e0 + cos * e1 + sin * e2;
+            Some([
+                rect.x + (x.x / x.w * 0.5 + 0.5) * rect.w,
+                rect.y + (0.5 - x.y / x.w * 0.5) * rect.h,
+                tube_px / from_eye.length(),
+            ])
+        }));
+    }
+
+    /// Whether every point of the ring's [`RING_POINTS`]-gon, and every chord
+    /// between them, lands farther than `within` pixels from target pixel `px` on
+    /// the view `rect` (false when that cannot be told: the circle reaches behind
+    /// the near plane).
+    ///
+    /// A point at angle u on the circle scaled by s about its centre (the polygon's
+    /// chords lie between s = cos(π/n) and 1) is `s` times the clip columns; its
+    /// offset from `px` in pixels is `g(u) / w(u)`, with g = S (xy − p w) linear in
+    /// (s cos u, s sin u): g = g0 + s M (cos u, sin u), M's columns g1 and g2. Then
+    /// |g| ≥ |g0| − σmax and |g| ≥ s σmin − |g0| (σ the singular values of M),
+    /// while 0 < w ≤ w0 + |(w1, w2)|: so the offset is at least the larger bound over
+    /// that largest w.
+    fn farther_than(&self, rect: &ViewRect, px: [f32; 2], within: f32) -> bool {
+        let [c, a1, a2] = self.clip.map(|v| v.as_dvec4());
+        // (no `hypot`: its care for overflow costs, and these are pixels and depths)
+        let len = |x: f64, y: f64| (x * x + y * y).sqrt();
+        let reach_w = len(a1.w, a2.w);
+        let (w_min, w_max) = (c.w - reach_w, c.w + reach_w);
+        // (`ViewRect::project` drops points so near or nearer than the near plane,
+        // and the segment across the gap is searched too)
+        if w_min <= 1e-5 || c.z - len(a1.z, a2.z) < 0.0 {
+            return false;
+        }
+        // the pixel in normalized device coordinates, and pixels an NDC unit
+        let ndc = [f64::from((px[0] - rect.x) / rect.w) * 2.0 - 1.0, 1.0 - f64::from((px[1] - rect.y) / rect.h) * 2.0];
+        let scale = [0.5 * f64::from(rect.w), 0.5 * f64::from(rect.h)];
+        let g = |v: glam::DVec4| [scale[0] * (v.x - ndc[0] * v.w), scale[1] * (v.y - ndc[1] * v.w)];
+        let (g0, g1, g2) = (g(c), g(a1), g(a2));
+        let (a, b, d) = (g1[0].powi(2) + g1[1].powi(2), g1[0] * g2[0] + g1[1] * g2[1], g2[0].powi(2) + g2[1].powi(2));
+        let spread = (0.25 * (a - d).powi(2) + b * b).sqrt();
+        let sigma_max = (0.5 * (a + d) + spread).sqrt();
+        let sigma_min = (0.5 * (a + d) - spread).max(0.0).sqrt();
+        let g0_len = len(g0[0], g0[1]);
+        let s_min = (std::f64::consts::PI / RING_POINTS as f64).cos();
+        let nearest = (g0_len - sigma_max).max(s_min * sigma_min - g0_len);
+        // (a margin for the rounding of f32 clip coordinates and pixels)
+        nearest / w_max > f64::from(within) * (1.0 + 1e-3) + 0.05
+    }
+}
+
+/// Screen positions of the fibers and base points, kept while the picture is the same.
+#[derive(Default)]
+pub(super) struct Cache {
+    key: Option<(u64, [f64; 7], (u32, u32))>,
+    /// Each fiber as the pointer is searched against on the main view, with what
+    /// its points' tube radii on the screen are found from: the eye, and pixels a
+    /// unit at unit distance. Made when the pointer is first over the main view
+    /// (while S³ spins, that is every frame; so a circle is kept as a circle, its
+    /// points projected only when the pointer is near it).
+    fibers: Option<Fibers>,
+    bases: Vec<Option<[f32; 2]>>,
+}
+
+/// The fibers on the main view (see [`Cache`]).
+struct Fibers {
+    shapes: Vec<Shape>,
+    view_proj: glam::Mat4,
+    rect: ViewRect,
+    eye: DVec3,
+    /// The tube's radius on the screen at unit distance from the eye, in pixels.
+    tube_px: f32,
+}
+
+impl Fibers {
+    /// A fiber's point `x` on the view: target pixel, and the tube's radius on
+    /// the screen there, in pixels; `None` where nothing is drawn.
+    fn on_screen(&self, x: DVec3) -> Option<[f32; 3]> {
+        let [px, py] = self.rect.project(&self.view_proj, x)?;
+        Some([px, py, self.tube_px / self.eye.distance(x) as f32])
+    }
 }
 
 impl Cache {
@@ -83,7 +203,7 @@ impl Cache {
         };
     }
 
-    /// Projects the fibers onto the main view, if not yet done for this picture.
+    /// Places the fibers on the main view, if not yet done for this picture.
     fn project_fibers(&mut self, app: &VersorApp, layout: &Layout) {
         if self.fibers.is_some() {
             return;
@@ -93,39 +213,32 @@ impl Cache {
         let turn = scene::hopf_spin(p, app.time);
         let main = &layout.rects[0];
         let cam = app.orbit.to_camera();
-        let vp = main.view_proj(&cam);
         // pixels a unit at unit distance from the eye
         let focal_px = 0.5 * main.h * main.zoom / (0.5 * cam.fov_y_rad).tan() as f32;
-        let tube = p.tube_radius as f32;
-        let mut fibers = Vec::new();
-        if bases.len() <= MAX_HOVER_FIBERS {
-            let pole = unit_quat(p.pole);
-            let reach = scene::hopf_fiber_reach(p);
-            // (on the cores side by side: while S³ spins this is every frame's)
-            bases
-                .par_iter()
-                .with_min_len(512)
-                .map(|b| {
-                    let pc = hopf::projected_fiber(turn * *b, pole);
-                    let on_screen = |x: DVec3| {
-                        let [px, py] = main.project(&vp, x)?;
-                        Some([px, py, tube * focal_px / cam.eye.distance(x) as f32])
-                    };
-                    // (one allocation a fiber, of its size: while S³ spins this is
-                    // 10,000 fibers' every frame)
-                    match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
-                        Some(Ok(c)) => {
-                            let pts = c.points(48);
-                            let mut out = Vec::with_capacity(pts.len());
-                            out.extend(pts.filter_map(on_screen));
-                            out
-                        }
-                        Some(Err(l)) => l.points.into_iter().filter_map(on_screen).collect(),
-                        None => Vec::new(),
-                    }
-                })
-                .collect_into_vec(&mut fibers);
-        }
+        let mut fibers = Fibers {
+            shapes: Vec::new(),
+            view_proj: main.view_proj(&cam),
+            rect: *main,
+            eye: cam.eye,
+            tube_px: p.tube_radius as f32 * focal_px,
+        };
+        let pole = unit_quat(p.pole);
+        let reach = scene::hopf_fiber_reach(p);
+        let mut shapes = Vec::new();
+        // (on the cores side by side: while S³ spins this is every frame's)
+        bases
+            .par_iter()
+            .with_min_len(512)
+            .map(|b| {
+                let pc = hopf::projected_fiber(turn * *b, pole);
+                match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
+                    Some(Ok(c)) => Shape::Ring(Ring::new(&c, &fibers.view_proj, fibers.eye)),
+                    Some(Err(l)) => Shape::Path(l.points.into_iter().filter_map(|x| fibers.on_screen(x)).collect()),
+                    None => Shape::Path(Vec::new()),
+                }
+            })
+            .collect_into_vec(&mut shapes);
+        fibers.shapes = shapes;
         self.fibers = Some(fibers);
     }
 
@@ -143,25 +256,73 @@ impl Cache {
     /// `slack` pixels), the one nearest the eye there, which is the one seen among
     /// many; failing that, the nearest on the screen within `within` pixels.
     fn nearest_fiber(&self, px: [f32; 2], slack: f32, within: f32) -> Option<usize> {
-        // (fiber, squared distance on the screen) and (fiber, tube radius on the screen)
-        let mut nearest: Option<(usize, f32)> = None;
-        let mut front: Option<(usize, f32)> = None;
-        for (i, pts) in self.fibers.iter().flatten().enumerate() {
-            for w in pts.windows(2) {
-                let (d, t) = segment_dist2(px, [w[0][0], w[0][1]], [w[1][0], w[1][1]]);
-                if d > within * within {
-                    continue;
-                }
-                if nearest.is_none_or(|b| d < b.1) {
-                    nearest = Some((i, d));
-                }
-                let r = w[0][2] + t * (w[1][2] - w[0][2]);
-                if d <= (r + slack).powi(2) && front.is_none_or(|b| r > b.1) {
-                    front = Some((i, r));
-                }
+        let fibers = self.fibers.as_ref()?;
+        // (on the cores side by side, each keeping the first of equals, as one
+        // search in order would)
+        let best = fibers
+            .shapes
+            .par_iter()
+            .enumerate()
+            .with_min_len(4096)
+            .fold(
+                || (Found::default(), Vec::with_capacity(RING_POINTS + 1)),
+                |(mut found, mut ring_points), (i, shape)| {
+                    match shape {
+                        Shape::Path(pts) => found.search(i, pts, px, slack, within),
+                        Shape::Ring(ring) if ring.farther_than(&fibers.rect, px, within) => {}
+                        Shape::Ring(ring) => {
+                            ring.points(&fibers.rect, fibers.tube_px, &mut ring_points);
+                            found.search(i, &ring_points, px, slack, within);
+                        }
+                    }
+                    (found, ring_points)
+                },
+            )
+            .map(|(found, _)| found)
+            .reduce(Found::default, Found::or);
+        best.front.or(best.nearest).map(|b| b.0)
+    }
+}
+
+/// What [`Cache::nearest_fiber`] found so far: the fiber nearest on the screen, with
+/// its squared distance, and the one in front whose tube covers the pixel, with its
+/// tube's radius there.
+#[derive(Default)]
+struct Found {
+    nearest: Option<(usize, f32)>,
+    front: Option<(usize, f32)>,
+}
+
+impl Found {
+    /// Searches fiber `i`'s points on the screen `pts`.
+    fn search(&mut self, i: usize, pts: &[[f32; 3]], px: [f32; 2], slack: f32, within: f32) {
+        for w in pts.windows(2) {
+            let (d, t) = segment_dist2(px, [w[0][0], w[0][1]], [w[1][0], w[1][1]]);
+            if d > within * within {
+                continue;
+            }
+            if self.nearest.is_none_or(|b| d < b.1) {
+                self.nearest = Some((i, d));
+            }
+            let r = w[0][2] + t * (w[1][2] - w[0][2]);
+            if d <= (r + slack).powi(2) && self.front.is_none_or(|b| r > b.1) {
+                self.front = Some((i, r));
             }
         }
-        front.or(nearest).map(|b| b.0)
+    }
+
+    /// The better of two searches of fibers, `self`'s before `other`'s (of equals,
+    /// the first).
+    fn or(self, other: Self) -> Self {
+        let nearest = match (self.nearest, other.nearest) {
+            (Some(a), Some(b)) => Some(if b.1 < a.1 { b } else { a }),
+            (a, b) => a.or(b),
+        };
+        let front = match (self.front, other.front) {
+            (Some(a), Some(b)) => Some(if b.1 > a.1 { b } else { a }),
+            (a, b) => a.or(b),
+        };
+        Self { nearest, front }
     }
 }
 
@@ -345,5 +506,90 @@ mod tests {
         let cam = Camera::orbit(DVec3::ZERO, 0.0, 0.0, 3.6);
         let rect = ViewRect::new(0.0, 0.0, 200.0, 200.0);
         assert!(sphere_hit(&cam, &rect, [2.0, 2.0]).is_none());
+    }
+
+    /// Random circles about the origin (some reaching past the eye), seen by an orbit
+    /// camera in a 640 × 360 view: for each and random pixels, whether
+    /// `Ring::farther_than` said so, and the nearest its projected polygon comes.
+    fn rings_and_pixels(
+        mut each: impl FnMut(bool, f32),
+        mut each_ring: impl FnMut(&[[f32; 2]], &[[f32; 3]], &scene::Circle, DVec3),
+    ) {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+        let rect = ViewRect::new(10.0, 20.0, 640.0, 360.0);
+        for k in 0..400 {
+            let cam = Camera::orbit(
+                DVec3::ZERO,
+                rng.random_range(-3.0..3.0),
+                rng.random_range(-1.4..1.4),
+                4.0 + (k % 5) as f64,
+            );
+            let vp = rect.view_proj(&cam);
+            let mut unit =
+                || DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let circle = scene::Circle {
+                center: unit() * 3.0,
+                normal: unit().try_normalize().unwrap_or(DVec3::Z),
+                radius: 0.05 + 5.0 * unit().x.abs(),
+                color: Color::rgb(0, 0, 0),
+                tube_radius: 0.01,
+            };
+            let ring = Ring::new(&circle, &vp, cam.eye);
+            // (the polygon's points projected from the world one by one)
+            let pts: Vec<[f32; 2]> = circle.points(RING_POINTS).filter_map(|x| rect.project(&vp, x)).collect();
+            let mut from_clip = Vec::new();
+            ring.points(&rect, 1.0, &mut from_clip);
+            each_ring(&pts, &from_clip, &circle, cam.eye);
+            for _ in 0..25 {
+                let px = [rng.random_range(0.0..660.0), rng.random_range(0.0..400.0)];
+                let nearest =
+                    pts.windows(2).map(|w| segment_dist2(px, w[0], w[1]).0.sqrt()).fold(f32::INFINITY, f32::min);
+                each(ring.farther_than(&rect, px, 6.0), nearest);
+            }
+        }
+    }
+
+    #[test]
+    fn a_ring_passed_over_has_no_point_or_chord_within_reach_of_the_pixel() {
+        let (mut passed, mut near) = (0, 0);
+        rings_and_pixels(
+            |farther, nearest| {
+                if farther {
+                    passed += 1;
+                    assert!(nearest > 6.0, "passed over a ring {nearest} px from the pixel");
+                } else if nearest > 6.0 {
+                    near += 1;
+                }
+            },
+            |_, _, _, _| {},
+        );
+        // the bound tells most far rings apart (a bound that never passes one over
+        // would hold the assertion above and save nothing)
+        assert!(passed > 2 * near, "passed over {passed}; searched {near} that were far");
+    }
+
+    #[test]
+    fn a_rings_points_from_its_clip_columns_are_its_circles_projected() {
+        let mut rings = 0;
+        rings_and_pixels(
+            |_, _| {},
+            |pts, from_clip, circle, eye| {
+                assert_eq!(pts.len(), from_clip.len());
+                for (k, (p, q)) in pts.iter().zip(from_clip).enumerate() {
+                    // (to f32's rounding of points far off the view)
+                    let tol = 0.01 + 1e-5 * p[0].abs().max(p[1].abs());
+                    assert!(dist2(*p, [q[0], q[1]]) < tol * tol, "point {k}: {p:?} against {q:?}");
+                }
+                // the tube's radius on the screen: one over the distance from the eye
+                let nearest = circle.points(RING_POINTS).map(|x| x.distance(eye)).fold(f64::INFINITY, f64::min);
+                let widest = from_clip.iter().map(|q| q[2]).fold(0.0, f32::max);
+                if !from_clip.is_empty() && from_clip.len() == RING_POINTS + 1 {
+                    assert!((f64::from(widest) * nearest - 1.0).abs() < 1e-4, "{widest} at {nearest}");
+                }
+                rings += 1;
+            },
+        );
+        assert_eq!(rings, 400);
     }
 }

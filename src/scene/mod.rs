@@ -122,7 +122,7 @@ impl Circle {
 
     /// The in-plane directions `point` and `sample` measure angles from, scaled by
     /// the radius.
-    fn basis(&self) -> (DVec3, DVec3) {
+    pub(crate) fn basis(&self) -> (DVec3, DVec3) {
         let u = self.normal.any_orthonormal_vector() * self.radius;
         (u, self.normal.cross(u))
     }

@@ -503,6 +503,33 @@ fn hovering_one_of_thirty_thousand_fibers_lights_one_under_the_pointer() {
 }
 
 #[test]
+fn hovering_the_fiber_through_the_pole_lights_it() {
+    // the fiber over the north pole runs through the projection's pole: a line,
+    // searched as its clipped polyline, beside a circle searched as a circle
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=\"points\"", "hopf.points=[[0, 0, 1], [1, 0, 0]]"] {
+        h.state_mut().doc.set(s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    h.run_steps(3);
+    let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
+    let (line, circle) = (fiber_on_screen(&h, bases[0]), fiber_on_screen(&h, bases[1]));
+    // a point of each well away from the other on the screen
+    let apart = |of: &[([f32; 2], f64)], from: &[([f32; 2], f64)]| {
+        of.iter()
+            .map(|(p, _)| *p)
+            .filter(|p| p[0] > 20.0 && p[1] > 20.0 && p[0] < SIZE.x - 20.0 && p[1] < SIZE.y - 20.0)
+            .find(|p| from.iter().all(|(q, _)| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) > 900.0))
+            .expect("a point of the fiber 30 px from the other")
+    };
+    for (k, at) in [(0, apart(&line, &circle)), (1, apart(&circle, &line))] {
+        h.hover_at(egui::pos2(at[0], at[1]));
+        h.run_steps(2);
+        assert_eq!(h.state().hover, Some(k), "the fiber at {at:?}");
+    }
+}
+
+#[test]
 fn hovering_a_fiber_swaps_only_the_highlight() {
     let mut h = harness("hopf-link");
     h.key_press(egui::Key::H); // the picture fills the window

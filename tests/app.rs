@@ -1308,6 +1308,28 @@ fn at_the_largest_ui_scale_the_picture_keeps_its_share_of_the_window() {
 }
 
 #[test]
+fn at_the_largest_ui_scale_the_sliders_keep_their_labels_on_the_screen() {
+    // a slider's number and label run on past the edge rather than wrap: at 3 the
+    // time bar's "speed" ran off the window (and in a real 1280×800 window the belt
+    // trick's "period (720°)" past the side panel's edge), until the rails narrowed
+    let mut h = harness("belt-trick");
+    ui_scale_to_the_largest(&mut h);
+    h.run_steps(3);
+    assert_eq!(h.state().ui_scale, 3.0);
+    let screen = h.ctx.content_rect();
+    for (label, right) in [("period (720°)", 0.6 * screen.width() + 1.0), ("speed", screen.max.x)] {
+        // (the label itself, which kittest leaves out of a search by label where it
+        // names another widget, as it names the slider and its number)
+        let by = egui_kittest::kittest::By::new().label(label).include_labels().role(egui::accesskit::Role::Label);
+        let rects: Vec<egui::Rect> = h.get_all(by).map(|n| n.rect()).collect();
+        assert!(!rects.is_empty(), "no {label:?}");
+        for r in rects {
+            assert!(r.max.x <= right, "{label:?} reaches {} past {right}", r.max.x);
+        }
+    }
+}
+
+#[test]
 fn the_key_list_fits_the_window_at_any_ui_scale() {
     let mut h = harness("hopf");
     ui_scale_to_the_largest(&mut h);

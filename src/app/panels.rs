@@ -68,7 +68,7 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
             let period = app.scene().period_secs;
             if app.scene().animated && period > 0.0 {
-                ui.add(slider(&mut app.time, 0.0..=period).text("time").suffix(" s").fixed_decimals(2));
+                fitted(ui, slider(&mut app.time, 0.0..=period).suffix(" s").fixed_decimals(2), "time");
             } else if app.scene().animated {
                 ui.add(egui::DragValue::new(&mut app.time).speed(0.05).range(0.0..=1e6).suffix(" s"))
                     .accessible_name("time");
@@ -76,7 +76,7 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             } else {
                 ui.label(RichText::new("a still scene").weak());
             }
-            ui.add_enabled(animated, slider(&mut app.speed, 0.1..=4.0).logarithmic(true).text("speed").suffix("×"));
+            fitted_if(ui, animated, slider(&mut app.speed, 0.1..=4.0).logarithmic(true).suffix("×"), "speed");
             ui.add_enabled(animated, egui::Checkbox::new(&mut app.looping, "loop"));
         });
     });
@@ -128,7 +128,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
             egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
                 let mut scale = app.ui_scale;
-                if ui.add(slider(&mut scale, super::UI_SCALES).text("UI scale")).changed() {
+                if fitted(ui, slider(&mut scale, super::UI_SCALES), "UI scale").changed() {
                     app.ui_scale = scale;
                     ui.ctx().set_zoom_factor(scale);
                 }
@@ -188,7 +188,7 @@ fn spin(ui: &mut egui::Ui, deg_per_s: &mut f64) {
             *deg_per_s = if on { 20.0 } else { 0.0 };
         }
         if on {
-            ui.add(slider(deg_per_s, -90.0..=90.0).text("°/s"));
+            fitted(ui, slider(deg_per_s, -90.0..=90.0), "°/s");
         }
     });
 }
@@ -229,10 +229,10 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                             h.latitudes_deg.pop();
                         }
                     });
-                    ui.add(slider(&mut h.per_ring, 1..=360).text("fibers per ring")).on_hover_text(help("per_ring"));
+                    fitted(ui, slider(&mut h.per_ring, 1..=360), "fibers per ring").on_hover_text(help("per_ring"));
                 }
                 HopfPattern::GreatCircle | HopfPattern::Random => {
-                    ui.add(slider(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true).text("fibers"))
+                    fitted(ui, slider(&mut h.count, 1..=bounds::MAX_FIBERS as u32).logarithmic(true), "fibers")
                         .on_hover_text(help("count"));
                     if h.pattern == HopfPattern::Random {
                         ui.add(egui::DragValue::new(&mut h.seed).prefix("seed "))
@@ -269,12 +269,12 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             ui.label(RichText::new("Click on the S² view to add a fiber; drag a base point to move it.").weak());
             spin(ui, &mut h.spin_deg_per_s);
             pole(ui, &mut h.pole);
-            ui.add(slider(&mut h.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+            fitted(ui, slider(&mut h.tube_radius, 0.003..=0.2).logarithmic(true), "tube radius")
                 .on_hover_text(help("tube_radius"));
         }
         SceneName::S3Grid => {
             let g = &mut doc.s3_grid;
-            ui.add(slider(&mut g.density, 1..=bounds::MAX_DENSITY).text("density")).on_hover_text(help("density"));
+            fitted(ui, slider(&mut g.density, 1..=bounds::MAX_DENSITY), "density").on_hover_text(help("density"));
             ui.horizontal_wrapped(|ui| {
                 ui.checkbox(&mut g.parallels, "parallels");
                 ui.checkbox(&mut g.meridians, "meridians");
@@ -282,19 +282,20 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.checkbox(&mut g.crossings, "crossings");
             });
             vec3(ui, "left axis", &mut g.left_axis, 0.01);
-            ui.add(slider(&mut g.left_deg, -180.0..=180.0).text("left turn").suffix("°"))
+            fitted(ui, slider(&mut g.left_deg, -180.0..=180.0).suffix("°"), "left turn")
                 .on_hover_text(help("left_deg"));
             vec3(ui, "right axis", &mut g.right_axis, 0.01);
-            ui.add(slider(&mut g.right_deg, -180.0..=180.0).text("right turn").suffix("°"))
+            fitted(ui, slider(&mut g.right_deg, -180.0..=180.0).suffix("°"), "right turn")
                 .on_hover_text(help("right_deg"));
             spin(ui, &mut g.spin_deg_per_s);
             pole(ui, &mut g.pole);
-            ui.add(slider(&mut g.tube_radius, 0.003..=0.2).logarithmic(true).text("tube radius"))
+            fitted(ui, slider(&mut g.tube_radius, 0.003..=0.2).logarithmic(true), "tube radius")
                 .on_hover_text(help("tube_radius"));
         }
         SceneName::Gimbal => {
             let g = &mut doc.gimbal;
-            ui.horizontal(|ui| {
+            // (wrapped: at a large UI scale the row ran past the panel's edge)
+            ui.horizontal_wrapped(|ui| {
                 ui.label("plays");
                 ui.selectable_value(&mut g.demo, GimbalDemo::None, "nothing");
                 ui.selectable_value(&mut g.demo, GimbalDemo::IntoLock, "into lock");
@@ -305,7 +306,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 vec3(ui, "from (°)", &mut g.from_deg, 0.5);
                 vec3(ui, "to (°)", &mut g.to_deg, 0.5);
             }
-            ui.add(slider(&mut g.period_s, 1.0..=60.0).text("period").suffix(" s")).on_hover_text(help("period_s"));
+            fitted(ui, slider(&mut g.period_s, 1.0..=60.0).suffix(" s"), "period").on_hover_text(help("period_s"));
             ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)")
                 .on_hover_text(help("linked_views"));
             ui.label(RichText::new("Angles and sequence: see Orientation.").weak());
@@ -313,7 +314,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
         SceneName::DoubleCover => {
             let d = &mut doc.double_cover;
             vec3(ui, "axis", &mut d.axis, 0.01);
-            ui.add(slider(&mut d.period_s, 1.0..=60.0).text("period (720°)").suffix(" s"))
+            fitted(ui, slider(&mut d.period_s, 1.0..=60.0).suffix(" s"), "period (720°)")
                 .on_hover_text(help("period_s"));
             ui.checkbox(&mut d.belt, "belt").on_hover_text(help("belt"));
         }
@@ -321,25 +322,25 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             let e = &mut doc.exp_map;
             vec3(ui, "axis n", &mut e.axis, 0.01);
             vec3(ui, "start R₀ (rotation vector, °)", &mut e.start_deg, 0.5);
-            ui.add(slider(&mut e.period_s, 1.0..=60.0).text("period (360°)").suffix(" s"))
+            fitted(ui, slider(&mut e.period_s, 1.0..=60.0).suffix(" s"), "period (360°)")
                 .on_hover_text(help("period_s"));
         }
         SceneName::Subgroups => {
             let s = &mut doc.subgroups;
-            ui.add(slider(&mut s.pitch, -1.0..=1.0).text("helical pitch (units/rad)")).on_hover_text(help("pitch"));
-            ui.add(slider(&mut s.period_s, 1.0..=60.0).text("period").suffix(" s")).on_hover_text(help("period_s"));
+            fitted(ui, slider(&mut s.pitch, -1.0..=1.0), "helical pitch (units/rad)").on_hover_text(help("pitch"));
+            fitted(ui, slider(&mut s.period_s, 1.0..=60.0).suffix(" s"), "period").on_hover_text(help("period_s"));
         }
         SceneName::Gyro => {
             let g = &mut doc.gyro;
             vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05);
-            ui.add(slider(&mut g.noise_deg_per_s, 0.0..=20.0).text("noise (°/s)"))
+            fitted(ui, slider(&mut g.noise_deg_per_s, 0.0..=20.0), "noise (°/s)")
                 .on_hover_text(help("noise_deg_per_s"));
-            ui.add(slider(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true).text("rate (Hz)"))
+            fitted(ui, slider(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true), "rate (Hz)")
                 .on_hover_text(help("rate_hz"));
             ui.add(egui::DragValue::new(&mut g.seed).prefix("seed "))
                 .accessible_name("seed")
                 .on_hover_text(help("seed"));
-            ui.add(slider(&mut g.duration_s, 1.0..=300.0).text("duration").suffix(" s"))
+            fitted(ui, slider(&mut g.duration_s, 1.0..=300.0).suffix(" s"), "duration")
                 .on_hover_text(help("duration_s"));
         }
     }
@@ -362,7 +363,7 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     };
     let mut order = seq.to_string().to_ascii_uppercase();
     let mut frame = seq.frame;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         egui::ComboBox::from_label("sequence").selected_text(order.clone()).show_ui(ui, |ui| {
             for o in AXIS_ORDERS {
                 ui.selectable_value(&mut order, o.to_owned(), o);
@@ -397,14 +398,8 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     let mut moved = false;
     for k in 0..3 {
         let axis = seq.to_string().chars().nth(k).unwrap_or('?');
-        moved |= ui
-            .add(
-                slider(&mut angles[k], -180.0..=180.0)
-                    .text(format!("{} (about {axis})", names[k]))
-                    .suffix("°")
-                    .fixed_decimals(1),
-            )
-            .changed();
+        let text = format!("{} (about {axis})", names[k]);
+        moved |= fitted(ui, slider(&mut angles[k], -180.0..=180.0).suffix("°").fixed_decimals(1), &text).changed();
     }
     if moved {
         app.doc.gimbal.angles_deg = angles;
@@ -554,6 +549,42 @@ pub const OUT_OF_LOCK_PERIOD_S: f64 = 16.0;
 /// (egui's default clamps and rounds the value itself every frame).
 fn slider<N: egui::emath::Numeric>(value: &mut N, range: std::ops::RangeInclusive<N>) -> egui::Slider<'_> {
     egui::Slider::new(value, range).clamping(egui::SliderClamping::Edits)
+}
+
+/// Adds slider `s` labelled `text`, its rail narrowed (to a third at the least) where
+/// the row would not otherwise fit the room left: a slider's number and label run on
+/// past the edge rather than wrap, and at a large UI scale they were cut off at the
+/// side panel's edge and the time bar's. In a wrapping row (the time bar) a slider
+/// that does not fit even so starts a row of its own.
+fn fitted(ui: &mut egui::Ui, s: egui::Slider<'_>, text: &str) -> egui::Response {
+    fitted_if(ui, true, s, text)
+}
+
+/// [`fitted`], greyed out unless `enabled`.
+fn fitted_if(ui: &mut egui::Ui, enabled: bool, s: egui::Slider<'_>, text: &str) -> egui::Response {
+    let label = egui::WidgetText::from(text)
+        .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Button)
+        .size()
+        .x;
+    let spacing = ui.spacing();
+    let full = spacing.slider_width;
+    // (the number's box is at least as wide as a button: most of ours are no wider)
+    let rest = label + spacing.interact_size.x + 2.0 * spacing.item_spacing.x;
+    // (the room left on this row: a wrapping row's `available_width` is all of it)
+    let room = |ui: &egui::Ui| ui.available_size_before_wrap().x;
+    let row_begun = ui.cursor().min.x > ui.max_rect().min.x + 0.5;
+    if ui.layout().main_wrap() && row_begun && room(ui) < full / 3.0 + rest {
+        ui.end_row();
+    }
+    let rail = (room(ui) - rest).clamp(full / 3.0, full);
+    ui.scope(|ui| {
+        if !enabled {
+            ui.disable();
+        }
+        ui.spacing_mut().slider_width = rail;
+        ui.add(s.text(text))
+    })
+    .inner
 }
 
 fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {

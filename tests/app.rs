@@ -1308,7 +1308,7 @@ fn at_the_largest_ui_scale_the_picture_keeps_its_share_of_the_window() {
 }
 
 #[test]
-fn at_the_largest_ui_scale_the_sliders_keep_their_labels_on_the_screen() {
+fn at_the_largest_ui_scale_the_sliders_and_readouts_stay_on_the_screen() {
     // a slider's number and label run on past the edge rather than wrap: at 3 the
     // time bar's "speed" ran off the window (and in a real 1280×800 window the belt
     // trick's "period (720°)" past the side panel's edge), until the rails narrowed
@@ -1325,6 +1325,21 @@ fn at_the_largest_ui_scale_the_sliders_keep_their_labels_on_the_screen() {
         assert!(!rects.is_empty(), "no {label:?}");
         for r in rects {
             assert!(r.max.x <= right, "{label:?} reaches {} past {right}", r.max.x);
+        }
+    }
+    // the rig's readouts, names and values in two columns at UI scale 1, each name
+    // above its value at 3 (the values had run past the side panel's edge)
+    let mut h = harness("gimbal");
+    ui_scale_to_the_largest(&mut h);
+    h.run_steps(3);
+    let screen = h.ctx.content_rect();
+    for start in ["q = (", "−q = (", "+0.", "("] {
+        let by = egui_kittest::kittest::By::new()
+            .role(egui::accesskit::Role::Label)
+            .predicate(move |n| n.value().is_some_and(|v| v.starts_with(start)));
+        for n in h.get_all(by) {
+            let r = n.rect();
+            assert!(r.max.x <= 0.6 * screen.width() + 1.0, "{:?} reaches {}", n.value(), r.max.x);
         }
     }
 }

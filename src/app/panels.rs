@@ -68,7 +68,7 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
             let period = app.scene().period_secs;
             if app.scene().animated && period > 0.0 {
-                fitted(ui, slider(&mut app.time, 0.0..=period).suffix(" s").fixed_decimals(2), "time");
+                fitted_in_bar(ui, true, slider(&mut app.time, 0.0..=period).suffix(" s").fixed_decimals(2), "time");
             } else if app.scene().animated {
                 ui.add(egui::DragValue::new(&mut app.time).speed(0.05).range(0.0..=1e6).suffix(" s"))
                     .accessible_name("time");
@@ -76,10 +76,29 @@ pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             } else {
                 ui.label(RichText::new("a still scene").weak());
             }
-            fitted_if(ui, animated, slider(&mut app.speed, 0.1..=4.0).logarithmic(true).suffix("×"), "speed");
+            fitted_in_bar(ui, animated, slider(&mut app.speed, 0.1..=4.0).logarithmic(true).suffix("×"), "speed");
             ui.add_enabled(animated, egui::Checkbox::new(&mut app.looping, "loop"));
         });
     });
+}
+
+/// The most of the window's width the side panel takes (see [`side_panel`]).
+const PANEL_SHARE: f32 = 0.6;
+
+/// A row of the side panel that wraps only where the panel at its widest cannot hold
+/// it: within that, like `ui.horizontal`, it widens the panel (so at UI scale 1 the
+/// panel is as before); beyond it, what does not fit starts a new row (at a large UI
+/// scale a row of number boxes or buttons had run past the panel's edge).
+fn panel_row<R>(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> egui::InnerResponse<R> {
+    let size = egui::vec2(panel_room(ui).max(0.0), ui.spacing().interact_size.y);
+    ui.allocate_ui_with_layout(size, egui::Layout::left_to_right(egui::Align::Center).with_main_wrap(true), add)
+}
+
+/// The width from `ui`'s cursor to the furthest the side panel's content can reach
+/// (the panel is as wide as its rows, up to [`PANEL_SHARE`] of the window): less
+/// its margin and a scroll bar.
+fn panel_room(ui: &egui::Ui) -> f32 {
+    PANEL_SHARE * ui.ctx().content_rect().width() - 8.0 - ui.spacing().scroll.bar_width - ui.cursor().min.x
 }
 
 pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
@@ -88,7 +107,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     // it); there what does not fit across is cut off (a sideways scroll would no
     // longer let the rows widen the panel at all). 60, not less: at UI scale 1 an
     // 800-pixel window still shows the rig's readouts whole, as it did
-    let most = ui.available_width() * 0.6;
+    let most = ui.available_width() * PANEL_SHARE;
     egui::Panel::left("controls").default_size(340.0_f32.min(most)).max_size(most).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading(app.scene().title.clone());
@@ -110,13 +129,8 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
                 app.scene().stated_scalars().into_iter().filter(|v| !in_orientation(&v.name)).collect();
             if !values.is_empty() {
                 egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
-                    egui::Grid::new("values").num_columns(2).show(ui, |ui| {
-                        for v in values {
-                            ui.label(&v.label);
-                            ui.label(RichText::new(v.shown()).monospace());
-                            ui.end_row();
-                        }
-                    });
+                    let rows: Vec<_> = values.into_iter().map(|v| (v.label.clone(), v.shown())).collect();
+                    name_value_rows(ui, "values", rows);
                 });
             }
             // open by default on the rig, closed elsewhere (each remembers its own state)
@@ -157,7 +171,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
 }
 
 fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64) {
-    ui.horizontal(|ui| {
+    panel_row(ui, |ui| {
         for (x, c) in v.iter_mut().zip(["x", "y", "z"]) {
             ui.add(egui::DragValue::new(x).speed(speed).max_decimals(3)).accessible_name(format!("{label} {c}"));
         }
@@ -166,7 +180,7 @@ fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64) {
 }
 
 fn pole(ui: &mut egui::Ui, pole: &mut [f64; 4]) {
-    ui.horizontal(|ui| {
+    panel_row(ui, |ui| {
         for (x, c) in pole.iter_mut().zip(["w", "x", "y", "z"]) {
             // (a pole is normalized where it is used: one typed as [2, 3, 0, 0] keeps
             // its direction until it is dragged)
@@ -182,7 +196,7 @@ fn pole(ui: &mut egui::Ui, pole: &mut [f64; 4]) {
 }
 
 fn spin(ui: &mut egui::Ui, deg_per_s: &mut f64) {
-    ui.horizontal(|ui| {
+    panel_row(ui, |ui| {
         let mut on = *deg_per_s != 0.0;
         if ui.checkbox(&mut on, "spin S³").changed() {
             *deg_per_s = if on { 20.0 } else { 0.0 };
@@ -249,7 +263,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                     }
                 }
                 HopfPattern::Points => {
-                    ui.horizontal(|ui| {
+                    panel_row(ui, |ui| {
                         ui.label(format!("{} points", h.points.len()));
                         if ui.button("Clear points").clicked() {
                             h.points.truncate(1);
@@ -258,7 +272,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 }
             }
             if !h.highlight.is_empty() {
-                ui.horizontal(|ui| {
+                panel_row(ui, |ui| {
                     ui.label(format!("{} highlighted", crate::text::count(h.highlight.len() as u64, "fiber")))
                         .on_hover_text(help("highlight"));
                     if ui.button("Clear highlight").clicked() {
@@ -295,7 +309,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
         SceneName::Gimbal => {
             let g = &mut doc.gimbal;
             // (wrapped: at a large UI scale the row ran past the panel's edge)
-            ui.horizontal_wrapped(|ui| {
+            panel_row(ui, |ui| {
                 ui.label("plays");
                 ui.selectable_value(&mut g.demo, GimbalDemo::None, "nothing");
                 ui.selectable_value(&mut g.demo, GimbalDemo::IntoLock, "into lock");
@@ -363,7 +377,7 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     };
     let mut order = seq.to_string().to_ascii_uppercase();
     let mut frame = seq.frame;
-    ui.horizontal_wrapped(|ui| {
+    panel_row(ui, |ui| {
         egui::ComboBox::from_label("sequence").selected_text(order.clone()).show_ui(ui, |ui| {
             for o in AXIS_ORDERS {
                 ui.selectable_value(&mut order, o.to_owned(), o);
@@ -396,10 +410,13 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     let mut angles = current_angles(app, seq);
     let names = scene::gimbal_angle_names(seq);
     let mut moved = false;
-    for k in 0..3 {
-        let axis = seq.to_string().chars().nth(k).unwrap_or('?');
-        let text = format!("{} (about {axis})", names[k]);
-        moved |= fitted(ui, slider(&mut angles[k], -180.0..=180.0).suffix("°").fixed_decimals(1), &text).changed();
+    let texts: Vec<String> =
+        (0..3).map(|k| format!("{} (about {})", names[k], seq.to_string().chars().nth(k).unwrap_or('?'))).collect();
+    // (the three rails end together: each as long as the widest label leaves)
+    let widest = texts.iter().max_by_key(|t| t.chars().count()).cloned().unwrap_or_default();
+    for (k, text) in texts.iter().enumerate() {
+        let s = slider(&mut angles[k], -180.0..=180.0).suffix("°").fixed_decimals(1);
+        moved |= fitted_like(ui, s, text, &widest).changed();
     }
     if moved {
         app.doc.gimbal.angles_deg = angles;
@@ -457,29 +474,49 @@ fn lock_meter(ui: &mut egui::Ui, r: &Readouts, seq: EulerSequence) {
 fn readouts(ui: &mut egui::Ui, r: &Readouts) {
     let q = crate::math::quat::to_wxyz(r.q);
     let m = r.matrix;
-    let mono = |s: String| RichText::new(s).monospace();
     // (the matrix at lock had −0.0000 where a product of sines came out at −1e-17)
     let list = |xs: &[f64], sep: &str| xs.iter().map(|x| crate::text::fixed(*x, 4, true)).collect::<Vec<_>>().join(sep);
-    egui::Grid::new("readouts").num_columns(2).show(ui, |ui| {
-        ui.label("quaternion");
-        ui.label(mono(format!("q = ({})", list(&q, ", "))));
-        ui.end_row();
-        ui.label("antipode");
-        ui.label(mono(format!("−q = ({})", list(&q.map(|x| -x), ", "))));
-        ui.end_row();
-        ui.label("matrix");
-        ui.label(mono((0..3).map(|i| list(&m.row(i).to_array(), " ")).collect::<Vec<_>>().join("\n")));
-        ui.end_row();
-        ui.label("axis, angle");
-        ui.label(mono(format!("({}), {:.2}°", list(&r.axis.to_array(), ", "), r.angle_deg)));
-        ui.end_row();
-        ui.label("rotation vector");
-        ui.label(mono(format!("({}) rad", list(&r.rotvec.to_array(), ", "))));
-        ui.end_row();
-        ui.label("MRP");
-        ui.label(mono(format!("({})", list(&r.mrp.to_array(), ", "))));
-        ui.end_row();
-    });
+    let rows = [
+        ("quaternion", format!("q = ({})", list(&q, ", "))),
+        ("antipode", format!("−q = ({})", list(&q.map(|x| -x), ", "))),
+        ("matrix", (0..3).map(|i| list(&m.row(i).to_array(), " ")).collect::<Vec<_>>().join("\n")),
+        ("axis, angle", format!("({}), {:.2}°", list(&r.axis.to_array(), ", "), r.angle_deg)),
+        ("rotation vector", format!("({}) rad", list(&r.rotvec.to_array(), ", "))),
+        ("MRP", format!("({})", list(&r.mrp.to_array(), ", "))),
+    ];
+    name_value_rows(ui, "readouts", rows.map(|(name, value)| (name.to_owned(), value)));
+}
+
+/// Rows of a name and its value (in monospace): two columns where the panel at its
+/// widest holds them, else each name above its value, which wraps where it must (at
+/// a large UI scale the columns ran past the side panel's edge, the values cut off).
+fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (String, String)>) {
+    let rows: Vec<(String, String)> = rows.into_iter().collect();
+    let mono = |s: &str| RichText::new(s).monospace();
+    let width = |ui: &egui::Ui, text: RichText| {
+        egui::WidgetText::from(text)
+            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Body)
+            .size()
+            .x
+    };
+    let names = rows.iter().map(|(name, _)| width(ui, RichText::new(name))).fold(0.0, f32::max);
+    let values = rows.iter().map(|(_, value)| width(ui, mono(value))).fold(0.0, f32::max);
+    // (against the panel's widest, not its width now: the panel is as wide as its
+    // rows, so the columns, once stacked, would keep it narrow)
+    if names + values + 2.0 * ui.spacing().item_spacing.x <= panel_room(ui) {
+        egui::Grid::new(id).num_columns(2).show(ui, |ui| {
+            for (name, value) in &rows {
+                ui.label(name);
+                ui.label(mono(value));
+                ui.end_row();
+            }
+        });
+    } else {
+        for (name, value) in &rows {
+            ui.label(name);
+            ui.indent((id, name), |ui| ui.add(egui::Label::new(mono(value)).wrap()));
+        }
+    }
 }
 
 fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
@@ -488,7 +525,7 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
         (Typed::Quat, "quaternion (w x y z)", "0.7071 0 0 0.7071"),
         (Typed::Matrix, "matrix (9 numbers, row-major)", "1 0 0  0 0 -1  0 1 0"),
     ] {
-        ui.horizontal(|ui| {
+        panel_row(ui, |ui| {
             let text = match kind {
                 Typed::Quat => &mut app.typed_quat,
                 Typed::Matrix => &mut app.typed_matrix,
@@ -551,27 +588,47 @@ fn slider<N: egui::emath::Numeric>(value: &mut N, range: std::ops::RangeInclusiv
     egui::Slider::new(value, range).clamping(egui::SliderClamping::Edits)
 }
 
-/// Adds slider `s` labelled `text`, its rail narrowed (to a third at the least) where
-/// the row would not otherwise fit the room left: a slider's number and label run on
-/// past the edge rather than wrap, and at a large UI scale they were cut off at the
-/// side panel's edge and the time bar's. In a wrapping row (the time bar) a slider
-/// that does not fit even so starts a row of its own.
+/// Adds slider `s` labelled `text` to the side panel, its rail narrowed (to a third
+/// at the least) where the row would not fit the panel at its widest: a slider's
+/// number and label run on past the edge rather than wrap, and at a large UI scale
+/// they were cut off at the side panel's edge. In a wrapping row, a slider that does
+/// not fit even so starts a row of its own.
 fn fitted(ui: &mut egui::Ui, s: egui::Slider<'_>, text: &str) -> egui::Response {
-    fitted_if(ui, true, s, text)
+    add_fitted(ui, true, s, text, text, panel_room)
 }
 
-/// [`fitted`], greyed out unless `enabled`.
-fn fitted_if(ui: &mut egui::Ui, enabled: bool, s: egui::Slider<'_>, text: &str) -> egui::Response {
-    let label = egui::WidgetText::from(text)
-        .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Button)
-        .size()
-        .x;
+/// [`fitted`] with the rail of a slider labelled `like` (the widest of a set, so that
+/// their rails end together).
+fn fitted_like(ui: &mut egui::Ui, s: egui::Slider<'_>, text: &str, like: &str) -> egui::Response {
+    add_fitted(ui, true, s, text, like, panel_room)
+}
+
+/// [`fitted`] for a wrapping bar across the window (the time bar), greyed out unless
+/// `enabled`: the room is what is left of the row.
+fn fitted_in_bar(ui: &mut egui::Ui, enabled: bool, s: egui::Slider<'_>, text: &str) -> egui::Response {
+    // (a wrapping row's `available_width` is all of it, not what is left)
+    add_fitted(ui, enabled, s, text, text, |ui| ui.available_size_before_wrap().x)
+}
+
+fn add_fitted(
+    ui: &mut egui::Ui,
+    enabled: bool,
+    s: egui::Slider<'_>,
+    text: &str,
+    like: &str,
+    room: impl Fn(&egui::Ui) -> f32,
+) -> egui::Response {
+    let width = |ui: &egui::Ui, text: &str| {
+        egui::WidgetText::from(text)
+            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Button)
+            .size()
+            .x
+    };
     let spacing = ui.spacing();
     let full = spacing.slider_width;
-    // (the number's box is at least as wide as a button: most of ours are no wider)
-    let rest = label + spacing.interact_size.x + 2.0 * spacing.item_spacing.x;
-    // (the room left on this row: a wrapping row's `available_width` is all of it)
-    let room = |ui: &egui::Ui| ui.available_size_before_wrap().x;
+    // (the number's box: about five digits and a unit, or a button's width)
+    let number = (width(ui, "00.00 s") + 2.0 * spacing.button_padding.x).max(spacing.interact_size.x);
+    let rest = width(ui, like) + number + 2.0 * spacing.item_spacing.x;
     let row_begun = ui.cursor().min.x > ui.max_rect().min.x + 0.5;
     if ui.layout().main_wrap() && row_begun && room(ui) < full / 3.0 + rest {
         ui.end_row();
@@ -590,7 +647,7 @@ fn fitted_if(ui: &mut egui::Ui, enabled: bool, s: egui::Slider<'_>, text: &str) 
 fn demonstrations(app: &mut VersorApp, ui: &mut egui::Ui) {
     let hover = "at lock no angle turns the body about the lost axis; yaw and roll turn a quarter turn against each \
                  other, the body still, and pitch then turns it about the lost axis";
-    ui.horizontal(|ui| {
+    panel_row(ui, |ui| {
         if ui
             .button("Drive into gimbal lock")
             .on_hover_text("pitch swings through 90°: yaw and roll turn about the same axis")

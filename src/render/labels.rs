@@ -167,7 +167,10 @@ pub struct Placed<'a> {
 /// move allows), so that two labels meeting on the screen both stay legible. The
 /// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as
 /// labels placed first; a label that no move of whole lines takes off them moves across,
-/// just past the one it covers, if that keeps it in its view and clear. With the `memory`
+/// just past the one it covers, if that keeps it in its view and clear; one still
+/// covering another takes the nearest clear place within six lines and two of its
+/// widths (in a small picture with large text, as the window's at a large UI scale,
+/// three lines were not always enough). With the `memory`
 /// of the frames before (an animation's, the window's), a label that names a line keeps
 /// its place or glides to a new one (see [`Memory`]); without it each picture is placed
 /// afresh, as a still is.
@@ -328,7 +331,20 @@ pub fn placed<'a>(
                 sides.into_iter().find(|&c| (left..=right).contains(&c[0]) && clear(c))
             })
         };
-        p.px = down_or_up.or_else(across).unwrap_or(p.px);
+        // failing those, the nearest clear place within six lines up or down and two
+        // of its widths across (in a small picture with large text, the exponential
+        // map's "φ = log R" found the colour key above it, the half-turn's label below
+        // and the "y" a third of a pixel into the last line down, and lay over them)
+        let farther = || {
+            let mut places: Vec<[f32; 2]> = (-6..=6)
+                .flat_map(|k| (-4..=4).map(move |j| (j as f32 * half[0], k as f32 * line)))
+                .map(|(dx, dy)| [(p.px[0] + dx).clamp(left, right), (p.px[1] + dy).clamp(top, bottom)])
+                .collect();
+            let from = |c: &[f32; 2]| (c[0] - p.px[0]).hypot(c[1] - p.px[1]);
+            places.sort_by(|a, b| from(a).total_cmp(&from(b)));
+            places.into_iter().find(|&c| clear(c))
+        };
+        p.px = down_or_up.or_else(across).or_else(farther).unwrap_or(p.px);
         p.px[1] = p.px[1].clamp(top, bottom);
         taken.push((p.px, half));
     }
@@ -923,5 +939,35 @@ mod tests {
             }
         }
         assert!(checked > 0);
+    }
+
+    #[test]
+    fn labels_boxed_in_within_three_lines_find_a_clear_place_farther_off() {
+        use crate::scene::{SceneName, build};
+        // the exponential map in the window at UI scale 3 (a 590 × 515 picture, text
+        // 20.6 px, the colour key's card and the title kept clear): "φ = log R" had
+        // the card above it, the half-turn's label below and the "y" a third of a
+        // pixel into its last line down, and lay over the half-turn's label
+        let scene = build(&SceneDoc::new(SceneName::ExpMap), 2.0);
+        let layout = Layout::new(&scene.views, 590, 515);
+        let camera = Camera::for_view(&scene.views[0]);
+        let (line, width) = (23.7, |t: &str| t.chars().count() as f32 * 0.52 * 20.6);
+        let avoid = [[10.0, 45.0, 388.0, 157.0], [10.0, 5.0, 230.0, 40.0]];
+        let labels = placed(&scene, &camera, &layout, width, line, &avoid, None);
+        let boxes: Vec<([f32; 2], [f32; 2], &str)> = labels
+            .iter()
+            .map(|p| (p.px, [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5], p.label.text.as_str()))
+            .chain(avoid.iter().map(|&[x0, y0, x1, y1]| {
+                ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5], "the card or title")
+            }))
+            .collect();
+        assert!(labels.iter().any(|p| p.label.text == "φ = log R"));
+        for (i, a) in boxes.iter().enumerate() {
+            for b in &boxes[..i] {
+                let apart = (a.0[0] - b.0[0]).abs() >= a.1[0] + b.1[0] - 1e-3
+                    || (a.0[1] - b.0[1]).abs() >= a.1[1] + b.1[1] - 1e-3;
+                assert!(apart, "{:?} at {:?} covers {:?} at {:?}", a.2, a.0, b.2, b.0);
+            }
+        }
     }
 }

@@ -86,17 +86,8 @@ impl Ring {
         let [e0, e1, e2] = self.from_eye;
         out.clear();
         out.extend(RING_TURNS.iter().filter_map(|&(cos, sin)| {
-            let x = c + cos * a1 + sin * a2;
-            // (as `ViewRect::project`)
-            if x.w <= 1e-6 || x.z < 0.0 {
-                return None;
-            }
-            let from_eye = e0 + cos * e1 + sin * e2;
-            Some([
-                rect.x + (x.x / x.w * 0.5 + 0.5) * rect.w,
-                rect.y + (0.5 - x.y / x.w * 0.5) * rect.h,
-                tube_px / from_eye.length(),
-            ])
+            let [x, y] = rect.project_clip(c + cos * a1 + sin * a2)?;
+            Some([x, y, tube_px / (e0 + cos * e1 + sin * e2).length()])
         }));
     }
 

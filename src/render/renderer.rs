@@ -366,7 +366,14 @@ impl ViewRect {
     /// its near plane, where nothing is drawn (a label there would float over nothing).
     #[must_use]
     pub fn project(&self, view_proj: &glam::Mat4, p: DVec3) -> Option<[f32; 2]> {
-        let c = *view_proj * glam::Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0);
+        self.project_clip(*view_proj * glam::Vec4::new(p.x as f32, p.y as f32, p.z as f32, 1.0))
+    }
+
+    /// Where clip-space point `c` (a point through this view's view-projection
+    /// matrix) lands in target pixels, or `None` as for [`ViewRect::project`]: behind
+    /// the camera or nearer than its near plane.
+    #[must_use]
+    pub fn project_clip(&self, c: glam::Vec4) -> Option<[f32; 2]> {
         // (wgpu's depth runs from 0 at the near plane)
         if c.w <= 1e-6 || c.z < 0.0 {
             return None;

@@ -101,6 +101,12 @@ fn panel_room(ui: &egui::Ui) -> f32 {
     PANEL_SHARE * ui.ctx().content_rect().width() - 8.0 - ui.spacing().scroll.bar_width - ui.cursor().min.x
 }
 
+/// How wide `text` is laid out on one line in `style` (or its own font, if it sets
+/// one), in points.
+fn text_width(ui: &egui::Ui, text: impl Into<egui::WidgetText>, style: egui::TextStyle) -> f32 {
+    text.into().into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style).size().x
+}
+
 pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     // as wide as its rows, but at most 60 % of the window, so that the picture keeps
     // the rest at any UI scale (at 3 in a 1280×800 window the panel had taken all of
@@ -413,7 +419,8 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     let texts: Vec<String> =
         (0..3).map(|k| format!("{} (about {})", names[k], seq.to_string().chars().nth(k).unwrap_or('?'))).collect();
     // (the three rails end together: each as long as the widest label leaves)
-    let widest = texts.iter().max_by_key(|t| t.chars().count()).cloned().unwrap_or_default();
+    let width = |t: &String| text_width(ui, t.as_str(), egui::TextStyle::Button);
+    let widest = texts.iter().max_by(|a, b| width(a).total_cmp(&width(b))).cloned().unwrap_or_default();
     for (k, text) in texts.iter().enumerate() {
         let s = slider(&mut angles[k], -180.0..=180.0).suffix("°").fixed_decimals(1);
         moved |= fitted_like(ui, s, text, &widest).changed();
@@ -493,14 +500,9 @@ fn readouts(ui: &mut egui::Ui, r: &Readouts) {
 fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (String, String)>) {
     let rows: Vec<(String, String)> = rows.into_iter().collect();
     let mono = |s: &str| RichText::new(s).monospace();
-    let width = |ui: &egui::Ui, text: RichText| {
-        egui::WidgetText::from(text)
-            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Body)
-            .size()
-            .x
-    };
-    let names = rows.iter().map(|(name, _)| width(ui, RichText::new(name))).fold(0.0, f32::max);
-    let values = rows.iter().map(|(_, value)| width(ui, mono(value))).fold(0.0, f32::max);
+    let body = egui::TextStyle::Body;
+    let names = rows.iter().map(|(name, _)| text_width(ui, name.as_str(), body.clone())).fold(0.0, f32::max);
+    let values = rows.iter().map(|(_, value)| text_width(ui, mono(value), body.clone())).fold(0.0, f32::max);
     // (against the panel's widest, not its width now: the panel is as wide as its
     // rows, so the columns, once stacked, would keep it narrow)
     if names + values + 2.0 * ui.spacing().item_spacing.x <= panel_room(ui) {
@@ -618,12 +620,7 @@ fn add_fitted(
     like: &str,
     room: impl Fn(&egui::Ui) -> f32,
 ) -> egui::Response {
-    let width = |ui: &egui::Ui, text: &str| {
-        egui::WidgetText::from(text)
-            .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, egui::TextStyle::Button)
-            .size()
-            .x
-    };
+    let width = |ui: &egui::Ui, text: &str| text_width(ui, text, egui::TextStyle::Button);
     let spacing = ui.spacing();
     let full = spacing.slider_width;
     // (the number's box: about five digits and a unit, or a button's width)

@@ -847,6 +847,21 @@ fn mend_stored_state(path: &std::path::Path) -> Result<(), String> {
     out.commit().map_err(io)
 }
 
+/// Why eframe could not open the window, in a user's words: where no backend could
+/// make a surface for it (`WGPU_BACKEND` naming one with no adapter here, or none at
+/// all), wgpu says so with an empty map of each backend's error.
+fn window_error(e: &eframe::Error) -> String {
+    if let eframe::Error::Wgpu(eframe::egui_wgpu::WgpuError::CreateSurfaceError(_)) = e {
+        return match std::env::var("WGPU_BACKEND") {
+            Ok(v) => {
+                crate::render::RenderError::NoBackend(v, "has no adapter that can draw on this display").to_string()
+            }
+            Err(_) => "no graphics adapter can draw on this display".to_owned(),
+        };
+    }
+    e.to_string()
+}
+
 /// Opens the window and runs until it is closed.
 pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if !crate::process::has_display() {
@@ -903,7 +918,7 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
             Ok(Box::new(app))
         }),
     );
-    result.map_err(|e| AppError::NoWindow(e.to_string()))?;
+    result.map_err(|e| AppError::NoWindow(window_error(&e)))?;
     if let Some(e) = lock(&exit_error).take() {
         return Err(e);
     }

@@ -352,9 +352,15 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         // fail before opening a window, not after
         drop(AtomicFile::create(p)?);
     }
+    // (a scene read from a pipe cannot be read again, for F12's flags or the next run:
+    // named by its scene instead, F12's flags then carry all it set)
+    let source = match (&args.scene, &doc) {
+        (Some(s), Some(d)) if crate::scene::SceneDoc::reads_once(s) => d.scene.as_str().to_owned(),
+        (s, _) => s.clone().unwrap_or_default(),
+    };
     let options = crate::app::ViewOptions {
         doc,
-        source: args.scene.clone().unwrap_or_default(),
+        source,
         fullscreen: args.fullscreen,
         exit_after_frames: args.exit_after_frames,
         screenshot: args.screenshot.clone(),

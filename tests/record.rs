@@ -400,6 +400,43 @@ fn ctrl_c_stops_a_recording_and_leaves_nothing() {
 }
 
 #[test]
+fn a_scene_file_read_from_a_pipe_records_as_the_file_does() {
+    // `--scene <(…)` and `--scene /dev/stdin`: a pipe, not a file on disk
+    let dir = common::scratch_dir("record-pipe");
+    let (from_file, from_pipe) = (dir.join("file.rrd"), dir.join("pipe.rrd"));
+    let file = versor(&[
+        "record",
+        "--scene",
+        "assets/belt-trick.toml",
+        "--duration",
+        "0.5",
+        "-o",
+        from_file.to_str().unwrap(),
+    ]);
+    assert!(file.status.success(), "{}", String::from_utf8_lossy(&file.stderr));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+        .args(["record", "--scene", "/dev/stdin", "--duration", "0.5", "-o", from_pipe.to_str().unwrap()])
+        .stdin(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let text = std::fs::read("assets/belt-trick.toml").unwrap();
+        child.stdin.take().unwrap().write_all(&text).unwrap();
+    }
+    let pipe = child.wait_with_output().unwrap();
+    assert!(pipe.status.success(), "{}", String::from_utf8_lossy(&pipe.stderr));
+    assert_eq!(read_rrd(&from_pipe), read_rrd(&from_file));
+    // and it is known as what cannot be read again (the window then names its scene)
+    assert!(SceneDoc::reads_once("/dev/null"));
+    for again in ["hopf", "belt-trick", "assets/belt-trick.toml", "assets", "no/such/file.toml"] {
+        assert!(!SceneDoc::reads_once(again), "{again}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn record_refuses_bad_input_without_leaving_a_file() {
     let dir = common::scratch_dir("record-bad");
     let out = dir.join("x.rrd");
@@ -409,6 +446,9 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
         (&["record", "--scene", "lectures/torus.toml", "-o", o], "lectures/torus.toml: no such scene file"),
         (&["record", "--scene", "Torus.TOML", "-o", o], "Torus.TOML: no such scene file"),
+        // what reads as a file but holds no scene: nothing, or a stream without end
+        (&["record", "--scene", "/dev/null", "-o", o], "/dev/null:1:1: missing field `scene`"),
+        (&["record", "--scene", "/dev/zero", "-o", o], "/dev/zero: over 64 MiB: not a scene file"),
         (
             &["record", "--scene", "slides/belt-trick.toml", "-o", o],
             "the preset belt-trick is built in: --scene belt-trick",

@@ -571,6 +571,27 @@ fn toml_message(e: &toml::de::Error) -> String {
     e.message().lines().next().unwrap_or("invalid scene file").trim().to_owned()
 }
 
+/// The most a scene file may hold: far beyond any (10,000 base points are under a
+/// mebibyte), and a bound on what a device that never ends (`--scene /dev/zero`)
+/// has read of it.
+const MAX_SCENE_FILE_BYTES: u64 = 64 << 20;
+
+/// A scene file's text, read to its end or to [`MAX_SCENE_FILE_BYTES`].
+fn read_scene_file(scene: &str, path: &Path) -> Result<String, ParamError> {
+    use std::io::Read;
+    let cannot = |e: std::io::Error| err(format!("{scene}: cannot read: {e}"));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(MAX_SCENE_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_SCENE_FILE_BYTES {
+        return Err(err(format!("{scene}: over {} MiB: not a scene file", MAX_SCENE_FILE_BYTES >> 20)));
+    }
+    String::from_utf8(bytes).map_err(|_| err(format!("{scene}: cannot read: not UTF-8 text")))
+}
+
 impl SceneDoc {
     /// The defaults of one scene.
     #[must_use]
@@ -610,7 +631,7 @@ impl SceneDoc {
     }
 
     /// Resolves `--scene`: a built-in scene name, a preset name, or a path to a scene
-    /// file.
+    /// file (or to what reads as one: a pipe, /dev/stdin), read to at most 64 MiB.
     pub fn load(scene: &str) -> Result<Self, ParamError> {
         if let Some(name) = SceneName::parse(scene) {
             return Ok(Self::new(name));
@@ -619,12 +640,12 @@ impl SceneDoc {
             return Self::from_toml(p.text, &format!("assets/{}.toml", p.name));
         }
         let path = Path::new(scene);
-        if path.is_file() {
-            let text = std::fs::read_to_string(path).map_err(|e| err(format!("{scene}: cannot read: {e}")))?;
-            return Self::from_toml(&text, scene);
-        }
         if path.is_dir() {
             return Err(err(format!("{scene}: is a folder, not a scene file (TOML)")));
+        }
+        // a file, or what reads as one: a pipe (`--scene <(…)`, /dev/stdin)
+        if path.exists() {
+            return Self::from_toml(&read_scene_file(scene, path)?, scene);
         }
         // a path (a folder in it, or a .toml name) was meant as a file
         if scene.contains(['/', '\\']) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
@@ -642,6 +663,18 @@ impl SceneDoc {
             names.join(", "),
             presets.join(", ")
         )))
+    }
+
+    /// Whether [`SceneDoc::load`] of `scene` reads something that cannot be read
+    /// again: a pipe or a device (`--scene <(…)`, /dev/stdin), not a scene's name, a
+    /// preset's, a file or a folder.
+    pub fn reads_once(scene: &str) -> bool {
+        let path = Path::new(scene);
+        SceneName::parse(scene).is_none()
+            && !PRESETS.iter().any(|p| p.name == scene)
+            && path.exists()
+            && !path.is_file()
+            && !path.is_dir()
     }
 
     /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,

@@ -730,7 +730,11 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
                 return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
             }
             let parent = d.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            AtomicFile::create(&parent.join(d.file_name().unwrap_or_default()))?
+            let dest = AtomicFile::create(&parent.join(d.file_name().unwrap_or_default()))?;
+            if dest.is_stream() {
+                return Err(user_error(format!("-o {}: is not a folder", d.display())));
+            }
+            dest
         }
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;

@@ -47,16 +47,23 @@ pub fn user_error(msg: impl Into<String>) -> anyhow::Error {
 }
 
 /// A file written under a temporary name in the target's folder and renamed onto
-/// the target by [`AtomicFile::commit`]; dropped without commit, it is removed.
+/// the target by [`AtomicFile::commit`]; dropped without commit, it is removed. A
+/// target that is a link is written through it (the file it names is replaced, as a
+/// shell's `>` writes it). A target that is a stream, not a file (`/dev/null`,
+/// `/dev/stdout`, a named pipe), is written as it is, in place: renaming a file onto
+/// it would put a file where the device or the pipe was.
 pub struct AtomicFile {
     tmp: PathBuf,
     target: PathBuf,
+    dest: PathBuf,
+    stream: bool,
     committed: bool,
 }
 
 impl AtomicFile {
     /// Checks that the target's folder exists and takes a new file, and reserves a
-    /// temporary path beside `target`.
+    /// temporary path beside `target` (beside the file it links to, for a link); a
+    /// stream is taken as it is.
     pub fn create(target: &Path) -> anyhow::Result<Self> {
         let dir = match target.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -72,7 +79,22 @@ impl AtomicFile {
         if target.is_dir() {
             return Err(user_error(format!("{}: is a folder, not a file", target.display())));
         }
-        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        // (a link that names nothing yet is replaced, as one that names a file would
+        // be if it could not be followed)
+        let is_link = target.symlink_metadata().is_ok_and(|m| m.file_type().is_symlink());
+        let dest = if is_link {
+            std::fs::canonicalize(target).unwrap_or_else(|_| target.to_path_buf())
+        } else {
+            target.to_path_buf()
+        };
+        if std::fs::metadata(&dest).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+            return Ok(Self { tmp: dest.clone(), target: target.to_path_buf(), dest, stream: true, committed: false });
+        }
+        let dir = match dest.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let name = dest.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
         // a folder that exists but takes no files (read-only, /proc, no permission)
         // is found now, before minutes of work, not when the output is written
@@ -82,24 +104,31 @@ impl AtomicFile {
                 std::fs::remove_file(&tmp)
             })
             .map_err(|e| user_error(format!("{}: cannot write: {e}", target.display())))?;
-        Ok(Self { tmp, target: target.to_path_buf(), committed: false })
+        Ok(Self { tmp, target: target.to_path_buf(), dest, stream: false, committed: false })
     }
 
-    /// The temporary path being written.
+    /// The temporary path being written (a stream's own path).
     pub fn path(&self) -> &Path {
         &self.tmp
     }
 
-    /// Creates (truncates) the temporary file for writing.
+    /// Whether the target is a stream written in place (see [`AtomicFile`]).
+    pub fn is_stream(&self) -> bool {
+        self.stream
+    }
+
+    /// Creates (truncates) the temporary file for writing, or opens the stream.
     pub fn file(&self) -> anyhow::Result<std::fs::File> {
         std::fs::File::create(&self.tmp)
             .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))
     }
 
-    /// Renames the temporary file onto the target.
+    /// Renames the temporary file onto the target (a stream has been written already).
     pub fn commit(mut self) -> anyhow::Result<()> {
-        std::fs::rename(&self.tmp, &self.target)
-            .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))?;
+        if !self.stream {
+            std::fs::rename(&self.tmp, &self.dest)
+                .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))?;
+        }
         self.committed = true;
         Ok(())
     }
@@ -107,7 +136,7 @@ impl AtomicFile {
 
 impl Drop for AtomicFile {
     fn drop(&mut self) {
-        if !self.committed {
+        if !self.committed && !self.stream {
             // a file, or the folder of numbered frames
             if self.tmp.is_dir() {
                 let _ = std::fs::remove_dir_all(&self.tmp);

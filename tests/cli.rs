@@ -539,3 +539,40 @@ fn the_readmes_scene_file_is_one_versor_loads() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[cfg(unix)]
+#[test]
+fn an_output_that_is_a_pipe_or_a_link_is_written_through_not_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = common::scratch_dir("cli-streams");
+    let rows = "0 0 0 1\n0 0 1 0\n";
+    // a named pipe: written as it is, its reader given the rows, and still a pipe after
+    // (a file renamed onto it would leave a file there and the reader waiting)
+    let fifo = dir.join("rows.fifo");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let reader = Command::new("cat").arg(&fifo).stdout(Stdio::piped()).spawn().unwrap();
+    let o = versor(&["convert", "--from", "quat:xyzw", "--to", "matrix", "-o", fifo.to_str().unwrap()], rows);
+    let waited = std::time::Instant::now();
+    let mut reader = reader;
+    while reader.try_wait().unwrap().is_none() && waited.elapsed().as_secs() < 10 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let _ = reader.kill();
+    let read = reader.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "the pipe was replaced");
+    assert_eq!(String::from_utf8_lossy(&read.stdout).lines().count(), 2, "the reader got the rows");
+    // numbered frames cannot go into one
+    let frames = format!("{}/", fifo.display());
+    assert_user_error(&versor(&["render", "--scene", "hopf", "--frames", "2", "-o", &frames], ""), "is not a folder");
+    // a link: the file it names is written, and the link stays
+    let real = dir.join("real.txt");
+    std::fs::write(&real, "old\n").unwrap();
+    let link = dir.join("link.txt");
+    std::os::unix::fs::symlink("real.txt", &link).unwrap();
+    let o = versor(&["convert", "--from", "quat:xyzw", "--to", "matrix", "-o", link.to_str().unwrap()], rows);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "the link was replaced");
+    assert_eq!(std::fs::read_to_string(&real).unwrap().lines().count(), 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

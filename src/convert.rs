@@ -4,7 +4,7 @@
 use crate::math::euler::{self, EulerSequence};
 use crate::math::{quat, so3};
 use glam::{DMat3, DQuat, DVec3};
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 use std::str::FromStr;
 
 /// How far from orthogonal (max |MᵀM − I|) an input matrix may be and still be
@@ -390,10 +390,20 @@ pub enum StreamError {
         /// 1-based row number.
         row: u64,
     },
+    /// A row longer than [`MAX_ROW_BYTES`]: no rows of numbers (`< /dev/zero`).
+    #[error("row {row}: over {} KiB without a line's end: not rows of numbers", MAX_ROW_BYTES >> 10)]
+    TooLong {
+        /// 1-based row number.
+        row: u64,
+    },
     /// Reading or writing failed.
     #[error(transparent)]
     Io(#[from] std::io::Error),
 }
+
+/// The longest row [`convert_stream`] reads: hundreds of times a row of nine numbers
+/// written out in full, and a bound on what it holds of an input with no line ends.
+pub const MAX_ROW_BYTES: u64 = 64 << 10;
 
 /// What a stream conversion saw.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -409,7 +419,8 @@ pub struct StreamSummary {
 /// Converts every row of `input` and writes one row per input row to `output`, in
 /// order. A blank row stays blank and a `#` comment row is copied (so that output
 /// row N always answers input row N). The separator of each output row follows its
-/// input row: a comma if it had one, else a space. Stops at the first bad row.
+/// input row: a comma if it had one, else a space. Stops at the first bad row (or one
+/// over [`MAX_ROW_BYTES`]).
 ///
 /// ```
 /// # use versor::convert::{convert_stream, Converter};
@@ -431,10 +442,13 @@ pub fn convert_stream<R: BufRead, W: Write>(
     let mut row = 0u64;
     loop {
         line.clear();
-        if input.read_until(b'\n', &mut line)? == 0 {
+        if (&mut input).take(MAX_ROW_BYTES + 1).read_until(b'\n', &mut line)? == 0 {
             break;
         }
         row += 1;
+        if line.len() as u64 > MAX_ROW_BYTES {
+            return Err(StreamError::TooLong { row });
+        }
         let text = std::str::from_utf8(&line).map_err(|_| StreamError::Utf8 { row })?;
         // a byte-order mark opens the CSV files spreadsheets save
         let text = if row == 1 { text.strip_prefix('\u{feff}').unwrap_or(text) } else { text };

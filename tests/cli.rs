@@ -203,6 +203,12 @@ fn bad_input_names_the_row_or_flag() {
     // a value left out is not skipped (it would shift the others into its place)
     assert_user_error(&versor(&q, "1,0,0,0\n1,,0,0,0\n"), "row 2: field 2 is empty");
     assert_user_error(&versor(&q, "1,0,0,0,\n"), "row 1: field 5 is empty");
+    // an input with no line ends (`< /dev/zero`) is refused after a row's bound, not
+    // held until the memory runs out
+    assert_user_error(
+        &versor(&q, &format!("1,0,0,0\n{}", "0 ".repeat(40_000))),
+        "row 2: over 64 KiB without a line's end",
+    );
     assert_user_error(
         &versor(&["convert", "--from", "euler:XXY", "--to", "quat", "1", "2", "3"], ""),
         "invalid Euler sequence",

@@ -215,10 +215,12 @@ impl VersorApp {
                 .and_then(|t| SceneDoc::from_toml(t, "settings").ok())
                 .map(|d| {
                     // the source saved with it while it still loads that scene, else the
-                    // scene's name
+                    // scene's name (never a pipe, which would be read again: versor
+                    // saves none, a settings file edited by hand may name one)
                     let s = saved
                         .source
                         .clone()
+                        .filter(|s| !SceneDoc::reads_once(s))
                         .filter(|s| SceneDoc::load(s).is_ok_and(|from| from.scene == d.scene))
                         .unwrap_or_else(|| d.scene.as_str().to_owned());
                     (d, s)

@@ -729,12 +729,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
                 return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
             }
-            let parent = d.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            let dest = AtomicFile::create(&parent.join(d.file_name().unwrap_or_default()))?;
-            if dest.is_stream() {
-                return Err(user_error(format!("-o {}: is not a folder", d.display())));
-            }
-            dest
+            AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))?
         }
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
@@ -855,23 +850,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         RenderOutput::Dir(d) => {
             let tmp = dest.path().to_path_buf();
             std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", d.display())))?;
-            let result = (|| -> anyhow::Result<()> {
-                draw_and_encode(
-                    frames,
-                    counted,
-                    |i, img| Ok(img.save_with_format(tmp.join(format!("frame_{i:04}.png")), image::ImageFormat::Png)?),
-                    |()| Ok(()),
-                )?;
-                if d.exists() {
-                    std::fs::remove_dir(d)?;
-                }
-                std::fs::rename(&tmp, d)?;
-                Ok(())
-            })();
-            if result.is_err() {
-                let _ = std::fs::remove_dir_all(&tmp);
-            }
-            result?;
+            // (the folder of frames goes with `dest` if this fails)
+            draw_and_encode(
+                frames,
+                counted,
+                |i, img| Ok(img.save_with_format(tmp.join(format!("frame_{i:04}.png")), image::ImageFormat::Png)?),
+                |()| Ok(()),
+            )?;
+            dest.commit()?;
             bar.finish_and_clear();
             crate::say!("wrote {} to {} ({w}x{h}, {} fps)", count(frames, "frame"), d.display(), short(args.fps));
         }

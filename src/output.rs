@@ -107,6 +107,37 @@ impl AtomicFile {
         Ok(Self { tmp, target: target.to_path_buf(), dest, stream: false, committed: false })
     }
 
+    /// Reserves a temporary folder beside `folder` (beside the folder it links to,
+    /// for a link), for output that [`AtomicFile::commit`] renames onto it: `folder`
+    /// may exist, empty (the caller checks that), or not yet; anything else there is
+    /// refused.
+    pub fn for_folder(folder: &Path) -> anyhow::Result<Self> {
+        // (`frames/` as `frames`: a file there is found now, not when it is renamed onto)
+        let plain: PathBuf = folder.components().collect();
+        let real = std::fs::canonicalize(&plain).unwrap_or(plain);
+        if real.exists() && !real.is_dir() {
+            return Err(user_error(format!("{}: is not a folder", folder.display())));
+        }
+        let dir = match real.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !dir.is_dir() {
+            return Err(user_error(format!(
+                "{}: the output folder {} does not exist",
+                folder.display(),
+                dir.display()
+            )));
+        }
+        let name = real.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        // (a folder that takes no new folders is found now, as in `create`)
+        std::fs::create_dir(&tmp)
+            .and_then(|()| std::fs::remove_dir(&tmp))
+            .map_err(|e| user_error(format!("{}: cannot write: {e}", folder.display())))?;
+        Ok(Self { tmp, target: folder.to_path_buf(), dest: real, stream: false, committed: false })
+    }
+
     /// The temporary path being written (a stream's own path).
     pub fn path(&self) -> &Path {
         &self.tmp
@@ -123,8 +154,13 @@ impl AtomicFile {
             .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))
     }
 
-    /// Renames the temporary file onto the target (a stream has been written already).
+    /// Renames the temporary file onto the target (a stream has been written already;
+    /// an empty folder there is replaced).
     pub fn commit(mut self) -> anyhow::Result<()> {
+        if self.dest.is_dir() {
+            std::fs::remove_dir(&self.dest)
+                .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))?;
+        }
         if !self.stream {
             std::fs::rename(&self.tmp, &self.dest)
                 .map_err(|e| user_error(format!("{}: cannot write: {e}", self.target.display())))?;

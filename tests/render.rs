@@ -1094,6 +1094,31 @@ fn render_writes_png_gif_and_frames() {
     let mut names: Vec<_> = std::fs::read_dir(&frames).unwrap().map(|e| e.unwrap().file_name()).collect();
     names.sort();
     assert_eq!(names, ["frame_0000.png", "frame_0001.png"]);
+    // into a folder that exists, empty, named without its slash, and through a link to
+    // one (the link stays); not into a file
+    let small = |out: &str| {
+        versor(&["render", "--scene", "gimbal", "--width", "32", "--height", "18", "--frames", "2", "-o", out])
+    };
+    let empty = dir.join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let o = small(empty.to_str().unwrap());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_dir(&empty).unwrap().count(), 2);
+    #[cfg(unix)]
+    {
+        let (linked, link) = (dir.join("linked"), dir.join("link"));
+        std::fs::create_dir(&linked).unwrap();
+        std::os::unix::fs::symlink("linked", &link).unwrap();
+        let o = small(&format!("{}/", link.display()));
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(std::fs::read_dir(&linked).unwrap().count(), 2);
+        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    }
+    let file = dir.join("file");
+    std::fs::write(&file, "").unwrap();
+    let o = small(&format!("{}/", file.display()));
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && said.contains("is not a folder"), "{said}");
     // frames are encoded side by side while the next are drawn: a GIF and numbered PNGs
     // of the same animation hold the same pictures in the same order, and the GIF's
     // bytes are the same run to run

@@ -667,10 +667,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let first = frames_of.at(args.time);
     let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
     let text = args.output.to_string_lossy();
-    let out = if text.ends_with('/') || args.output.is_dir() {
+    let extension = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    // (a folder named as a picture, `-o out.png` where out.png is a folder, is refused
+    // as one rather than filled with frames)
+    let picture = matches!(extension.as_deref(), Some("png" | "gif"));
+    let out = if text.ends_with('/') || (args.output.is_dir() && !picture) {
         RenderOutput::Dir(args.output.clone())
     } else {
-        match args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        match extension.as_deref() {
             Some("png") => RenderOutput::Png(args.output.clone()),
             Some("gif") => RenderOutput::Gif(args.output.clone()),
             _ => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),

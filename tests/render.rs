@@ -1119,6 +1119,13 @@ fn render_writes_png_gif_and_frames() {
     let o = small(&format!("{}/", file.display()));
     let said = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.code() == Some(2) && said.contains("is not a folder"), "{said}");
+    // and a folder named as a picture is not taken for the folder of frames
+    let named = dir.join("shot.png");
+    std::fs::create_dir(&named).unwrap();
+    let o = versor(&["render", "--scene", "gimbal", "--width", "32", "--height", "18", "-o", named.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && said.contains("is a folder, not a file"), "{said}");
+    assert_eq!(std::fs::read_dir(&named).unwrap().count(), 0);
     // frames are encoded side by side while the next are drawn: a GIF and numbered PNGs
     // of the same animation hold the same pictures in the same order, and the GIF's
     // bytes are the same run to run

@@ -143,11 +143,6 @@ impl AtomicFile {
         &self.tmp
     }
 
-    /// Whether the target is a stream written in place (see [`AtomicFile`]).
-    pub fn is_stream(&self) -> bool {
-        self.stream
-    }
-
     /// Creates (truncates) the temporary file for writing, or opens the stream.
     pub fn file(&self) -> anyhow::Result<std::fs::File> {
         std::fs::File::create(&self.tmp)

@@ -668,6 +668,7 @@ impl SceneDoc {
     /// Whether [`SceneDoc::load`] of `scene` reads something that cannot be read
     /// again: a pipe or a device (`--scene <(…)`, /dev/stdin), not a scene's name, a
     /// preset's, a file or a folder.
+    #[must_use]
     pub fn reads_once(scene: &str) -> bool {
         let path = Path::new(scene);
         SceneName::parse(scene).is_none()

@@ -404,11 +404,25 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     let summary = write_output(args.output.as_deref(), |w| {
         convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
             convert::StreamError::Io(io) => anyhow::Error::from(io),
-            // words on the first row: most likely a spreadsheet's header
-            e @ convert::StreamError::Row { row: 1, error: convert::ValueError::NotANumber(_) } => {
-                user_error(format!("{e} (a header row is read as a comment when it starts with #)"))
+            other => {
+                // what a spreadsheet may have written instead of rows of numbers: fields
+                // between semicolons, numbers in quotes, or (on the first row) a header
+                let hint = match &other {
+                    convert::StreamError::Row { row, error: convert::ValueError::NotANumber(t) } => {
+                        if t.contains(';') {
+                            " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
+                        } else if t.contains('"') {
+                            " (numbers are read without quotes: `tr -d '\"'` removes them)"
+                        } else if *row == 1 {
+                            " (a header row is read as a comment when it starts with #)"
+                        } else {
+                            ""
+                        }
+                    }
+                    _ => "",
+                };
+                user_error(format!("{other}{hint}"))
             }
-            other => user_error(other.to_string()),
         })
     })?;
     if let Some(first) = summary.first_locked_row {

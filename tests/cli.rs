@@ -200,6 +200,9 @@ fn bad_input_names_the_row_or_flag() {
     assert_user_error(&versor(&q, "1,nan,0,0\n"), "row 1: value 2 is not finite");
     assert_user_error(&versor(&q, "1,0,inf,0\n"), "row 1: value 3 is not finite");
     assert_user_error(&versor(&q, "w,x,y,z\n"), "row 1: \"w\" is not a number");
+    // a spreadsheet's semicolons and quotes: said as what they are, on any row
+    assert_user_error(&versor(&q, "1,0,0,0\n1;0;0;0\n"), "row 2: \"1;0;0;0\" is not a number (fields are separated");
+    assert_user_error(&versor(&q, "\"1\",\"0\",\"0\",\"0\"\n"), "(numbers are read without quotes");
     // a value left out is not skipped (it would shift the others into its place)
     assert_user_error(&versor(&q, "1,0,0,0\n1,,0,0,0\n"), "row 2: field 2 is empty");
     assert_user_error(&versor(&q, "1,0,0,0,\n"), "row 1: field 5 is empty");

@@ -65,17 +65,6 @@ impl AtomicFile {
     /// temporary path beside `target` (beside the file it links to, for a link); a
     /// stream is taken as it is.
     pub fn create(target: &Path) -> anyhow::Result<Self> {
-        let dir = match target.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        if !dir.is_dir() {
-            return Err(user_error(format!(
-                "{}: the output folder {} does not exist",
-                target.display(),
-                dir.display()
-            )));
-        }
         if target.is_dir() {
             return Err(user_error(format!("{}: is a folder, not a file", target.display())));
         }
@@ -90,12 +79,7 @@ impl AtomicFile {
         if std::fs::metadata(&dest).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
             return Ok(Self { tmp: dest.clone(), target: target.to_path_buf(), dest, stream: true, committed: false });
         }
-        let dir = match dest.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        let name = dest.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        let tmp = temporary_beside(target, &dest)?;
         // a folder that exists but takes no files (read-only, /proc, no permission)
         // is found now, before minutes of work, not when the output is written
         std::fs::File::create(&tmp)
@@ -118,19 +102,7 @@ impl AtomicFile {
         if real.exists() && !real.is_dir() {
             return Err(user_error(format!("{}: is not a folder", folder.display())));
         }
-        let dir = match real.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        if !dir.is_dir() {
-            return Err(user_error(format!(
-                "{}: the output folder {} does not exist",
-                folder.display(),
-                dir.display()
-            )));
-        }
-        let name = real.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        let tmp = temporary_beside(folder, &real)?;
         // (a folder that takes no new folders is found now, as in `create`)
         std::fs::create_dir(&tmp)
             .and_then(|()| std::fs::remove_dir(&tmp))
@@ -163,6 +135,20 @@ impl AtomicFile {
         self.committed = true;
         Ok(())
     }
+}
+
+/// A temporary name beside `path`, in its folder, which must exist (said of `shown`,
+/// the output as the user named it).
+fn temporary_beside(shown: &Path, path: &Path) -> anyhow::Result<PathBuf> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !dir.is_dir() {
+        return Err(user_error(format!("{}: the output folder {} does not exist", shown.display(), dir.display())));
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    Ok(dir.join(format!(".{name}.{}.tmp", std::process::id())))
 }
 
 impl Drop for AtomicFile {

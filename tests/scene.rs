@@ -654,10 +654,20 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.contains("invalid Euler sequence"), "{e}");
     let e = d.set("hopf.pole=[0,0,0,0]").unwrap_err().0;
     assert!(e.contains("hopf.pole"), "{e}");
+    // numbers as a reader names them: a whole number, a range above 0
+    let e = d.set("hopf.count=2.5").unwrap_err().0;
+    assert!(e.contains("expected a whole number from 0 to 4294967295"), "{e}");
+    let e = d.set("hopf.tube_radius=2").unwrap_err().0;
+    assert!(e.contains("hopf.tube_radius = 2 is outside (0, 1]"), "{e}");
     // values that parse change the document
     d.set("hopf.pattern=random").unwrap();
     d.set("hopf.points=[[0, 0, 1]]").unwrap();
     assert_eq!(d.hopf.points, vec![[0.0, 0.0, 1.0]]);
+    // `1e4` for a whole number: TOML's float, taken where the key holds whole numbers
+    d.set("hopf.count=1e4").unwrap();
+    assert_eq!(d.hopf.count, 10_000);
+    d.set("hopf.seed=3e0").unwrap();
+    assert_eq!(d.hopf.seed, 3);
     // scene files: line and column
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 3\nbogus = 1\n", "x.toml").unwrap_err().0;
     assert!(e.starts_with("x.toml:4:1:"), "{e}");

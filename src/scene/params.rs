@@ -566,9 +566,13 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-/// The first line of a toml error message, without its own location prefix.
+/// The first line of a toml error message, without its own location prefix, and
+/// with serde's names of number types said as a reader would say them.
 fn toml_message(e: &toml::de::Error) -> String {
-    e.message().lines().next().unwrap_or("invalid scene file").trim().to_owned()
+    let line = e.message().lines().next().unwrap_or("invalid scene file").trim();
+    line.replace("expected u32", "expected a whole number from 0 to 4294967295")
+        .replace("expected u64", "expected a whole number, 0 or more")
+        .replace("expected f64", "expected a number")
 }
 
 /// The most a scene file may hold: far beyond any (10,000 base points are under a
@@ -708,6 +712,13 @@ impl SceneDoc {
             keys.sort_unstable();
             return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
         }
+        // `1e4` where the key holds a whole number (TOML reads it as a float): 10000
+        let value = match (section.get(field), value) {
+            (Some(toml::Value::Integer(_)), toml::Value::Float(x)) if x.fract() == 0.0 && x.abs() < 2f64.powi(53) => {
+                toml::Value::Integer(x as i64)
+            }
+            (_, v) => v,
+        };
         section.insert(field.to_owned(), value);
         let doc: Self = whole.try_into().map_err(|e: toml::de::Error| fail(toml_message(&e)))?;
         doc.validate().map_err(|e| fail(e.0))?;
@@ -747,7 +758,17 @@ impl SceneDoc {
             if (lo..=hi).contains(&v) {
                 Ok(())
             } else {
-                Err(err(format!("{name} = {} is outside [{lo:e}, {hi:e}]", crate::text::short_number(v))))
+                // (a range from the smallest positive number is one above 0)
+                let from = if lo <= f64::MIN_POSITIVE {
+                    "(0".to_owned()
+                } else {
+                    format!("[{}", crate::text::short_number(lo))
+                };
+                Err(err(format!(
+                    "{name} = {} is outside {from}, {}]",
+                    crate::text::short_number(v),
+                    crate::text::short_number(hi)
+                )))
             }
         };
         let h = &self.hopf;

@@ -99,6 +99,9 @@ pub enum Typed {
 /// let numpy = parse_rotation(Typed::Matrix, "[[1., 0., 0.], [0., 0., -1.], [0., 1., 0.]]").unwrap();
 /// let matlab = parse_rotation(Typed::Matrix, "[1 0 0; 0 0 -1; 0 1 0]").unwrap();
 /// assert!((numpy.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
+/// // the same as a Python prompt prints scipy's `as_matrix()`, pasted into one line
+/// let prompt = "array([[ 1.,  0.,  0.],        [ 0.,  0., -1.],        [ 0.,  1.,  0.]])";
+/// assert_eq!(parse_rotation(Typed::Matrix, prompt).unwrap(), numpy);
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
     let from = match kind {
@@ -113,16 +116,31 @@ pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
 /// `text` with what a pasted vector or matrix brings with it made plain: brackets
 /// and parentheses (a Python list, numpy's print, a tuple on a slide) and MATLAB's
 /// `;` between rows become spaces, and the minus sign U+2212 (as typeset slides and
-/// versor's own messages print it) becomes `-`. Commas keep their meaning: between
-/// values, none left out.
+/// versor's own messages print it) becomes `-`. A name before the first bracket
+/// (`array(`, `q = (`) and numpy's `dtype=…` after the numbers are left out. Commas
+/// keep their meaning: between values, none left out.
 ///
 /// ```
 /// # use versor::app::orientation::plain_numbers;
 /// assert_eq!(plain_numbers("(−0.5, 0.5)"), " -0.5, 0.5 ");
 /// assert_eq!(plain_numbers("[1 0; 0 1]"), " 1 0  0 1 ");
+/// // as a Python prompt prints scipy's `R.as_quat()` and a readout names its value
+/// assert_eq!(plain_numbers("array([0.5, 0.5], dtype=float32)").trim(), "0.5, 0.5");
+/// assert_eq!(plain_numbers("q = (+0.5, −0.5)").trim(), "+0.5, -0.5");
 /// ```
 #[must_use]
 pub fn plain_numbers(text: &str) -> String {
+    // a name before the first bracket: letters (and `.`, `=`, spaces), no digit
+    let text = match text.find(['[', '(']) {
+        Some(i) if text[..i].chars().any(char::is_alphabetic) && !text[..i].chars().any(|c| c.is_ascii_digit()) => {
+            &text[i..]
+        }
+        _ => text,
+    };
+    let text = match text.find("dtype") {
+        Some(k) => text[..k].trim_end().trim_end_matches(','),
+        None => text,
+    };
     text.chars()
         .map(|c| match c {
             '[' | ']' | '(' | ')' | ';' => ' ',

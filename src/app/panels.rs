@@ -98,7 +98,12 @@ fn panel_row<R>(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> egui
 /// (the panel is as wide as its rows, up to [`PANEL_SHARE`] of the window): less
 /// its margin and a scroll bar.
 fn panel_room(ui: &egui::Ui) -> f32 {
-    PANEL_SHARE * ui.ctx().content_rect().width() - 8.0 - ui.spacing().scroll.bar_width - ui.cursor().min.x
+    panel_widest(ui.ctx()) - 8.0 - ui.spacing().scroll.bar_width - ui.cursor().min.x
+}
+
+/// The widest the side panel may be: [`PANEL_SHARE`] of the window.
+fn panel_widest(ctx: &egui::Context) -> f32 {
+    PANEL_SHARE * ctx.content_rect().width()
 }
 
 /// How wide `text` is laid out on one line in `style` (or its own font, if it sets
@@ -113,7 +118,7 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     // it); there what does not fit across is cut off (a sideways scroll would no
     // longer let the rows widen the panel at all). 60, not less: at UI scale 1 an
     // 800-pixel window still shows the rig's readouts whole, as it did
-    let most = ui.available_width() * PANEL_SHARE;
+    let most = panel_widest(ui.ctx());
     egui::Panel::left("controls").default_size(340.0_f32.min(most)).max_size(most).show(ui, |ui| {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading(app.scene().title.clone());

@@ -437,6 +437,20 @@ fn splats_draw_the_rough_picture_of_many_fibers_with_few_triangles() {
     assert!(block_difference(&bare, &b) > 20.0, "the comparison sees the fibers");
     // whatever order the points land in, the same picture
     assert_eq!(picture(&gpu, &target, &splats, &s, &cam), b);
+    // the keys found on the CPU (a software adapter's way, as here) and by the
+    // compute pass (a GPU's): the same points by the same steps, so the same
+    // picture but for a pixel where a point falls within rounding of a pixel's edge
+    let on_cpu = gpu.device.adapter_info().device_type == wgpu::DeviceType::Cpu;
+    assert_eq!(splats.is_splatting_on_cpu(), on_cpu);
+    let (by_cpu, by_pass) = (splats.clone().splat_on_cpu(true), splats.clone().splat_on_cpu(false));
+    assert!(by_cpu.is_splatting_on_cpu() && !by_pass.is_splatting_on_cpu());
+    assert!(!tubes.clone().splat_on_cpu(true).is_splatting_on_cpu(), "a renderer that does not splat");
+    let (c, p) = (picture(&gpu, &target, &by_cpu, &s, &cam), picture(&gpu, &target, &by_pass, &s, &cam));
+    let differ = c.pixels().zip(p.pixels()).filter(|(x, y)| x != y).count();
+    // (none of 230,400 here; the y of the CPU's points left unflipped: 42,295, their
+    // circle left out of their keys: 28,727)
+    assert!(differ <= 50, "{differ} pixels differ between the CPU's splats and the compute pass's");
+    assert_eq!(if on_cpu { &c } else { &p }, &b);
     // and on targets with no room for the inset, or hardly any for anything (the
     // window made tiny), a picture and no fault
     for (w, h) in [(40, 20), (3, 2), (1, 1)] {

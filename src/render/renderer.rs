@@ -188,13 +188,143 @@ struct SplatView {
 }
 
 /// The pipelines of [`Renderer::splatting`]: the compute pass that splats, the
-/// pipeline that draws its keys, and their bind groups' layouts.
+/// pipeline that draws its keys, and their bind groups' layouts; and whether the
+/// keys are found on the CPU instead ([`Renderer::splat_on_cpu`]).
 #[derive(Clone)]
 struct Splatter {
     compute: wgpu::ComputePipeline,
     composite: wgpu::RenderPipeline,
     compute_layout: wgpu::BindGroupLayout,
     composite_layout: wgpu::BindGroupLayout,
+    on_cpu: bool,
+}
+
+/// The lanes of shaders/splat.wgsl's workgroup, whose points [`splat_keys_on_cpu`]
+/// steps along a circle as the shader's lanes do.
+const SPLAT_LANES: u32 = 8;
+
+/// The keys shaders/splat.wgsl keeps, a pixel of the view each (row by row from its
+/// top left, 0 where no point fell), found on the CPU: the same points of the same
+/// `records`, by the same f32 steps (each of the eight lanes turned on by eight
+/// steps at a time), through the same view-projection `vp`, each pixel keeping the
+/// largest key. The records are split among the cores, each keeping keys of its
+/// own, and the keys merged by their max, which, like the shader's atomic max, is
+/// the same whatever order the points come in.
+fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView) -> Vec<u32> {
+    let [bits, width, height, _] = view.bits_width;
+    let len = width as usize * height as usize;
+    let parts = rayon::current_num_threads().max(1);
+    let per_part = records.len().div_ceil(parts).max(1);
+    records
+        .par_chunks(per_part)
+        .enumerate()
+        .map(|(part, chunk)| {
+            let mut keys = vec![0u32; len];
+            for (k, c) in chunk.iter().enumerate() {
+                // (the shader's index: the record's place among all of the view's, + 1)
+                splat_one_on_cpu(&mut keys, c, (part * per_part + k) as u32 + 1, vp, view, bits);
+            }
+            keys
+        })
+        .reduce_with(|mut a, b| {
+            a.iter_mut().zip(b).for_each(|(x, y)| *x = (*x).max(y));
+            a
+        })
+        .unwrap_or_else(|| vec![0; len])
+}
+
+/// One record's points into `keys` (see [`splat_keys_on_cpu`]): shaders/splat.wgsl's
+/// `cs_main` for circle `index` − 1, its lanes one after the other.
+fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Mat4, view: &SplatView, bits: u32) {
+    use glam::{IVec2, UVec2, Vec2, Vec3};
+    use wide::{f32x8, i32x8};
+    let size = UVec2::new(view.bits_width[1], view.bits_width[2]);
+    let [near, far, _, _] = view.depth;
+    // (common.wgsl's `splat_steps` and `splat_key`)
+    // (shifts as WGSL's, by their amount modulo 32)
+    let steps = 1u32.wrapping_shl(32 - bits).wrapping_sub(1);
+    let key = |w: f32| {
+        let t = ((w - near) / (far - near).max(1e-9)).clamp(0.0, 1.0);
+        (((1.0 - t) * steps as f32).round_ties_even() as u32).wrapping_shl(bits) | index
+    };
+    let out_of_depth = |clip: Vec4| clip.w <= 0.0 || clip.z < 0.0 || clip.z > clip.w;
+    let to_pixels = |ndc: Vec2| (ndc * Vec2::new(0.5, -0.5) + 0.5) * Vec2::new(view.rect[2], view.rect[3]);
+    let mut keep = |pixel: u32, key: u32| {
+        let kept = &mut keys[pixel as usize];
+        *kept = (*kept).max(key);
+    };
+    let [x, y, z, rad] = c.center_radius;
+    let centre = vp * Vec4::new(x, y, z, 1.0);
+    let points = c.pad[1].max(1);
+    if rad == 0.0 {
+        // a point: a disc of pixels about the sphere's front
+        if out_of_depth(centre) {
+            return;
+        }
+        let radius_px = f32::from_bits(c.lod);
+        let middle = to_pixels(centre.truncate().truncate() / centre.w);
+        let key = key(centre.w - c.normal_tube[3]);
+        let reach = radius_px * radius_px;
+        let half = (points / 2) as i32;
+        for k in 0..points * points {
+            let d = IVec2::new((k % points) as i32, (k / points) as i32) - half;
+            let p = middle.floor().as_ivec2() + d;
+            let off = p.as_vec2() + 0.5 - middle;
+            let inside = off.dot(off) <= reach || d == IVec2::ZERO;
+            if !inside || p.cmplt(IVec2::ZERO).any() || p.cmpge(size.as_ivec2()).any() {
+                continue;
+            }
+            keep(p.y as u32 * size.x + p.x as u32, key);
+        }
+        return;
+    }
+    let n = Vec3::new(c.normal_tube[0], c.normal_tube[1], c.normal_tube[2]).normalize();
+    // (common.wgsl's `orthogonal`)
+    let e1 = n.cross(if n.x.abs() > 0.8 { Vec3::Y } else { Vec3::X }).normalize();
+    let e2 = n.cross(e1);
+    let axis1 = vp * (rad * e1).extend(0.0);
+    let axis2 = vp * (rad * e2).extend(0.0);
+    let step = std::f32::consts::TAU / points as f32;
+    let lanes = SPLAT_LANES as f32;
+    let (turn_cos, turn_sin) = (f32x8::splat((step * lanes).cos()), f32x8::splat((step * lanes).sin()));
+    // the eight lanes' points side by side in SIMD registers, a round at a time, then
+    // kept one by one
+    const _: () = assert!(SPLAT_LANES == 8, "a lane an f32x8 element");
+    let mut cos = f32x8::from(std::array::from_fn(|lane| (step * lane as f32).cos()));
+    let mut sin = f32x8::from(std::array::from_fn(|lane| (step * lane as f32).sin()));
+    let lane_index = i32x8::from(std::array::from_fn(|lane| lane as i32));
+    let sp = f32x8::splat;
+    let (zero, one, half) = (sp(0.0), sp(1.0), sp(0.5));
+    let (rect_w, rect_h) = (sp(view.rect[2]), sp(view.rect[3]));
+    let (near_w, span) = (sp(near), sp((far - near).max(1e-9)));
+    let steps_f = sp(steps as f32);
+    for round in 0..points.div_ceil(SPLAT_LANES) {
+        let (u, v) = (cos, sin);
+        let x = sp(centre.x) + u * sp(axis1.x) + v * sp(axis2.x);
+        let y = sp(centre.y) + u * sp(axis1.y) + v * sp(axis2.y);
+        let z = sp(centre.z) + u * sp(axis1.z) + v * sp(axis2.z);
+        let w = sp(centre.w) + u * sp(axis1.w) + v * sp(axis2.w);
+        (cos, sin) = (u * turn_cos - v * turn_sin, v * turn_cos + u * turn_sin);
+        // (written so that a NaN is out)
+        let in_depth = w.simd_gt(zero) & z.simd_ge(zero) & z.simd_le(w);
+        let (nx, ny) = (x / w, y / w);
+        let on_view = nx.abs().simd_lt(one) & ny.abs().simd_lt(one);
+        let counted = (lane_index + i32x8::splat((round * SPLAT_LANES) as i32)).simd_lt(i32x8::splat(points as i32));
+        let mut kept = (in_depth & on_view).to_bitmask() & counted.to_bitmask();
+        if kept == 0 {
+            continue;
+        }
+        let px = ((nx * half + half) * rect_w).trunc_int().to_array();
+        let py = ((ny * -half + half) * rect_h).trunc_int().to_array();
+        let t = ((w - near_w) / span).max(zero).min(one);
+        let steps_away = ((one - t) * steps_f).round_ties_even().trunc_int().to_array();
+        while kept != 0 {
+            let lane = kept.trailing_zeros() as usize;
+            kept &= kept - 1;
+            let p = UVec2::new(px[lane] as u32, py[lane] as u32).min(size - 1);
+            keep(p.y * size.x + p.x, (steps_away[lane] as u32).wrapping_shl(bits) | index);
+        }
+    }
 }
 
 /// Rings and segments for a sphere of `radius_px` pixels on screen: enough that its
@@ -617,21 +747,25 @@ struct ViewBuffers {
 }
 
 /// A view's splats as uploaded, before their bind groups are made: the records,
-/// the [`SplatView`] uniform, how many, and the keys.
+/// the [`SplatView`] uniform, how many, the keys, and whether the keys are found
+/// already ([`Renderer::splat_on_cpu`]) rather than to be found by the compute pass.
 struct SplatUpload {
     records: wgpu::Buffer,
     view: wgpu::Buffer,
     count: u32,
     keys: wgpu::Buffer,
+    found: bool,
 }
 
 /// A view's splatted circles and points: the bind groups of the compute pass and
-/// of the composite, how many, and their keys, a pixel of the view each.
+/// of the composite, how many, their keys, a pixel of the view each, and whether
+/// the keys are found already (see [`SplatUpload`]).
 struct ViewSplat {
     compute: wgpu::BindGroup,
     composite: wgpu::BindGroup,
     count: u32,
     keys: wgpu::Buffer,
+    found: bool,
 }
 
 /// One draw of a frame, in drawing order. Kept as a list so that a frame can be
@@ -1065,7 +1199,8 @@ impl Renderer {
     /// No anti-aliasing: a rough picture's way, where a software rasterizer's cost is
     /// each triangle's set-up (10,000 fibers at 640×360: see README). Only with one
     /// sample a pixel and on a device that runs compute passes of the size it
-    /// dispatches; else this renderer is returned as it is.
+    /// dispatches; else this renderer is returned as it is. On a software adapter
+    /// the keys are found on the CPU instead ([`Renderer::splat_on_cpu`]).
     #[must_use]
     pub fn splatting(mut self, device: &wgpu::Device) -> Self {
         let limits = device.limits();
@@ -1126,8 +1261,31 @@ impl Renderer {
             self.format,
             Some(depth),
         );
-        self.splat = Some(Splatter { compute, composite, compute_layout, composite_layout });
+        // (on a software rasterizer the keys are found quicker on the CPU)
+        let on_cpu = device.adapter_info().device_type == wgpu::DeviceType::Cpu;
+        self.splat = Some(Splatter { compute, composite, compute_layout, composite_layout, on_cpu });
         self
+    }
+
+    /// This renderer, its splats' keys ([`Renderer::splatting`]) found on the CPU when
+    /// `on_cpu` and uploaded with the frame, instead of by the compute pass: the same
+    /// points by the same steps (a pixel's key may differ where a point falls within
+    /// rounding of a pixel's edge, or two are within rounding of one depth). For a
+    /// software rasterizer, which runs the compute pass's atomics lane by lane (10,000
+    /// fibers at 640×360: see README); on a GPU the compute pass is quicker. A
+    /// renderer that does not splat is returned as it is.
+    #[must_use]
+    pub fn splat_on_cpu(mut self, on_cpu: bool) -> Self {
+        if let Some(sp) = &mut self.splat {
+            sp.on_cpu = on_cpu;
+        }
+        self
+    }
+
+    /// Whether splats' keys are found on the CPU (see [`Renderer::splat_on_cpu`]).
+    #[must_use]
+    pub fn is_splatting_on_cpu(&self) -> bool {
+        self.splat.as_ref().is_some_and(|sp| sp.on_cpu)
     }
 
     /// Whether thin circles are splatted (see [`Renderer::splatting`]).
@@ -1138,10 +1296,12 @@ impl Renderer {
 
     /// Records the compute pass that splats `frame`'s thin circles (see
     /// [`Renderer::splatting`]), to be submitted before the render pass that draws
-    /// them: the frame's first. Nothing where it has none.
+    /// them: the frame's first. Nothing where it has none, or where their keys were
+    /// found on the CPU ([`Renderer::splat_on_cpu`]).
     pub fn record_splats(&self, enc: &mut wgpu::CommandEncoder, frame: &Frame) {
         let Some(sp) = &self.splat else { return };
-        let splats = || frame.views.iter().filter_map(|v| Some((v, v.splat.as_ref()?)));
+        // (but those whose keys are found already)
+        let splats = || frame.views.iter().filter_map(|v| Some((v, v.splat.as_ref().filter(|s| !s.found)?)));
         if splats().next().is_none() {
             return;
         }
@@ -1537,17 +1697,24 @@ impl Renderer {
                                 usage,
                             })
                         };
-                        let keys = device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some("splat keys"),
-                            size: u64::from(w) * u64::from(h) * 4,
-                            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-                            mapped_at_creation: false,
-                        });
+                        let key_usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+                        let found = self.is_splatting_on_cpu();
+                        let keys = if found {
+                            buf("splat keys", bytemuck::cast_slice(&splat_keys_on_cpu(&splats, vp, &view)), key_usage)
+                        } else {
+                            device.create_buffer(&wgpu::BufferDescriptor {
+                                label: Some("splat keys"),
+                                size: u64::from(w) * u64::from(h) * 4,
+                                usage: key_usage,
+                                mapped_at_creation: false,
+                            })
+                        };
                         SplatUpload {
                             records: buf("splats", bytemuck::cast_slice(&splats), wgpu::BufferUsages::STORAGE),
                             view: buf("splat view", bytemuck::bytes_of(&view), wgpu::BufferUsages::UNIFORM),
                             count,
                             keys,
+                            found,
                         }
                     }),
                 )
@@ -1559,7 +1726,7 @@ impl Renderer {
         let views: Vec<ViewBuffers> = made
             .into_iter()
             .map(|(mut v, _, splat)| {
-                if let (Some(sp), Some(SplatUpload { records, view, count, keys })) = (&self.splat, splat) {
+                if let (Some(sp), Some(SplatUpload { records, view, count, keys, found })) = (&self.splat, splat) {
                     let bind = |layout: &wgpu::BindGroupLayout| {
                         device.create_bind_group(&wgpu::BindGroupDescriptor {
                             label: Some("splat"),
@@ -1576,6 +1743,7 @@ impl Renderer {
                         composite: bind(&sp.composite_layout),
                         count,
                         keys,
+                        found,
                     });
                 }
                 v

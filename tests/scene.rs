@@ -659,6 +659,12 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.contains("expected a whole number from 0 to 4294967295"), "{e}");
     let e = d.set("hopf.tube_radius=2").unwrap_err().0;
     assert!(e.contains("hopf.tube_radius = 2 is outside (0, 1]"), "{e}");
+    // a key of a few names given a number or a list: the names it could be
+    let e = d.set("hopf.pattern=3").unwrap_err().0;
+    let patterns = "expected one of `latitudes`, `great-circle`, `random`, `points`";
+    assert!(e.ends_with(&format!("invalid type: integer `3`, {patterns}")), "{e}");
+    let e = d.set("gimbal.demo=[1]").unwrap_err().0;
+    assert!(e.ends_with("expected one of `none`, `into-lock`, `out-of-lock`, `interpolate`"), "{e}");
     // values that parse change the document
     d.set("hopf.pattern=random").unwrap();
     d.set("hopf.points=[[0, 0, 1]]").unwrap();
@@ -675,6 +681,12 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.starts_with("y.toml:3:9:"), "{e}");
     let e = SceneDoc::from_toml("scene = \"torus\"\n", "z.toml").unwrap_err().0;
     assert!(e.starts_with("z.toml:1:9:"), "{e}");
+    let e = SceneDoc::from_toml("scene = 3\n", "u.toml").unwrap_err().0;
+    assert!(e.starts_with("u.toml:1:9: invalid type: integer `3`, expected one of `hopf`, `s3-grid`"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\npattern = [1]\n", "u.toml").unwrap_err().0;
+    assert!(e.starts_with("u.toml:3:11: invalid type: sequence, expected one of `latitudes`"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"gimbal\"\n[gimbal]\ndemo = \"out-of-lock\"\n", "u.toml").unwrap();
+    assert_eq!(e.gimbal.demo, versor::scene::params::GimbalDemo::OutOfLock);
     let e = SceneDoc::from_toml("scene = [\n", "w.toml").unwrap_err().0;
     assert!(e.starts_with("w.toml:"), "{e}");
     // values that parse but break a bound: the line and column of the value too

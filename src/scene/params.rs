@@ -106,6 +106,7 @@ pub enum HopfPattern {
 #[serde(default, deny_unknown_fields)]
 pub struct HopfParams {
     /// How base points are chosen.
+    #[serde(deserialize_with = "one_of")]
     pub pattern: HopfPattern,
     /// Number of fibers for `great-circle` and `random`.
     pub count: u32,
@@ -224,6 +225,7 @@ pub struct GimbalParams {
     /// The three angles, degrees.
     pub angles_deg: [f64; 3],
     /// The demonstration played over time.
+    #[serde(deserialize_with = "one_of")]
     pub demo: GimbalDemo,
     /// Start of the interpolation (degrees).
     pub from_deg: [f64; 3],
@@ -387,6 +389,7 @@ impl CameraSpec {
 #[serde(deny_unknown_fields)]
 pub struct SceneDoc {
     /// The scene.
+    #[serde(deserialize_with = "one_of")]
     pub scene: SceneName,
     /// A title replacing the scene's own (presets use it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -525,6 +528,48 @@ pub const PARAMETER_HELP: &[(&str, &str)] = &[
 pub fn parameter_help(scene: SceneName, key: &str) -> Option<&'static str> {
     let full = format!("{}.{key}", scene.as_str());
     PARAMETER_HELP.binary_search_by(|(k, _)| (*k).cmp(full.as_str())).ok().map(|i| PARAMETER_HELP[i].1)
+}
+
+/// A key whose value is one of a few names (a unit enum, kebab-case): the names.
+trait Choices {
+    const NAMES: &'static [&'static str];
+}
+
+impl Choices for SceneName {
+    const NAMES: &'static [&'static str] =
+        &["hopf", "s3-grid", "gimbal", "double-cover", "exp-map", "subgroups", "gyro"];
+}
+
+impl Choices for HopfPattern {
+    const NAMES: &'static [&'static str] = &["latitudes", "great-circle", "random", "points"];
+}
+
+impl Choices for GimbalDemo {
+    const NAMES: &'static [&'static str] = &["none", "into-lock", "out-of-lock", "interpolate"];
+}
+
+/// serde's `deserialize_with` for a key of [`Choices`]: a name, read by the enum's
+/// own `Deserialize`; any other value refused with the names it could be. (toml's
+/// own messages for an enum given a number or a list, "wanted string or table" from
+/// a file and "invalid type: unit variant, expected string only" from `--set`, name
+/// neither the value nor the choices.)
+fn one_of<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + Choices,
+{
+    struct Name<T>(std::marker::PhantomData<T>);
+    impl<'de, T: Deserialize<'de> + Choices> serde::de::Visitor<'de> for Name<T> {
+        type Value = T;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            let names: Vec<String> = T::NAMES.iter().map(|n| format!("`{n}`")).collect();
+            write!(f, "one of {}", names.join(", "))
+        }
+        fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<T, E> {
+            T::deserialize(serde::de::IntoDeserializer::into_deserializer(name))
+        }
+    }
+    d.deserialize_any(Name(std::marker::PhantomData))
 }
 
 /// A scene that could not be loaded or is out of bounds: one line naming the place.
@@ -918,4 +963,29 @@ pub fn unit3(v: [f64; 3]) -> glam::DVec3 {
 #[must_use]
 pub fn unit_quat(v: [f64; 4]) -> glam::DQuat {
     crate::math::quat::normalize(crate::math::quat::from_wxyz(v)).unwrap_or(glam::DQuat::IDENTITY)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::de::IntoDeserializer;
+
+    /// A [`Choices`] list is the enum's own: each name reads as a variant, and the
+    /// enum's derived message for an unknown name lists the same names in order.
+    fn names_are_the_enums<T: for<'de> Deserialize<'de> + Choices>() {
+        type Error = serde::de::value::Error;
+        for name in T::NAMES {
+            assert!(T::deserialize(IntoDeserializer::<Error>::into_deserializer(*name)).is_ok(), "{name}");
+        }
+        let e = T::deserialize(IntoDeserializer::<Error>::into_deserializer("?")).err().unwrap().to_string();
+        let names: Vec<String> = T::NAMES.iter().map(|n| format!("`{n}`")).collect();
+        assert!(e.ends_with(&format!("expected one of {}", names.join(", "))), "{e}");
+    }
+
+    #[test]
+    fn every_choice_list_names_its_enums_variants() {
+        names_are_the_enums::<SceneName>();
+        names_are_the_enums::<HopfPattern>();
+        names_are_the_enums::<GimbalDemo>();
+    }
 }

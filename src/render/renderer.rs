@@ -199,6 +199,10 @@ struct Splatter {
     on_cpu: bool,
 }
 
+/// The most memory the keys of [`splat_keys_on_cpu`]'s parts take together (each part
+/// keeps a key a pixel of the view).
+const SPLAT_KEYS_BYTES: usize = 64 << 20;
+
 /// The lanes of shaders/splat.wgsl's workgroup, whose points [`splat_keys_on_cpu`]
 /// steps along a circle as the shader's lanes do.
 const SPLAT_LANES: u32 = 8;
@@ -213,7 +217,10 @@ const SPLAT_LANES: u32 = 8;
 fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView) -> Vec<u32> {
     let [bits, width, height, _] = view.bits_width;
     let len = width as usize * height as usize;
-    let parts = rayon::current_num_threads().max(1);
+    // a part a core, but keys of at most SPLAT_KEYS_BYTES in all (a view of
+    // 1920×1080 on 64 cores would hold 0.5 GB) and at least 64 records a part
+    let parts =
+        rayon::current_num_threads().min(SPLAT_KEYS_BYTES / (len * 4).max(1)).min(records.len().div_ceil(64)).max(1);
     let per_part = records.len().div_ceil(parts).max(1);
     records
         .par_chunks(per_part)
@@ -234,7 +241,7 @@ fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView)
 }
 
 /// One record's points into `keys` (see [`splat_keys_on_cpu`]): shaders/splat.wgsl's
-/// `cs_main` for circle `index` − 1, its lanes one after the other.
+/// `cs_main` for circle `index` − 1, its eight lanes side by side.
 fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Mat4, view: &SplatView, bits: u32) {
     use glam::{IVec2, UVec2, Vec2, Vec3};
     use wide::{f32x8, i32x8};

@@ -247,8 +247,8 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
     use wide::{f32x8, i32x8};
     let size = UVec2::new(view.bits_width[1], view.bits_width[2]);
     let [near, far, _, _] = view.depth;
-    // (common.wgsl's `splat_steps` and `splat_key`)
-    // (shifts as WGSL's, by their amount modulo 32)
+    // (common.wgsl's `splat_steps` and `splat_key`, shifting as WGSL does: by the
+    // amount modulo 32)
     let steps = 1u32.wrapping_shl(32 - bits).wrapping_sub(1);
     let key = |w: f32| {
         let t = ((w - near) / (far - near).max(1e-9)).clamp(0.0, 1.0);

@@ -687,6 +687,11 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.starts_with("u.toml:3:11: invalid type: sequence, expected one of `latitudes`"), "{e}");
     let e = SceneDoc::from_toml("scene = \"gimbal\"\n[gimbal]\ndemo = \"out-of-lock\"\n", "u.toml").unwrap();
     assert_eq!(e.gimbal.demo, versor::scene::params::GimbalDemo::OutOfLock);
+    // a date where a number goes (toml reads it as a date-time)
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1979-05-27\n", "t.toml").unwrap_err().0;
+    assert_eq!(e, "t.toml:3:9: invalid type: date-time `1979-05-27`, expected a whole number from 0 to 4294967295");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = { a = 1 }\n", "t.toml").unwrap_err().0;
+    assert!(e.starts_with("t.toml:3:9: invalid type: map,"), "{e}");
     let e = SceneDoc::from_toml("scene = [\n", "w.toml").unwrap_err().0;
     assert!(e.starts_with("w.toml:"), "{e}");
     // values that parse but break a bound: the line and column of the value too

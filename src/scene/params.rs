@@ -665,7 +665,13 @@ impl SceneDoc {
         let doc: Self = toml::from_str(text).map_err(|e| match e.span() {
             Some(span) => {
                 let (l, c) = line_col(text, span.start);
-                err(format!("{origin}:{l}:{c}: {}", toml_message(&e)))
+                let mut message = toml_message(&e);
+                // (toml hands a date or time to serde as a map of one private key)
+                let value = text.get(span).unwrap_or("").trim();
+                if value.parse::<toml::value::Datetime>().is_ok() {
+                    message = message.replacen("invalid type: map", &format!("invalid type: date-time `{value}`"), 1);
+                }
+                err(format!("{origin}:{l}:{c}: {message}"))
             }
             None => err(format!("{origin}: {}", toml_message(&e))),
         })?;

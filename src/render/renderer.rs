@@ -305,6 +305,9 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
     let (rect_w, rect_h) = (sp(view.rect[2]), sp(view.rect[3]));
     let (near_w, span) = (sp(near), sp((far - near).max(1e-9)));
     let steps_f = sp(steps as f32);
+    let (last_x, last_y) = (i32x8::splat(size.x as i32 - 1), i32x8::splat(size.y as i32 - 1));
+    let (row, zero_i) = (i32x8::splat(size.x as i32), i32x8::splat(0));
+    let index_lanes = i32x8::splat(index as i32);
     for round in 0..points.div_ceil(SPLAT_LANES) {
         let (u, v) = (cos, sin);
         let x = sp(centre.x) + u * sp(axis1.x) + v * sp(axis2.x);
@@ -321,15 +324,18 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
         if kept == 0 {
             continue;
         }
-        let px = ((nx * half + half) * rect_w).trunc_int().to_array();
-        let py = ((ny * -half + half) * rect_h).trunc_int().to_array();
+        // (a kept lane's pixel is on the view, at most a rounding past its far edge;
+        // every lane's is clamped to it, so that the index cannot overflow)
+        let px = ((nx * half + half) * rect_w).trunc_int().max(zero_i).min(last_x);
+        let py = ((ny * -half + half) * rect_h).trunc_int().max(zero_i).min(last_y);
+        let pixel = (py * row + px).to_array();
         let t = ((w - near_w) / span).max(zero).min(one);
-        let steps_away = ((one - t) * steps_f).round_ties_even().trunc_int().to_array();
+        let key = ((one - t) * steps_f).round_ties_even().trunc_int().unbounded_shl_scalar(bits) | index_lanes;
+        let key = key.to_array();
         while kept != 0 {
             let lane = kept.trailing_zeros() as usize;
             kept &= kept - 1;
-            let p = UVec2::new(px[lane] as u32, py[lane] as u32).min(size - 1);
-            keep(p.y * size.x + p.x, (steps_away[lane] as u32).wrapping_shl(bits) | index);
+            keep(pixel[lane] as u32, key[lane] as u32);
         }
     }
 }

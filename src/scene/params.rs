@@ -532,20 +532,25 @@ pub fn parameter_help(scene: SceneName, key: &str) -> Option<&'static str> {
 
 /// A key whose value is one of a few names (a unit enum, kebab-case): the names.
 trait Choices {
-    const NAMES: &'static [&'static str];
+    fn names() -> Vec<&'static str>;
 }
 
 impl Choices for SceneName {
-    const NAMES: &'static [&'static str] =
-        &["hopf", "s3-grid", "gimbal", "double-cover", "exp-map", "subgroups", "gyro"];
+    fn names() -> Vec<&'static str> {
+        Self::ALL.iter().map(|n| n.as_str()).collect()
+    }
 }
 
 impl Choices for HopfPattern {
-    const NAMES: &'static [&'static str] = &["latitudes", "great-circle", "random", "points"];
+    fn names() -> Vec<&'static str> {
+        vec!["latitudes", "great-circle", "random", "points"]
+    }
 }
 
 impl Choices for GimbalDemo {
-    const NAMES: &'static [&'static str] = &["none", "into-lock", "out-of-lock", "interpolate"];
+    fn names() -> Vec<&'static str> {
+        vec!["none", "into-lock", "out-of-lock", "interpolate"]
+    }
 }
 
 /// serde's `deserialize_with` for a key of [`Choices`]: a name, read by the enum's
@@ -562,7 +567,7 @@ where
     impl<'de, T: Deserialize<'de> + Choices> serde::de::Visitor<'de> for Name<T> {
         type Value = T;
         fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-            let names: Vec<String> = T::NAMES.iter().map(|n| format!("`{n}`")).collect();
+            let names: Vec<String> = T::names().iter().map(|n| format!("`{n}`")).collect();
             write!(f, "one of {}", names.join(", "))
         }
         fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<T, E> {
@@ -980,11 +985,11 @@ mod tests {
     /// enum's derived message for an unknown name lists the same names in order.
     fn names_are_the_enums<T: for<'de> Deserialize<'de> + Choices>() {
         type Error = serde::de::value::Error;
-        for name in T::NAMES {
-            assert!(T::deserialize(IntoDeserializer::<Error>::into_deserializer(*name)).is_ok(), "{name}");
+        for name in T::names() {
+            assert!(T::deserialize(IntoDeserializer::<Error>::into_deserializer(name)).is_ok(), "{name}");
         }
         let e = T::deserialize(IntoDeserializer::<Error>::into_deserializer("?")).err().unwrap().to_string();
-        let names: Vec<String> = T::NAMES.iter().map(|n| format!("`{n}`")).collect();
+        let names: Vec<String> = T::names().iter().map(|n| format!("`{n}`")).collect();
         assert!(e.ends_with(&format!("expected one of {}", names.join(", "))), "{e}");
     }
 

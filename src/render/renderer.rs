@@ -215,7 +215,7 @@ const SPLAT_LANES: u32 = 8;
 /// own, and the keys merged by their max, which, like the shader's atomic max, is
 /// the same whatever order the points come in.
 fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView) -> Vec<u32> {
-    let [bits, width, height, _] = view.bits_width;
+    let [_, width, height, _] = view.bits_width;
     let len = width as usize * height as usize;
     // a part a core, but keys of at most SPLAT_KEYS_BYTES in all (a view of
     // 1920×1080 on 64 cores would hold 0.5 GB) and at least 64 records a part
@@ -229,7 +229,7 @@ fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView)
             let mut keys = vec![0u32; len];
             for (k, c) in chunk.iter().enumerate() {
                 // (the shader's index: the record's place among all of the view's, + 1)
-                splat_one_on_cpu(&mut keys, c, (part * per_part + k) as u32 + 1, vp, view, bits);
+                splat_one_on_cpu(&mut keys, c, (part * per_part + k) as u32 + 1, vp, view);
             }
             keys
         })
@@ -242,10 +242,11 @@ fn splat_keys_on_cpu(records: &[CircleRecord], vp: glam::Mat4, view: &SplatView)
 
 /// One record's points into `keys` (see [`splat_keys_on_cpu`]): shaders/splat.wgsl's
 /// `cs_main` for circle `index` − 1, its eight lanes side by side.
-fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Mat4, view: &SplatView, bits: u32) {
+fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Mat4, view: &SplatView) {
     use glam::{IVec2, UVec2, Vec2, Vec3};
     use wide::{f32x8, i32x8};
-    let size = UVec2::new(view.bits_width[1], view.bits_width[2]);
+    let [bits, width, height, _] = view.bits_width;
+    let size = UVec2::new(width, height);
     let [near, far, _, _] = view.depth;
     // (common.wgsl's `splat_steps` and `splat_key`, shifting as WGSL does: by the
     // amount modulo 32)

@@ -92,25 +92,49 @@ fn unpack_color(packed: u32) -> vec4<f32> {
     return srgb_to_linear(unpack4x8unorm(packed));
 }
 
+// What the lighting model (`shade`) reads of a unit normal n: n · key light, n · fill
+// light, n.z (up), n · the key light's half vector, n · the direction towards the eye.
+// Each is linear in n, so that a mean of shadings over normals made of the same few
+// vectors (splat_composite.wgsl) takes these of the vectors once and mixes them.
+struct Facing {
+    key_fill_up_half: vec4<f32>,
+    view: f32,
+};
+
+// The Facing of unit normal `n`, with `v` the unit direction towards the eye and `h`
+// the key light's unit half vector normalize(light + v).
+fn facing_of(n: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> Facing {
+    return Facing(vec4<f32>(dot(n, globals.light_dir.xyz), dot(n, globals.fill_dir.xyz), n.z, dot(n, h)), dot(n, v));
+}
+
+// The Facing of a · (the normal of `x`) + b · (the normal of `y`).
+fn facing_mix(x: Facing, a: f32, y: Facing, b: f32) -> Facing {
+    return Facing(a * x.key_fill_up_half + b * y.key_fill_up_half, a * x.view + b * y.view);
+}
+
 // Soft studio lighting that survives a projector: a key light, a cool fill from
-// the other side, a sky/ground ambient, a gentle specular and a rim.
-fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f32> {
-    let n = normalize(normal_in);
-    let v = normalize(globals.eye.xyz - world_pos);
-    let l = globals.light_dir.xyz;
-    let key = max(dot(n, l), 0.0);
-    let fill = max(dot(n, globals.fill_dir.xyz), 0.0) * 0.28;
-    let sky = mix(0.32, 0.55, n.z * 0.5 + 0.5);
-    let h = normalize(l + v);
+// the other side, a sky/ground ambient, a gentle specular and a rim; of a unit
+// normal's Facing.
+fn shade_facing(base: vec3<f32>, f: Facing) -> vec3<f32> {
+    let key = max(f.key_fill_up_half.x, 0.0);
+    let fill = max(f.key_fill_up_half.y, 0.0) * 0.28;
+    let sky = mix(0.32, 0.55, f.key_fill_up_half.z * 0.5 + 0.5);
     // x⁴⁸ and x³ by multiplication: pow is exp2(y·log2 x), which a software
     // rasterizer pays for at every fragment
-    let s1 = max(dot(n, h), 0.0);
+    let s1 = max(f.key_fill_up_half.w, 0.0);
     let s4 = (s1 * s1) * (s1 * s1);
     let s16 = (s4 * s4) * (s4 * s4);
     let spec = s16 * s16 * s16 * 0.28;
-    let e = 1.0 - max(dot(n, v), 0.0);
+    let e = 1.0 - max(f.view, 0.0);
     let rim = e * e * e * 0.18;
     return base * (sky + 0.75 * key + fill) + vec3<f32>(spec + rim);
+}
+
+// The lighting model (`shade_facing`) at `world_pos` for a normal (of any length).
+fn shade(base: vec3<f32>, normal_in: vec3<f32>, world_pos: vec3<f32>) -> vec3<f32> {
+    let v = normalize(globals.eye.xyz - world_pos);
+    let h = normalize(globals.light_dir.xyz + v);
+    return shade_facing(base, facing_of(normalize(normal_in), v, h));
 }
 
 // What the lit pipelines (circles, segments, spheres, mesh) pass to their fragment stage.

@@ -38,7 +38,10 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
     let h = view.world_from_clip * vec4<f32>(ndc, depth, 1.0);
     let p = h.xyz / h.w;
     let to_eye = normalize(globals.eye.xyz - p);
-    var lit: vec3<f32>;
+    // (the eye and the half vector are the same for every normal below, and each of
+    // those normals is unit; see `Facing`)
+    let half_v = normalize(globals.light_dir.xyz + to_eye);
+    var lit = vec3<f32>(0.0);
     if c.center_radius.w > 0.0 {
         // a pixel-wide tube's colour: the mean of its shading across its silhouette,
         // at four places evenly across it (the normal there s · side + √(1 − s²) ·
@@ -47,10 +50,11 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
         let tangent = normalize(cross(c.normal_tube.xyz, radial) + vec3<f32>(1e-12));
         let facing = normalize(to_eye - dot(to_eye, tangent) * tangent + vec3<f32>(1e-12));
         let side = cross(facing, tangent);
-        lit = vec3<f32>(0.0);
+        let fs = facing_of(side, to_eye, half_v);
+        let ff = facing_of(facing, to_eye, half_v);
         for (var k = 0; k < 4; k++) {
             let s = (f32(k) - 1.5) * 0.5;
-            lit += shade(base.rgb, s * side + sqrt(1.0 - s * s) * facing, p);
+            lit += shade_facing(base.rgb, facing_mix(fs, s, ff, sqrt(1.0 - s * s)));
         }
         lit /= 4.0;
     } else {
@@ -58,11 +62,14 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> Splat {
         // tilted 60° from it either way
         let e1 = orthogonal(to_eye);
         let e2 = cross(to_eye, e1);
+        let f0 = facing_of(to_eye, to_eye, half_v);
+        let f1 = facing_of(e1, to_eye, half_v);
+        let f2 = facing_of(e2, to_eye, half_v);
         let front = 0.5;
         let tilt = 0.8660254;
-        lit = shade(base.rgb, to_eye, p);
-        lit += shade(base.rgb, front * to_eye + tilt * e1, p) + shade(base.rgb, front * to_eye - tilt * e1, p);
-        lit += shade(base.rgb, front * to_eye + tilt * e2, p) + shade(base.rgb, front * to_eye - tilt * e2, p);
+        lit = shade_facing(base.rgb, f0);
+        lit += shade_facing(base.rgb, facing_mix(f0, front, f1, tilt)) + shade_facing(base.rgb, facing_mix(f0, front, f1, -tilt));
+        lit += shade_facing(base.rgb, facing_mix(f0, front, f2, tilt)) + shade_facing(base.rgb, facing_mix(f0, front, f2, -tilt));
         lit /= 5.0;
     }
     var out: Splat;

@@ -251,8 +251,9 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
     // (common.wgsl's `splat_steps` and `splat_key`, shifting as WGSL does: by the
     // amount modulo 32)
     let steps = 1u32.wrapping_shl(32 - bits).wrapping_sub(1);
+    let span = (far - near).max(1e-9);
     let key = |w: f32| {
-        let t = ((w - near) / (far - near).max(1e-9)).clamp(0.0, 1.0);
+        let t = ((w - near) / span).clamp(0.0, 1.0);
         (((1.0 - t) * steps as f32).round_ties_even() as u32).wrapping_shl(bits) | index
     };
     let out_of_depth = |clip: Vec4| clip.w <= 0.0 || clip.z < 0.0 || clip.z > clip.w;
@@ -304,7 +305,7 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
     let sp = f32x8::splat;
     let (zero, one, half) = (sp(0.0), sp(1.0), sp(0.5));
     let (rect_w, rect_h) = (sp(view.rect[2]), sp(view.rect[3]));
-    let (near_w, span) = (sp(near), sp((far - near).max(1e-9)));
+    let (near_w, span_w) = (sp(near), sp(span));
     let steps_f = sp(steps as f32);
     let (last_x, last_y) = (i32x8::splat(size.x as i32 - 1), i32x8::splat(size.y as i32 - 1));
     let (row, zero_i) = (i32x8::splat(size.x as i32), i32x8::splat(0));
@@ -330,7 +331,7 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
         let px = ((nx * half + half) * rect_w).trunc_int().max(zero_i).min(last_x);
         let py = ((ny * -half + half) * rect_h).trunc_int().max(zero_i).min(last_y);
         let pixel = (py * row + px).to_array();
-        let t = ((w - near_w) / span).max(zero).min(one);
+        let t = ((w - near_w) / span_w).max(zero).min(one);
         let key = ((one - t) * steps_f).round_ties_even().trunc_int().unbounded_shl_scalar(bits) | index_lanes;
         let key = key.to_array();
         while kept != 0 {

@@ -275,12 +275,13 @@ fn splat_one_on_cpu(keys: &mut [u32], c: &CircleRecord, index: u32, vp: glam::Ma
         let key = key(centre.w - c.normal_tube[3]);
         let reach = radius_px * radius_px;
         let half = (points / 2) as i32;
+        let (middle_px, size_px) = (middle.floor().as_ivec2(), size.as_ivec2());
         for k in 0..points * points {
             let d = IVec2::new((k % points) as i32, (k / points) as i32) - half;
-            let p = middle.floor().as_ivec2() + d;
+            let p = middle_px + d;
             let off = p.as_vec2() + 0.5 - middle;
             let inside = off.dot(off) <= reach || d == IVec2::ZERO;
-            if !inside || p.cmplt(IVec2::ZERO).any() || p.cmpge(size.as_ivec2()).any() {
+            if !inside || p.cmplt(IVec2::ZERO).any() || p.cmpge(size_px).any() {
                 continue;
             }
             keep(p.y as u32 * size.x + p.x as u32, key);

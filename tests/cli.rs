@@ -382,7 +382,12 @@ fn a_huge_pasted_value_comes_back_as_a_short_line() {
 
 /// The README, as the repository holds it.
 fn readme() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap()
+    doc("README.md")
+}
+
+/// A documentation file of the repository, by its path there.
+fn doc(path: &str) -> String {
+    std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
 }
 
 /// A command line split into words as a POSIX shell splits it, for the quoting the
@@ -411,11 +416,11 @@ fn shell_words(line: &str) -> Vec<String> {
     words
 }
 
-/// Every versor command the README and `--help` show (code lines, the gallery's and the
-/// text's whole commands in backticks, each subcommand's examples), with where it stands;
-/// the synopsis lines (`NAME|FILE`, `...`) are not commands.
+/// Every versor command the READMEs (the top one and the benches') and `--help` show
+/// (code lines, the gallery's and the text's whole commands in backticks, each
+/// subcommand's examples), with where it stands; the synopsis lines (`NAME|FILE`, `...`)
+/// are not commands.
 fn documented_commands() -> Vec<(String, String)> {
-    let readme = readme();
     let mut out = Vec::new();
     let mut push = |place: String, line: &str| {
         // a comment, and the shell's redirections and what follows `&&` or a pipe's left
@@ -430,6 +435,21 @@ fn documented_commands() -> Vec<(String, String)> {
             out.push((place, line.to_owned()));
         }
     };
+    for file in ["README.md", "benches/README.md"] {
+        commands_in(file, &doc(file), &mut push);
+    }
+    for sub in ["view", "render", "record", "convert"] {
+        let help = stdout(&versor(&[sub, "--help"], ""));
+        for line in help.lines().filter(|l| l.starts_with("  versor ")) {
+            push(format!("versor {sub} --help"), line);
+        }
+    }
+    out
+}
+
+/// The commands of one Markdown file, `file` (named in each place), to `push`: code lines
+/// (continued with `\`) and whole commands in backticks in its paragraphs.
+fn commands_in(file: &str, text: &str, push: &mut dyn FnMut(String, &str)) {
     let mut in_code = false;
     // a code line continued with `\`, or a paragraph (a command in backticks may
     // run over a line's end), with the line it starts on
@@ -441,35 +461,28 @@ fn documented_commands() -> Vec<(String, String)> {
             // (a whole command names its scene; `versor render --theme light` in a
             // sentence names a flag)
             if k % 2 == 1 && span.starts_with("versor ") && span.contains("--scene ") {
-                push(format!("README.md:{line}"), &span.replace('\n', " "));
+                push(format!("{file}:{line}"), &span.replace('\n', " "));
             }
             line += span.matches('\n').count();
         }
     };
-    for (i, line) in readme.lines().chain([""]).enumerate() {
+    for (i, line) in text.lines().chain([""]).enumerate() {
         if joined.is_empty() {
             from = i + 1;
         }
         if line.starts_with("```") || (!in_code && line.trim().is_empty()) {
-            prose(from, &std::mem::take(&mut joined), &mut push);
+            prose(from, &std::mem::take(&mut joined), push);
             in_code ^= line.starts_with("```");
         } else if in_code {
             joined.push_str(line.trim_start_matches("$ ").trim_end_matches('\\'));
             if !line.ends_with('\\') {
-                push(format!("README.md:{from}"), &std::mem::take(&mut joined));
+                push(format!("{file}:{from}"), &std::mem::take(&mut joined));
             }
         } else {
             joined.push_str(line);
             joined.push('\n');
         }
     }
-    for sub in ["view", "render", "record", "convert"] {
-        let help = stdout(&versor(&[sub, "--help"], ""));
-        for line in help.lines().filter(|l| l.starts_with("  versor ")) {
-            push(format!("versor {sub} --help"), line);
-        }
-    }
-    out
 }
 
 #[test]
@@ -479,6 +492,7 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
     let commands = documented_commands();
     // (so that a change in how they are found cannot pass by finding none)
     assert!(commands.len() > 60, "{} commands found", commands.len());
+    assert!(commands.iter().any(|(place, _)| place.starts_with("benches/")), "none from benches/README.md");
     for sub in ["view", "render", "record", "convert", "scenes"] {
         assert!(commands.iter().any(|(_, c)| shell_words(c).get(1).is_some_and(|w| w == sub)), "no {sub} shown");
     }

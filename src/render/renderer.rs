@@ -763,25 +763,22 @@ struct ViewBuffers {
 }
 
 /// A view's splats as uploaded, before their bind groups are made: the records,
-/// the [`SplatView`] uniform, how many, the keys, and whether the keys are found
-/// already ([`Renderer::splat_on_cpu`]) rather than to be found by the compute pass.
+/// the [`SplatView`] uniform, how many, and the keys (found already where the
+/// renderer finds them on the CPU, [`Renderer::splat_on_cpu`]).
 struct SplatUpload {
     records: wgpu::Buffer,
     view: wgpu::Buffer,
     count: u32,
     keys: wgpu::Buffer,
-    found: bool,
 }
 
 /// A view's splatted circles and points: the bind groups of the compute pass and
-/// of the composite, how many, their keys, a pixel of the view each, and whether
-/// the keys are found already (see [`SplatUpload`]).
+/// of the composite, how many, and their keys, a pixel of the view each.
 struct ViewSplat {
     compute: wgpu::BindGroup,
     composite: wgpu::BindGroup,
     count: u32,
     keys: wgpu::Buffer,
-    found: bool,
 }
 
 /// One draw of a frame, in drawing order. Kept as a list so that a frame can be
@@ -1315,9 +1312,10 @@ impl Renderer {
     /// them: the frame's first. Nothing where it has none, or where their keys were
     /// found on the CPU ([`Renderer::splat_on_cpu`]).
     pub fn record_splats(&self, enc: &mut wgpu::CommandEncoder, frame: &Frame) {
-        let Some(sp) = &self.splat else { return };
-        // (but those whose keys are found already)
-        let splats = || frame.views.iter().filter_map(|v| Some((v, v.splat.as_ref().filter(|s| !s.found)?)));
+        // (the frame was prepared by this renderer, which found its keys already
+        // where it splats on the CPU)
+        let Some(sp) = self.splat.as_ref().filter(|sp| !sp.on_cpu) else { return };
+        let splats = || frame.views.iter().filter_map(|v| Some((v, v.splat.as_ref()?)));
         if splats().next().is_none() {
             return;
         }
@@ -1714,8 +1712,7 @@ impl Renderer {
                             })
                         };
                         let key_usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
-                        let found = self.is_splatting_on_cpu();
-                        let keys = if found {
+                        let keys = if self.is_splatting_on_cpu() {
                             buf("splat keys", bytemuck::cast_slice(&splat_keys_on_cpu(&splats, vp, &view)), key_usage)
                         } else {
                             device.create_buffer(&wgpu::BufferDescriptor {
@@ -1730,7 +1727,6 @@ impl Renderer {
                             view: buf("splat view", bytemuck::bytes_of(&view), wgpu::BufferUsages::UNIFORM),
                             count,
                             keys,
-                            found,
                         }
                     }),
                 )
@@ -1742,7 +1738,7 @@ impl Renderer {
         let views: Vec<ViewBuffers> = made
             .into_iter()
             .map(|(mut v, _, splat)| {
-                if let (Some(sp), Some(SplatUpload { records, view, count, keys, found })) = (&self.splat, splat) {
+                if let (Some(sp), Some(SplatUpload { records, view, count, keys })) = (&self.splat, splat) {
                     let bind = |layout: &wgpu::BindGroupLayout| {
                         device.create_bind_group(&wgpu::BindGroupDescriptor {
                             label: Some("splat"),
@@ -1759,7 +1755,6 @@ impl Renderer {
                         composite: bind(&sp.composite_layout),
                         count,
                         keys,
-                        found,
                     });
                 }
                 v

@@ -1128,6 +1128,13 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
     }
 }
 
+/// How many rounds of fresh random events each monkey test plays: 1, or
+/// `VERSOR_MONKEY_ROUNDS` for a longer hunt than CI's (a failure's captured output names
+/// the scene and the round, whose seed follows from them).
+fn monkey_rounds() -> u64 {
+    std::env::var("VERSOR_MONKEY_ROUNDS").ok().and_then(|v| v.parse().ok()).unwrap_or(1)
+}
+
 #[test]
 fn random_clicks_drags_keys_and_text_never_panic() {
     for (k, scene) in ["hopf", "gimbal", "double-cover", "exp-map", "s3-grid", "subgroups", "gyro", "euler-vs-slerp"]
@@ -1137,7 +1144,10 @@ fn random_clicks_drags_keys_and_text_never_panic() {
         let opts = options(scene);
         let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
         h.run_steps(2);
-        monkey(&mut h, SIZE, 0x5eed + k as u64, 300);
+        for round in 0..monkey_rounds() {
+            eprintln!("{scene}, round {round}");
+            monkey(&mut h, SIZE, 0x5eed + k as u64 + 1000 * round, 300);
+        }
     }
 }
 
@@ -1150,7 +1160,10 @@ fn random_input_on_the_drawn_window_never_panics() {
     let mut h = gpu_harness(opts, SIZE);
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
-    monkey(&mut h, SIZE, 0xd1ce, 150);
+    for round in 0..monkey_rounds() {
+        eprintln!("nested-tori, round {round}");
+        monkey(&mut h, SIZE, 0xd1ce + 1000 * round, 150);
+    }
     // a big scene, whose rough picture takes one sample a pixel
     let mut doc = SceneDoc::load("hopf").unwrap();
     for s in ["hopf.pattern=random", "hopf.count=600", "hopf.spin_deg_per_s=30"] {
@@ -1163,7 +1176,10 @@ fn random_input_on_the_drawn_window_never_panics() {
     h.run_steps(2);
     // (spinning, it is drawn rough from the start)
     assert_eq!(h.state().rough_samples(), Some(1));
-    monkey(&mut h, small, 0xbead, 60);
+    for round in 0..monkey_rounds() {
+        eprintln!("600 spinning fibers, round {round}");
+        monkey(&mut h, small, 0xbead + 1000 * round, 60);
+    }
 }
 
 #[test]

@@ -665,6 +665,21 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.ends_with(&format!("invalid type: integer `3`, {patterns}")), "{e}");
     let e = d.set("gimbal.demo=[1]").unwrap_err().0;
     assert!(e.ends_with("expected one of `none`, `into-lock`, `out-of-lock`, `interpolate`"), "{e}");
+    // a list, a table or a quoted string that does not parse says why, rather than that
+    // it is a string where none was expected
+    for (bad, why) in [
+        ("hopf.points=[[1,0,0],[0,1,0]", "unclosed array"),
+        ("hopf.points=[[1,0,0],[0,1,x]]", "string values must be quoted"),
+        ("hopf.points={a=1", "unclosed inline table"),
+        ("hopf.pattern=\"random", "invalid basic string"),
+        ("hopf.pattern='random", "invalid literal string"),
+    ] {
+        let e = d.set(bad).unwrap_err().0;
+        assert!(e.starts_with(&format!("--set {bad}: not a TOML value: {why}")), "{e}");
+    }
+    let deep = format!("hopf.points={}{}", "[".repeat(10_000), "]".repeat(10_000));
+    let e = d.set(&deep).unwrap_err().0;
+    assert!(e.contains("not a TOML value: cannot recurse further") && e.len() < 300, "{e}");
     // values that parse change the document
     d.set("hopf.pattern=random").unwrap();
     d.set("hopf.points=[[0, 0, 1]]").unwrap();

@@ -749,6 +749,11 @@ impl SceneDoc {
         let value_text = value.trim();
         let value: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {value_text}")) {
             Ok(mut t) => t.remove("v").expect("parsed key"),
+            // an array, a table or a quoted string that does not parse is a typo, not a
+            // bare word: say what is wrong with it, not that a string was not expected
+            Err(e) if value_text.starts_with(['[', '{', '"', '\'']) => {
+                return Err(fail(format!("not a TOML value: {}", toml_message(&e))));
+            }
             Err(_) => toml::Value::String(value_text.to_owned()),
         };
         // a camera key is set on the scene's own camera where there is no [camera]

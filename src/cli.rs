@@ -35,8 +35,10 @@ pub enum Command {
     /// stdin (comma- or space-separated) and writes one row per input row.
     #[command(after_help = CONVERT_HELP)]
     Convert(ConvertArgs),
-    /// List the scenes, their parameters with defaults, and the lecture presets.
-    Scenes,
+    /// List the scenes, their parameters with defaults, and the lecture presets; or, given
+    /// a scene, preset or scene file, the parameters it starts from.
+    #[command(after_help = SCENES_HELP)]
+    Scenes(ScenesArgs),
     /// Record a scene to Rerun: an .rrd file, a spawned or running viewer, or a gRPC server.
     #[command(after_help = RECORD_HELP)]
     Record(RecordArgs),
@@ -273,6 +275,21 @@ Examples:
   versor convert --from quat --to matrix 0.7071068 0 0 0.7071068
   versor convert --from matrix --to euler:zyx < rotations.csv > angles.csv";
 
+const SCENES_HELP: &str = "\
+Examples:
+  versor scenes                    # every scene, its parameters and their defaults; the presets
+  versor scenes gimbal             # one scene's parameters
+  versor scenes gimbal-lock-ypr    # the values a preset (or a scene file) starts from";
+
+/// Arguments of `versor scenes`.
+#[derive(Debug, clap::Args)]
+pub struct ScenesArgs {
+    /// A scene, preset or scene file: list the parameters it starts from, with their
+    /// values (without, every scene's defaults and the presets).
+    #[arg(value_name = "NAME|FILE")]
+    pub scene: Option<String>,
+}
+
 /// Arguments of `versor convert`.
 #[derive(Debug, clap::Args)]
 pub struct ConvertArgs {
@@ -313,10 +330,14 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             }
             run_convert(&args)
         }
-        Some(Command::Scenes) => {
+        Some(Command::Scenes(args)) => {
+            let text = match &args.scene {
+                None => scenes_listing(),
+                Some(scene) => scene_listing(&crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?, scene),
+            };
             // (print! panics on a full disk or a closed pipe; this says so)
             let mut out = io::stdout().lock();
-            out.write_all(scenes_listing().as_bytes()).and_then(|()| out.flush()).context("writing to stdout")?;
+            out.write_all(text.as_bytes()).and_then(|()| out.flush()).context("writing to stdout")?;
             Ok(())
         }
         Some(Command::Record(args)) => {
@@ -438,6 +459,53 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `versor scenes NAME|FILE`: what the scene, preset or file `doc` was loaded from
+/// (`source`) starts from: its scene, title and every parameter's value, with the
+/// parameters' help, and the `[camera]` keys it gives.
+#[must_use]
+pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
+    let name = doc.scene;
+    let mut s = if source == name.as_str() {
+        format!("{name}\n  {}\n", name.description())
+    } else {
+        let title = doc.title.as_deref().map(|t| format!(": {t}")).unwrap_or_default();
+        format!("{source} (scene {name}{title})\n  {}\n", name.description())
+    };
+    let mut rows = parameter_rows(doc);
+    // (only the keys the [camera] gives: the rest are the scene's own)
+    let camera = doc.camera.as_ref().and_then(|c| toml::Table::try_from(c).ok()).unwrap_or_default();
+    for (k, v) in &camera {
+        let help = match k.as_str() {
+            "azimuth_deg" => "where the main view is seen from: degrees from +x toward +y",
+            "elevation_deg" => "where the main view is seen from: degrees above the xy plane, in [-90, 90]",
+            _ => "where the main view is seen from: the distance from what it looks at, 0.5 to 200",
+        };
+        rows.push((format!("camera.{k} = {v}"), help.to_owned()));
+    }
+    push_aligned(&mut s, &rows);
+    s
+}
+
+/// Each of `doc`'s parameters as `SCENE.KEY = VALUE`, with its help.
+fn parameter_rows(doc: &crate::scene::SceneDoc) -> Vec<(String, String)> {
+    let name = doc.scene;
+    doc.parameters()
+        .into_iter()
+        .map(|(k, v)| {
+            let help = crate::scene::params::parameter_help(name, &k).unwrap_or_default();
+            (format!("{name}.{k} = {v}"), help.to_string())
+        })
+        .collect()
+}
+
+/// `rows` of an assignment and its help, one a line, the helps aligned.
+fn push_aligned(s: &mut String, rows: &[(String, String)]) {
+    let width = rows.iter().map(|(a, _)| a.chars().count()).max().unwrap_or(0);
+    for (a, help) in rows {
+        s.push_str(&format!("    {a:<width$}  {help}\n"));
+    }
+}
+
 /// The text of `versor scenes`.
 #[must_use]
 pub fn scenes_listing() -> String {
@@ -445,13 +513,7 @@ pub fn scenes_listing() -> String {
     let mut s = String::from("Scenes (--scene NAME; parameters with --set NAME.KEY=VALUE, defaults shown):\n");
     for name in SceneName::ALL {
         s.push_str(&format!("\n{name}\n  {}\n", name.description()));
-        let params = SceneDoc::new(name).parameters();
-        let assignments: Vec<String> = params.iter().map(|(k, v)| format!("{name}.{k} = {v}")).collect();
-        let width = assignments.iter().map(|a| a.chars().count()).max().unwrap_or(0);
-        for ((k, _), a) in params.iter().zip(&assignments) {
-            let help = crate::scene::params::parameter_help(name, k).unwrap_or_default();
-            s.push_str(&format!("    {a:<width$}  {help}\n"));
-        }
+        push_aligned(&mut s, &parameter_rows(&SceneDoc::new(name)));
     }
     s.push_str("\nPresets (--scene NAME, or the file in assets/):\n");
     for p in PRESETS {
@@ -661,8 +723,17 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
         _ => return Err(bad()),
     };
     let max_az = crate::scene::params::bounds::MAX_ANGLE_DEG;
-    if !(az.is_finite() && az.abs() <= max_az && el.abs() <= 90.0 && dist.is_none_or(|d| (near..=far).contains(&d))) {
-        return Err(bad());
+    let outside = |what: &str, v: f64, range: String| {
+        user_error(format!("--camera {spec}: the {what} {} is outside {range}", crate::text::short_number(v)))
+    };
+    if !(az.is_finite() && az.abs() <= max_az) {
+        return Err(outside("azimuth", az, format!("±{max_az:e} degrees")));
+    }
+    if el.is_nan() || el.abs() > 90.0 {
+        return Err(outside("elevation", el, "[-90, 90] degrees".to_owned()));
+    }
+    if let Some(d) = dist.filter(|d| !(near..=far).contains(d)) {
+        return Err(outside("distance", d, format!("[{near}, {far}]")));
     }
     Ok((az, el, dist))
 }

@@ -294,6 +294,41 @@ fn a_closed_stderr_or_a_full_stdout_is_no_panic() {
 }
 
 #[test]
+fn scenes_with_a_name_lists_what_that_scene_preset_or_file_starts_from() {
+    let listing = |arg: &str| {
+        let o = versor(&["scenes", arg], "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // a scene: its defaults, and no other scene's
+    let gimbal = listing("gimbal");
+    assert!(gimbal.starts_with("gimbal\n"), "{gimbal}");
+    assert!(gimbal.contains("gimbal.demo = \"none\""), "{gimbal}");
+    assert!(!gimbal.contains("hopf.") && !gimbal.contains("camera."), "{gimbal}");
+    // a preset: the values its file sets, and the [camera] keys it gives
+    let preset = listing("gimbal-lock-ypr");
+    let file: toml::Table = std::fs::read_to_string("assets/gimbal-lock-ypr.toml").unwrap().parse().unwrap();
+    assert!(preset.starts_with("gimbal-lock-ypr (scene gimbal: "), "{preset}");
+    assert_eq!(file["gimbal"]["demo"].as_str(), Some("into-lock"));
+    assert!(preset.contains("gimbal.demo = \"into-lock\""), "{preset}");
+    let camera = file["camera"].as_table().unwrap();
+    assert!(!camera.is_empty());
+    for (k, v) in camera {
+        let v = v.as_float().or_else(|| v.as_integer().map(|i| i as f64)).unwrap();
+        assert!(preset.contains(&format!("camera.{k} = {v:?}")), "camera.{k} = {v:?} missing from:\n{preset}");
+    }
+    assert_eq!(preset.lines().filter(|l| l.trim_start().starts_with("camera.")).count(), camera.len());
+    // a file of one's own
+    let dir = common::scratch_dir("scenes-file");
+    let f = dir.join("mine.toml");
+    std::fs::write(&f, "scene = \"hopf\"\n[hopf]\ncount = 7\n").unwrap();
+    let mine = listing(f.to_str().unwrap());
+    assert!(mine.contains("(scene hopf)") && mine.contains("hopf.count = 7 "), "{mine}");
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_user_error(&versor(&["scenes", "no-such-scene"], ""), "scenes are");
+}
+
+#[test]
 fn view_without_a_display_says_what_needs_none() {
     // (and with no command at all, the same)
     for args in [&["view", "--scene", "hopf"][..], &[]] {
@@ -438,7 +473,7 @@ fn documented_commands() -> Vec<(String, String)> {
     for file in ["README.md", "benches/README.md"] {
         commands_in(file, &doc(file), &mut push);
     }
-    for sub in ["view", "render", "record", "convert"] {
+    for sub in ["view", "render", "record", "convert", "scenes"] {
         let help = stdout(&versor(&[sub, "--help"], ""));
         for line in help.lines().filter(|l| l.starts_with("  versor ")) {
             push(format!("versor {sub} --help"), line);
@@ -460,7 +495,8 @@ fn commands_in(file: &str, text: &str, push: &mut dyn FnMut(String, &str)) {
             let span = span.strip_prefix("target/release/").unwrap_or(span);
             // (a whole command names its scene; `versor render --theme light` in a
             // sentence names a flag)
-            if k % 2 == 1 && span.starts_with("versor ") && span.contains("--scene ") {
+            let whole = span.contains("--scene ") || span.starts_with("versor scenes");
+            if k % 2 == 1 && span.starts_with("versor ") && whole {
                 push(format!("{file}:{line}"), &span.replace('\n', " "));
             }
             line += span.matches('\n').count();
@@ -507,6 +543,7 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
             }
             Some(Command::Render(a)) => (Some(a.scene.clone()), a.camera.as_deref()),
             Some(Command::Record(a)) => (Some(a.scene.clone()), None),
+            Some(Command::Scenes(a)) => (a.scene.clone().map(|scene| SceneArgs { scene, sets: Vec::new() }), None),
             _ => (None, None),
         };
         if let Some(scene) = scene {

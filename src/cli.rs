@@ -86,10 +86,10 @@ pub struct ViewArgs {
     #[arg(long)]
     pub reset_settings: bool,
     /// Window width in pixels, at any UI scale (default: as last time, else 1280).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(320..=16384), requires = "height")]
+    #[arg(long, value_parser = window_width, requires = "height")]
     pub width: Option<u32>,
     /// Window height in pixels, at any UI scale (default: as last time, else 800).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(240..=16384), requires = "width")]
+    #[arg(long, value_parser = window_height, requires = "width")]
     pub height: Option<u32>,
     /// Start with every panel hidden (H shows them).
     #[arg(long)]
@@ -133,10 +133,10 @@ pub struct RenderArgs {
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     /// Image width in pixels.
-    #[arg(long, default_value_t = 1920, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 1920, value_parser = image_side)]
     pub width: u32,
     /// Image height in pixels.
-    #[arg(long, default_value_t = 1080, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 1080, value_parser = image_side)]
     pub height: u32,
     /// Scene time of the (first) frame, seconds (within ±1e9).
     #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
@@ -312,6 +312,32 @@ pub struct ConvertArgs {
 
 fn parse_theme(s: &str) -> Result<crate::render::Theme, String> {
     crate::render::Theme::from_name(s).ok_or_else(|| format!("unknown theme {s:?}: expected dark or light"))
+}
+
+/// A side of a picture or window in pixels, within `lo..=hi`. A size written whole
+/// (`1920x1080`) is named as two flags.
+fn pixels(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
+    let size = s.split_once(['x', 'X', '×']).filter(|(w, h)| w.parse::<u32>().is_ok() && h.parse::<u32>().is_ok());
+    if let Some((w, h)) = size {
+        return Err(format!("one side in pixels: for {w}x{h}, --width {w} --height {h}"));
+    }
+    match s.trim().parse::<u64>() {
+        Ok(n) if (u64::from(lo)..=u64::from(hi)).contains(&n) => Ok(n as u32),
+        Ok(n) => Err(format!("{n} is not in {lo}..={hi}")),
+        Err(_) => Err("expected a whole number of pixels".to_owned()),
+    }
+}
+
+fn image_side(s: &str) -> Result<u32, String> {
+    pixels(s, 1, u32::MAX)
+}
+
+fn window_width(s: &str) -> Result<u32, String> {
+    pixels(s, 320, 16384)
+}
+
+fn window_height(s: &str) -> Result<u32, String> {
+    pixels(s, 240, 16384)
 }
 
 fn parse_kind(s: &str) -> Result<Kind, String> {

@@ -788,7 +788,13 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         match extension.as_deref() {
             Some("png") => RenderOutput::Png(args.output.clone()),
             Some("gif") => RenderOutput::Gif(args.output.clone()),
-            _ => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),
+            // (a name with no extension is most likely a folder meant for frames)
+            None => {
+                return Err(user_error(format!(
+                    "-o {text}: expected OUT.png, OUT.gif or DIR/ (numbered PNGs in a new folder: -o {text}/)"
+                )));
+            }
+            Some(_) => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),
         }
     };
     let frames = match (&out, args.frames) {

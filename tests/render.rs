@@ -855,6 +855,7 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--camera", "10,45,0.01", "-o", p], "the distance 0.01 is outside [0.5, 200]"),
         (&["render", "--scene", "hopf", "-o", "/no/such/folder/x.png"], "does not exist"),
         (&["render", "--scene", "hopf", "-o", "x.jpeg"], "OUT.png, OUT.gif or DIR/"),
+        (&["render", "--scene", "hopf", "--frames", "3", "-o", "frames"], "in a new folder: -o frames/)"),
         (&["render", "--scene", "hopf", "--fps", "0", "--frames", "3", "-o", "x.gif"], "--fps"),
         (&["render", "--scene", "hopf", "--fps", "60", "--frames", "3", "-o", "x.gif"], "a GIF plays 0.002 to 50"),
         (&["render", "--scene", "hopf", "--fps", "0.001", "--frames", "3", "-o", "x.gif"], "a GIF plays"),

@@ -622,7 +622,8 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
     // an unknown key, a bad value, a distance out of range: refused, the key named
     for (bad, says) in [
         ("[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n", "fov"),
-        ("[camera]\nelevation_deg = 91\n", "elevation_deg"),
+        ("[camera]\nelevation_deg = 91\n", "c.toml:3:17: camera.elevation_deg = 91 is outside [-90, 90]"),
+        ("[camera]\nelevation_deg = -90.5\n", "camera.elevation_deg = -90.5 is outside [-90, 90]"),
         ("[camera]\ndistance = 0\n", "distance"),
     ] {
         let e = SceneDoc::from_toml(&format!("scene = \"hopf\"\n{bad}"), "c.toml").unwrap_err().0;

@@ -909,7 +909,12 @@ impl SceneDoc {
         }
         if let Some(c) = &self.camera {
             within("camera.azimuth_deg", c.azimuth_deg.as_slice(), MAX_ANGLE_DEG)?;
-            within("camera.elevation_deg", c.elevation_deg.as_slice(), 90.0)?;
+            if let Some(e) = c.elevation_deg.filter(|e| e.is_nan() || e.abs() > 90.0) {
+                return Err(err(format!(
+                    "camera.elevation_deg = {} is outside [-90, 90]",
+                    crate::text::short_number(e)
+                )));
+            }
             let (near, far) = CAMERA_DISTANCE;
             if let Some(d) = c.distance.filter(|d| !(near..=far).contains(d)) {
                 return Err(err(format!(

@@ -35,8 +35,7 @@ pub enum Command {
     /// stdin (comma- or space-separated) and writes one row per input row.
     #[command(after_help = CONVERT_HELP)]
     Convert(ConvertArgs),
-    /// List the scenes, their parameters with defaults, and the lecture presets; or, given
-    /// a scene, preset or scene file, the parameters it starts from.
+    /// List the scenes, their parameters and the presets, or what one scene, preset or file starts from.
     #[command(after_help = SCENES_HELP)]
     Scenes(ScenesArgs),
     /// Record a scene to Rerun: an .rrd file, a spawned or running viewer, or a gRPC server.

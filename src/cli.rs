@@ -233,7 +233,8 @@ pub struct RecordArgs {
     /// The scene.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Write an .rrd file (complete, or not at all).
+    /// Write an .rrd file (complete, or not at all), or `-` to stream it to standard
+    /// output (`versor record ... -o - | rerun -`).
     #[arg(short, long, value_name = "OUT.rrd")]
     pub output: Option<PathBuf>,
     /// Start a Rerun viewer and stream to it.
@@ -629,6 +630,26 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     }
     let builder = rerun::RecordingStreamBuilder::new("versor");
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
+    if args.output.as_deref() == Some(std::path::Path::new("-")) {
+        // (rerun would keep a recording meant for a terminal in memory and drop it)
+        if io::stdout().is_terminal() {
+            return Err(user_error(
+                "-o -: standard output is a terminal; pipe it (`versor record ... -o - | rerun -`) \
+                 or write a file with -o OUT.rrd",
+            ));
+        }
+        let rec = builder.stdout().map_err(|e| user_error(format!("-o -: {e}")))?;
+        let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
+        rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: writing to standard output: {e}"))?;
+        drop(rec); // writes the footer
+        let frames = count(stats.frames, "frame");
+        if stats.stopped {
+            // (what was sent is a whole recording, only shorter)
+            return Err(Interrupted(format!("{frames} of {} written to standard output", doc.scene).into()).into());
+        }
+        crate::say!("wrote {frames} of {} to standard output", doc.scene);
+        return Ok(());
+    }
     if let Some(path) = &args.output {
         if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("rrd")) {
             return Err(user_error(format!("-o {}: a Rerun recording is written as OUT.rrd", path.display())));
@@ -637,7 +658,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         let rec = builder.save(tmp.path()).map_err(|e| user_error(format!("{}: cannot write: {e}", path.display())))?;
         let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
         if stats.stopped {
-            return Err(Interrupted.into()); // the temporary file goes with `tmp`
+            return Err(Interrupted::default().into()); // the temporary file goes with `tmp`
         }
         rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: flushing {}: {e}", path.display()))?;
         drop(rec); // writes the footer
@@ -703,7 +724,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     };
     let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
     if stats.stopped {
-        return Err(Interrupted.into());
+        return Err(Interrupted(format!("{} of {} sent", count(stats.frames, "frame"), doc.scene).into()).into());
     }
     rec.flush_blocking().map_err(|e| match &args.connect {
         Some(url) => {

@@ -8,10 +8,17 @@ use std::path::{Path, PathBuf};
 pub struct UserError(pub String);
 
 /// A run stopped by Ctrl-C (or SIGTERM) before it finished: what it was writing is
-/// removed, and the exit code is 130.
+/// removed, and the exit code is 130. It says what became of the output: by default
+/// ([`Interrupted::default`]) nothing was written; a stream already sent says how much.
 #[derive(Debug, thiserror::Error)]
-#[error("interrupted: nothing was written")]
-pub struct Interrupted;
+#[error("interrupted: {0}")]
+pub struct Interrupted(pub std::borrow::Cow<'static, str>);
+
+impl Default for Interrupted {
+    fn default() -> Self {
+        Self("nothing was written".into())
+    }
+}
 
 static STOP: std::sync::OnceLock<std::sync::Arc<std::sync::atomic::AtomicBool>> = std::sync::OnceLock::new();
 
@@ -38,7 +45,7 @@ pub fn interrupted() -> bool {
 
 /// `Err(Interrupted)` once Ctrl-C or SIGTERM arrived: for the loops of long runs.
 pub fn check_interrupt() -> anyhow::Result<()> {
-    if interrupted() { Err(Interrupted.into()) } else { Ok(()) }
+    if interrupted() { Err(Interrupted::default().into()) } else { Ok(()) }
 }
 
 /// Shorthand for a [`UserError`] as an `anyhow::Error`.

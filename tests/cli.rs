@@ -460,9 +460,11 @@ fn shell_words(line: &str) -> Vec<String> {
 fn documented_commands() -> Vec<(String, String)> {
     let mut out = Vec::new();
     let mut push = |place: String, line: &str| {
-        // a comment, and the shell's redirections and what follows `&&` or a pipe's left
+        // a comment, and the shell's redirections, what follows `&&` and the other side of
+        // a pipe
         let line = line.split(" #").next().unwrap().split("&&").next().unwrap();
-        let line = line.rsplit("| ").next().unwrap().split(" < ").next().unwrap().split(" > ").next().unwrap();
+        let line = line.split("| ").find(|part| part.trim_start().starts_with("versor")).unwrap_or(line);
+        let line = line.split(" < ").next().unwrap().split(" > ").next().unwrap();
         let line = line.split("  (").next().unwrap().trim();
         // (and a template: `--set hopf.count=N --width W`)
         let placeholder = |w: &str| w.len() == 1 && w.chars().all(|c| c.is_ascii_uppercase());

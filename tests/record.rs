@@ -373,6 +373,25 @@ fn record_writes_a_complete_rrd_that_reads_back() {
 }
 
 #[test]
+fn a_recording_streamed_to_standard_output_is_the_file_s() {
+    // `versor record ... -o - | rerun -`: the same recording as `-o FILE.rrd` writes
+    let dir = common::scratch_dir("record-stdout");
+    let (from_file, from_stdout) = (dir.join("file.rrd"), dir.join("stdout.rrd"));
+    let args = ["record", "--scene", "gimbal-lock-ypr", "--duration", "0.5", "-o"];
+    let file = versor(&[&args[..], &[from_file.to_str().unwrap()]].concat());
+    assert!(file.status.success(), "{}", String::from_utf8_lossy(&file.stderr));
+    let piped = versor(&[&args[..], &["-"]].concat());
+    let said = String::from_utf8_lossy(&piped.stderr);
+    assert!(piped.status.success(), "{said}");
+    assert_eq!(said.trim(), "wrote 16 frames of gimbal to standard output");
+    std::fs::write(&from_stdout, &piped.stdout).unwrap();
+    let (streamed, blueprint) = read_rrd(&from_stdout);
+    assert!(blueprint && has(&streamed, "/world/rig/rings", "LineStrips3D"));
+    assert_eq!((streamed, blueprint), read_rrd(&from_file));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn ctrl_c_stops_a_recording_and_leaves_nothing() {
     let dir = common::scratch_dir("record-int");
     let out = dir.join("long.rrd");

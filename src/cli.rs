@@ -500,13 +500,14 @@ pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
     let mut rows = parameter_rows(doc);
     // (only the keys the [camera] gives: the rest are the scene's own)
     let camera = doc.camera.as_ref().and_then(|c| toml::Table::try_from(c).ok()).unwrap_or_default();
+    let (near, far) = crate::scene::params::bounds::CAMERA_DISTANCE;
     for (k, v) in &camera {
         let help = match k.as_str() {
-            "azimuth_deg" => "where the main view is seen from: degrees from +x toward +y",
-            "elevation_deg" => "where the main view is seen from: degrees above the xy plane, in [-90, 90]",
-            _ => "where the main view is seen from: the distance from what it looks at, 0.5 to 200",
+            "azimuth_deg" => "where the main view is seen from: degrees from +x toward +y".to_owned(),
+            "elevation_deg" => "where the main view is seen from: degrees above the xy plane, in [-90, 90]".to_owned(),
+            _ => format!("how far the main view stands from what it looks at, {near} to {far}"),
         };
-        rows.push((format!("camera.{k} = {v}"), help.to_owned()));
+        rows.push((format!("camera.{k} = {v}"), help));
     }
     push_aligned(&mut s, &rows);
     s

@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 #[error("{0}")]
 pub struct UserError(pub String);
 
-/// A run stopped by Ctrl-C (or SIGTERM) before it finished: what it was writing is
-/// removed, and the exit code is 130. It says what became of the output: by default
-/// ([`Interrupted::default`]) nothing was written; a stream already sent says how much.
+/// A run stopped by Ctrl-C (or SIGTERM) before it finished; the exit code is 130. It
+/// says what became of the output: by default ([`Interrupted::default`]) nothing was
+/// written (a file being written is removed); a stream already sent says how much.
 #[derive(Debug, thiserror::Error)]
 #[error("interrupted: {0}")]
 pub struct Interrupted(pub std::borrow::Cow<'static, str>);

@@ -120,7 +120,8 @@ Examples:
   versor render --scene s3-grid --frames 120 -o frames/            (frames/frame_0000.png …)
   versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)
   versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)
-  versor render --scene gimbal-lock-ypr --time 5 --theme light -o slide.png   (dark on pale grey)";
+  versor render --scene gimbal-lock-ypr --time 5 --theme light -o slide.png   (dark on pale grey)
+  versor render --scene hopf-link -o - > link.png                  (one PNG to standard output)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -128,7 +129,8 @@ pub struct RenderArgs {
     /// The scene.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// OUT.png (one frame), OUT.gif (animation), or DIR/ (numbered PNGs).
+    /// OUT.png (one frame), OUT.gif (animation), DIR/ (numbered PNGs), or - (one PNG to
+    /// standard output).
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     /// Image width in pixels.
@@ -786,6 +788,8 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
 }
 
 enum RenderOutput {
+    /// `-o -`: one PNG to standard output
+    Stdout,
     Png(PathBuf),
     Gif(PathBuf),
     Dir(PathBuf),
@@ -803,7 +807,15 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     // (a folder named as a picture, `-o out.png` where out.png is a folder, is refused
     // as one rather than filled with frames)
     let picture = matches!(extension.as_deref(), Some("png" | "gif"));
-    let out = if text.ends_with('/') || (args.output.is_dir() && !picture) {
+    let out = if text == "-" {
+        // (checked before any GPU work: a picture's bytes would only scramble a terminal)
+        if io::stdout().is_terminal() {
+            return Err(user_error(
+                "-o -: standard output is a terminal; pipe it (`versor render ... -o - | display`) or write -o OUT.png",
+            ));
+        }
+        RenderOutput::Stdout
+    } else if text.ends_with('/') || (args.output.is_dir() && !picture) {
         RenderOutput::Dir(args.output.clone())
     } else {
         match extension.as_deref() {
@@ -823,7 +835,12 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         (RenderOutput::Png(_), Some(n)) if n > 1 => {
             return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
         }
-        (RenderOutput::Png(_), _) => 1,
+        (RenderOutput::Stdout, Some(n)) if n > 1 => {
+            return Err(user_error(format!(
+                "--frames {n} to standard output: one PNG goes there; use -o OUT.gif or -o DIR/ for an animation"
+            )));
+        }
+        (RenderOutput::Png(_) | RenderOutput::Stdout, _) => 1,
         (_, Some(n)) => n,
         (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
     };
@@ -866,12 +883,13 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     }
     // check the destination before any GPU work
     let dest = match &out {
-        RenderOutput::Png(p) | RenderOutput::Gif(p) => AtomicFile::create(p)?,
+        RenderOutput::Stdout => None,
+        RenderOutput::Png(p) | RenderOutput::Gif(p) => Some(AtomicFile::create(p)?),
         RenderOutput::Dir(d) => {
             if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
                 return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
             }
-            AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))?
+            Some(AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))?)
         }
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
@@ -955,15 +973,24 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         bar.inc(1);
         Ok(img)
     };
-    match &out {
-        RenderOutput::Png(p) => {
+    match (&out, dest) {
+        (RenderOutput::Stdout, _) => {
+            let img = frame_at(0)?;
+            // (encoded whole first: an error leaves nothing half written on the pipe)
+            let mut png = Vec::new();
+            img.write_to(&mut io::Cursor::new(&mut png), image::ImageFormat::Png).context("encoding the PNG")?;
+            let mut stdout = io::stdout().lock();
+            stdout.write_all(&png).and_then(|()| stdout.flush()).context("writing to stdout")?;
+            crate::say!("wrote a PNG to standard output ({w}x{h}, t = {} s)", short(args.time));
+        }
+        (RenderOutput::Png(p), Some(dest)) => {
             let img = frame_at(0)?;
             img.save_with_format(dest.path(), image::ImageFormat::Png)
                 .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
             crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
         }
-        RenderOutput::Gif(p) => {
+        (RenderOutput::Gif(p), Some(dest)) => {
             // (checked with the other arguments)
             let (gw, gh) = gif_size.context("a GIF's sides")?;
             let mut enc = gif::Encoder::new(io::BufWriter::new(dest.file()?), gw, gh, &[])
@@ -989,7 +1016,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             bar.finish_and_clear();
             crate::say!("wrote {} ({}, {w}x{h}, {} fps)", p.display(), count(frames, "frame"), short(args.fps));
         }
-        RenderOutput::Dir(d) => {
+        (RenderOutput::Dir(d), Some(dest)) => {
             let tmp = dest.path().to_path_buf();
             std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", d.display())))?;
             // (the folder of frames goes with `dest` if this fails)
@@ -1003,6 +1030,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             bar.finish_and_clear();
             crate::say!("wrote {} to {} ({w}x{h}, {} fps)", count(frames, "frame"), d.display(), short(args.fps));
         }
+        // (every output but standard output has its file made above)
+        (_, None) => anyhow::bail!("no output file was made"),
     }
     Ok(())
 }

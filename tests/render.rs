@@ -1022,6 +1022,14 @@ fn render_writes_png_gif_and_frames() {
     let png2 = dir.join("b.png");
     versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", png2.to_str().unwrap()]);
     assert_eq!(std::fs::read(&png).unwrap(), std::fs::read(&png2).unwrap());
+    // -o -: the same picture on standard output, said on stderr; one frame only
+    let piped = versor(&["render", "--scene", "gimbal", "--width", "160", "--height", "90", "-o", "-"]);
+    let said = String::from_utf8_lossy(&piped.stderr);
+    assert!(piped.status.success(), "{said}");
+    assert_eq!(said.trim(), "wrote a PNG to standard output (160x90, t = 0 s)");
+    assert!(piped.stdout == std::fs::read(&png).unwrap(), "the bytes -o a.png writes");
+    let many = versor(&["render", "--scene", "gimbal", "--frames", "3", "-o", "-"]);
+    assert!(many.status.code() == Some(2) && many.stdout.is_empty(), "{}", String::from_utf8_lossy(&many.stderr));
     // --no-text: the S³ grid without its key, and nothing else changed
     let (keyed, plain) = (dir.join("keyed.png"), dir.join("plain.png"));
     let grid = ["render", "--scene", "s3-grid", "--width", "320", "--height", "180", "-o"];

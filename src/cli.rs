@@ -85,10 +85,10 @@ pub struct ViewArgs {
     #[arg(long)]
     pub reset_settings: bool,
     /// Window width in pixels, at any UI scale (default: as last time, else 1280).
-    #[arg(long, value_parser = window_width, requires = "height")]
+    #[arg(long, value_parser = window_width, requires = "height", allow_negative_numbers = true)]
     pub width: Option<u32>,
     /// Window height in pixels, at any UI scale (default: as last time, else 800).
-    #[arg(long, value_parser = window_height, requires = "width")]
+    #[arg(long, value_parser = window_height, requires = "width", allow_negative_numbers = true)]
     pub height: Option<u32>,
     /// Start with every panel hidden (H shows them).
     #[arg(long)]
@@ -134,10 +134,10 @@ pub struct RenderArgs {
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     /// Image width in pixels.
-    #[arg(long, default_value_t = 1920, value_parser = image_side)]
+    #[arg(long, default_value_t = 1920, value_parser = image_side, allow_negative_numbers = true)]
     pub width: u32,
     /// Image height in pixels.
-    #[arg(long, default_value_t = 1080, value_parser = image_side)]
+    #[arg(long, default_value_t = 1080, value_parser = image_side, allow_negative_numbers = true)]
     pub height: u32,
     /// Scene time of the (first) frame, seconds (within ±1e9).
     #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
@@ -323,8 +323,8 @@ fn pixels(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
     if let Some((w, h)) = size {
         return Err(format!("one side in pixels: for {w}x{h}, --width {w} --height {h}"));
     }
-    match s.trim().parse::<u64>() {
-        Ok(n) if (u64::from(lo)..=u64::from(hi)).contains(&n) => Ok(n as u32),
+    match s.trim().parse::<i128>() {
+        Ok(n) if (i128::from(lo)..=i128::from(hi)).contains(&n) => Ok(n as u32),
         Ok(n) => Err(format!("{n} is not in {lo}..={hi}")),
         Err(_) => Err("expected a whole number of pixels".to_owned()),
     }

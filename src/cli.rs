@@ -72,7 +72,7 @@ pub struct ViewArgs {
     #[arg(long)]
     pub fullscreen: bool,
     /// Close after N frames (scripted runs, CI).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", value_parser = whole::<u64, 1, { u64::MAX as i128 }>, allow_negative_numbers = true)]
     pub exit_after_frames: Option<u64>,
     /// With --exit-after-frames, save a screenshot of the whole window to FILE.png (the picture
     /// drawn in full, as with --full-quality).
@@ -146,14 +146,14 @@ pub struct RenderArgs {
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
     /// Number of frames of an animation (GIF or DIR/).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = whole::<u64, 0, { u64::MAX as i128 }>, allow_negative_numbers = true)]
     pub frames: Option<u64>,
     /// Frames per second of an animation.
     #[arg(long, value_name = "F", default_value_t = 30.0, allow_negative_numbers = true)]
     pub fps: f64,
     /// Samples a pixel: 4 (multisample anti-aliasing) or 1 (jagged edges: a draft, in
     /// about a third of the time on a software rasterizer).
-    #[arg(long, value_name = "N", default_value_t = offscreen_samples())]
+    #[arg(long, value_name = "N", default_value_t = offscreen_samples(), value_parser = whole::<u32, 0, { u32::MAX as i128 }>, allow_negative_numbers = true)]
     pub samples: u32,
     /// Draw no text: no labels, key, notes or inset titles (for a slide that has its
     /// own).
@@ -173,7 +173,7 @@ pub struct RenderArgs {
     pub verbose: bool,
     /// Also render the first frame N more times and print the frame time and peak
     /// memory (a benchmark; the image written is unchanged).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = whole::<u32, 0, { u32::MAX as i128 }>, allow_negative_numbers = true)]
     pub bench: Option<u32>,
 }
 
@@ -253,7 +253,7 @@ pub struct RecordArgs {
     #[arg(long, value_name = "ADDR", default_value = "127.0.0.1", requires = "serve")]
     pub bind: String,
     /// Port for --serve.
-    #[arg(long, value_name = "N", default_value_t = 9876, requires = "serve")]
+    #[arg(long, value_name = "N", default_value_t = 9876, requires = "serve", value_parser = whole::<u16, 0, 65535>, allow_negative_numbers = true)]
     pub port: u16,
     /// Length in seconds (default: the scene's natural period; a still scene is one frame).
     #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
@@ -323,10 +323,26 @@ fn pixels(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
     if let Some((w, h)) = size {
         return Err(format!("one side in pixels: for {w}x{h}, --width {w} --height {h}"));
     }
+    in_range(s, lo.into(), hi.into(), "pixels")
+}
+
+/// A whole number within `lo..=hi`, as a `T` that holds that range (a flag's value
+/// parser). A negative or out-of-range number is named with the range, not taken
+/// for a flag or refused as a digit it did not expect.
+fn whole<T: TryFrom<i128>, const LO: i128, const HI: i128>(s: &str) -> Result<T, String> {
+    in_range(s, LO, HI, "")
+}
+
+/// `s` as a whole number in `lo..=hi`, converted to `T`; `what` names its unit.
+fn in_range<T: TryFrom<i128>>(s: &str, lo: i128, hi: i128, what: &str) -> Result<T, String> {
+    let unit = if what.is_empty() { String::new() } else { format!(" of {what}") };
+    // (a bound of 20 digits is no help to a reader: below, only the lower one is named)
+    let range = if hi >= i128::from(u32::MAX) { format!("{lo} or more") } else { format!("{lo} to {hi}") };
     match s.trim().parse::<i128>() {
-        Ok(n) if (i128::from(lo)..=i128::from(hi)).contains(&n) => Ok(n as u32),
-        Ok(n) => Err(format!("{n} is not in {lo}..={hi}")),
-        Err(_) => Err("expected a whole number of pixels".to_owned()),
+        Ok(n) if n > hi => Err(format!("{n}: expected a whole number{unit}, at most {hi}")),
+        Ok(n) if n < lo => Err(format!("{n}: expected a whole number{unit}, {range}")),
+        Ok(n) => T::try_from(n).map_err(|_| format!("{n}: expected a whole number{unit}, {range}")),
+        Err(_) => Err(format!("expected a whole number{unit}, {range}")),
     }
 }
 

@@ -373,7 +373,10 @@ fn view_refuses_bad_input_before_opening_a_window() {
     assert_user_error(&versor(&["view", "--scene", "no-such-scene"], ""), "scenes are");
     assert_user_error(&versor(&["view", "--scene", "hopf", "--set", "hopf.count=-4"], ""), "hopf.count");
     assert_user_error(&versor(&["view", "--exit-after-frames", "0"], ""), "--exit-after-frames");
-    assert_user_error(&versor(&["view", "--width", "100", "--height", "600"], ""), "100 is not in 320..=16384");
+    assert_user_error(
+        &versor(&["view", "--width", "100", "--height", "600"], ""),
+        "100: expected a whole number of pixels, 320 to 16384",
+    );
     assert_user_error(&versor(&["view", "--width", "1280×720", "--height", "720"], ""), "--width 1280 --height 720");
     assert_user_error(&versor(&["view", "--camera", "10,95"], ""), "--camera 10,95");
     // a negative azimuth is a value, not a flag (F12 prints them so)

@@ -844,7 +844,8 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         // a size written whole is named as the two flags
         (&["render", "--scene", "hopf", "--width", "1920x1080", "-o", p], "--width 1920 --height 1080"),
         (&["render", "--scene", "hopf", "--height", "1.5", "-o", p], "a whole number of pixels"),
-        (&["render", "--scene", "hopf", "--width", "-5", "-o", p], "-5 is not in 1..="),
+        (&["render", "--scene", "hopf", "--width", "-5", "-o", p], "-5: expected a whole number of pixels, 1 or more"),
+        (&["render", "--scene", "hopf", "--frames", "-3", "-o", "x.gif"], "-3: expected a whole number, 0 or more"),
         (&["render", "--scene", "hopf", "--frames", "0", "-o", p], "--frames 0"),
         (&["render", "--scene", "hopf", "--frames", "5", "-o", p], "OUT.gif"),
         (&["render", "--scene", "hopf", "--camera", "10", "-o", p], "--camera"),

@@ -61,8 +61,8 @@ F11 fullscreen, F12 save the picture, ? list the keys.";
 /// Arguments of `versor view`.
 #[derive(Debug, Clone, clap::Parser)]
 pub struct ViewArgs {
-    /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML);
-    /// default: the last scene shown.
+    /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML; `-` reads
+    /// one from standard input); default: the last scene shown.
     #[arg(long, value_name = "NAME|FILE")]
     pub scene: Option<String>,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
@@ -194,7 +194,7 @@ Examples:
 #[derive(Debug, Clone, clap::Args)]
 pub struct SceneArgs {
     /// A built-in scene (hopf, s3-grid, gimbal, double-cover, exp-map, subgroups, gyro), a preset
-    /// (see `versor scenes`), or a scene file (TOML).
+    /// (see `versor scenes`), or a scene file (TOML; `-` reads one from standard input).
     #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
     pub scene: String,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).

@@ -433,22 +433,39 @@ fn a_scene_file_read_from_a_pipe_records_as_the_file_does() {
         from_file.to_str().unwrap(),
     ]);
     assert!(file.status.success(), "{}", String::from_utf8_lossy(&file.stderr));
+    // (`-` is standard input too, as `-o -` is standard output)
+    for stdin in ["/dev/stdin", "-"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
+            .args(["record", "--scene", stdin, "--duration", "0.5", "-o", from_pipe.to_str().unwrap()])
+            .stdin(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        {
+            use std::io::Write;
+            let text = std::fs::read("assets/belt-trick.toml").unwrap();
+            child.stdin.take().unwrap().write_all(&text).unwrap();
+        }
+        let pipe = child.wait_with_output().unwrap();
+        assert!(pipe.status.success(), "{stdin}: {}", String::from_utf8_lossy(&pipe.stderr));
+        assert_eq!(read_rrd(&from_pipe), read_rrd(&from_file), "{stdin}");
+    }
+    // a bad one is named as standard input, at its line and column
     let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
-        .args(["record", "--scene", "/dev/stdin", "--duration", "0.5", "-o", from_pipe.to_str().unwrap()])
+        .args(["record", "--scene", "-", "-o", from_pipe.to_str().unwrap()])
         .stdin(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     {
         use std::io::Write;
-        let text = std::fs::read("assets/belt-trick.toml").unwrap();
-        child.stdin.take().unwrap().write_all(&text).unwrap();
+        child.stdin.take().unwrap().write_all(b"scene = \"hopf\"\n[hopf]\ncount = -7\n").unwrap();
     }
-    let pipe = child.wait_with_output().unwrap();
-    assert!(pipe.status.success(), "{}", String::from_utf8_lossy(&pipe.stderr));
-    assert_eq!(read_rrd(&from_pipe), read_rrd(&from_file));
+    let bad = child.wait_with_output().unwrap();
+    let said = String::from_utf8_lossy(&bad.stderr);
+    assert!(bad.status.code() == Some(2) && said.starts_with("error: stdin:3:9: "), "{said}");
     // and it is known as what cannot be read again (the window then names its scene)
-    assert!(SceneDoc::reads_once("/dev/null"));
+    assert!(SceneDoc::reads_once("/dev/null") && SceneDoc::reads_once("-"));
     for again in ["hopf", "belt-trick", "assets/belt-trick.toml", "assets", "no/such/file.toml"] {
         assert!(!SceneDoc::reads_once(again), "{again}");
     }

@@ -632,14 +632,17 @@ const MAX_SCENE_FILE_BYTES: u64 = 64 << 20;
 
 /// A scene file's text, read to its end or to [`MAX_SCENE_FILE_BYTES`].
 fn read_scene_file(scene: &str, path: &Path) -> Result<String, ParamError> {
+    let file = std::fs::File::open(path).map_err(|e| err(format!("{scene}: cannot read: {e}")))?;
+    read_scene_text(scene, file)
+}
+
+/// A scene file's text from `from`, read to its end or to [`MAX_SCENE_FILE_BYTES`];
+/// `scene` names it in errors.
+fn read_scene_text(scene: &str, from: impl std::io::Read) -> Result<String, ParamError> {
     use std::io::Read;
     let cannot = |e: std::io::Error| err(format!("{scene}: cannot read: {e}"));
     let mut bytes = Vec::new();
-    std::fs::File::open(path)
-        .map_err(cannot)?
-        .take(MAX_SCENE_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot)?;
+    from.take(MAX_SCENE_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(cannot)?;
     if bytes.len() as u64 > MAX_SCENE_FILE_BYTES {
         return Err(err(format!("{scene}: over {} MiB: not a scene file", MAX_SCENE_FILE_BYTES >> 20)));
     }
@@ -690,14 +693,24 @@ impl SceneDoc {
         Ok(doc)
     }
 
-    /// Resolves `--scene`: a built-in scene name, a preset name, or a path to a scene
-    /// file (or to what reads as one: a pipe, /dev/stdin), read to at most 64 MiB.
+    /// Resolves `--scene`: a built-in scene name, a preset name, `-` for a scene file on
+    /// standard input, or a path to a scene file (or to what reads as one: a pipe,
+    /// /dev/stdin), read to at most 64 MiB.
     pub fn load(scene: &str) -> Result<Self, ParamError> {
         if let Some(name) = SceneName::parse(scene) {
             return Ok(Self::new(name));
         }
         if let Some(p) = PRESETS.iter().find(|p| p.name == scene) {
             return Self::from_toml(p.text, &format!("assets/{}.toml", p.name));
+        }
+        // `-`: a scene file on standard input, as `-o -` writes to standard output
+        if scene == "-" {
+            use std::io::IsTerminal;
+            let stdin = std::io::stdin();
+            if stdin.is_terminal() {
+                return Err(err("--scene -: standard input is a terminal; pipe a scene file in (`make-slide | versor ... --scene -`)".to_owned()));
+            }
+            return Self::from_toml(&read_scene_text("stdin", stdin.lock())?, "stdin");
         }
         let path = Path::new(scene);
         if path.is_dir() {
@@ -726,16 +739,17 @@ impl SceneDoc {
     }
 
     /// Whether [`SceneDoc::load`] of `scene` reads something that cannot be read
-    /// again: a pipe or a device (`--scene <(…)`, /dev/stdin), not a scene's name, a
-    /// preset's, a file or a folder.
+    /// again: standard input (`-`), a pipe or a device (`--scene <(…)`, /dev/stdin),
+    /// not a scene's name, a preset's, a file or a folder.
     #[must_use]
     pub fn reads_once(scene: &str) -> bool {
         let path = Path::new(scene);
-        SceneName::parse(scene).is_none()
-            && !PRESETS.iter().any(|p| p.name == scene)
-            && path.exists()
-            && !path.is_file()
-            && !path.is_dir()
+        scene == "-"
+            || SceneName::parse(scene).is_none()
+                && !PRESETS.iter().any(|p| p.name == scene)
+                && path.exists()
+                && !path.is_file()
+                && !path.is_dir()
     }
 
     /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,

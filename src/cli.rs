@@ -275,7 +275,8 @@ KIND: quat (w x y z), quat:xyzw (scalar last, as scipy's as_quat and ROS),
 Examples:
   versor convert --from euler:ZYX --to quat --degrees 90 0 0
   versor convert --from quat --to matrix 0.7071068 0 0 0.7071068
-  versor convert --from matrix --to euler:zyx < rotations.csv > angles.csv";
+  versor convert --from matrix --to euler:zyx < rotations.csv > angles.csv
+  versor convert --from quat --to all 0.9238795 0 0 0.3826834     (every representation)";
 
 const SCENES_HELP: &str = "\
 Examples:
@@ -298,9 +299,10 @@ pub struct ConvertArgs {
     /// Input representation.
     #[arg(long, value_name = "KIND", value_parser = parse_kind)]
     pub from: Kind,
-    /// Output representation.
-    #[arg(long, value_name = "KIND", value_parser = parse_kind)]
-    pub to: Kind,
+    /// Output representation, or `all`: every one, a line each, for one rotation given
+    /// as VALUES.
+    #[arg(long, value_name = "KIND|all", value_parser = parse_to)]
+    pub to: ConvertTo,
     /// Angles (Euler angles, the axis-angle angle, rotation vectors) in degrees.
     #[arg(long)]
     pub degrees: bool,
@@ -356,6 +358,19 @@ fn window_width(s: &str) -> Result<u32, String> {
 
 fn window_height(s: &str) -> Result<u32, String> {
     pixels(s, 240, 16384)
+}
+
+/// What `versor convert --to` asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ConvertTo {
+    /// One representation.
+    One(Kind),
+    /// Every representation ([`Kind::all`]), a line each.
+    All,
+}
+
+fn parse_to(s: &str) -> Result<ConvertTo, String> {
+    if s == "all" { Ok(ConvertTo::All) } else { parse_kind(s).map(ConvertTo::One) }
 }
 
 fn parse_kind(s: &str) -> Result<Kind, String> {
@@ -446,7 +461,11 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
 }
 
 fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
-    let converter = Converter { from: args.from, to: args.to, degrees: args.degrees };
+    let to = match args.to {
+        ConvertTo::One(kind) => kind,
+        ConvertTo::All => return convert_to_all(args),
+    };
+    let converter = Converter { from: args.from, to, degrees: args.degrees };
     if !args.values.is_empty() {
         let joined = args.values.join(" ");
         let mut numbers = Vec::new();
@@ -500,6 +519,32 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
             "warning: gimbal lock in {rows}: the third angle was set to 0; the angles still reproduce the rotation"
         );
     }
+    Ok(())
+}
+
+/// `versor convert --to all VALUES`: the one rotation in every representation, a line
+/// each, named as `--to` names it and aligned, a convention at gimbal lock marked.
+fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
+    if args.values.is_empty() {
+        return Err(user_error(
+            "--to all: one rotation at a time, given as VALUES (a stream of rows takes one --to KIND)",
+        ));
+    }
+    let mut numbers = Vec::new();
+    convert::parse_numbers(&args.values.join(" "), &mut numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+    let kinds = Kind::all();
+    let width = kinds.iter().map(|k| k.to_string().len()).max().unwrap_or(0);
+    let mut text = Vec::new();
+    for kind in kinds {
+        let converter = Converter { from: args.from, to: kind, degrees: args.degrees };
+        let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+        let mut row = Vec::new();
+        convert::format_row(result.as_slice(), b' ', &mut row);
+        let row = String::from_utf8_lossy(&row);
+        let lock = if result.gimbal_lock { "   (gimbal lock: the third angle set to 0)" } else { "" };
+        text.extend_from_slice(format!("{:<width$}  {}{lock}\n", kind.to_string(), row.trim_end()).as_bytes());
+    }
+    write_output(args.output.as_deref(), |w| Ok(w.write_all(&text)?))?;
     Ok(())
 }
 

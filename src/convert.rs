@@ -64,7 +64,39 @@ impl FromStr for Kind {
     }
 }
 
+impl std::fmt::Display for Kind {
+    /// The name `--from` and `--to` take (`quat`, `quat:xyzw`, `matrix`, `axis-angle`,
+    /// `rotvec`, `mrp`, `euler:SEQ`), which parses back to the same kind.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Quat => f.write_str("quat"),
+            Self::QuatXyzw => f.write_str("quat:xyzw"),
+            Self::Matrix => f.write_str("matrix"),
+            Self::AxisAngle => f.write_str("axis-angle"),
+            Self::Rotvec => f.write_str("rotvec"),
+            Self::Mrp => f.write_str("mrp"),
+            Self::Euler(seq) => write!(f, "euler:{seq}"),
+        }
+    }
+}
+
 impl Kind {
+    /// Every representation, in the order `versor convert --to all` prints them: the
+    /// quaternion both ways, the matrix, axis-angle, the rotation vector, the MRP, then
+    /// the 24 Euler conventions (the 12 intrinsic sequences, then the 12 extrinsic).
+    ///
+    /// ```
+    /// # use versor::convert::Kind;
+    /// let all = Kind::all();
+    /// assert_eq!(all.len(), 30);
+    /// assert!(all.iter().all(|k| k.to_string().parse::<Kind>() == Ok(*k)));
+    /// ```
+    #[must_use]
+    pub fn all() -> Vec<Self> {
+        let fixed = [Self::Quat, Self::QuatXyzw, Self::Matrix, Self::AxisAngle, Self::Rotvec, Self::Mrp];
+        fixed.into_iter().chain(EulerSequence::all().into_iter().map(Self::Euler)).collect()
+    }
+
     /// Whether this is a quaternion, in either order.
     ///
     /// ```

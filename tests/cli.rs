@@ -114,6 +114,36 @@ fn all_24_conventions_round_trip_through_the_cli() {
 }
 
 #[test]
+fn to_all_prints_every_representation_as_to_each_would() {
+    // yaw 30°, pitch 90°, roll 10° in ZYX: at lock there, and not in most others
+    let values = ["30", "90", "10"];
+    let all = versor(&[&["convert", "--from", "euler:ZYX", "--to", "all", "--degrees"][..], &values].concat(), "");
+    assert!(all.status.success(), "{}", stderr(&all));
+    let text = stdout(&all);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 6 + 24, "{text}");
+    let mut locked = 0;
+    for line in &lines {
+        let (name, rest) = line.split_once("  ").unwrap();
+        // each line: what `--to NAME` prints, and its lock warning as a mark
+        let one = versor(&[&["convert", "--from", "euler:ZYX", "--to", name, "--degrees"][..], &values].concat(), "");
+        assert!(one.status.success(), "{name}: {}", stderr(&one));
+        let (numbers, mark) = match rest.trim().split_once("   (") {
+            Some((n, m)) => (n, Some(m)),
+            None => (rest.trim(), None),
+        };
+        assert_eq!(numbers, stdout(&one).trim(), "{name}");
+        assert_eq!(mark.is_some(), stderr(&one).contains("gimbal lock"), "{name}: {line}");
+        locked += usize::from(mark.is_some());
+    }
+    assert!(lines[0].starts_with("quat ") && lines[11].starts_with("euler:ZYX "), "{text}");
+    assert!((1..24).contains(&locked), "{locked} conventions at lock");
+    // one rotation only: a stream of rows is refused, as is a wrong count
+    assert_user_error(&versor(&["convert", "--from", "quat", "--to", "all"], "1 0 0 0\n"), "--to all: one rotation");
+    assert_user_error(&versor(&["convert", "--from", "quat", "--to", "all", "1", "0", "0"], ""), "expected 4 numbers");
+}
+
+#[test]
 fn gimbal_lock_warns_once_and_still_reproduces() {
     let rows = "0 90 10\n5 5 5\n20 90 0\n-30 -90 40\n";
     let o = versor(&["convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--degrees"], rows);

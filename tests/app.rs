@@ -51,6 +51,19 @@ fn choosing_a_scene_in_the_picker_shows_it() {
 }
 
 #[test]
+fn the_window_is_named_after_the_scene_it_shows() {
+    let mut h = harness("gimbal-lock-ypr");
+    h.run_steps(2);
+    assert_eq!(h.state().window_title(), "versor — Gimbal lock in yaw, pitch, roll");
+    // a preset loaded by its key names the window again
+    h.key_press(egui::Key::Num8);
+    h.run_steps(2);
+    let title = h.state().scene().title.clone();
+    assert!(title.to_lowercase().contains("belt"), "{title}");
+    assert_eq!(h.state().window_title(), format!("versor — {title}"));
+}
+
+#[test]
 fn the_values_panel_names_each_number_as_a_reader_would() {
     let h = harness("belt-trick");
     assert!(h.query_by_label("q from its start, on S³").is_some());

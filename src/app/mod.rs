@@ -138,6 +138,8 @@ pub struct VersorApp {
     pub base_point_builds: u64,
     /// Why the last edit could not be shown, if it could not.
     pub param_error: Option<String>,
+    // the window's title as last asked of the platform (it follows the scene's)
+    window_title: String,
     /// Scene time (seconds).
     pub time: f64,
     /// Whether time runs.
@@ -257,6 +259,7 @@ impl VersorApp {
             resume: scene::Resume::default(),
             base_point_builds: 0,
             param_error: None,
+            window_title: String::new(),
             time,
             playing: options.time.is_none(),
             speed: 1.0,
@@ -301,6 +304,18 @@ impl VersorApp {
     #[must_use]
     pub fn scene(&self) -> &Scene {
         &self.scene
+    }
+
+    /// The window's title: versor and the title of the scene shown
+    /// (`versor — Gimbal lock in yaw, pitch, roll`).
+    #[must_use]
+    pub fn window_title(&self) -> &str {
+        &self.window_title
+    }
+
+    /// What [`VersorApp::window_title`] becomes for the scene as last built.
+    fn window_title_for_scene(&self) -> String {
+        format!("versor — {}", self.scene.title)
     }
 
     /// Loads a scene by name, preset or file (as `--scene` takes it), resetting time
@@ -686,6 +701,12 @@ impl eframe::App for VersorApp {
         self.follow_zoom(&ctx);
         let screenshot_size = keys::handle(self, &ctx);
         self.rebuild();
+        // (so that a lecturer's task bar, or a window list, names what is shown)
+        let title = self.window_title_for_scene();
+        if title != self.window_title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.window_title = title;
+        }
         if self.panels {
             panels::top_bar(self, ui);
             panels::time_bar(self, ui);

@@ -291,10 +291,28 @@ fn a_bad_typed_rotation_is_refused_with_a_reason() {
 
 #[test]
 fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
+    use versor::scene::params::PRESETS;
     let mut h = harness("hopf");
     h.key_press(egui::Key::Num5);
     h.run_steps(2);
-    assert_eq!(h.state().source, versor::scene::params::PRESETS[4].name);
+    assert_eq!(h.state().source, PRESETS[4].name);
+    // a presenter's clicker: Page Down and Up step through the presets, and stop at the ends
+    let page = |h: &mut Harness<'_, VersorApp>, key: egui::Key, times: usize| {
+        for _ in 0..times {
+            h.key_press(key);
+            h.run_steps(1);
+        }
+        h.state().source.clone()
+    };
+    assert_eq!(page(&mut h, egui::Key::PageDown, 1), PRESETS[5].name);
+    assert_eq!(page(&mut h, egui::Key::PageUp, 2), PRESETS[3].name);
+    assert_eq!(page(&mut h, egui::Key::PageDown, 20), PRESETS[PRESETS.len() - 1].name);
+    assert_eq!(page(&mut h, egui::Key::PageUp, 20), PRESETS[0].name);
+    // from a scene that is no preset, Page Down starts at the first
+    let mut other = harness("exp-map");
+    assert_eq!(page(&mut other, egui::Key::PageDown, 1), PRESETS[0].name);
+    h.key_press(egui::Key::Num5);
+    h.run_steps(2);
     let playing = h.state().playing;
     h.key_press(egui::Key::Space);
     h.run_steps(1);
@@ -1095,6 +1113,8 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
         Key::ArrowDown,
         Key::Backspace,
         Key::F12,
+        Key::PageDown,
+        Key::PageUp,
     ];
     let texts = ["1e308", "-0", "nan", "inf", "0 0 0 0", "1 2", "9".repeat(400).leak(), "½", "-", ".", "1e-320", "π"];
     for _ in 0..events {

@@ -4,8 +4,9 @@ use super::VersorApp;
 use crate::scene::params::PRESETS;
 
 /// The keys and what they do, as the overlay and README list them.
-pub const KEYS: [(&str, &str); 13] = [
+pub const KEYS: [(&str, &str); 14] = [
     ("1 – 9", "load the lecture presets in order"),
+    ("Page Down / Up", "the next / previous lecture preset (a presenter's clicker sends these)"),
     ("Space", "play / pause"),
     ("R", "reset the camera"),
     ("H", "hide / show every panel"),
@@ -56,6 +57,19 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
             continue;
         }
         match key {
+            Key::PageDown | Key::PageUp => {
+                // from the preset shown; from anything else, the first (or the last)
+                let at = PRESETS.iter().position(|p| p.name == app.source);
+                let next = match (key, at) {
+                    (Key::PageDown, Some(k)) => (k + 1).min(PRESETS.len().saturating_sub(1)),
+                    (Key::PageDown, None) => 0,
+                    (_, Some(k)) => k.saturating_sub(1),
+                    (_, None) => PRESETS.len().saturating_sub(1),
+                };
+                if let Some(p) = PRESETS.get(next).filter(|_| at != Some(next)) {
+                    let _ = app.load(p.name);
+                }
+            }
             Key::Space => app.playing = !app.playing,
             Key::R => app.reset_camera(),
             Key::H => app.panels = !app.panels,

@@ -54,13 +54,13 @@ fn choosing_a_scene_in_the_picker_shows_it() {
 fn the_window_is_named_after_the_scene_it_shows() {
     let mut h = harness("gimbal-lock-ypr");
     h.run_steps(2);
-    assert_eq!(h.state().window_title(), "versor — Gimbal lock in yaw, pitch, roll");
+    assert_eq!(h.state().window_title(), "Gimbal lock in yaw, pitch, roll - versor");
     // a preset loaded by its key names the window again
     h.key_press(egui::Key::Num8);
     h.run_steps(2);
     let title = h.state().scene().title.clone();
     assert!(title.to_lowercase().contains("belt"), "{title}");
-    assert_eq!(h.state().window_title(), format!("versor — {title}"));
+    assert_eq!(h.state().window_title(), format!("{title} - versor"));
 }
 
 #[test]

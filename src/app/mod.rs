@@ -306,8 +306,9 @@ impl VersorApp {
         &self.scene
     }
 
-    /// The window's title: versor and the title of the scene shown
-    /// (`versor — Gimbal lock in yaw, pitch, roll`).
+    /// The window's title: the title of the scene shown, and versor's name (`Gimbal
+    /// lock in yaw, pitch, roll - versor`; an ASCII dash, since X's older title
+    /// property, which some window managers still read, is not UTF-8).
     #[must_use]
     pub fn window_title(&self) -> &str {
         &self.window_title
@@ -315,7 +316,7 @@ impl VersorApp {
 
     /// What [`VersorApp::window_title`] becomes for the scene as last built.
     fn window_title_for_scene(&self) -> String {
-        format!("versor — {}", self.scene.title)
+        format!("{} - versor", self.scene.title)
     }
 
     /// Loads a scene by name, preset or file (as `--scene` takes it), resetting time

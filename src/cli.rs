@@ -55,8 +55,9 @@ Examples:
   versor view --scene hopf-link --camera 20,35,7.5      (looking from there; as F12 prints it)
   versor view --scene gimbal-lock-ypr --time 3.38       (at the lock, paused: Space plays)
 
-Keys: 1-9 presets, Space play/pause, R reset camera, H hide panels, +/- UI scale,
-F11 fullscreen, F12 save the picture, ? list the keys.";
+Keys: 1-9 presets, Page Down/Up next/previous preset (a presenter's clicker), Space
+play/pause, R reset camera, H hide panels, +/- UI scale, F11 fullscreen, F12 save the
+picture, ? list the keys.";
 
 /// Arguments of `versor view`.
 #[derive(Debug, Clone, clap::Parser)]

@@ -314,6 +314,13 @@ impl VersorApp {
         &self.window_title
     }
 
+    /// The graphics adapter drawing the picture, in words (as `--frame-stats` names
+    /// it), or "no renderer".
+    #[must_use]
+    pub fn adapter(&self) -> &str {
+        &self.adapter
+    }
+
     /// What [`VersorApp::window_title`] becomes for the scene as last built.
     fn window_title_for_scene(&self) -> String {
         format!("{} - versor", self.scene.title)

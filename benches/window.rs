@@ -1,8 +1,8 @@
 //! The window's frame drawn with no display: the app under egui_kittest, on the adapter
-//! wgpu picks (lavapipe here; a GPU where there is one), panels hidden, S³ spinning so
-//! that every frame is built and drawn anew, each frame's picture read back as the
-//! harness renders it (a window would present it instead). The figure the window's
-//! goal asks of a real GPU, where the machine that has one has no display:
+//! wgpu picks (a GPU where there is one, else Mesa's lavapipe), panels hidden, S³
+//! spinning so that every frame is built and drawn anew, each frame's picture read back
+//! as the harness renders it (a window would present it instead). So a GPU machine
+//! with no screen can still give the window's frame rate:
 //!
 //!     cargo bench --bench window                 (1,000, 10,000 and 100,000 fibers)
 //!     cargo bench --bench window -- 100000       (those counts only)

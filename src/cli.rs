@@ -564,13 +564,8 @@ pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
     let mut rows = parameter_rows(doc);
     // (only the keys the [camera] gives: the rest are the scene's own)
     let camera = doc.camera.as_ref().and_then(|c| toml::Table::try_from(c).ok()).unwrap_or_default();
-    let (near, far) = crate::scene::params::bounds::CAMERA_DISTANCE;
     for (k, v) in &camera {
-        let help = match k.as_str() {
-            "azimuth_deg" => "where the main view is seen from: degrees from +x toward +y".to_owned(),
-            "elevation_deg" => "where the main view is seen from: degrees above the xy plane, in [-90, 90]".to_owned(),
-            _ => format!("how far the main view stands from what it looks at, {near} to {far}"),
-        };
+        let help = crate::scene::params::CameraSpec::help(k).unwrap_or_default();
         rows.push((format!("camera.{k} = {v}"), help));
     }
     push_aligned(&mut s, &rows);
@@ -697,12 +692,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if args.output.as_deref() == Some(std::path::Path::new("-")) {
         // (rerun would keep a recording meant for a terminal in memory and drop it)
-        if io::stdout().is_terminal() {
-            return Err(user_error(
-                "-o -: standard output is a terminal; pipe it (`versor record ... -o - | rerun -`) \
-                 or write a file with -o OUT.rrd",
-            ));
-        }
+        refuse_terminal_stdout("versor record ... -o - | rerun -", "a file with -o OUT.rrd")?;
         let rec = builder.stdout().map_err(|e| user_error(format!("-o -: {e}")))?;
         let stats = rerun_sink::record_until(&rec, &doc, timing, interrupted).map_err(rerr)?;
         rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: writing to standard output: {e}"))?;
@@ -849,6 +839,15 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
     Ok((az, el, dist))
 }
 
+/// `-o -` where standard output is a terminal: refused, since the bytes would only
+/// scramble it, naming the pipe (`pipe`) and the file (`file`) to write instead.
+fn refuse_terminal_stdout(pipe: &str, file: &str) -> anyhow::Result<()> {
+    if io::stdout().is_terminal() {
+        return Err(user_error(format!("-o -: standard output is a terminal; pipe it (`{pipe}`) or write {file}")));
+    }
+    Ok(())
+}
+
 enum RenderOutput {
     /// `-o -`: one PNG to standard output
     Stdout,
@@ -870,12 +869,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     // as one rather than filled with frames)
     let picture = matches!(extension.as_deref(), Some("png" | "gif"));
     let out = if text == "-" {
-        // (checked before any GPU work: a picture's bytes would only scramble a terminal)
-        if io::stdout().is_terminal() {
-            return Err(user_error(
-                "-o -: standard output is a terminal; pipe it (`versor render ... -o - | display`) or write -o OUT.png",
-            ));
-        }
+        // (checked before any GPU work)
+        refuse_terminal_stdout("versor render ... -o - | display", "-o OUT.png")?;
         RenderOutput::Stdout
     } else if text.ends_with('/') || (args.output.is_dir() && !picture) {
         RenderOutput::Dir(args.output.clone())

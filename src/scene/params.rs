@@ -346,6 +346,28 @@ impl CameraSpec {
     /// Its keys, as a scene file and `--set camera.KEY=VALUE` name them.
     pub const KEYS: [&'static str; 3] = ["azimuth_deg", "distance", "elevation_deg"];
 
+    /// What one of its [`CameraSpec::KEYS`] does and takes, in the words of the
+    /// scenes' own parameter help (`versor scenes`); `None` for another key.
+    ///
+    /// ```
+    /// # use versor::scene::params::CameraSpec;
+    /// assert!(CameraSpec::help("distance").unwrap().ends_with("0.5 to 200"));
+    /// assert!(CameraSpec::KEYS.iter().all(|k| CameraSpec::help(k).is_some()));
+    /// assert_eq!(CameraSpec::help("fov"), None);
+    /// ```
+    #[must_use]
+    pub fn help(key: &str) -> Option<String> {
+        let (near, far) = bounds::CAMERA_DISTANCE;
+        match key {
+            "azimuth_deg" => Some("where the main view is seen from: degrees from +x toward +y".to_owned()),
+            "elevation_deg" => {
+                Some("where the main view is seen from: degrees above the xy plane, in [-90, 90]".to_owned())
+            }
+            "distance" => Some(format!("how far the main view stands from what it looks at, {near} to {far}")),
+            _ => None,
+        }
+    }
+
     /// The eye's direction from the target and its distance, from a view's own
     /// (`own_direction`, any length but zero; `own_distance`) with the keys given
     /// put in their place. The direction is (cos el cos az, cos el sin az, sin el),

@@ -469,10 +469,8 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     let converter = Converter { from: args.from, to, degrees: args.degrees };
     if !args.values.is_empty() {
         let joined = args.values.join(" ");
-        let mut numbers = Vec::new();
-        let result = convert::parse_numbers(&joined, &mut numbers)
-            .and_then(|()| converter.convert(&numbers))
-            .map_err(|e| user_error(format!("VALUES: {e}")))?;
+        let numbers = values_numbers(&joined)?;
+        let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
         let sep = if joined.contains(',') { b',' } else { b' ' };
         let mut line = Vec::new();
         convert::format_row(result.as_slice(), sep, &mut line);
@@ -525,14 +523,20 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
 
 /// `versor convert --to all VALUES`: the one rotation in every representation, a line
 /// each, named as `--to` names it and aligned, a convention at gimbal lock marked.
+/// `convert`'s VALUES, joined by spaces, as numbers, or the line that says why not.
+fn values_numbers(joined: &str) -> anyhow::Result<Vec<f64>> {
+    let mut numbers = Vec::new();
+    convert::parse_numbers(joined, &mut numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+    Ok(numbers)
+}
+
 fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     if args.values.is_empty() {
         return Err(user_error(
             "--to all: one rotation at a time, given as VALUES (a stream of rows takes one --to KIND)",
         ));
     }
-    let mut numbers = Vec::new();
-    convert::parse_numbers(&args.values.join(" "), &mut numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+    let numbers = values_numbers(&args.values.join(" "))?;
     let kinds = Kind::all();
     let width = kinds.iter().map(|k| k.to_string().len()).max().unwrap_or(0);
     let mut text = Vec::new();
@@ -811,9 +815,10 @@ pub fn parse_camera(spec: Option<&str>, view: &crate::scene::View) -> anyhow::Re
 /// given.
 fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
     let (near, far) = crate::render::camera::DISTANCE_RANGE;
+    let max_el = crate::scene::params::bounds::CAMERA_ELEVATION_DEG;
     let bad = || {
         user_error(format!(
-            "--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees in [-90, 90], distance in [{near}, {far}])"
+            "--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees in [-{max_el}, {max_el}], distance in [{near}, {far}])"
         ))
     };
     let parts: Vec<f64> =
@@ -830,8 +835,8 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
     if !(az.is_finite() && az.abs() <= max_az) {
         return Err(outside("azimuth", az, format!("±{max_az:e} degrees")));
     }
-    if el.is_nan() || el.abs() > 90.0 {
-        return Err(outside("elevation", el, "[-90, 90] degrees".to_owned()));
+    if el.is_nan() || el.abs() > max_el {
+        return Err(outside("elevation", el, format!("[-{max_el}, {max_el}] degrees")));
     }
     if let Some(d) = dist.filter(|d| !(near..=far).contains(d)) {
         return Err(outside("distance", d, format!("[{near}, {far}]")));
@@ -848,12 +853,15 @@ fn refuse_terminal_stdout(pipe: &str, file: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-enum RenderOutput {
+/// Where `versor render` writes, as named by `-o`, with `F` the file it writes to
+/// (`()` while the arguments are checked, before anything is made on disk, then
+/// the [`AtomicFile`] committed when the picture is whole; standard output has none).
+enum RenderOutput<F = ()> {
     /// `-o -`: one PNG to standard output
     Stdout,
-    Png(PathBuf),
-    Gif(PathBuf),
-    Dir(PathBuf),
+    Png(PathBuf, F),
+    Gif(PathBuf, F),
+    Dir(PathBuf, F),
 }
 
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
@@ -873,11 +881,11 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         refuse_terminal_stdout("versor render ... -o - | display", "-o OUT.png")?;
         RenderOutput::Stdout
     } else if text.ends_with('/') || (args.output.is_dir() && !picture) {
-        RenderOutput::Dir(args.output.clone())
+        RenderOutput::Dir(args.output.clone(), ())
     } else {
         match extension.as_deref() {
-            Some("png") => RenderOutput::Png(args.output.clone()),
-            Some("gif") => RenderOutput::Gif(args.output.clone()),
+            Some("png") => RenderOutput::Png(args.output.clone(), ()),
+            Some("gif") => RenderOutput::Gif(args.output.clone(), ()),
             // (a name with no extension is most likely a folder meant for frames)
             None => {
                 return Err(user_error(format!(
@@ -889,7 +897,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     };
     let frames = match (&out, args.frames) {
         (_, Some(0)) => return Err(user_error("--frames 0: must be at least 1")),
-        (RenderOutput::Png(_), Some(n)) if n > 1 => {
+        (RenderOutput::Png(..), Some(n)) if n > 1 => {
             return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
         }
         (RenderOutput::Stdout, Some(n)) if n > 1 => {
@@ -897,7 +905,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
                 "--frames {n} to standard output: one PNG goes there; use -o OUT.gif or -o DIR/ for an animation"
             )));
         }
-        (RenderOutput::Png(_) | RenderOutput::Stdout, _) => 1,
+        (RenderOutput::Png(..) | RenderOutput::Stdout, _) => 1,
         (_, Some(n)) => n,
         (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
     };
@@ -914,7 +922,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     }
     // a GIF's sides are u16, and its delays whole hundredths of a second
     let gif_size = u16::try_from(args.width).ok().zip(u16::try_from(args.height).ok());
-    if matches!(out, RenderOutput::Gif(_)) {
+    if matches!(out, RenderOutput::Gif(..)) {
         if gif_size.is_none() {
             return Err(user_error(format!(
                 "--width/--height: a GIF is at most {} pixels a side, not {}x{}",
@@ -933,20 +941,28 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             )));
         }
     }
-    if args.transparent && matches!(out, RenderOutput::Gif(_)) {
+    if args.transparent && matches!(out, RenderOutput::Gif(..)) {
         return Err(user_error(
             "--transparent: a GIF has no partial transparency; write -o OUT.png or numbered PNGs (-o DIR/)",
         ));
     }
     // check the destination before any GPU work
-    let dest = match &out {
-        RenderOutput::Stdout => None,
-        RenderOutput::Png(p) | RenderOutput::Gif(p) => Some(AtomicFile::create(p)?),
-        RenderOutput::Dir(d) => {
-            if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
+    let out = match out {
+        RenderOutput::Stdout => RenderOutput::Stdout,
+        RenderOutput::Png(p, ()) => {
+            let f = AtomicFile::create(&p)?;
+            RenderOutput::Png(p, f)
+        }
+        RenderOutput::Gif(p, ()) => {
+            let f = AtomicFile::create(&p)?;
+            RenderOutput::Gif(p, f)
+        }
+        RenderOutput::Dir(d, ()) => {
+            if d.exists() && std::fs::read_dir(&d).map(|mut r| r.next().is_some()).unwrap_or(true) {
                 return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
             }
-            Some(AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))?)
+            let f = AtomicFile::for_folder(&d).map_err(|e| user_error(format!("-o {e}")))?;
+            RenderOutput::Dir(d, f)
         }
     };
     let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
@@ -1030,8 +1046,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         bar.inc(1);
         Ok(img)
     };
-    match (&out, dest) {
-        (RenderOutput::Stdout, _) => {
+    match out {
+        RenderOutput::Stdout => {
             let img = frame_at(0)?;
             // (encoded whole first: an error leaves nothing half written on the pipe)
             let mut png = Vec::new();
@@ -1040,14 +1056,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             stdout.write_all(&png).and_then(|()| stdout.flush()).context("writing to stdout")?;
             crate::say!("wrote a PNG to standard output ({w}x{h}, t = {} s)", short(args.time));
         }
-        (RenderOutput::Png(p), Some(dest)) => {
+        RenderOutput::Png(p, dest) => {
             let img = frame_at(0)?;
             img.save_with_format(dest.path(), image::ImageFormat::Png)
                 .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
             crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
         }
-        (RenderOutput::Gif(p), Some(dest)) => {
+        RenderOutput::Gif(p, dest) => {
             // (checked with the other arguments)
             let (gw, gh) = gif_size.context("a GIF's sides")?;
             let mut enc = gif::Encoder::new(io::BufWriter::new(dest.file()?), gw, gh, &[])
@@ -1073,7 +1089,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             bar.finish_and_clear();
             crate::say!("wrote {} ({}, {w}x{h}, {} fps)", p.display(), count(frames, "frame"), short(args.fps));
         }
-        (RenderOutput::Dir(d), Some(dest)) => {
+        RenderOutput::Dir(d, dest) => {
             let tmp = dest.path().to_path_buf();
             std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", d.display())))?;
             // (the folder of frames goes with `dest` if this fails)
@@ -1087,8 +1103,6 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             bar.finish_and_clear();
             crate::say!("wrote {} to {} ({w}x{h}, {} fps)", count(frames, "frame"), d.display(), short(args.fps));
         }
-        // (every output but standard output has its file made above)
-        (_, None) => anyhow::bail!("no output file was made"),
     }
     Ok(())
 }

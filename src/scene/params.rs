@@ -334,7 +334,8 @@ pub struct CameraSpec {
     /// Azimuth of the eye, degrees from +x toward +y.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub azimuth_deg: Option<f64>,
-    /// Elevation of the eye above the xy plane, degrees in [−90, 90].
+    /// Elevation of the eye above the xy plane, degrees in [−90, 90]
+    /// ([`bounds::CAMERA_ELEVATION_DEG`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub elevation_deg: Option<f64>,
     /// Distance from the target, scene units, in [`bounds::CAMERA_DISTANCE`].
@@ -360,9 +361,10 @@ impl CameraSpec {
         let (near, far) = bounds::CAMERA_DISTANCE;
         match key {
             "azimuth_deg" => Some("where the main view is seen from: degrees from +x toward +y".to_owned()),
-            "elevation_deg" => {
-                Some("where the main view is seen from: degrees above the xy plane, in [-90, 90]".to_owned())
-            }
+            "elevation_deg" => Some(format!(
+                "where the main view is seen from: degrees above the xy plane, in [-{max_el}, {max_el}]",
+                max_el = bounds::CAMERA_ELEVATION_DEG
+            )),
             "distance" => Some(format!("how far the main view stands from what it looks at, {near} to {far}")),
             _ => None,
         }
@@ -470,6 +472,9 @@ pub mod bounds {
     /// Nearest and farthest a camera stands from its target, in scene units (the
     /// unit sphere has radius 1).
     pub const CAMERA_DISTANCE: (f64, f64) = (0.5, 200.0);
+    /// Highest a camera's elevation goes, in degrees either way: straight down on
+    /// the target from above (90) or below (−90).
+    pub const CAMERA_ELEVATION_DEG: f64 = 90.0;
     /// Shortest and longest period of an animation, in seconds.
     pub const PERIOD_RANGE_S: (f64, f64) = (1e-3, 1e6);
     /// Thickest tube, in scene units (the unit sphere has radius 1).
@@ -945,9 +950,9 @@ impl SceneDoc {
         }
         if let Some(c) = &self.camera {
             within("camera.azimuth_deg", c.azimuth_deg.as_slice(), MAX_ANGLE_DEG)?;
-            if let Some(e) = c.elevation_deg.filter(|e| e.is_nan() || e.abs() > 90.0) {
+            if let Some(e) = c.elevation_deg.filter(|e| e.is_nan() || e.abs() > CAMERA_ELEVATION_DEG) {
                 return Err(err(format!(
-                    "camera.elevation_deg = {} is outside [-90, 90]",
+                    "camera.elevation_deg = {} is outside [-{CAMERA_ELEVATION_DEG}, {CAMERA_ELEVATION_DEG}]",
                     crate::text::short_number(e)
                 )));
             }

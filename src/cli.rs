@@ -54,6 +54,7 @@ Examples:
   versor view --scene s3-grid --exit-after-frames 300 --screenshot window.png --frame-stats
   versor view --scene hopf-link --camera 20,35,7.5      (looking from there; as F12 prints it)
   versor view --scene gimbal-lock-ypr --time 3.38       (at the lock, paused: Space plays)
+  versor view --scene assets/hopf-link.toml             (a scene file: read again when saved)
 
 Keys: 1-9 presets, Page Down/Up next/previous preset (a presenter's clicker), Space
 play/pause, R reset camera, H hide panels, +/- UI scale, F11 fullscreen, F12 save the
@@ -63,7 +64,8 @@ picture, ? list the keys.";
 #[derive(Debug, Clone, clap::Parser)]
 pub struct ViewArgs {
     /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML; `-` reads
-    /// one from standard input); default: the last scene shown.
+    /// one from standard input; a file is read again each time it is saved); default:
+    /// the last scene shown.
     #[arg(long, value_name = "NAME|FILE")]
     pub scene: Option<String>,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
@@ -204,25 +206,10 @@ pub struct SceneArgs {
 }
 
 impl SceneArgs {
-    /// Loads the scene and applies the `--set`s; errors are [`UserError`]s.
+    /// Loads the scene and applies the `--set`s ([`crate::scene::SceneDoc::load_with`]);
+    /// errors are [`UserError`]s.
     pub fn load(&self) -> anyhow::Result<crate::scene::SceneDoc> {
-        let mut doc = crate::scene::SceneDoc::load(&self.scene).map_err(|e| user_error(e.0))?;
-        for s in &self.sets {
-            // a key of another scene would change nothing in the picture: a slip
-            // (`--scene gimbal --set hopf.count=3`) said, not silently ignored
-            let table = s.split_once('=').and_then(|(k, _)| k.trim().split_once('.')).map(|(t, _)| t);
-            if let Some(other) = table.and_then(crate::scene::SceneName::parse).filter(|t| *t != doc.scene) {
-                return Err(user_error(format!(
-                    "--set {}: a parameter of the {other} scene, but the scene is {} (its parameters are {}.KEY; \
-                     see `versor scenes`)",
-                    crate::text::short_text(s),
-                    doc.scene,
-                    doc.scene
-                )));
-            }
-            doc.set(s).map_err(|e| user_error(e.0))?;
-        }
-        Ok(doc)
+        crate::scene::SceneDoc::load_with(&self.scene, &self.sets).map_err(|e| user_error(e.0))
     }
 }
 
@@ -442,6 +429,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     let options = crate::app::ViewOptions {
         doc,
         source,
+        sets: args.sets.clone(),
         fullscreen: args.fullscreen,
         exit_after_frames: args.exit_after_frames,
         screenshot: args.screenshot.clone(),

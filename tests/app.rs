@@ -1408,3 +1408,67 @@ fn the_key_list_fits_the_window_at_any_ui_scale() {
     let close = h.get_by_label("Close window").rect();
     assert!(screen.contains_rect(close), "the close button {close:?} off {screen:?}");
 }
+
+#[test]
+fn a_scene_file_shown_is_read_again_when_it_changes() {
+    let dir = common::scratch_dir("app-watch");
+    let file = dir.join("slide.toml");
+    let path = file.to_str().unwrap().to_owned();
+    let write = |text: &str| std::fs::write(&file, text).unwrap();
+    write("scene = \"hopf\"\ntitle = \"One\"\n[hopf]\npattern = \"random\"\ncount = 5\n");
+    let opts = ViewOptions { sets: vec!["hopf.tube_radius=0.05".into()], ..options(&path) };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    assert!(!h.state_mut().check_scene_file(), "unchanged: not read again");
+    // an edit made in the window, then the file saved: the file's values, and the --set
+    h.state_mut().doc.hopf.count = 9;
+    h.state_mut().time = 1.5;
+    write("scene = \"hopf\"\ntitle = \"Two\"\n[hopf]\npattern = \"random\"\ncount = 120\n");
+    assert!(h.state_mut().check_scene_file());
+    h.run_steps(2);
+    let s = h.state();
+    assert_eq!((s.doc.hopf.count, s.doc.hopf.tube_radius, s.time), (120, 0.05, 1.5), "the time kept");
+    assert_eq!(s.scene().title, "Two");
+    assert!(s.reload_error.is_none());
+    // a camera not moved follows the file's [camera]; one moved stays where it was put
+    write("scene = \"hopf\"\ntitle = \"Two\"\n[hopf]\npattern = \"random\"\ncount = 120\n[camera]\nazimuth_deg = 40\n");
+    assert!(h.state_mut().check_scene_file());
+    h.run_steps(2);
+    assert!((h.state().orbit.azimuth_rad - 40f64.to_radians()).abs() < 1e-9, "{:?}", h.state().orbit);
+    h.state_mut().orbit.azimuth_rad = 1.0;
+    write("scene = \"hopf\"\ntitle = \"Two\"\n[hopf]\npattern = \"random\"\ncount = 120\n[camera]\nazimuth_deg = 80\n");
+    assert!(h.state_mut().check_scene_file());
+    h.run_steps(2);
+    assert_eq!(h.state().orbit.azimuth_rad, 1.0, "the camera moved is kept");
+    // a file half written or mistyped keeps the picture and says where, on the picture
+    write("scene = \"hopf\"\n[hopf]\ncount = [\n");
+    assert!(h.state_mut().check_scene_file());
+    h.run_steps(2);
+    let e = h.state().reload_error.clone().expect("the error kept");
+    assert!(e.starts_with(&format!("{path}:3:")), "{e}");
+    assert_eq!(h.state().doc.hopf.count, 120, "the last good scene kept");
+    assert!(h.query_by_label_contains("the last picture is kept").is_some(), "said on the picture");
+    // another scene, which the --set given with the file is not of: as on the command line
+    write("scene = \"gimbal\"\n[gimbal]\nangles_deg = [10.0, 20.0, 30.0]\n");
+    assert!(h.state_mut().check_scene_file());
+    let e = h.state().reload_error.clone().expect("refused");
+    assert!(e.contains("a parameter of the hopf scene, but the scene is gimbal"), "{e}");
+    assert_eq!(h.state().doc.scene, SceneName::Hopf);
+    // with no --set it is loaded afresh
+    write("scene = \"hopf\"\n");
+    let opts = options(&path);
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    write("scene = \"gimbal\"\n[gimbal]\nangles_deg = [10.0, 20.0, 30.0]\n# mended\n");
+    assert!(h.state_mut().check_scene_file());
+    h.run_steps(2);
+    let s = h.state();
+    assert_eq!(s.doc.scene, SceneName::Gimbal);
+    assert_eq!(s.doc.gimbal.angles_deg, [10.0, 20.0, 30.0]);
+    assert!(s.reload_error.is_none() && h.query_by_label_contains("the last picture is kept").is_none());
+    // a preset loaded instead is not a file: the file is no longer followed
+    h.state_mut().load("hopf-link").unwrap();
+    write("scene = \"hopf\"\n");
+    assert!(!h.state_mut().check_scene_file());
+    assert_eq!(h.state().source, "hopf-link");
+}

@@ -27,6 +27,9 @@ pub struct ViewOptions {
     pub doc: Option<SceneDoc>,
     /// What `doc` was loaded from (a scene name, a preset, a file), for the title.
     pub source: String,
+    /// The `--set KEY=VALUE`s given with `source`, applied again when a scene file
+    /// `source` names is read again after a change (see [`VersorApp::check_scene_file`]).
+    pub sets: Vec<String>,
     /// Start in fullscreen.
     pub fullscreen: bool,
     /// Close after this many frames (for scripted runs and CI).
@@ -109,6 +112,36 @@ fn sane_ui_scale(scale: f32) -> f32 {
     if scale.is_nan() { 1.0 } else { scale.clamp(*UI_SCALES.start(), *UI_SCALES.end()) }
 }
 
+/// How often the window looks at the scene file it shows for a change.
+pub const WATCH_INTERVAL: std::time::Duration = std::time::Duration::from_millis(500);
+
+/// A file's modification time and length: what changes when it is saved.
+type FileStamp = (std::time::SystemTime, u64);
+
+fn file_stamp(path: &std::path::Path) -> Option<FileStamp> {
+    let meta = std::fs::metadata(path).ok()?;
+    Some((meta.modified().ok()?, meta.len()))
+}
+
+/// The scene file a window shows, and how it stood when last read.
+#[derive(Debug)]
+struct Watched {
+    path: PathBuf,
+    stamp: Option<FileStamp>,
+    checked: Instant,
+}
+
+impl Watched {
+    /// Watches what `source` names if it is a scene file (not a scene, a preset or
+    /// a pipe).
+    fn of(source: &str) -> Option<Self> {
+        SceneDoc::is_file(source).then(|| {
+            let path = PathBuf::from(source);
+            Self { stamp: file_stamp(&path), path, checked: Instant::now() }
+        })
+    }
+}
+
 /// Frame timing for `--frame-stats`.
 #[derive(Debug, Default)]
 struct Stats {
@@ -138,6 +171,11 @@ pub struct VersorApp {
     pub base_point_builds: u64,
     /// Why the last edit could not be shown, if it could not.
     pub param_error: Option<String>,
+    // the scene file shown, read again when it changes
+    watched: Option<Watched>,
+    /// Why the scene file shown could not be read again after it changed (the last
+    /// good picture is kept), until it is read.
+    pub reload_error: Option<String>,
     // the window's title as last asked of the platform (it follows the scene's)
     window_title: String,
     /// Scene time (seconds).
@@ -248,6 +286,7 @@ impl VersorApp {
         let time = options.time.unwrap_or(0.0);
         let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
+        let watched = Watched::of(&source);
         Self {
             doc,
             source,
@@ -259,6 +298,8 @@ impl VersorApp {
             resume: scene::Resume::default(),
             base_point_builds: 0,
             param_error: None,
+            watched,
+            reload_error: None,
             window_title: String::new(),
             time,
             playing: options.time.is_none(),
@@ -346,6 +387,48 @@ impl VersorApp {
         self.reset_camera();
         self.fit_pending = true;
         self.status = Some(format!("loaded {source}"));
+        self.watched = Watched::of(source);
+        self.reload_error = None;
+    }
+
+    /// Reads the scene file shown again if it changed on disk since it was read
+    /// (its modification time or length), so that a scene file being written in an
+    /// editor is seen as it is saved: the window checks every [`WATCH_INTERVAL`].
+    /// The parameters are the file's (with the `--set`s given with it); the time
+    /// stays, and so does a camera that was moved (one that was not follows the
+    /// file's `[camera]`, as after any edit), unless the file names another scene,
+    /// which is then loaded afresh. A file that does not load keeps the last good
+    /// picture and says why (in [`VersorApp::reload_error`], on the picture and on
+    /// stderr) until it loads. Returns whether the scene was read again.
+    pub fn check_scene_file(&mut self) -> bool {
+        let Some(w) = &mut self.watched else { return false };
+        w.checked = Instant::now();
+        let stamp = file_stamp(&w.path);
+        if stamp == w.stamp {
+            return false;
+        }
+        w.stamp = stamp;
+        let source = self.source.clone();
+        let sets: &[String] = if source == self.options.source { &self.options.sets } else { &[] };
+        let loaded = SceneDoc::load_with(&source, sets).and_then(|doc| doc.validate().map(|()| doc));
+        match loaded {
+            Ok(doc) if doc.scene == self.doc.scene => {
+                self.doc = doc;
+                self.reload_error = None;
+                self.status = Some(format!("read {source} again"));
+                crate::say!("read {source} again");
+            }
+            Ok(doc) => {
+                self.set_doc(doc, &source);
+                crate::say!("read {source} again: a {} scene", self.doc.scene.as_str());
+            }
+            Err(e) => {
+                crate::say!("{}: kept the last picture", e.0);
+                self.status = Some(format!("{source} did not load: the last picture is kept"));
+                self.reload_error = Some(e.0);
+            }
+        }
+        true
     }
 
     /// Takes egui's own zoom (Ctrl with `+`, `−` or `0`, as in a browser) as the UI
@@ -708,6 +791,13 @@ impl eframe::App for VersorApp {
         self.advance_time(dt);
         self.follow_zoom(&ctx);
         let screenshot_size = keys::handle(self, &ctx);
+        if let Some(w) = &self.watched {
+            if w.checked.elapsed() >= WATCH_INTERVAL {
+                self.check_scene_file();
+            }
+            // (a still window draws no frames of its own)
+            ctx.request_repaint_after(WATCH_INTERVAL);
+        }
         self.rebuild();
         // (so that a lecturer's task bar, or a window list, names what is shown)
         let title = self.window_title_for_scene();
@@ -801,6 +891,16 @@ impl VersorApp {
                     egui::FontId::proportional(16.0),
                     egui::Color32::LIGHT_RED,
                 );
+            }
+            if let Some(e) = &self.reload_error {
+                // (on the picture, where it is seen with the panels hidden too)
+                let font = egui::FontId::proportional(14.0);
+                let text = format!("{e}\n(the last picture is kept until the file loads)");
+                let galley = ui.painter().layout(text, font, egui::Color32::LIGHT_RED, rect.width() - 24.0);
+                let at = rect.left_bottom() + egui::vec2(12.0, -12.0 - galley.size().y);
+                let back = egui::Rect::from_min_size(at, galley.size()).expand(6.0);
+                ui.painter().rect_filled(back, 4.0, egui::Color32::from_black_alpha(200));
+                ui.painter().galley(at, galley, egui::Color32::LIGHT_RED);
             }
             let layout = crate::render::Layout::new(&self.scene.views, size_px.0, size_px.1);
             // picking first: it brings the cache of base points up to date for the overlay

@@ -779,6 +779,56 @@ impl SceneDoc {
                 && !path.is_dir()
     }
 
+    /// [`SceneDoc::load`] of `scene`, then each of `sets` applied with
+    /// [`SceneDoc::set`], as `--scene` and `--set` take them. A key of another scene
+    /// than the one loaded is refused: it would change nothing in the picture, a slip
+    /// (`--scene gimbal --set hopf.count=3`) said rather than ignored.
+    ///
+    /// ```
+    /// use versor::scene::SceneDoc;
+    /// let doc = SceneDoc::load_with("hopf-link", &["hopf.tube_radius=0.1".into()]).unwrap();
+    /// assert_eq!(doc.hopf.tube_radius, 0.1);
+    /// let e = SceneDoc::load_with("gimbal", &["hopf.count=3".into()]).unwrap_err();
+    /// assert!(e.0.contains("a parameter of the hopf scene, but the scene is gimbal"), "{}", e.0);
+    /// ```
+    ///
+    /// # Errors
+    /// What [`SceneDoc::load`] or [`SceneDoc::set`] refuses, and a key of another scene.
+    pub fn load_with(scene: &str, sets: &[String]) -> Result<Self, ParamError> {
+        let mut doc = Self::load(scene)?;
+        for s in sets {
+            let table = s.split_once('=').and_then(|(k, _)| k.trim().split_once('.')).map(|(t, _)| t);
+            if let Some(other) = table.and_then(SceneName::parse).filter(|t| *t != doc.scene) {
+                return Err(err(format!(
+                    "--set {}: a parameter of the {other} scene, but the scene is {} (its parameters are {}.KEY; \
+                     see `versor scenes`)",
+                    crate::text::short_text(s),
+                    doc.scene,
+                    doc.scene
+                )));
+            }
+            doc.set(s)?;
+        }
+        Ok(doc)
+    }
+
+    /// Whether [`SceneDoc::load`] of `scene` reads a scene file: a regular file that
+    /// can be read again, as it changes (not a scene's name, a preset's, standard
+    /// input, a pipe or a folder).
+    ///
+    /// ```
+    /// use versor::scene::SceneDoc;
+    /// assert!(SceneDoc::is_file("Cargo.toml"));
+    /// assert!(!SceneDoc::is_file("hopf-link") && !SceneDoc::is_file("-") && !SceneDoc::is_file("src"));
+    /// ```
+    #[must_use]
+    pub fn is_file(scene: &str) -> bool {
+        scene != "-"
+            && SceneName::parse(scene).is_none()
+            && !PRESETS.iter().any(|p| p.name == scene)
+            && Path::new(scene).is_file()
+    }
+
     /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,
     /// `"text"`); a bare word that is not TOML is taken as a string (`pattern=random`).
     pub fn set(&mut self, assignment: &str) -> Result<(), ParamError> {

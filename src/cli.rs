@@ -55,8 +55,9 @@ Examples:
   versor view --scene hopf-link --camera 20,35,7.5      (looking from there; as F12 prints it)
   versor view --scene gimbal-lock-ypr --time 3.38       (at the lock, paused: Space plays)
   versor view --scene assets/hopf-link.toml             (a scene file: read again when saved)
+  versor view --scene assets/                           (a folder of scene files: the slides)
 
-Keys: 1-9 presets, Page Down/Up next/previous preset (a presenter's clicker), Space
+Keys: 1-9 presets (or slides), Page Down/Up next/previous (a presenter's clicker), Space
 play/pause, R reset camera, H hide panels, +/- UI scale, F11 fullscreen, F12 save the
 picture, ? list the keys.";
 
@@ -64,9 +65,10 @@ picture, ? list the keys.";
 #[derive(Debug, Clone, clap::Parser)]
 pub struct ViewArgs {
     /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML; `-` reads
-    /// one from standard input; a file is read again each time it is saved); default:
-    /// the last scene shown.
-    #[arg(long, value_name = "NAME|FILE")]
+    /// one from standard input; a file is read again each time it is saved), or a folder
+    /// of scene files: a lecture's slides in file-name order, for keys 1-9 and Page
+    /// Down/Up; default: the last scene shown.
+    #[arg(long, value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
     #[arg(long = "set", value_name = "SCENE.KEY=VALUE", requires = "scene")]
@@ -409,7 +411,21 @@ fn check_time(t: f64) -> anyhow::Result<f64> {
 }
 
 fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
-    let doc = match &args.scene {
+    // a folder: a lecture's slides, the first shown
+    let (scene, lecture) = match &args.scene {
+        Some(dir) if dir != "-" && Path::new(dir).is_dir() => {
+            if let Some(s) = args.sets.first() {
+                return Err(user_error(format!(
+                    "--set {}: with a folder of slides, set the parameters in its files",
+                    crate::text::short_text(s)
+                )));
+            }
+            let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
+            (slides.first().cloned(), slides)
+        }
+        s => (s.clone(), Vec::new()),
+    };
+    let doc = match &scene {
         Some(name) => Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?),
         None => None,
     };
@@ -422,7 +438,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     }
     // (a scene read from a pipe cannot be read again, for F12's flags or the next run:
     // named by its scene instead, F12's flags then carry all it set)
-    let source = match (&args.scene, &doc) {
+    let source = match (&scene, &doc) {
         (Some(s), Some(d)) if crate::scene::SceneDoc::reads_once(s) => d.scene.as_str().to_owned(),
         (s, _) => s.clone().unwrap_or_default(),
     };
@@ -430,6 +446,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         doc,
         source,
         sets: args.sets.clone(),
+        lecture,
         fullscreen: args.fullscreen,
         exit_after_frames: args.exit_after_frames,
         screenshot: args.screenshot.clone(),

@@ -327,7 +327,7 @@ fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
     h.event(egui::Event::Text("?".into()));
     h.run_steps(2);
     assert!(h.state().help);
-    assert!(h.query_by_label_contains("load the lecture presets").is_some());
+    assert!(h.query_by_label_contains("load the presets (or slides)").is_some());
 }
 
 #[test]
@@ -1403,7 +1403,7 @@ fn the_key_list_fits_the_window_at_any_ui_scale() {
     // its first key and its title bar on the screen (at 3 the list had been twice the
     // window's height, centred, its top off the screen), the rest a scroll away
     let screen = h.ctx.content_rect();
-    let first = h.get_by_label("load the lecture presets in order").rect();
+    let first = h.get_by_label("load the presets (or slides) in order").rect();
     assert!(screen.contains_rect(first), "{first:?} off {screen:?}");
     let close = h.get_by_label("Close window").rect();
     assert!(screen.contains_rect(close), "the close button {close:?} off {screen:?}");
@@ -1471,4 +1471,52 @@ fn a_scene_file_shown_is_read_again_when_it_changes() {
     write("scene = \"hopf\"\n");
     assert!(!h.state_mut().check_scene_file());
     assert_eq!(h.state().source, "hopf-link");
+}
+
+#[test]
+fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
+    let dir = common::scratch_dir("app-slides");
+    let files = [
+        ("02-lock.toml", "scene = \"gimbal\"\ntitle = \"The lock\"\n"),
+        ("01-link.toml", "scene = \"hopf\"\ntitle = \"The link\"\n[hopf]\npattern = \"points\"\n"),
+        ("03-belt.toml", "scene = \"double-cover\"\n"),
+        ("notes.txt", "not a slide"),
+    ];
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    let slides = SceneDoc::slides_in(dir.to_str().unwrap()).unwrap();
+    let names: Vec<&str> = slides.iter().map(|s| versor::app::slide_name(s)).collect();
+    assert_eq!(names, ["01-link", "02-lock", "03-belt"]);
+    let opts = ViewOptions { lecture: slides.clone(), ..options(&slides[0]) };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    let press = |h: &mut Harness<'_, VersorApp>, key| {
+        h.key_press(key);
+        h.run_steps(2);
+        h.state().source.clone()
+    };
+    assert_eq!(press(&mut h, egui::Key::PageDown), slides[1]);
+    assert_eq!(h.state().scene().title, "The lock");
+    assert_eq!(press(&mut h, egui::Key::PageDown), slides[2]);
+    assert_eq!(press(&mut h, egui::Key::PageDown), slides[2], "the last stays");
+    assert_eq!(press(&mut h, egui::Key::PageUp), slides[1]);
+    assert_eq!(press(&mut h, egui::Key::Num1), slides[0]);
+    assert_eq!(press(&mut h, egui::Key::Num5), slides[0], "no fifth slide: nothing loaded");
+    // the top bar picks slides, by file name, and the key list lists them
+    assert!(h.query_by_label("Preset").is_none());
+    h.get_by_label("Slide").click();
+    h.run_steps(2);
+    h.get_by_label("3  03-belt").click();
+    h.run_steps(2);
+    assert_eq!(h.state().source, slides[2]);
+    h.event(egui::Event::Text("?".into()));
+    h.run_steps(2);
+    assert!(h.query_by_label("02-lock").is_some(), "the slides in the key list");
+    assert!(h.query_by_label("nested-tori").is_none(), "not the presets");
+    // a slide spoilt since the window opened keeps the picture and says why
+    std::fs::write(&slides[1], "scene = \"gimbal\"\n[gimbal]\nsequence = \"QQQ\"\n").unwrap();
+    assert_eq!(press(&mut h, egui::Key::PageUp), slides[2]);
+    let status = h.state().status.clone().unwrap_or_default();
+    assert!(status.starts_with(&format!("{}:3:", slides[1])), "{status}");
 }

@@ -502,7 +502,7 @@ fn documented_commands() -> Vec<(String, String)> {
         // (and a template: `--set hopf.count=N --width W`)
         let placeholder = |w: &str| w.len() == 1 && w.chars().all(|c| c.is_ascii_uppercase());
         let template = line.split([' ', '=']).any(placeholder);
-        let synopsis = template || ["NAME|FILE", "KIND ", "...", "[--"].iter().any(|s| line.contains(s));
+        let synopsis = template || ["NAME|FILE", "FOLDER", "KIND ", "...", "[--"].iter().any(|s| line.contains(s));
         if line.starts_with("versor") && !synopsis {
             out.push((place, line.to_owned()));
         }
@@ -574,6 +574,12 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
             .unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.to_string().lines().next().unwrap_or("")));
         // the scene, its --set values and the camera, as the command would take them
         let (scene, camera) = match &cli.command {
+            // (a folder: a lecture's slides, each of which must load)
+            Some(Command::View(a)) if a.scene.as_deref().is_some_and(|s| std::path::Path::new(s).is_dir()) => {
+                let slides = versor::scene::SceneDoc::slides_in(a.scene.as_deref().unwrap_or_default());
+                let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
+                (Some(SceneArgs { scene: slides[0].clone(), sets: a.sets.clone() }), a.camera.as_deref())
+            }
             Some(Command::View(a)) => {
                 let scene = a.scene.clone().map(|scene| SceneArgs { scene, sets: a.sets.clone() });
                 (scene, a.camera.as_deref())
@@ -671,5 +677,28 @@ fn an_output_that_is_a_pipe_or_a_link_is_written_through_not_replaced() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "the link was replaced");
     assert_eq!(std::fs::read_to_string(&real).unwrap().lines().count(), 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_folder_of_slides_is_checked_before_a_window_opens() {
+    let dir = std::env::temp_dir().join(format!("versor-cli-slides-{}", std::process::id()));
+    let (empty, bad) = (dir.join("empty"), dir.join("bad"));
+    std::fs::create_dir_all(&empty).unwrap();
+    std::fs::create_dir_all(&bad).unwrap();
+    std::fs::write(bad.join("01-fine.toml"), "scene = \"hopf\"\n").unwrap();
+    std::fs::write(bad.join("02-typo.toml"), "scene = \"hopf\"\n[hopf]\ncont = 3\n").unwrap();
+    let (empty, bad) = (empty.to_str().unwrap(), bad.to_str().unwrap());
+    assert_user_error(&versor(&["view", "--scene", empty], ""), &format!("{empty}: no scene files (.toml)"));
+    assert_user_error(&versor(&["view", "--scene", bad], ""), &format!("{bad}/02-typo.toml:3:1: unknown field"));
+    assert_user_error(
+        &versor(&["view", "--scene", "assets", "--set", "hopf.count=3"], ""),
+        "--set hopf.count=3: with a folder of slides, set the parameters in its files",
+    );
+    // a folder is no scene to render or record: it says where a folder is taken
+    assert_user_error(
+        &versor(&["render", "--scene", "assets", "-o", dir.join("x.png").to_str().unwrap()], ""),
+        "assets: is a folder, not a scene file (TOML; `versor view --scene assets` shows",
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1,12 +1,11 @@
 //! Lecture mode: the keys, and the `?` overlay that lists them.
 
 use super::VersorApp;
-use crate::scene::params::PRESETS;
 
 /// The keys and what they do, as the overlay and README list them.
 pub const KEYS: [(&str, &str); 14] = [
-    ("1 – 9", "load the lecture presets in order"),
-    ("Page Down / Up", "the next / previous lecture preset (a presenter's clicker sends these)"),
+    ("1 – 9", "load the presets (or slides) in order"),
+    ("Page Down / Up", "the next / previous preset or slide (a presenter's clicker sends these)"),
     ("Space", "play / pause"),
     ("R", "reset the camera"),
     ("H", "hide / show every panel"),
@@ -51,23 +50,24 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
     let mut save = false;
     for key in pressed {
         if let Some(k) = digits.iter().position(|d| *d == key) {
-            if let Some(p) = PRESETS.get(k) {
-                let _ = app.load(p.name);
+            if let Some(s) = app.lecture.get(k).cloned() {
+                load_slide(app, &s);
             }
             continue;
         }
         match key {
             Key::PageDown | Key::PageUp => {
                 // from the preset shown; from anything else, the first (or the last)
-                let at = PRESETS.iter().position(|p| p.name == app.source);
+                let at = app.lecture.iter().position(|s| *s == app.source);
+                let last = app.lecture.len().saturating_sub(1);
                 let next = match (key, at) {
-                    (Key::PageDown, Some(k)) => (k + 1).min(PRESETS.len().saturating_sub(1)),
+                    (Key::PageDown, Some(k)) => (k + 1).min(last),
                     (Key::PageDown, None) => 0,
                     (_, Some(k)) => k.saturating_sub(1),
-                    (_, None) => PRESETS.len().saturating_sub(1),
+                    (_, None) => last,
                 };
-                if let Some(p) = PRESETS.get(next).filter(|_| at != Some(next)) {
-                    let _ = app.load(p.name);
+                if let Some(s) = app.lecture.get(next).filter(|_| at != Some(next)).cloned() {
+                    load_slide(app, &s);
                 }
             }
             Key::Space => app.playing = !app.playing,
@@ -99,6 +99,15 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
     save
 }
 
+/// Loads one of the lecture's scenes; a slide's file that no longer loads (edited
+/// since the window opened) keeps the picture shown and says why.
+pub(super) fn load_slide(app: &mut VersorApp, source: &str) {
+    if let Err(e) = app.load(source) {
+        crate::say!("{e}");
+        app.status = Some(e);
+    }
+}
+
 /// The `?` overlay.
 pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
     let mut open = app.help;
@@ -119,22 +128,22 @@ pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
                 .max_height(room.y)
                 .min_scrolled_width(room.x)
                 .min_scrolled_height(room.y)
-                .show(ui, keys_grid);
+                .show(ui, |ui| keys_grid(ui, &app.lecture));
         });
     app.help = open && app.help;
 }
 
-/// The keys and the presets, a row each.
-fn keys_grid(ui: &mut egui::Ui) {
+/// The keys and the lecture's scenes (keys 1–9 the first nine), a row each.
+fn keys_grid(ui: &mut egui::Ui, lecture: &[String]) {
     egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
         for (k, what) in KEYS {
             ui.strong(k);
             ui.label(what);
             ui.end_row();
         }
-        for (n, p) in PRESETS.iter().enumerate() {
-            ui.label(format!("{}", n + 1));
-            ui.label(p.name);
+        for (n, s) in lecture.iter().enumerate() {
+            ui.label(if n < 9 { format!("{}", n + 1) } else { String::new() });
+            ui.label(super::slide_name(s));
             ui.end_row();
         }
     });

@@ -30,6 +30,10 @@ pub struct ViewOptions {
     /// The `--set KEY=VALUE`s given with `source`, applied again when a scene file
     /// `source` names is read again after a change (see [`VersorApp::check_scene_file`]).
     pub sets: Vec<String>,
+    /// The lecture's scenes, in order, that keys 1–9 and Page Down/Up step through
+    /// (each as `--scene` takes it: a folder's scene files, from
+    /// [`SceneDoc::slides_in`]); empty: the nine presets.
+    pub lecture: Vec<String>,
     /// Start in fullscreen.
     pub fullscreen: bool,
     /// Close after this many frames (for scripted runs and CI).
@@ -123,6 +127,17 @@ fn file_stamp(path: &std::path::Path) -> Option<FileStamp> {
     Some((meta.modified().ok()?, meta.len()))
 }
 
+/// What a lecture's scene is called in the window: a preset's or a scene's name,
+/// a scene file's name without its folder and `.toml`.
+#[must_use]
+pub fn slide_name(source: &str) -> &str {
+    if SceneDoc::is_file(source) {
+        std::path::Path::new(source).file_stem().and_then(|s| s.to_str()).unwrap_or(source)
+    } else {
+        source
+    }
+}
+
 /// The scene file a window shows, and how it stood when last read.
 #[derive(Debug)]
 struct Watched {
@@ -173,6 +188,8 @@ pub struct VersorApp {
     pub param_error: Option<String>,
     // the scene file shown, read again when it changes
     watched: Option<Watched>,
+    // what keys 1–9 and Page Down/Up step through (`ViewOptions::lecture`)
+    lecture: Vec<String>,
     /// Why the scene file shown could not be read again after it changed (the last
     /// good picture is kept), until it is read.
     pub reload_error: Option<String>,
@@ -287,6 +304,11 @@ impl VersorApp {
         let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         let watched = Watched::of(&source);
+        let lecture = if options.lecture.is_empty() {
+            scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect()
+        } else {
+            options.lecture.clone()
+        };
         Self {
             doc,
             source,
@@ -299,6 +321,7 @@ impl VersorApp {
             base_point_builds: 0,
             param_error: None,
             watched,
+            lecture,
             reload_error: None,
             window_title: String::new(),
             time,
@@ -365,6 +388,19 @@ impl VersorApp {
     /// What [`VersorApp::window_title`] becomes for the scene as last built.
     fn window_title_for_scene(&self) -> String {
         format!("{} - versor", self.scene.title)
+    }
+
+    /// The lecture's scenes in order, what keys 1–9 and Page Down/Up load: the
+    /// presets, or the slides of `versor view --scene FOLDER`.
+    #[must_use]
+    pub fn lecture(&self) -> &[String] {
+        &self.lecture
+    }
+
+    /// Whether the lecture is a folder's slides rather than the presets.
+    #[must_use]
+    pub fn lecture_is_slides(&self) -> bool {
+        self.lecture.first().is_some_and(|s| SceneDoc::is_file(s))
     }
 
     /// Loads a scene by name, preset or file (as `--scene` takes it), resetting time

@@ -5,7 +5,7 @@ use super::VersorApp;
 use super::orientation::{self, AXIS_ORDERS, Readouts, Typed};
 use crate::math::euler::{self, EulerSequence, Frame};
 use crate::render::Layout;
-use crate::scene::params::{GimbalDemo, HopfPattern, PRESETS, bounds};
+use crate::scene::params::{GimbalDemo, HopfPattern, bounds};
 use crate::scene::{self, SceneDoc, SceneName};
 use egui::{Color32, RichText};
 
@@ -26,11 +26,17 @@ pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
                     }
                 }
             });
-            egui::ComboBox::from_label("Preset").selected_text(preset_label(&app.source)).show_ui(ui, |ui| {
-                for (k, p) in PRESETS.iter().enumerate() {
-                    if ui.selectable_label(app.source == p.name, format!("{}  {}", k + 1, p.name)).clicked() {
-                        let _ = app.load(p.name);
+            let shown = if app.lecture().contains(&app.source) { super::slide_name(&app.source) } else { "—" };
+            let label = if app.lecture_is_slides() { "Slide" } else { "Preset" };
+            egui::ComboBox::from_label(label).selected_text(shown).show_ui(ui, |ui| {
+                let mut chosen = None;
+                for (k, s) in app.lecture().iter().enumerate() {
+                    if ui.selectable_label(app.source == *s, format!("{}  {}", k + 1, super::slide_name(s))).clicked() {
+                        chosen = Some(s.clone());
                     }
+                }
+                if let Some(s) = chosen {
+                    super::keys::load_slide(app, &s);
                 }
             });
             ui.separator();
@@ -49,10 +55,6 @@ pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
         });
     });
-}
-
-fn preset_label(source: &str) -> String {
-    if PRESETS.iter().any(|p| p.name == source) { source.to_owned() } else { "—".to_owned() }
 }
 
 pub(super) fn time_bar(app: &mut VersorApp, ui: &mut egui::Ui) {

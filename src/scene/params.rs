@@ -741,7 +741,9 @@ impl SceneDoc {
         }
         let path = Path::new(scene);
         if path.is_dir() {
-            return Err(err(format!("{scene}: is a folder, not a scene file (TOML)")));
+            return Err(err(format!(
+                "{scene}: is a folder, not a scene file (TOML; `versor view --scene {scene}` shows a folder of them as a lecture's slides)"
+            )));
         }
         // a file, or what reads as one: a pipe (`--scene <(…)`, /dev/stdin)
         if path.exists() {
@@ -810,6 +812,45 @@ impl SceneDoc {
             doc.set(s)?;
         }
         Ok(doc)
+    }
+
+    /// The slides of a lecture kept as a folder of scene files, `dir`: the paths of
+    /// its `.toml` files (the extension in any case; not its subfolders), sorted by
+    /// file name (`01-link.toml`, `02-lock.toml`, …), each checked to load.
+    ///
+    /// ```
+    /// use versor::scene::SceneDoc;
+    /// let slides = SceneDoc::slides_in("assets").unwrap();
+    /// assert_eq!(slides.len(), 9);
+    /// assert!(slides[0].ends_with("belt-trick.toml"), "{slides:?}");
+    /// assert!(SceneDoc::slides_in("src").unwrap_err().0.contains("no scene files"));
+    /// ```
+    ///
+    /// # Errors
+    /// A folder that cannot be read, one with no scene files, a file name that is not
+    /// UTF-8, and the first file that does not load, with its `FILE:LINE:COLUMN:`.
+    pub fn slides_in(dir: &str) -> Result<Vec<String>, ParamError> {
+        let entries = std::fs::read_dir(dir).map_err(|e| err(format!("{dir}: cannot read the folder: {e}")))?;
+        let mut slides = Vec::new();
+        for entry in entries {
+            let path = entry.map_err(|e| err(format!("{dir}: cannot read the folder: {e}")))?.path();
+            let toml = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
+            if !toml || path.is_dir() {
+                continue;
+            }
+            let name = path.to_str().ok_or_else(|| {
+                err(format!("{}: a scene file's name must be UTF-8", crate::text::short_text(&path.to_string_lossy())))
+            })?;
+            slides.push(name.to_owned());
+        }
+        if slides.is_empty() {
+            return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
+        }
+        slides.sort();
+        for slide in &slides {
+            Self::load(slide)?;
+        }
+        Ok(slides)
     }
 
     /// Whether [`SceneDoc::load`] of `scene` reads a scene file: a regular file that

@@ -126,7 +126,8 @@ Examples:
   versor render --scene s3-grid --frames 120 --samples 1 -o draft.gif   (a quick draft, not anti-aliased)
   versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)
   versor render --scene gimbal-lock-ypr --time 5 --theme light -o slide.png   (dark on pale grey)
-  versor render --scene hopf-link -o - > link.png                  (one PNG to standard output)";
+  versor render --scene hopf-link -o - > link.png                  (one PNG to standard output)
+  versor render --scene assets/ --width 1280 --height 720 -o slides/   (a folder of scene files: a PNG each)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -134,8 +135,8 @@ pub struct RenderArgs {
     /// The scene.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// OUT.png (one frame), OUT.gif (animation), DIR/ (numbered PNGs), or - (one PNG to
-    /// standard output).
+    /// OUT.png (one frame), OUT.gif (animation), DIR/ (numbered PNGs; for a folder of
+    /// scene files, NAME.png for each), or - (one PNG to standard output).
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
     /// Image width in pixels.
@@ -858,6 +859,73 @@ fn refuse_terminal_stdout(pipe: &str, file: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// What draws `versor render`'s pictures: the device, the renderer and the target
+/// of the size and samples asked for, and the device's errors caught as they come.
+struct Drawing<'a> {
+    args: &'a RenderArgs,
+    gpu: crate::render::Gpu,
+    renderer: crate::render::Renderer,
+    target: crate::render::offscreen::Target,
+    device_error: std::sync::Arc<std::sync::Mutex<Option<String>>>,
+}
+
+impl<'a> Drawing<'a> {
+    /// The adapter, the pipelines and the target for `args` (its size, samples,
+    /// theme; `--verbose` names the adapter).
+    fn new(args: &'a RenderArgs) -> anyhow::Result<Self> {
+        use crate::render::{Gpu, Renderer, offscreen};
+        let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
+        let device_error = gpu.capture_errors();
+        let mut renderer = Renderer::new(&gpu.device, offscreen::FORMAT, args.samples);
+        renderer.theme = args.theme;
+        let target = offscreen::Target::with_samples(&gpu.device, args.width, args.height, args.samples)
+            .map_err(|e| user_error(format!("--width/--height: {e}")))?;
+        Ok(Self { args, gpu, renderer, target, device_error })
+    }
+
+    /// What the device reported instead of panicking, as one line.
+    fn check_device(&self) -> anyhow::Result<()> {
+        match self.device_error.lock().ok().and_then(|mut e| e.take()) {
+            Some(e) => {
+                Err(user_error(format!("the graphics device failed at {}x{}: {e}", self.args.width, self.args.height)))
+            }
+            None => Ok(()),
+        }
+    }
+
+    /// `scene` from `camera`: the picture, then its labels (unless `--no-text`) from
+    /// where `memory` has them last frame, which it then keeps; `--transparent` draws
+    /// it over black and over white.
+    fn picture(
+        &self,
+        scene: &crate::scene::Scene,
+        camera: &crate::render::Camera,
+        memory: &std::cell::RefCell<crate::render::labels::Memory>,
+    ) -> anyhow::Result<image::RgbaImage> {
+        let (args, gpu) = (self.args, &self.gpu);
+        // (each drawing of the frame's labels from the frames before's places: a
+        // transparent frame draws them twice, over black and over white)
+        let before = memory.take();
+        let labels = |img: &mut image::RgbaImage| {
+            if !args.no_text {
+                let mut m = before.clone();
+                crate::render::labels::draw(img, scene, camera, args.theme, Some(&mut m));
+                *memory.borrow_mut() = m;
+            }
+        };
+        if args.transparent {
+            let img = self.target.render_transparent(&gpu.device, &gpu.queue, &self.renderer, scene, camera, labels);
+            self.check_device()?;
+            return Ok(img?);
+        }
+        let img = self.target.render_image(&gpu.device, &gpu.queue, &self.renderer, scene, camera);
+        self.check_device()?;
+        let mut img = img?;
+        labels(&mut img);
+        Ok(img)
+    }
+}
+
 /// Where `versor render` writes, as named by `-o`, with `F` the file it writes to
 /// (`()` while the arguments are checked, before anything is made on disk, then
 /// the [`AtomicFile`] committed when the picture is whole; standard output has none).
@@ -869,8 +937,104 @@ enum RenderOutput<F = ()> {
     Dir(PathBuf, F),
 }
 
+/// `--samples N`: the multisampled picture or the one-sample draft.
+fn check_samples(samples: u32) -> anyhow::Result<()> {
+    use crate::render::offscreen::SAMPLES;
+    if !matches!(samples, 1 | SAMPLES) {
+        return Err(user_error(format!(
+            "--samples {samples}: must be {SAMPLES} (anti-aliased) or 1 (a quicker draft)"
+        )));
+    }
+    Ok(())
+}
+
+/// The folder `-o DIR/` names, made whole or not at all: refused if it holds
+/// anything already.
+fn new_folder(d: &Path) -> anyhow::Result<AtomicFile> {
+    if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
+        return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
+    }
+    AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))
+}
+
+/// `versor render --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
+/// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one picture at
+/// `--time`, `DIR/NAME.png` after the file's name, for a handout or another
+/// program's slides. Everything is checked before the first is drawn, and the
+/// folder appears whole or not at all.
+fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
+    if let Some(s) = args.scene.sets.first() {
+        return Err(user_error(format!(
+            "--set {}: with a folder of slides, set the parameters in its files",
+            crate::text::short_text(s)
+        )));
+    }
+    // (a folder is all it can be: `-o slides` is taken as `-o slides/`)
+    let text = args.output.to_string_lossy();
+    let folder = text.ends_with('/') || args.output.is_dir() || args.output.extension().is_none();
+    if text == "-" || !folder {
+        return Err(user_error(format!(
+            "-o {text}: a folder of slides is drawn to a folder of PNGs, one a slide: -o DIR/"
+        )));
+    }
+    if let Some(n) = args.frames.filter(|n| *n != 1) {
+        return Err(user_error(format!("--frames {n}: a folder of slides is drawn one picture a slide, at --time")));
+    }
+    check_time(args.time)?;
+    check_samples(args.samples)?;
+    let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
+    let mut shots = Vec::with_capacity(slides.len());
+    for path in &slides {
+        let doc = crate::scene::SceneDoc::load(path).map_err(|e| user_error(e.0))?;
+        let scene = crate::scene::Frames::new(&doc).at(args.time);
+        let camera = parse_camera(args.camera.as_deref(), &scene.views[0])?;
+        let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide");
+        shots.push((format!("{name}.png"), scene, camera));
+    }
+    let dest = new_folder(&args.output)?;
+    let drawing = Drawing::new(args)?;
+    let bar = if shots.len() > 1 && io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(shots.len() as u64).with_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} slides {elapsed} (eta {eta})")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        )
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let tmp = dest.path().to_path_buf();
+    std::fs::create_dir_all(&tmp)
+        .map_err(|e| user_error(format!("-o {}: cannot create: {e}", args.output.display())))?;
+    draw_and_encode(
+        shots.len() as u64,
+        |i| {
+            check_interrupt()?;
+            let (_, scene, camera) = &shots[i as usize];
+            // (each slide's labels placed afresh)
+            let img = drawing.picture(scene, camera, &std::cell::RefCell::default())?;
+            bar.inc(1);
+            Ok(img)
+        },
+        |i, img| Ok(img.save_with_format(tmp.join(&shots[i as usize].0), image::ImageFormat::Png)?),
+        |()| Ok(()),
+    )?;
+    dest.commit()?;
+    bar.finish_and_clear();
+    let (w, h) = (args.width, args.height);
+    crate::say!(
+        "wrote {} to {} ({w}x{h}, t = {} s)",
+        count(shots.len() as u64, "slide"),
+        args.output.display(),
+        short(args.time)
+    );
+    Ok(())
+}
+
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
-    use crate::render::{Gpu, Renderer, offscreen};
+    // a folder: a lecture's slides, a picture each
+    let scene = &args.scene.scene;
+    if scene != "-" && Path::new(scene).is_dir() {
+        return render_slides(args, scene);
+    }
     let doc = args.scene.load()?;
     check_time(args.time)?;
     let frames_of = crate::scene::Frames::new(&doc);
@@ -918,13 +1082,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
     }
     check_fps(args.fps)?;
-    if !matches!(args.samples, 1 | offscreen::SAMPLES) {
-        return Err(user_error(format!(
-            "--samples {}: must be {} (anti-aliased) or 1 (a quicker draft)",
-            args.samples,
-            offscreen::SAMPLES
-        )));
-    }
+    check_samples(args.samples)?;
     // a GIF's sides are u16, and its delays whole hundredths of a second
     let gif_size = u16::try_from(args.width).ok().zip(u16::try_from(args.height).ok());
     if matches!(out, RenderOutput::Gif(..)) {
@@ -963,27 +1121,13 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             RenderOutput::Gif(p, f)
         }
         RenderOutput::Dir(d, ()) => {
-            if d.exists() && std::fs::read_dir(&d).map(|mut r| r.next().is_some()).unwrap_or(true) {
-                return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
-            }
-            let f = AtomicFile::for_folder(&d).map_err(|e| user_error(format!("-o {e}")))?;
+            let f = new_folder(&d)?;
             RenderOutput::Dir(d, f)
         }
     };
-    let gpu = Gpu::new(args.verbose).map_err(|e| user_error(e.to_string()))?;
-    let device_error = gpu.capture_errors();
-    let mut renderer = Renderer::new(&gpu.device, offscreen::FORMAT, args.samples);
-    renderer.theme = args.theme;
-    let target = offscreen::Target::with_samples(&gpu.device, args.width, args.height, args.samples)
-        .map_err(|e| user_error(format!("--width/--height: {e}")))?;
+    let drawing = Drawing::new(args)?;
+    let (gpu, target) = (&drawing.gpu, &drawing.target);
     let (w, h) = (args.width, args.height);
-    // what the device reported instead of panicking, as one line
-    let check_device = || -> anyhow::Result<()> {
-        match device_error.lock().ok().and_then(|mut e| e.take()) {
-            Some(e) => Err(user_error(format!("the graphics device failed at {w}x{h}: {e}"))),
-            None => Ok(()),
-        }
-    };
     let bar = if frames > 1 && io::stderr().is_terminal() {
         indicatif::ProgressBar::new(frames).with_style(
             indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed} (eta {eta})")
@@ -998,35 +1142,16 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         check_interrupt()?;
         let t = args.time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
-        // (each drawing of the frame's labels from the frames before's places: a
-        // transparent frame draws them twice, over black and over white)
-        let before = memory.take();
-        let labels = |img: &mut image::RgbaImage| {
-            if !args.no_text {
-                let mut m = before.clone();
-                crate::render::labels::draw(img, &scene, &camera, args.theme, Some(&mut m));
-                *memory.borrow_mut() = m;
-            }
-        };
-        if args.transparent {
-            let img = target.render_transparent(&gpu.device, &gpu.queue, &renderer, &scene, &camera, labels);
-            check_device()?;
-            return Ok(img?);
-        }
-        let img = target.render_image(&gpu.device, &gpu.queue, &renderer, &scene, &camera);
-        check_device()?;
-        let mut img = img?;
-        labels(&mut img);
-        Ok(img)
+        drawing.picture(&scene, &camera, &memory)
     };
     if let Some(n) = args.bench {
         let (mut times, mut triangles) = (Vec::new(), 0);
         for _ in 0..n.max(1) {
             let t0 = std::time::Instant::now();
             // render's two halves, to keep the frame's triangle count
-            triangles = target.draw(&gpu.device, &gpu.queue, &renderer, &first, &camera);
+            triangles = target.draw(&gpu.device, &gpu.queue, &drawing.renderer, &first, &camera);
             let pixels = target.read(&gpu.device, &gpu.queue);
-            check_device()?;
+            drawing.check_device()?;
             pixels?;
             times.push(t0.elapsed().as_secs_f64() * 1e3);
         }

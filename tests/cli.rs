@@ -580,6 +580,11 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
                 let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
                 (Some(SceneArgs { scene: slides[0].clone(), sets: a.sets.clone() }), a.camera.as_deref())
             }
+            Some(Command::Render(a)) if std::path::Path::new(&a.scene.scene).is_dir() => {
+                let slides = versor::scene::SceneDoc::slides_in(&a.scene.scene);
+                let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
+                (Some(SceneArgs { scene: slides[0].clone(), sets: a.scene.sets.clone() }), a.camera.as_deref())
+            }
             Some(Command::View(a)) => {
                 let scene = a.scene.clone().map(|scene| SceneArgs { scene, sets: a.sets.clone() });
                 (scene, a.camera.as_deref())
@@ -695,10 +700,30 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
         &versor(&["view", "--scene", "assets", "--set", "hopf.count=3"], ""),
         "--set hopf.count=3: with a folder of slides, set the parameters in its files",
     );
-    // a folder is no scene to render or record: it says where a folder is taken
+    // a folder is no scene to record: it says where a folder is taken
     assert_user_error(
-        &versor(&["render", "--scene", "assets", "-o", dir.join("x.png").to_str().unwrap()], ""),
-        "assets: is a folder, not a scene file (TOML; `versor view --scene assets` shows",
+        &versor(&["record", "--scene", "assets", "-o", dir.join("x.rrd").to_str().unwrap()], ""),
+        "assets: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: \
+         `versor view --scene assets` shows them, `versor render --scene assets -o DIR/` draws each)",
     );
+    // and rendered, it is a folder of PNGs, one a slide at one moment
+    let png = dir.join("x.png");
+    let folder = format!("{}/", dir.join("x").display());
+    for (args, said) in [
+        (vec!["-o", png.to_str().unwrap()], "a folder of slides is drawn to a folder of PNGs, one a slide: -o DIR/"),
+        (vec!["-o", "-"], "a folder of slides is drawn to a folder of PNGs"),
+        (vec!["--set", "hopf.count=3", "-o", &folder], "--set hopf.count=3: with a folder of slides"),
+        (vec!["--frames", "12", "-o", &folder], "--frames 12: a folder of slides is drawn one picture a slide"),
+        (vec!["--time", "nan", "-o", &folder], "--time"),
+    ] {
+        let mut all = vec!["render", "--scene", bad];
+        all.extend(args);
+        assert_user_error(&versor(&all, ""), said);
+    }
+    assert_user_error(
+        &versor(&["render", "--scene", bad, "-o", dir.join("out/").to_str().unwrap()], ""),
+        "02-typo.toml:3:1: unknown field",
+    );
+    assert!(!dir.join("out").exists() && !dir.join("x").exists() && !png.exists(), "nothing written");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1242,3 +1242,40 @@ fn every_joint_of_the_subgroups_stays_in_the_picture_of_any_shape() {
         }
     }
 }
+
+#[test]
+fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
+    if gpu().is_none() {
+        return;
+    }
+    let dir = common::scratch_dir("render-slides");
+    let slides = dir.join("lecture");
+    std::fs::create_dir_all(&slides).unwrap();
+    std::fs::copy("assets/hopf-link.toml", slides.join("01-link.toml")).unwrap();
+    std::fs::copy("assets/gimbal-lock-ypr.toml", slides.join("02-lock.toml")).unwrap();
+    let out = dir.join("out");
+    let size = ["--width", "320", "--height", "180", "--time", "3.38", "--camera", "40,25"];
+    let o =
+        versor(&[&["render", "--scene", slides.to_str().unwrap()], &size[..], &["-o", out.to_str().unwrap()]].concat());
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert_eq!(said.trim(), format!("wrote 2 slides to {} (320x180, t = 3.38 s)", out.display()));
+    let mut names: Vec<String> =
+        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["01-link.png", "02-lock.png"]);
+    // each the picture `render --scene FILE` draws with the same flags, byte for byte
+    for name in ["01-link", "02-lock"] {
+        let one = dir.join(format!("{name}.png"));
+        let file = slides.join(format!("{name}.toml"));
+        let args = [&["render", "--scene", file.to_str().unwrap()], &size[..], &["-o", one.to_str().unwrap()]].concat();
+        assert!(versor(&args).status.success());
+        assert!(std::fs::read(&one).unwrap() == std::fs::read(out.join(format!("{name}.png"))).unwrap(), "{name}");
+    }
+    // a folder there already is not filled
+    let again =
+        versor(&[&["render", "--scene", slides.to_str().unwrap()], &size[..], &["-o", out.to_str().unwrap()]].concat());
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("the folder exists and is not empty"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

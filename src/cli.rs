@@ -273,14 +273,16 @@ const SCENES_HELP: &str = "\
 Examples:
   versor scenes                    # every scene, its parameters and their defaults; the presets
   versor scenes gimbal             # one scene's parameters
-  versor scenes gimbal-lock-ypr    # the values a preset (or a scene file) starts from";
+  versor scenes gimbal-lock-ypr    # the values a preset (or a scene file) starts from
+  versor scenes assets/            # a folder of scene files: the slides, in order";
 
 /// Arguments of `versor scenes`.
 #[derive(Debug, clap::Args)]
 pub struct ScenesArgs {
     /// A scene, preset or scene file: list the parameters it starts from, with their
-    /// values (without, every scene's defaults and the presets).
-    #[arg(value_name = "NAME|FILE")]
+    /// values (without, every scene's defaults and the presets); a folder of scene
+    /// files: its slides, in order.
+    #[arg(value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
 }
 
@@ -383,6 +385,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Scenes(args)) => {
             let text = match &args.scene {
                 None => scenes_listing(),
+                Some(dir) if dir != "-" && Path::new(dir).is_dir() => slides_listing(dir)?,
                 Some(scene) => scene_listing(&crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?, scene),
             };
             // (print! panics on a full disk or a closed pipe; this says so)
@@ -600,6 +603,29 @@ fn push_aligned(s: &mut String, rows: &[(String, String)]) {
     for (a, help) in rows {
         s.push_str(&format!("    {a:<width$}  {help}\n"));
     }
+}
+
+/// `versor scenes FOLDER`: a lecture's slides in the order the window steps through
+/// them, each with its key (1–9 for the first nine), file, scene and title.
+///
+/// # Errors
+/// What [`crate::scene::SceneDoc::slides_in`] refuses, as a [`UserError`].
+pub fn slides_listing(dir: &str) -> anyhow::Result<String> {
+    use crate::scene::SceneDoc;
+    let slides = SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
+    let mut s = format!(
+        "Slides of {dir} ({}, in file-name order: `versor view --scene {dir}` steps through them):\n",
+        slides.len()
+    );
+    let width = slides.iter().map(|p| p.chars().count()).max().unwrap_or(0);
+    for (k, path) in slides.iter().enumerate() {
+        let doc = SceneDoc::load(path).map_err(|e| user_error(e.0))?;
+        let key = if k < 9 { format!("{}", k + 1) } else { String::new() };
+        let title = doc.title.clone().unwrap_or_default();
+        s.push_str(format!("  {key:>2}  {path:<width$}  {:<14} {title}", doc.scene.as_str()).trim_end());
+        s.push('\n');
+    }
+    Ok(s)
 }
 
 /// The text of `versor scenes`.

@@ -591,6 +591,11 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
             }
             Some(Command::Render(a)) => (Some(a.scene.clone()), a.camera.as_deref()),
             Some(Command::Record(a)) => (Some(a.scene.clone()), None),
+            Some(Command::Scenes(a)) if a.scene.as_deref().is_some_and(|s| std::path::Path::new(s).is_dir()) => {
+                let listed = versor::cli::slides_listing(a.scene.as_deref().unwrap_or_default());
+                listed.unwrap_or_else(|e| panic!("{place}: `{line}`: {e}"));
+                (None, None)
+            }
             Some(Command::Scenes(a)) => (a.scene.clone().map(|scene| SceneArgs { scene, sets: Vec::new() }), None),
             _ => (None, None),
         };
@@ -700,6 +705,13 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
         &versor(&["view", "--scene", "assets", "--set", "hopf.count=3"], ""),
         "--set hopf.count=3: with a folder of slides, set the parameters in its files",
     );
+    // versor scenes FOLDER: the slides in the window's order, or why not
+    assert_user_error(&versor(&["scenes", bad], ""), "02-typo.toml:3:1: unknown field");
+    let listed = stdout(&versor(&["scenes", "assets"], ""));
+    let rows: Vec<Vec<&str>> = listed.lines().skip(1).map(|l| l.split_whitespace().collect()).collect();
+    assert_eq!(rows.len(), 9, "{listed}");
+    assert_eq!(rows[0][..3], ["1", "assets/belt-trick.toml", "double-cover"]);
+    assert_eq!(rows[6][..], ["7", "assets/hopf-link.toml", "hopf", "The", "Hopf", "link"]);
     // a folder is no scene to record: it says where a folder is taken
     assert_user_error(
         &versor(&["record", "--scene", "assets", "-o", dir.join("x.rrd").to_str().unwrap()], ""),

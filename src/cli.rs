@@ -59,7 +59,7 @@ Examples:
 
 Keys: 1-9 presets (or slides), Page Down/Up next/previous (a presenter's clicker), Space
 play/pause, R reset camera, H hide panels, +/- UI scale, F11 fullscreen, F12 save the
-picture, ? list the keys.";
+picture, Ctrl+S save the view as a scene file, ? list the keys.";
 
 /// Arguments of `versor view`.
 #[derive(Debug, Clone, clap::Parser)]

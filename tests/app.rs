@@ -1520,3 +1520,47 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     let status = h.state().status.clone().unwrap_or_default();
     assert!(status.starts_with(&format!("{}:3:", slides[1])), "{status}");
 }
+
+#[test]
+fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
+    let dir = common::scratch_dir("app-pictures");
+    let before: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut h = harness("hopf-link");
+    h.state_mut().doc.hopf.tube_radius = 0.09;
+    h.run_steps(2);
+    // the camera moved by a drag, as a lecturer sets up a slide
+    h.state_mut().orbit.azimuth_rad = 0.7;
+    h.state_mut().orbit.elevation_rad = -0.4;
+    h.state_mut().orbit.distance = 9.0;
+    h.event(egui::Event::Key {
+        key: egui::Key::S,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::COMMAND,
+    });
+    h.run_steps(2);
+    let saved: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| !before.contains(p) && p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    assert_eq!(saved.len(), 1, "{saved:?}");
+    let file = saved[0].to_str().unwrap().to_owned();
+    assert!(file.contains("versor-hopf-"), "{file}");
+    assert_eq!(h.state().status.as_deref(), Some(format!("saved {file}").as_str()));
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.starts_with("# The Hopf link, saved from the window (from hopf-link)"), "{text}");
+    // opened again: the same scene, seen from the same place
+    let shown = h.state().doc.clone();
+    let orbit = h.state().orbit;
+    let mut again = harness(&file);
+    again.run_steps(2);
+    let doc = &again.state().doc;
+    assert_eq!((doc.scene, &doc.title, &doc.hopf), (shown.scene, &shown.title, &shown.hopf));
+    let o = again.state().orbit;
+    assert!((o.azimuth_rad - orbit.azimuth_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
+    assert!((o.elevation_rad - orbit.elevation_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
+    assert!((o.distance - orbit.distance).abs() < 1e-3 && (o.target - orbit.target).length() < 1e-9, "{o:?}");
+    std::fs::remove_file(&file).unwrap();
+}

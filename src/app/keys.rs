@@ -3,7 +3,7 @@
 use super::VersorApp;
 
 /// The keys and what they do, as the overlay and README list them.
-pub const KEYS: [(&str, &str); 14] = [
+pub const KEYS: [(&str, &str); 15] = [
     ("1 – 9", "load the presets (or slides) in order"),
     ("Page Down / Up", "the next / previous preset or slide (a presenter's clicker sends these)"),
     ("Space", "play / pause"),
@@ -12,6 +12,7 @@ pub const KEYS: [(&str, &str); 14] = [
     ("+ / −", "scale the UI up / down (for a projector); Ctrl+0: back to 1"),
     ("F11", "fullscreen on / off"),
     ("F12", "save the picture as versor-SCENE-N.png (as `versor render` draws it)"),
+    ("Ctrl+S", "save the view as a scene file, versor-SCENE-N.toml (a slide to open again)"),
     ("?", "show / hide this list"),
     ("Esc", "close this list"),
     ("drag", "orbit; scroll or pinch: zoom; right- or shift-drag: pan"),
@@ -28,12 +29,12 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
     }
     use egui::Key;
     let digits = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5, Key::Num6, Key::Num7, Key::Num8, Key::Num9];
-    let (pressed, text): (Vec<Key>, String) = ctx.input(|i| {
+    let (pressed, text): (Vec<(Key, egui::Modifiers)>, String) = ctx.input(|i| {
         let keys = i
             .events
             .iter()
             .filter_map(|e| match e {
-                egui::Event::Key { key, pressed: true, repeat: false, .. } => Some(*key),
+                egui::Event::Key { key, pressed: true, repeat: false, modifiers, .. } => Some((*key, *modifiers)),
                 _ => None,
             })
             .collect();
@@ -48,7 +49,11 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
         (keys, text)
     });
     let mut save = false;
-    for key in pressed {
+    for (key, modifiers) in pressed {
+        if key == Key::S && modifiers.command {
+            app.save_scene_file();
+            continue;
+        }
         if let Some(k) = digits.iter().position(|d| *d == key) {
             if let Some(s) = app.lecture.get(k).cloned() {
                 load_slide(app, &s);

@@ -651,12 +651,7 @@ impl VersorApp {
         }
         // the parameters edited since the scene was loaded, and the fibers lit (those
         // the scene names and the one under the pointer, to a millionth)
-        let mut shown = self.doc.clone();
-        if shown.scene == scene::SceneName::Hopf {
-            let round = |p: [f64; 3]| p.map(|x| (x * 1e6).round() / 1e6);
-            shown.hopf.highlight.extend(self.lit_by_pointer().map(|b| b.to_array()));
-            shown.hopf.highlight = shown.hopf.highlight.iter().map(|p| round(*p)).collect();
-        }
+        let shown = self.view_as_doc();
         let loaded = SceneDoc::load(&self.source)
             .ok()
             .filter(|d| d.scene == shown.scene)
@@ -675,6 +670,69 @@ impl VersorApp {
             flags.push_str(" (panned, which --camera cannot say)");
         }
         flags
+    }
+
+    /// The scene shown as a scene file would give it: its parameters, the fibers lit
+    /// (those the scene names and the one under the pointer), and the camera as it
+    /// is now as `[camera]` (a pan aside, which `[camera]` cannot say).
+    #[must_use]
+    pub fn view_as_doc(&self) -> SceneDoc {
+        let mut doc = self.doc.clone();
+        if doc.scene == scene::SceneName::Hopf {
+            let round = |p: [f64; 3]| p.map(|x| (x * 1e6).round() / 1e6);
+            doc.hopf.highlight.extend(self.lit_by_pointer().map(|b| b.to_array()));
+            doc.hopf.highlight = doc.hopf.highlight.iter().map(|p| round(*p)).collect();
+        }
+        let o = &self.orbit;
+        let round = |x: f64, places: i32| (x * 10f64.powi(places)).round() / 10f64.powi(places);
+        doc.camera = Some(scene::params::CameraSpec {
+            azimuth_deg: Some(round((o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0, 2)),
+            elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2)),
+            distance: Some(round(o.distance, 3)),
+        });
+        doc
+    }
+
+    /// Saves the view as a scene file, `versor-SCENE-N.toml` beside F12's pictures
+    /// ([`VersorApp::view_as_doc`]), for a lecture's folder of slides, and says how to
+    /// open it again. The time is not part of a scene file: the line printed gives
+    /// it as `--time`.
+    pub fn save_scene_file(&mut self) {
+        let path = (1..10_000)
+            .map(|n| {
+                let name = format!("versor-{}-{n:03}.toml", self.doc.scene.as_str());
+                self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name))
+            })
+            .find(|p| !p.exists())
+            .unwrap_or_else(|| PathBuf::from("versor-scene.toml"));
+        let time = format!("{:.3}", self.time);
+        let time = time.trim_end_matches('0').trim_end_matches('.');
+        let again = format!(
+            "versor view --scene {}{}",
+            crate::text::shell_word(&path.to_string_lossy()),
+            if self.scene.animated && time != "0" { format!(" --time {time}") } else { String::new() }
+        );
+        let panned = self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9);
+        let header = format!(
+            "{}, saved from the window (from {}){}.\n{again} opens it again.",
+            self.scene.title,
+            self.source,
+            if panned { "; panned, which [camera] cannot say" } else { "" }
+        );
+        let text = self.view_as_doc().to_scene_file(&header);
+        let written = crate::output::AtomicFile::create(&path)
+            .and_then(|f| {
+                std::fs::write(f.path(), &text)?;
+                f.commit()
+            })
+            .map_err(|e| e.to_string());
+        self.status = Some(match written {
+            Ok(()) => {
+                crate::say!("saved {}; {again} opens it again", path.display());
+                format!("saved {}", path.display())
+            }
+            Err(e) => format!("saving the scene file failed: {e}"),
+        });
     }
 
     /// Saves what the picture shows through the same path as `versor render`, as

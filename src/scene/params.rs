@@ -1058,6 +1058,32 @@ impl SceneDoc {
         Ok(())
     }
 
+    /// The scene file that loads this scene: `scene`, the title and description if
+    /// set, the scene's own parameter table (every key, the others' tables left out)
+    /// and `[camera]` if set, after `header` as comment lines.
+    ///
+    /// ```
+    /// use versor::scene::SceneDoc;
+    /// let mut doc = SceneDoc::load("hopf-link").unwrap();
+    /// doc.hopf.tube_radius = 0.1;
+    /// let text = doc.to_scene_file("my link");
+    /// assert!(text.starts_with("# my link\n") && !text.contains("[gimbal]"));
+    /// assert_eq!(SceneDoc::from_toml(&text, "saved").unwrap(), doc);
+    /// ```
+    #[must_use]
+    pub fn to_scene_file(&self, header: &str) -> String {
+        let whole = toml::Table::try_from(self).unwrap_or_default();
+        let mut file = toml::Table::new();
+        for key in ["scene", "title", "description", self.scene.as_str(), "camera"] {
+            if let Some(v) = whole.get(key) {
+                file.insert(key.to_owned(), v.clone());
+            }
+        }
+        let mut text: String = header.lines().map(|l| format!("# {l}\n")).collect();
+        text.push_str(&toml::to_string(&file).unwrap_or_default());
+        text
+    }
+
     /// The chosen scene's parameters as `(key, value)` pairs in TOML syntax, sorted
     /// by key (for `versor scenes` and readouts).
     #[must_use]

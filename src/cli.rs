@@ -416,7 +416,7 @@ fn check_time(t: f64) -> anyhow::Result<f64> {
 
 fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     // a folder: a lecture's slides, the first shown
-    let (scene, lecture) = match &args.scene {
+    let (scene, lecture_folder) = match &args.scene {
         Some(dir) if dir != "-" && Path::new(dir).is_dir() => {
             if let Some(s) = args.sets.first() {
                 return Err(user_error(format!(
@@ -425,9 +425,9 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
                 )));
             }
             let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
-            (slides.first().cloned(), slides)
+            (slides.first().cloned(), Some(dir.clone()))
         }
-        s => (s.clone(), Vec::new()),
+        s => (s.clone(), None),
     };
     let doc = match &scene {
         Some(name) => Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?),
@@ -450,7 +450,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
         doc,
         source,
         sets: args.sets.clone(),
-        lecture,
+        lecture_folder,
         fullscreen: args.fullscreen,
         exit_after_frames: args.exit_after_frames,
         screenshot: args.screenshot.clone(),

@@ -1488,7 +1488,8 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     let slides = SceneDoc::slides_in(dir.to_str().unwrap()).unwrap();
     let names: Vec<&str> = slides.iter().map(|s| versor::app::slide_name(s)).collect();
     assert_eq!(names, ["01-link", "02-lock", "03-belt"]);
-    let opts = ViewOptions { lecture: slides.clone(), ..options(&slides[0]) };
+    let folder = Some(dir.to_str().unwrap().to_owned());
+    let opts = ViewOptions { lecture_folder: folder, pictures_dir: Some(dir.clone()), ..options(&slides[0]) };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
     h.run_steps(2);
     let press = |h: &mut Harness<'_, VersorApp>, key| {
@@ -1514,6 +1515,22 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     h.run_steps(2);
     assert!(h.query_by_label("02-lock").is_some(), "the slides in the key list");
     assert!(h.query_by_label("nested-tori").is_none(), "not the presets");
+    // a view saved as a scene file in the folder (Ctrl+S in a window run from it) is
+    // the next slide once the folder is listed again
+    h.event(egui::Event::Key {
+        key: egui::Key::S,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::COMMAND,
+    });
+    h.run_steps(2);
+    h.state_mut().refresh_lecture();
+    let names: Vec<&str> = h.state().lecture().iter().map(|s| versor::app::slide_name(s)).collect();
+    assert_eq!(names, ["01-link", "02-lock", "03-belt", "versor-double-cover-001"]);
+    assert_eq!(press(&mut h, egui::Key::PageDown), h.state().lecture()[3]);
+    assert_eq!(h.state().doc.scene, SceneName::DoubleCover);
+    assert_eq!(press(&mut h, egui::Key::PageUp), slides[2]);
     // a slide spoilt since the window opened keeps the picture and says why
     std::fs::write(&slides[1], "scene = \"gimbal\"\n[gimbal]\nsequence = \"QQQ\"\n").unwrap();
     assert_eq!(press(&mut h, egui::Key::PageUp), slides[2]);

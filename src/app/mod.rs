@@ -30,10 +30,11 @@ pub struct ViewOptions {
     /// The `--set KEY=VALUE`s given with `source`, applied again when a scene file
     /// `source` names is read again after a change (see [`VersorApp::check_scene_file`]).
     pub sets: Vec<String>,
-    /// The lecture's scenes, in order, that keys 1–9 and Page Down/Up step through
-    /// (each as `--scene` takes it: a folder's scene files, from
-    /// [`SceneDoc::slides_in`]); empty: the nine presets.
-    pub lecture: Vec<String>,
+    /// A folder whose scene files are the lecture's slides, in file-name order, that
+    /// keys 1–9 and Page Down/Up step through ([`SceneDoc::slide_files`]); listed
+    /// again every [`WATCH_INTERVAL`], so that a slide saved into it (`Ctrl+S` in a
+    /// window run from it) joins at once. `None`: the nine presets.
+    pub lecture_folder: Option<String>,
     /// Start in fullscreen.
     pub fullscreen: bool,
     /// Close after this many frames (for scripted runs and CI).
@@ -143,7 +144,6 @@ pub fn slide_name(source: &str) -> &str {
 struct Watched {
     path: PathBuf,
     stamp: Option<FileStamp>,
-    checked: Instant,
 }
 
 impl Watched {
@@ -152,7 +152,7 @@ impl Watched {
     fn of(source: &str) -> Option<Self> {
         SceneDoc::is_file(source).then(|| {
             let path = PathBuf::from(source);
-            Self { stamp: file_stamp(&path), path, checked: Instant::now() }
+            Self { stamp: file_stamp(&path), path }
         })
     }
 }
@@ -188,8 +188,10 @@ pub struct VersorApp {
     pub param_error: Option<String>,
     // the scene file shown, read again when it changes
     watched: Option<Watched>,
-    // what keys 1–9 and Page Down/Up step through (`ViewOptions::lecture`)
+    // what keys 1–9 and Page Down/Up step through (`ViewOptions::lecture_folder`)
     lecture: Vec<String>,
+    // when the scene file and the lecture's folder were last looked at
+    last_check: Instant,
     /// Why the scene file shown could not be read again after it changed (the last
     /// good picture is kept), until it is read.
     pub reload_error: Option<String>,
@@ -304,11 +306,11 @@ impl VersorApp {
         let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         let watched = Watched::of(&source);
-        let lecture = if options.lecture.is_empty() {
-            scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect()
-        } else {
-            options.lecture.clone()
-        };
+        let lecture = options
+            .lecture_folder
+            .as_deref()
+            .and_then(|f| SceneDoc::slide_files(f).ok())
+            .unwrap_or_else(|| scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect());
         Self {
             doc,
             source,
@@ -322,6 +324,7 @@ impl VersorApp {
             param_error: None,
             watched,
             lecture,
+            last_check: Instant::now(),
             reload_error: None,
             window_title: String::new(),
             time,
@@ -400,7 +403,15 @@ impl VersorApp {
     /// Whether the lecture is a folder's slides rather than the presets.
     #[must_use]
     pub fn lecture_is_slides(&self) -> bool {
-        self.lecture.first().is_some_and(|s| SceneDoc::is_file(s))
+        self.options.lecture_folder.is_some()
+    }
+
+    /// Lists the lecture's folder again (a slide added, removed or renamed since);
+    /// one that can no longer be listed keeps the last list.
+    pub fn refresh_lecture(&mut self) {
+        if let Some(files) = self.options.lecture_folder.as_deref().and_then(|f| SceneDoc::slide_files(f).ok()) {
+            self.lecture = files;
+        }
     }
 
     /// Loads a scene by name, preset or file (as `--scene` takes it), resetting time
@@ -438,7 +449,6 @@ impl VersorApp {
     /// stderr) until it loads. Returns whether the scene was read again.
     pub fn check_scene_file(&mut self) -> bool {
         let Some(w) = &mut self.watched else { return false };
-        w.checked = Instant::now();
         let stamp = file_stamp(&w.path);
         if stamp == w.stamp {
             return false;
@@ -885,9 +895,11 @@ impl eframe::App for VersorApp {
         self.advance_time(dt);
         self.follow_zoom(&ctx);
         let screenshot_size = keys::handle(self, &ctx);
-        if let Some(w) = &self.watched {
-            if w.checked.elapsed() >= WATCH_INTERVAL {
+        if self.watched.is_some() || self.options.lecture_folder.is_some() {
+            if self.last_check.elapsed() >= WATCH_INTERVAL {
+                self.last_check = Instant::now();
                 self.check_scene_file();
+                self.refresh_lecture();
             }
             // (a still window draws no frames of its own)
             ctx.request_repaint_after(WATCH_INTERVAL);

@@ -814,22 +814,22 @@ impl SceneDoc {
         Ok(doc)
     }
 
-    /// The slides of a lecture kept as a folder of scene files, `dir`: the paths of
-    /// its `.toml` files (the extension in any case; not its subfolders), sorted by
-    /// file name (`01-link.toml`, `02-lock.toml`, …), each checked to load.
+    /// The scene files of a folder of slides, `dir`: the paths of its `.toml` files
+    /// (the extension in any case; not its subfolders), sorted by file name
+    /// (`01-link.toml`, `02-lock.toml`, …), not read.
     ///
     /// ```
     /// use versor::scene::SceneDoc;
-    /// let slides = SceneDoc::slides_in("assets").unwrap();
-    /// assert_eq!(slides.len(), 9);
-    /// assert!(slides[0].ends_with("belt-trick.toml"), "{slides:?}");
-    /// assert!(SceneDoc::slides_in("src").unwrap_err().0.contains("no scene files"));
+    /// let files = SceneDoc::slide_files("assets").unwrap();
+    /// assert_eq!(files.len(), 9);
+    /// assert!(files[0].ends_with("belt-trick.toml"), "{files:?}");
+    /// assert!(SceneDoc::slide_files("src").unwrap_err().0.contains("no scene files"));
     /// ```
     ///
     /// # Errors
-    /// A folder that cannot be read, one with no scene files, a file name that is not
-    /// UTF-8, and the first file that does not load, with its `FILE:LINE:COLUMN:`.
-    pub fn slides_in(dir: &str) -> Result<Vec<String>, ParamError> {
+    /// A folder that cannot be read, one with no scene files, and a file name that is
+    /// not UTF-8.
+    pub fn slide_files(dir: &str) -> Result<Vec<String>, ParamError> {
         let entries = std::fs::read_dir(dir).map_err(|e| err(format!("{dir}: cannot read the folder: {e}")))?;
         let mut slides = Vec::new();
         for entry in entries {
@@ -847,6 +847,17 @@ impl SceneDoc {
             return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
         }
         slides.sort();
+        Ok(slides)
+    }
+
+    /// The slides of a lecture kept as a folder of scene files, `dir`
+    /// ([`SceneDoc::slide_files`]), each checked to load.
+    ///
+    /// # Errors
+    /// What [`SceneDoc::slide_files`] refuses, and the first file that does not load,
+    /// with its `FILE:LINE:COLUMN:`.
+    pub fn slides_in(dir: &str) -> Result<Vec<String>, ParamError> {
+        let slides = Self::slide_files(dir)?;
         for slide in &slides {
             Self::load(slide)?;
         }

@@ -145,9 +145,10 @@ pub struct RenderArgs {
     /// Image height in pixels.
     #[arg(long, default_value_t = 1080, value_parser = image_side, allow_negative_numbers = true)]
     pub height: u32,
-    /// Scene time of the (first) frame, seconds (within ±1e9).
-    #[arg(long, value_name = "SECS", default_value_t = 0.0, allow_negative_numbers = true)]
-    pub time: f64,
+    /// Scene time of the (first) frame, seconds (within ±1e9; default: the scene file's
+    /// `time_s`, else 0).
+    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    pub time: Option<f64>,
     /// Camera as `AZ,EL[,DIST]`: azimuth and elevation in degrees, distance in scene units.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
@@ -575,6 +576,9 @@ pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
         format!("{source} (scene {name}{title})\n  {}\n", name.description())
     };
     let mut rows = parameter_rows(doc);
+    if let Some(t) = doc.time_s {
+        rows.push((format!("time_s = {}", short(t)), "the moment shown: the window opens on it paused".to_owned()));
+    }
     // (only the keys the [camera] gives: the rest are the scene's own)
     let camera = doc.camera.as_ref().and_then(|c| toml::Table::try_from(c).ok()).unwrap_or_default();
     for (k, v) in &camera {
@@ -644,7 +648,8 @@ pub fn scenes_listing() -> String {
         s.push_str(&format!("  {:<18} {:<14} {title}   (assets/{}.toml)\n", p.name, doc.scene.as_str(), p.name));
     }
     s.push_str(
-        "\nA scene file (--scene FILE.toml) holds `scene = \"NAME\"`, optionally `title` and `description`,\n\
+        "\nA scene file (--scene FILE.toml) holds `scene = \"NAME\"`, optionally `title`, `description` and\n\
+         `time_s` (the moment shown: the window opens on it paused, render draws it unless --time),\n\
          a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
          [camera] azimuth_deg = …, elevation_deg = …, distance = … (a key left out keeps the scene's own;\n\
          the presets in assets/ are examples). --set camera.distance=20 and the like change it too.\n",
@@ -1006,13 +1011,15 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     if let Some(n) = args.frames.filter(|n| *n != 1) {
         return Err(user_error(format!("--frames {n}: a folder of slides is drawn one picture a slide, at --time")));
     }
-    check_time(args.time)?;
+    if let Some(t) = args.time {
+        check_time(t)?;
+    }
     check_samples(args.samples)?;
     let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
     let mut shots = Vec::with_capacity(slides.len());
     for path in &slides {
         let doc = crate::scene::SceneDoc::load(path).map_err(|e| user_error(e.0))?;
-        let scene = crate::scene::Frames::new(&doc).at(args.time);
+        let scene = crate::scene::Frames::new(&doc).at(args.time.or(doc.time_s).unwrap_or(0.0));
         let camera = parse_camera(args.camera.as_deref(), &scene.views[0])?;
         let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide");
         shots.push((format!("{name}.png"), scene, camera));
@@ -1046,12 +1053,9 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     dest.commit()?;
     bar.finish_and_clear();
     let (w, h) = (args.width, args.height);
-    crate::say!(
-        "wrote {} to {} ({w}x{h}, t = {} s)",
-        count(shots.len() as u64, "slide"),
-        args.output.display(),
-        short(args.time)
-    );
+    // (each at its file's moment unless --time named one)
+    let at = args.time.map(|t| format!(", t = {} s", short(t))).unwrap_or_default();
+    crate::say!("wrote {} to {} ({w}x{h}{at})", count(shots.len() as u64, "slide"), args.output.display());
     Ok(())
 }
 
@@ -1062,9 +1066,9 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         return render_slides(args, scene);
     }
     let doc = args.scene.load()?;
-    check_time(args.time)?;
+    let time = check_time(args.time.or(doc.time_s).unwrap_or(0.0))?;
     let frames_of = crate::scene::Frames::new(&doc);
-    let first = frames_of.at(args.time);
+    let first = frames_of.at(time);
     let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
     let text = args.output.to_string_lossy();
     let extension = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
@@ -1166,7 +1170,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let memory = std::cell::RefCell::new(crate::render::labels::Memory::default());
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
         check_interrupt()?;
-        let t = args.time + i as f64 / args.fps;
+        let t = time + i as f64 / args.fps;
         let scene = if i == 0 { first.clone() } else { frames_of.at(t) };
         drawing.picture(&scene, &camera, &memory)
     };
@@ -1210,14 +1214,14 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             img.write_to(&mut io::Cursor::new(&mut png), image::ImageFormat::Png).context("encoding the PNG")?;
             let mut stdout = io::stdout().lock();
             stdout.write_all(&png).and_then(|()| stdout.flush()).context("writing to stdout")?;
-            crate::say!("wrote a PNG to standard output ({w}x{h}, t = {} s)", short(args.time));
+            crate::say!("wrote a PNG to standard output ({w}x{h}, t = {} s)", short(time));
         }
         RenderOutput::Png(p, dest) => {
             let img = frame_at(0)?;
             img.save_with_format(dest.path(), image::ImageFormat::Png)
                 .with_context(|| format!("writing {}", p.display()))?;
             dest.commit()?;
-            crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(args.time));
+            crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(time));
         }
         RenderOutput::Gif(p, dest) => {
             // (checked with the other arguments)

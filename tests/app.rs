@@ -1579,5 +1579,23 @@ fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
     assert!((o.azimuth_rad - orbit.azimuth_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
     assert!((o.elevation_rad - orbit.elevation_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
     assert!((o.distance - orbit.distance).abs() < 1e-3 && (o.target - orbit.target).length() < 1e-9, "{o:?}");
+    assert!(again.state().playing, "a still scene saves no moment");
+    std::fs::remove_file(&file).unwrap();
+    // a scene that moves keeps its moment (time_s), and opens on it again, paused
+    let opts = ViewOptions { time: Some(3.38), ..options("gimbal-lock-ypr") };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    let doc = h.state().view_as_doc();
+    assert_eq!(doc.time_s, Some(3.38));
+    let file = dir.join("lock-slide.toml");
+    std::fs::write(&file, doc.to_scene_file("the lock")).unwrap();
+    let mut again = harness(file.to_str().unwrap());
+    again.run_steps(3);
+    assert_eq!((again.state().time, again.state().playing), (3.38, false));
+    assert!(again.query_by_label_contains("GIMBAL LOCK").is_some(), "the picture of that moment");
+    // and a file that comes to name another moment goes there
+    std::fs::write(&file, doc.to_scene_file("the lock").replace("time_s = 3.38", "time_s = 1.25")).unwrap();
+    assert!(again.state_mut().check_scene_file());
+    assert_eq!((again.state().time, again.state().playing), (1.25, false));
     std::fs::remove_file(&file).unwrap();
 }

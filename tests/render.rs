@@ -1272,6 +1272,16 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
         assert!(versor(&args).status.success());
         assert!(std::fs::read(&one).unwrap() == std::fs::read(out.join(format!("{name}.png"))).unwrap(), "{name}");
     }
+    // a slide's own moment (time_s) where --time is not given: the same picture
+    let at = dir.join("at-lock.toml");
+    let lock = std::fs::read_to_string("assets/gimbal-lock-ypr.toml").unwrap();
+    std::fs::write(&at, format!("time_s = 3.38\n{lock}")).unwrap();
+    let own = dir.join("own.png");
+    let flags = &size[..size.len() - 4];
+    let args =
+        [&["render", "--scene", at.to_str().unwrap()], flags, &["--camera", "40,25", "-o", own.to_str().unwrap()]];
+    assert!(versor(&args.concat()).status.success());
+    assert!(std::fs::read(&own).unwrap() == std::fs::read(out.join("02-lock.png")).unwrap(), "time_s draws --time's");
     // a folder there already is not filled
     let again =
         versor(&[&["render", "--scene", slides.to_str().unwrap()], &size[..], &["-o", out.to_str().unwrap()]].concat());

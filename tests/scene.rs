@@ -636,6 +636,24 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
 }
 
 #[test]
+fn a_scene_file_s_moment_is_read_bounded_and_written_back() {
+    let doc =
+        SceneDoc::from_toml("scene = \"gimbal\"\ntime_s = 2.5\n[gimbal]\ndemo = \"into-lock\"\n", "t.toml").unwrap();
+    assert_eq!(doc.time_s, Some(2.5));
+    // written back as it was read, by the window's Ctrl+S
+    assert_eq!(SceneDoc::from_toml(&doc.to_scene_file("saved"), "saved").unwrap(), doc);
+    assert!(doc.to_scene_file("").contains("time_s = 2.5\n"));
+    for (bad, says) in [
+        ("time_s = 1e10\n", "t.toml:2:1: time_s = 1e10 is outside ±1e9 seconds"),
+        ("time_s = nan\n", "time_s = NaN is outside"),
+        ("time_s = \"3\"\n", "t.toml:2:10: invalid type: string \"3\", expected a number"),
+    ] {
+        let e = SceneDoc::from_toml(&format!("scene = \"gimbal\"\n{bad}"), "t.toml").unwrap_err().0;
+        assert!(e.contains(says), "{bad}: {e}");
+    }
+}
+
+#[test]
 fn parameters_refuse_bad_input_with_the_place_named() {
     let mut d = SceneDoc::load("hopf").unwrap();
     let e = d.set("hopf.cont=5").unwrap_err().0;

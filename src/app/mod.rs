@@ -302,7 +302,9 @@ impl VersorApp {
         let theme = options.theme.unwrap_or(if saved.light { Theme::Light } else { Theme::Dark });
         cc.egui_ctx.set_visuals(visuals(theme));
         cc.egui_ctx.set_fonts(fonts());
-        let time = options.time.unwrap_or(0.0);
+        // (a moment asked for, on the command line or in the scene file, is shown paused)
+        let time = options.time.or(doc.time_s).unwrap_or(0.0);
+        let playing = options.time.is_none() && doc.time_s.is_none();
         let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         let watched = Watched::of(&source);
@@ -328,7 +330,7 @@ impl VersorApp {
             reload_error: None,
             window_title: String::new(),
             time,
-            playing: options.time.is_none(),
+            playing,
             speed: 1.0,
             looping: true,
             orbit,
@@ -424,10 +426,11 @@ impl VersorApp {
 
     /// Shows `doc`, resetting time and the camera.
     pub fn set_doc(&mut self, doc: SceneDoc, source: &str) {
+        // (a scene file's moment shown paused, as `--time` does)
+        self.time = doc.time_s.unwrap_or(0.0);
+        self.playing = doc.time_s.is_none();
         self.doc = doc;
         self.source = source.to_owned();
-        self.time = 0.0;
-        self.playing = true;
         self.hover = None;
         self.param_error = None;
         self.rebuild();
@@ -459,6 +462,13 @@ impl VersorApp {
         let loaded = SceneDoc::load_with(&source, sets).and_then(|doc| doc.validate().map(|()| doc));
         match loaded {
             Ok(doc) if doc.scene == self.doc.scene => {
+                // (a moment the file now names, shown paused; else the time runs on)
+                if doc.time_s != self.doc.time_s
+                    && let Some(t) = doc.time_s
+                {
+                    self.time = t;
+                    self.playing = false;
+                }
                 self.doc = doc;
                 self.reload_error = None;
                 self.status = Some(format!("read {source} again"));
@@ -683,8 +693,9 @@ impl VersorApp {
     }
 
     /// The scene shown as a scene file would give it: its parameters, the fibers lit
-    /// (those the scene names and the one under the pointer), and the camera as it
-    /// is now as `[camera]` (a pan aside, which `[camera]` cannot say).
+    /// (those the scene names and the one under the pointer), the moment shown as
+    /// `time_s` (of a scene that moves), and the camera as it is now as `[camera]` (a
+    /// pan aside, which `[camera]` cannot say).
     #[must_use]
     pub fn view_as_doc(&self) -> SceneDoc {
         let mut doc = self.doc.clone();
@@ -695,6 +706,8 @@ impl VersorApp {
         }
         let o = &self.orbit;
         let round = |x: f64, places: i32| (x * 10f64.powi(places)).round() / 10f64.powi(places);
+        // the moment shown, of a scene that moves
+        doc.time_s = self.scene.animated.then(|| round(self.time, 3));
         doc.camera = Some(scene::params::CameraSpec {
             azimuth_deg: Some(round((o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0, 2)),
             elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2)),
@@ -705,8 +718,7 @@ impl VersorApp {
 
     /// Saves the view as a scene file, `versor-SCENE-N.toml` beside F12's pictures
     /// ([`VersorApp::view_as_doc`]), for a lecture's folder of slides, and says how to
-    /// open it again. The time is not part of a scene file: the line printed gives
-    /// it as `--time`.
+    /// open it again.
     pub fn save_scene_file(&mut self) {
         let path = (1..10_000)
             .map(|n| {
@@ -715,13 +727,7 @@ impl VersorApp {
             })
             .find(|p| !p.exists())
             .unwrap_or_else(|| PathBuf::from("versor-scene.toml"));
-        let time = format!("{:.3}", self.time);
-        let time = time.trim_end_matches('0').trim_end_matches('.');
-        let again = format!(
-            "versor view --scene {}{}",
-            crate::text::shell_word(&path.to_string_lossy()),
-            if self.scene.animated && time != "0" { format!(" --time {time}") } else { String::new() }
-        );
+        let again = format!("versor view --scene {}", crate::text::shell_word(&path.to_string_lossy()));
         let panned = self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9);
         let header = format!(
             "{}, saved from the window (from {}){}.\n{again} opens it again.",

@@ -421,6 +421,11 @@ pub struct SceneDoc {
     /// A description replacing the scene's own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
+    /// The moment shown, in seconds of scene time (within ±[`bounds::MAX_TIME_S`]):
+    /// the window opens on it paused (Space plays), and `versor render` draws it
+    /// where `--time` is not given. A recording still runs from 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_s: Option<f64>,
     /// `[hopf]`
     #[serde(default)]
     pub hopf: HopfParams,
@@ -684,6 +689,7 @@ impl SceneDoc {
             scene,
             title: None,
             description: None,
+            time_s: None,
             hopf: HopfParams::default(),
             s3_grid: GridParams::default(),
             gimbal: GimbalParams::default(),
@@ -1050,6 +1056,9 @@ impl SceneDoc {
                 crate::text::short_number(y.rate_hz * y.duration_s)
             )));
         }
+        if let Some(t) = self.time_s.filter(|t| !(t.is_finite() && t.abs() <= MAX_TIME_S)) {
+            return Err(err(format!("time_s = {} is outside ±{MAX_TIME_S:e} seconds", crate::text::short_number(t))));
+        }
         if let Some(c) = &self.camera {
             within("camera.azimuth_deg", c.azimuth_deg.as_slice(), MAX_ANGLE_DEG)?;
             if let Some(e) = c.elevation_deg.filter(|e| e.is_nan() || e.abs() > CAMERA_ELEVATION_DEG) {
@@ -1085,7 +1094,7 @@ impl SceneDoc {
     pub fn to_scene_file(&self, header: &str) -> String {
         let whole = toml::Table::try_from(self).unwrap_or_default();
         let mut file = toml::Table::new();
-        for key in ["scene", "title", "description", self.scene.as_str(), "camera"] {
+        for key in ["scene", "title", "description", "time_s", self.scene.as_str(), "camera"] {
             if let Some(v) = whole.get(key) {
                 file.insert(key.to_owned(), v.clone());
             }

@@ -968,6 +968,21 @@ enum RenderOutput<F = ()> {
     Dir(PathBuf, F),
 }
 
+/// A progress bar of `len` `things` on a terminal (none for one, and none when
+/// stderr is piped: a script's log stays clean).
+fn progress_bar(len: u64, things: &str) -> indicatif::ProgressBar {
+    if len > 1 && io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(len).with_style(
+            indicatif::ProgressStyle::with_template(&format!(
+                "{{bar:40}} {{pos}}/{{len}} {things} {{elapsed}} (eta {{eta}})"
+            ))
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        )
+    } else {
+        indicatif::ProgressBar::hidden()
+    }
+}
+
 /// `--samples N`: the multisampled picture or the one-sample draft.
 fn check_samples(samples: u32) -> anyhow::Result<()> {
     use crate::render::offscreen::SAMPLES;
@@ -1026,14 +1041,7 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     }
     let dest = new_folder(&args.output)?;
     let drawing = Drawing::new(args)?;
-    let bar = if shots.len() > 1 && io::stderr().is_terminal() {
-        indicatif::ProgressBar::new(shots.len() as u64).with_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} slides {elapsed} (eta {eta})")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        )
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let bar = progress_bar(shots.len() as u64, "slides");
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp)
         .map_err(|e| user_error(format!("-o {}: cannot create: {e}", args.output.display())))?;
@@ -1158,14 +1166,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let drawing = Drawing::new(args)?;
     let (gpu, target) = (&drawing.gpu, &drawing.target);
     let (w, h) = (args.width, args.height);
-    let bar = if frames > 1 && io::stderr().is_terminal() {
-        indicatif::ProgressBar::new(frames).with_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed} (eta {eta})")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        )
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let bar = progress_bar(frames, "frames");
     // the labels' places from frame to frame (see `labels::Memory`)
     let memory = std::cell::RefCell::new(crate::render::labels::Memory::default());
     let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {

@@ -1517,13 +1517,7 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     assert!(h.query_by_label("nested-tori").is_none(), "not the presets");
     // a view saved as a scene file in the folder (Ctrl+S in a window run from it) is
     // the next slide once the folder is listed again
-    h.event(egui::Event::Key {
-        key: egui::Key::S,
-        physical_key: None,
-        pressed: true,
-        repeat: false,
-        modifiers: egui::Modifiers::COMMAND,
-    });
+    press_ctrl_s(&mut h);
     h.run_steps(2);
     h.state_mut().refresh_lecture();
     let names: Vec<&str> = h.state().lecture().iter().map(|s| versor::app::slide_name(s)).collect();
@@ -1549,13 +1543,7 @@ fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
     h.state_mut().orbit.azimuth_rad = 0.7;
     h.state_mut().orbit.elevation_rad = -0.4;
     h.state_mut().orbit.distance = 9.0;
-    h.event(egui::Event::Key {
-        key: egui::Key::S,
-        physical_key: None,
-        pressed: true,
-        repeat: false,
-        modifiers: egui::Modifiers::COMMAND,
-    });
+    press_ctrl_s(&mut h);
     h.run_steps(2);
     let saved: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
@@ -1598,4 +1586,15 @@ fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
     assert!(again.state_mut().check_scene_file());
     assert_eq!((again.state().time, again.state().playing), (1.25, false));
     std::fs::remove_file(&file).unwrap();
+}
+
+/// Ctrl+S (Cmd+S on a Mac): save the view as a scene file.
+fn press_ctrl_s(h: &mut Harness<'_, VersorApp>) {
+    h.event(egui::Event::Key {
+        key: egui::Key::S,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::COMMAND,
+    });
 }

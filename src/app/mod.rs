@@ -716,17 +716,22 @@ impl VersorApp {
         doc
     }
 
+    /// The first `versor-SCENE-N.EXT` not there yet in the folder F12 saves into (the
+    /// current one unless [`ViewOptions::pictures_dir`] says otherwise).
+    fn next_free_name(&self, ext: &str) -> PathBuf {
+        let at =
+            |name: String| self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name));
+        (1..10_000)
+            .map(|n| at(format!("versor-{}-{n:03}.{ext}", self.doc.scene.as_str())))
+            .find(|p| !p.exists())
+            .unwrap_or_else(|| at(format!("versor-{}.{ext}", self.doc.scene.as_str())))
+    }
+
     /// Saves the view as a scene file, `versor-SCENE-N.toml` beside F12's pictures
     /// ([`VersorApp::view_as_doc`]), for a lecture's folder of slides, and says how to
     /// open it again.
     pub fn save_scene_file(&mut self) {
-        let path = (1..10_000)
-            .map(|n| {
-                let name = format!("versor-{}-{n:03}.toml", self.doc.scene.as_str());
-                self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name))
-            })
-            .find(|p| !p.exists())
-            .unwrap_or_else(|| PathBuf::from("versor-scene.toml"));
+        let path = self.next_free_name("toml");
         let again = format!("versor view --scene {}", crate::text::shell_word(&path.to_string_lossy()));
         let panned = self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9);
         let header = format!(
@@ -758,13 +763,7 @@ impl VersorApp {
             self.status = Some("no GPU: use `versor render` to make pictures".to_owned());
             return;
         };
-        let path = (1..10_000)
-            .map(|n| {
-                let name = format!("versor-{}-{n:03}.png", self.doc.scene.as_str());
-                self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name))
-            })
-            .find(|p| !p.exists())
-            .unwrap_or_else(|| PathBuf::from("versor-screenshot.png"));
+        let path = self.next_free_name("png");
         let camera = self.orbit.to_camera();
         let result = vp
             .render_image(rs, &self.scene, &camera, size.0.max(1), size.1.max(1))

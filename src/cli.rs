@@ -66,7 +66,7 @@ picture, Ctrl+S save the view as a scene file, ? list the keys.";
 pub struct ViewArgs {
     /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML; `-` reads
     /// one from standard input; a file is read again each time it is saved), or a folder
-    /// of scene files: a lecture's slides in file-name order, for keys 1-9 and Page
+    /// of scene files: a lecture's slides in file-name order (2 before 10), for keys 1-9 and Page
     /// Down/Up; default: the last scene shown.
     #[arg(long, value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
@@ -618,7 +618,7 @@ pub fn slides_listing(dir: &str) -> anyhow::Result<String> {
     use crate::scene::SceneDoc;
     let slides = SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
     let mut s = format!(
-        "Slides of {dir} ({}, in file-name order: `versor view --scene {dir}` steps through them):\n",
+        "Slides of {dir} ({}, in file-name order, 2 before 10: `versor view --scene {dir}` steps through them):\n",
         slides.len()
     );
     let width = slides.iter().map(|p| p.chars().count()).max().unwrap_or(0);

@@ -30,7 +30,7 @@ pub struct ViewOptions {
     /// The `--set KEY=VALUE`s given with `source`, applied again when a scene file
     /// `source` names is read again after a change (see [`VersorApp::check_scene_file`]).
     pub sets: Vec<String>,
-    /// A folder whose scene files are the lecture's slides, in file-name order, that
+    /// A folder whose scene files are the lecture's slides, in file-name order (2 before 10), that
     /// keys 1–9 and Page Down/Up step through ([`SceneDoc::slide_files`]); listed
     /// again every [`WATCH_INTERVAL`], so that a slide saved into it (`Ctrl+S` in a
     /// window run from it) joins at once. `None`: the nine presets.

@@ -662,6 +662,33 @@ fn toml_message(e: &toml::de::Error) -> String {
 /// has read of it.
 const MAX_SCENE_FILE_BYTES: u64 = 64 << 20;
 
+/// `a` against `b` character by character, except that where both have a run of
+/// digits the runs are compared by value (`2` before `10`, `02` beside `2`); names
+/// equal so (`02`, `2`) fall back to the plain order, so that no two names are equal.
+fn natural_order(a: &str, b: &str) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    let digits = |s: &str| s.find(|c: char| !c.is_ascii_digit()).unwrap_or(s.len());
+    let (mut x, mut y) = (a, b);
+    loop {
+        match (x.chars().next(), y.chars().next()) {
+            (None, None) => return a.cmp(b),
+            (None, Some(_)) => return Ordering::Less,
+            (Some(_), None) => return Ordering::Greater,
+            (Some(c), Some(d)) if c.is_ascii_digit() && d.is_ascii_digit() => {
+                let (rx, ry) = (&x[..digits(x)], &y[..digits(y)]);
+                let (vx, vy) = (rx.trim_start_matches('0'), ry.trim_start_matches('0'));
+                let by_value = vx.len().cmp(&vy.len()).then_with(|| vx.cmp(vy));
+                if by_value.is_ne() {
+                    return by_value;
+                }
+                (x, y) = (&x[rx.len()..], &y[ry.len()..]);
+            }
+            (Some(c), Some(d)) if c != d => return c.cmp(&d),
+            (Some(c), Some(_)) => (x, y) = (&x[c.len_utf8()..], &y[c.len_utf8()..]),
+        }
+    }
+}
+
 /// A scene file's text, read to its end or to [`MAX_SCENE_FILE_BYTES`].
 fn read_scene_file(scene: &str, path: &Path) -> Result<String, ParamError> {
     let file = std::fs::File::open(path).map_err(|e| err(format!("{scene}: cannot read: {e}")))?;
@@ -821,8 +848,9 @@ impl SceneDoc {
     }
 
     /// The scene files of a folder of slides, `dir`: the paths of its `.toml` files
-    /// (the extension in any case; not its subfolders), sorted by file name
-    /// (`01-link.toml`, `02-lock.toml`, …), not read.
+    /// (the extension in any case; not its subfolders), sorted by file name with the
+    /// numbers in it by value (`1-intro.toml`, `2-link.toml`, …, `10-lock.toml`, as a
+    /// file manager lists them), not read.
     ///
     /// ```
     /// use versor::scene::SceneDoc;
@@ -852,7 +880,7 @@ impl SceneDoc {
         if slides.is_empty() {
             return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
         }
-        slides.sort();
+        slides.sort_by(|a, b| natural_order(a, b));
         Ok(slides)
     }
 
@@ -1179,6 +1207,30 @@ mod tests {
         let e = T::deserialize(IntoDeserializer::<Error>::into_deserializer("?")).err().unwrap().to_string();
         let names: Vec<String> = T::names().iter().map(|n| format!("`{n}`")).collect();
         assert!(e.ends_with(&format!("expected one of {}", names.join(", "))), "{e}");
+    }
+
+    #[test]
+    fn slides_are_ordered_as_a_file_manager_lists_them() {
+        // the order a person numbering slides expects, written out by hand
+        let want = [
+            "lecture/1-intro.toml",
+            "lecture/2-link.toml",
+            "lecture/02-torus.toml",
+            "lecture/9b.toml",
+            "lecture/10-lock.toml",
+            "lecture/10-lock2.toml",
+            "lecture/100.toml",
+            "lecture/appendix.toml",
+            "lecture/appendix2.toml",
+            "lecture/appendix10.toml",
+        ];
+        let mut names = want.to_vec();
+        names.reverse();
+        names.sort_by(|a, b| natural_order(a, b));
+        assert_eq!(names, want);
+        // a total order: no two different names compare equal
+        assert_ne!(natural_order("a02", "a2"), std::cmp::Ordering::Equal);
+        assert_eq!(natural_order("a02", "a2"), natural_order("a2", "a02").reverse());
     }
 
     #[test]

@@ -1530,6 +1530,12 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     assert_eq!(press(&mut h, egui::Key::PageUp), slides[2]);
     let status = h.state().status.clone().unwrap_or_default();
     assert!(status.starts_with(&format!("{}:3:", slides[1])), "{status}");
+    // Reset settings: the nested tori, and the presets on the keys again
+    let ctx = h.ctx.clone();
+    h.state_mut().reset_settings(&ctx);
+    h.run_steps(2);
+    assert!(!h.state().lecture_is_slides() && h.state().lecture()[0] == "nested-tori");
+    assert!(h.query_by_label("Slide").is_none() && h.query_by_label("Preset").is_some());
 }
 
 #[test]

@@ -97,11 +97,24 @@ struct Settings {
     /// names it and only the edits since; absent from older settings.
     #[serde(default)]
     source: Option<String>,
+    /// The folder of slides the last window stepped through (`--scene FOLDER`);
+    /// absent from older settings.
+    #[serde(default)]
+    lecture: Option<String>,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { scene_toml: None, ui_scale: 1.0, light: false, source: None }
+        Self { scene_toml: None, ui_scale: 1.0, light: false, source: None, lecture: None }
+    }
+}
+
+impl Settings {
+    /// The folder of slides to step through again in a window opened on the last
+    /// scene, `source`: the one saved, while it still lists that scene's file among
+    /// its slides.
+    fn lecture_for(&self, source: &str) -> Option<String> {
+        self.lecture.clone().filter(|f| SceneDoc::slide_files(f).is_ok_and(|files| files.iter().any(|s| s == source)))
     }
 }
 
@@ -260,7 +273,7 @@ pub struct VersorApp {
 impl VersorApp {
     /// The app with `options`, on eframe's wgpu device when there is one (there is
     /// none under a test harness without a renderer: the picture then says so).
-    pub fn new(cc: &eframe::CreationContext<'_>, options: ViewOptions) -> Self {
+    pub fn new(cc: &eframe::CreationContext<'_>, mut options: ViewOptions) -> Self {
         let saved: Settings = if options.reset_settings {
             Settings::default()
         } else {
@@ -286,6 +299,10 @@ impl VersorApp {
                 })
                 .unwrap_or_else(|| (default_doc(), "nested-tori".to_owned())),
         };
+        // (the last window's lecture, with its last scene)
+        if options.doc.is_none() && options.lecture_folder.is_none() {
+            options.lecture_folder = saved.lecture_for(&source);
+        }
         let mut viewport = cc.wgpu_render_state.as_ref().map(viewport::Viewport::new);
         if let (Some(vp), Some(rs)) = (&mut viewport, &cc.wgpu_render_state) {
             // a scripted screenshot is of the full picture
@@ -623,6 +640,7 @@ impl VersorApp {
             ui_scale: self.ui_scale,
             light: self.theme == Theme::Light,
             source: Some(self.source.clone()),
+            lecture: self.options.lecture_folder.clone(),
         }
     }
 
@@ -631,6 +649,8 @@ impl VersorApp {
         self.ui_scale = 1.0;
         ctx.set_zoom_factor(1.0);
         self.set_theme(ctx, Theme::Dark);
+        self.options.lecture_folder = None;
+        self.lecture = scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect();
         self.set_doc(default_doc(), "nested-tori");
         self.status = Some("settings reset".to_owned());
     }
@@ -1248,12 +1268,29 @@ mod tests {
         let old: Settings = toml::from_str("scene_toml = \"scene = 'hopf'\"\nui_scale = 1.5").unwrap();
         assert_eq!(
             old,
-            Settings { scene_toml: Some("scene = 'hopf'".into()), ui_scale: 1.5, light: false, source: None }
+            Settings {
+                scene_toml: Some("scene = 'hopf'".into()),
+                ui_scale: 1.5,
+                light: false,
+                source: None,
+                lecture: None
+            }
         );
         let new: Settings = toml::from_str("ui_scale = 1.0\nlight = true").unwrap();
         assert!(new.light && new.scene_toml.is_none());
         // (and what the last scene was loaded from, from this version on)
         let with: Settings = toml::from_str("ui_scale = 1.0\nsource = 'hopf-link'").unwrap();
         assert_eq!(with.source.as_deref(), Some("hopf-link"));
+    }
+
+    #[test]
+    fn the_last_lecture_is_stepped_through_again_while_it_still_holds_the_last_scene() {
+        let saved = Settings { lecture: Some("assets".into()), ..Settings::default() };
+        assert_eq!(saved.lecture_for("assets/hopf-link.toml").as_deref(), Some("assets"));
+        // a scene loaded since from elsewhere, or a folder gone: the presets
+        assert_eq!(saved.lecture_for("hopf-link"), None);
+        assert_eq!(saved.lecture_for("tests/data/x.toml"), None);
+        let gone = Settings { lecture: Some("no/such/folder".into()), ..Settings::default() };
+        assert_eq!(gone.lecture_for("no/such/folder/a.toml"), None);
     }
 }

@@ -848,7 +848,8 @@ impl SceneDoc {
     }
 
     /// The scene files of a folder of slides, `dir`: the paths of its `.toml` files
-    /// (the extension in any case; not its subfolders), sorted by file name with the
+    /// (the extension in any case; regular files only, not its subfolders, nor a pipe
+    /// that would wait for a writer), sorted by file name with the
     /// numbers in it by value (`1-intro.toml`, `2-link.toml`, …, `10-lock.toml`, as a
     /// file manager lists them), not read.
     ///
@@ -869,7 +870,7 @@ impl SceneDoc {
         for entry in entries {
             let path = entry.map_err(|e| err(format!("{dir}: cannot read the folder: {e}")))?.path();
             let toml = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
-            if !toml || path.is_dir() {
+            if !toml || !path.is_file() {
                 continue;
             }
             let name = path.to_str().ok_or_else(|| {
@@ -1207,6 +1208,21 @@ mod tests {
         let e = T::deserialize(IntoDeserializer::<Error>::into_deserializer("?")).err().unwrap().to_string();
         let names: Vec<String> = T::names().iter().map(|n| format!("`{n}`")).collect();
         assert!(e.ends_with(&format!("expected one of {}", names.join(", "))), "{e}");
+    }
+
+    #[test]
+    fn a_folder_s_slides_are_its_regular_toml_files() {
+        let dir = std::env::temp_dir().join(format!("versor-slide-files-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("sub.toml")).unwrap();
+        for name in ["b.TOML", "a.toml", "notes.txt", "toml"] {
+            std::fs::write(dir.join(name), "scene = \"hopf\"\n").unwrap();
+        }
+        // a pipe named as a scene file would wait for a writer when read: left out
+        let fifo = std::process::Command::new("mkfifo").arg(dir.join("c.toml")).status();
+        let files = SceneDoc::slide_files(dir.to_str().unwrap()).unwrap();
+        let names: Vec<&str> = files.iter().filter_map(|f| Path::new(f).file_name()?.to_str()).collect();
+        assert_eq!(names, ["a.toml", "b.TOML"], "(mkfifo: {fifo:?})");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

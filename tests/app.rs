@@ -1448,6 +1448,14 @@ fn a_scene_file_shown_is_read_again_when_it_changes() {
     assert!(e.starts_with(&format!("{path}:3:")), "{e}");
     assert_eq!(h.state().doc.hopf.count, 120, "the last good scene kept");
     assert!(h.query_by_label_contains("the last picture is kept").is_some(), "said on the picture");
+    // a file become a pipe is not read (it would hold the window until written to)
+    std::fs::remove_file(&file).unwrap();
+    if std::process::Command::new("mkfifo").arg(&file).status().is_ok_and(|s| s.success()) {
+        assert!(h.state_mut().check_scene_file());
+        let e = h.state().reload_error.clone().unwrap_or_default();
+        assert!(e.ends_with("no longer a regular file"), "{e}");
+        std::fs::remove_file(&file).unwrap();
+    }
     // another scene, which the --set given with the file is not of: as on the command line
     write("scene = \"gimbal\"\n[gimbal]\nangles_deg = [10.0, 20.0, 30.0]\n");
     assert!(h.state_mut().check_scene_file());

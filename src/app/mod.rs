@@ -476,7 +476,12 @@ impl VersorApp {
         w.stamp = stamp;
         let source = self.source.clone();
         let sets: &[String] = if source == self.options.source { &self.options.sets } else { &[] };
-        let loaded = SceneDoc::load_with(&source, sets).and_then(|doc| doc.validate().map(|()| doc));
+        // (a file become a pipe would hold the window until something wrote to it)
+        let loaded = if std::path::Path::new(&source).exists() && !SceneDoc::is_file(&source) {
+            Err(scene::params::ParamError(format!("{source}: no longer a regular file")))
+        } else {
+            SceneDoc::load_with(&source, sets).and_then(|doc| doc.validate().map(|()| doc))
+        };
         match loaded {
             Ok(doc) if doc.scene == self.doc.scene => {
                 // (a moment the file now names, shown paused; else the time runs on)

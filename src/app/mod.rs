@@ -30,10 +30,11 @@ pub struct ViewOptions {
     /// The `--set KEY=VALUE`s given with `source`, applied again when a scene file
     /// `source` names is read again after a change (see [`VersorApp::check_scene_file`]).
     pub sets: Vec<String>,
-    /// A folder whose scene files are the lecture's slides, in file-name order (2 before 10), that
-    /// keys 1–9 and Page Down/Up step through ([`SceneDoc::slide_files`]); listed
-    /// again every [`WATCH_INTERVAL`], so that a slide saved into it (`Ctrl+S` in a
-    /// window run from it) joins at once. `None`: the nine presets.
+    /// A folder whose scene files are the lecture's slides, in file-name order (2
+    /// before 10), that keys 1–9 and Page Down/Up step through
+    /// ([`SceneDoc::slide_files`]); listed again every [`WATCH_INTERVAL`], so that a
+    /// slide saved into it (`Ctrl+S` in a window run from it) joins at once. `None`:
+    /// the nine presets.
     pub lecture_folder: Option<String>,
     /// Start in fullscreen.
     pub fullscreen: bool,
@@ -733,10 +734,13 @@ impl VersorApp {
         let round = |x: f64, places: i32| (x * 10f64.powi(places)).round() / 10f64.powi(places);
         // the moment shown, of a scene that moves
         doc.time_s = self.scene.animated.then(|| round(self.time, 3));
+        // (within the bounds a scene file is held to, so that it loads)
+        let (near, far) = scene::params::bounds::CAMERA_DISTANCE;
+        let max_el = scene::params::bounds::CAMERA_ELEVATION_DEG;
         doc.camera = Some(scene::params::CameraSpec {
             azimuth_deg: Some(round((o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0, 2)),
-            elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2)),
-            distance: Some(round(o.distance, 3)),
+            elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2).clamp(-max_el, max_el)),
+            distance: Some(round(o.distance, 3).clamp(near, far)),
         });
         doc
     }

@@ -1512,8 +1512,10 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     assert_eq!(press(&mut h, egui::Key::PageUp), slides[1]);
     assert_eq!(press(&mut h, egui::Key::Num1), slides[0]);
     assert_eq!(press(&mut h, egui::Key::Num5), slides[0], "no fifth slide: nothing loaded");
-    // the top bar picks slides, by file name, and the key list lists them
+    // the top bar picks slides, by file name, and shows the one shown with its number
     assert!(h.query_by_label("Preset").is_none());
+    let shown = h.get_by_label("Slide").value();
+    assert_eq!(shown.as_deref(), Some("1  01-link"), "the slide shown, numbered");
     h.get_by_label("Slide").click();
     h.run_steps(2);
     h.get_by_label("3  03-belt").click();

@@ -26,7 +26,12 @@ pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
                     }
                 }
             });
-            let shown = if app.lecture().contains(&app.source) { super::slide_name(&app.source) } else { "—" };
+            // (the slide's number too, where a presenter is in the lecture)
+            let shown = match app.lecture().iter().position(|s| *s == app.source) {
+                Some(k) if app.lecture_is_slides() => format!("{}  {}", k + 1, super::slide_name(&app.source)),
+                Some(_) => super::slide_name(&app.source).to_owned(),
+                None => "—".to_owned(),
+            };
             let label = if app.lecture_is_slides() { "Slide" } else { "Preset" };
             egui::ComboBox::from_label(label).selected_text(shown).show_ui(ui, |ui| {
                 let mut chosen = None;

@@ -201,7 +201,8 @@ Examples:
 #[derive(Debug, Clone, clap::Args)]
 pub struct SceneArgs {
     /// A built-in scene (hopf, s3-grid, gimbal, double-cover, exp-map, subgroups, gyro), a preset
-    /// (see `versor scenes`), or a scene file (TOML; `-` reads one from standard input).
+    /// (see `versor scenes`), or a scene file (TOML; `-` reads one from standard input;
+    /// `versor render` also takes a folder of them, drawing a PNG each).
     #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
     pub scene: String,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).

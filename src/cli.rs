@@ -387,7 +387,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Scenes(args)) => {
             let text = match &args.scene {
                 None => scenes_listing(),
-                Some(dir) if dir != "-" && Path::new(dir).is_dir() => slides_listing(dir)?,
+                Some(dir) if crate::scene::SceneDoc::is_folder(dir) => slides_listing(dir)?,
                 Some(scene) => scene_listing(&crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?, scene),
             };
             // (print! panics on a full disk or a closed pipe; this says so)
@@ -418,22 +418,17 @@ fn check_time(t: f64) -> anyhow::Result<f64> {
 
 fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     // a folder: a lecture's slides, the first shown
-    let (scene, lecture_folder) = match &args.scene {
-        Some(dir) if dir != "-" && Path::new(dir).is_dir() => {
-            if let Some(s) = args.sets.first() {
-                return Err(user_error(format!(
-                    "--set {}: with a folder of slides, set the parameters in its files",
-                    crate::text::short_text(s)
-                )));
-            }
-            let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
-            (slides.first().cloned(), Some(dir.clone()))
+    let (scene, doc, lecture_folder) = match &args.scene {
+        Some(dir) if crate::scene::SceneDoc::is_folder(dir) => {
+            refuse_sets_with_folder(&args.sets)?;
+            // (a folder with no slides is refused by `slides_in`)
+            let (path, doc) = lecture_slides(dir)?.into_iter().next().context("the first slide")?;
+            (Some(path), Some(doc), Some(dir.clone()))
         }
-        s => (s.clone(), None),
-    };
-    let doc = match &scene {
-        Some(name) => Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?),
-        None => None,
+        Some(name) => {
+            (Some(name.clone()), Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?), None)
+        }
+        None => (None, None, None),
     };
     if let Some(p) = &args.screenshot {
         if p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() != Some("png") {
@@ -532,8 +527,6 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `versor convert --to all VALUES`: the one rotation in every representation, a line
-/// each, named as `--to` names it and aligned, a convention at gimbal lock marked.
 /// `convert`'s VALUES, joined by spaces, as numbers, or the line that says why not.
 fn values_numbers(joined: &str) -> anyhow::Result<Vec<f64>> {
     let mut numbers = Vec::new();
@@ -541,6 +534,8 @@ fn values_numbers(joined: &str) -> anyhow::Result<Vec<f64>> {
     Ok(numbers)
 }
 
+/// `versor convert --to all VALUES`: the one rotation in every representation, a line
+/// each, named as `--to` names it and aligned, a convention at gimbal lock marked.
 fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     if args.values.is_empty() {
         return Err(user_error(
@@ -616,15 +611,13 @@ fn push_aligned(s: &mut String, rows: &[(String, String)]) {
 /// # Errors
 /// What [`crate::scene::SceneDoc::slides_in`] refuses, as a [`UserError`].
 pub fn slides_listing(dir: &str) -> anyhow::Result<String> {
-    use crate::scene::SceneDoc;
-    let slides = SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
+    let slides = lecture_slides(dir)?;
     let mut s = format!(
         "Slides of {dir} ({}, in file-name order, 2 before 10: `versor view --scene {dir}` steps through them):\n",
         slides.len()
     );
-    let width = slides.iter().map(|p| p.chars().count()).max().unwrap_or(0);
-    for (k, path) in slides.iter().enumerate() {
-        let doc = SceneDoc::load(path).map_err(|e| user_error(e.0))?;
+    let width = slides.iter().map(|(p, _)| p.chars().count()).max().unwrap_or(0);
+    for (k, (path, doc)) in slides.iter().enumerate() {
         let key = if k < 9 { format!("{}", k + 1) } else { String::new() };
         let title = doc.title.clone().unwrap_or_default();
         s.push_str(format!("  {key:>2}  {path:<width$}  {:<14} {title}", doc.scene.as_str()).trim_end());
@@ -1004,18 +997,30 @@ fn new_folder(d: &Path) -> anyhow::Result<AtomicFile> {
     AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))
 }
 
+/// A `--set` (of `sets`) given with a folder of slides: refused, the parameters
+/// belonging in its files.
+fn refuse_sets_with_folder(sets: &[String]) -> anyhow::Result<()> {
+    match sets.first() {
+        Some(s) => Err(user_error(format!(
+            "--set {}: with a folder of slides, set the parameters in its files",
+            crate::text::short_text(s)
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The slides of the folder `dir` ([`crate::scene::SceneDoc::slides_in`]), loaded.
+fn lecture_slides(dir: &str) -> anyhow::Result<Vec<(String, crate::scene::SceneDoc)>> {
+    crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))
+}
+
 /// `versor render --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
 /// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one picture at
 /// `--time`, `DIR/NAME.png` after the file's name, for a handout or another
 /// program's slides. Everything is checked before the first is drawn, and the
 /// folder appears whole or not at all.
 fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
-    if let Some(s) = args.scene.sets.first() {
-        return Err(user_error(format!(
-            "--set {}: with a folder of slides, set the parameters in its files",
-            crate::text::short_text(s)
-        )));
-    }
+    refuse_sets_with_folder(&args.scene.sets)?;
     // (a folder is all it can be: `-o slides` is taken as `-o slides/`)
     let text = args.output.to_string_lossy();
     let folder = text.ends_with('/') || args.output.is_dir() || args.output.extension().is_none();
@@ -1031,11 +1036,10 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
         check_time(t)?;
     }
     check_samples(args.samples)?;
-    let slides = crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))?;
+    let slides = lecture_slides(dir)?;
     let mut shots = Vec::with_capacity(slides.len());
-    for path in &slides {
-        let doc = crate::scene::SceneDoc::load(path).map_err(|e| user_error(e.0))?;
-        let scene = crate::scene::Frames::new(&doc).at(args.time.or(doc.time_s).unwrap_or(0.0));
+    for (path, doc) in &slides {
+        let scene = crate::scene::Frames::new(doc).at(args.time.or(doc.time_s).unwrap_or(0.0));
         let camera = parse_camera(args.camera.as_deref(), &scene.views[0])?;
         let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide");
         shots.push((format!("{name}.png"), scene, camera));
@@ -1071,7 +1075,7 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
 fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     // a folder: a lecture's slides, a picture each
     let scene = &args.scene.scene;
-    if scene != "-" && Path::new(scene).is_dir() {
+    if crate::scene::SceneDoc::is_folder(scene) {
         return render_slides(args, scene);
     }
     let doc = args.scene.load()?;

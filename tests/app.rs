@@ -1493,7 +1493,7 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     for (name, text) in files {
         std::fs::write(dir.join(name), text).unwrap();
     }
-    let slides = SceneDoc::slides_in(dir.to_str().unwrap()).unwrap();
+    let slides: Vec<String> = SceneDoc::slides_in(dir.to_str().unwrap()).unwrap().into_iter().map(|(p, _)| p).collect();
     let names: Vec<&str> = slides.iter().map(|s| versor::app::slide_name(s)).collect();
     assert_eq!(names, ["01-link", "02-lock", "03-belt"]);
     let folder = Some(dir.to_str().unwrap().to_owned());

@@ -575,15 +575,15 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
         // the scene, its --set values and the camera, as the command would take them
         let (scene, camera) = match &cli.command {
             // (a folder: a lecture's slides, each of which must load)
-            Some(Command::View(a)) if a.scene.as_deref().is_some_and(|s| std::path::Path::new(s).is_dir()) => {
+            Some(Command::View(a)) if a.scene.as_deref().is_some_and(versor::scene::SceneDoc::is_folder) => {
                 let slides = versor::scene::SceneDoc::slides_in(a.scene.as_deref().unwrap_or_default());
                 let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
-                (Some(SceneArgs { scene: slides[0].clone(), sets: a.sets.clone() }), a.camera.as_deref())
+                (Some(SceneArgs { scene: slides[0].0.clone(), sets: a.sets.clone() }), a.camera.as_deref())
             }
-            Some(Command::Render(a)) if std::path::Path::new(&a.scene.scene).is_dir() => {
+            Some(Command::Render(a)) if versor::scene::SceneDoc::is_folder(&a.scene.scene) => {
                 let slides = versor::scene::SceneDoc::slides_in(&a.scene.scene);
                 let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
-                (Some(SceneArgs { scene: slides[0].clone(), sets: a.scene.sets.clone() }), a.camera.as_deref())
+                (Some(SceneArgs { scene: slides[0].0.clone(), sets: a.scene.sets.clone() }), a.camera.as_deref())
             }
             Some(Command::View(a)) => {
                 let scene = a.scene.clone().map(|scene| SceneArgs { scene, sets: a.sets.clone() });
@@ -591,7 +591,7 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
             }
             Some(Command::Render(a)) => (Some(a.scene.clone()), a.camera.as_deref()),
             Some(Command::Record(a)) => (Some(a.scene.clone()), None),
-            Some(Command::Scenes(a)) if a.scene.as_deref().is_some_and(|s| std::path::Path::new(s).is_dir()) => {
+            Some(Command::Scenes(a)) if a.scene.as_deref().is_some_and(versor::scene::SceneDoc::is_folder) => {
                 let listed = versor::cli::slides_listing(a.scene.as_deref().unwrap_or_default());
                 listed.unwrap_or_else(|e| panic!("{place}: `{line}`: {e}"));
                 (None, None)

@@ -143,14 +143,21 @@ fn file_stamp(path: &std::path::Path) -> Option<FileStamp> {
 }
 
 /// What a lecture's scene is called in the window: a preset's or a scene's name,
-/// a scene file's name without its folder and `.toml`.
+/// a scene file's name without its folder and `.toml` (by its name alone: the top
+/// bar asks every frame).
 #[must_use]
 pub fn slide_name(source: &str) -> &str {
-    if SceneDoc::is_file(source) {
-        std::path::Path::new(source).file_stem().and_then(|s| s.to_str()).unwrap_or(source)
+    let path = std::path::Path::new(source);
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
+        path.file_stem().and_then(|s| s.to_str()).unwrap_or(source)
     } else {
         source
     }
+}
+
+/// The lecture with no folder of slides: the nine presets, by name.
+fn presets_lecture() -> Vec<String> {
+    scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect()
 }
 
 /// The scene file a window shows, and how it stood when last read.
@@ -330,7 +337,7 @@ impl VersorApp {
             .lecture_folder
             .as_deref()
             .and_then(|f| SceneDoc::slide_files(f).ok())
-            .unwrap_or_else(|| scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect());
+            .unwrap_or_else(presets_lecture);
         Self {
             doc,
             source,
@@ -656,7 +663,7 @@ impl VersorApp {
         ctx.set_zoom_factor(1.0);
         self.set_theme(ctx, Theme::Dark);
         self.options.lecture_folder = None;
-        self.lecture = scene::params::PRESETS.iter().map(|p| p.name.to_owned()).collect();
+        self.lecture = presets_lecture();
         self.set_doc(default_doc(), "nested-tori");
         self.status = Some("settings reset".to_owned());
     }
@@ -688,7 +695,7 @@ impl VersorApp {
     #[must_use]
     pub fn render_flags(&self) -> String {
         let o = &self.orbit;
-        let az = (o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0;
+        let az = o.azimuth_deg();
         let time = format!("{:.3}", self.time);
         let time = time.trim_end_matches('0').trim_end_matches('.');
         let mut flags = format!("--camera {az:.1},{:.1},{:.2} --time {time}", o.elevation_rad.to_degrees(), o.distance);
@@ -738,7 +745,7 @@ impl VersorApp {
         let (near, far) = scene::params::bounds::CAMERA_DISTANCE;
         let max_el = scene::params::bounds::CAMERA_ELEVATION_DEG;
         doc.camera = Some(scene::params::CameraSpec {
-            azimuth_deg: Some(round((o.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0, 2)),
+            azimuth_deg: Some(round(o.azimuth_deg(), 2)),
             elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2).clamp(-max_el, max_el)),
             distance: Some(round(o.distance, 3).clamp(near, far)),
         });

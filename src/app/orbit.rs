@@ -23,6 +23,18 @@ pub struct OrbitCamera {
 }
 
 impl OrbitCamera {
+    /// The azimuth in degrees within [−180, 180), as `--camera` and `[camera]` write it.
+    ///
+    /// ```
+    /// use versor::app::OrbitCamera;
+    /// let o = OrbitCamera { target: glam::DVec3::ZERO, azimuth_rad: 1.5 * std::f64::consts::PI, elevation_rad: 0.0, distance: 5.0 };
+    /// assert!((o.azimuth_deg() + 90.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn azimuth_deg(&self) -> f64 {
+        (self.azimuth_rad.to_degrees() + 180.0).rem_euclid(360.0) - 180.0
+    }
+
     /// The orbit that reproduces a camera looking at its target.
     #[must_use]
     pub fn from_camera(camera: &Camera) -> Self {

@@ -662,6 +662,12 @@ fn toml_message(e: &toml::de::Error) -> String {
 /// has read of it.
 const MAX_SCENE_FILE_BYTES: u64 = 64 << 20;
 
+/// Whether `scene` is a scene's or a preset's name, which [`SceneDoc::load`] takes
+/// before any file or folder of that name.
+fn is_built_in(scene: &str) -> bool {
+    SceneName::parse(scene).is_some() || PRESETS.iter().any(|p| p.name == scene)
+}
+
 /// `a` against `b` character by character, except that where both have a run of
 /// digits the runs are compared by value (`2` before `10`, `02` beside `2`); names
 /// equal so (`02`, `2`) fall back to the plain order, so that no two names are equal.
@@ -806,12 +812,7 @@ impl SceneDoc {
     #[must_use]
     pub fn reads_once(scene: &str) -> bool {
         let path = Path::new(scene);
-        scene == "-"
-            || SceneName::parse(scene).is_none()
-                && !PRESETS.iter().any(|p| p.name == scene)
-                && path.exists()
-                && !path.is_file()
-                && !path.is_dir()
+        scene == "-" || !is_built_in(scene) && path.exists() && !path.is_file() && !path.is_dir()
     }
 
     /// [`SceneDoc::load`] of `scene`, then each of `sets` applied with
@@ -886,17 +887,13 @@ impl SceneDoc {
     }
 
     /// The slides of a lecture kept as a folder of scene files, `dir`
-    /// ([`SceneDoc::slide_files`]), each checked to load.
+    /// ([`SceneDoc::slide_files`]), each loaded: its path and its scene.
     ///
     /// # Errors
     /// What [`SceneDoc::slide_files`] refuses, and the first file that does not load,
     /// with its `FILE:LINE:COLUMN:`.
-    pub fn slides_in(dir: &str) -> Result<Vec<String>, ParamError> {
-        let slides = Self::slide_files(dir)?;
-        for slide in &slides {
-            Self::load(slide)?;
-        }
-        Ok(slides)
+    pub fn slides_in(dir: &str) -> Result<Vec<(String, Self)>, ParamError> {
+        Self::slide_files(dir)?.into_iter().map(|path| Self::load(&path).map(|doc| (path, doc))).collect()
     }
 
     /// Whether [`SceneDoc::load`] of `scene` reads a scene file: a regular file that
@@ -910,10 +907,20 @@ impl SceneDoc {
     /// ```
     #[must_use]
     pub fn is_file(scene: &str) -> bool {
-        scene != "-"
-            && SceneName::parse(scene).is_none()
-            && !PRESETS.iter().any(|p| p.name == scene)
-            && Path::new(scene).is_file()
+        scene != "-" && !is_built_in(scene) && Path::new(scene).is_file()
+    }
+
+    /// Whether `scene`, as `--scene` takes it, names a folder of scene files, a
+    /// lecture's slides ([`SceneDoc::slides_in`]): a folder that is not a scene's or
+    /// a preset's name (which [`SceneDoc::load`] takes first).
+    ///
+    /// ```
+    /// use versor::scene::SceneDoc;
+    /// assert!(SceneDoc::is_folder("assets") && !SceneDoc::is_folder("hopf-link") && !SceneDoc::is_folder("-"));
+    /// ```
+    #[must_use]
+    pub fn is_folder(scene: &str) -> bool {
+        scene != "-" && !is_built_in(scene) && Path::new(scene).is_dir()
     }
 
     /// Applies one `--set SCENE.KEY=VALUE`. VALUE is TOML (`3`, `[1, 0, 0]`, `true`,

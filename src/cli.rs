@@ -645,8 +645,9 @@ pub fn scenes_listing() -> String {
         "\nA scene file (--scene FILE.toml) holds `scene = \"NAME\"`, optionally `title`, `description` and\n\
          `time_s` (the moment shown: the window opens on it paused, render draws it unless --time),\n\
          a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
-         [camera] azimuth_deg = …, elevation_deg = …, distance = … (a key left out keeps the scene's own;\n\
-         the presets in assets/ are examples). --set camera.distance=20 and the like change it too.\n",
+         [camera] azimuth_deg = …, elevation_deg = …, distance = …, target = [x, y, z] (a key left out\n\
+         keeps the scene's own; the presets in assets/ are examples). --set camera.distance=20 and the\n\
+         like change it too.\n",
     );
     s
 }

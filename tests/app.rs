@@ -874,10 +874,14 @@ fn f12_saves_the_picture_the_way_render_draws_it() {
     assert!(mean < 3.0 && frac < 0.03, "window vs picture: mean diff {mean:.2}, {:.2}% off", frac * 100.0);
     // turned by a drag, the flags it prints make `versor render` draw that picture again
     drag(&mut h, egui::pos2(300.0, 180.0), egui::vec2(90.0, 40.0));
+    let flags = h.state().render_flags();
+    assert!(flags.starts_with("--camera ") && !flags.contains("target"), "not panned: {flags}");
+    // and panned (shift-drag), which the flags say as the camera's target
+    h.state_mut().orbit.pan(-60.0, 25.0, 360.0);
     h.key_press(egui::Key::F12);
     h.run_steps(2);
     let flags = h.state().render_flags();
-    assert!(flags.starts_with("--camera ") && !flags.contains("panned"), "{flags}");
+    assert!(flags.contains(" --set 'camera.target=["), "{flags}");
     let again = dir.join("again.png");
     let mut args = vec!["render", "--scene", "hopf-link", "--width", "640", "--height", "360", "-o"];
     args.push(again.to_str().unwrap());
@@ -1559,6 +1563,8 @@ fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
     h.state_mut().orbit.azimuth_rad = 0.7;
     h.state_mut().orbit.elevation_rad = -0.4;
     h.state_mut().orbit.distance = 9.0;
+    // and panned off the middle (the file keeps it as [camera] target)
+    h.state_mut().orbit.target = glam::DVec3::new(0.4, -0.3, 0.2);
     press_ctrl_s(&mut h);
     h.run_steps(2);
     let saved: Vec<_> = std::fs::read_dir(&dir)
@@ -1582,7 +1588,11 @@ fn ctrl_s_saves_the_view_as_a_scene_file_that_opens_on_it_again() {
     let o = again.state().orbit;
     assert!((o.azimuth_rad - orbit.azimuth_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
     assert!((o.elevation_rad - orbit.elevation_rad).abs() < 1e-3, "{o:?} against {orbit:?}");
-    assert!((o.distance - orbit.distance).abs() < 1e-3 && (o.target - orbit.target).length() < 1e-9, "{o:?}");
+    assert!((o.distance - orbit.distance).abs() < 1e-3 && (o.target - orbit.target).length() < 1e-3, "{o:?}");
+    // where R goes back to, as the file's own camera
+    again.key_press(egui::Key::R);
+    again.run_steps(1);
+    assert!((again.state().orbit.target - orbit.target).length() < 1e-3, "{:?}", again.state().orbit);
     assert!(again.state().playing, "a still scene saves no moment");
     std::fs::remove_file(&file).unwrap();
     // a scene that moves keeps its moment (time_s), and opens on it again, paused

@@ -619,8 +619,20 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
     let (d, flat_own) = (v.eye_direction, glam::DVec3::new(own_dir.x, own_dir.y, 0.0).normalize());
     assert!((d.z - 10f64.to_radians().sin()).abs() < 1e-12 && v.eye_distance == own.eye_distance, "{d}");
     assert!((glam::DVec3::new(d.x, d.y, 0.0).normalize() - flat_own).length() < 1e-12, "{d} {flat_own}");
+    // a target: what the main view looks at moves there, seen from the scene's own side
+    let mut looked = SceneDoc::load("gimbal").unwrap();
+    looked.set("camera.target=[0, 0, 1.5]").unwrap();
+    let from_file = SceneDoc::from_toml("scene = \"gimbal\"\n[camera]\ntarget = [0, 0, 1.5]\n", "c.toml").unwrap();
+    for d in [&looked, &from_file] {
+        let v = &scene::build(d, 0.0).views[0];
+        assert_eq!(v.target, glam::DVec3::new(0.0, 0.0, 1.5));
+        assert!(v.eye_direction == own.eye_direction && v.eye_distance == own.eye_distance, "{v:?}");
+    }
     // an unknown key, a bad value, a distance out of range: refused, the key named
     for (bad, says) in [
+        ("[camera]\ntarget = [0, 25, 0]\n", "c.toml:3:10: camera.target: 25 is outside ±24"),
+        ("[camera]\ntarget = [0, 0]\n", "c.toml:3:10: invalid length 2, expected an array of length 3"),
+        ("[camera]\ntarget = [0, nan, 0]\n", "camera.target: NaN is outside ±24"),
         ("[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n", "fov"),
         ("[camera]\nelevation_deg = 91\n", "c.toml:3:17: camera.elevation_deg = 91 is outside [-90, 90]"),
         ("[camera]\nelevation_deg = -90.5\n", "camera.elevation_deg = -90.5 is outside [-90, 90]"),
@@ -630,7 +642,7 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
         assert!(e.contains(says), "{bad}: {e}");
     }
     let e = SceneDoc::load("gimbal").unwrap().set("camera.fov=6").unwrap_err().0;
-    assert!(e.contains("unknown key \"fov\"") && e.contains("azimuth_deg, distance, elevation_deg"), "{e}");
+    assert!(e.contains("unknown key \"fov\"") && e.contains("azimuth_deg, distance, elevation_deg, target"), "{e}");
     let mut d = SceneDoc::load("gimbal").unwrap();
     assert!(d.set("camera.distance=1e9").is_err() && d.camera.is_none(), "a refused --set leaves no [camera]");
 }

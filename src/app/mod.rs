@@ -690,8 +690,8 @@ impl VersorApp {
     /// file the window loaded, [`VersorApp::source`]) draws the picture shown now:
     /// its camera and time, and a `--set` for each parameter edited since it was
     /// loaded and for the fibers lit, e.g. `--camera 20.0,30.0,9.00 --time 3.38
-    /// --set gimbal.period_s=16.0`. A camera panned off the view's target cannot
-    /// be said with `--camera`, and the flags say so.
+    /// --set gimbal.period_s=16.0`; a camera panned off what the loaded scene looks
+    /// at adds `--set camera.target=[X,Y,Z]`.
     #[must_use]
     pub fn render_flags(&self) -> String {
         let o = &self.orbit;
@@ -705,12 +705,11 @@ impl VersorApp {
         // the parameters edited since the scene was loaded, and the fibers lit (those
         // the scene names and the one under the pointer, to a millionth)
         let shown = self.view_as_doc();
-        let loaded = SceneDoc::load(&self.source)
+        let loaded_doc = SceneDoc::load(&self.source)
             .ok()
             .filter(|d| d.scene == shown.scene)
-            .or_else(|| SceneDoc::load(shown.scene.as_str()).ok())
-            .map(|d| d.parameters())
-            .unwrap_or_default();
+            .or_else(|| SceneDoc::load(shown.scene.as_str()).ok());
+        let loaded = loaded_doc.as_ref().map(SceneDoc::parameters).unwrap_or_default();
         for (key, value) in shown.parameters() {
             if !loaded.iter().any(|(k, v)| *k == key && *v == value) {
                 // (a list as one word, where TOML writes it with spaces)
@@ -719,16 +718,24 @@ impl VersorApp {
                 flags.push_str(&format!(" --set {set}"));
             }
         }
-        if self.scene.views.first().is_some_and(|v| (o.target - v.target).length() > 1e-9) {
-            flags.push_str(" (panned, which --camera cannot say)");
+        // (a target the loaded scene does not give: a pan, or a --set of its own)
+        let target_of = |d: Option<&SceneDoc>| d.and_then(|d| d.camera).and_then(|c| c.target);
+        if self.panned() || target_of(Some(&self.doc)) != target_of(loaded_doc.as_ref()) {
+            let [x, y, z] = o.target.to_array().map(|x| crate::text::fixed(x, 4, false));
+            flags.push_str(&format!(" --set {}", crate::text::shell_word(&format!("camera.target=[{x},{y},{z}]"))));
         }
         flags
     }
 
+    /// Whether the camera was panned off what the scene looks at.
+    fn panned(&self) -> bool {
+        self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9)
+    }
+
     /// The scene shown as a scene file would give it: its parameters, the fibers lit
     /// (those the scene names and the one under the pointer), the moment shown as
-    /// `time_s` (of a scene that moves), and the camera as it is now as `[camera]` (a
-    /// pan aside, which `[camera]` cannot say).
+    /// `time_s` (of a scene that moves), and the camera as it is now as `[camera]`
+    /// (its `target` where it was panned, or where the scene's file set one).
     #[must_use]
     pub fn view_as_doc(&self) -> SceneDoc {
         let mut doc = self.doc.clone();
@@ -748,6 +755,8 @@ impl VersorApp {
             azimuth_deg: Some(round(o.azimuth_deg(), 2)),
             elevation_deg: Some(round(o.elevation_rad.to_degrees(), 2).clamp(-max_el, max_el)),
             distance: Some(round(o.distance, 3).clamp(near, far)),
+            target: (self.panned() || self.doc.camera.is_some_and(|c| c.target.is_some()))
+                .then(|| o.target.to_array().map(|x| round(x, 4))),
         });
         doc
     }
@@ -769,13 +778,8 @@ impl VersorApp {
     pub fn save_scene_file(&mut self) {
         let path = self.next_free_name("toml");
         let again = format!("versor view --scene {}", crate::text::shell_word(&path.to_string_lossy()));
-        let panned = self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9);
-        let header = format!(
-            "{}, saved from the window (from {}){}.\n{again} opens it again.",
-            self.scene.title,
-            self.source,
-            if panned { "; panned, which [camera] cannot say" } else { "" }
-        );
+        let header =
+            format!("{}, saved from the window (from {}).\n{again} opens it again.", self.scene.title, self.source);
         let text = self.view_as_doc().to_scene_file(&header);
         let written = crate::output::AtomicFile::create(&path)
             .and_then(|f| {

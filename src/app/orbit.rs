@@ -78,7 +78,9 @@ impl OrbitCamera {
         let up = right.cross(forward);
         let units_per_point = 2.0 * self.distance * (0.5 * cam.fov_y_rad).tan() / height_points.max(1.0);
         self.target += (-right * dx + up * dy) * units_per_point;
-        let limit = 4.0 * crate::scene::VIEW_RADIUS;
+        // (as far as a scene file's [camera] target may lie, so that a view saved
+        // with Ctrl+S loads again)
+        let limit = crate::scene::params::bounds::CAMERA_TARGET_REACH;
         self.target = self.target.clamp(DVec3::splat(-limit), DVec3::splat(limit));
     }
 }

@@ -618,6 +618,9 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
     }
     if let (Some(c), Some(main)) = (&doc.camera, scene.views.first_mut()) {
         (main.eye_direction, main.eye_distance) = c.placed(main.eye_direction, main.eye_distance);
+        if let Some(t) = c.target {
+            main.target = DVec3::from_array(t);
+        }
     }
     scene
 }

@@ -327,7 +327,8 @@ impl Default for GyroParams {
 
 /// Where the main view's camera stands, as a scene file's `[camera]` gives it (a
 /// preset's best side): it orbits the view's target, z up. A key left out keeps the
-/// scene's own (`[camera] distance = 20` steps back from where the scene looks).
+/// scene's own (`[camera] distance = 20` steps back from where the scene looks;
+/// `target` moves what it looks at, as a pan in the window does).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraSpec {
@@ -341,11 +342,15 @@ pub struct CameraSpec {
     /// Distance from the target, scene units, in [`bounds::CAMERA_DISTANCE`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
+    /// The point looked at, x y z in scene units, each within
+    /// ±[`bounds::CAMERA_TARGET_REACH`]: where a pan in the window leaves it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target: Option<[f64; 3]>,
 }
 
 impl CameraSpec {
     /// Its keys, as a scene file and `--set camera.KEY=VALUE` name them.
-    pub const KEYS: [&'static str; 3] = ["azimuth_deg", "distance", "elevation_deg"];
+    pub const KEYS: [&'static str; 4] = ["azimuth_deg", "distance", "elevation_deg", "target"];
 
     /// What one of its [`CameraSpec::KEYS`] does and takes, in the words of the
     /// scenes' own parameter help (`versor scenes`); `None` for another key.
@@ -366,6 +371,10 @@ impl CameraSpec {
                 max_el = bounds::CAMERA_ELEVATION_DEG
             )),
             "distance" => Some(format!("how far the main view stands from what it looks at, {near} to {far}")),
+            "target" => Some(format!(
+                "what the main view looks at: x y z, each within ±{}",
+                crate::text::short_number(bounds::CAMERA_TARGET_REACH)
+            )),
             _ => None,
         }
     }
@@ -378,7 +387,7 @@ impl CameraSpec {
     /// ```
     /// # use versor::scene::params::CameraSpec;
     /// # use glam::DVec3;
-    /// let c = CameraSpec { azimuth_deg: Some(90.0), elevation_deg: Some(0.0), distance: None };
+    /// let c = CameraSpec { azimuth_deg: Some(90.0), elevation_deg: Some(0.0), ..CameraSpec::default() };
     /// let (d, r) = c.placed(DVec3::new(1.0, 0.0, 1.0), 8.0);
     /// assert!((d - DVec3::Y).length() < 1e-15 && r == 8.0);
     /// // the elevation alone: the scene's own azimuth (here +x) kept
@@ -480,6 +489,10 @@ pub mod bounds {
     /// Highest a camera's elevation goes, in degrees either way: straight down on
     /// the target from above (90) or below (−90).
     pub const CAMERA_ELEVATION_DEG: f64 = 90.0;
+    /// Farthest a camera's target lies from the origin along each axis, in scene
+    /// units: as far as a pan in the window takes it, four times the views' radius
+    /// ([`crate::scene::VIEW_RADIUS`]).
+    pub const CAMERA_TARGET_REACH: f64 = 4.0 * crate::scene::VIEW_RADIUS;
     /// Shortest and longest period of an animation, in seconds.
     pub const PERIOD_RANGE_S: (f64, f64) = (1e-3, 1e6);
     /// Thickest tube, in scene units (the unit sphere has radius 1).
@@ -1108,6 +1121,14 @@ impl SceneDoc {
                 return Err(err(format!(
                     "camera.distance = {} is outside [{near}, {far}]",
                     crate::text::short_number(d)
+                )));
+            }
+            let reach = CAMERA_TARGET_REACH;
+            if let Some(x) = c.target.iter().flatten().find(|x| x.is_nan() || x.abs() > reach) {
+                return Err(err(format!(
+                    "camera.target: {} is outside ±{}",
+                    crate::text::short_number(*x),
+                    crate::text::short_number(reach)
                 )));
             }
         }

@@ -195,14 +195,16 @@ Examples:
   versor record --scene hopf --set hopf.pattern=random --set hopf.count=1000 --set hopf.spin_deg_per_s=30 -o spin.rrd --duration 4
   versor record --scene gimbal-lock-ypr --spawn
   versor record --scene assets/belt-trick.toml --connect rerun+http://127.0.0.1:9876/proxy
-  versor record --scene s3-grid --serve --port 9877";
+  versor record --scene s3-grid --serve --port 9877
+  versor record --scene assets/ -o lecture/      (a folder of scene files: a recording each)";
 
 /// Which scene, and parameter overrides.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SceneArgs {
     /// A built-in scene (hopf, s3-grid, gimbal, double-cover, exp-map, subgroups, gyro), a preset
     /// (see `versor scenes`), or a scene file (TOML; `-` reads one from standard input;
-    /// `versor render` also takes a folder of them, drawing a PNG each).
+    /// `versor render` and `versor record` also take a folder of them, a PNG or a
+    /// recording each, with `-o DIR/`).
     #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
     pub scene: String,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
@@ -229,7 +231,8 @@ pub struct RecordArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
     /// Write an .rrd file (complete, or not at all), or `-` to stream it to standard
-    /// output (`versor record ... -o - | rerun -`).
+    /// output (`versor record ... -o - | rerun -`); for a folder of scene files, a
+    /// folder DIR/ of them, one a slide.
     #[arg(short, long, value_name = "OUT.rrd")]
     pub output: Option<PathBuf>,
     /// Start a Rerun viewer and stream to it.
@@ -708,14 +711,14 @@ fn on_path(name: &str) -> bool {
     std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join(name).is_file()))
 }
 
-fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
-    use crate::rerun_sink;
-    let doc = args.scene.load()?;
-    let natural = crate::scene::build(&doc, 0.0);
+/// A recording's timing for `doc` with `args`' `--fps` and `--duration`, and whether
+/// its scene moves, checked against [`MAX_RECORD_POINTS`].
+fn record_timing(args: &RecordArgs, doc: &crate::scene::SceneDoc) -> anyhow::Result<(crate::rerun_sink::Timing, bool)> {
+    let natural = crate::scene::build(doc, 0.0);
     let timing = timing(args.fps, args.duration, if natural.animated { natural.period_secs } else { 0.0 })?;
     // a recording is bounded too: 200k fibers for a minute at 30 fps would be 270 GB
     let frames = if natural.animated { timing.frames() } else { 1 };
-    let per_frame = rerun_sink::points_per_frame(&natural);
+    let per_frame = crate::rerun_sink::points_per_frame(&natural);
     let points = per_frame.saturating_mul(frames);
     if points > MAX_RECORD_POINTS {
         return Err(user_error(format!(
@@ -724,6 +727,82 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
             points * 12 / 1_000_000_000
         )));
     }
+    Ok((timing, natural.animated))
+}
+
+/// `versor record --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
+/// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one recording,
+/// `DIR/NAME.rrd` after the file's name and named so in the viewer, each what
+/// recording its file alone with the same flags gives. Everything is checked before
+/// the first is written, and the folder appears whole or not at all.
+fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
+    refuse_sets_with_folder(&args.scene.sets)?;
+    let refuse = |what: String| {
+        Err(user_error(format!(
+            "{what}: a folder of slides is recorded to a folder of .rrd files, one a slide: -o DIR/"
+        )))
+    };
+    let Some(out) = &args.output else {
+        let sink = if args.spawn {
+            "--spawn"
+        } else if args.serve {
+            "--serve"
+        } else {
+            "--connect"
+        };
+        return refuse(sink.to_owned());
+    };
+    let text = out.to_string_lossy();
+    if text == "-" || !(text.ends_with('/') || out.is_dir() || out.extension().is_none()) {
+        return refuse(format!("-o {text}"));
+    }
+    // (the flags first, so that a bad one is not taken for a slide's fault)
+    timing(args.fps, args.duration, 0.0)?;
+    let slides = lecture_slides(dir)?;
+    let mut plans = Vec::with_capacity(slides.len());
+    for (path, doc) in &slides {
+        let (timing, animated) = record_timing(args, doc).map_err(|e| user_error(format!("{path}: {e:#}")))?;
+        let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide").to_owned();
+        plans.push((name, doc, timing, animated));
+    }
+    let dest = new_folder(out)?;
+    let tmp = dest.path().to_path_buf();
+    std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", out.display())))?;
+    let bar = progress_bar(plans.len() as u64, "slides");
+    let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
+    for (name, doc, timing, _) in &plans {
+        let file = tmp.join(format!("{name}.rrd"));
+        let rec = rerun::RecordingStreamBuilder::new("versor")
+            .recording_name(name.as_str())
+            .save(&file)
+            .map_err(|e| user_error(format!("{}: cannot write: {e}", out.display())))?;
+        let stats = crate::rerun_sink::record_until(&rec, doc, *timing, interrupted).map_err(rerr)?;
+        if stats.stopped {
+            return Err(Interrupted::default().into()); // the folder goes with `dest`
+        }
+        rec.flush_blocking().map_err(|e| anyhow::anyhow!("rerun: flushing {}: {e}", file.display()))?;
+        drop(rec); // writes the footer
+        bar.inc(1);
+    }
+    check_interrupt()?;
+    dest.commit()?;
+    bar.finish_and_clear();
+    crate::say!(
+        "wrote {} to {}, a recording each; open them with `rerun {}*.rrd`",
+        count(plans.len() as u64, "slide"),
+        out.display(),
+        crate::text::shell_word(&format!("{}/", text.trim_end_matches('/')))
+    );
+    Ok(())
+}
+
+fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
+    use crate::rerun_sink;
+    if crate::scene::SceneDoc::is_folder(&args.scene.scene) {
+        return record_slides(args, &args.scene.scene);
+    }
+    let doc = args.scene.load()?;
+    let (timing, animated) = record_timing(args, &doc)?;
     let builder = rerun::RecordingStreamBuilder::new("versor");
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if args.output.as_deref() == Some(std::path::Path::new("-")) {
@@ -756,7 +835,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         check_interrupt()?;
         tmp.commit()?;
         // (a still scene is its one frame, whatever --duration asked)
-        let span = if natural.animated {
+        let span = if animated {
             format!("{} s at {} fps", short_fixed(timing.duration_secs), short(timing.fps))
         } else {
             "a still scene".to_owned()

@@ -585,6 +585,11 @@ fn every_command_the_readme_and_the_help_show_is_one_versor_takes() {
                 let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
                 (Some(SceneArgs { scene: slides[0].0.clone(), sets: a.scene.sets.clone() }), a.camera.as_deref())
             }
+            Some(Command::Record(a)) if versor::scene::SceneDoc::is_folder(&a.scene.scene) => {
+                let slides = versor::scene::SceneDoc::slides_in(&a.scene.scene);
+                let slides = slides.unwrap_or_else(|e| panic!("{place}: `{line}`: {}", e.0));
+                (Some(SceneArgs { scene: slides[0].0.clone(), sets: a.scene.sets.clone() }), None)
+            }
             Some(Command::View(a)) => {
                 let scene = a.scene.clone().map(|scene| SceneArgs { scene, sets: a.sets.clone() });
                 (scene, a.camera.as_deref())
@@ -712,11 +717,10 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
     assert_eq!(rows.len(), 9, "{listed}");
     assert_eq!(rows[0][..3], ["1", "assets/belt-trick.toml", "double-cover"]);
     assert_eq!(rows[6][..], ["7", "assets/hopf-link.toml", "hopf", "The", "Hopf", "link"]);
-    // a folder is no scene to record: it says where a folder is taken
+    // recorded, it is a folder of recordings (tests/record.rs), not one file
     assert_user_error(
         &versor(&["record", "--scene", "assets", "-o", dir.join("x.rrd").to_str().unwrap()], ""),
-        "assets: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: \
-         `versor view --scene assets` shows them, `versor render --scene assets -o DIR/` draws each)",
+        "a folder of slides is recorded to a folder of .rrd files, one a slide: -o DIR/",
     );
     // and rendered, it is a folder of PNGs, one a slide at one moment
     let png = dir.join("x.png");

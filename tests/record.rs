@@ -577,3 +577,75 @@ fn scenes_lists_names_parameters_and_presets() {
         assert!(text.contains(needle), "{needle} missing from:\n{text}");
     }
 }
+
+#[test]
+fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
+    let dir = common::scratch_dir("record-slides");
+    let slides = dir.join("lecture");
+    std::fs::create_dir_all(&slides).unwrap();
+    std::fs::copy("assets/hopf-link.toml", slides.join("01-link.toml")).unwrap();
+    std::fs::copy("assets/gimbal-lock-ypr.toml", slides.join("02-lock.toml")).unwrap();
+    let out = dir.join("out");
+    let flags = ["--duration", "0.5", "--fps", "10"];
+    let record = |scene: &std::path::Path, to: &std::path::Path| {
+        versor(&[&["record", "--scene", scene.to_str().unwrap()], &flags[..], &["-o", to.to_str().unwrap()]].concat())
+    };
+    let o = record(&slides, &out);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(said.trim().starts_with(&format!("wrote 2 slides to {}, a recording each", out.display())), "{said}");
+    let mut names: Vec<String> =
+        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["01-link.rrd", "02-lock.rrd"]);
+    // each what `record --scene FILE` writes with the same flags (its entities, their
+    // archetypes and timelines), and named after its file for the viewer's list
+    for name in ["01-link", "02-lock"] {
+        let one = dir.join(format!("{name}.rrd"));
+        assert!(record(&slides.join(format!("{name}.toml")), &one).status.success());
+        let slide = out.join(format!("{name}.rrd"));
+        assert_eq!(read_rrd(&slide), read_rrd(&one), "{name}");
+        let f = std::io::BufReader::new(std::fs::File::open(&slide).unwrap());
+        let named = rerun::external::re_log_encoding::rrd::DecoderApp::decode_eager(f).unwrap().any(|m| match m {
+            Ok(rerun::log::LogMsg::ArrowMsg(_, arrow)) => {
+                let chunk = rerun::log::Chunk::from_arrow_msg(&arrow).unwrap();
+                // (the arrow batch's own Debug writes its strings out)
+                chunk.entity_path().to_string().contains("properties")
+                    && format!("{:?}", arrow.batch).contains(&format!("\"{name}\""))
+            }
+            _ => false,
+        });
+        assert!(named, "{name}: the recording's name");
+    }
+    // the moving slide records time; the still one a frame
+    assert!(read_rrd(&out.join("02-lock.rrd")).0.values().any(|e| e.2.contains("time")));
+    // refused, one line each, nothing written: another sink, a --set, a folder in use,
+    // a slide that does not load
+    let s = slides.to_str().unwrap();
+    let fresh = dir.join("fresh");
+    let f = fresh.to_str().unwrap();
+    let rrd = dir.join("x.rrd");
+    let bad = slides.join("03-bad.toml");
+    let cases: &[(&[&str], String)] = &[
+        (&["record", "--scene", s, "-o", rrd.to_str().unwrap()], format!("-o {}: a folder of slides", rrd.display())),
+        (&["record", "--scene", s, "--spawn"], "--spawn: a folder of slides is recorded to a folder".into()),
+        (&["record", "--scene", s, "-o", "-"], "-o -: a folder of slides".into()),
+        (&["record", "--scene", s, "--set", "hopf.count=3", "-o", f], "--set hopf.count=3: with a folder".into()),
+        (&["record", "--scene", s, "-o", out.to_str().unwrap()], "the folder exists and is not empty".into()),
+        (&["record", "--scene", s, "--fps", "0", "-o", f], "error: --fps 0".into()),
+        (&["record", "--scene", s, "-o", f], format!("{}:3:1: unknown field `cont`", bad.display())),
+    ];
+    for (i, (args, says)) in cases.iter().enumerate() {
+        if i == cases.len() - 1 {
+            std::fs::write(&bad, "scene = \"hopf\"\n[hopf]\ncont = 3\n").unwrap();
+        }
+        let o = versor(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            o.status.code() == Some(2) && err.lines().count() == 1 && err.contains(says.as_str()),
+            "{args:?}: {err}"
+        );
+        assert!(!fresh.exists() && !rrd.exists(), "{args:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

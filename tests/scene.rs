@@ -761,6 +761,11 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     }
     let e = SceneDoc::load("torus").unwrap_err().0;
     assert!(e.contains("hopf") && e.contains("belt-trick"), "{e}");
+    // a folder is no one scene: loading one says which commands take it
+    let e = SceneDoc::load("assets").unwrap_err().0;
+    assert!(
+        e.starts_with("assets: is a folder, not a scene file") && e.contains("versor record --scene assets -o DIR/")
+    );
 }
 
 #[test]

@@ -794,7 +794,7 @@ impl SceneDoc {
         let path = Path::new(scene);
         if path.is_dir() {
             return Err(err(format!(
-                "{scene}: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: `versor view --scene {scene}` shows them, `versor render --scene {scene} -o DIR/` draws each)"
+                "{scene}: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: `versor view --scene {scene}` shows them, `versor render --scene {scene} -o DIR/` draws each, `versor record --scene {scene} -o DIR/` records each)"
             )));
         }
         // a file, or what reads as one: a pipe (`--scene <(…)`, /dev/stdin)

@@ -730,6 +730,17 @@ fn record_timing(args: &RecordArgs, doc: &crate::scene::SceneDoc) -> anyhow::Res
     Ok((timing, natural.animated))
 }
 
+/// A Rerun recording named `name` (a preset's, a scene file's or a slide's), of the
+/// application `versor-NAME` (Rerun puts any character it does not take in an
+/// application id as `-`, with a hash). Rerun keeps one blueprint (the layout) for
+/// all the recordings of an application: with one for every versor recording, a
+/// lecture's recordings opened together, or a second scene streamed to a viewer, all
+/// took the layout of the last (the Hopf link's views laid out as the gimbal rig's).
+fn recording_builder(name: &str) -> rerun::RecordingStreamBuilder {
+    let app = rerun::ApplicationId::try_new(format!("versor-{name}")).unwrap_or_else(|_| "versor".into());
+    rerun::RecordingStreamBuilder::new(app).recording_name(name)
+}
+
 /// `versor record --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
 /// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one recording,
 /// `DIR/NAME.rrd` after the file's name and named so in the viewer, each what
@@ -772,8 +783,7 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     for (name, doc, timing, _) in &plans {
         let file = tmp.join(format!("{name}.rrd"));
-        let rec = rerun::RecordingStreamBuilder::new("versor")
-            .recording_name(name.as_str())
+        let rec = recording_builder(name)
             .save(&file)
             .map_err(|e| user_error(format!("{}: cannot write: {e}", out.display())))?;
         let stats = crate::rerun_sink::record_until(&rec, doc, *timing, interrupted).map_err(rerr)?;
@@ -803,7 +813,10 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     }
     let doc = args.scene.load()?;
     let (timing, animated) = record_timing(args, &doc)?;
-    let builder = rerun::RecordingStreamBuilder::new("versor");
+    // (named after the preset or file, or the scene for standard input)
+    let source = &args.scene.scene;
+    let name = Path::new(source).file_stem().and_then(|s| s.to_str()).filter(|_| source != "-");
+    let builder = recording_builder(name.unwrap_or(doc.scene.as_str()));
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if args.output.as_deref() == Some(std::path::Path::new("-")) {
         // (rerun would keep a recording meant for a terminal in memory and drop it)

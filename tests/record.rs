@@ -333,6 +333,15 @@ fn read_rrd(path: &std::path::Path) -> (Summary, bool) {
     summarize(&msgs)
 }
 
+/// The application ids of an .rrd file's stores (its recording's and its blueprint's).
+fn application_ids(path: &std::path::Path) -> BTreeSet<String> {
+    let f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    rerun::external::re_log_encoding::rrd::DecoderApp::decode_eager(f)
+        .unwrap()
+        .map(|m| m.unwrap().store_id().application_id().to_string())
+        .collect()
+}
+
 #[test]
 fn record_writes_a_complete_rrd_that_reads_back() {
     let dir = common::scratch_dir("record");
@@ -357,6 +366,8 @@ fn record_writes_a_complete_rrd_that_reads_back() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (s, blueprint) = read_rrd(&out);
     assert!(blueprint);
+    // of an application of its own, whose layout Rerun keeps apart from other scenes'
+    assert_eq!(application_ids(&out), BTreeSet::from(["versor-hopf".to_owned()]));
     assert!(s["/world/fibers/circles"].2.contains("time"));
     assert!(has(&s, "/world/fibers/circles", "LineStrips3D"));
     // nothing but the file is left behind
@@ -616,6 +627,8 @@ fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
             _ => false,
         });
         assert!(named, "{name}: the recording's name");
+        // and its application: a layout of its own when the slides are opened together
+        assert_eq!(application_ids(&slide), BTreeSet::from([format!("versor-{name}")]));
     }
     // the moving slide records time; the still one a frame
     assert!(read_rrd(&out.join("02-lock.rrd")).0.values().any(|e| e.2.contains("time")));

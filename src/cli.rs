@@ -127,7 +127,8 @@ Examples:
   versor render --scene belt-trick --time 5 --no-text -o plain.png     (no labels, key, notes or titles)
   versor render --scene gimbal-lock-ypr --time 5 --theme light -o slide.png   (dark on pale grey)
   versor render --scene hopf-link -o - > link.png                  (one PNG to standard output)
-  versor render --scene assets/ --width 1280 --height 720 -o slides/   (a folder of scene files: a PNG each)";
+  versor render --scene assets/ --width 1280 --height 720 -o slides/   (a folder of scene files: a PNG each)
+  versor render --scene assets/ --frames 60 --fps 15 -o moving/        (and a GIF each that moves)";
 
 /// Arguments of `versor render`.
 #[derive(Debug, clap::Args)]
@@ -152,7 +153,8 @@ pub struct RenderArgs {
     /// Camera as `AZ,EL[,DIST]`: azimuth and elevation in degrees, distance in scene units.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
     pub camera: Option<String>,
-    /// Number of frames of an animation (GIF or DIR/).
+    /// Number of frames of an animation (GIF or DIR/; for a folder of slides, a GIF
+    /// each that moves).
     #[arg(long, value_name = "N", value_parser = whole::<u64, 0, { u64::MAX as i128 }>, allow_negative_numbers = true)]
     pub frames: Option<u64>,
     /// Frames per second of an animation.
@@ -1044,6 +1046,73 @@ impl<'a> Drawing<'a> {
     }
 }
 
+/// Checks that `args` can make a GIF: its sides are u16, its delays whole hundredths
+/// of a second ([`GIF_FPS`]), and it has no partial transparency. `slides`: the GIFs
+/// are a folder of slides' animations, whose refusals say how to make pictures of
+/// them instead.
+fn check_gif(args: &RenderArgs, slides: bool) -> anyhow::Result<()> {
+    let (gif, rate, transparent) = if slides {
+        (
+            "a slide that moves is drawn as a GIF, which",
+            "leave out --frames for a picture a slide",
+            "leave out --frames",
+        )
+    } else {
+        ("a GIF", "write numbered PNGs (-o DIR/) for another rate", "write -o OUT.png or numbered PNGs (-o DIR/)")
+    };
+    if u16::try_from(args.width).is_err() || u16::try_from(args.height).is_err() {
+        return Err(user_error(format!(
+            "--width/--height: {gif} is at most {} pixels a side, not {}x{}",
+            u16::MAX,
+            args.width,
+            args.height
+        )));
+    }
+    if !GIF_FPS.contains(&args.fps) {
+        return Err(user_error(format!(
+            "--fps {}: {gif} plays {} to {} frames a second (its delays are whole hundredths of a second); {rate}",
+            short(args.fps),
+            GIF_FPS.start(),
+            GIF_FPS.end()
+        )));
+    }
+    if args.transparent {
+        return Err(user_error(format!("--transparent: {gif} has no partial transparency; {transparent}")));
+    }
+    Ok(())
+}
+
+/// Writes `frames` frames drawn by `frame_at` to `file` as a looping GIF of
+/// `args`' size at its `--fps` (checked by [`check_gif`]), reduced to 256 colours
+/// on another thread as the next is drawn ([`draw_and_encode`]).
+fn write_gif(
+    args: &RenderArgs,
+    file: std::fs::File,
+    frames: u64,
+    frame_at: impl FnMut(u64) -> anyhow::Result<image::RgbaImage>,
+) -> anyhow::Result<()> {
+    let (gw, gh) = u16::try_from(args.width).ok().zip(u16::try_from(args.height).ok()).context("a GIF's sides")?;
+    let mut enc = gif::Encoder::new(io::BufWriter::new(file), gw, gh, &[])
+        .and_then(|mut enc| enc.set_repeat(gif::Repeat::Infinite).map(|()| enc))
+        .context("writing the gif")?;
+    let delays: Vec<u16> = gif_delays_cs(args.fps, frames).collect();
+    draw_and_encode(
+        frames,
+        frame_at,
+        |i, img| {
+            // 256 colours and LZW, the slow part, away from the file
+            let mut rgba = img.into_raw();
+            let mut f = gif::Frame::from_rgba_speed(gw, gh, &mut rgba, 10);
+            f.delay = delays[i as usize];
+            f.dispose = gif::DisposalMethod::Background;
+            f.make_lzw_pre_encoded();
+            Ok(f)
+        },
+        |f| enc.write_lzw_pre_encoded_frame(&f).context("writing the gif"),
+    )?;
+    enc.into_inner().and_then(|mut out| Ok(out.flush()?)).context("writing the gif")
+}
+
 /// Where `versor render` writes, as named by `-o`, with `F` the file it writes to
 /// (`()` while the arguments are checked, before anything is made on disk, then
 /// the [`AtomicFile`] committed when the picture is whole; standard output has none).
@@ -1110,8 +1179,11 @@ fn lecture_slides(dir: &str) -> anyhow::Result<Vec<(String, crate::scene::SceneD
 /// `versor render --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
 /// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one picture at
 /// `--time`, `DIR/NAME.png` after the file's name, for a handout or another
-/// program's slides. Everything is checked before the first is drawn, and the
-/// folder appears whole or not at all.
+/// program's slides; with `--frames N`, a slide whose scene moves as
+/// `DIR/NAME.gif`, N frames from that moment (a still one stays a picture). Each
+/// is what rendering its file alone to that name with the same flags draws.
+/// Everything is checked before the first is drawn, and the folder appears whole
+/// or not at all.
 fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     refuse_sets_with_folder(&args.scene.sets)?;
     // (a folder is all it can be: `-o slides` is taken as `-o slides/`)
@@ -1119,49 +1191,104 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     let folder = text.ends_with('/') || args.output.is_dir() || args.output.extension().is_none();
     if text == "-" || !folder {
         return Err(user_error(format!(
-            "-o {text}: a folder of slides is drawn to a folder of PNGs, one a slide: -o DIR/"
+            "-o {text}: a folder of slides is drawn to a folder of pictures, one a slide: -o DIR/"
         )));
     }
-    if let Some(n) = args.frames.filter(|n| *n != 1) {
-        return Err(user_error(format!("--frames {n}: a folder of slides is drawn one picture a slide, at --time")));
+    let frames = args.frames.unwrap_or(1);
+    if frames == 0 {
+        return Err(user_error("--frames 0: must be at least 1"));
+    }
+    if frames > MAX_FRAMES {
+        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
+    }
+    if frames > 1 {
+        check_fps(args.fps)?;
+        check_gif(args, true)?;
     }
     if let Some(t) = args.time {
         check_time(t)?;
     }
     check_samples(args.samples)?;
     let slides = lecture_slides(dir)?;
+    /// A slide as it is drawn.
+    struct Shot<'d> {
+        /// `NAME.png`, or `NAME.gif` for an animation
+        file: String,
+        frames_of: crate::scene::Frames<'d>,
+        /// its moment (the first frame's), and the scene then
+        time: f64,
+        first: crate::scene::Scene,
+        camera: crate::render::Camera,
+        moving: bool,
+    }
     let mut shots = Vec::with_capacity(slides.len());
     for (path, doc) in &slides {
-        let scene = crate::scene::Frames::new(doc).at(args.time.or(doc.time_s).unwrap_or(0.0));
-        let camera = parse_camera(args.camera.as_deref(), &scene.views[0])?;
+        let frames_of = crate::scene::Frames::new(doc);
+        let time = args.time.or(doc.time_s).unwrap_or(0.0);
+        let first = frames_of.at(time);
+        let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
         let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide");
-        shots.push((format!("{name}.png"), scene, camera));
+        let moving = frames > 1 && first.animated;
+        let file = format!("{name}.{}", if moving { "gif" } else { "png" });
+        shots.push(Shot { file, frames_of, time, first, camera, moving });
     }
     let dest = new_folder(&args.output)?;
     let drawing = Drawing::new(args)?;
-    let bar = progress_bar(shots.len() as u64, "slides");
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp)
         .map_err(|e| user_error(format!("-o {}: cannot create: {e}", args.output.display())))?;
-    draw_and_encode(
-        shots.len() as u64,
-        |i| {
-            check_interrupt()?;
-            let (_, scene, camera) = &shots[i as usize];
-            // (each slide's labels placed afresh)
-            let img = drawing.picture(scene, camera, &std::cell::RefCell::default())?;
-            bar.inc(1);
-            Ok(img)
-        },
-        |i, img| Ok(img.save_with_format(tmp.join(&shots[i as usize].0), image::ImageFormat::Png)?),
-        |()| Ok(()),
-    )?;
+    if frames == 1 {
+        // pictures only: each drawn as the one before is encoded
+        let bar = progress_bar(shots.len() as u64, "slides");
+        draw_and_encode(
+            shots.len() as u64,
+            |i| {
+                check_interrupt()?;
+                let shot = &shots[i as usize];
+                // (each slide's labels placed afresh)
+                let img = drawing.picture(&shot.first, &shot.camera, &std::cell::RefCell::default())?;
+                bar.inc(1);
+                Ok(img)
+            },
+            |i, img| Ok(img.save_with_format(tmp.join(&shots[i as usize].file), image::ImageFormat::Png)?),
+            |()| Ok(()),
+        )?;
+        bar.finish_and_clear();
+    } else {
+        let total = shots.iter().map(|s| if s.moving { frames } else { 1 }).sum();
+        let bar = progress_bar(total, "frames");
+        for shot in &shots {
+            // the labels' places from frame to frame, as `versor render` keeps them
+            let memory = std::cell::RefCell::new(crate::render::labels::Memory::default());
+            let frame_at = |i: u64| -> anyhow::Result<image::RgbaImage> {
+                check_interrupt()?;
+                let scene =
+                    if i == 0 { shot.first.clone() } else { shot.frames_of.at(shot.time + i as f64 / args.fps) };
+                let img = drawing.picture(&scene, &shot.camera, &memory)?;
+                bar.inc(1);
+                Ok(img)
+            };
+            let path = tmp.join(&shot.file);
+            if shot.moving {
+                let f = std::fs::File::create(&path).with_context(|| format!("writing {}", path.display()))?;
+                write_gif(args, f, frames, frame_at)?;
+            } else {
+                frame_at(0)?.save_with_format(&path, image::ImageFormat::Png)?;
+            }
+        }
+        bar.finish_and_clear();
+    }
     dest.commit()?;
-    bar.finish_and_clear();
     let (w, h) = (args.width, args.height);
     // (each at its file's moment unless --time named one)
     let at = args.time.map(|t| format!(", t = {} s", short(t))).unwrap_or_default();
-    crate::say!("wrote {} to {} ({w}x{h}{at})", count(shots.len() as u64, "slide"), args.output.display());
+    let moving = shots.iter().filter(|s| s.moving).count() as u64;
+    let animations = if frames > 1 {
+        format!(", {} of {} at {} fps", count(moving, "animation"), count(frames, "frame"), short(args.fps))
+    } else {
+        String::new()
+    };
+    crate::say!("wrote {} to {} ({w}x{h}{at}{animations})", count(shots.len() as u64, "slide"), args.output.display());
     Ok(())
 }
 
@@ -1219,31 +1346,8 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     }
     check_fps(args.fps)?;
     check_samples(args.samples)?;
-    // a GIF's sides are u16, and its delays whole hundredths of a second
-    let gif_size = u16::try_from(args.width).ok().zip(u16::try_from(args.height).ok());
     if matches!(out, RenderOutput::Gif(..)) {
-        if gif_size.is_none() {
-            return Err(user_error(format!(
-                "--width/--height: a GIF is at most {} pixels a side, not {}x{}",
-                u16::MAX,
-                args.width,
-                args.height
-            )));
-        }
-        if !GIF_FPS.contains(&args.fps) {
-            return Err(user_error(format!(
-                "--fps {}: a GIF plays {} to {} frames a second (its delays are whole hundredths of a second); \
-                 write numbered PNGs (-o DIR/) for another rate",
-                short(args.fps),
-                GIF_FPS.start(),
-                GIF_FPS.end()
-            )));
-        }
-    }
-    if args.transparent && matches!(out, RenderOutput::Gif(..)) {
-        return Err(user_error(
-            "--transparent: a GIF has no partial transparency; write -o OUT.png or numbered PNGs (-o DIR/)",
-        ));
+        check_gif(args, false)?;
     }
     // check the destination before any GPU work
     let out = match out {
@@ -1323,27 +1427,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             crate::say!("wrote {} ({w}x{h}, t = {} s)", p.display(), short(time));
         }
         RenderOutput::Gif(p, dest) => {
-            // (checked with the other arguments)
-            let (gw, gh) = gif_size.context("a GIF's sides")?;
-            let mut enc = gif::Encoder::new(io::BufWriter::new(dest.file()?), gw, gh, &[])
-                .and_then(|mut enc| enc.set_repeat(gif::Repeat::Infinite).map(|()| enc))
-                .context("writing the gif")?;
-            let delays: Vec<u16> = gif_delays_cs(args.fps, frames).collect();
-            draw_and_encode(
-                frames,
-                counted,
-                |i, img| {
-                    // 256 colours and LZW, the slow part, away from the file
-                    let mut rgba = img.into_raw();
-                    let mut f = gif::Frame::from_rgba_speed(gw, gh, &mut rgba, 10);
-                    f.delay = delays[i as usize];
-                    f.dispose = gif::DisposalMethod::Background;
-                    f.make_lzw_pre_encoded();
-                    Ok(f)
-                },
-                |f| enc.write_lzw_pre_encoded_frame(&f).context("writing the gif"),
-            )?;
-            enc.into_inner().and_then(|mut out| Ok(out.flush()?)).context("writing the gif")?;
+            write_gif(args, dest.file()?, frames, counted)?;
             dest.commit()?;
             bar.finish_and_clear();
             crate::say!("wrote {} ({}, {w}x{h}, {} fps)", p.display(), count(frames, "frame"), short(args.fps));

@@ -722,14 +722,20 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
         &versor(&["record", "--scene", "assets", "-o", dir.join("x.rrd").to_str().unwrap()], ""),
         "a folder of slides is recorded to a folder of .rrd files, one a slide: -o DIR/",
     );
-    // and rendered, it is a folder of PNGs, one a slide at one moment
+    // and rendered, it is a folder of pictures, one a slide at one moment (or, with
+    // --frames, a GIF a slide that moves: tests/render.rs)
     let png = dir.join("x.png");
     let folder = format!("{}/", dir.join("x").display());
     for (args, said) in [
-        (vec!["-o", png.to_str().unwrap()], "a folder of slides is drawn to a folder of PNGs, one a slide: -o DIR/"),
-        (vec!["-o", "-"], "a folder of slides is drawn to a folder of PNGs"),
+        (
+            vec!["-o", png.to_str().unwrap()],
+            "a folder of slides is drawn to a folder of pictures, one a slide: -o DIR/",
+        ),
+        (vec!["-o", "-"], "a folder of slides is drawn to a folder of pictures"),
         (vec!["--set", "hopf.count=3", "-o", &folder], "--set hopf.count=3: with a folder of slides"),
-        (vec!["--frames", "12", "-o", &folder], "--frames 12: a folder of slides is drawn one picture a slide"),
+        (vec!["--frames", "0", "-o", &folder], "--frames 0: must be at least 1"),
+        (vec!["--frames", "12", "--fps", "60", "-o", &folder], "--fps 60: a slide that moves is drawn as a GIF"),
+        (vec!["--frames", "12", "--transparent", "-o", &folder], "--transparent: a slide that moves is drawn as a GIF"),
         (vec!["--time", "nan", "-o", &folder], "--time"),
     ] {
         let mut all = vec!["render", "--scene", bad];

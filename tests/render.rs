@@ -1287,5 +1287,38 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
         versor(&[&["render", "--scene", slides.to_str().unwrap()], &size[..], &["-o", out.to_str().unwrap()]].concat());
     assert_eq!(again.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&again.stderr).contains("the folder exists and is not empty"));
+    // with --frames, a slide that moves is a GIF from its moment, the one that does
+    // not a picture: each what rendering its file alone to that name draws
+    let animated = dir.join("animated");
+    let frames = ["--frames", "6", "--fps", "12"];
+    let o = versor(
+        &[
+            &["render", "--scene", slides.to_str().unwrap()],
+            &size[..],
+            &frames[..],
+            &["-o", animated.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(said.trim().ends_with("(320x180, t = 3.38 s, 1 animation of 6 frames at 12 fps)"), "{said}");
+    let mut names: Vec<String> =
+        std::fs::read_dir(&animated).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["01-link.png", "02-lock.gif"]);
+    for (name, flags) in [("01-link.png", &size[..]), ("02-lock.gif", &[&size[..], &frames[..]].concat()[..])] {
+        let one = dir.join(name);
+        let stem = name.split('.').next().unwrap();
+        let file = slides.join(format!("{stem}.toml"));
+        let args = [&["render", "--scene", file.to_str().unwrap()], flags, &["-o", one.to_str().unwrap()]].concat();
+        assert!(versor(&args).status.success());
+        assert!(std::fs::read(&one).unwrap() == std::fs::read(animated.join(name)).unwrap(), "{name}");
+    }
+    let gif = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(
+        std::fs::File::open(animated.join("02-lock.gif")).unwrap(),
+    ))
+    .unwrap();
+    assert_eq!(image::AnimationDecoder::into_frames(gif).count(), 6);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -592,10 +592,7 @@ fn scenes_lists_names_parameters_and_presets() {
 #[test]
 fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
     let dir = common::scratch_dir("record-slides");
-    let slides = dir.join("lecture");
-    std::fs::create_dir_all(&slides).unwrap();
-    std::fs::copy("assets/hopf-link.toml", slides.join("01-link.toml")).unwrap();
-    std::fs::copy("assets/gimbal-lock-ypr.toml", slides.join("02-lock.toml")).unwrap();
+    let slides = common::two_slides(&dir);
     let out = dir.join("out");
     let flags = ["--duration", "0.5", "--fps", "10"];
     let record = |scene: &std::path::Path, to: &std::path::Path| {
@@ -605,10 +602,7 @@ fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
     let said = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{said}");
     assert!(said.trim().starts_with(&format!("wrote 2 slides to {}, a recording each", out.display())), "{said}");
-    let mut names: Vec<String> =
-        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
-    names.sort();
-    assert_eq!(names, ["01-link.rrd", "02-lock.rrd"]);
+    assert_eq!(common::file_names(&out), ["01-link.rrd", "02-lock.rrd"]);
     // each what `record --scene FILE` writes with the same flags (its entities, their
     // archetypes and timelines), and named after its file for the viewer's list
     for name in ["01-link", "02-lock"] {

@@ -1249,10 +1249,7 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
         return;
     }
     let dir = common::scratch_dir("render-slides");
-    let slides = dir.join("lecture");
-    std::fs::create_dir_all(&slides).unwrap();
-    std::fs::copy("assets/hopf-link.toml", slides.join("01-link.toml")).unwrap();
-    std::fs::copy("assets/gimbal-lock-ypr.toml", slides.join("02-lock.toml")).unwrap();
+    let slides = common::two_slides(&dir);
     let out = dir.join("out");
     let size = ["--width", "320", "--height", "180", "--time", "3.38", "--camera", "40,25"];
     let o =
@@ -1260,10 +1257,7 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
     let said = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{said}");
     assert_eq!(said.trim(), format!("wrote 2 slides to {} (320x180, t = 3.38 s)", out.display()));
-    let mut names: Vec<String> =
-        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
-    names.sort();
-    assert_eq!(names, ["01-link.png", "02-lock.png"]);
+    assert_eq!(common::file_names(&out), ["01-link.png", "02-lock.png"]);
     // each the picture `render --scene FILE` draws with the same flags, byte for byte
     for name in ["01-link", "02-lock"] {
         let one = dir.join(format!("{name}.png"));
@@ -1303,10 +1297,7 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
     let said = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{said}");
     assert!(said.trim().ends_with("(320x180, t = 3.38 s, 1 animation of 6 frames at 12 fps)"), "{said}");
-    let mut names: Vec<String> =
-        std::fs::read_dir(&animated).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
-    names.sort();
-    assert_eq!(names, ["01-link.png", "02-lock.gif"]);
+    assert_eq!(common::file_names(&animated), ["01-link.png", "02-lock.gif"]);
     for (name, flags) in [("01-link.png", &size[..]), ("02-lock.gif", &[&size[..], &frames[..]].concat()[..])] {
         let one = dir.join(name);
         let stem = name.split('.').next().unwrap();

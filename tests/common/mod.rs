@@ -13,6 +13,25 @@ pub fn scratch_dir(name: &str) -> PathBuf {
     dir
 }
 
+/// A lecture of two slides in `dir/lecture`, copies of two presets' files: a still
+/// one (`01-link.toml`, the Hopf link) and one that moves (`02-lock.toml`, the
+/// gimbal lock). Returns the folder.
+pub fn two_slides(dir: &std::path::Path) -> PathBuf {
+    let slides = dir.join("lecture");
+    std::fs::create_dir_all(&slides).unwrap();
+    std::fs::copy("assets/hopf-link.toml", slides.join("01-link.toml")).unwrap();
+    std::fs::copy("assets/gimbal-lock-ypr.toml", slides.join("02-lock.toml")).unwrap();
+    slides
+}
+
+/// The names of the files in `dir`, sorted.
+pub fn file_names(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    names
+}
+
 /// Runs the versor binary with `args` to completion, capturing its output.
 pub fn versor(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_versor")).args(args).output().unwrap()

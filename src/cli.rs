@@ -772,10 +772,10 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     // (the flags first, so that a bad one is not taken for a slide's fault)
     timing(args.fps, args.duration, 0.0)?;
     let slides = lecture_slides(dir)?;
+    let names = slide_names(&slides)?;
     let mut plans = Vec::with_capacity(slides.len());
-    for (path, doc) in &slides {
+    for ((path, doc), name) in slides.iter().zip(names) {
         let (timing, animated) = record_timing(args, doc).map_err(|e| user_error(format!("{path}: {e:#}")))?;
-        let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide").to_owned();
         plans.push((name, doc, timing, animated));
     }
     let dest = new_folder(out)?;
@@ -1176,6 +1176,22 @@ fn lecture_slides(dir: &str) -> anyhow::Result<Vec<(String, crate::scene::SceneD
     crate::scene::SceneDoc::slides_in(dir).map_err(|e| user_error(e.0))
 }
 
+/// The name each of `slides` is written under (`NAME.png`, `NAME.gif`, `NAME.rrd`):
+/// its file's name without the extension. Two that would share one (`a.toml` and `a.TOML`, or
+/// names apart only in case, one file where a file system ignores case) are
+/// refused, where the second would have replaced the first.
+fn slide_names(slides: &[(String, crate::scene::SceneDoc)]) -> anyhow::Result<Vec<String>> {
+    let mut names: Vec<String> = Vec::with_capacity(slides.len());
+    for (path, _) in slides {
+        let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide").to_owned();
+        if let Some(i) = names.iter().position(|n| n.to_lowercase() == name.to_lowercase()) {
+            return Err(user_error(format!("{} and {path} would both be written as {name}; rename one", slides[i].0)));
+        }
+        names.push(name);
+    }
+    Ok(names)
+}
+
 /// `versor render --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
 /// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one picture at
 /// `--time`, `DIR/NAME.png` after the file's name, for a handout or another
@@ -1221,13 +1237,13 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
         camera: crate::render::Camera,
         moving: bool,
     }
+    let names = slide_names(&slides)?;
     let mut shots = Vec::with_capacity(slides.len());
-    for (path, doc) in &slides {
+    for ((_, doc), name) in slides.iter().zip(names) {
         let frames_of = crate::scene::Frames::new(doc);
         let time = args.time.or(doc.time_s).unwrap_or(0.0);
         let first = frames_of.at(time);
         let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
-        let name = Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("slide");
         let moving = frames > 1 && first.animated;
         let file = format!("{name}.{}", if moving { "gif" } else { "png" });
         shots.push(Shot { file, frames_of, time, first, camera, moving });

@@ -746,6 +746,18 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
         &versor(&["render", "--scene", bad, "-o", dir.join("out/").to_str().unwrap()], ""),
         "02-typo.toml:3:1: unknown field",
     );
+    // two slides that would be written under one name: refused, not one lost
+    let twins = dir.join("twins");
+    std::fs::create_dir_all(&twins).unwrap();
+    std::fs::write(twins.join("a.toml"), "scene = \"hopf\"\n").unwrap();
+    std::fs::write(twins.join("A.TOML"), "scene = \"gimbal\"\n").unwrap();
+    let t = twins.to_str().unwrap();
+    for command in ["render", "record"] {
+        assert_user_error(
+            &versor(&[command, "--scene", t, "-o", &folder], ""),
+            &format!("{t}/A.TOML and {t}/a.toml would both be written as a; rename one"),
+        );
+    }
     assert!(!dir.join("out").exists() && !dir.join("x").exists() && !png.exists(), "nothing written");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1501,7 +1501,9 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     let names: Vec<&str> = slides.iter().map(|s| versor::app::slide_name(s)).collect();
     assert_eq!(names, ["01-link", "02-lock", "03-belt"]);
     let folder = Some(dir.to_str().unwrap().to_owned());
-    let opts = ViewOptions { lecture_folder: folder, pictures_dir: Some(dir.clone()), ..options(&slides[0]) };
+    // (F12's pictures elsewhere: Ctrl+S saves into the lecture all the same)
+    let pictures = common::scratch_dir("app-slides-pictures");
+    let opts = ViewOptions { lecture_folder: folder, pictures_dir: Some(pictures.clone()), ..options(&slides[0]) };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
     h.run_steps(2);
     let press = |h: &mut Harness<'_, VersorApp>, key| {
@@ -1529,10 +1531,13 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     h.run_steps(2);
     assert!(h.query_by_label("02-lock").is_some(), "the slides in the key list");
     assert!(h.query_by_label("nested-tori").is_none(), "not the presets");
-    // a view saved as a scene file in the folder (Ctrl+S in a window run from it) is
+    // a view saved as a scene file (Ctrl+S) goes into the lecture's folder, and is
     // the next slide once the folder is listed again
     press_ctrl_s(&mut h);
     h.run_steps(2);
+    let saved = dir.join("versor-double-cover-001.toml");
+    assert_eq!(h.state().status.as_deref(), Some(format!("saved {}", saved.display()).as_str()));
+    assert!(saved.is_file() && std::fs::read_dir(&pictures).unwrap().next().is_none());
     h.state_mut().refresh_lecture();
     let names: Vec<&str> = h.state().lecture().iter().map(|s| versor::app::slide_name(s)).collect();
     assert_eq!(names, ["01-link", "02-lock", "03-belt", "versor-double-cover-001"]);
@@ -1550,6 +1555,8 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     h.run_steps(2);
     assert!(!h.state().lecture_is_slides() && h.state().lecture()[0] == "nested-tori");
     assert!(h.query_by_label("Slide").is_none() && h.query_by_label("Preset").is_some());
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&pictures).unwrap();
 }
 
 #[test]

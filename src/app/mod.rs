@@ -761,22 +761,23 @@ impl VersorApp {
         doc
     }
 
-    /// The first `versor-SCENE-N.EXT` not there yet in the folder F12 saves into (the
-    /// current one unless [`ViewOptions::pictures_dir`] says otherwise).
-    fn next_free_name(&self, ext: &str) -> PathBuf {
-        let at =
-            |name: String| self.options.pictures_dir.as_ref().map_or_else(|| PathBuf::from(&name), |d| d.join(&name));
+    /// The first `versor-SCENE-N.EXT` not there yet in `dir` (the current folder for
+    /// `None`).
+    fn next_free_name(&self, dir: Option<&std::path::Path>, ext: &str) -> PathBuf {
+        let at = |name: String| dir.map_or_else(|| PathBuf::from(&name), |d| d.join(&name));
         (1..10_000)
             .map(|n| at(format!("versor-{}-{n:03}.{ext}", self.doc.scene.as_str())))
             .find(|p| !p.exists())
             .unwrap_or_else(|| at(format!("versor-{}.{ext}", self.doc.scene.as_str())))
     }
 
-    /// Saves the view as a scene file, `versor-SCENE-N.toml` beside F12's pictures
-    /// ([`VersorApp::view_as_doc`]), for a lecture's folder of slides, and says how to
-    /// open it again.
+    /// Saves the view as a scene file, `versor-SCENE-N.toml`
+    /// ([`VersorApp::view_as_doc`]), and says how to open it again: into the folder of
+    /// the slides shown, where it is the lecture's next slide at once (its name sorts
+    /// after numbered ones), else beside F12's pictures.
     pub fn save_scene_file(&mut self) {
-        let path = self.next_free_name("toml");
+        let dir = self.options.lecture_folder.as_ref().map(PathBuf::from).or_else(|| self.options.pictures_dir.clone());
+        let path = self.next_free_name(dir.as_deref(), "toml");
         let again = format!("versor view --scene {}", crate::text::shell_word(&path.to_string_lossy()));
         let header =
             format!("{}, saved from the window (from {}).\n{again} opens it again.", self.scene.title, self.source);
@@ -803,7 +804,7 @@ impl VersorApp {
             self.status = Some("no GPU: use `versor render` to make pictures".to_owned());
             return;
         };
-        let path = self.next_free_name("png");
+        let path = self.next_free_name(self.options.pictures_dir.as_deref(), "png");
         let camera = self.orbit.to_camera();
         let result = vp
             .render_image(rs, &self.scene, &camera, size.0.max(1), size.1.max(1))

@@ -67,7 +67,8 @@ pub struct ViewArgs {
     /// A built-in scene, a preset (see `versor scenes`) or a scene file (TOML; `-` reads
     /// one from standard input; a file is read again each time it is saved), or a folder
     /// of scene files: a lecture's slides in file-name order (2 before 10), for keys 1-9 and Page
-    /// Down/Up; default: the last scene shown.
+    /// Down/Up, where Ctrl+S saves new ones (an empty folder: a new lecture); default: the
+    /// last scene shown.
     #[arg(long, value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
@@ -426,9 +427,15 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     let (scene, doc, lecture_folder) = match &args.scene {
         Some(dir) if crate::scene::SceneDoc::is_folder(dir) => {
             refuse_sets_with_folder(&args.sets)?;
-            // (a folder with no slides is refused by `slides_in`)
-            let (path, doc) = lecture_slides(dir)?.into_iter().next().context("the first slide")?;
-            (Some(path), Some(doc), Some(dir.clone()))
+            let files = crate::scene::SceneDoc::slide_files(dir).map_err(|e| user_error(e.0))?;
+            if files.is_empty() {
+                // a new lecture: the last scene (or the nested tori), whose view Ctrl+S
+                // saves into the folder as its first slide (the window says so)
+                (None, None, Some(dir.clone()))
+            } else {
+                let (path, doc) = lecture_slides(dir)?.into_iter().next().context("the first slide")?;
+                (Some(path), Some(doc), Some(dir.clone()))
+            }
         }
         Some(name) => {
             (Some(name.clone()), Some(SceneArgs { scene: name.clone(), sets: args.sets.clone() }.load()?), None)

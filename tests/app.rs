@@ -1486,6 +1486,47 @@ fn a_scene_file_shown_is_read_again_when_it_changes() {
 }
 
 #[test]
+fn an_empty_folder_is_a_new_lecture_whose_first_slide_ctrl_s_saves() {
+    let dir = common::scratch_dir("app-new-lecture");
+    let folder = dir.to_str().unwrap().to_owned();
+    let opts = ViewOptions {
+        lecture_folder: Some(folder.clone()),
+        reset_settings: true,
+        pictures_dir: Some(common::scratch_dir("app-pictures")),
+        ..Default::default()
+    };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    // the window opens (on the nested tori here), says the folder has no slides yet,
+    // and the keys step through none
+    assert!(h.state().lecture_is_slides() && h.state().lecture().is_empty());
+    let said = h.state().status.clone().unwrap_or_default();
+    assert_eq!(said, format!("{folder}: no slides yet: Ctrl+S saves the view as the first"));
+    let shown = h.state().source.clone();
+    for key in [egui::Key::Num1, egui::Key::PageDown, egui::Key::PageUp] {
+        h.key_press(key);
+        h.run_steps(1);
+        assert_eq!(h.state().source, shown, "{key:?}: no slide to go to");
+    }
+    assert_eq!(h.get_by_label("Slide").value().as_deref(), Some("—"));
+    // Ctrl+S: the first slide, in the folder, and Page Down goes to it
+    press_ctrl_s(&mut h);
+    h.run_steps(2);
+    h.state_mut().refresh_lecture();
+    let first = h.state().lecture().to_vec();
+    assert_eq!(first.len(), 1, "{first:?}");
+    assert!(std::path::Path::new(&first[0]).starts_with(&dir), "{first:?}");
+    h.key_press(egui::Key::PageDown);
+    h.run_steps(2);
+    assert_eq!(h.state().source, first[0]);
+    assert_eq!(
+        h.get_by_label("Slide").value().as_deref(),
+        Some(format!("1  {}", versor::app::slide_name(&first[0])).as_str())
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     let dir = common::scratch_dir("app-slides");
     let files = [

@@ -704,7 +704,17 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
     std::fs::write(bad.join("01-fine.toml"), "scene = \"hopf\"\n").unwrap();
     std::fs::write(bad.join("02-typo.toml"), "scene = \"hopf\"\n[hopf]\ncont = 3\n").unwrap();
     let (empty, bad) = (empty.to_str().unwrap(), bad.to_str().unwrap());
-    assert_user_error(&versor(&["view", "--scene", empty], ""), &format!("{empty}: no scene files (.toml)"));
+    // (a window on an empty folder is a new lecture: tests/app.rs; there is nothing to
+    // list, draw or record)
+    let nothing = format!("{}/", dir.join("nothing").display());
+    for command in [
+        &["scenes", empty][..],
+        &["render", "--scene", empty, "-o", &nothing],
+        &["record", "--scene", empty, "-o", &nothing],
+    ] {
+        assert_user_error(&versor(command, ""), &format!("{empty}: no scene files (.toml)"));
+    }
+    assert!(!dir.join("nothing").exists());
     assert_user_error(&versor(&["view", "--scene", bad], ""), &format!("{bad}/02-typo.toml:3:1: unknown field"));
     assert_user_error(
         &versor(&["view", "--scene", "assets", "--set", "hopf.count=3"], ""),

@@ -333,11 +333,16 @@ impl VersorApp {
         let scene = scene::build(&doc, time);
         let orbit = OrbitCamera::from_camera(&crate::render::Camera::for_view(&scene.views[0]));
         let watched = Watched::of(&source);
+        // (a folder with no slides yet: none, until Ctrl+S saves the first there)
         let lecture = options
             .lecture_folder
             .as_deref()
-            .and_then(|f| SceneDoc::slide_files(f).ok())
-            .unwrap_or_else(presets_lecture);
+            .map_or_else(presets_lecture, |f| SceneDoc::slide_files(f).unwrap_or_default());
+        let status = options
+            .lecture_folder
+            .as_deref()
+            .filter(|_| lecture.is_empty())
+            .map(|f| format!("{f}: no slides yet: Ctrl+S saves the view as the first"));
         Self {
             doc,
             source,
@@ -371,7 +376,7 @@ impl VersorApp {
             dragging_point: None,
             viewport,
             render_error: None,
-            status: None,
+            status,
             options,
             frames: 0,
             stats,

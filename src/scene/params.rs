@@ -872,12 +872,12 @@ impl SceneDoc {
     /// let files = SceneDoc::slide_files("assets").unwrap();
     /// assert_eq!(files.len(), 9);
     /// assert!(files[0].ends_with("belt-trick.toml"), "{files:?}");
-    /// assert!(SceneDoc::slide_files("src").unwrap_err().0.contains("no scene files"));
+    /// // a folder with none: no slides yet
+    /// assert!(SceneDoc::slide_files("src").unwrap().is_empty());
     /// ```
     ///
     /// # Errors
-    /// A folder that cannot be read, one with no scene files, and a file name that is
-    /// not UTF-8.
+    /// A folder that cannot be read, and a file name that is not UTF-8.
     pub fn slide_files(dir: &str) -> Result<Vec<String>, ParamError> {
         let entries = std::fs::read_dir(dir).map_err(|e| err(format!("{dir}: cannot read the folder: {e}")))?;
         let mut slides = Vec::new();
@@ -892,9 +892,6 @@ impl SceneDoc {
             })?;
             slides.push(name.to_owned());
         }
-        if slides.is_empty() {
-            return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
-        }
         slides.sort_by(|a, b| natural_order(a, b));
         Ok(slides)
     }
@@ -903,10 +900,14 @@ impl SceneDoc {
     /// ([`SceneDoc::slide_files`]), each loaded: its path and its scene.
     ///
     /// # Errors
-    /// What [`SceneDoc::slide_files`] refuses, and the first file that does not load,
-    /// with its `FILE:LINE:COLUMN:`.
+    /// What [`SceneDoc::slide_files`] refuses, a folder with no scene files, and the
+    /// first file that does not load, with its `FILE:LINE:COLUMN:`.
     pub fn slides_in(dir: &str) -> Result<Vec<(String, Self)>, ParamError> {
-        Self::slide_files(dir)?.into_iter().map(|path| Self::load(&path).map(|doc| (path, doc))).collect()
+        let files = Self::slide_files(dir)?;
+        if files.is_empty() {
+            return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
+        }
+        files.into_iter().map(|path| Self::load(&path).map(|doc| (path, doc))).collect()
     }
 
     /// Whether [`SceneDoc::load`] of `scene` reads a scene file: a regular file that

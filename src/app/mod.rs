@@ -778,8 +778,8 @@ impl VersorApp {
 
     /// Saves the view as a scene file, `versor-SCENE-N.toml`
     /// ([`VersorApp::view_as_doc`]), and says how to open it again: into the folder of
-    /// the slides shown, where it is the lecture's next slide at once (its name sorts
-    /// after numbered ones), else beside F12's pictures.
+    /// the slides shown, where it is one of the lecture's slides at once (the last
+    /// after numbered ones, by its name), else beside F12's pictures.
     pub fn save_scene_file(&mut self) {
         let dir = self.options.lecture_folder.as_ref().map(PathBuf::from).or_else(|| self.options.pictures_dir.clone());
         let path = self.next_free_name(dir.as_deref(), "toml");

@@ -57,9 +57,10 @@ Examples:
   versor view --scene assets/hopf-link.toml             (a scene file: read again when saved)
   versor view --scene assets/                           (a folder of scene files: the slides)
 
-Keys: 1-9 presets (or slides), Page Down/Up next/previous (a presenter's clicker), Space
-play/pause, R reset camera, H hide panels, +/- UI scale, F11 fullscreen, F12 save the
-picture, Ctrl+S save the view as a scene file, ? list the keys.";
+Keys: 1-9 presets (or slides), Page Down/Up next/previous (a presenter's clicker), B or .
+blank the screen, Space play/pause, R reset camera, H hide panels, +/- UI scale, F11 (or
+F5, Esc) fullscreen, F12 save the picture, Ctrl+S save the view as a scene file, ? list
+the keys.";
 
 /// Arguments of `versor view`.
 #[derive(Debug, Clone, clap::Parser)]

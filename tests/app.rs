@@ -331,6 +331,38 @@ fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
 }
 
 #[test]
+fn a_clicker_s_blank_key_blacks_the_screen_until_the_next_key_or_click() {
+    let mut h = harness("hopf-link");
+    h.run_steps(2);
+    for (blank_with, back_with) in [(egui::Key::B, Some(egui::Key::PageDown)), (egui::Key::Period, None)] {
+        h.key_press(blank_with);
+        h.run_steps(2);
+        assert!(h.state().blank, "{blank_with:?} blanks");
+        assert!(h.query_by_label("Scene").is_none() && h.query_by_label("Reset camera").is_none(), "nothing shown");
+        match back_with {
+            // the key that brings it back does nothing more: the same slide
+            Some(key) => {
+                h.key_press(key);
+                h.run_steps(2);
+                assert_eq!(h.state().source, "hopf-link", "{key:?} only brought the picture back");
+            }
+            None => {
+                click_at(&mut h, egui::pos2(SIZE.x * 0.75, SIZE.y * 0.5));
+                h.run_steps(1);
+            }
+        }
+        assert!(!h.state().blank && h.query_by_label("Scene").is_some(), "back after {back_with:?}");
+    }
+    // F5 (a clicker's start button: fullscreen, as F11, which egui_kittest does not
+    // carry out) and Esc change nothing else
+    for key in [egui::Key::F5, egui::Key::Escape] {
+        h.key_press(key);
+        h.run_steps(1);
+        assert_eq!((h.state().source.as_str(), h.state().blank, h.state().panels), ("hopf-link", false, true));
+    }
+}
+
+#[test]
 fn the_demonstration_buttons_play_the_classics() {
     let mut h = harness("hopf");
     h.get_by_label("Drive into gimbal lock").click();

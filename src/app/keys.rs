@@ -3,9 +3,11 @@
 use super::VersorApp;
 
 /// The keys and what they do, as the overlay and README list them.
-pub const KEYS: [(&str, &str); 15] = [
+pub const KEYS: [(&str, &str); 17] = [
     ("1 – 9", "load the presets (or slides) in order"),
     ("Page Down / Up", "the next / previous preset or slide (a presenter's clicker sends these)"),
+    ("B or .", "blank the screen to black; any key or a click brings it back"),
+    ("F5", "fullscreen (a clicker's start button); Esc leaves it"),
     ("Space", "play / pause"),
     ("R", "reset the camera"),
     ("H", "hide / show every panel"),
@@ -14,7 +16,7 @@ pub const KEYS: [(&str, &str); 15] = [
     ("F12", "save the picture as versor-SCENE-N.png (as `versor render` draws it)"),
     ("Ctrl+S", "save the view as a scene file, versor-SCENE-N.toml (a slide to open again)"),
     ("?", "show / hide this list"),
-    ("Esc", "close this list"),
+    ("Esc", "close this list, else leave fullscreen"),
     ("drag", "orbit; scroll or pinch: zoom; right- or shift-drag: pan"),
     ("double-click", "reset the camera"),
     ("click on S²", "(hopf) add a fiber there; drag a base point to move it"),
@@ -49,6 +51,14 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
         (keys, text)
     });
     let mut save = false;
+    // (a blanked screen comes back at the first key, which does nothing more, as a
+    // presenter's slides do)
+    let text = if app.blank && !pressed.is_empty() { String::new() } else { text };
+    let mut pressed = pressed.into_iter();
+    if app.blank && pressed.next().is_some() {
+        app.blank = false;
+        return false;
+    }
     for (key, modifiers) in pressed {
         if key == Key::S && modifiers.command {
             app.save_scene_file();
@@ -82,8 +92,14 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
                 let full = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
                 ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!full));
             }
+            // (a clicker's start button sends F5, and Esc to stop, as for slides)
+            Key::F5 => ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true)),
             Key::F12 => save = true,
-            Key::Escape => app.help = false,
+            Key::B | Key::Period => app.blank = true,
+            Key::Escape if app.help => app.help = false,
+            Key::Escape if ctx.input(|i| i.viewport().fullscreen.unwrap_or(false)) => {
+                ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(false));
+            }
             _ => {}
         }
     }

@@ -232,6 +232,9 @@ pub struct VersorApp {
     pub panels: bool,
     /// The key overlay (?).
     pub help: bool,
+    /// The screen blanked to black (B or `.`, as a presenter's clicker blanks it), until
+    /// the next key or click.
+    pub blank: bool,
     /// UI scale (+ and −).
     pub ui_scale: f32,
     /// The colours of the picture and the panels (Settings, `--theme`).
@@ -366,6 +369,7 @@ impl VersorApp {
             orbit,
             panels: !options.hide_panels,
             help: false,
+            blank: false,
             ui_scale,
             theme,
             keep_rotation: true,
@@ -962,14 +966,24 @@ impl eframe::App for VersorApp {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.window_title = title;
         }
-        if self.panels {
-            panels::top_bar(self, ui);
-            panels::time_bar(self, ui);
-            panels::side_panel(self, ui);
-        }
-        let size = self.central(ui, frame);
-        if screenshot_size {
-            self.save_picture(frame, size);
+        if self.blank {
+            // black, all of it, until a key (keys::handle) or a click brings it back
+            let black = egui::Frame::NONE.fill(egui::Color32::BLACK);
+            egui::CentralPanel::no_frame().frame(black).show(ui, |ui| {
+                if ui.allocate_rect(ui.max_rect(), egui::Sense::click()).clicked() {
+                    self.blank = false;
+                }
+            });
+        } else {
+            if self.panels {
+                panels::top_bar(self, ui);
+                panels::time_bar(self, ui);
+                panels::side_panel(self, ui);
+            }
+            let size = self.central(ui, frame);
+            if screenshot_size {
+                self.save_picture(frame, size);
+            }
         }
         if self.help {
             keys::overlay(self, &ctx);

@@ -1151,6 +1151,9 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
         Key::F12,
         Key::PageDown,
         Key::PageUp,
+        Key::B,
+        Key::Period,
+        Key::F5,
     ];
     let texts = ["1e308", "-0", "nan", "inf", "0 0 0 0", "1 2", "9".repeat(400).leak(), "½", "-", ".", "1e-320", "π"];
     for _ in 0..events {

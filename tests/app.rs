@@ -1521,6 +1521,50 @@ fn a_scene_file_shown_is_read_again_when_it_changes() {
 }
 
 #[test]
+fn the_settings_keep_a_lecture_s_paths_whole_for_a_run_from_another_folder() {
+    // a lecture named by a relative path, as typed in a terminal
+    let dir = common::scratch_dir("app-kept-lecture");
+    std::fs::copy("assets/hopf-link.toml", dir.join("01-link.toml")).unwrap();
+    let cwd = std::env::current_dir().unwrap();
+    let up = cwd.components().skip(1).map(|_| "..").collect::<Vec<_>>().join("/");
+    let relative = format!("{up}{}", dir.display());
+    let slide = format!("{relative}/01-link.toml");
+    assert!(std::path::Path::new(&slide).is_file() && std::path::Path::new(&relative).is_relative(), "{slide}");
+    let opts = ViewOptions { lecture_folder: Some(relative.clone()), ..options(&slide) };
+    let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
+    h.run_steps(2);
+    /// What eframe would write to disk.
+    #[derive(Default)]
+    struct Kept(std::collections::HashMap<String, String>);
+    impl eframe::Storage for Kept {
+        fn get_string(&self, key: &str) -> Option<String> {
+            self.0.get(key).cloned()
+        }
+        fn set_string(&mut self, key: &str, value: String) {
+            self.0.insert(key.to_owned(), value);
+        }
+        fn remove_string(&mut self, key: &str) {
+            self.0.remove(key);
+        }
+        fn flush(&mut self) {}
+    }
+    let mut kept = Kept::default();
+    eframe::App::save(h.state_mut(), &mut kept);
+    let text = &kept.0["versor-settings"];
+    // (the source and the lecture as RON strings: `source:Some("…")`)
+    let field = |name: &str| -> String {
+        let from = text.find(&format!("{name}:Some(\"")).unwrap_or_else(|| panic!("{name} in {text}")) + name.len() + 7;
+        text[from..from + text[from..].find('"').unwrap()].to_owned()
+    };
+    let (source, lecture) = (field("source"), field("lecture"));
+    assert!(std::path::Path::new(&lecture).is_absolute() && std::path::Path::new(&source).is_absolute(), "{text}");
+    // which a run from anywhere finds: the lecture lists the slide kept
+    let files = SceneDoc::slide_files(&lecture).unwrap();
+    assert!(files.contains(&source), "{source} in {files:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn an_empty_folder_is_a_new_lecture_whose_first_slide_ctrl_s_saves() {
     let dir = common::scratch_dir("app-new-lecture");
     let folder = dir.to_str().unwrap().to_owned();

@@ -656,13 +656,19 @@ impl VersorApp {
         }
     }
 
+    /// What is kept for the next run. A scene file's and a lecture folder's paths are
+    /// kept whole (made absolute, links left as they are): kept as typed
+    /// (`talk/01-link.toml`), `versor` run from another folder, or from a launcher,
+    /// found neither and opened the scene without its lecture.
     fn settings(&self) -> Settings {
+        let whole = |p: &str| std::path::absolute(p).ok().and_then(|a| a.to_str().map(str::to_owned));
+        let source = if SceneDoc::is_file(&self.source) { whole(&self.source) } else { None };
         Settings {
             scene_toml: toml::to_string(&self.doc).ok(),
             ui_scale: self.ui_scale,
             light: self.theme == Theme::Light,
-            source: Some(self.source.clone()),
-            lecture: self.options.lecture_folder.clone(),
+            source: source.or_else(|| Some(self.source.clone())),
+            lecture: self.options.lecture_folder.as_deref().map(|f| whole(f).unwrap_or_else(|| f.to_owned())),
         }
     }
 

@@ -200,7 +200,8 @@ Examples:
   versor record --scene gimbal-lock-ypr --spawn
   versor record --scene assets/belt-trick.toml --connect rerun+http://127.0.0.1:9876/proxy
   versor record --scene s3-grid --serve --port 9877
-  versor record --scene assets/ -o lecture/      (a folder of scene files: a recording each)";
+  versor record --scene assets/ -o lecture/      (a folder of scene files: a recording each)
+  versor record --scene assets/ --connect        (each to a running viewer)";
 
 /// Which scene, and parameter overrides.
 #[derive(Debug, Clone, clap::Args)]
@@ -236,7 +237,7 @@ pub struct RecordArgs {
     pub scene: SceneArgs,
     /// Write an .rrd file (complete, or not at all), or `-` to stream it to standard
     /// output (`versor record ... -o - | rerun -`); for a folder of scene files, a
-    /// folder DIR/ of them, one a slide.
+    /// folder DIR/ of them, one a slide (or --connect, --spawn: a recording a slide).
     #[arg(short, long, value_name = "OUT.rrd")]
     pub output: Option<PathBuf>,
     /// Start a Rerun viewer and stream to it.
@@ -747,34 +748,79 @@ fn record_timing(args: &RecordArgs, doc: &crate::scene::SceneDoc) -> anyhow::Res
 /// lecture's recordings opened together, or a second scene streamed to a viewer, all
 /// took the layout of the last (the Hopf link's views laid out as the gimbal rig's).
 fn recording_builder(name: &str) -> rerun::RecordingStreamBuilder {
-    let app = rerun::ApplicationId::try_new(format!("versor-{name}")).unwrap_or_else(|_| "versor".into());
+    // (a view Ctrl+S saved is versor-SCENE-N already)
+    let id = if name.starts_with("versor-") { name.to_owned() } else { format!("versor-{name}") };
+    let app = rerun::ApplicationId::try_new(id).unwrap_or_else(|_| "versor".into());
     rerun::RecordingStreamBuilder::new(app).recording_name(name)
+}
+
+/// With `--spawn`: a viewer can be started (`rerun` on PATH, a display for its
+/// window), said in one line where it cannot; nothing to check for `--connect`.
+fn check_spawn(args: &RecordArgs) -> anyhow::Result<()> {
+    if !args.spawn {
+        return Ok(());
+    }
+    if !on_path("rerun") {
+        return Err(user_error(
+            "--spawn: no Rerun viewer (`rerun`) on PATH; install one with `pip install rerun-sdk==0.36.3`, \
+             or write a file with -o OUT.rrd and open it later",
+        ));
+    }
+    // the viewer is a window: without a display it cannot start, and says so at
+    // length; one line here instead
+    if !crate::process::has_display() {
+        return Err(user_error(
+            "--spawn: no display for the Rerun viewer (none of DISPLAY, WAYLAND_DISPLAY and WAYLAND_SOCKET is set); \
+             write a file with -o OUT.rrd, or --serve and connect from a machine with one",
+        ));
+    }
+    Ok(())
+}
+
+/// The stream `builder` makes to a viewer: one `--spawn` starts (or finds running),
+/// or the one `--connect` names.
+fn viewer_stream(args: &RecordArgs, builder: rerun::RecordingStreamBuilder) -> anyhow::Result<rerun::RecordingStream> {
+    match &args.connect {
+        Some(url) if !args.spawn => {
+            builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))
+        }
+        _ => builder.spawn().map_err(|e| user_error(format!("--spawn: {e}"))),
+    }
+}
+
+/// Why a viewer did not take what was sent to it, as one line.
+fn viewer_error(args: &RecordArgs, e: impl std::fmt::Display) -> anyhow::Error {
+    match &args.connect {
+        Some(url) => {
+            user_error(format!("--connect {url}: {e}; is a Rerun viewer running there? (start one with `rerun`)"))
+        }
+        None if args.spawn => user_error(format!("--spawn: the Rerun viewer did not take the recording: {e}")),
+        None => anyhow::anyhow!("rerun: {e}"),
+    }
 }
 
 /// `versor record --scene FOLDER -o DIR/`: each of a lecture's slides (the scene
 /// files of FOLDER, [`crate::scene::SceneDoc::slides_in`]) as one recording,
 /// `DIR/NAME.rrd` after the file's name and named so in the viewer, each what
 /// recording its file alone with the same flags gives. Everything is checked before
-/// the first is written, and the folder appears whole or not at all.
+/// the first is written, and the folder appears whole or not at all. With
+/// `--connect` or `--spawn`, each is sent to the one viewer instead.
 fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     refuse_sets_with_folder(&args.scene.sets)?;
     let refuse = |what: String| {
         Err(user_error(format!(
-            "{what}: a folder of slides is recorded to a folder of .rrd files, one a slide: -o DIR/"
+            "{what}: a folder of slides is recorded to a folder of .rrd files, one a slide (-o DIR/), \
+             or sent to a viewer, a recording a slide (--connect, --spawn)"
         )))
     };
-    let Some(out) = &args.output else {
-        let sink = if args.spawn {
-            "--spawn"
-        } else if args.serve {
-            "--serve"
-        } else {
-            "--connect"
-        };
-        return refuse(sink.to_owned());
-    };
-    let text = out.to_string_lossy();
-    if text == "-" || !(text.ends_with('/') || out.is_dir() || out.extension().is_none()) {
+    if args.serve {
+        return refuse("--serve".to_owned());
+    }
+    let to_viewer = args.spawn || args.connect.is_some();
+    let text = args.output.as_ref().map(|o| o.to_string_lossy()).unwrap_or_default();
+    if let Some(out) = args.output.as_ref()
+        && (text == "-" || !(text.ends_with('/') || out.is_dir() || out.extension().is_none()))
+    {
         return refuse(format!("-o {text}"));
     }
     // (the flags first, so that a bad one is not taken for a slide's fault)
@@ -786,11 +832,32 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
         let (timing, animated) = record_timing(args, doc).map_err(|e| user_error(format!("{path}: {e:#}")))?;
         plans.push((name, doc, timing, animated));
     }
+    let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
+    if to_viewer {
+        // a recording a slide, each of its own application (one layout each), sent in
+        // turn to the one viewer
+        check_spawn(args)?;
+        let bar = progress_bar(plans.len() as u64, "slides");
+        for (i, (name, doc, timing, _)) in plans.iter().enumerate() {
+            let rec = viewer_stream(args, recording_builder(name))?;
+            let stats = crate::rerun_sink::record_until(&rec, doc, *timing, interrupted).map_err(rerr)?;
+            if stats.stopped {
+                let sent = format!("{i} of {} sent whole, {name} in part", count(plans.len() as u64, "slide"));
+                return Err(Interrupted(sent.into()).into());
+            }
+            rec.flush_blocking().map_err(|e| viewer_error(args, e))?;
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+        let to = args.connect.as_ref().map_or_else(|| "the Rerun viewer".to_owned(), |url| url.clone());
+        crate::say!("sent {} to {to}, a recording each", count(plans.len() as u64, "slide"));
+        return Ok(());
+    }
+    let out = args.output.as_ref().context("an output")?;
     let dest = new_folder(out)?;
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", out.display())))?;
     let bar = progress_bar(plans.len() as u64, "slides");
-    let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     for (name, doc, timing, _) in &plans {
         let file = tmp.join(format!("{name}.rrd"));
         let rec = recording_builder(name)
@@ -874,24 +941,9 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     // the recording stream, and for --serve the host as a URL writes it
-    let (rec, serve_host) = if args.spawn {
-        if !on_path("rerun") {
-            return Err(user_error(
-                "--spawn: no Rerun viewer (`rerun`) on PATH; install one with `pip install rerun-sdk==0.36.3`, \
-                 or write a file with -o OUT.rrd and open it later",
-            ));
-        }
-        // the viewer is a window: without a display it cannot start, and says so
-        // at length; one line here instead
-        if !crate::process::has_display() {
-            return Err(user_error(
-                "--spawn: no display for the Rerun viewer (none of DISPLAY, WAYLAND_DISPLAY and WAYLAND_SOCKET is set); \
-                 write a file with -o OUT.rrd, or --serve and connect from a machine with one",
-            ));
-        }
-        (builder.spawn().map_err(|e| user_error(format!("--spawn: {e}")))?, None)
-    } else if let Some(url) = &args.connect {
-        (builder.connect_grpc_opts(url.clone()).map_err(|e| user_error(format!("--connect {url}: {e}")))?, None)
+    let (rec, serve_host) = if args.spawn || args.connect.is_some() {
+        check_spawn(args)?;
+        (viewer_stream(args, builder)?, None)
     } else {
         let addr = args
             .bind
@@ -919,13 +971,7 @@ fn run_record(args: &RecordArgs) -> anyhow::Result<()> {
     if stats.stopped {
         return Err(Interrupted(format!("{} of {} sent", count(stats.frames, "frame"), doc.scene).into()).into());
     }
-    rec.flush_blocking().map_err(|e| match &args.connect {
-        Some(url) => {
-            user_error(format!("--connect {url}: {e}; is a Rerun viewer running there? (start one with `rerun`)"))
-        }
-        None if args.spawn => user_error(format!("--spawn: the Rerun viewer did not take the recording: {e}")),
-        None => anyhow::anyhow!("rerun: {e}"),
-    })?;
+    rec.flush_blocking().map_err(|e| viewer_error(args, e))?;
     crate::say!("sent {} of {}", count(stats.frames, "frame"), doc.scene);
     if let Some(host) = serve_host {
         let url = format!("rerun+http://{host}:{}/proxy", args.port);

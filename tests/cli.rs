@@ -730,7 +730,7 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
     // recorded, it is a folder of recordings (tests/record.rs), not one file
     assert_user_error(
         &versor(&["record", "--scene", "assets", "-o", dir.join("x.rrd").to_str().unwrap()], ""),
-        "a folder of slides is recorded to a folder of .rrd files, one a slide: -o DIR/",
+        "a folder of slides is recorded to a folder of .rrd files, one a slide (-o DIR/), or sent to a viewer",
     );
     // and rendered, it is a folder of pictures, one a slide at one moment (or, with
     // --frames, a GIF a slide that moves: tests/render.rs)

@@ -635,7 +635,7 @@ fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
     let bad = slides.join("03-bad.toml");
     let cases: &[(&[&str], String)] = &[
         (&["record", "--scene", s, "-o", rrd.to_str().unwrap()], format!("-o {}: a folder of slides", rrd.display())),
-        (&["record", "--scene", s, "--spawn"], "--spawn: a folder of slides is recorded to a folder".into()),
+        (&["record", "--scene", s, "--serve"], "--serve: a folder of slides is recorded to a folder".into()),
         (&["record", "--scene", s, "-o", "-"], "-o -: a folder of slides".into()),
         (&["record", "--scene", s, "--set", "hopf.count=3", "-o", f], "--set hopf.count=3: with a folder".into()),
         (&["record", "--scene", s, "-o", out.to_str().unwrap()], "the folder exists and is not empty".into()),

@@ -1639,7 +1639,6 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     assert_eq!(press(&mut h, egui::Key::Num1), slides[0]);
     assert_eq!(press(&mut h, egui::Key::Num5), slides[0], "no fifth slide: nothing loaded");
     // the top bar picks slides, by file name, and shows the one shown with its number
-    assert!(h.query_by_label("Preset").is_none());
     let shown = h.get_by_label("Slide").value();
     assert_eq!(shown.as_deref(), Some("1  01-link"), "the slide shown, numbered");
     h.get_by_label("Slide").click();
@@ -1647,6 +1646,16 @@ fn a_folder_of_scene_files_is_a_lecture_stepped_through_in_file_name_order() {
     h.get_by_label("3  03-belt").click();
     h.run_steps(2);
     assert_eq!(h.state().source, slides[2]);
+    // and the presets are still a click away, what a new slide is often made from
+    assert_eq!(h.get_by_label("Preset").value().as_deref(), Some("—"));
+    h.get_by_label("Preset").click();
+    h.run_steps(2);
+    h.get_by_label("hopf-band").click();
+    h.run_steps(2);
+    assert_eq!(h.state().source, "hopf-band");
+    assert_eq!(h.get_by_label("Slide").value().as_deref(), Some("—"), "no slide shown");
+    assert_eq!(h.get_by_label("Preset").value().as_deref(), Some("hopf-band"));
+    assert_eq!(press(&mut h, egui::Key::Num3), slides[2], "the keys still the slides'");
     h.event(egui::Event::Text("?".into()));
     h.run_steps(2);
     assert!(h.query_by_label("02-lock").is_some(), "the slides in the key list");

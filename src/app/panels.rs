@@ -44,6 +44,23 @@ pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
                     super::keys::load_slide(app, &s);
                 }
             });
+            // with slides on the keys, the presets still a click away: what a new slide
+            // is often made from
+            if app.lecture_is_slides() {
+                let presets = super::presets_lecture();
+                let shown = presets.iter().find(|p| **p == app.source).map_or("—", String::as_str).to_owned();
+                egui::ComboBox::from_label("Preset").selected_text(shown).show_ui(ui, |ui| {
+                    let mut chosen = None;
+                    for p in &presets {
+                        if ui.selectable_label(app.source == *p, p.as_str()).clicked() {
+                            chosen = Some(p.clone());
+                        }
+                    }
+                    if let Some(p) = chosen {
+                        super::keys::load_slide(app, &p);
+                    }
+                });
+            }
             ui.separator();
             if ui.button("Reset camera").on_hover_text("R, or double-click the picture").clicked() {
                 app.reset_camera();

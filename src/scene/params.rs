@@ -905,7 +905,10 @@ impl SceneDoc {
     pub fn slides_in(dir: &str) -> Result<Vec<(String, Self)>, ParamError> {
         let files = Self::slide_files(dir)?;
         if files.is_empty() {
-            return Err(err(format!("{dir}: no scene files (.toml) in this folder")));
+            let again = crate::text::shell_word(dir);
+            return Err(err(format!(
+                "{dir}: no scene files (.toml) in this folder (`versor view --scene {again}` opens a window whose Ctrl+S saves them there)"
+            )));
         }
         files.into_iter().map(|path| Self::load(&path).map(|doc| (path, doc))).collect()
     }

@@ -819,7 +819,7 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     let to_viewer = args.spawn || args.connect.is_some();
     let text = args.output.as_ref().map(|o| o.to_string_lossy()).unwrap_or_default();
     if let Some(out) = args.output.as_ref()
-        && (text == "-" || !(text.ends_with('/') || out.is_dir() || out.extension().is_none()))
+        && (text == "-" || !names_a_folder(out))
     {
         return refuse(format!("-o {text}"));
     }
@@ -829,8 +829,8 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     let names = slide_names(&slides)?;
     let mut plans = Vec::with_capacity(slides.len());
     for ((path, doc), name) in slides.iter().zip(names) {
-        let (timing, animated) = record_timing(args, doc).map_err(|e| user_error(format!("{path}: {e:#}")))?;
-        plans.push((name, doc, timing, animated));
+        let (timing, _) = record_timing(args, doc).map_err(|e| user_error(format!("{path}: {e:#}")))?;
+        plans.push((name, doc, timing));
     }
     let rerr = |e: rerun::RecordingStreamError| anyhow::anyhow!("rerun: {e}");
     if to_viewer {
@@ -838,7 +838,7 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
         // turn to the one viewer
         check_spawn(args)?;
         let bar = progress_bar(plans.len() as u64, "slides");
-        for (i, (name, doc, timing, _)) in plans.iter().enumerate() {
+        for (i, (name, doc, timing)) in plans.iter().enumerate() {
             let rec = viewer_stream(args, recording_builder(name))?;
             let stats = crate::rerun_sink::record_until(&rec, doc, *timing, interrupted).map_err(rerr)?;
             if stats.stopped {
@@ -858,7 +858,7 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", out.display())))?;
     let bar = progress_bar(plans.len() as u64, "slides");
-    for (name, doc, timing, _) in &plans {
+    for (name, doc, timing) in &plans {
         let file = tmp.join(format!("{name}.rrd"));
         let rec = recording_builder(name)
             .save(&file)
@@ -1204,6 +1204,12 @@ fn check_samples(samples: u32) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Whether `-o OUT` names a folder for a folder of slides' outputs: `DIR/`, a folder
+/// there already, or a name with no extension (`-o slides` taken as `-o slides/`).
+fn names_a_folder(out: &Path) -> bool {
+    out.to_string_lossy().ends_with('/') || out.is_dir() || out.extension().is_none()
+}
+
 /// The folder `-o DIR/` names, made whole or not at all: refused if it holds
 /// anything already.
 fn new_folder(d: &Path) -> anyhow::Result<AtomicFile> {
@@ -1256,10 +1262,9 @@ fn slide_names(slides: &[(String, crate::scene::SceneDoc)]) -> anyhow::Result<Ve
 /// or not at all.
 fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
     refuse_sets_with_folder(&args.scene.sets)?;
-    // (a folder is all it can be: `-o slides` is taken as `-o slides/`)
+    // (a folder is all it can be)
     let text = args.output.to_string_lossy();
-    let folder = text.ends_with('/') || args.output.is_dir() || args.output.extension().is_none();
-    if text == "-" || !folder {
+    if text == "-" || !names_a_folder(&args.output) {
         return Err(user_error(format!(
             "-o {text}: a folder of slides is drawn to a folder of pictures, one a slide: -o DIR/"
         )));

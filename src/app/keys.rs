@@ -53,9 +53,7 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
     let mut save = false;
     // (a blanked screen comes back at the first key, which does nothing more, as a
     // presenter's slides do)
-    let text = if app.blank && !pressed.is_empty() { String::new() } else { text };
-    let mut pressed = pressed.into_iter();
-    if app.blank && pressed.next().is_some() {
+    if app.blank && !pressed.is_empty() {
         app.blank = false;
         return false;
     }

@@ -497,7 +497,8 @@ impl VersorApp {
         let loaded = if std::path::Path::new(&source).exists() && !SceneDoc::is_file(&source) {
             Err(scene::params::ParamError(format!("{source}: no longer a regular file")))
         } else {
-            SceneDoc::load_with(&source, sets).and_then(|doc| doc.validate().map(|()| doc))
+            // (checked as it is read: a file's bounds, and each --set's)
+            SceneDoc::load_with(&source, sets)
         };
         match loaded {
             Ok(doc) if doc.scene == self.doc.scene => {
@@ -956,7 +957,7 @@ impl eframe::App for VersorApp {
         self.advance_time(dt);
         self.follow_zoom(&ctx);
         let screenshot_size = keys::handle(self, &ctx);
-        if self.watched.is_some() || self.options.lecture_folder.is_some() {
+        if self.watched.is_some() || self.lecture_is_slides() {
             if self.last_check.elapsed() >= WATCH_INTERVAL {
                 self.last_check = Instant::now();
                 self.check_scene_file();

@@ -47,17 +47,17 @@ pub(super) fn top_bar(app: &mut VersorApp, ui: &mut egui::Ui) {
             // with slides on the keys, the presets still a click away: what a new slide
             // is often made from
             if app.lecture_is_slides() {
-                let presets = super::presets_lecture();
-                let shown = presets.iter().find(|p| **p == app.source).map_or("—", String::as_str).to_owned();
+                let presets = scene::params::PRESETS.iter().map(|p| p.name);
+                let shown = presets.clone().find(|p| *p == app.source).unwrap_or("—");
                 egui::ComboBox::from_label("Preset").selected_text(shown).show_ui(ui, |ui| {
                     let mut chosen = None;
-                    for p in &presets {
-                        if ui.selectable_label(app.source == *p, p.as_str()).clicked() {
-                            chosen = Some(p.clone());
+                    for p in presets {
+                        if ui.selectable_label(app.source == p, p).clicked() {
+                            chosen = Some(p);
                         }
                     }
                     if let Some(p) = chosen {
-                        super::keys::load_slide(app, &p);
+                        super::keys::load_slide(app, p);
                     }
                 });
             }

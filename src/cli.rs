@@ -58,9 +58,9 @@ Examples:
   versor view --scene assets/                           (a folder of scene files: the slides)
 
 Keys: 1-9 presets (or slides), Page Down/Up next/previous (a presenter's clicker), B or .
-blank the screen, Space play/pause, R reset camera, H hide panels, +/- UI scale, F11 (or
-F5, Esc) fullscreen, F12 save the picture, Ctrl+S save the view as a scene file, ? list
-the keys.";
+blank the screen, Space play/pause, Left/Right step a frame (Shift: a second), Home/End
+start/end, R reset camera, H hide panels, +/- UI scale, F11 (or F5, Esc) fullscreen, F12
+save the picture, Ctrl+S save the view as a scene file, ? list the keys.";
 
 /// Arguments of `versor view`.
 #[derive(Debug, Clone, clap::Parser)]

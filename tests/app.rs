@@ -739,6 +739,65 @@ fn a_time_given_on_the_command_line_opens_the_window_there_paused() {
 }
 
 #[test]
+fn the_arrow_keys_step_the_time_a_frame_at_a_time_and_home_and_end_go_to_its_ends() {
+    use egui::{Key, Modifiers};
+    let mut h = harness("belt-trick");
+    let period = h.state().scene().period_secs;
+    assert!(period > 2.0 && h.state().looping, "the belt trick loops over {period} s");
+    let press = |h: &mut Harness<'_, VersorApp>, modifiers: Modifiers, key: Key| {
+        h.key_press_modifiers(modifiers, key);
+        h.run_steps(1);
+        h.state().time
+    };
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    let on_grid = |t: f64| near(t * 30.0, (t * 30.0).round());
+    // playing: a step pauses there, on the grid of thirtieths of a second
+    assert!(h.state().playing);
+    let t = press(&mut h, Modifiers::NONE, Key::ArrowRight);
+    assert!(on_grid(t) && t > 0.0 && !h.state().playing, "{t}");
+    // from between two frames, to the next one (15.3 frames in: the 16th)
+    h.state_mut().time = 0.51;
+    let t = press(&mut h, Modifiers::NONE, Key::ArrowRight);
+    assert!(near(t, 16.0 / 30.0), "{t}");
+    let t = press(&mut h, Modifiers::NONE, Key::ArrowLeft);
+    let t2 = press(&mut h, Modifiers::NONE, Key::ArrowLeft);
+    assert!(near(t, 15.0 / 30.0) && near(t2, 14.0 / 30.0), "{t} {t2}");
+    // Shift: a second, to the next whole one
+    assert!(near(press(&mut h, Modifiers::SHIFT, Key::ArrowRight), 1.0));
+    assert!(near(press(&mut h, Modifiers::SHIFT, Key::ArrowRight), 2.0));
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::Home), 0.0);
+    // looping: back from the start goes round to the end, on from the end to the start
+    let t = press(&mut h, Modifiers::NONE, Key::ArrowLeft);
+    assert!(near(t, period - 1.0 / 30.0), "{t} of {period}");
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::End), period);
+    assert!(!h.state().playing);
+    let t = press(&mut h, Modifiers::NONE, Key::ArrowRight);
+    assert!(t < 0.1, "{t}: round to the start");
+    // not looping: held at the ends
+    h.state_mut().looping = false;
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::End), period);
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::ArrowRight), period);
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::Home), 0.0);
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::ArrowLeft), 0.0);
+    // the picture follows: a frame on, the body has turned (the turn angle's value)
+    let angle = |h: &Harness<'_, VersorApp>| h.state().scene().notes.clone();
+    let before = angle(&h);
+    press(&mut h, Modifiers::SHIFT, Key::ArrowRight);
+    h.run_steps(1);
+    assert_ne!(angle(&h), before, "the scene is built at the moment stepped to");
+    // with a widget given the keyboard (Tab), the arrows are egui's, moving it on
+    let t = h.state().time;
+    h.key_press(Key::Tab);
+    h.run_steps(1);
+    assert!(h.ctx.memory(|m| m.focused().is_some()), "Tab gives a widget the keyboard");
+    assert_eq!(press(&mut h, Modifiers::NONE, Key::ArrowRight), t);
+    // a still scene has no time to step
+    let mut still = harness("nested-tori");
+    assert_eq!(press(&mut still, Modifiers::NONE, Key::ArrowRight), 0.0);
+    assert_eq!(press(&mut still, Modifiers::NONE, Key::End), 0.0);
+}
+
+#[test]
 fn a_still_window_draws_on_until_its_labels_come_to_rest() {
     // paused at the lock, then put at another moment: the rig's labels move to new
     // places, gliding there over some frames, and the window asks for each of them
@@ -1154,6 +1213,10 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
         Key::B,
         Key::Period,
         Key::F5,
+        Key::ArrowLeft,
+        Key::ArrowRight,
+        Key::Home,
+        Key::End,
     ];
     let texts = ["1e308", "-0", "nan", "inf", "0 0 0 0", "1 2", "9".repeat(400).leak(), "½", "-", ".", "1e-320", "π"];
     for _ in 0..events {

@@ -3,12 +3,14 @@
 use super::VersorApp;
 
 /// The keys and what they do, as the overlay and README list them.
-pub const KEYS: [(&str, &str); 17] = [
+pub const KEYS: [(&str, &str); 19] = [
     ("1 – 9", "load the presets (or slides) in order"),
     ("Page Down / Up", "the next / previous preset or slide (a presenter's clicker sends these)"),
     ("B or .", "blank the screen to black; any key or a click brings it back"),
     ("F5", "fullscreen (a clicker's start button); Esc leaves it"),
     ("Space", "play / pause"),
+    ("← / →", "pause and step a frame (1/30 s) back / on; with Shift, a second"),
+    ("Home / End", "the start / the end of the scene's time"),
     ("R", "reset the camera"),
     ("H", "hide / show every panel"),
     ("+ / −", "scale the UI up / down (for a projector); Ctrl+0: back to 1"),
@@ -50,12 +52,39 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
             .collect();
         (keys, text)
     });
+    // ← and → step while held (their repeats count), unless a widget has the
+    // keyboard focus (Tab), which egui then moves with them
+    let steps: Vec<(i32, bool)> = if ctx.memory(|m| m.focused().is_some()) {
+        Vec::new()
+    } else {
+        ctx.input(|i| {
+            i.events
+                .iter()
+                .filter_map(|e| match e {
+                    egui::Event::Key { key: Key::ArrowRight, pressed: true, modifiers, .. } => {
+                        Some((1, modifiers.shift))
+                    }
+                    egui::Event::Key { key: Key::ArrowLeft, pressed: true, modifiers, .. } => {
+                        Some((-1, modifiers.shift))
+                    }
+                    _ => None,
+                })
+                .collect()
+        })
+    };
     let mut save = false;
     // (a blanked screen comes back at the first key, which does nothing more, as a
     // presenter's slides do)
-    if app.blank && !pressed.is_empty() {
+    if app.blank && !(pressed.is_empty() && steps.is_empty()) {
         app.blank = false;
         return false;
+    }
+    let animated = app.scene().animated;
+    let period = app.scene().period_secs;
+    for (step, shift) in steps.into_iter().filter(|_| animated) {
+        let fps = if shift { 1.0 } else { STEP_FPS };
+        app.time = stepped_time(app.time, step, fps, period, app.looping);
+        app.playing = false;
     }
     for (key, modifiers) in pressed {
         if key == Key::S && modifiers.command {
@@ -84,6 +113,11 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
                 }
             }
             Key::Space => app.playing = !app.playing,
+            Key::Home if animated => app.time = 0.0,
+            Key::End if animated && period > 0.0 => {
+                app.time = period;
+                app.playing = false;
+            }
             Key::R => app.reset_camera(),
             Key::H => app.panels = !app.panels,
             Key::F11 => {
@@ -116,6 +150,26 @@ pub(super) fn handle(app: &mut VersorApp, ctx: &egui::Context) -> bool {
         ctx.set_zoom_factor(app.ui_scale);
     }
     save
+}
+
+/// The frames a second that ← and → step by: `versor record`'s and `render --frames`'
+/// default rate, so that a moment stepped to is one of their frames.
+pub(super) const STEP_FPS: f64 = 30.0;
+
+/// The moment `steps` steps of `1/fps` s from `time_s`, on the grid of those steps
+/// (from between two of them, the first step goes to the next one that way), within
+/// a scene time of `period_s` (0: no end): wrapped round it when `looping`, else
+/// held at its ends; never before 0 or past 1e6 s, the time bar's reach.
+pub(super) fn stepped_time(time_s: f64, steps: i32, fps: f64, period_s: f64, looping: bool) -> f64 {
+    // (a hair of slack, so that a moment on the grid counts as on it despite rounding)
+    let at = time_s * fps;
+    let slot = if steps > 0 { (at + 1e-6).floor() } else { (at - 1e-6).ceil() } + f64::from(steps);
+    let t = slot / fps;
+    match (period_s > 0.0, looping) {
+        (true, true) => t.rem_euclid(period_s),
+        (true, false) => t.clamp(0.0, period_s),
+        (false, _) => t.clamp(0.0, 1e6),
+    }
 }
 
 /// Loads one of the lecture's scenes; a slide's file that no longer loads (edited

@@ -328,6 +328,7 @@ fn the_lecture_keys_load_presets_toggle_play_and_hide_the_panels() {
     h.run_steps(2);
     assert!(h.state().help);
     assert!(h.query_by_label_contains("load the presets (or slides)").is_some());
+    assert!(h.query_by_label(PRESETS[8].name).is_some(), "the ninth preset, listed beside the keys");
 }
 
 #[test]

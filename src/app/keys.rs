@@ -181,6 +181,10 @@ pub(super) fn load_slide(app: &mut VersorApp, source: &str) {
     }
 }
 
+/// The room (points) in which the `?` overlay sets the lecture's scenes beside the
+/// keys rather than below them: the keys' grid is about 520 wide, a scene's name 200.
+const SIDE_BY_SIDE_WIDTH: f32 = 900.0;
+
 /// The `?` overlay.
 pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
     let mut open = app.help;
@@ -201,23 +205,41 @@ pub(super) fn overlay(app: &mut VersorApp, ctx: &egui::Context) {
                 .max_height(room.y)
                 .min_scrolled_width(room.x)
                 .min_scrolled_height(room.y)
-                .show(ui, |ui| keys_grid(ui, &app.lecture));
+                .show(ui, |ui| keys_grid(ui, &app.lecture, room.x >= SIDE_BY_SIDE_WIDTH));
         });
     app.help = open && app.help;
 }
 
-/// The keys and the lecture's scenes (keys 1–9 the first nine), a row each.
-fn keys_grid(ui: &mut egui::Ui, lecture: &[String]) {
-    egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
-        for (k, what) in KEYS {
-            ui.strong(k);
-            ui.label(what);
-            ui.end_row();
-        }
-        for (n, s) in lecture.iter().enumerate() {
-            ui.label(if n < 9 { format!("{}", n + 1) } else { String::new() });
-            ui.label(super::slide_name(s));
-            ui.end_row();
-        }
-    });
+/// The keys, a row each, and beside them (below, in a narrow window) the lecture's
+/// scenes that 1–9 and Page Down/Up step through, numbered.
+fn keys_grid(ui: &mut egui::Ui, lecture: &[String], side_by_side: bool) {
+    let keys = |ui: &mut egui::Ui| {
+        egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+            for (k, what) in KEYS {
+                ui.strong(k);
+                ui.label(what);
+                ui.end_row();
+            }
+        });
+    };
+    let scenes = |ui: &mut egui::Ui| {
+        egui::Grid::new("lecture").num_columns(2).striped(true).show(ui, |ui| {
+            for (n, s) in lecture.iter().enumerate() {
+                ui.label(if n < 9 { format!("{}", n + 1) } else { String::new() });
+                ui.label(super::slide_name(s));
+                ui.end_row();
+            }
+        });
+    };
+    if side_by_side {
+        ui.horizontal_top(|ui| {
+            keys(ui);
+            ui.separator();
+            ui.vertical(scenes);
+        });
+    } else {
+        keys(ui);
+        ui.separator();
+        scenes(ui);
+    }
 }

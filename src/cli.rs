@@ -271,7 +271,8 @@ const CONVERT_HELP: &str = "\
 KIND: quat (w x y z), quat:xyzw (scalar last, as scipy's as_quat and ROS),
       matrix (9 numbers, row-major), axis-angle (x y z angle), rotvec, mrp,
       euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\", lower case
-      extrinsic \"zyx\"; 12 sequences each).
+      extrinsic \"zyx\"; 12 sequences each). A matrix within 1e-2 of orthogonal
+      (to 3 decimals or more) is read as the nearest rotation (a warning past 1e-6).
 
 Examples:
   versor convert --from euler:ZYX --to quat --degrees 90 0 0
@@ -498,6 +499,9 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         if result.gimbal_lock {
             crate::say!("warning: gimbal lock: the third angle was set to 0; the angles still reproduce the rotation");
         }
+        if let Some(off) = result.matrix_off {
+            warn_projected("the matrix is", "=", off);
+        }
         return Ok(());
     }
     if io::stdin().is_terminal() {
@@ -528,17 +532,36 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
             }
         })
     })?;
-    if let Some(first) = summary.first_locked_row {
-        let rows = if summary.rows == 1 {
+    // "the one row", or "2 of 5 rows (first: row 3)"
+    let rows = |count: u64, first: u64| {
+        if summary.rows == 1 {
             "the one row".to_owned()
         } else {
-            format!("{} of {} rows (first: row {first})", summary.locked_rows, summary.rows)
-        };
+            format!("{count} of {} rows (first: row {first})", summary.rows)
+        }
+    };
+    if let Some(first) = summary.first_locked_row {
         crate::say!(
-            "warning: gimbal lock in {rows}: the third angle was set to 0; the angles still reproduce the rotation"
+            "warning: gimbal lock in {}: the third angle was set to 0; the angles still reproduce the rotation",
+            rows(summary.locked_rows, first)
         );
     }
+    if let Some(first) = summary.first_projected_row {
+        let what = if summary.projected_rows == 1 { "is" } else { "are" };
+        let off = if summary.projected_rows == 1 { "=" } else { "up to" };
+        warn_projected(&format!("{} {what}", rows(summary.projected_rows, first)), off, summary.most_off);
+    }
     Ok(())
+}
+
+/// Says that the matrices `what` names ("the matrix is", "2 of 5 rows (first: row
+/// 3) are") were further from orthogonal than rounding leaves a rotation's digits
+/// (`off` "=" or "up to" `most_off`), and were read as the nearest rotation.
+fn warn_projected(what: &str, off: &str, most_off: f64) {
+    crate::say!(
+        "warning: {what} not orthogonal to {:.0e} (max |M^T M − I| {off} {most_off:.1e}): read as the nearest rotation",
+        convert::MATRIX_ROUNDING
+    );
 }
 
 /// `convert`'s VALUES, joined by spaces, as numbers, or the line that says why not.
@@ -560,16 +583,21 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     let kinds = Kind::all();
     let width = kinds.iter().map(|k| k.to_string().len()).max().unwrap_or(0);
     let mut text = Vec::new();
+    let mut matrix_off = None;
     for kind in kinds {
         let converter = Converter { from: args.from, to: kind, degrees: args.degrees };
         let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
         let mut row = Vec::new();
         convert::format_row(result.as_slice(), b' ', &mut row);
         let row = String::from_utf8_lossy(&row);
+        matrix_off = result.matrix_off;
         let lock = if result.gimbal_lock { "   (gimbal lock: the third angle set to 0)" } else { "" };
         text.extend_from_slice(format!("{:<width$}  {}{lock}\n", kind.to_string(), row.trim_end()).as_bytes());
     }
     write_output(args.output.as_deref(), |w| Ok(w.write_all(&text)?))?;
+    if let Some(off) = matrix_off {
+        warn_projected("the matrix is", "=", off);
+    }
     Ok(())
 }
 

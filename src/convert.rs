@@ -8,8 +8,16 @@ use std::io::{BufRead, Read, Write};
 use std::str::FromStr;
 
 /// How far from orthogonal (max |MᵀM − I|) an input matrix may be and still be
-/// projected onto SO(3).
-pub const MATRIX_TOLERANCE: f64 = 1e-6;
+/// read, as the nearest rotation ([`so3::nearest_rotation`]): a rotation's entries
+/// rounded to 3 decimals or more (MATLAB's `format short` prints 4, as the window's
+/// readout does) are well within it; a matrix scaled by 1 % or more, sheared, or nine
+/// numbers that are no rotation's are not.
+pub const MATRIX_TOLERANCE: f64 = 1e-2;
+
+/// The most a matrix read may be off orthogonal (max |MᵀM − I|) and pass as one to
+/// its digits: past this, [`Converted::matrix_off`] says how far it was, and `versor
+/// convert` says that it was taken as the nearest rotation.
+pub const MATRIX_ROUNDING: f64 = 1e-6;
 
 /// A rotation representation at the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -200,6 +208,9 @@ pub struct Converted {
     pub len: usize,
     /// Euler output at gimbal lock (third angle set to 0).
     pub gimbal_lock: bool,
+    /// For a matrix read more than [`MATRIX_ROUNDING`] off orthogonal (and taken as
+    /// the nearest rotation): its max |MᵀM − I|.
+    pub matrix_off: Option<f64>,
 }
 
 impl Converted {
@@ -304,10 +315,7 @@ impl Converter {
                 let wxyz = if self.from == Kind::Quat { [v[0], v[1], v[2], v[3]] } else { [v[3], v[0], v[1], v[2]] };
                 quat::normalize(quat::from_wxyz(wxyz)).ok_or(ValueError::ZeroQuaternion)?
             }
-            Kind::Matrix => {
-                let m = DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]]);
-                quat::from_matrix(so3::nearest_rotation(m, MATRIX_TOLERANCE)?)
-            }
+            Kind::Matrix => quat::from_matrix(so3::nearest_rotation(row_major(v), MATRIX_TOLERANCE)?),
             Kind::AxisAngle => {
                 let n = quat::length(v3);
                 if n == 0.0 {
@@ -319,6 +327,25 @@ impl Converter {
             Kind::Mrp => quat::from_mrp(v3),
             Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),
         })
+    }
+
+    /// [`Converter::read`], and for a matrix more than [`MATRIX_ROUNDING`] off
+    /// orthogonal, how far (max |MᵀM − I|): it was read as the nearest rotation.
+    ///
+    /// ```
+    /// # use versor::convert::Converter;
+    /// let c = Converter { from: "matrix".parse().unwrap(), to: "quat".parse().unwrap(), degrees: false };
+    /// // R_z(45°) to four decimals, as MATLAB's `format short` prints it: 0.99998 R_z(45°),
+    /// // whose nearest rotation is R_z(45°) itself
+    /// let (q, off) = c.read_noting(&[0.7071, -0.7071, 0.0, 0.7071, 0.7071, 0.0, 0.0, 0.0, 1.0]).unwrap();
+    /// assert!((q.z - 22.5f64.to_radians().sin()).abs() < 1e-15);
+    /// assert!(off.unwrap() > 1e-5);
+    /// assert_eq!(c.read_noting(&[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).unwrap().1, None);
+    /// ```
+    pub fn read_noting(&self, v: &[f64]) -> Result<(DQuat, Option<f64>), ValueError> {
+        let q = self.read(v)?;
+        let off = if self.from == Kind::Matrix { Some(so3::orthogonality_error(row_major(v))) } else { None };
+        Ok((q, off.filter(|e| *e > MATRIX_ROUNDING)))
     }
 
     /// Writes the rotation `q` in the `to` representation.
@@ -363,7 +390,7 @@ impl Converter {
                 values[..3].copy_from_slice(&e.angles.map(deg));
             }
         }
-        Converted { values, len, gimbal_lock }
+        Converted { values, len, gimbal_lock, matrix_off: None }
     }
 
     /// Converts one rotation's numbers.
@@ -375,13 +402,20 @@ impl Converter {
     /// assert!((out.as_slice()[3] - 1.0).abs() < 1e-15);
     /// ```
     pub fn convert(&self, values: &[f64]) -> Result<Converted, ValueError> {
-        let out = self.write(self.read(values)?);
+        let (q, matrix_off) = self.read_noting(values)?;
+        let mut out = self.write(q);
+        out.matrix_off = matrix_off;
         // never reached for finite input; a guard, so no NaN is ever written
         if out.as_slice().iter().any(|x| !x.is_finite()) {
             return Err(ValueError::NonFiniteResult);
         }
         Ok(out)
     }
+}
+
+/// The matrix of nine numbers in row-major order (as `matrix` rows are written).
+fn row_major(v: &[f64]) -> DMat3 {
+    DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]])
 }
 
 /// Appends numbers separated by `sep`, each with the shortest digits that
@@ -438,7 +472,7 @@ pub enum StreamError {
 pub const MAX_ROW_BYTES: u64 = 64 << 10;
 
 /// What a stream conversion saw.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StreamSummary {
     /// Rows converted.
     pub rows: u64,
@@ -446,6 +480,13 @@ pub struct StreamSummary {
     pub locked_rows: u64,
     /// The first such row (1-based).
     pub first_locked_row: Option<u64>,
+    /// Matrix rows more than [`MATRIX_ROUNDING`] off orthogonal, taken as the nearest
+    /// rotation ([`Converted::matrix_off`]).
+    pub projected_rows: u64,
+    /// The first such row (1-based).
+    pub first_projected_row: Option<u64>,
+    /// The largest max |MᵀM − I| among them.
+    pub most_off: f64,
 }
 
 /// Converts every row of `input` and writes one row per input row to `output`, in
@@ -497,6 +538,11 @@ pub fn convert_stream<R: BufRead, W: Write>(
         if converted.gimbal_lock {
             summary.locked_rows += 1;
             summary.first_locked_row.get_or_insert(row);
+        }
+        if let Some(off) = converted.matrix_off {
+            summary.projected_rows += 1;
+            summary.first_projected_row.get_or_insert(row);
+            summary.most_off = summary.most_off.max(off);
         }
         let sep = if text.contains(',') { b',' } else { b' ' };
         format_row(converted.as_slice(), sep, &mut out);

@@ -1409,6 +1409,31 @@ fn a_rotation_pasted_from_a_slide_python_or_matlab_is_taken() {
 }
 
 #[test]
+fn a_matrix_to_four_decimals_as_the_readout_prints_it_is_read_as_the_nearest_rotation() {
+    let mut h = harness("gimbal");
+    // ZYX (30°, 25°, 15°) as the matrix readout (and MATLAB's `format short`) prints
+    // it: four decimals, signed, with the minus sign U+2212; off orthogonal by ~1e-4
+    let r = glam::DMat3::from_rotation_z(30f64.to_radians())
+        * glam::DMat3::from_rotation_y(25f64.to_radians())
+        * glam::DMat3::from_rotation_x(15f64.to_radians());
+    let rows: Vec<String> = (0..3)
+        .map(|i| (0..3).map(|j| format!("{:+.4}", r.col(j)[i]).replace('-', "−")).collect::<Vec<_>>().join(" "))
+        .collect();
+    type_and_set(&mut h, "matrix (9 numbers, row-major)", &rows.join("  "), "Set matrix");
+    let a = h.state().doc.gimbal.angles_deg;
+    let message = h.state().typed_message.clone().unwrap_or_default();
+    assert!(
+        (a[0] - 30.0).abs() < 0.02 && (a[1] - 25.0).abs() < 0.02 && (a[2] - 15.0).abs() < 0.02,
+        "{rows:?}: {a:?} ({message})"
+    );
+    assert!(message.contains("read as the nearest rotation"), "{message}");
+    // one exact to its digits says nothing of it
+    type_and_set(&mut h, "matrix (9 numbers, row-major)", "0 -1 0  1 0 0  0 0 1", "Set matrix");
+    let message = h.state().typed_message.clone().unwrap_or_default();
+    assert!(message.starts_with("angles (90.00°, 0.00°, 0.00°)"), "{message}");
+}
+
+#[test]
 fn egui_s_own_zoom_keys_move_the_ui_scale_the_slider_shows_and_keeps() {
     let mut h = harness("hopf");
     let zoom = |h: &Harness<'_, VersorApp>| (h.ctx.zoom_factor(), h.state().ui_scale);

@@ -186,6 +186,35 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
         &versor(&["convert", "--from", "matrix", "--to", "quat"], "1 0 0 0 1 0 0 0 1\n0 0 0 0 0 0 0 0 0\n"),
         "row 2: the matrix is a reflection",
     );
+    assert!(stderr(&o).is_empty(), "orthogonal to its digits: no word of it, {}", stderr(&o));
+}
+
+#[test]
+fn a_matrix_to_four_decimals_is_read_as_the_nearest_rotation_and_said_so() {
+    // R_z(45°) to four decimals is 0.99998 R_z(45°), whose nearest rotation is R_z(45°):
+    // q = (cos 22.5°, 0, 0, sin 22.5°) to the last digit or so
+    let rounded = "0.7071 -0.7071 0 0.7071 0.7071 0 0 0 1";
+    let (c, s) = (22.5f64.to_radians().cos(), 22.5f64.to_radians().sin());
+    let o = versor(&["convert", "--from", "matrix", "--to", "quat", rounded], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let q = numbers(&stdout(&o));
+    assert!((q[0] - c).abs() < 1e-15 && q[1] == 0.0 && q[2] == 0.0 && (q[3] - s).abs() < 1e-15, "{q:?}");
+    let err = stderr(&o);
+    assert!(err.starts_with("warning: the matrix is not orthogonal to 1e-6 (max |M^T M − I| = 1.9e-5)"), "{err}");
+    assert!(err.contains("read as the nearest rotation") && err.lines().count() == 1, "{err}");
+    // `--to all` says it once, after its lines
+    let o = versor(&["convert", "--from", "matrix", "--to", "all", rounded], "");
+    assert!(o.status.success() && stderr(&o).lines().count() == 1, "{}", stderr(&o));
+    // rows: how many, the first, the furthest off
+    let rows = format!("1 0 0 0 1 0 0 0 1\n{rounded}\n0.8660 -0.5 0 0.5 0.8660 0 0 0 1\n");
+    let o = versor(&["convert", "--from", "matrix", "--to", "euler:ZYX", "--degrees"], &rows);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let yaw: Vec<f64> = stdout(&o).lines().map(|l| numbers(l)[0]).collect();
+    // (the third as scipy's `Rotation.from_matrix(...).as_euler("ZYX", degrees=True)` reads it)
+    assert!(yaw[0] == 0.0 && (yaw[1] - 45.0).abs() < 1e-12 && (yaw[2] - 30.00072778).abs() < 1e-7, "{yaw:?}");
+    let err = stderr(&o);
+    assert!(err.starts_with("warning: 2 of 3 rows (first: row 2) are not orthogonal to 1e-6"), "{err}");
+    assert!(err.contains("up to 4.4e-5)"), "the furthest off of the two: {err}");
 }
 
 #[test]

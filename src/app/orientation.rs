@@ -83,34 +83,43 @@ impl Readouts {
 pub enum Typed {
     /// `w x y z`, normalized.
     Quat,
-    /// Nine numbers, row-major; must be a rotation within 1e-6.
+    /// Nine numbers, row-major; a rotation within [`crate::convert::MATRIX_TOLERANCE`]
+    /// (to three decimals or more), read as the nearest one.
     Matrix,
 }
 
 /// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
-/// slide, Python or MATLAB too (see [`plain_numbers`]).
+/// slide, Python or MATLAB too (see [`plain_numbers`]). With the rotation, for a
+/// matrix further off orthogonal than its digits' rounding leaves a rotation
+/// ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it was read as
+/// the nearest rotation.
 ///
 /// ```
 /// # use versor::app::orientation::{parse_rotation, Typed};
-/// let q = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
+/// let (q, _) = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
 /// assert!((q.z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
 /// assert!(parse_rotation(Typed::Matrix, "1 0 0 0 1 0 0 0 2").is_err());
 /// // numpy's nested lists and MATLAB's rows: R_x(90°)
 /// let numpy = parse_rotation(Typed::Matrix, "[[1., 0., 0.], [0., 0., -1.], [0., 1., 0.]]").unwrap();
 /// let matlab = parse_rotation(Typed::Matrix, "[1 0 0; 0 0 -1; 0 1 0]").unwrap();
-/// assert!((numpy.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
+/// assert!((numpy.0.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
+/// assert_eq!(numpy.1, None, "orthogonal to its digits");
 /// // the same as a Python prompt prints scipy's `as_matrix()`, pasted into one line
 /// let prompt = "array([[ 1.,  0.,  0.],        [ 0.,  0., -1.],        [ 0.,  1.,  0.]])";
 /// assert_eq!(parse_rotation(Typed::Matrix, prompt).unwrap(), numpy);
+/// // to four decimals, as MATLAB's `format short` prints R_x(30°): read as the nearest
+/// // rotation, R_x(30.00073°) (as scipy's `Rotation.from_matrix` reads it too)
+/// let (q, off) = parse_rotation(Typed::Matrix, "[1 0 0; 0 0.8660 -0.5000; 0 0.5000 0.8660]").unwrap();
+/// assert!(((2.0 * q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && off.unwrap() > 1e-6);
 /// ```
-pub fn parse_rotation(kind: Typed, text: &str) -> Result<DQuat, String> {
+pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
     let from = match kind {
         Typed::Quat => Kind::Quat,
         Typed::Matrix => Kind::Matrix,
     };
     let mut values = Vec::new();
     parse_numbers(plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
-    Converter { from, to: Kind::Quat, degrees: true }.read(&values).map_err(|e| e.to_string())
+    Converter { from, to: Kind::Quat, degrees: true }.read_noting(&values).map_err(|e| e.to_string())
 }
 
 /// `text` with what a pasted vector or matrix brings with it made plain: brackets

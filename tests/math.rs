@@ -416,6 +416,24 @@ fn nearest_rotation_projects_and_refuses() {
         assert!(p.abs_diff_eq(rot, 1e-6));
         assert!(p.determinant() > 0.0);
     }
+    // as far off as `convert` reads (entries to about three decimals): still the
+    // nearest rotation, the one that maximizes tr(RᵀM) (the polar factor), checked
+    // against small turns of it either way about each axis
+    let tolerance = versor::convert::MATRIX_TOLERANCE;
+    for _ in 0..100 {
+        let rot = quat::to_matrix(random_quat(&mut r));
+        let noise = DMat3::from_cols_array(&std::array::from_fn(|_| r.random_range(-1.5e-3..1.5e-3)));
+        let m = rot + noise;
+        assert!(so3::orthogonality_error(m) < tolerance);
+        let p = so3::nearest_rotation(m, tolerance).unwrap();
+        assert!(so3::orthogonality_error(p) < 1e-15 && p.determinant() > 0.0);
+        let fit = |q: DMat3| (q.transpose() * m).to_cols_array().iter().step_by(4).sum::<f64>();
+        for axis in [DVec3::X, DVec3::Y, DVec3::Z] {
+            for turn in [-1e-5, 1e-5] {
+                assert!(fit(so3::exp(turn * axis) * p) < fit(p), "a turn of {turn} about {axis} fits better");
+            }
+        }
+    }
     assert!(matches!(so3::nearest_rotation(-DMat3::IDENTITY, 1e-6), Err(so3::NotARotation::Reflection { .. })));
     assert!(matches!(so3::nearest_rotation(2.0 * DMat3::IDENTITY, 1e-6), Err(so3::NotARotation::NotOrthogonal { .. })));
     assert!(matches!(so3::nearest_rotation(DMat3::ZERO, 1e-6), Err(so3::NotARotation::Reflection { .. })));

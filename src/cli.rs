@@ -502,6 +502,7 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         if let Some(off) = result.matrix_off {
             warn_projected("the matrix is", "=", off);
         }
+        warn_radians(args, &numbers);
         return Ok(());
     }
     if io::stdin().is_terminal() {
@@ -554,6 +555,30 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Says, for one rotation given as VALUES in radians with an angle over a whole turn
+/// (`90 0 0` for a yaw of 90°, most likely), that they were read as radians and how
+/// `--degrees` reads them. Rows are left alone: an angle unwrapped over many turns is
+/// data as it is.
+fn warn_radians(args: &ConvertArgs, v: &[f64]) {
+    if args.degrees {
+        return;
+    }
+    let angles: Vec<f64> = match args.from {
+        Kind::Euler(_) => v.to_vec(),
+        Kind::AxisAngle => vec![v[3]],
+        Kind::Rotvec => vec![v.iter().map(|x| x * x).sum::<f64>().sqrt()],
+        _ => return,
+    };
+    let most = angles.iter().map(|a| a.abs()).fold(0.0, f64::max);
+    if most > std::f64::consts::TAU && most.to_degrees().is_finite() {
+        crate::say!(
+            "warning: the angles were read as radians ({} rad is {}°, over a whole turn); --degrees reads them as degrees",
+            short(most),
+            short(most.to_degrees().round())
+        );
+    }
+}
+
 /// Says that the matrices `what` names ("the matrix is", "2 of 5 rows (first: row
 /// 3) are") were further from orthogonal than rounding leaves a rotation's digits
 /// (`off` "=" or "up to" `most_off`), and were read as the nearest rotation.
@@ -598,6 +623,7 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     if let Some(off) = matrix_off {
         warn_projected("the matrix is", "=", off);
     }
+    warn_radians(args, &numbers);
     Ok(())
 }
 

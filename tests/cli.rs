@@ -190,6 +190,28 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
 }
 
 #[test]
+fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians() {
+    // a yaw of 90 typed without --degrees: 90 rad, which is 5157°
+    for (kind, values) in [("euler:ZYX", vec!["90", "0", "0"]), ("axis-angle", vec!["0", "0", "1", "180"])] {
+        let mut args = vec!["convert", "--from", kind, "--to", "quat"];
+        args.extend(&values);
+        let o = versor(&args, "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        let err = stderr(&o);
+        assert!(err.starts_with("warning: the angles were read as radians") && err.contains("--degrees"), "{err}");
+        args.push("--degrees");
+        assert_eq!(stderr(&versor(&args, "")), "", "{kind} in degrees");
+    }
+    let o = versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "90", "0", "0"], "");
+    assert!(stderr(&o).contains("(90 rad is 5157°"), "{}", stderr(&o));
+    let o = versor(&["convert", "--from", "rotvec", "--to", "all", "0", "0", "7"], "");
+    assert!(stderr(&o).contains("(7 rad is 401°"), "{}", stderr(&o));
+    // within a turn, or rows (angles unwrapped over many turns are data): nothing
+    assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "3", "-1.5", "6"], "")), "");
+    assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat"], "90 0 0\n")), "");
+}
+
+#[test]
 fn a_matrix_to_four_decimals_is_read_as_the_nearest_rotation_and_said_so() {
     // R_z(45°) to four decimals is 0.99998 R_z(45°), whose nearest rotation is R_z(45°):
     // q = (cos 22.5°, 0, 0, sin 22.5°) to the last digit or so

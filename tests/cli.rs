@@ -748,7 +748,7 @@ fn an_output_that_is_a_pipe_or_a_link_is_written_through_not_replaced() {
 
 #[test]
 fn a_folder_of_slides_is_checked_before_a_window_opens() {
-    let dir = std::env::temp_dir().join(format!("versor-cli-slides-{}", std::process::id()));
+    let dir = common::scratch_dir("cli-slides");
     let (empty, bad) = (dir.join("empty"), dir.join("bad"));
     std::fs::create_dir_all(&empty).unwrap();
     std::fs::create_dir_all(&bad).unwrap();

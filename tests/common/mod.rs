@@ -5,10 +5,12 @@ use glam::DVec3;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-/// An empty-or-new scratch folder for this test process, `versor-{name}-{pid}` in
-/// the system's temporary folder.
+/// A scratch folder for this test process, `versor-{name}-{pid}` in the build
+/// folder's scratch space (Cargo's `CARGO_TARGET_TMPDIR`, which `cargo clean`
+/// empties), made if new: not in the system's temporary folder, where every run's
+/// pictures and settings were left behind.
 pub fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("versor-{name}-{}", std::process::id()));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("versor-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }

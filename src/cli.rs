@@ -509,13 +509,18 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         crate::say!("reading rows from stdin (one rotation per row; Ctrl-D to end)");
     }
     let stdin = io::stdin().lock();
-    let summary = write_output(args.output.as_deref(), |w| {
-        convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
+    let summary =
+        write_output(args.output.as_deref(), |w| {
+            convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
             convert::StreamError::Io(io) => anyhow::Error::from(io),
             other => {
                 // what a spreadsheet may have written instead of rows of numbers: fields
                 // between semicolons, numbers in quotes, or (on the first row) a header
                 let hint = match &other {
+                    // a matrix written as three rows of three (numpy's savetxt of one)
+                    convert::StreamError::Row { error: convert::ValueError::Count { expected: 9, got: 3, .. }, .. } => {
+                        " (a matrix is one row of 9 numbers, row-major: `paste -d' ' - - -` joins rows of 3 in threes)"
+                    }
                     convert::StreamError::Row { row, error: convert::ValueError::NotANumber(t) } => {
                         if t.contains(';') {
                             " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
@@ -532,7 +537,7 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
                 user_error(format!("{other}{hint}"))
             }
         })
-    })?;
+        })?;
     // "the one row", or "2 of 5 rows (first: row 3)"
     let rows = |count: u64, first: u64| {
         if summary.rows == 1 {

@@ -190,6 +190,21 @@ fn matrices_near_a_rotation_are_projected_and_others_refused() {
 }
 
 #[test]
+fn a_matrix_written_as_three_rows_of_three_is_refused_with_how_to_join_them() {
+    let o = versor(&["convert", "--from", "matrix", "--to", "quat"], "1 0 0\n0 1 0\n0 0 1\n");
+    assert_user_error(&o, "row 1: expected 9 numbers for matrix (row-major 3x3), got 3");
+    assert!(stderr(&o).contains("`paste -d' ' - - -`"), "{}", stderr(&o));
+    // what the hint says to run, run: one row of nine, the identity
+    let joined = std::process::Command::new("sh")
+        .args(["-c", "printf '1 0 0\\n0 1 0\\n0 0 1\\n' | paste -d' ' - - -"])
+        .output()
+        .unwrap();
+    let o = versor(&["convert", "--from", "matrix", "--to", "quat"], &String::from_utf8(joined.stdout).unwrap());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(numbers(&stdout(&o)), [1.0, 0.0, 0.0, 0.0]);
+}
+
+#[test]
 fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians() {
     // a yaw of 90 typed without --degrees: 90 rad, which is 5157°
     for (kind, values) in [("euler:ZYX", vec!["90", "0", "0"]), ("axis-angle", vec!["0", "0", "1", "180"])] {

@@ -1409,6 +1409,23 @@ fn a_rotation_pasted_from_a_slide_python_or_matlab_is_taken() {
 }
 
 #[test]
+fn a_quaternion_scalar_last_as_scipy_prints_it_is_read_so_with_scalar_last_on() {
+    let mut h = harness("gimbal");
+    // R_z(30°) as scipy's `Rotation.from_euler("z", 30, degrees=True).as_quat()` prints it
+    let scipy = "array([0.        , 0.        , 0.25881905, 0.96592583])";
+    let yaw = |h: &Harness<'_, VersorApp>| h.state().doc.gimbal.angles_deg;
+    // read w x y z, it is another rotation (w = 0: a half-turn)
+    type_and_set(&mut h, "quaternion (w x y z)", scipy, "Set quaternion");
+    assert!((yaw(&h)[0] - 30.0).abs() > 1.0, "{:?}", yaw(&h));
+    h.get_by_label("scalar last").click();
+    h.run_steps(2);
+    assert!(h.state().typed_quat_scalar_last);
+    type_and_set(&mut h, "quaternion (x y z w)", scipy, "Set quaternion");
+    let a = yaw(&h);
+    assert!((a[0] - 30.0).abs() < 1e-6 && a[1].abs() < 1e-6 && a[2].abs() < 1e-6, "{a:?}");
+}
+
+#[test]
 fn a_matrix_to_four_decimals_as_the_readout_prints_it_is_read_as_the_nearest_rotation() {
     let mut h = harness("gimbal");
     // ZYX (30°, 25°, 15°) as the matrix readout (and MATLAB's `format short`) prints

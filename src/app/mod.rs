@@ -243,6 +243,9 @@ pub struct VersorApp {
     /// converted to the new sequence) rather than the three angle values.
     pub keep_rotation: bool,
     typed_quat: String,
+    /// The typed quaternion is x y z w (scalar last, as scipy's `as_quat()` and ROS
+    /// write it) rather than w x y z.
+    pub typed_quat_scalar_last: bool,
     typed_matrix: String,
     /// What the last typed rotation did (or why it was refused).
     pub typed_message: Option<String>,
@@ -374,6 +377,7 @@ impl VersorApp {
             theme,
             keep_rotation: true,
             typed_quat: String::new(),
+            typed_quat_scalar_last: false,
             typed_matrix: String::new(),
             typed_message: None,
             hover: None,

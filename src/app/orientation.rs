@@ -83,6 +83,8 @@ impl Readouts {
 pub enum Typed {
     /// `w x y z`, normalized.
     Quat,
+    /// `x y z w`, scalar last (scipy's `as_quat()`, ROS), normalized.
+    QuatXyzw,
     /// Nine numbers, row-major; a rotation within [`crate::convert::MATRIX_TOLERANCE`]
     /// (to three decimals or more), read as the nearest one.
     Matrix,
@@ -98,6 +100,9 @@ pub enum Typed {
 /// # use versor::app::orientation::{parse_rotation, Typed};
 /// let (q, _) = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
 /// assert!((q.z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+/// // the same as scipy's `as_quat()` prints it, scalar last
+/// let (xyzw, _) = parse_rotation(Typed::QuatXyzw, "array([0., 0., 0.7071068, 0.7071068])").unwrap();
+/// assert_eq!(xyzw, q);
 /// assert!(parse_rotation(Typed::Matrix, "1 0 0 0 1 0 0 0 2").is_err());
 /// // numpy's nested lists and MATLAB's rows: R_x(90°)
 /// let numpy = parse_rotation(Typed::Matrix, "[[1., 0., 0.], [0., 0., -1.], [0., 1., 0.]]").unwrap();
@@ -115,6 +120,7 @@ pub enum Typed {
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
     let from = match kind {
         Typed::Quat => Kind::Quat,
+        Typed::QuatXyzw => Kind::QuatXyzw,
         Typed::Matrix => Kind::Matrix,
     };
     let mut values = Vec::new();

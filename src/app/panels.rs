@@ -552,13 +552,15 @@ fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (
 
 fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     let mut apply: Option<(Typed, String)> = None;
-    for (kind, label, hint) in [
-        (Typed::Quat, "quaternion (w x y z)", "0.7071 0 0 0.7071"),
-        (Typed::Matrix, "matrix (9 numbers, row-major)", "1 0 0  0 0 -1  0 1 0"),
-    ] {
+    let quat = if app.typed_quat_scalar_last {
+        (Typed::QuatXyzw, "quaternion (x y z w)", "0 0 0.7071 0.7071")
+    } else {
+        (Typed::Quat, "quaternion (w x y z)", "0.7071 0 0 0.7071")
+    };
+    for (kind, label, hint) in [quat, (Typed::Matrix, "matrix (9 numbers, row-major)", "1 0 0  0 0 -1  0 1 0")] {
         panel_row(ui, |ui| {
             let text = match kind {
-                Typed::Quat => &mut app.typed_quat,
+                Typed::Quat | Typed::QuatXyzw => &mut app.typed_quat,
                 Typed::Matrix => &mut app.typed_matrix,
             };
             let l = ui.label(label);
@@ -570,12 +572,21 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                      print them (brackets, ; between rows, the − sign) is fine too",
                 );
             let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if ui.button(format!("Set {}", if kind == Typed::Quat { "quaternion" } else { "matrix" })).clicked()
-                || enter
-            {
+            if ui.button(if kind == Typed::Matrix { "Set matrix" } else { "Set quaternion" }).clicked() || enter {
                 apply = Some((kind, text.clone()));
             }
         });
+        if kind != Typed::Matrix {
+            // (pasted from scipy, x y z w read as w x y z is another rotation, with no
+            // word of it; a row of its own under the quaternion's, so that the panel is
+            // no wider for it)
+            panel_row(ui, |ui| {
+                ui.checkbox(&mut app.typed_quat_scalar_last, "scalar last").on_hover_text(
+                    "read the quaternion as x y z w, the order of scipy's as_quat(), ROS and Eigen's coeffs()",
+                );
+                ui.label(RichText::new("(x y z w, as scipy and ROS write it)").weak());
+            });
+        }
     }
     if let Some((kind, text)) = apply {
         app.typed_message = Some(match orientation::parse_rotation(kind, &text) {

@@ -1626,6 +1626,50 @@ fn a_scene_file_shown_is_read_again_when_it_changes() {
     assert_eq!(h.state().source, "hopf-link");
 }
 
+/// What eframe would write to disk.
+#[derive(Default)]
+struct Kept(std::collections::HashMap<String, String>);
+
+impl eframe::Storage for Kept {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_owned(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+/// The window's settings as eframe would write them to disk (RON).
+fn kept_settings(h: &mut Harness<'_, VersorApp>) -> String {
+    let mut kept = Kept::default();
+    eframe::App::save(h.state_mut(), &mut kept);
+    kept.0["versor-settings"].clone()
+}
+
+#[test]
+fn the_quaternion_order_is_kept_between_runs_and_a_window_opened_on_it_reads_so() {
+    let mut h = harness("gimbal");
+    assert!(kept_settings(&mut h).contains("quat_scalar_last:false"));
+    h.get_by_label("scalar last").click();
+    h.run_steps(2);
+    let text = kept_settings(&mut h);
+    assert!(text.contains("quat_scalar_last:true"), "{text}");
+    // the next run, from that storage
+    let kept: &'static Kept = Box::leak(Box::new(Kept([("versor-settings".to_owned(), text)].into())));
+    let opts = ViewOptions { reset_settings: false, ..options("gimbal") };
+    let mut next = Harness::builder().with_size(SIZE).build_eframe(move |cc| {
+        cc.storage = Some(kept);
+        VersorApp::new(cc, opts)
+    });
+    next.run_steps(2);
+    assert!(next.state().typed_quat_scalar_last);
+    assert!(next.query_by_label("quaternion (x y z w)").is_some());
+}
+
 #[test]
 fn the_settings_keep_a_lecture_s_paths_whole_for_a_run_from_another_folder() {
     // a lecture named by a relative path, as typed in a terminal
@@ -1639,24 +1683,7 @@ fn the_settings_keep_a_lecture_s_paths_whole_for_a_run_from_another_folder() {
     let opts = ViewOptions { lecture_folder: Some(relative.clone()), ..options(&slide) };
     let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
     h.run_steps(2);
-    /// What eframe would write to disk.
-    #[derive(Default)]
-    struct Kept(std::collections::HashMap<String, String>);
-    impl eframe::Storage for Kept {
-        fn get_string(&self, key: &str) -> Option<String> {
-            self.0.get(key).cloned()
-        }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.to_owned(), value);
-        }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
-    }
-    let mut kept = Kept::default();
-    eframe::App::save(h.state_mut(), &mut kept);
-    let text = &kept.0["versor-settings"];
+    let text = &kept_settings(&mut h);
     // (the source and the lecture as RON strings: `source:Some("…")`)
     let field = |name: &str| -> String {
         let from = text.find(&format!("{name}:Some(\"")).unwrap_or_else(|| panic!("{name} in {text}")) + name.len() + 7;

@@ -102,11 +102,15 @@ struct Settings {
     /// absent from older settings.
     #[serde(default)]
     lecture: Option<String>,
+    /// A typed quaternion is x y z w (*scalar last*), as a scipy user keeps it; absent
+    /// from older settings.
+    #[serde(default)]
+    quat_scalar_last: bool,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { scene_toml: None, ui_scale: 1.0, light: false, source: None, lecture: None }
+        Self { scene_toml: None, ui_scale: 1.0, light: false, source: None, lecture: None, quat_scalar_last: false }
     }
 }
 
@@ -377,7 +381,7 @@ impl VersorApp {
             theme,
             keep_rotation: true,
             typed_quat: String::new(),
-            typed_quat_scalar_last: false,
+            typed_quat_scalar_last: saved.quat_scalar_last,
             typed_matrix: String::new(),
             typed_message: None,
             hover: None,
@@ -674,6 +678,7 @@ impl VersorApp {
             light: self.theme == Theme::Light,
             source: source.or_else(|| Some(self.source.clone())),
             lecture: self.options.lecture_folder.as_deref().map(|f| whole(f).unwrap_or_else(|| f.to_owned())),
+            quat_scalar_last: self.typed_quat_scalar_last,
         }
     }
 
@@ -682,6 +687,7 @@ impl VersorApp {
         self.ui_scale = 1.0;
         ctx.set_zoom_factor(1.0);
         self.set_theme(ctx, Theme::Dark);
+        self.typed_quat_scalar_last = false;
         self.options.lecture_folder = None;
         self.lecture = presets_lecture();
         self.set_doc(default_doc(), "nested-tori");
@@ -1324,7 +1330,8 @@ mod tests {
                 ui_scale: 1.5,
                 light: false,
                 source: None,
-                lecture: None
+                lecture: None,
+                quat_scalar_last: false,
             }
         );
         let new: Settings = toml::from_str("ui_scale = 1.0\nlight = true").unwrap();

@@ -281,6 +281,23 @@ fn a_parameter_says_what_it_does_on_hover() {
 }
 
 #[test]
+fn a_vector_s_number_typed_past_its_bound_is_held_there_not_infinite() {
+    // Euler vs slerp's start: "9" typed after "1e308" (a fat finger, a paste) was
+    // infinity, and the rig's angles from it NaN (a panic in a debug build)
+    let mut h = harness("euler-vs-slerp");
+    h.get_by_label("from (°) x").click();
+    h.run_steps(1);
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run_steps(1);
+    h.get_by_label("from (°) x").type_text("1e3089");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+    let from = h.state().doc.gimbal.from_deg;
+    assert_eq!(from[0], versor::scene::params::bounds::MAX_ANGLE_DEG, "{from:?}");
+    assert!(h.state().scene().scalars.iter().all(|s| s.value.is_finite()));
+}
+
+#[test]
 fn a_bad_typed_rotation_is_refused_with_a_reason() {
     let mut h = harness("gimbal");
     let before = h.state().doc.gimbal.angles_deg;

@@ -205,10 +205,19 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     });
 }
 
-fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64) {
+/// How far an axis's typed coordinates reach: any length is one direction, so only
+/// infinity (and the NaN it would normalize to) is kept out.
+const AXIS_REACH: f64 = 1e6;
+
+/// Three number boxes for a vector parameter. A typed number is held within ±`reach`
+/// (the parameter's bound, or for an axis, which is normalized, the same): unbounded,
+/// `9` typed after `1e308` was infinity, and the rig's angles from it NaN.
+fn vec3(ui: &mut egui::Ui, label: &str, v: &mut [f64; 3], speed: f64, reach: f64) {
     panel_row(ui, |ui| {
         for (x, c) in v.iter_mut().zip(["x", "y", "z"]) {
-            ui.add(egui::DragValue::new(x).speed(speed).max_decimals(3)).accessible_name(format!("{label} {c}"));
+            let value = egui::DragValue::new(x).speed(speed).max_decimals(3).range(-reach..=reach);
+            // (a value beyond it, from a scene file, is left for the scene's check to name)
+            ui.add(value.clamp_existing_to_range(false)).accessible_name(format!("{label} {c}"));
         }
         ui.label(label);
     });
@@ -330,10 +339,10 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.checkbox(&mut g.hypermeridians, "hypermeridians");
                 ui.checkbox(&mut g.crossings, "crossings");
             });
-            vec3(ui, "left axis", &mut g.left_axis, 0.01);
+            vec3(ui, "left axis", &mut g.left_axis, 0.01, AXIS_REACH);
             fitted(ui, slider(&mut g.left_deg, -180.0..=180.0).suffix("°"), "left turn")
                 .on_hover_text(help("left_deg"));
-            vec3(ui, "right axis", &mut g.right_axis, 0.01);
+            vec3(ui, "right axis", &mut g.right_axis, 0.01, AXIS_REACH);
             fitted(ui, slider(&mut g.right_deg, -180.0..=180.0).suffix("°"), "right turn")
                 .on_hover_text(help("right_deg"));
             spin(ui, &mut g.spin_deg_per_s);
@@ -352,8 +361,8 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
                 ui.selectable_value(&mut g.demo, GimbalDemo::Interpolate, "Euler vs slerp");
             });
             if g.demo == GimbalDemo::Interpolate {
-                vec3(ui, "from (°)", &mut g.from_deg, 0.5);
-                vec3(ui, "to (°)", &mut g.to_deg, 0.5);
+                vec3(ui, "from (°)", &mut g.from_deg, 0.5, bounds::MAX_ANGLE_DEG);
+                vec3(ui, "to (°)", &mut g.to_deg, 0.5, bounds::MAX_ANGLE_DEG);
             }
             fitted(ui, slider(&mut g.period_s, 1.0..=60.0).suffix(" s"), "period").on_hover_text(help("period_s"));
             ui.checkbox(&mut g.linked_views, "linked views (±q on S³, its fiber, S²)")
@@ -362,15 +371,15 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
         }
         SceneName::DoubleCover => {
             let d = &mut doc.double_cover;
-            vec3(ui, "axis", &mut d.axis, 0.01);
+            vec3(ui, "axis", &mut d.axis, 0.01, AXIS_REACH);
             fitted(ui, slider(&mut d.period_s, 1.0..=60.0).suffix(" s"), "period (720°)")
                 .on_hover_text(help("period_s"));
             ui.checkbox(&mut d.belt, "belt").on_hover_text(help("belt"));
         }
         SceneName::ExpMap => {
             let e = &mut doc.exp_map;
-            vec3(ui, "axis n", &mut e.axis, 0.01);
-            vec3(ui, "start R₀ (rotation vector, °)", &mut e.start_deg, 0.5);
+            vec3(ui, "axis n", &mut e.axis, 0.01, AXIS_REACH);
+            vec3(ui, "start R₀ (rotation vector, °)", &mut e.start_deg, 0.5, bounds::MAX_ANGLE_DEG);
             fitted(ui, slider(&mut e.period_s, 1.0..=60.0).suffix(" s"), "period (360°)")
                 .on_hover_text(help("period_s"));
         }
@@ -381,7 +390,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
         }
         SceneName::Gyro => {
             let g = &mut doc.gyro;
-            vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05);
+            vec3(ui, "bias (°/s)", &mut g.bias_deg_per_s, 0.05, bounds::MAX_RATE_DEG_PER_S);
             fitted(ui, slider(&mut g.noise_deg_per_s, 0.0..=20.0), "noise (°/s)")
                 .on_hover_text(help("noise_deg_per_s"));
             fitted(ui, slider(&mut g.rate_hz, 1.0..=1000.0).logarithmic(true), "rate (Hz)")
@@ -457,6 +466,11 @@ fn orientation_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     if moved {
         app.doc.gimbal.angles_deg = angles;
         app.doc.gimbal.demo = GimbalDemo::None;
+    }
+    if !angles.iter().all(|a| a.is_finite()) {
+        // (no way in is known; should one be found, a line instead of readouts of NaN)
+        ui.colored_label(WARNING, "the rig's angles are not finite numbers");
+        return;
     }
     let r = Readouts::new(seq, angles);
     lock_meter(ui, &r, seq);

@@ -499,45 +499,19 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         if result.gimbal_lock {
             crate::say!("warning: gimbal lock: the third angle was set to 0; the angles still reproduce the rotation");
         }
-        if let Some(off) = result.matrix_off {
-            warn_projected("the matrix is", "=", off);
-        }
-        warn_radians(args, &numbers);
+        warn_values(args, &numbers, result.matrix_off);
         return Ok(());
     }
     if io::stdin().is_terminal() {
         crate::say!("reading rows from stdin (one rotation per row; Ctrl-D to end)");
     }
     let stdin = io::stdin().lock();
-    let summary =
-        write_output(args.output.as_deref(), |w| {
-            convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
+    let summary = write_output(args.output.as_deref(), |w| {
+        convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
             convert::StreamError::Io(io) => anyhow::Error::from(io),
-            other => {
-                // what a spreadsheet may have written instead of rows of numbers: fields
-                // between semicolons, numbers in quotes, or (on the first row) a header
-                let hint = match &other {
-                    // a matrix written as three rows of three (numpy's savetxt of one)
-                    convert::StreamError::Row { error: convert::ValueError::Count { expected: 9, got: 3, .. }, .. } => {
-                        " (a matrix is one row of 9 numbers, row-major: `paste -d' ' - - -` joins rows of 3 in threes)"
-                    }
-                    convert::StreamError::Row { row, error: convert::ValueError::NotANumber(t) } => {
-                        if t.contains(';') {
-                            " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
-                        } else if t.contains('"') {
-                            " (numbers are read without quotes: `tr -d '\"'` removes them)"
-                        } else if *row == 1 {
-                            " (a header row is read as a comment when it starts with #)"
-                        } else {
-                            ""
-                        }
-                    }
-                    _ => "",
-                };
-                user_error(format!("{other}{hint}"))
-            }
+            other => user_error(format!("{other}{}", stream_hint(&other))),
         })
-        })?;
+    })?;
     // "the one row", or "2 of 5 rows (first: row 3)"
     let rows = |count: u64, first: u64| {
         if summary.rows == 1 {
@@ -558,6 +532,41 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         warn_projected(&format!("{} {what}", rows(summary.projected_rows, first)), off, summary.most_off);
     }
     Ok(())
+}
+
+/// How to mend a bad row that is most likely something else's way of writing rows of
+/// numbers ("" when nothing is known): a spreadsheet's fields between semicolons or
+/// numbers in quotes, a header on the first row, or a matrix as three rows of three
+/// (numpy's `savetxt` of one).
+fn stream_hint(e: &convert::StreamError) -> &'static str {
+    use convert::{StreamError, ValueError};
+    match e {
+        StreamError::Row { error: ValueError::Count { expected: 9, got: 3, .. }, .. } => {
+            " (a matrix is one row of 9 numbers, row-major: `paste -d' ' - - -` joins rows of 3 in threes)"
+        }
+        StreamError::Row { row, error: ValueError::NotANumber(t) } => {
+            if t.contains(';') {
+                " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
+            } else if t.contains('"') {
+                " (numbers are read without quotes: `tr -d '\"'` removes them)"
+            } else if *row == 1 {
+                " (a header row is read as a comment when it starts with #)"
+            } else {
+                ""
+            }
+        }
+        _ => "",
+    }
+}
+
+/// The warnings one rotation given as VALUES may call for: a matrix read as the
+/// nearest rotation (`matrix_off`, [`convert::Converted::matrix_off`]) and angles over
+/// a turn read as radians.
+fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
+    if let Some(off) = matrix_off {
+        warn_projected("the matrix is", "=", off);
+    }
+    warn_radians(args, numbers);
 }
 
 /// Says, for one rotation given as VALUES in radians with an angle over a whole turn
@@ -625,10 +634,7 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
         text.extend_from_slice(format!("{:<width$}  {}{lock}\n", kind.to_string(), row.trim_end()).as_bytes());
     }
     write_output(args.output.as_deref(), |w| Ok(w.write_all(&text)?))?;
-    if let Some(off) = matrix_off {
-        warn_projected("the matrix is", "=", off);
-    }
-    warn_radians(args, &numbers);
+    warn_values(args, &numbers, matrix_off);
     Ok(())
 }
 

@@ -610,26 +610,25 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                 app.doc.gimbal.demo = GimbalDemo::None;
                 let range = if seq.is_proper() { "[0°, 180°]" } else { "[−90°, 90°]" };
                 let deg = angles.map(|a| crate::text::fixed(a, 2, false));
-                // (a matrix to four decimals, as a readout or a paper prints one)
-                let nearest = match matrix_off {
-                    Some(off) => format!(
-                        "the matrix is {off:.1e} off orthogonal (max |M^T M − I|): read as the nearest rotation; "
-                    ),
-                    None => String::new(),
-                };
-                nearest
-                    + &if lock {
-                        format!(
-                            "at gimbal lock: only the sum (or difference) of the outer and inner angles is defined; \
+                let said = if lock {
+                    format!(
+                        "at gimbal lock: only the sum (or difference) of the outer and inner angles is defined; \
                          picked the inner angle 0 and put the whole turn in the first: ({}°, {}°, {}°)",
-                            deg[0], deg[1], deg[2]
-                        )
-                    } else {
-                        format!(
-                            "angles ({}°, {}°, {}°): the solution with the middle angle in {range}",
-                            deg[0], deg[1], deg[2]
-                        )
-                    }
+                        deg[0], deg[1], deg[2]
+                    )
+                } else {
+                    format!(
+                        "angles ({}°, {}°, {}°): the solution with the middle angle in {range}",
+                        deg[0], deg[1], deg[2]
+                    )
+                };
+                // (a matrix to four decimals, as a readout or a paper prints one)
+                match matrix_off {
+                    Some(off) => format!(
+                        "the matrix is {off:.1e} off orthogonal (max |M^T M − I|): read as the nearest rotation; {said}"
+                    ),
+                    None => said,
+                }
             }
             // the default fonts have no superscript T
             Err(e) => format!("not a rotation: {e}").replace('ᵀ', "^T"),

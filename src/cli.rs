@@ -29,7 +29,7 @@ pub enum Command {
     /// Open the interactive window on a scene (what `versor` alone does).
     #[command(after_help = VIEW_HELP)]
     View(ViewArgs),
-    /// Convert rotations between quat (either order), matrix, axis-angle, rotvec, mrp and euler:SEQ.
+    /// Convert rotations between quat (either order), matrix, axis-angle, rotvec, mrp, gibbs and euler:SEQ.
     ///
     /// With VALUES, converts one rotation. Without, reads one rotation per row from
     /// stdin (comma- or space-separated) and writes one row per input row.
@@ -269,8 +269,9 @@ pub const MAX_FRAMES: u64 = 100_000;
 
 const CONVERT_HELP: &str = "\
 KIND: quat (w x y z), quat:xyzw (scalar last, as scipy's as_quat and ROS),
-      matrix (9 numbers, row-major), axis-angle (x y z angle), rotvec, mrp,
-      euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\", lower case
+      matrix (9 numbers, row-major), axis-angle (x y z angle), rotvec (θ n),
+      mrp (n tan(θ/4)), gibbs (n tan(θ/2), the classical Rodrigues parameters;
+      none for a half-turn), euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\", lower case
       extrinsic \"zyx\"; 12 sequences each). A matrix within 1e-2 of orthogonal
       (to 3 decimals or more) is read as the nearest rotation (a warning past 1e-6).
 
@@ -625,7 +626,16 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     let mut matrix_off = None;
     for kind in kinds {
         let converter = Converter { from: args.from, to: kind, degrees: args.degrees };
-        let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+        let result = match converter.convert(&numbers) {
+            Ok(result) => result,
+            Err(convert::ValueError::GibbsHalfTurn) => {
+                text.extend_from_slice(
+                    format!("{:<width$}  none: infinite at a half-turn\n", kind.to_string()).as_bytes(),
+                );
+                continue;
+            }
+            Err(e) => return Err(user_error(format!("VALUES: {e}"))),
+        };
         let mut row = Vec::new();
         convert::format_row(result.as_slice(), b' ', &mut row);
         let row = String::from_utf8_lossy(&row);

@@ -36,6 +36,9 @@ pub enum Kind {
     Rotvec,
     /// `mrp`: modified Rodrigues parameters n tan(θ/4), norm ≤ 1 on output.
     Mrp,
+    /// `gibbs`: the Gibbs vector (classical Rodrigues parameters) n tan(θ/2); a
+    /// half-turn has none.
+    Gibbs,
     /// `euler:SEQ`: three angles in the scipy sequence SEQ.
     Euler(EulerSequence),
 }
@@ -45,7 +48,7 @@ pub enum Kind {
 pub enum KindError {
     /// Not one of the names.
     #[error(
-        "unknown rotation kind {0:?}: expected quat, quat:xyzw, matrix, axis-angle, rotvec, mrp or euler:SEQ (e.g. euler:ZYX)"
+        "unknown rotation kind {0:?}: expected quat, quat:xyzw, matrix, axis-angle, rotvec, mrp, gibbs or euler:SEQ (e.g. euler:ZYX)"
     )]
     Unknown(String),
     /// `euler:` with a bad sequence.
@@ -64,6 +67,7 @@ impl FromStr for Kind {
             "axis-angle" => Ok(Self::AxisAngle),
             "rotvec" => Ok(Self::Rotvec),
             "mrp" => Ok(Self::Mrp),
+            "gibbs" => Ok(Self::Gibbs),
             _ => match s.strip_prefix("euler:") {
                 Some(seq) => Ok(Self::Euler(seq.parse()?)),
                 None => Err(KindError::Unknown(s.to_owned())),
@@ -74,7 +78,7 @@ impl FromStr for Kind {
 
 impl std::fmt::Display for Kind {
     /// The name `--from` and `--to` take (`quat`, `quat:xyzw`, `matrix`, `axis-angle`,
-    /// `rotvec`, `mrp`, `euler:SEQ`), which parses back to the same kind.
+    /// `rotvec`, `mrp`, `gibbs`, `euler:SEQ`), which parses back to the same kind.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::Quat => f.write_str("quat"),
@@ -83,6 +87,7 @@ impl std::fmt::Display for Kind {
             Self::AxisAngle => f.write_str("axis-angle"),
             Self::Rotvec => f.write_str("rotvec"),
             Self::Mrp => f.write_str("mrp"),
+            Self::Gibbs => f.write_str("gibbs"),
             Self::Euler(seq) => write!(f, "euler:{seq}"),
         }
     }
@@ -90,18 +95,19 @@ impl std::fmt::Display for Kind {
 
 impl Kind {
     /// Every representation, in the order `versor convert --to all` prints them: the
-    /// quaternion both ways, the matrix, axis-angle, the rotation vector, the MRP, then
+    /// quaternion both ways, the matrix, axis-angle, the rotation vector, the MRP, the
+    /// Gibbs vector, then
     /// the 24 Euler conventions (the 12 intrinsic sequences, then the 12 extrinsic).
     ///
     /// ```
     /// # use versor::convert::Kind;
     /// let all = Kind::all();
-    /// assert_eq!(all.len(), 30);
+    /// assert_eq!(all.len(), 31);
     /// assert!(all.iter().all(|k| k.to_string().parse::<Kind>() == Ok(*k)));
     /// ```
     #[must_use]
     pub fn all() -> Vec<Self> {
-        let fixed = [Self::Quat, Self::QuatXyzw, Self::Matrix, Self::AxisAngle, Self::Rotvec, Self::Mrp];
+        let fixed = [Self::Quat, Self::QuatXyzw, Self::Matrix, Self::AxisAngle, Self::Rotvec, Self::Mrp, Self::Gibbs];
         fixed.into_iter().chain(EulerSequence::all().into_iter().map(Self::Euler)).collect()
     }
 
@@ -129,7 +135,7 @@ impl Kind {
         match self {
             Self::Quat | Self::QuatXyzw | Self::AxisAngle => 4,
             Self::Matrix => 9,
-            Self::Rotvec | Self::Mrp | Self::Euler(_) => 3,
+            Self::Rotvec | Self::Mrp | Self::Gibbs | Self::Euler(_) => 3,
         }
     }
 }
@@ -171,6 +177,9 @@ pub enum ValueError {
     /// A zero rotation axis.
     #[error("the rotation axis is zero")]
     ZeroAxis,
+    /// A half-turn asked for as a Gibbs vector, which is infinite there.
+    #[error("a half-turn (180°) has no Gibbs vector: n tan(θ/2) is infinite there (mrp and rotvec have one)")]
+    GibbsHalfTurn,
     /// A matrix that is not (close to) a rotation.
     #[error(transparent)]
     Matrix(#[from] so3::NotARotation),
@@ -184,6 +193,7 @@ fn kind_name(kind: Kind) -> &'static str {
         Kind::AxisAngle => "axis-angle (x y z angle)",
         Kind::Rotvec => "rotvec",
         Kind::Mrp => "mrp",
+        Kind::Gibbs => "gibbs",
         Kind::Euler(_) => "euler angles",
     }
 }
@@ -325,6 +335,7 @@ impl Converter {
             }
             Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
             Kind::Mrp => quat::from_mrp(v3),
+            Kind::Gibbs => quat::from_gibbs(v3),
             Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),
         })
     }
@@ -348,7 +359,8 @@ impl Converter {
         Ok((q, off.filter(|e| *e > MATRIX_ROUNDING)))
     }
 
-    /// Writes the rotation `q` in the `to` representation.
+    /// Writes the rotation `q` in the `to` representation (a half-turn's Gibbs vector
+    /// as infinities: [`Converter::convert`] refuses it).
     ///
     /// ```
     /// # use versor::convert::Converter;
@@ -384,6 +396,8 @@ impl Converter {
                 values[..3].copy_from_slice(&r.to_array());
             }
             Kind::Mrp => values[..3].copy_from_slice(&quat::to_mrp(q).to_array()),
+            // (infinite at a half-turn, which `convert` refuses)
+            Kind::Gibbs => values[..3].copy_from_slice(&quat::to_gibbs(q).unwrap_or(DVec3::INFINITY).to_array()),
             Kind::Euler(seq) => {
                 let e = euler::to_euler(seq, q);
                 gimbal_lock = e.gimbal_lock;
@@ -393,7 +407,8 @@ impl Converter {
         Converted { values, len, gimbal_lock, matrix_off: None }
     }
 
-    /// Converts one rotation's numbers.
+    /// Converts one rotation's numbers ([`ValueError::GibbsHalfTurn`] for a half-turn
+    /// asked for as a Gibbs vector).
     ///
     /// ```
     /// # use versor::convert::Converter;
@@ -405,9 +420,10 @@ impl Converter {
         let (q, matrix_off) = self.read_noting(values)?;
         let mut out = self.write(q);
         out.matrix_off = matrix_off;
-        // never reached for finite input; a guard, so no NaN is ever written
         if out.as_slice().iter().any(|x| !x.is_finite()) {
-            return Err(ValueError::NonFiniteResult);
+            // a half-turn's Gibbs vector; otherwise never reached for finite input (a
+            // guard, so that no NaN is ever written)
+            return Err(if self.to == Kind::Gibbs { ValueError::GibbsHalfTurn } else { ValueError::NonFiniteResult });
         }
         Ok(out)
     }

@@ -121,7 +121,7 @@ fn to_all_prints_every_representation_as_to_each_would() {
     assert!(all.status.success(), "{}", stderr(&all));
     let text = stdout(&all);
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines.len(), 6 + 24, "{text}");
+    assert_eq!(lines.len(), 7 + 24, "{text}");
     let mut locked = 0;
     for line in &lines {
         let (name, rest) = line.split_once("  ").unwrap();
@@ -136,11 +136,36 @@ fn to_all_prints_every_representation_as_to_each_would() {
         assert_eq!(mark.is_some(), stderr(&one).contains("gimbal lock"), "{name}: {line}");
         locked += usize::from(mark.is_some());
     }
-    assert!(lines[0].starts_with("quat ") && lines[11].starts_with("euler:ZYX "), "{text}");
+    assert!(lines[0].starts_with("quat ") && lines[12].starts_with("euler:ZYX "), "{text}");
     assert!((1..24).contains(&locked), "{locked} conventions at lock");
     // one rotation only: a stream of rows is refused, as is a wrong count
     assert_user_error(&versor(&["convert", "--from", "quat", "--to", "all"], "1 0 0 0\n"), "--to all: one rotation");
     assert_user_error(&versor(&["convert", "--from", "quat", "--to", "all", "1", "0", "0"], ""), "expected 4 numbers");
+}
+
+#[test]
+fn gibbs_vectors_convert_and_a_half_turn_has_none() {
+    // 120° about (1, 1, 1)/√3: tan 60° = √3, so g = (1, 1, 1) (Schaub & Junkins' CRP)
+    let o = versor(&["convert", "--from", "gibbs", "--to", "axis-angle", "--degrees", "1", "1", "1"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Vec<f64> = stdout(&o).split_whitespace().map(|x| x.parse().unwrap()).collect();
+    let third = 1.0 / 3f64.sqrt();
+    assert!(v[..3].iter().all(|x| (x - third).abs() < 1e-15) && (v[3] - 120.0).abs() < 1e-12, "{v:?}");
+    // and back from the quaternion of 90° about z: (0, 0, tan 45°)
+    let half = std::f64::consts::FRAC_1_SQRT_2.to_string();
+    let o = versor(&["convert", "--from", "quat", "--to", "gibbs", &half, "0", "0", &half], "");
+    let g: Vec<f64> = stdout(&o).split_whitespace().map(|x| x.parse().unwrap()).collect();
+    assert!(g[0] == 0.0 && g[1] == 0.0 && (g[2] - 1.0).abs() < 1e-15, "{g:?}");
+    // a half-turn among rows: refused by its row, nothing written
+    let o = versor(&["convert", "--from", "quat", "--to", "gibbs"], "1 0 0 0\n0 0 1 0\n");
+    assert_user_error(&o, "row 2: a half-turn (180°) has no Gibbs vector");
+    assert!(stdout(&o).is_empty(), "{}", stdout(&o));
+    // --to all says so on its line and prints the rest
+    let o = versor(&["convert", "--from", "axis-angle", "--to", "all", "--degrees", "0", "1", "0", "180"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.lines().any(|l| l.starts_with("gibbs ") && l.ends_with("none: infinite at a half-turn")), "{text}");
+    assert!(text.lines().any(|l| l.starts_with("mrp ")) && text.lines().count() == 31, "{text}");
 }
 
 #[test]

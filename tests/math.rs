@@ -443,6 +443,36 @@ fn nearest_rotation_projects_and_refuses() {
 }
 
 #[test]
+fn gibbs_vectors_compose_and_end_at_a_half_turn() {
+    // the composition rule of the classical Rodrigues parameters, an identity of its
+    // own: g(q₂ q₁) = (g₁ + g₂ + g₂ × g₁) / (1 − g₂ · g₁)
+    let g1 = DVec3::new(0.3, -0.2, 0.5);
+    let g2 = DVec3::new(-0.4, 0.1, 0.25);
+    let want = (g1 + g2 + g2.cross(g1)) / (1.0 - g2.dot(g1));
+    let got = quat::to_gibbs(quat::from_gibbs(g2) * quat::from_gibbs(g1)).unwrap();
+    assert!((got - want).length() < 1e-15, "{got:?} vs {want:?}");
+    // the same for q and −q
+    let q = quat::from_gibbs(g1);
+    assert_eq!(quat::to_gibbs(-q), quat::to_gibbs(q));
+    // a half-turn has none; one a hair short of it a huge one on its axis
+    assert_eq!(quat::to_gibbs(DQuat::from_xyzw(0.0, 0.6, 0.8, 0.0)), None);
+    assert_eq!(quat::to_gibbs(DQuat::from_xyzw(0.0, 0.6, 0.8, -0.0)), None);
+    // 180° as f64 rounds it: w = cos(π/2) = 6.1e-17, not a size of 1.6e16 from rounding
+    assert_eq!(quat::to_gibbs(quat::from_axis_angle(DVec3::Y, 180f64.to_radians())), None);
+    let g = quat::to_gibbs(quat::from_axis_angle(DVec3::Z, PI - 1e-9)).unwrap();
+    // (to w's relative error there, 1e-16 / 5e-10)
+    assert!((g.z / 2e9 - 1.0).abs() < 1e-6 && g.x == 0.0, "{g:?}");
+    // far out: |g|² would overflow, the rotation is all but a half-turn, and unit
+    let q = quat::from_gibbs(DVec3::new(3e307, 4e307, 0.0));
+    assert!((q.length() - 1.0).abs() < 1e-15 && q.w < 1e-307, "{q:?}");
+    assert!((q.xyz() - DVec3::new(0.6, 0.8, 0.0)).length() < 1e-15, "{q:?}");
+    // and just past |g| = 1 the two branches agree with the formula as written
+    let g = DVec3::new(0.6, -0.7, 0.5);
+    let direct = DQuat::from_xyzw(g.x, g.y, g.z, 1.0) / (1.0 + g.length_squared()).sqrt();
+    assert!((quat::from_gibbs(g) - direct).length() < 1e-15);
+}
+
+#[test]
 fn representations_round_trip_at_the_edges() {
     for phi in rotvec_fixtures() {
         let q = quat::from_rotvec(phi);
@@ -462,6 +492,13 @@ fn representations_round_trip_at_the_edges() {
         if p.length() > 1e-3 {
             let shadow = -p / p.length_squared();
             assert!(quat::angle_between(quat::from_mrp(shadow), q) < 1e-13);
+        }
+        // the Gibbs vector n tan(θ/2), and from the MRP: g = 2p / (1 − |p|²)
+        if angle < PI - 1e-3 {
+            let g = quat::to_gibbs(q).unwrap();
+            assert!((g.length() - (angle / 2.0).tan()).abs() <= 1e-14 * (1.0 + g.length()), "gibbs at {phi:?}");
+            assert!((g - 2.0 * p / (1.0 - p.length_squared())).length() <= 1e-13 * (1.0 + g.length()), "{phi:?}");
+            assert!(quat::angle_between(quat::from_gibbs(g), q) < 1e-14);
         }
     }
 }
@@ -1181,6 +1218,11 @@ mod props {
         fn rotvec_and_mrp_round_trip(q in any_quat()) {
             prop_assert!(quat::angle_between(quat::from_rotvec(quat::to_rotvec(q)), q) < 1e-14);
             prop_assert!(quat::angle_between(quat::from_mrp(quat::to_mrp(q)), q) < 1e-14);
+            // (away from a half-turn, where g grows as 2/(π − θ))
+            if q.w.abs() > 1e-3 {
+                let g = quat::to_gibbs(q).unwrap();
+                prop_assert!(quat::angle_between(quat::from_gibbs(g), q) < 1e-13);
+            }
         }
 
         #[test]

@@ -502,6 +502,48 @@ pub fn to_mrp(q: DQuat) -> DVec3 {
     q.xyz() / (1.0 + q.w)
 }
 
+/// Rotation from a Gibbs vector (the classical Rodrigues parameters) `g = n tan(θ/2)`:
+/// `q = (1, g) / √(1 + |g|²)`. Any finite `g` is valid; a half-turn (θ = π) is its
+/// limit as `|g| → ∞` and has none. (OpenCV's "Rodrigues" vector is the rotation
+/// vector θ n, not this.) For `|g| > 1` this is computed as `(1/|g|, ĝ) / √(1 +
+/// 1/|g|²)`, so `|g|²` never overflows.
+///
+/// ```
+/// # use versor::math::quat::{from_gibbs, from_axis_angle};
+/// # use glam::DVec3;
+/// let q = from_gibbs(DVec3::new(0.0, 0.0, 1.0)); // tan(θ/2) = 1: θ = 90°
+/// assert!((q - from_axis_angle(DVec3::Z, std::f64::consts::FRAC_PI_2)).length() < 1e-15);
+/// ```
+#[must_use]
+pub fn from_gibbs(g: DVec3) -> DQuat {
+    let n = length(g);
+    if n > 1.0 {
+        let v = g / n;
+        let w = 1.0 / n;
+        return DQuat::from_xyzw(v.x, v.y, v.z, w) * (1.0 / (1.0 + w * w).sqrt());
+    }
+    DQuat::from_xyzw(g.x, g.y, g.z, 1.0) * (1.0 / (1.0 + n * n).sqrt())
+}
+
+/// Gibbs vector (classical Rodrigues parameters) `g = q_v / w = n tan(θ/2)` of the
+/// unit quaternion `q`, the same for `q` and `−q`; `None` for a half-turn, where it is
+/// infinite. Its size grows as `2/(π − θ)` near one, with the relative error of `w`,
+/// so a `w` within `f64::EPSILON` of 0 (θ within 4.4e-16 rad of π, as 180° in degrees
+/// is once converted: cos 90° is 6.1e-17 in f64) is taken as the half-turn it rounds.
+///
+/// ```
+/// # use versor::math::quat::{from_axis_angle, to_gibbs};
+/// # use glam::DVec3;
+/// let axis = DVec3::ONE.normalize();
+/// let g = to_gibbs(from_axis_angle(axis, 120f64.to_radians())).unwrap(); // tan 60° = √3
+/// assert!((g - DVec3::ONE).length() < 1e-14);
+/// assert_eq!(to_gibbs(from_axis_angle(DVec3::X, std::f64::consts::PI)), None);
+/// ```
+#[must_use]
+pub fn to_gibbs(q: DQuat) -> Option<DVec3> {
+    (q.w.abs() > f64::EPSILON).then(|| q.xyz() / q.w)
+}
+
 /// Rotation matrix of the unit quaternion `q` (`R v = q v q*`).
 ///
 /// ```

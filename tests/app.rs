@@ -243,6 +243,41 @@ fn a_typed_quaternion_sets_the_angles() {
 }
 
 #[test]
+fn axis_angle_a_rotation_vector_mrp_and_a_gibbs_vector_typed_set_the_angles() {
+    let mut h = harness("gimbal");
+    let angles = |h: &Harness<'_, VersorApp>| h.state().doc.gimbal.angles_deg;
+    let near = |a: [f64; 3], b: [f64; 3]| a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-5);
+    // 90° about z, as the axis-angle readout prints it (the angle in degrees)
+    type_and_set(&mut h, "axis, angle (x y z, °)", "(+0.0000, +0.0000, +1.0000), 90.00°", "Set");
+    assert!(near(angles(&h), [90.0, 0.0, 0.0]), "{:?}", angles(&h));
+    // each other kind, picked from the list: 120° about (1, 1, 1)/√3, the rotation that
+    // takes x to y, y to z and z to x, whose ZYX angles are (90°, 0°, 90°)
+    let third = 1.0 / 3f64.sqrt();
+    let rotvec = format!("({0}, {0}, {0}) rad", 120f64.to_radians() * third);
+    let mrp = format!("{0} {0} {0}", 30f64.to_radians().tan() * third);
+    for (kind, text) in
+        [("rotation vector (rad)", rotvec.as_str()), ("MRP (n tan θ/4)", &mrp), ("Gibbs vector (n tan θ/2)", "1 1 1")]
+    {
+        h.get_by_label("typed as").click();
+        h.run_steps(2);
+        h.get_by_label(kind).click();
+        h.run_steps(2);
+        assert_eq!(h.state().typed_other_kind.label(), kind);
+        type_and_set(&mut h, kind, text, "Set");
+        assert!(near(angles(&h), [90.0, 0.0, 90.0]), "{kind}: {:?}", angles(&h));
+        assert!(h.state().typed_message.as_deref().unwrap_or("").contains("angles (90.00°, 0.00°, 90.00°)"));
+    }
+    // a zero axis is refused, the angles kept
+    h.get_by_label("typed as").click();
+    h.run_steps(2);
+    h.get_by_label("axis, angle (x y z, °)").click();
+    h.run_steps(2);
+    type_and_set(&mut h, "axis, angle (x y z, °)", "0 0 0 30", "Set");
+    assert!(near(angles(&h), [90.0, 0.0, 90.0]), "{:?}", angles(&h));
+    assert_eq!(h.state().typed_message.as_deref(), Some("not a rotation: the rotation axis is zero"));
+}
+
+#[test]
 fn the_orientation_panel_starts_the_exponential_maps_turn() {
     let mut h = harness("exp-map");
     if h.query_by_label("Start the turn here (R₀)").is_none() {

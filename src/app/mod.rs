@@ -251,6 +251,10 @@ pub struct VersorApp {
     /// write it) rather than w x y z.
     pub typed_quat_scalar_last: bool,
     typed_matrix: String,
+    typed_other: String,
+    /// What the third typed field reads: axis-angle, a rotation vector, MRP or a
+    /// Gibbs vector ([`orientation::Typed::OTHERS`]).
+    pub typed_other_kind: orientation::Typed,
     /// What the last typed rotation did (or why it was refused).
     pub typed_message: Option<String>,
     /// The hopf base point whose fiber is highlighted.
@@ -383,6 +387,8 @@ impl VersorApp {
             typed_quat: String::new(),
             typed_quat_scalar_last: saved.quat_scalar_last,
             typed_matrix: String::new(),
+            typed_other: String::new(),
+            typed_other_kind: orientation::Typed::AxisAngle,
             typed_message: None,
             hover: None,
             dragging_point: None,

@@ -88,6 +88,48 @@ pub enum Typed {
     /// Nine numbers, row-major; a rotation within [`crate::convert::MATRIX_TOLERANCE`]
     /// (to three decimals or more), read as the nearest one.
     Matrix,
+    /// `x y z angle`: the axis (normalized) and the angle in degrees, as the readout
+    /// prints them.
+    AxisAngle,
+    /// The rotation vector `θ n` in radians, as the readout prints it.
+    Rotvec,
+    /// Modified Rodrigues parameters `n tan(θ/4)`.
+    Mrp,
+    /// The Gibbs vector `n tan(θ/2)` (classical Rodrigues parameters).
+    Gibbs,
+}
+
+impl Typed {
+    /// The kinds the window's third field reads, in its list's order.
+    pub const OTHERS: [Self; 4] = [Self::AxisAngle, Self::Rotvec, Self::Mrp, Self::Gibbs];
+
+    /// What the field takes, as its list names it.
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Quat => "quaternion (w x y z)",
+            Self::QuatXyzw => "quaternion (x y z w)",
+            Self::Matrix => "matrix (9 numbers, row-major)",
+            Self::AxisAngle => "axis, angle (x y z, °)",
+            Self::Rotvec => "rotation vector (rad)",
+            Self::Mrp => "MRP (n tan θ/4)",
+            Self::Gibbs => "Gibbs vector (n tan θ/2)",
+        }
+    }
+
+    /// The representation [`crate::convert`] reads it as.
+    #[must_use]
+    pub fn kind(self) -> Kind {
+        match self {
+            Self::Quat => Kind::Quat,
+            Self::QuatXyzw => Kind::QuatXyzw,
+            Self::Matrix => Kind::Matrix,
+            Self::AxisAngle => Kind::AxisAngle,
+            Self::Rotvec => Kind::Rotvec,
+            Self::Mrp => Kind::Mrp,
+            Self::Gibbs => Kind::Gibbs,
+        }
+    }
 }
 
 /// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
@@ -116,24 +158,35 @@ pub enum Typed {
 /// // rotation, R_x(30.00073°) (as scipy's `Rotation.from_matrix` reads it too)
 /// let (q, off) = parse_rotation(Typed::Matrix, "[1 0 0; 0 0.8660 -0.5000; 0 0.5000 0.8660]").unwrap();
 /// assert!(((2.0 * q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && off.unwrap() > 1e-6);
+/// // 90° about z as each other readout prints it: axis and angle in degrees, the
+/// // rotation vector in radians, MRP (tan 22.5°) and Gibbs vector (tan 45°)
+/// let z90 = glam::DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
+/// for (kind, text) in [
+///     (Typed::AxisAngle, "(0, 0, 1), 90°"),
+///     (Typed::Rotvec, "(0, 0, 1.5707963) rad"),
+///     (Typed::Mrp, "(0, 0, 0.41421356)"),
+///     (Typed::Gibbs, "0 0 1"),
+/// ] {
+///     let (q, _) = parse_rotation(kind, text).unwrap();
+///     assert!(q.angle_between(z90) < 1e-7, "{kind:?}");
+/// }
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
-    let from = match kind {
-        Typed::Quat => Kind::Quat,
-        Typed::QuatXyzw => Kind::QuatXyzw,
-        Typed::Matrix => Kind::Matrix,
-    };
     let mut values = Vec::new();
     parse_numbers(plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
-    Converter { from, to: Kind::Quat, degrees: true }.read_noting(&values).map_err(|e| e.to_string())
+    // (the axis-angle's angle in degrees and the rotation vector in radians, as the
+    // readouts print them)
+    let degrees = kind != Typed::Rotvec;
+    Converter { from: kind.kind(), to: Kind::Quat, degrees }.read_noting(&values).map_err(|e| e.to_string())
 }
 
 /// `text` with what a pasted vector or matrix brings with it made plain: brackets
 /// and parentheses (a Python list, numpy's print, a tuple on a slide) and MATLAB's
 /// `;` between rows become spaces, and the minus sign U+2212 (as typeset slides and
 /// versor's own messages print it) becomes `-`. A name before the first bracket
-/// (`array(`, `q = (`) and numpy's `dtype=…` after the numbers are left out. Commas
-/// keep their meaning: between values, none left out.
+/// (`array(`, `q = (`), numpy's `dtype=…` after the numbers, and the readouts'
+/// units (`°`, a closing `rad`) are left out. Commas keep their meaning: between
+/// values, none left out.
 ///
 /// ```
 /// # use versor::app::orientation::plain_numbers;
@@ -142,6 +195,9 @@ pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), S
 /// // as a Python prompt prints scipy's `R.as_quat()` and a readout names its value
 /// assert_eq!(plain_numbers("array([0.5, 0.5], dtype=float32)").trim(), "0.5, 0.5");
 /// assert_eq!(plain_numbers("q = (+0.5, −0.5)").trim(), "+0.5, -0.5");
+/// // the axis-angle and rotation-vector readouts
+/// assert_eq!(plain_numbers("(+0.6, +0.8, 0), 39.13°").trim(), "+0.6, +0.8, 0 , 39.13");
+/// assert_eq!(plain_numbers("(0.1, 0.2, 0.3) rad").trim(), "0.1, 0.2, 0.3");
 /// ```
 #[must_use]
 pub fn plain_numbers(text: &str) -> String {
@@ -156,9 +212,11 @@ pub fn plain_numbers(text: &str) -> String {
         Some(k) => text[..k].trim_end().trim_end_matches(','),
         None => text,
     };
+    let text = text.trim_end();
+    let text = text.strip_suffix("rad").unwrap_or(text);
     text.chars()
         .map(|c| match c {
-            '[' | ']' | '(' | ')' | ';' => ' ',
+            '[' | ']' | '(' | ')' | ';' | '°' => ' ',
             '\u{2212}' => '-',
             c => c,
         })

@@ -567,17 +567,17 @@ fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (
 fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     let mut apply: Option<(Typed, String)> = None;
     let quat = if app.typed_quat_scalar_last {
-        (Typed::QuatXyzw, "quaternion (x y z w)", "0 0 0.7071 0.7071")
+        (Typed::QuatXyzw, "0 0 0.7071 0.7071")
     } else {
-        (Typed::Quat, "quaternion (w x y z)", "0.7071 0 0 0.7071")
+        (Typed::Quat, "0.7071 0 0 0.7071")
     };
-    for (kind, label, hint) in [quat, (Typed::Matrix, "matrix (9 numbers, row-major)", "1 0 0  0 0 -1  0 1 0")] {
+    for (kind, hint) in [quat, (Typed::Matrix, "1 0 0  0 0 -1  0 1 0")] {
         panel_row(ui, |ui| {
             let text = match kind {
-                Typed::Quat | Typed::QuatXyzw => &mut app.typed_quat,
                 Typed::Matrix => &mut app.typed_matrix,
+                _ => &mut app.typed_quat,
             };
-            let l = ui.label(label);
+            let l = ui.label(kind.label());
             let edit = ui
                 .add(egui::TextEdit::singleline(text).hint_text(hint).desired_width(150.0))
                 .labelled_by(l.id)
@@ -602,6 +602,33 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
             });
         }
     }
+    // the other readouts' forms, one field and a list of which
+    panel_row(ui, |ui| {
+        let kind = &mut app.typed_other_kind;
+        egui::ComboBox::from_id_salt("typed kind")
+            .selected_text(kind.label())
+            .show_ui(ui, |ui| {
+                for k in Typed::OTHERS {
+                    ui.selectable_value(kind, k, k.label());
+                }
+            })
+            .response
+            .accessible_name("typed as");
+        let hint = match kind {
+            Typed::AxisAngle => "0 0 1 90",
+            Typed::Rotvec => "0 0 1.5708",
+            Typed::Mrp => "0 0 0.4142",
+            _ => "0 0 1",
+        };
+        let edit = ui
+            .add(egui::TextEdit::singleline(&mut app.typed_other).hint_text(hint).desired_width(150.0))
+            .accessible_name(kind.label())
+            .on_hover_text("as the readout above prints it (the ° and rad may stay), or numbers alone");
+        let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if ui.button("Set").clicked() || enter {
+            apply = Some((*kind, app.typed_other.clone()));
+        }
+    });
     if let Some((kind, text)) = apply {
         app.typed_message = Some(match orientation::parse_rotation(kind, &text) {
             Ok((q, matrix_off)) => {

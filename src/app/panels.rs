@@ -623,7 +623,9 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
         let edit = ui
             .add(egui::TextEdit::singleline(&mut app.typed_other).hint_text(hint).desired_width(150.0))
             .accessible_name(kind.label())
-            .on_hover_text("as the readout above prints it (the ° and rad may stay), or numbers alone");
+            .on_hover_text(
+                "numbers separated by spaces or commas; a readout above pasted back, its ° or rad with it, is fine",
+            );
         let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         if ui.button("Set").clicked() || enter {
             apply = Some((*kind, app.typed_other.clone()));

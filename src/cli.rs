@@ -271,9 +271,10 @@ const CONVERT_HELP: &str = "\
 KIND: quat (w x y z), quat:xyzw (scalar last, as scipy's as_quat and ROS),
       matrix (9 numbers, row-major), axis-angle (x y z angle), rotvec (θ n),
       mrp (n tan(θ/4)), gibbs (n tan(θ/2), the classical Rodrigues parameters;
-      none for a half-turn), euler:SEQ with SEQ as in scipy (upper case intrinsic \"ZYX\", lower case
-      extrinsic \"zyx\"; 12 sequences each). A matrix within 1e-2 of orthogonal
-      (to 3 decimals or more) is read as the nearest rotation (a warning past 1e-6).
+      none for a half-turn), euler:SEQ with SEQ as in scipy (upper case
+      intrinsic \"ZYX\", lower case extrinsic \"zyx\"; 12 sequences each).
+      A matrix within 1e-2 of orthogonal (to 3 decimals or more) is read as
+      the nearest rotation (a warning past 1e-6).
 
 Examples:
   versor convert --from euler:ZYX --to quat --degrees 90 0 0

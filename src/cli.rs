@@ -627,22 +627,18 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
     let mut matrix_off = None;
     for kind in kinds {
         let converter = Converter { from: args.from, to: kind, degrees: args.degrees };
-        let result = match converter.convert(&numbers) {
-            Ok(result) => result,
-            Err(convert::ValueError::GibbsHalfTurn) => {
-                text.extend_from_slice(
-                    format!("{:<width$}  none: infinite at a half-turn\n", kind.to_string()).as_bytes(),
-                );
-                continue;
+        let value = match converter.convert(&numbers) {
+            Ok(result) => {
+                let mut row = Vec::new();
+                convert::format_row(result.as_slice(), b' ', &mut row);
+                matrix_off = result.matrix_off;
+                let lock = if result.gimbal_lock { "   (gimbal lock: the third angle set to 0)" } else { "" };
+                format!("{}{lock}", String::from_utf8_lossy(&row).trim_end())
             }
+            Err(convert::ValueError::GibbsHalfTurn) => "none: infinite at a half-turn".to_owned(),
             Err(e) => return Err(user_error(format!("VALUES: {e}"))),
         };
-        let mut row = Vec::new();
-        convert::format_row(result.as_slice(), b' ', &mut row);
-        let row = String::from_utf8_lossy(&row);
-        matrix_off = result.matrix_off;
-        let lock = if result.gimbal_lock { "   (gimbal lock: the third angle set to 0)" } else { "" };
-        text.extend_from_slice(format!("{:<width$}  {}{lock}\n", kind.to_string(), row.trim_end()).as_bytes());
+        text.extend_from_slice(format!("{:<width$}  {value}\n", kind.to_string()).as_bytes());
     }
     write_output(args.output.as_deref(), |w| Ok(w.write_all(&text)?))?;
     warn_values(args, &numbers, matrix_off);

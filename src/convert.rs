@@ -359,17 +359,19 @@ impl Converter {
         Ok((q, off.filter(|e| *e > MATRIX_ROUNDING)))
     }
 
-    /// Writes the rotation `q` in the `to` representation (a half-turn's Gibbs vector
-    /// as infinities: [`Converter::convert`] refuses it).
+    /// Writes the rotation `q` in the `to` representation;
+    /// [`ValueError::GibbsHalfTurn`] for a half-turn asked for as a Gibbs vector, which
+    /// has none.
     ///
     /// ```
-    /// # use versor::convert::Converter;
+    /// # use versor::convert::{Converter, ValueError};
     /// let c = Converter { from: "quat".parse().unwrap(), to: "euler:ZYX".parse().unwrap(), degrees: true };
-    /// let out = c.write(glam::DQuat::from_rotation_z(0.5f64.to_radians()));
+    /// let out = c.write(glam::DQuat::from_rotation_z(0.5f64.to_radians())).unwrap();
     /// assert!((out.as_slice()[0] - 0.5).abs() < 1e-12);
+    /// let gibbs = Converter { to: "gibbs".parse().unwrap(), ..c };
+    /// assert_eq!(gibbs.write(glam::DQuat::from_rotation_x(std::f64::consts::PI)), Err(ValueError::GibbsHalfTurn));
     /// ```
-    #[must_use]
-    pub fn write(&self, q: DQuat) -> Converted {
+    pub fn write(&self, q: DQuat) -> Result<Converted, ValueError> {
         let deg = |a: f64| if self.degrees { a.to_degrees() } else { a };
         let mut values = [0.0; 9];
         let mut gimbal_lock = false;
@@ -396,15 +398,16 @@ impl Converter {
                 values[..3].copy_from_slice(&r.to_array());
             }
             Kind::Mrp => values[..3].copy_from_slice(&quat::to_mrp(q).to_array()),
-            // (infinite at a half-turn, which `convert` refuses)
-            Kind::Gibbs => values[..3].copy_from_slice(&quat::to_gibbs(q).unwrap_or(DVec3::INFINITY).to_array()),
+            Kind::Gibbs => {
+                values[..3].copy_from_slice(&quat::to_gibbs(q).ok_or(ValueError::GibbsHalfTurn)?.to_array());
+            }
             Kind::Euler(seq) => {
                 let e = euler::to_euler(seq, q);
                 gimbal_lock = e.gimbal_lock;
                 values[..3].copy_from_slice(&e.angles.map(deg));
             }
         }
-        Converted { values, len, gimbal_lock, matrix_off: None }
+        Ok(Converted { values, len, gimbal_lock, matrix_off: None })
     }
 
     /// Converts one rotation's numbers ([`ValueError::GibbsHalfTurn`] for a half-turn
@@ -418,12 +421,11 @@ impl Converter {
     /// ```
     pub fn convert(&self, values: &[f64]) -> Result<Converted, ValueError> {
         let (q, matrix_off) = self.read_noting(values)?;
-        let mut out = self.write(q);
+        let mut out = self.write(q)?;
         out.matrix_off = matrix_off;
+        // never reached for finite input; a guard, so no NaN is ever written
         if out.as_slice().iter().any(|x| !x.is_finite()) {
-            // a half-turn's Gibbs vector; otherwise never reached for finite input (a
-            // guard, so that no NaN is ever written)
-            return Err(if self.to == Kind::Gibbs { ValueError::GibbsHalfTurn } else { ValueError::NonFiniteResult });
+            return Err(ValueError::NonFiniteResult);
         }
         Ok(out)
     }

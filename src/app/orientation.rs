@@ -117,6 +117,20 @@ impl Typed {
         }
     }
 
+    /// The example its empty field shows: 90° about z (for the matrix, about x).
+    #[must_use]
+    pub fn hint(self) -> &'static str {
+        match self {
+            Self::Quat => "0.7071 0 0 0.7071",
+            Self::QuatXyzw => "0 0 0.7071 0.7071",
+            Self::Matrix => "1 0 0  0 0 -1  0 1 0",
+            Self::AxisAngle => "0 0 1 90",
+            Self::Rotvec => "0 0 1.5708",
+            Self::Mrp => "0 0 0.4142",
+            Self::Gibbs => "0 0 1",
+        }
+    }
+
     /// The representation [`crate::convert`] reads it as.
     #[must_use]
     pub fn kind(self) -> Kind {

@@ -566,12 +566,8 @@ fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (
 
 fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     let mut apply: Option<(Typed, String)> = None;
-    let quat = if app.typed_quat_scalar_last {
-        (Typed::QuatXyzw, "0 0 0.7071 0.7071")
-    } else {
-        (Typed::Quat, "0.7071 0 0 0.7071")
-    };
-    for (kind, hint) in [quat, (Typed::Matrix, "1 0 0  0 0 -1  0 1 0")] {
+    let quat = if app.typed_quat_scalar_last { Typed::QuatXyzw } else { Typed::Quat };
+    for kind in [quat, Typed::Matrix] {
         panel_row(ui, |ui| {
             let text = match kind {
                 Typed::Matrix => &mut app.typed_matrix,
@@ -579,7 +575,7 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
             };
             let l = ui.label(kind.label());
             let edit = ui
-                .add(egui::TextEdit::singleline(text).hint_text(hint).desired_width(150.0))
+                .add(egui::TextEdit::singleline(text).hint_text(kind.hint()).desired_width(150.0))
                 .labelled_by(l.id)
                 .on_hover_text(
                     "numbers separated by spaces or commas; pasted from Python, numpy or MATLAB as they \
@@ -614,14 +610,8 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
             })
             .response
             .accessible_name("typed as");
-        let hint = match kind {
-            Typed::AxisAngle => "0 0 1 90",
-            Typed::Rotvec => "0 0 1.5708",
-            Typed::Mrp => "0 0 0.4142",
-            _ => "0 0 1",
-        };
         let edit = ui
-            .add(egui::TextEdit::singleline(&mut app.typed_other).hint_text(hint).desired_width(150.0))
+            .add(egui::TextEdit::singleline(&mut app.typed_other).hint_text(kind.hint()).desired_width(150.0))
             .accessible_name(kind.label())
             .on_hover_text(
                 "numbers separated by spaces or commas; a readout above pasted back, its ° or rad with it, is fine",

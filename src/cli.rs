@@ -579,18 +579,22 @@ fn warn_radians(args: &ConvertArgs, v: &[f64]) {
     if args.degrees {
         return;
     }
-    let angles: Vec<f64> = match args.from {
-        Kind::Euler(_) => v.to_vec(),
-        Kind::AxisAngle => vec![v[3]],
-        Kind::Rotvec => vec![v.iter().map(|x| x * x).sum::<f64>().sqrt()],
+    // the largest angle, and how it is written: as typed, or (a rotation vector's
+    // length, computed) to six digits
+    let (most, shown): (f64, fn(f64) -> String) = match args.from {
+        Kind::Euler(_) => (v.iter().map(|a| a.abs()).fold(0.0, f64::max), short),
+        Kind::AxisAngle => (v[3].abs(), short),
+        // (by `quat::length`: Σx² overflows past 1e154 rad, which is still a warning)
+        Kind::Rotvec => (crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2])), crate::text::rounded_number),
         _ => return,
     };
-    let most = angles.iter().map(|a| a.abs()).fold(0.0, f64::max);
-    if most > std::f64::consts::TAU && most.to_degrees().is_finite() {
+    let degrees = most.to_degrees().round();
+    if most > std::f64::consts::TAU && degrees.is_finite() {
         crate::say!(
             "warning: the angles were read as radians ({} rad is {}°, over a whole turn); --degrees reads them as degrees",
-            short(most),
-            short(most.to_degrees().round())
+            shown(most),
+            // (a whole number of degrees as it is; past 1e9 its last digits are rounding)
+            if degrees < 1e9 { short(degrees) } else { crate::text::rounded_number(degrees) }
         );
     }
 }

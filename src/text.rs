@@ -14,6 +14,22 @@ pub fn short_number(x: f64) -> String {
     if x == 0.0 || (1e-4..1e9).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
+/// `x` to six significant digits, written as [`short_number`] writes it: for a number
+/// computed rather than typed (a rotation vector's length), whose last digits are
+/// rounding.
+///
+/// ```
+/// # use versor::text::rounded_number;
+/// assert_eq!(rounded_number(6.708203932499369), "6.7082");
+/// assert_eq!(rounded_number(4.9999999999999995e200), "5e200");
+/// assert_eq!(rounded_number(90.0), "90");
+/// ```
+#[must_use]
+pub fn rounded_number(x: f64) -> String {
+    // (printed to six digits and read back: the f64 nearest that decimal)
+    short_number(format!("{x:.5e}").parse().unwrap_or(x))
+}
+
 /// `x` to `places` decimals, with a `+` before a positive one where `signed`, and a
 /// value that rounds to zero written without a minus (a readout of −1e-17, a product
 /// of sines at gimbal lock, is 0.0000, not −0.0000).

@@ -246,6 +246,10 @@ fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians()
     assert!(stderr(&o).contains("(90 rad is 5157°"), "{}", stderr(&o));
     let o = versor(&["convert", "--from", "rotvec", "--to", "all", "0", "0", "7"], "");
     assert!(stderr(&o).contains("(7 rad is 401°"), "{}", stderr(&o));
+    // a rotation vector whose Σx² overflows (|φ| = 5e200 rad) is still one over a turn
+    let o = versor(&["convert", "--from", "rotvec", "--to", "quat", "3e200", "4e200", "0"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).starts_with("warning: the angles were read as radians (5e200 rad is"), "{}", stderr(&o));
     // within a turn, or rows (angles unwrapped over many turns are data): nothing
     assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "3", "-1.5", "6"], "")), "");
     assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat"], "90 0 0\n")), "");

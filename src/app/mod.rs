@@ -998,14 +998,24 @@ impl eframe::App for VersorApp {
                 }
             });
         } else {
+            // (first: under the panels, which are not filled; set once the picture's
+            // place is known)
+            let fill_at = ui.painter().add(egui::Shape::Noop);
             if self.panels {
                 panels::top_bar(self, ui);
                 panels::time_bar(self, ui);
                 panels::side_panel(self, ui);
             }
-            let size = self.central(ui, frame);
+            let (size, picture) = self.central(ui, frame);
             if screenshot_size {
                 self.save_picture(frame, size);
+            }
+            let (all, color) = (ui.ctx().content_rect(), panel_fill(self.theme));
+            if self.viewport.is_some() {
+                let fill = viewport::PaintFill { color, hole: Some(picture) };
+                ui.painter().set(fill_at, eframe::egui_wgpu::Callback::new_paint_callback(all, fill));
+            } else {
+                ui.painter().set(fill_at, egui::Shape::rect_filled(all, 0.0, color));
             }
         }
         if self.help {
@@ -1033,11 +1043,13 @@ impl eframe::App for VersorApp {
 
 impl VersorApp {
     /// The picture: draws the scene into the central panel and handles the mouse.
-    /// Returns the picture's size in pixels.
-    fn central(&mut self, ui: &mut egui::Ui, frame: &eframe::Frame) -> (u32, u32) {
+    /// Returns the picture's size in pixels and its place in points.
+    fn central(&mut self, ui: &mut egui::Ui, frame: &eframe::Frame) -> ((u32, u32), egui::Rect) {
         let mut size_px = (1, 1);
+        let mut picture = egui::Rect::NOTHING;
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let rect = ui.max_rect();
+            picture = rect;
             let ppp = ui.ctx().pixels_per_point();
             // rounded as egui rounds a paint callback's viewport, so that the picture
             // covers it texel for pixel
@@ -1101,7 +1113,7 @@ impl VersorApp {
             pick::interact(self, ui, &response, rect, &layout, ppp);
             panels::overlay_labels(self, ui, rect, &layout, ppp);
         });
-        size_px
+        (size_px, picture)
     }
 }
 
@@ -1260,12 +1272,26 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
-/// egui's look for `theme`: its dark or light visuals.
+/// egui's look for `theme`: its dark or light visuals, with panels not filled (their
+/// background is [`panel_fill`], painted once under everything by
+/// [`viewport::PaintFill`]).
 fn visuals(theme: Theme) -> egui::Visuals {
+    let mut v = egui_visuals(theme);
+    v.panel_fill = egui::Color32::TRANSPARENT;
+    v
+}
+
+/// egui's own dark or light visuals.
+fn egui_visuals(theme: Theme) -> egui::Visuals {
     match theme {
         Theme::Dark => egui::Visuals::dark(),
         Theme::Light => egui::Visuals::light(),
     }
+}
+
+/// The panels' background in `theme`: egui's panel fill.
+pub(super) fn panel_fill(theme: Theme) -> egui::Color32 {
+    egui_visuals(theme).panel_fill
 }
 
 #[cfg(test)]

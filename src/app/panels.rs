@@ -144,63 +144,70 @@ pub(super) fn side_panel(app: &mut VersorApp, ui: &mut egui::Ui) {
     // 800-pixel window still shows the rig's readouts whole, as it did
     let most = panel_widest(ui.ctx());
     egui::Panel::left("controls").default_size(340.0_f32.min(most)).max_size(most).show(ui, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            ui.heading(app.scene().title.clone());
-            egui::CollapsingHeader::new("About this scene").default_open(false).show(ui, |ui| {
-                ui.label(app.scene().description.clone());
+        // the colour under the panel (painted once under everything: the panel itself
+        // is not filled), named for the scroll area, which fades its ends into it
+        let under = egui::Frame::NONE.fill(super::panel_fill(app.theme));
+        let stack = egui::UiStackInfo::default().with_frame(under);
+        ui.scope_builder(egui::UiBuilder::new().ui_stack_info(stack), |ui| side_panel_rows(app, ui));
+    });
+}
+
+/// The side panel's rows, in a scroll area.
+fn side_panel_rows(app: &mut VersorApp, ui: &mut egui::Ui) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading(app.scene().title.clone());
+        egui::CollapsingHeader::new("About this scene").default_open(false).show(ui, |ui| {
+            ui.label(app.scene().description.clone());
+        });
+        egui::CollapsingHeader::new("Parameters").default_open(true).show(ui, |ui| parameters(app, ui));
+        if let Some(e) = &app.param_error {
+            ui.colored_label(WARNING, format!("not shown: {e}"));
+        }
+        // (the rig's angles, its distance from lock and the condition number are in
+        // Orientation, with more digits; what Euler vs slerp measures is not)
+        let in_orientation = |name: &str| {
+            app.doc.scene == SceneName::Gimbal && ["euler/", "lock/", "condition/"].iter().any(|p| name.starts_with(p))
+        };
+        // in the order the scene states them (a value before the bound it is held to)
+        let values: Vec<_> = app.scene().stated_scalars().into_iter().filter(|v| !in_orientation(&v.name)).collect();
+        if !values.is_empty() {
+            egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
+                let rows: Vec<_> = values.into_iter().map(|v| (v.label.clone(), v.shown())).collect();
+                name_value_rows(ui, "values", rows);
             });
-            egui::CollapsingHeader::new("Parameters").default_open(true).show(ui, |ui| parameters(app, ui));
-            if let Some(e) = &app.param_error {
-                ui.colored_label(WARNING, format!("not shown: {e}"));
+        }
+        // open by default on the rig, closed elsewhere (each remembers its own state)
+        let rig = app.doc.scene == SceneName::Gimbal;
+        egui::CollapsingHeader::new("Orientation")
+            .id_salt(("orientation", rig))
+            .default_open(rig)
+            .show(ui, |ui| orientation_panel(app, ui));
+        egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
+        egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
+            let mut scale = app.ui_scale;
+            if fitted(ui, slider(&mut scale, super::UI_SCALES), "UI scale").changed() {
+                app.ui_scale = scale;
+                ui.ctx().set_zoom_factor(scale);
             }
-            // (the rig's angles, its distance from lock and the condition number are in
-            // Orientation, with more digits; what Euler vs slerp measures is not)
-            let in_orientation = |name: &str| {
-                app.doc.scene == SceneName::Gimbal
-                    && ["euler/", "lock/", "condition/"].iter().any(|p| name.starts_with(p))
-            };
-            // in the order the scene states them (a value before the bound it is held to)
-            let values: Vec<_> =
-                app.scene().stated_scalars().into_iter().filter(|v| !in_orientation(&v.name)).collect();
-            if !values.is_empty() {
-                egui::CollapsingHeader::new("Values").default_open(true).show(ui, |ui| {
-                    let rows: Vec<_> = values.into_iter().map(|v| (v.label.clone(), v.shown())).collect();
-                    name_value_rows(ui, "values", rows);
-                });
+            if let Some(vp) = &mut app.viewport {
+                ui.checkbox(&mut vp.rough_while_moving, "rough picture while it moves").on_hover_text(
+                    "half the pixels each way while the picture keeps changing, the full picture once it \
+                     holds still; on by default on a software renderer",
+                );
             }
-            // open by default on the rig, closed elsewhere (each remembers its own state)
-            let rig = app.doc.scene == SceneName::Gimbal;
-            egui::CollapsingHeader::new("Orientation")
-                .id_salt(("orientation", rig))
-                .default_open(rig)
-                .show(ui, |ui| orientation_panel(app, ui));
-            egui::CollapsingHeader::new("Demonstrations").default_open(true).show(ui, |ui| demonstrations(app, ui));
-            egui::CollapsingHeader::new("Settings").default_open(false).show(ui, |ui| {
-                let mut scale = app.ui_scale;
-                if fitted(ui, slider(&mut scale, super::UI_SCALES), "UI scale").changed() {
-                    app.ui_scale = scale;
-                    ui.ctx().set_zoom_factor(scale);
-                }
-                if let Some(vp) = &mut app.viewport {
-                    ui.checkbox(&mut vp.rough_while_moving, "rough picture while it moves").on_hover_text(
-                        "half the pixels each way while the picture keeps changing, the full picture once it \
-                         holds still; on by default on a software renderer",
-                    );
-                }
-                let mut light = app.theme == crate::render::Theme::Light;
-                if ui
-                    .checkbox(&mut light, "light background")
-                    .on_hover_text("dark text on pale grey, for a bright room (as `versor render --theme light`)")
-                    .changed()
-                {
-                    let theme = if light { crate::render::Theme::Light } else { crate::render::Theme::Dark };
-                    app.set_theme(ui.ctx(), theme);
-                }
-                if ui.button("Reset settings").on_hover_text("default scene, UI scale and theme").clicked() {
-                    let ctx = ui.ctx().clone();
-                    app.reset_settings(&ctx);
-                }
-            });
+            let mut light = app.theme == crate::render::Theme::Light;
+            if ui
+                .checkbox(&mut light, "light background")
+                .on_hover_text("dark text on pale grey, for a bright room (as `versor render --theme light`)")
+                .changed()
+            {
+                let theme = if light { crate::render::Theme::Light } else { crate::render::Theme::Dark };
+                app.set_theme(ui.ctx(), theme);
+            }
+            if ui.button("Reset settings").on_hover_text("default scene, UI scale and theme").clicked() {
+                let ctx = ui.ctx().clone();
+                app.reset_settings(&ctx);
+            }
         });
     });
 }

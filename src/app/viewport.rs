@@ -96,6 +96,125 @@ impl egui_wgpu::CallbackTrait for PaintPicture {
     }
 }
 
+/// The pipeline of `shaders/fill.wgsl` for the window's format and the uniform of
+/// its colour, kept in egui's callback resources for [`PaintFill`].
+struct FillPipeline {
+    pipeline: wgpu::RenderPipeline,
+    color: wgpu::Buffer,
+    bind: wgpu::BindGroup,
+    // whether the window's format is sRGB (it takes linear colour then)
+    srgb: bool,
+}
+
+impl FillPipeline {
+    fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("fill"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let color = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("fill"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("fill"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: color.as_entire_binding() }],
+        });
+        let module = shader_module(device, "fill");
+        let pipeline = full_target_pipeline(device, "fill", &[&layout], &module, "fs_main", &[], format, None);
+        Self { pipeline, color, bind, srgb: format.is_srgb() }
+    }
+}
+
+/// The panels' background, painted first, over the whole window but `hole` (the
+/// picture, which covers its own): `color` (egui's panel fill, which
+/// [`super::visuals`] makes transparent so that egui does not paint it again at
+/// every panel's pixel with its costlier shader).
+pub struct PaintFill {
+    /// The colour, as egui names it (sRGB-encoded, opaque).
+    pub color: egui::Color32,
+    /// Where not to fill, in points.
+    pub hole: Option<egui::Rect>,
+}
+
+impl egui_wgpu::CallbackTrait for PaintFill {
+    fn prepare(
+        &self,
+        _device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(f) = resources.get::<FillPipeline>() {
+            let rgba = if f.srgb {
+                egui::Rgba::from(self.color).to_array()
+            } else {
+                self.color.to_array().map(|c| f32::from(c) / 255.0)
+            };
+            queue.write_buffer(&f.color, 0, bytemuck::cast_slice(&rgba));
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(f) = resources.get::<FillPipeline>() else { return };
+        let px = |v: egui::epaint::ViewportInPixels| {
+            // (within the window: a viewport past its edge is an error)
+            let [sw, sh] = info.screen_size_px.map(|n| i32::try_from(n).unwrap_or(i32::MAX));
+            let (x0, y0) = (v.left_px.clamp(0, sw), v.top_px.clamp(0, sh));
+            let (x1, y1) = ((v.left_px + v.width_px).clamp(0, sw), (v.top_px + v.height_px).clamp(0, sh));
+            [x0, y0, x1, y1]
+        };
+        let all = px(info.viewport_in_pixels());
+        // rounded as egui rounds the picture's own viewport, so that the two meet
+        let hole = self
+            .hole
+            .map(|h| px(egui::epaint::ViewportInPixels::from_points(&h, info.pixels_per_point, info.screen_size_px)));
+        pass.set_pipeline(&f.pipeline);
+        pass.set_bind_group(0, &f.bind, &[]);
+        for [x0, y0, x1, y1] in around(all, hole) {
+            pass.set_viewport(x0 as f32, y0 as f32, (x1 - x0) as f32, (y1 - y0) as f32, 0.0, 1.0);
+            pass.draw(0..3, 0..1);
+        }
+    }
+}
+
+/// The rectangles (`[x0, y0, x1, y1]`, ends excluded) that cover `all` but `hole`:
+/// the bands above and below it, and on its left and right between them. None is
+/// empty.
+fn around(all: [i32; 4], hole: Option<[i32; 4]>) -> Vec<[i32; 4]> {
+    let [x0, y0, x1, y1] = all;
+    let Some([hx0, hy0, hx1, hy1]) = hole else { return if x0 < x1 && y0 < y1 { vec![all] } else { vec![] } };
+    // the hole within `all`
+    let (hx0, hx1) = (hx0.clamp(x0, x1), hx1.clamp(x0, x1));
+    let (hy0, hy1) = (hy0.clamp(y0, y1), hy1.clamp(y0, y1));
+    if hx0 >= hx1 || hy0 >= hy1 {
+        return around(all, None);
+    }
+    [[x0, y0, x1, hy0], [x0, hy1, x1, y1], [x0, hy0, hx0, hy1], [hx1, hy0, x1, hy1]]
+        .into_iter()
+        .filter(|[a, b, c, d]| a < c && b < d)
+        .collect()
+}
+
 /// One offscreen target and how the window's pipelines read it.
 struct Shown {
     target: offscreen::Target,
@@ -268,7 +387,10 @@ impl Viewport {
     /// callback, in egui's callback resources).
     #[must_use]
     pub fn new(rs: &RenderState) -> Self {
-        rs.renderer.write().callback_resources.insert(PicturePipelines::new(&rs.device, rs.target_format));
+        let mut egui_renderer = rs.renderer.write();
+        egui_renderer.callback_resources.insert(PicturePipelines::new(&rs.device, rs.target_format));
+        egui_renderer.callback_resources.insert(FillPipeline::new(&rs.device, rs.target_format));
+        drop(egui_renderer);
         let renderer = Renderer::new(&rs.device, offscreen::FORMAT, offscreen::SAMPLES);
         let mut renderer_smooth_rough = renderer.clone();
         renderer_smooth_rough.detail = SMOOTH_ROUGH_DETAIL;
@@ -412,5 +534,27 @@ impl Viewport {
     ) -> Result<image::RgbaImage, RenderError> {
         let target = offscreen::Target::new(&rs.device, width, height)?;
         target.render_image(&rs.device, &rs.queue, &self.renderer, scene, camera)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::around;
+
+    #[test]
+    fn the_fill_around_the_picture_covers_every_other_pixel_once() {
+        let all = [0, 0, 40, 30];
+        for hole in [None, Some([10, 5, 30, 25]), Some([0, 2, 40, 30]), Some([-5, -5, 50, 50]), Some([50, 0, 60, 10])] {
+            let parts = around(all, hole);
+            for y in 0..30 {
+                for x in 0..40 {
+                    let covering =
+                        parts.iter().filter(|[a, b, c, d]| (*a..*c).contains(&x) && (*b..*d).contains(&y)).count();
+                    let in_hole = hole.is_some_and(|[a, b, c, d]| (a..c).contains(&x) && (b..d).contains(&y));
+                    assert_eq!(covering, usize::from(!in_hole), "pixel ({x}, {y}), hole {hole:?}: {parts:?}");
+                }
+            }
+        }
+        assert!(around([0, 0, 0, 10], None).is_empty());
     }
 }

@@ -82,7 +82,7 @@ fn target_mib(width: u32, height: u32, samples: u32) -> u64 {
 }
 
 /// The shader source of one pipeline with the shared helpers prepended (all but
-/// `picture` and `resolve`, which draw no scene).
+/// `picture`, `fill` and `resolve`, which draw no scene).
 #[must_use]
 pub fn shader_source(pipeline: &str) -> String {
     let body = match pipeline {
@@ -93,6 +93,8 @@ pub fn shader_source(pipeline: &str) -> String {
         "mesh" => include_str!("../../shaders/mesh.wgsl"),
         // the window's copy of a picture: no scene, no lighting
         "picture" => return include_str!("../../shaders/picture.wgsl").to_owned(),
+        // the window's panels' background: one colour
+        "fill" => return include_str!("../../shaders/fill.wgsl").to_owned(),
         // the mean of a pixel's samples: no scene either
         "resolve" => return include_str!("../../shaders/resolve.wgsl").to_owned(),
         // thin circles as curves of points (a compute pass), and their keys drawn
@@ -113,9 +115,10 @@ pub fn shader_module(device: &wgpu::Device, pipeline: &str) -> wgpu::ShaderModul
 }
 
 /// The names of the pipelines, one shader file each (`picture` is the window's,
-/// which copies a rendered picture into egui's render pass; `resolve` averages the
-/// samples of a multisampled picture into the picture, over the main view's
-/// background; `splat` is a compute pipeline that draws thin circles as points
-/// and `splat_composite` draws what it found, see [`Renderer::splatting`]).
-pub const PIPELINES: [&str; 9] =
-    ["background", "circles", "segments", "spheres", "mesh", "picture", "resolve", "splat", "splat_composite"];
+/// which copies a rendered picture into egui's render pass, and `fill` its panels'
+/// background; `resolve` averages the samples of a multisampled picture into the
+/// picture, over the main view's background; `splat` is a compute pipeline that
+/// draws thin circles as points and `splat_composite` draws what it found, see
+/// [`Renderer::splatting`]).
+pub const PIPELINES: [&str; 10] =
+    ["background", "circles", "segments", "spheres", "mesh", "picture", "fill", "resolve", "splat", "splat_composite"];

@@ -176,13 +176,9 @@ impl egui_wgpu::CallbackTrait for PaintFill {
         resources: &egui_wgpu::CallbackResources,
     ) {
         let Some(f) = resources.get::<FillPipeline>() else { return };
-        let px = |v: egui::epaint::ViewportInPixels| {
-            // (within the window: a viewport past its edge is an error)
-            let [sw, sh] = info.screen_size_px.map(|n| i32::try_from(n).unwrap_or(i32::MAX));
-            let (x0, y0) = (v.left_px.clamp(0, sw), v.top_px.clamp(0, sh));
-            let (x1, y1) = ((v.left_px + v.width_px).clamp(0, sw), (v.top_px + v.height_px).clamp(0, sh));
-            [x0, y0, x1, y1]
-        };
+        // (egui's viewports in pixels are within the window, as a viewport must be)
+        let px =
+            |v: egui::epaint::ViewportInPixels| [v.left_px, v.top_px, v.left_px + v.width_px, v.top_px + v.height_px];
         let all = px(info.viewport_in_pixels());
         // rounded as egui rounds the picture's own viewport, so that the two meet
         let hole = self

@@ -588,15 +588,21 @@ fn warn_radians(args: &ConvertArgs, v: &[f64]) {
         Kind::Rotvec => (crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2])), crate::text::rounded_number),
         _ => return,
     };
-    let degrees = most.to_degrees().round();
-    if most > std::f64::consts::TAU && degrees.is_finite() {
-        crate::say!(
-            "warning: the angles were read as radians ({} rad is {}°, over a whole turn); --degrees reads them as degrees",
-            shown(most),
-            // (a whole number of degrees as it is; past 1e9 its last digits are rounding)
-            if degrees < 1e9 { short(degrees) } else { crate::text::rounded_number(degrees) }
-        );
+    if !(most > std::f64::consts::TAU && most.is_finite()) {
+        return;
     }
+    let degrees = most.to_degrees().round();
+    // a whole number of degrees as it is; past 1e9 its last digits are rounding, and
+    // past 1.8e306 rad it is more than an f64 holds (the radians are said alone)
+    let in_degrees = match degrees {
+        d if d < 1e9 => format!(" is {}°", short(d)),
+        d if d.is_finite() => format!(" is {}°", crate::text::rounded_number(d)),
+        _ => String::new(),
+    };
+    crate::say!(
+        "warning: the angles were read as radians ({} rad{in_degrees}, over a whole turn); --degrees reads them as degrees",
+        shown(most)
+    );
 }
 
 /// Says that the matrices `what` names ("the matrix is", "2 of 5 rows (first: row

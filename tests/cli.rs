@@ -250,6 +250,14 @@ fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians()
     let o = versor(&["convert", "--from", "rotvec", "--to", "quat", "3e200", "4e200", "0"], "");
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).starts_with("warning: the angles were read as radians (5e200 rad is"), "{}", stderr(&o));
+    // and one whose degrees are past f64::MAX, in radians alone
+    let o = versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "-1e308", "0", "0"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).starts_with("warning: the angles were read as radians (1e308 rad, over a whole turn)"),
+        "{}",
+        stderr(&o)
+    );
     // within a turn, or rows (angles unwrapped over many turns are data): nothing
     assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat", "3", "-1.5", "6"], "")), "");
     assert_eq!(stderr(&versor(&["convert", "--from", "euler:ZYX", "--to", "quat"], "90 0 0\n")), "");

@@ -1108,6 +1108,64 @@ fn the_window_matches_its_snapshot() {
     h.snapshot_options("window-gimbal", &options);
 }
 
+/// A harness of `size` points drawing the picture on the software adapter, into a
+/// surface of egui's usual plain format or, with `srgb`, an sRGB one (the caller has
+/// checked there is an adapter, with [`adapter_or_skip`]).
+fn surface_harness(opts: ViewOptions, size: egui::Vec2, srgb: bool) -> Harness<'static, VersorApp> {
+    let builder = Harness::builder().with_size(size);
+    let builder = if srgb {
+        let format = wgpu::TextureFormat::Rgba8UnormSrgb;
+        let predictable = eframe::egui_wgpu::RendererOptions::PREDICTABLE;
+        let mut rs = egui_kittest::wgpu::create_render_state(egui_kittest::wgpu::default_wgpu_setup(), predictable);
+        rs.target_format = format;
+        rs.renderer = std::sync::Arc::new(egui::mutex::RwLock::new(eframe::egui_wgpu::Renderer::new(
+            &rs.device,
+            format,
+            predictable,
+        )));
+        builder.renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+    } else {
+        builder.wgpu()
+    };
+    builder.build_eframe(move |cc| VersorApp::new(cc, opts))
+}
+
+#[test]
+fn the_panels_background_is_egui_s_panel_colour_in_either_theme_on_either_surface() {
+    if !adapter_or_skip("the panels' background") {
+        return;
+    }
+    // the panels are not filled by egui but by a pass of versor's own, around the
+    // picture, which writes the colour encoded for a plain surface and linear for an
+    // sRGB one: the same 27 (dark) or 248 (light) that egui's own fill gives. Down the
+    // side panel's left margin, where no widget is drawn, under the scene's rows.
+    for theme in [versor::render::Theme::Dark, versor::render::Theme::Light] {
+        let want = match theme {
+            versor::render::Theme::Dark => egui::Visuals::dark().panel_fill,
+            versor::render::Theme::Light => egui::Visuals::light().panel_fill,
+        };
+        for srgb in [false, true] {
+            let opts = ViewOptions { theme: Some(theme), ..options("hopf") };
+            let mut h = surface_harness(opts, egui::vec2(800.0, 900.0), srgb);
+            h.run_steps(3);
+            let img = h.render().unwrap();
+            // (from under the top bar to over the time bar)
+            let off: Vec<(u32, [u8; 4])> = (60..img.height() - 60)
+                .map(|y| (y, img.get_pixel(3, y).0))
+                .filter(|(_, p)| (0..3).any(|c| p[c].abs_diff(want[c]) > 1))
+                .collect();
+            assert!(
+                off.is_empty(),
+                "{theme:?}, sRGB surface {srgb}: want {want:?}, rows {:?}",
+                &off[..off.len().min(5)]
+            );
+            // and the picture is beside it, not the panels' colour
+            let picture = img.get_pixel(img.width() - 20, img.height() / 2).0;
+            assert!((0..3).any(|c| picture[c].abs_diff(want[c]) > 4), "{theme:?}, sRGB {srgb}: {picture:?}");
+        }
+    }
+}
+
 #[test]
 fn the_window_on_an_srgb_surface_shows_the_same_picture() {
     if !adapter_or_skip("the window on an sRGB surface") {
@@ -1119,22 +1177,7 @@ fn the_window_on_an_srgb_surface_shows_the_same_picture() {
     // sRGB surface); a picture decoded twice would be darker all over
     let window = |srgb: bool| {
         let opts = ViewOptions { hide_panels: true, ..options("nested-tori") };
-        let builder = Harness::builder().with_size(egui::vec2(480.0, 270.0));
-        let builder = if srgb {
-            let format = wgpu::TextureFormat::Rgba8UnormSrgb;
-            let predictable = eframe::egui_wgpu::RendererOptions::PREDICTABLE;
-            let mut rs = egui_kittest::wgpu::create_render_state(egui_kittest::wgpu::default_wgpu_setup(), predictable);
-            rs.target_format = format;
-            rs.renderer = std::sync::Arc::new(egui::mutex::RwLock::new(eframe::egui_wgpu::Renderer::new(
-                &rs.device,
-                format,
-                predictable,
-            )));
-            builder.renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        } else {
-            builder.wgpu()
-        };
-        let mut h = builder.build_eframe(move |cc| VersorApp::new(cc, opts));
+        let mut h = surface_harness(opts, egui::vec2(480.0, 270.0), srgb);
         h.run_steps(3);
         h.render().unwrap()
     };

@@ -311,33 +311,7 @@ impl Converter {
     /// assert_eq!(q, glam::DQuat::IDENTITY);
     /// ```
     pub fn read(&self, v: &[f64]) -> Result<DQuat, ValueError> {
-        let expected = self.from.arity();
-        if v.len() != expected {
-            return Err(ValueError::Count { expected, got: v.len(), kind: kind_name(self.from) });
-        }
-        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-            return Err(ValueError::NonFinite { index: i + 1 });
-        }
-        let angle = |a: f64| if self.degrees { a.to_radians() } else { a };
-        let v3 = DVec3::new(v[0], v[1], v[2]);
-        Ok(match self.from {
-            Kind::Quat | Kind::QuatXyzw => {
-                let wxyz = if self.from == Kind::Quat { [v[0], v[1], v[2], v[3]] } else { [v[3], v[0], v[1], v[2]] };
-                quat::normalize(quat::from_wxyz(wxyz)).ok_or(ValueError::ZeroQuaternion)?
-            }
-            Kind::Matrix => quat::from_matrix(so3::nearest_rotation(row_major(v), MATRIX_TOLERANCE)?),
-            Kind::AxisAngle => {
-                let n = quat::length(v3);
-                if n == 0.0 {
-                    return Err(ValueError::ZeroAxis);
-                }
-                quat::from_axis_angle(v3 / n, angle(v[3]))
-            }
-            Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
-            Kind::Mrp => quat::from_mrp(v3),
-            Kind::Gibbs => quat::from_gibbs(v3),
-            Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),
-        })
+        self.read_noting(v).map(|(q, _)| q)
     }
 
     /// [`Converter::read`], and for a matrix more than [`MATRIX_ROUNDING`] off
@@ -354,9 +328,40 @@ impl Converter {
     /// assert_eq!(c.read_noting(&[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]).unwrap().1, None);
     /// ```
     pub fn read_noting(&self, v: &[f64]) -> Result<(DQuat, Option<f64>), ValueError> {
-        let q = self.read(v)?;
-        let off = if self.from == Kind::Matrix { Some(so3::orthogonality_error(row_major(v))) } else { None };
-        Ok((q, off.filter(|e| *e > MATRIX_ROUNDING)))
+        let expected = self.from.arity();
+        if v.len() != expected {
+            return Err(ValueError::Count { expected, got: v.len(), kind: kind_name(self.from) });
+        }
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(ValueError::NonFinite { index: i + 1 });
+        }
+        let angle = |a: f64| if self.degrees { a.to_radians() } else { a };
+        let v3 = DVec3::new(v[0], v[1], v[2]);
+        // (the matrix's distance from orthogonal, as its projection measured it)
+        let mut off = None;
+        let q = match self.from {
+            Kind::Quat | Kind::QuatXyzw => {
+                let wxyz = if self.from == Kind::Quat { [v[0], v[1], v[2], v[3]] } else { [v[3], v[0], v[1], v[2]] };
+                quat::normalize(quat::from_wxyz(wxyz)).ok_or(ValueError::ZeroQuaternion)?
+            }
+            Kind::Matrix => {
+                let (r, error) = so3::nearest_rotation_noting(row_major(v), MATRIX_TOLERANCE)?;
+                off = Some(error).filter(|e| *e > MATRIX_ROUNDING);
+                quat::from_matrix(r)
+            }
+            Kind::AxisAngle => {
+                let n = quat::length(v3);
+                if n == 0.0 {
+                    return Err(ValueError::ZeroAxis);
+                }
+                quat::from_axis_angle(v3 / n, angle(v[3]))
+            }
+            Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
+            Kind::Mrp => quat::from_mrp(v3),
+            Kind::Gibbs => quat::from_gibbs(v3),
+            Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),
+        };
+        Ok((q, off))
     }
 
     /// Writes the rotation `q` in the `to` representation;

@@ -571,6 +571,23 @@ fn name_value_rows(ui: &mut egui::Ui, id: &str, rows: impl IntoIterator<Item = (
     }
 }
 
+/// A typed rotation's field (showing `kind`'s example while empty, `hover` over it,
+/// named by `name`) and its `button`: whether what it holds is to be read (the button
+/// clicked, or Enter pressed in the field).
+fn typed_field(
+    ui: &mut egui::Ui,
+    text: &mut String,
+    kind: Typed,
+    hover: &str,
+    button: &str,
+    name: impl FnOnce(egui::Response) -> egui::Response,
+) -> bool {
+    let edit =
+        name(ui.add(egui::TextEdit::singleline(text).hint_text(kind.hint()).desired_width(150.0))).on_hover_text(hover);
+    let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+    ui.button(button).clicked() || enter
+}
+
 fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     let mut apply: Option<(Typed, String)> = None;
     let quat = if app.typed_quat_scalar_last { Typed::QuatXyzw } else { Typed::Quat };
@@ -581,15 +598,10 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                 _ => &mut app.typed_quat,
             };
             let l = ui.label(kind.label());
-            let edit = ui
-                .add(egui::TextEdit::singleline(text).hint_text(kind.hint()).desired_width(150.0))
-                .labelled_by(l.id)
-                .on_hover_text(
-                    "numbers separated by spaces or commas; pasted from Python, numpy or MATLAB as they \
-                     print them (brackets, ; between rows, the − sign) is fine too",
-                );
-            let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if ui.button(if kind == Typed::Matrix { "Set matrix" } else { "Set quaternion" }).clicked() || enter {
+            let hover = "numbers separated by spaces or commas; pasted from Python, numpy or MATLAB as they print \
+                         them (brackets, ; between rows, the − sign) is fine too";
+            let button = if kind == Typed::Matrix { "Set matrix" } else { "Set quaternion" };
+            if typed_field(ui, text, kind, hover, button, |edit| edit.labelled_by(l.id)) {
                 apply = Some((kind, text.clone()));
             }
         });
@@ -617,14 +629,9 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
             })
             .response
             .accessible_name("typed as");
-        let edit = ui
-            .add(egui::TextEdit::singleline(&mut app.typed_other).hint_text(kind.hint()).desired_width(150.0))
-            .accessible_name(kind.label())
-            .on_hover_text(
-                "numbers separated by spaces or commas; a readout above pasted back, its ° or rad with it, is fine",
-            );
-        let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-        if ui.button("Set").clicked() || enter {
+        let hover = "numbers separated by spaces or commas; a readout above pasted back, its ° or rad with it, is fine";
+        let name = kind.label();
+        if typed_field(ui, &mut app.typed_other, *kind, hover, "Set", |edit| edit.accessible_name(name)) {
             apply = Some((*kind, app.typed_other.clone()));
         }
     });

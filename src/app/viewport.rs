@@ -6,7 +6,9 @@
 //! once it holds still, a pass of the full picture per window frame so that the
 //! window keeps answering meanwhile.
 
-use crate::render::{Camera, Frame, RenderError, Renderer, Theme, full_target_pipeline, offscreen, shader_module};
+use crate::render::{
+    Camera, Frame, RenderError, Renderer, Theme, full_target_pipeline, offscreen, shader_module, uniform_layout,
+};
 use crate::scene::Scene;
 use eframe::egui_wgpu::{self, RenderState};
 
@@ -108,19 +110,7 @@ struct FillPipeline {
 
 impl FillPipeline {
     fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("fill"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let layout = uniform_layout(device, "fill", wgpu::ShaderStages::FRAGMENT);
         let color = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("fill"),
             size: 16,

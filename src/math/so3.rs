@@ -255,6 +255,20 @@ pub enum NotARotation {
 /// assert!(nearest_rotation(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)), 1e-6).is_err());
 /// ```
 pub fn nearest_rotation(m: DMat3, tolerance: f64) -> Result<DMat3, NotARotation> {
+    nearest_rotation_noting(m, tolerance).map(|(r, _)| r)
+}
+
+/// [`nearest_rotation`], and how far `m` was from orthogonal
+/// ([`orthogonality_error`] of `m`, which the tolerance was checked against).
+///
+/// ```
+/// # use versor::math::so3::{nearest_rotation, nearest_rotation_noting, orthogonality_error};
+/// # use glam::{DMat3, DVec3};
+/// let m = DMat3::from_diagonal(DVec3::new(1.0 + 1e-7, 1.0, 1.0 - 1e-7));
+/// let (r, error) = nearest_rotation_noting(m, 1e-6).unwrap();
+/// assert_eq!((r, error), (nearest_rotation(m, 1e-6).unwrap(), orthogonality_error(m)));
+/// ```
+pub fn nearest_rotation_noting(m: DMat3, tolerance: f64) -> Result<(DMat3, f64), NotARotation> {
     if !m.is_finite() {
         return Err(NotARotation::NonFinite);
     }
@@ -275,7 +289,7 @@ pub fn nearest_rotation(m: DMat3, tolerance: f64) -> Result<DMat3, NotARotation>
         err = orthogonality_error(r);
         iterations += 1;
     }
-    Ok(r)
+    Ok((r, error))
 }
 
 /// The rotation angle θ ∈ [0, π] of `R`, computed stably (see [`log`]).

@@ -18,7 +18,7 @@ pub use gpu::Gpu;
 pub use renderer::{
     BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer,
     SPLAT_MAX_DOT_PX, SPLAT_MAX_POINTS, SPLAT_MAX_TUBE_PX, ViewRect, circle_lod, full_target_pipeline,
-    resolves_by_shader,
+    resolves_by_shader, uniform_layout,
 };
 pub use theme::Theme;
 

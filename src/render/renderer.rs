@@ -691,6 +691,25 @@ pub fn resolves_by_shader(device: &wgpu::Device, samples: u32) -> bool {
     samples > 1 && info.backend == wgpu::Backend::Vulkan && info.device_type == wgpu::DeviceType::Cpu
 }
 
+/// The layout of a bind group of one uniform buffer, at binding 0, seen by the
+/// `visibility` stages: the renderer's globals, the window's fill colour.
+#[must_use]
+pub fn uniform_layout(device: &wgpu::Device, label: &str, visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        }],
+    })
+}
+
 /// A pipeline that draws one triangle over the whole target (or viewport): `vs_main`
 /// of `module` (no vertex buffers), then its fragment entry `fs_entry` with
 /// `constants` for its overrides and the bind groups `binds` from 0, into one
@@ -1002,20 +1021,9 @@ impl Renderer {
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
         // the main view's background composited by the resolve, not drawn
         let composited = resolves_by_shader(device, samples);
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                // (and the splat's compute pass)
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT.union(wgpu::ShaderStages::COMPUTE),
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        // (and the splat's compute pass)
+        let layout =
+            uniform_layout(device, "globals", wgpu::ShaderStages::VERTEX_FRAGMENT.union(wgpu::ShaderStages::COMPUTE));
         let circle_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("circles"),
             entries: &[wgpu::BindGroupLayoutEntry {

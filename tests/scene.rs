@@ -631,7 +631,7 @@ fn a_scene_files_camera_places_the_main_view_and_nothing_else() {
     // an unknown key, a bad value, a distance out of range: refused, the key named
     for (bad, says) in [
         ("[camera]\ntarget = [0, 25, 0]\n", "c.toml:3:10: camera.target: 25 is outside ±24"),
-        ("[camera]\ntarget = [0, 0]\n", "c.toml:3:10: invalid length 2, expected an array of length 3"),
+        ("[camera]\ntarget = [0, 0]\n", "c.toml:3:10: invalid length 2, expected an array of 3 numbers"),
         ("[camera]\ntarget = [0, nan, 0]\n", "camera.target: NaN is outside ±24"),
         ("[camera]\nazimuth_deg = 1\nelevation_deg = 1\ndistance = 5\nfov = 3\n", "fov"),
         ("[camera]\nelevation_deg = 91\n", "c.toml:3:17: camera.elevation_deg = 91 is outside [-90, 90]"),
@@ -711,6 +711,28 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     let deep = format!("hopf.points={}{}", "[".repeat(10_000), "]".repeat(10_000));
     let e = d.set(&deep).unwrap_err().0;
     assert!(e.contains("not a TOML value: cannot recurse further") && e.len() < 300, "{e}");
+    // a list of the wrong length says both lengths, whichever way it is wrong (serde's
+    // own said "expected fewer elements in array" for a long one)
+    for (bad, says) in [
+        ("hopf.pole=[1, 0, 0]", "invalid length 3, expected an array of 4 numbers"),
+        ("gimbal.angles_deg=[1, 2, 3, 4]", "invalid length 4, expected an array of 3 numbers"),
+        ("hopf.points=[[1, 0, 0], [0, 1, 0, 0, 0]]", "invalid length 5, expected an array of 3 numbers"),
+        ("hopf.highlight=[[1, 0]]", "invalid length 2, expected an array of 3 numbers"),
+        ("camera.target=[0, 0, 0, 0]", "invalid length 4, expected an array of 3 numbers"),
+        ("exp-map.axis=[1, \"a\", 3]", "invalid type: string \"a\", expected a number"),
+        ("s3-grid.left_axis=3", "invalid type: integer `3`, expected an array of 3 numbers"),
+    ] {
+        let e = d.set(bad).unwrap_err().0;
+        assert!(e.ends_with(says), "{bad}: {e}");
+    }
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\npoints = [[1, 0, 0, 0]]\n", "p.toml").unwrap_err().0;
+    assert_eq!(e, "p.toml:3:11: invalid length 4, expected an array of 3 numbers");
+    // a number with a fraction where a whole number goes: as short as it was typed,
+    // not the 329 characters of its decimals
+    let e = d.set("hopf.per_ring=5e-324").unwrap_err().0;
+    assert!(e.ends_with("invalid type: floating point `5e-324`, expected a whole number from 0 to 4294967295"), "{e}");
+    let e = d.set("hopf.count=2.5e-7").unwrap_err().0;
+    assert!(e.ends_with("floating point `2.5e-7`, expected a whole number from 0 to 4294967295"), "{e}");
     // values that parse change the document
     d.set("hopf.pattern=random").unwrap();
     d.set("hopf.points=[[0, 0, 1]]").unwrap();

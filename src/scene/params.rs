@@ -115,12 +115,14 @@ pub struct HopfParams {
     /// Fibers per latitude.
     pub per_ring: u32,
     /// Base points for `points` (normalized; need not be unit).
+    #[serde(deserialize_with = "lists_of_numbers")]
     pub points: Vec<[f64; 3]>,
     /// Seed for `random`.
     pub seed: u64,
     /// Rotate S³ (base points about x) at this rate; 0 = still.
     pub spin_deg_per_s: f64,
     /// Projection pole, w x y z (normalized).
+    #[serde(deserialize_with = "numbers")]
     pub pole: [f64; 4],
     /// Points per fiber in exports; 0 = adaptive (chord error < tube radius / 10).
     pub samples: u32,
@@ -128,6 +130,7 @@ pub struct HopfParams {
     pub tube_radius: f64,
     /// Base points whose fibers are drawn highlighted: thicker, lighter, and seen
     /// whole through the fibers in front (normalized; need not be of the pattern).
+    #[serde(deserialize_with = "lists_of_numbers")]
     pub highlight: Vec<[f64; 3]>,
 }
 
@@ -164,16 +167,19 @@ pub struct GridParams {
     /// Show the crossing points (yellow).
     pub crossings: bool,
     /// 4D rotation q ↦ l q r: axis of l.
+    #[serde(deserialize_with = "numbers")]
     pub left_axis: [f64; 3],
     /// Angle of l (degrees; l = exp(θ n / 2)).
     pub left_deg: f64,
     /// Axis of r.
+    #[serde(deserialize_with = "numbers")]
     pub right_axis: [f64; 3],
     /// Angle of r (degrees).
     pub right_deg: f64,
     /// Added to `left_deg` per second; 0 = still.
     pub spin_deg_per_s: f64,
     /// Projection pole, w x y z.
+    #[serde(deserialize_with = "numbers")]
     pub pole: [f64; 4],
     /// Tube radius.
     pub tube_radius: f64,
@@ -223,13 +229,16 @@ pub struct GimbalParams {
     /// Euler sequence as in scipy (`ZYX` intrinsic, `zyx` extrinsic).
     pub sequence: String,
     /// The three angles, degrees.
+    #[serde(deserialize_with = "numbers")]
     pub angles_deg: [f64; 3],
     /// The demonstration played over time.
     #[serde(deserialize_with = "one_of")]
     pub demo: GimbalDemo,
     /// Start of the interpolation (degrees).
+    #[serde(deserialize_with = "numbers")]
     pub from_deg: [f64; 3],
     /// End of the interpolation (degrees).
+    #[serde(deserialize_with = "numbers")]
     pub to_deg: [f64; 3],
     /// Length of one demonstration cycle (seconds).
     pub period_s: f64,
@@ -256,6 +265,7 @@ impl Default for GimbalParams {
 #[serde(default, deny_unknown_fields)]
 pub struct DoubleCoverParams {
     /// Axis of the turn (normalized).
+    #[serde(deserialize_with = "numbers")]
     pub axis: [f64; 3],
     /// Time for the full 720° (seconds).
     pub period_s: f64,
@@ -274,8 +284,10 @@ impl Default for DoubleCoverParams {
 #[serde(default, deny_unknown_fields)]
 pub struct ExpMapParams {
     /// Axis n of the turn R(t) = exp(t n) R₀, in the world frame (normalized).
+    #[serde(deserialize_with = "numbers")]
     pub axis: [f64; 3],
     /// The start R₀ as a rotation vector, degrees (θ n with θ in degrees).
+    #[serde(deserialize_with = "numbers")]
     pub start_deg: [f64; 3],
     /// Seconds for one whole turn (360°).
     pub period_s: f64,
@@ -308,6 +320,7 @@ impl Default for SubgroupParams {
 #[serde(default, deny_unknown_fields)]
 pub struct GyroParams {
     /// Gyro bias (deg/s), body frame.
+    #[serde(deserialize_with = "numbers")]
     pub bias_deg_per_s: [f64; 3],
     /// White noise σ per sample (deg/s).
     pub noise_deg_per_s: f64,
@@ -344,7 +357,7 @@ pub struct CameraSpec {
     pub distance: Option<f64>,
     /// The point looked at, x y z in scene units, each within
     /// ±[`bounds::CAMERA_TARGET_REACH`]: where a pan in the window leaves it.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none", deserialize_with = "some_numbers")]
     pub target: Option<[f64; 3]>,
 }
 
@@ -622,6 +635,54 @@ where
     d.deserialize_any(Name(std::marker::PhantomData))
 }
 
+/// serde's `deserialize_with` for a key of `N` numbers (an axis, three angles, a
+/// pole): a list of any other length refused with both lengths. (serde's own array
+/// says "expected an array of length 3" for a short list but "expected fewer
+/// elements in array" for a long one.)
+fn numbers<'de, D, const N: usize>(d: D) -> Result<[f64; N], D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    struct Numbers<const N: usize>;
+    impl<'de, const N: usize> serde::de::Visitor<'de> for Numbers<N> {
+        type Value = [f64; N];
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            write!(f, "an array of {N} numbers")
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<[f64; N], A::Error> {
+            let mut out = [0.0; N];
+            let mut len = 0;
+            // (the whole list read, so that its length is said, not "more than N")
+            while let Some(x) = seq.next_element::<f64>()? {
+                if let Some(slot) = out.get_mut(len) {
+                    *slot = x;
+                }
+                len += 1;
+            }
+            if len == N { Ok(out) } else { Err(serde::de::Error::invalid_length(len, &self)) }
+        }
+    }
+    d.deserialize_seq(Numbers::<N>)
+}
+
+/// [`numbers`] for a key that may be left out (the camera's target).
+fn some_numbers<'de, D, const N: usize>(d: D) -> Result<Option<[f64; N]>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    numbers(d).map(Some)
+}
+
+/// [`numbers`] for a list of points, each of three numbers.
+fn lists_of_numbers<'de, D>(d: D) -> Result<Vec<[f64; 3]>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    #[derive(Deserialize)]
+    struct Point(#[serde(deserialize_with = "numbers")] [f64; 3]);
+    Ok(Vec::<Point>::deserialize(d)?.into_iter().map(|p| p.0).collect())
+}
+
 /// A scene that could not be loaded or is out of bounds: one line naming the place.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]
@@ -665,9 +726,33 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// with serde's names of number types said as a reader would say them.
 fn toml_message(e: &toml::de::Error) -> String {
     let line = e.message().lines().next().unwrap_or("invalid scene file").trim();
-    line.replace("expected u32", "expected a whole number from 0 to 4294967295")
+    let line = line
+        .replace("expected u32", "expected a whole number from 0 to 4294967295")
         .replace("expected u64", "expected a whole number, 0 or more")
-        .replace("expected f64", "expected a number")
+        .replace("expected f64", "expected a number");
+    short_floats(&line)
+}
+
+/// `message` with each float that serde quotes (`floating point `0.000…05``, written
+/// out in full) as [`crate::text::short_number`] writes it (`5e-324`).
+fn short_floats(message: &str) -> String {
+    const QUOTE: &str = "floating point `";
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find(QUOTE) {
+        let (before, after) = rest.split_at(at + QUOTE.len());
+        out.push_str(before);
+        rest = after;
+        let Some(end) = after.find('`') else { break };
+        let (number, tail) = after.split_at(end);
+        match number.parse::<f64>() {
+            Ok(x) => out.push_str(&crate::text::short_number(x)),
+            Err(_) => out.push_str(number),
+        }
+        rest = tail;
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The most a scene file may hold: far beyond any (10,000 base points are under a

@@ -760,6 +760,11 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert_eq!(e, "t.toml:3:9: invalid type: date-time `1979-05-27`, expected a whole number from 0 to 4294967295");
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = { a = 1 }\n", "t.toml").unwrap_err().0;
     assert!(e.starts_with("t.toml:3:9: invalid type: map,"), "{e}");
+    // a key or a table given twice: which
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 3\ncount = 4\n", "d.toml").unwrap_err().0;
+    assert_eq!(e, "d.toml:4:1: duplicate key `count`: it is given twice");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 3\n[hopf]\n", "d.toml").unwrap_err().0;
+    assert_eq!(e, "d.toml:4:2: duplicate key `hopf`: it is given twice");
     let e = SceneDoc::from_toml("scene = [\n", "w.toml").unwrap_err().0;
     assert!(e.starts_with("w.toml:"), "{e}");
     // values that parse but break a bound: the line and column of the value too

@@ -843,6 +843,10 @@ impl SceneDoc {
                 if value.parse::<toml::value::Datetime>().is_ok() {
                     message = message.replacen("invalid type: map", &format!("invalid type: date-time `{value}`"), 1);
                 }
+                // (toml says only "duplicate key"; its place is the key, or the table)
+                if message == "duplicate key" && !value.is_empty() {
+                    message = format!("duplicate key `{}`: it is given twice", crate::text::short_text(value));
+                }
                 err(format!("{origin}:{l}:{c}: {message}"))
             }
             None => err(format!("{origin}: {}", toml_message(&e))),

@@ -23,6 +23,77 @@ pub struct Cli {
     pub command: Option<Command>,
 }
 
+/// A usage error from parsing the command line, as the one line versor prints: clap's
+/// message with its tips ([`crate::text::one_line_usage_error`]), and where an option
+/// was given before any command (`versor --scene hopf`), which commands take it.
+///
+/// ```
+/// use clap::Parser;
+/// let e = versor::cli::Cli::try_parse_from(["versor", "--scene", "hopf"]).unwrap_err();
+/// assert_eq!(
+///     versor::cli::usage_error(&e),
+///     "error: unexpected argument '--scene' found (tip: the window's options follow `view`: \
+///      `versor view --scene …`; `versor record` and `versor render` take it too); try '--help'"
+/// );
+/// ```
+#[must_use]
+pub fn usage_error(e: &clap::Error) -> String {
+    let line = crate::text::one_line_usage_error(&e.render().to_string());
+    let Some(tip) = command_tip(e) else { return line };
+    match line.strip_suffix("; try '--help'") {
+        Some(head) if head.ends_with(')') => format!("{}; {tip}); try '--help'", &head[..head.len() - 1]),
+        Some(head) => format!("{head} (tip: {tip}); try '--help'"),
+        None => line,
+    }
+}
+
+/// Which commands take the option that clap found before any command, as a tip.
+fn command_tip(e: &clap::Error) -> Option<String> {
+    use clap::CommandFactory;
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() != ErrorKind::UnknownArgument {
+        return None;
+    }
+    let Some(ContextValue::String(arg)) = e.get(ContextKind::InvalidArg) else { return None };
+    let flag = arg.split_once('=').map_or(arg.as_str(), |(f, _)| f);
+    let top = Cli::command();
+    // an option of a command, given after it, is the command's own error
+    if !e.render().to_string().contains("Usage: versor [COMMAND]") {
+        return None;
+    }
+    let matches = |a: &clap::Arg| match (flag.strip_prefix("--"), flag.strip_prefix('-')) {
+        (Some(long), _) => a.get_long() == Some(long),
+        (None, Some(short)) => short.chars().count() == 1 && short.chars().next() == a.get_short(),
+        (None, None) => false,
+    };
+    let mut takes_value = false;
+    let mut names = Vec::new();
+    for c in top.get_subcommands() {
+        if let Some(a) = c.get_arguments().find(|a| matches(a)) {
+            takes_value |= a.get_action().takes_values();
+            names.push(format!("`versor {}`", c.get_name()));
+        }
+    }
+    let list = |names: &[String]| match names {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    };
+    match names.split_first() {
+        None => None,
+        Some((first, rest)) if first == "`versor view`" => {
+            let also = match rest.len() {
+                0 => String::new(),
+                1 => format!("; {} takes it too", list(rest)),
+                _ => format!("; {} take it too", list(rest)),
+            };
+            let example = if takes_value { format!("{flag} …") } else { flag.to_owned() };
+            Some(format!("the window's options follow `view`: `versor view {example}`{also}"))
+        }
+        Some(_) => Some(format!("`{flag}` is an option of {}", list(&names))),
+    }
+}
+
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {

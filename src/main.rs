@@ -34,8 +34,7 @@ fn main() -> ExitCode {
         // one short line)
         Err(e) if !e.use_stderr() => e.exit(),
         Err(e) => {
-            let line = versor::text::one_line_usage_error(&e.render().to_string());
-            versor::say!("{}", versor::text::clip_long_words(&line));
+            versor::say!("{}", versor::text::clip_long_words(&versor::cli::usage_error(&e)));
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };

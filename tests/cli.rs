@@ -363,6 +363,17 @@ fn bad_input_names_the_row_or_flag() {
     assert_user_error(&versor(&["render", "--scnee", "hopf", "-o", "x.png"], ""), "similar argument exists: '--scene'");
     assert_user_error(&versor(&["render", "--width", "abc", "-o", "x.png"], ""), "'--width <WIDTH>'");
     assert_user_error(&versor(&["rend"], ""), "'render'");
+    // an option given before any command: which commands take it
+    assert_user_error(
+        &versor(&["--scene", "hopf"], ""),
+        "(tip: the window's options follow `view`: `versor view --scene …`",
+    );
+    assert_user_error(&versor(&["--fullscreen"], ""), "`versor view --fullscreen`); try '--help'");
+    assert_user_error(
+        &versor(&["-o", "x.png"], ""),
+        "`-o` is an option of `versor convert`, `versor record` and `versor render`",
+    );
+    assert_user_error(&versor(&["--bogus"], ""), "error: unexpected argument '--bogus' found; try '--help'");
     // help is not an error: stdout, exit 0, as clap writes it
     let o = versor(&["render", "--help"], "");
     assert!(o.status.success() && stdout(&o).contains("Usage: versor render"));

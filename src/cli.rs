@@ -622,7 +622,8 @@ fn stream_hint(e: &convert::StreamError) -> &'static str {
                 " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
             } else if t.contains('"') {
                 " (numbers are read without quotes: `tr -d '\"'` removes them)"
-            } else if *row == 1 {
+            } else if *row == 1 && t.starts_with(|c: char| c.is_alphabetic() || c == '_') {
+                // (a word, as a header names a column: not `0x1` or `1.2.3`)
                 " (a header row is read as a comment when it starts with #)"
             } else {
                 ""

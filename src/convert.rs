@@ -479,6 +479,15 @@ pub enum StreamError {
         /// 1-based row number.
         row: u64,
     },
+    /// Text in UTF-16 (its byte-order mark opens the first row), as Windows
+    /// PowerShell's `>` writes it.
+    #[error(
+        "row {row}: UTF-16 text, not UTF-8 (as Windows PowerShell's `>` writes it): `iconv -f UTF-16 -t UTF-8` converts it"
+    )]
+    Utf16 {
+        /// 1-based row number (1).
+        row: u64,
+    },
     /// A row longer than [`MAX_ROW_BYTES`]: no rows of numbers (`< /dev/zero`).
     #[error("row {row}: over {} KiB without a line's end: not rows of numbers", MAX_ROW_BYTES >> 10)]
     TooLong {
@@ -544,6 +553,9 @@ pub fn convert_stream<R: BufRead, W: Write>(
         row += 1;
         if line.len() as u64 > MAX_ROW_BYTES {
             return Err(StreamError::TooLong { row });
+        }
+        if row == 1 && crate::text::starts_utf16(&line) {
+            return Err(StreamError::Utf16 { row });
         }
         let text = std::str::from_utf8(&line).map_err(|_| StreamError::Utf8 { row })?;
         // a byte-order mark opens the CSV files spreadsheets save

@@ -230,3 +230,22 @@ pub fn one_line_usage_error(text: &str) -> String {
     out.push_str("; try '--help'");
     out
 }
+
+/// What a reader of UTF-8 text says of UTF-16 text ([`starts_utf16`]), with how to
+/// convert it.
+pub const UTF16_TEXT: &str =
+    "UTF-16 text, not UTF-8 (as Windows PowerShell's `>` writes it): `iconv -f UTF-16 -t UTF-8` converts it";
+
+/// Whether `bytes` open with UTF-16's byte-order mark (FF FE, or FE FF), as the text
+/// files that Windows PowerShell's `>` writes do: text to refuse with [`UTF16_TEXT`]
+/// rather than as bytes that are not UTF-8.
+///
+/// ```
+/// # use versor::text::starts_utf16;
+/// assert!(starts_utf16(&[0xff, 0xfe, b'1', 0]) && starts_utf16(&[0xfe, 0xff]));
+/// assert!(!starts_utf16("\u{feff}1,0,0,0".as_bytes()) && !starts_utf16(b"1"));
+/// ```
+#[must_use]
+pub fn starts_utf16(bytes: &[u8]) -> bool {
+    bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff])
+}

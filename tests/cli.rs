@@ -6,6 +6,10 @@ use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
 fn versor(args: &[&str], stdin: &str) -> Output {
+    versor_bytes(args, stdin.as_bytes())
+}
+
+fn versor_bytes(args: &[&str], stdin: &[u8]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_versor"))
         .args(args)
         .stdin(Stdio::piped())
@@ -14,7 +18,7 @@ fn versor(args: &[&str], stdin: &str) -> Output {
         .spawn()
         .expect("run versor");
     // a process that refuses its arguments may exit before reading stdin
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
+    let _ = child.stdin.take().unwrap().write_all(stdin);
     child.wait_with_output().unwrap()
 }
 
@@ -311,6 +315,16 @@ fn blank_and_comment_lines_keep_their_place() {
     assert_user_error(&o, "row 1: \"w\" is not a number (a header row is read as a comment when it starts with #)");
     let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "#w,x,y,z\n1,0,0,0\n");
     assert_eq!(stdout(&o), "#w,x,y,z\n0.0,0.0,0.0\n");
+    // a first row of numbers with one that is not read is no header
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "1, 0x1, 0, 0\n");
+    assert_user_error(&o, "row 1: \"0x1\" is not a number");
+    assert!(!stderr(&o).contains("header"), "{}", stderr(&o));
+    // UTF-16 (Windows PowerShell's `>`, with its byte-order mark): said, with the mend
+    let utf16: Vec<u8> =
+        [0xff, 0xfe].into_iter().chain("1,0,0,0\n".encode_utf16().flat_map(u16::to_le_bytes)).collect();
+    let o = versor_bytes(&["convert", "--from", "quat", "--to", "rotvec"], &utf16);
+    assert_user_error(&o, "row 1: UTF-16 text, not UTF-8");
+    assert!(stderr(&o).contains("iconv -f UTF-16 -t UTF-8"), "{}", stderr(&o));
 }
 
 #[test]

@@ -489,8 +489,17 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     let out = dir.join("x.rrd");
     let o = out.to_str().unwrap();
     let txt = dir.join("x.txt");
+    // a scene file saved as UTF-16 (Windows PowerShell's `>`)
+    let utf16 = dir.join("utf16.toml");
+    let bytes = [0xff, 0xfe].into_iter().chain("scene = \"hopf\"\n".encode_utf16().flat_map(u16::to_le_bytes));
+    std::fs::write(&utf16, bytes.collect::<Vec<u8>>()).unwrap();
+    let utf16 = utf16.to_str().unwrap();
     let cases: &[(&[&str], &str)] = &[
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
+        (
+            &["record", "--scene", utf16, "-o", o],
+            "utf16.toml: UTF-16 text, not UTF-8 (as Windows PowerShell's `>` writes it)",
+        ),
         (&["record", "--scene", "lectures/torus.toml", "-o", o], "lectures/torus.toml: no such scene file"),
         (&["record", "--scene", "Torus.TOML", "-o", o], "Torus.TOML: no such scene file"),
         // what reads as a file but holds no scene: nothing, or a stream without end
@@ -565,7 +574,8 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2));
     assert!(err.contains("bad.toml:4:1:"), "{err}");
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+    // (the two scene files, and nothing written)
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

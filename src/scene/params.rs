@@ -809,6 +809,9 @@ fn read_scene_text(scene: &str, from: impl std::io::Read) -> Result<String, Para
     if bytes.len() as u64 > MAX_SCENE_FILE_BYTES {
         return Err(err(format!("{scene}: over {} MiB: not a scene file", MAX_SCENE_FILE_BYTES >> 20)));
     }
+    if crate::text::starts_utf16(&bytes) {
+        return Err(err(format!("{scene}: {}", crate::text::UTF16_TEXT)));
+    }
     String::from_utf8(bytes).map_err(|_| err(format!("{scene}: cannot read: not UTF-8 text")))
 }
 

@@ -474,6 +474,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             };
             // (print! panics on a full disk or a closed pipe; this says so)
             let mut out = io::stdout().lock();
+            // (a title or a file name from elsewhere may hold an escape sequence)
+            let text = crate::text::printable(&text);
             out.write_all(text.as_bytes()).and_then(|()| out.flush()).context("writing to stdout")?;
             Ok(())
         }

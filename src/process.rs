@@ -15,7 +15,9 @@
 macro_rules! say {
     ($($arg:tt)*) => {{
         use ::std::io::Write as _;
-        let _ = ::std::writeln!(::std::io::stderr(), $($arg)*);
+        // (a control character from a file, an escape sequence, written as text)
+        let line = ::std::format!($($arg)*);
+        let _ = ::std::writeln!(::std::io::stderr(), "{}", $crate::text::printable(&line));
     }};
 }
 

@@ -249,3 +249,31 @@ pub const UTF16_TEXT: &str =
 pub fn starts_utf16(bytes: &[u8]) -> bool {
     bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff])
 }
+
+/// `text` with each control character but the line end and the tab written as an
+/// escape (`\u{1b}`): for text from a file (a scene's title, a key in an error
+/// message) on its way to a terminal, where an escape sequence would change colours,
+/// move the cursor or retitle the window instead of being read.
+///
+/// ```
+/// # use versor::text::printable;
+/// assert_eq!(printable("Red \u{1b}[31mALERT\u{7}"), "Red \\u{1b}[31mALERT\\u{7}");
+/// assert_eq!(printable("two\tlines\nof 日本語"), "two\tlines\nof 日本語");
+/// assert_eq!(printable("\u{9b}2J"), "\\u{9b}2J");
+/// ```
+#[must_use]
+pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
+    let unprintable = |c: char| c.is_control() && c != '\n' && c != '\t';
+    if !text.contains(unprintable) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if unprintable(c) {
+            out.push_str(&format!("\\u{{{:x}}}", u32::from(c)));
+        } else {
+            out.push(c);
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}

@@ -899,3 +899,23 @@ fn a_folder_of_slides_is_checked_before_a_window_opens() {
     assert!(!dir.join("out").exists() && !dir.join("x").exists() && !png.exists(), "nothing written");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn text_from_a_file_reaches_the_terminal_without_its_escape_sequences() {
+    let dir = common::scratch_dir("cli-escapes");
+    // a title that would turn the terminal red and ring its bell, and a pattern that
+    // would clear the screen in the error quoting it
+    let file = dir.join("loud.toml");
+    std::fs::write(&file, "scene = \"hopf\"\ntitle = \"Red \\u001b[31mALERT\\u0007 日本語\"\n").unwrap();
+    let o = versor(&["scenes", file.to_str().unwrap()], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("Red \\u{1b}[31mALERT\\u{7} 日本語"), "{out}");
+    assert!(!out.contains(['\u{1b}', '\u{7}']), "{out:?}");
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "scene = \"hopf\"\n[hopf]\npattern = \"\\u001b[2Jrandom\"\n").unwrap();
+    let o = versor(&["render", "--scene", bad.to_str().unwrap(), "-o", dir.join("x.png").to_str().unwrap()], "");
+    assert_user_error(&o, "unknown variant `\\u{1b}[2Jrandom`");
+    assert!(!stderr(&o).contains('\u{1b}'), "{:?}", stderr(&o));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

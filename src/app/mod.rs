@@ -440,7 +440,8 @@ impl VersorApp {
 
     /// What [`VersorApp::window_title`] becomes for the scene as last built.
     fn window_title_for_scene(&self) -> String {
-        format!("{} - versor", self.scene.title)
+        // (one line for a task bar: a title's line ends and escapes as text)
+        format!("{} - versor", crate::text::printable(&self.scene.title.replace('\n', " ")))
     }
 
     /// The lecture's scenes in order, what keys 1–9 and Page Down/Up load: the

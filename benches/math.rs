@@ -50,7 +50,7 @@ fn stream(c: &mut Criterion) {
     c.bench_function("convert_stream matrix->euler:ZYX 10k rows", |b| {
         b.iter(|| {
             out.clear();
-            convert_stream(black_box(csv.as_bytes()), &mut out, &conv).unwrap().rows
+            convert_stream(black_box(csv.as_bytes()), &mut out, &conv, None).unwrap().rows
         })
     });
 }

@@ -351,7 +351,8 @@ Examples:
   versor convert --from euler:ZYX --to quat --degrees 90 0 0
   versor convert --from quat --to matrix 0.7071068 0 0 0.7071068
   versor convert --from matrix --to euler:zyx < rotations.csv > angles.csv
-  versor convert --from quat --to all 0.9238795 0 0 0.3826834     (every representation)";
+  versor convert --from quat --to all 0.9238795 0 0 0.3826834     (every representation)
+  versor convert --from quat --to euler:ZYX --degrees --digits 2 0.9238795 0 0 0.3826834   (45.00 0.00 0.00)";
 
 const SCENES_HELP: &str = "\
 Examples:
@@ -383,6 +384,10 @@ pub struct ConvertArgs {
     /// Angles (Euler angles, the axis-angle angle, rotation vectors) in degrees.
     #[arg(long)]
     pub degrees: bool,
+    /// Write each number to N decimals, for reading (0 to 17; default: the shortest
+    /// digits that read back as the same f64).
+    #[arg(long, value_name = "N", value_parser = whole::<usize, 0, { convert::MAX_PLACES as i128 }>)]
+    pub digits: Option<usize>,
     /// Write the rows to FILE (complete or not at all) instead of stdout.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -569,7 +574,7 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
         let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
         let sep = if joined.contains(',') { b',' } else { b' ' };
         let mut line = Vec::new();
-        convert::format_row(result.as_slice(), sep, &mut line);
+        convert::format_row(result.as_slice(), sep, args.digits, &mut line);
         write_output(args.output.as_deref(), |w| Ok(w.write_all(&line)?))?;
         if result.gimbal_lock {
             crate::say!("warning: gimbal lock: the third angle was set to 0; the angles still reproduce the rotation");
@@ -582,9 +587,11 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     }
     let stdin = io::stdin().lock();
     let summary = write_output(args.output.as_deref(), |w| {
-        convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter).map_err(|e| match e {
-            convert::StreamError::Io(io) => anyhow::Error::from(io),
-            other => user_error(format!("{other}{}", stream_hint(&other))),
+        convert::convert_stream(io::BufReader::with_capacity(1 << 16, stdin), w, &converter, args.digits).map_err(|e| {
+            match e {
+                convert::StreamError::Io(io) => anyhow::Error::from(io),
+                other => user_error(format!("{other}{}", stream_hint(&other))),
+            }
         })
     })?;
     // "the one row", or "2 of 5 rows (first: row 3)"
@@ -714,7 +721,7 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
         let value = match converter.convert(&numbers) {
             Ok(result) => {
                 let mut row = Vec::new();
-                convert::format_row(result.as_slice(), b' ', &mut row);
+                convert::format_row(result.as_slice(), b' ', args.digits, &mut row);
                 matrix_off = result.matrix_off;
                 let lock = if result.gimbal_lock { "   (gimbal lock: the third angle set to 0)" } else { "" };
                 format!("{}{lock}", String::from_utf8_lossy(&row).trim_end())

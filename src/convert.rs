@@ -441,26 +441,36 @@ fn row_major(v: &[f64]) -> DMat3 {
     DMat3::from_cols_array(&[v[0], v[3], v[6], v[1], v[4], v[7], v[2], v[5], v[8]])
 }
 
-/// Appends numbers separated by `sep`, each with the shortest digits that
-/// round-trip the f64 exactly.
+/// Appends numbers separated by `sep` and a line end: with `places` of `None`, each
+/// with the shortest digits that round-trip the f64 exactly; with `Some(n)`, to n
+/// decimals, for a person to read (a value that rounds to zero without a minus).
 ///
 /// ```
 /// # use versor::convert::format_row;
 /// let mut s = Vec::new();
-/// format_row(&[0.1, -2.0, 1e-300], b',', &mut s);
+/// format_row(&[0.1, -2.0, 1e-300], b',', None, &mut s);
 /// assert_eq!(s, b"0.1,-2.0,1e-300\n");
+/// s.clear();
+/// format_row(&[std::f64::consts::FRAC_1_SQRT_2, -1e-17, 0.5], b' ', Some(4), &mut s);
+/// assert_eq!(s, b"0.7071 0.0000 0.5000\n");
 /// ```
-pub fn format_row(values: &[f64], sep: u8, out: &mut Vec<u8>) {
+pub fn format_row(values: &[f64], sep: u8, places: Option<usize>, out: &mut Vec<u8>) {
     let mut buf = ryu::Buffer::new();
     for (i, x) in values.iter().enumerate() {
         if i > 0 {
             out.push(sep);
         }
-        // −0 prints as "-0.0": keep it, it is what the computation gave.
-        out.extend_from_slice(buf.format(*x).as_bytes());
+        match places {
+            // −0 prints as "-0.0": keep it, it is what the computation gave.
+            None => out.extend_from_slice(buf.format(*x).as_bytes()),
+            Some(n) => out.extend_from_slice(crate::text::fixed(*x, n, false).as_bytes()),
+        }
     }
     out.push(b'\n');
 }
+
+/// The most decimals `versor convert --digits` writes: past 17 an f64 has no more.
+pub const MAX_PLACES: usize = 17;
 
 /// A row that could not be converted.
 #[derive(Debug, thiserror::Error)]
@@ -524,14 +534,15 @@ pub struct StreamSummary {
 /// Converts every row of `input` and writes one row per input row to `output`, in
 /// order. A blank row stays blank and a `#` comment row is copied (so that output
 /// row N always answers input row N). The separator of each output row follows its
-/// input row: a comma if it had one, else a space. Stops at the first bad row (or one
-/// over [`MAX_ROW_BYTES`]).
+/// input row: a comma if it had one, else a space; its numbers as [`format_row`]
+/// writes them with `places`. Stops at the first bad row (or one over
+/// [`MAX_ROW_BYTES`]).
 ///
 /// ```
 /// # use versor::convert::{convert_stream, Converter};
 /// let c = Converter { from: "quat".parse().unwrap(), to: "rotvec".parse().unwrap(), degrees: false };
 /// let mut out = Vec::new();
-/// let s = convert_stream(&b"# w x y z\n1,0,0,0\n\n1 0 0 0\n"[..], &mut out, &c).unwrap();
+/// let s = convert_stream(&b"# w x y z\n1,0,0,0\n\n1 0 0 0\n"[..], &mut out, &c, None).unwrap();
 /// assert_eq!(s.rows, 2);
 /// assert_eq!(String::from_utf8(out).unwrap(), "# w x y z\n0.0,0.0,0.0\n\n0.0 0.0 0.0\n");
 /// ```
@@ -539,6 +550,7 @@ pub fn convert_stream<R: BufRead, W: Write>(
     mut input: R,
     mut output: W,
     converter: &Converter,
+    places: Option<usize>,
 ) -> Result<StreamSummary, StreamError> {
     let mut line = Vec::with_capacity(256);
     let mut numbers = Vec::with_capacity(9);
@@ -580,7 +592,7 @@ pub fn convert_stream<R: BufRead, W: Write>(
             summary.most_off = summary.most_off.max(off);
         }
         let sep = if text.contains(',') { b',' } else { b' ' };
-        format_row(converted.as_slice(), sep, &mut out);
+        format_row(converted.as_slice(), sep, places, &mut out);
         if out.len() >= 1 << 16 {
             output.write_all(&out)?;
             out.clear();

@@ -919,3 +919,35 @@ fn text_from_a_file_reaches_the_terminal_without_its_escape_sequences() {
     assert!(!stderr(&o).contains('\u{1b}'), "{:?}", stderr(&o));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn digits_write_each_number_to_that_many_decimals() {
+    // 45° about z: cos 22.5° = 0.92388, sin 22.5° = 0.38268, cos 45° = 0.70711
+    let z45 = ["0.9238795", "0", "0", "0.3826834"];
+    let one = |to: &str, digits: &str| {
+        let mut args = vec!["convert", "--from", "quat", "--to", to, "--degrees", "--digits", digits];
+        args.extend(z45);
+        let o = versor(&args, "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o)
+    };
+    assert_eq!(one("euler:ZYX", "2"), "45.00 0.00 0.00\n", "no -0.00 where a value rounds to zero");
+    assert_eq!(one("matrix", "4"), "0.7071 -0.7071 0.0000 0.7071 0.7071 0.0000 0.0000 0.0000 1.0000\n");
+    assert_eq!(one("axis-angle", "0"), "0 0 1 45\n");
+    // rows too, each with its own separator; and every line of --to all
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec", "--digits", "3"], "1,0,0,0\n# c\n0 1 0 0\n");
+    assert_eq!(stdout(&o), "0.000,0.000,0.000\n# c\n3.142 0.000 0.000\n");
+    let mut all = vec!["convert", "--from", "quat", "--to", "all", "--digits", "1"];
+    all.extend(z45);
+    let o = versor(&all, "");
+    assert!(stdout(&o).lines().any(|l| l == "mrp         0.0 0.0 0.2"), "{}", stdout(&o));
+    // past an f64's 17 decimals, or below none: refused, the range named
+    assert_user_error(
+        &versor(&["convert", "--from", "quat", "--to", "rotvec", "--digits", "18", "1", "0", "0", "0"], ""),
+        "at most 17",
+    );
+    assert_user_error(
+        &versor(&["convert", "--from", "quat", "--to", "rotvec", "--digits", "-1", "1", "0", "0", "0"], ""),
+        "0 to 17",
+    );
+}

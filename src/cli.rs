@@ -1017,7 +1017,7 @@ fn record_slides(args: &RecordArgs, dir: &str) -> anyhow::Result<()> {
         return Ok(());
     }
     let out = args.output.as_ref().context("an output")?;
-    let dest = new_folder(out)?;
+    let dest = new_folder(out, None)?;
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp).map_err(|e| user_error(format!("-o {}: cannot create: {e}", out.display())))?;
     let bar = progress_bar(plans.len() as u64, "slides");
@@ -1374,10 +1374,15 @@ fn names_a_folder(out: &Path) -> bool {
 }
 
 /// The folder `-o DIR/` names, made whole or not at all: refused if it holds
-/// anything already.
-fn new_folder(d: &Path) -> anyhow::Result<AtomicFile> {
+/// anything already, saying so, and where `one` (`NAME.png`) is given, that it would
+/// name one file in it.
+fn new_folder(d: &Path, one: Option<&str>) -> anyhow::Result<AtomicFile> {
     if d.exists() && std::fs::read_dir(d).map(|mut r| r.next().is_some()).unwrap_or(true) {
-        return Err(user_error(format!("-o {}: the folder exists and is not empty", d.display())));
+        let instead = one.map_or_else(String::new, |name| format!("; -o {} writes one in it", d.join(name).display()));
+        return Err(user_error(format!(
+            "-o {}: the folder exists and is not empty (files are written only into a new or empty folder{instead})",
+            d.display()
+        )));
     }
     AtomicFile::for_folder(d).map_err(|e| user_error(format!("-o {e}")))
 }
@@ -1470,7 +1475,7 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
         let file = format!("{name}.{}", if moving { "gif" } else { "png" });
         shots.push(Shot { file, frames_of, time, first, camera, moving });
     }
-    let dest = new_folder(&args.output)?;
+    let dest = new_folder(&args.output, None)?;
     let drawing = Drawing::new(args)?;
     let tmp = dest.path().to_path_buf();
     std::fs::create_dir_all(&tmp)
@@ -1599,7 +1604,7 @@ fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             RenderOutput::Gif(p, f)
         }
         RenderOutput::Dir(d, ()) => {
-            let f = new_folder(&d)?;
+            let f = new_folder(&d, Some("NAME.png"))?;
             RenderOutput::Dir(d, f)
         }
     };

@@ -648,7 +648,10 @@ fn a_folder_of_slides_records_to_a_recording_each_as_each_file_records() {
         (&["record", "--scene", s, "--serve"], "--serve: a folder of slides is recorded to a folder".into()),
         (&["record", "--scene", s, "-o", "-"], "-o -: a folder of slides".into()),
         (&["record", "--scene", s, "--set", "hopf.count=3", "-o", f], "--set hopf.count=3: with a folder".into()),
-        (&["record", "--scene", s, "-o", out.to_str().unwrap()], "the folder exists and is not empty".into()),
+        (
+            &["record", "--scene", s, "-o", out.to_str().unwrap()],
+            "the folder exists and is not empty (files are written only into a new or empty folder)".into(),
+        ),
         (&["record", "--scene", s, "--fps", "0", "-o", f], "error: --fps 0".into()),
         (&["record", "--scene", s, "-o", f], format!("{}:3:1: unknown field `cont`", bad.display())),
     ];

@@ -887,6 +887,22 @@ fn render_refuses_bad_input_without_leaving_a_file() {
     assert_eq!(r.status.code(), Some(2), "{err}");
     assert!(err.contains("WGPU_BACKEND=\"bogus\" names no backend"), "{err}");
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "nothing left behind");
+    // a folder with files in it, named for one picture: where that picture would go
+    let full = common::scratch_dir("render-full");
+    std::fs::write(full.join("notes.txt"), "kept").unwrap();
+    let r = versor(&["render", "--scene", "hopf", "-o", full.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    let inside = full.join("NAME.png");
+    assert!(
+        err.contains(&format!(
+            "not empty (files are written only into a new or empty folder; -o {} writes one in it)",
+            inside.display()
+        )),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_dir(&full).unwrap().count(), 1, "nothing added");
+    std::fs::remove_dir_all(&full).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -1280,7 +1296,9 @@ fn a_folder_of_slides_renders_to_a_picture_each_as_each_file_renders() {
     let again =
         versor(&[&["render", "--scene", slides.to_str().unwrap()], &size[..], &["-o", out.to_str().unwrap()]].concat());
     assert_eq!(again.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&again.stderr).contains("the folder exists and is not empty"));
+    let says = String::from_utf8_lossy(&again.stderr);
+    assert!(says.contains("the folder exists and is not empty"), "{says}");
+    assert!(says.ends_with("(files are written only into a new or empty folder)\n"), "{says}");
     // with --frames, a slide that moves is a GIF from its moment, the one that does
     // not a picture: each what rendering its file alone to that name draws
     let animated = dir.join("animated");

@@ -38,6 +38,19 @@ fn turned(n: DVec3, s: f64, q0: DQuat) -> DQuat {
 /// one. `w(s) = cos(s/2) w₀ − sin(s/2) (n · v₀)` of `exp(s n) q₀` vanishes once a
 /// turn, at `s* = 2 atan2(w₀, n · v₀)`: there R is a half-turn and log jumps
 /// across the ball.
+///
+/// ```
+/// # use versor::scene::exp_map::log_path;
+/// use glam::{DQuat, DVec3};
+/// use std::f64::consts::PI;
+/// let path = log_path(DVec3::Z, DQuat::from_rotation_x(1.0));
+/// let (first, last) = (path[0], path[path.len() - 1]);
+/// // from a half-turn on the ball's surface to the opposite point, the same rotation
+/// assert!((first.length() - PI).abs() < 1e-9 && (first + last).length() < 1e-9);
+/// assert!(path.iter().all(|p| p.length() <= PI + 1e-9));
+/// // no jump between neighbours: one unbroken curve
+/// assert!(path.windows(2).all(|w| (w[1] - w[0]).length() < 0.2));
+/// ```
 #[must_use]
 pub fn log_path(n: DVec3, q0: DQuat) -> Vec<DVec3> {
     let s_star = 2.0 * q0.w.atan2(n.dot(DVec3::new(q0.x, q0.y, q0.z)));

@@ -176,7 +176,22 @@ pub fn rig_order(seq: EulerSequence, angles: [f64; 3]) -> ([Axis; 3], [f64; 3]) 
 
 /// The angle (radians) between the inner ring's pivot axis and the outer ring's
 /// axis, folded to [0, π/2]: 0 exactly at gimbal lock. Computed from the geometry,
-/// so it holds for any angle values, not only the principal ranges.
+/// so it holds for any angle values, not only the principal ranges. For a
+/// Tait–Bryan sequence it is π/2 − |β| (β the middle angle, within [−π/2, π/2]); for
+/// a proper Euler sequence, β folded to [0, π/2] (lock at β = 0 or π).
+///
+/// ```
+/// # use versor::scene::gimbal_lock_distance;
+/// use std::f64::consts::FRAC_PI_2;
+/// let zyx = "ZYX".parse().unwrap();
+/// assert!(gimbal_lock_distance(zyx, [0.3, FRAC_PI_2, -0.2]).abs() < 1e-12);
+/// assert!((gimbal_lock_distance(zyx, [0.3, 0.5, -0.2]) - (FRAC_PI_2 - 0.5)).abs() < 1e-12);
+/// // extrinsic xyz is intrinsic ZYX with the angles reversed: the same rig
+/// assert!(gimbal_lock_distance("xyz".parse().unwrap(), [-0.2, FRAC_PI_2, 0.3]).abs() < 1e-12);
+/// let zxz = "ZXZ".parse().unwrap();
+/// assert!(gimbal_lock_distance(zxz, [1.0, 0.0, 2.0]).abs() < 1e-12);
+/// assert!((gimbal_lock_distance(zxz, [1.0, 2.8, 2.0]) - (std::f64::consts::PI - 2.8)).abs() < 1e-12);
+/// ```
 #[must_use]
 pub fn lock_distance(seq: EulerSequence, angles: [f64; 3]) -> f64 {
     let (axes, ang) = rig_order(seq, angles);

@@ -14,7 +14,8 @@ constant bias b and white noise n. Both noses' trails run on the faint sphere of
 directions. The error grows without bound: mostly linearly, from the bias, with a random walk from \
 the noise on top.";
 
-/// The true body rate at time t (rad/s): a slow rocking motion with no net spin, so the bias error accumulates.
+/// The true body rate at time t (rad/s): a slow rocking motion with no net spin, so
+/// the bias error accumulates. `ω(t) = (0.5 sin 0.5t, 0.35 cos 0.7t, 0.3 sin 0.4t)`.
 #[must_use]
 pub fn true_rate(t: f64) -> DVec3 {
     DVec3::new(0.5 * (0.5 * t).sin(), 0.35 * (0.7 * t).cos(), 0.3 * (0.4 * t).sin())

@@ -113,7 +113,22 @@ pub struct Circle {
 }
 
 impl Circle {
-    /// The point at angle `t` (radians), measured from a fixed in-plane direction.
+    /// The point at angle `t` (radians), measured from a fixed in-plane direction u:
+    /// `centre + r (u cos t + (n × u) sin t)`, so that t increases anticlockwise
+    /// seen from the side the normal n points to.
+    ///
+    /// ```
+    /// # use versor::scene::{Circle, Color};
+    /// use glam::DVec3;
+    /// let c = Circle { center: DVec3::new(1.0, 2.0, 3.0), normal: DVec3::Z, radius: 2.0, color: Color::rgb(0, 0, 0), tube_radius: 0.1 };
+    /// for t in [0.0, 1.0, 4.0] {
+    ///     let p = c.point(t) - c.center;
+    ///     assert!((p.length() - 2.0).abs() < 1e-12 && p.z.abs() < 1e-12);
+    ///     // a quarter turn on is the point turned a quarter turn about n
+    ///     let q = c.point(t + std::f64::consts::FRAC_PI_2) - c.center;
+    ///     assert!((DVec3::Z.cross(p) - q).length() < 1e-12);
+    /// }
+    /// ```
     #[must_use]
     pub fn point(&self, t: f64) -> DVec3 {
         let (u, v) = self.basis();
@@ -128,7 +143,19 @@ impl Circle {
     }
 
     /// How many points a closed line strip needs so that its chord error (sagitta)
-    /// stays below a tenth of the tube radius: `r (1 − cos(π/n)) ≤ tube/10`.
+    /// stays below a tenth of the tube radius: `r (1 − cos(π/n)) ≤ tube/10`, within
+    /// 24 to 2048.
+    ///
+    /// ```
+    /// # use versor::scene::{Circle, Color};
+    /// use glam::DVec3;
+    /// let c = Circle { center: DVec3::ZERO, normal: DVec3::Z, radius: 1.0, color: Color::rgb(0, 0, 0), tube_radius: 0.01 };
+    /// let n = c.adaptive_samples();
+    /// let sagitta = |n: usize| 1.0 - (std::f64::consts::PI / n as f64).cos();
+    /// assert!(sagitta(n) <= 0.001 && sagitta(n - 1) > 0.001, "{n}");
+    /// let tiny = Circle { radius: 1e-3, ..c };
+    /// assert_eq!(tiny.adaptive_samples(), 24);
+    /// ```
     #[must_use]
     pub fn adaptive_samples(&self) -> usize {
         let tol = (self.tube_radius * 0.1).max(1e-6);
@@ -630,6 +657,23 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
 /// radius `reach` about the origin ([`VIEW_REACH`] for most views) as a
 /// [`Polyline`], an arc's points close enough that its chords stray from it by at
 /// most half the tube's radius. Returns `None` when nothing of it is in that ball.
+///
+/// ```
+/// # use versor::scene::{clip_projected, Color};
+/// use versor::math::s3::{Circle3, ProjectedCircle};
+/// use glam::DVec3;
+/// let grey = Color::rgb(128, 128, 128);
+/// let ring = ProjectedCircle::Circle(Circle3 { center: DVec3::X, normal: DVec3::Z, radius: 2.0 });
+/// assert!(matches!(clip_projected(&ring, grey, 0.02, 9.0), Some(Ok(c)) if c.radius == 2.0));
+/// // a line through the pole's image: its chord of the ball, never a radius of 1e12
+/// let line = ProjectedCircle::Line { point: DVec3::new(0.0, 1.0, 0.0), direction: DVec3::X };
+/// let Some(Err(chord)) = clip_projected(&line, grey, 0.02, 9.0) else { panic!("a line is clipped") };
+/// assert!(chord.points.iter().all(|p| p.length() <= 9.0 * 1.05 && (p.y - 1.0).abs() < 1e-12));
+/// assert!(chord.points.len() >= 2);
+/// // a line that passes outside the ball: nothing to draw
+/// let far = ProjectedCircle::Line { point: DVec3::new(0.0, 20.0, 0.0), direction: DVec3::X };
+/// assert!(clip_projected(&far, grey, 0.02, 9.0).is_none());
+/// ```
 #[must_use]
 pub fn clip_projected(
     pc: &ProjectedCircle,
@@ -811,6 +855,17 @@ fn sphere_wire_circles(radius: f64, color: Color, tube_radius: f64) -> Vec<Circl
 
 /// Colour of a base point of S²: hue from longitude, lightness from latitude
 /// (the usual colouring of Hopf fibration pictures).
+///
+/// ```
+/// # use versor::scene::base_point_color;
+/// use glam::DVec3;
+/// let c = |p: DVec3| base_point_color(p).0;
+/// // longitude 0 is red; a point nearer the north pole is lighter
+/// let [r, g, b, _] = c(DVec3::X);
+/// assert!(r > g && r > b, "{r} {g} {b}");
+/// let sum = |p: DVec3| c(p).iter().take(3).map(|&v| u32::from(v)).sum::<u32>();
+/// assert!(sum(DVec3::new(0.6, 0.0, 0.8)) > sum(DVec3::X) && sum(DVec3::X) > sum(DVec3::new(0.6, 0.0, -0.8)));
+/// ```
 #[must_use]
 pub fn base_point_color(p: DVec3) -> Color {
     color_from_lon_z(p.y.atan2(p.x) / std::f64::consts::TAU, p.z)

@@ -491,9 +491,7 @@ pub enum StreamError {
     },
     /// Text in UTF-16 (its byte-order mark opens the first row), as Windows
     /// PowerShell's `>` writes it.
-    #[error(
-        "row {row}: UTF-16 text, not UTF-8 (as Windows PowerShell's `>` writes it): `iconv -f UTF-16 -t UTF-8` converts it"
-    )]
+    #[error("row {row}: {}", crate::text::UTF16_TEXT)]
     Utf16 {
         /// 1-based row number (1).
         row: u64,

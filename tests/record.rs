@@ -503,7 +503,10 @@ fn record_refuses_bad_input_without_leaving_a_file() {
         (&["record", "--scene", "lectures/torus.toml", "-o", o], "lectures/torus.toml: no such scene file"),
         (&["record", "--scene", "Torus.TOML", "-o", o], "Torus.TOML: no such scene file"),
         // what reads as a file but holds no scene: nothing, or a stream without end
-        (&["record", "--scene", "/dev/null", "-o", o], "/dev/null:1:1: missing field `scene`"),
+        (
+            &["record", "--scene", "/dev/null", "-o", o],
+            "/dev/null:1:1: missing field `scene` (a scene file names its scene first, as `scene = \"hopf\"`",
+        ),
         (&["record", "--scene", "/dev/zero", "-o", o], "/dev/zero: over 64 MiB: not a scene file"),
         (
             &["record", "--scene", "slides/belt-trick.toml", "-o", o],

@@ -850,6 +850,11 @@ impl SceneDoc {
                 if message == "duplicate key" && !value.is_empty() {
                     message = format!("duplicate key `{}`: it is given twice", crate::text::short_text(value));
                 }
+                // (an empty file, or one of another program's, has no scene to name)
+                if message == "missing field `scene`" {
+                    message
+                        .push_str(" (a scene file names its scene first, as `scene = \"hopf\"`: see `versor scenes`)");
+                }
                 err(format!("{origin}:{l}:{c}: {message}"))
             }
             None => err(format!("{origin}: {}", toml_message(&e))),

@@ -494,8 +494,20 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     let bytes = [0xff, 0xfe].into_iter().chain("scene = \"hopf\"\n".encode_utf16().flat_map(u16::to_le_bytes));
     std::fs::write(&utf16, bytes.collect::<Vec<u8>>()).unwrap();
     let utf16 = utf16.to_str().unwrap();
+    // a picture, and a JSON file, given as scene files
+    let png = dir.join("picture.png");
+    std::fs::write(&png, b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR").unwrap();
+    let png = png.to_str().unwrap();
+    let json = dir.join("scene.json");
+    std::fs::write(&json, "{\"scene\": \"hopf\"}\n").unwrap();
+    let json = json.to_str().unwrap();
     let cases: &[(&[&str], &str)] = &[
         (&["record", "--scene", "torus", "-o", o], "unknown scene \"torus\""),
+        (&["record", "--scene", png, "-o", o], "picture.png: not UTF-8 text, so not a scene file (TOML text)"),
+        (
+            &["record", "--scene", json, "-o", o],
+            "scene.json:1:1: invalid key-value pair, expected key (a scene file is TOML, not JSON)",
+        ),
         (
             &["record", "--scene", utf16, "-o", o],
             "utf16.toml: UTF-16 text, not UTF-8 (as Windows PowerShell's `>` writes it)",
@@ -577,8 +589,8 @@ fn record_refuses_bad_input_without_leaving_a_file() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2));
     assert!(err.contains("bad.toml:4:1:"), "{err}");
-    // (the two scene files, and nothing written)
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+    // (the four scene files, and nothing written)
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 4);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -812,7 +812,7 @@ fn read_scene_text(scene: &str, from: impl std::io::Read) -> Result<String, Para
     if crate::text::starts_utf16(&bytes) {
         return Err(err(format!("{scene}: {}", crate::text::UTF16_TEXT)));
     }
-    String::from_utf8(bytes).map_err(|_| err(format!("{scene}: cannot read: not UTF-8 text")))
+    String::from_utf8(bytes).map_err(|_| err(format!("{scene}: not UTF-8 text, so not a scene file (TOML text)")))
 }
 
 impl SceneDoc {
@@ -896,7 +896,18 @@ impl SceneDoc {
         }
         // a file, or what reads as one: a pipe (`--scene <(…)`, /dev/stdin)
         if path.exists() {
-            return Self::from_toml(&read_scene_file(scene, path)?, scene);
+            let doc = Self::from_toml(&read_scene_file(scene, path)?, scene);
+            // (a file of another format that TOML cannot read: say which it is not)
+            let other = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+            let format = match other.as_deref() {
+                Some("json") => Some("JSON"),
+                Some("yaml" | "yml") => Some("YAML"),
+                _ => None,
+            };
+            return match (doc, format) {
+                (Err(e), Some(format)) => Err(err(format!("{} (a scene file is TOML, not {format})", e.0))),
+                (doc, _) => doc,
+            };
         }
         // a path (a folder in it, or a .toml name) was meant as a file
         if scene.contains(['/', '\\']) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {

@@ -23,28 +23,49 @@ pub struct Cli {
     pub command: Option<Command>,
 }
 
-/// A usage error from parsing the command line, as the one line versor prints: clap's
-/// message with its tips ([`crate::text::one_line_usage_error`]), and where an option
-/// was given before any command (`versor --scene hopf`), which commands take it.
+/// A usage error from parsing the command line `args`, as the one line versor prints:
+/// clap's message with its tips ([`crate::text::one_line_usage_error`]), and where an
+/// option was given before any command (`versor --scene hopf`), which commands take
+/// it, or where a `--set`'s value was given apart (`--set hopf.count 100`), how to join
+/// it.
 ///
 /// ```
 /// use clap::Parser;
-/// let e = versor::cli::Cli::try_parse_from(["versor", "--scene", "hopf"]).unwrap_err();
+/// let args = ["versor", "--scene", "hopf"];
+/// let e = versor::cli::Cli::try_parse_from(args).unwrap_err();
 /// assert_eq!(
-///     versor::cli::usage_error(&e),
+///     versor::cli::usage_error(&e, &args),
 ///     "error: unexpected argument '--scene' found (tip: the window's options follow `view`: \
 ///      `versor view --scene …`; `versor record` and `versor render` take it too); try '--help'"
 /// );
+/// let args = ["versor", "render", "--set", "hopf.count", "100", "-o", "x.png"];
+/// let e = versor::cli::Cli::try_parse_from(args).unwrap_err();
+/// assert!(versor::cli::usage_error(&e, &args).contains("(tip: `--set hopf.count=100`: SCENE.KEY=VALUE is one word)"));
 /// ```
 #[must_use]
-pub fn usage_error(e: &clap::Error) -> String {
+pub fn usage_error(e: &clap::Error, args: &[impl AsRef<str>]) -> String {
     let line = crate::text::one_line_usage_error(&e.render().to_string());
-    let Some(tip) = command_tip(e) else { return line };
+    let Some(tip) = command_tip(e).or_else(|| set_apart_tip(e, args)) else { return line };
     match line.strip_suffix("; try '--help'") {
         Some(head) if head.ends_with(')') => format!("{}; {tip}); try '--help'", &head[..head.len() - 1]),
         Some(head) => format!("{head} (tip: {tip}); try '--help'"),
         None => line,
     }
+}
+
+/// How to join a `--set` whose VALUE was given as the next argument (`--set hopf.count
+/// 100`, which clap finds as an unexpected `100`), as a tip.
+fn set_apart_tip(e: &clap::Error, args: &[impl AsRef<str>]) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() != ErrorKind::UnknownArgument {
+        return None;
+    }
+    let Some(ContextValue::String(stray)) = e.get(ContextKind::InvalidArg) else { return None };
+    let args: Vec<&str> = args.iter().map(AsRef::as_ref).collect();
+    args.windows(3).find_map(|w| {
+        (w[0] == "--set" && !w[1].contains('=') && w[2] == stray)
+            .then(|| format!("`--set {}={stray}`: SCENE.KEY=VALUE is one word", w[1].trim()))
+    })
 }
 
 /// Which commands take the option that clap found before any command, as a tip.
@@ -144,7 +165,7 @@ pub struct ViewArgs {
     #[arg(long, value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
-    #[arg(long = "set", value_name = "SCENE.KEY=VALUE", requires = "scene")]
+    #[arg(long = "set", value_name = "SCENE.KEY=VALUE", requires = "scene", value_parser = assignment)]
     pub sets: Vec<String>,
     /// Open fullscreen.
     #[arg(long)]
@@ -284,7 +305,7 @@ pub struct SceneArgs {
     #[arg(long, value_name = "NAME|FILE", default_value = "hopf")]
     pub scene: String,
     /// Set a parameter, e.g. `--set hopf.count=1000` (repeatable; VALUE is TOML).
-    #[arg(long = "set", value_name = "SCENE.KEY=VALUE")]
+    #[arg(long = "set", value_name = "SCENE.KEY=VALUE", value_parser = assignment)]
     pub sets: Vec<String>,
 }
 
@@ -394,6 +415,16 @@ pub struct ConvertArgs {
     /// One rotation's numbers; without them, rows are read from stdin.
     #[arg(value_name = "VALUES", allow_negative_numbers = true)]
     pub values: Vec<String>,
+}
+
+/// A `--set` as given: `SCENE.KEY=VALUE`, one word, checked for its `=` here so that
+/// `--set hopf.count 100` is told so, rather than that `100` was not expected.
+fn assignment(s: &str) -> Result<String, String> {
+    if s.contains('=') {
+        Ok(s.to_owned())
+    } else {
+        Err(format!("expected SCENE.KEY=VALUE as one word, as in `--set {}=…`", crate::text::short_text(s.trim())))
+    }
 }
 
 fn parse_theme(s: &str) -> Result<crate::render::Theme, String> {

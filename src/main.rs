@@ -34,7 +34,8 @@ fn main() -> ExitCode {
         // one short line)
         Err(e) if !e.use_stderr() => e.exit(),
         Err(e) => {
-            versor::say!("{}", versor::text::clip_long_words(&versor::cli::usage_error(&e)));
+            let args: Vec<String> = std::env::args_os().map(|a| a.to_string_lossy().into_owned()).collect();
+            versor::say!("{}", versor::text::clip_long_words(&versor::cli::usage_error(&e, &args)));
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };

@@ -388,6 +388,13 @@ fn bad_input_names_the_row_or_flag() {
         "`-o` is an option of `versor convert`, `versor record` and `versor render`",
     );
     assert_user_error(&versor(&["--bogus"], ""), "error: unexpected argument '--bogus' found; try '--help'");
+    // a --set whose value was given apart: how to join it
+    let apart = ["render", "--scene", "hopf", "--set", "hopf.count", "100", "-o", "x.png"];
+    assert_user_error(&versor(&apart, ""), "(tip: `--set hopf.count=100`: SCENE.KEY=VALUE is one word)");
+    assert_user_error(
+        &versor(&["render", "--set", "hopf.count", "-o", "x.png"], ""),
+        "as one word, as in `--set hopf.count=…`",
+    );
     // help is not an error: stdout, exit 0, as clap writes it
     let o = versor(&["render", "--help"], "");
     assert!(o.status.success() && stdout(&o).contains("Usage: versor render"));

@@ -733,6 +733,22 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.ends_with("invalid type: floating point `5e-324`, expected a whole number from 0 to 4294967295"), "{e}");
     let e = d.set("hopf.count=2.5e-7").unwrap_err().0;
     assert!(e.ends_with("floating point `2.5e-7`, expected a whole number from 0 to 4294967295"), "{e}");
+    // a bare list of numbers (as a shell passes `--set gimbal.angles_deg=30,20,10`)
+    // where the key holds a list
+    let mut g = SceneDoc::load("gimbal").unwrap();
+    g.set("gimbal.angles_deg=30,20,10").unwrap();
+    assert_eq!(g.gimbal.angles_deg, [30.0, 20.0, 10.0]);
+    g.set("gimbal.to_deg=1 2 3").unwrap();
+    assert_eq!(g.gimbal.to_deg, [1.0, 2.0, 3.0]);
+    g.set("camera.target=0,0,1.5").unwrap();
+    assert_eq!(g.camera.and_then(|c| c.target), Some([0.0, 0.0, 1.5]));
+    let e = g.set("gimbal.angles_deg=30,20").unwrap_err().0;
+    assert!(e.ends_with("invalid length 2, expected an array of 3 numbers"), "{e}");
+    let e = g.set("gimbal.angles_deg=a,b,c").unwrap_err().0;
+    assert!(e.ends_with("invalid type: string \"a,b,c\", expected an array of 3 numbers"), "{e}");
+    // (a name stays a name)
+    g.set("gimbal.sequence=zyx").unwrap();
+    assert_eq!(g.gimbal.sequence, "zyx");
     // values that parse change the document
     d.set("hopf.pattern=random").unwrap();
     d.set("hopf.points=[[0, 0, 1]]").unwrap();

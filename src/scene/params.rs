@@ -1057,14 +1057,14 @@ impl SceneDoc {
         let (table, field) =
             key.trim().split_once('.').ok_or_else(|| fail("expected SCENE.KEY=VALUE, e.g. hopf.count=100".into()))?;
         let value_text = value.trim();
-        let value: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {value_text}")) {
-            Ok(mut t) => t.remove("v").expect("parsed key"),
+        let (value, bare): (toml::Value, bool) = match toml::from_str::<toml::Table>(&format!("v = {value_text}")) {
+            Ok(mut t) => (t.remove("v").expect("parsed key"), false),
             // an array, a table or a quoted string that does not parse is a typo, not a
             // bare word: say what is wrong with it, not that a string was not expected
             Err(e) if value_text.starts_with(['[', '{', '"', '\'']) => {
                 return Err(fail(format!("not a TOML value: {}", toml_message(&e))));
             }
-            Err(_) => toml::Value::String(value_text.to_owned()),
+            Err(_) => (toml::Value::String(value_text.to_owned()), true),
         };
         // a camera key is set on the scene's own camera where there is no [camera]
         let mut base = self.clone();
@@ -1083,6 +1083,24 @@ impl SceneDoc {
             keys.sort_unstable();
             return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
         }
+        // `30,20,10` or `30 20 10`, bare, where the key holds a list: [30, 20, 10] (as
+        // a shell takes it without quotes)
+        let holds_list =
+            matches!(section.get(field), Some(toml::Value::Array(_))) || (table == "camera" && field == "target");
+        let value = match value {
+            toml::Value::String(text) if bare && holds_list => {
+                let items = if text.contains(',') {
+                    text.clone()
+                } else {
+                    text.split_whitespace().collect::<Vec<_>>().join(",")
+                };
+                match toml::from_str::<toml::Table>(&format!("v = [{items}]")) {
+                    Ok(mut t) => t.remove("v").expect("parsed key"),
+                    Err(_) => toml::Value::String(text),
+                }
+            }
+            v => v,
+        };
         // `1e4` where the key holds a whole number (TOML reads it as a float): 10000
         let value = match (section.get(field), value) {
             (Some(toml::Value::Integer(_)), toml::Value::Float(x)) if x.fract() == 0.0 && x.abs() < 2f64.powi(53) => {

@@ -48,12 +48,43 @@ pub enum Kind {
 pub enum KindError {
     /// Not one of the names.
     #[error(
-        "unknown rotation kind {0:?}: expected quat, quat:xyzw, matrix, axis-angle, rotvec, mrp, gibbs or euler:SEQ (e.g. euler:ZYX)"
+        "unknown rotation kind {name:?}{hint}: expected quat, quat:xyzw, matrix, axis-angle, rotvec, mrp, gibbs or euler:SEQ (e.g. euler:ZYX)",
+        name = .0,
+        hint = kind_hint(.0)
     )]
     Unknown(String),
     /// `euler:` with a bad sequence.
     #[error(transparent)]
     Sequence(#[from] euler::InvalidSequence),
+}
+
+/// What an unknown kind's name most likely meant, as " (…)", or "": another program's
+/// name for one of versor's, or an Euler sequence named by its angles.
+fn kind_hint(name: &str) -> String {
+    let plain = name.to_ascii_lowercase().replace(['_', ' '], "-");
+    let meant = match plain.as_str() {
+        "quat" | "quaternion" | "q" | "wxyz" => "quat",
+        "quat:xyzw" | "xyzw" => "quat:xyzw",
+        "matrix" | "rotation-matrix" | "rotmat" | "dcm" | "mat" => "matrix",
+        "axis-angle" | "axisangle" | "angle-axis" | "angleaxis" => "axis-angle",
+        "rotvec" | "rotation-vector" | "rotationvector" => "rotvec",
+        "mrp" | "modified-rodrigues" => "mrp",
+        "gibbs" | "crp" => "gibbs",
+        "rodrigues" => {
+            return " (the classical Rodrigues parameters n tan(θ/2) are gibbs; OpenCV's Rodrigues vector is rotvec)"
+                .to_owned();
+        }
+        "euler" => return " (an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)".to_owned(),
+        "euler:ypr" | "euler:yaw-pitch-roll" | "ypr" => {
+            return " (yaw, pitch, roll is euler:ZYX: the sequence names axes, not angles)".to_owned();
+        }
+        "euler:rpy" | "rpy" => {
+            return " (ROS's roll, pitch, yaw about fixed axes is euler:xyz: the sequence names axes, not angles)"
+                .to_owned();
+        }
+        _ => return String::new(),
+    };
+    format!(" (did you mean {meant}?)")
 }
 
 impl FromStr for Kind {
@@ -69,7 +100,12 @@ impl FromStr for Kind {
             "mrp" => Ok(Self::Mrp),
             "gibbs" => Ok(Self::Gibbs),
             _ => match s.strip_prefix("euler:") {
-                Some(seq) => Ok(Self::Euler(seq.parse()?)),
+                Some(seq) => match seq.parse() {
+                    Ok(seq) => Ok(Self::Euler(seq)),
+                    // `euler:ypr`: said as the sequence it most likely meant
+                    Err(_) if !kind_hint(s).is_empty() => Err(KindError::Unknown(s.to_owned())),
+                    Err(e) => Err(e.into()),
+                },
                 None => Err(KindError::Unknown(s.to_owned())),
             },
         }

@@ -368,6 +368,20 @@ fn bad_input_names_the_row_or_flag() {
         "invalid Euler sequence",
     );
     assert_user_error(&versor(&["convert", "--from", "quaternion", "--to", "quat"], ""), "unknown rotation kind");
+    // another program's names, and Euler sequences named by their angles: what they meant
+    for (kind, says) in [
+        ("quaternion", "\"quaternion\" (did you mean quat?)"),
+        ("QUAT", "(did you mean quat?)"),
+        ("rotation_vector", "(did you mean rotvec?)"),
+        ("DCM", "(did you mean matrix?)"),
+        ("rodrigues", "(the classical Rodrigues parameters n tan(θ/2) are gibbs; OpenCV's Rodrigues vector is rotvec)"),
+        ("euler", "(an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)"),
+        ("euler:ypr", "(yaw, pitch, roll is euler:ZYX: the sequence names axes, not angles)"),
+        ("euler:rpy", "(ROS's roll, pitch, yaw about fixed axes is euler:xyz"),
+    ] {
+        assert_user_error(&versor(&["convert", "--from", "quat", "--to", kind, "1", "0", "0", "0"], ""), says);
+    }
+    assert_user_error(&versor(&["convert", "--from", "bogus", "--to", "quat"], ""), "\"bogus\": expected quat");
     assert_user_error(
         &versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""),
         "axis is zero",

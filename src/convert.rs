@@ -75,11 +75,11 @@ fn kind_hint(name: &str) -> String {
                 .to_owned();
         }
         "euler" => return " (an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)".to_owned(),
-        "euler:ypr" | "euler:yaw-pitch-roll" | "ypr" => {
-            return " (yaw, pitch, roll is euler:ZYX: the sequence names axes, not angles)".to_owned();
+        "ypr" | "yaw-pitch-roll" => {
+            return " (yaw, pitch, roll is euler:ZYX: a sequence names axes, not angles)".to_owned();
         }
-        "euler:rpy" | "rpy" => {
-            return " (ROS's roll, pitch, yaw about fixed axes is euler:xyz: the sequence names axes, not angles)"
+        "rpy" | "roll-pitch-yaw" => {
+            return " (roll, pitch, yaw about fixed axes, as ROS takes them, is euler:xyz: a sequence names axes, not angles)"
                 .to_owned();
         }
         _ => return String::new(),
@@ -100,12 +100,7 @@ impl FromStr for Kind {
             "mrp" => Ok(Self::Mrp),
             "gibbs" => Ok(Self::Gibbs),
             _ => match s.strip_prefix("euler:") {
-                Some(seq) => match seq.parse() {
-                    Ok(seq) => Ok(Self::Euler(seq)),
-                    // `euler:ypr`: said as the sequence it most likely meant
-                    Err(_) if !kind_hint(s).is_empty() => Err(KindError::Unknown(s.to_owned())),
-                    Err(e) => Err(e.into()),
-                },
+                Some(seq) => Ok(Self::Euler(seq.parse()?)),
                 None => Err(KindError::Unknown(s.to_owned())),
             },
         }

@@ -376,8 +376,9 @@ fn bad_input_names_the_row_or_flag() {
         ("DCM", "(did you mean matrix?)"),
         ("rodrigues", "(the classical Rodrigues parameters n tan(θ/2) are gibbs; OpenCV's Rodrigues vector is rotvec)"),
         ("euler", "(an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)"),
-        ("euler:ypr", "(yaw, pitch, roll is euler:ZYX: the sequence names axes, not angles)"),
-        ("euler:rpy", "(ROS's roll, pitch, yaw about fixed axes is euler:xyz"),
+        ("euler:ypr", "invalid Euler sequence \"ypr\" (yaw, pitch, roll is ZYX: a sequence names axes, not angles)"),
+        ("euler:RPY", "\"RPY\" (roll, pitch, yaw about fixed axes, as ROS takes them, is xyz"),
+        ("ypr", "\"ypr\" (yaw, pitch, roll is euler:ZYX"),
     ] {
         assert_user_error(&versor(&["convert", "--from", "quat", "--to", kind, "1", "0", "0", "0"], ""), says);
     }

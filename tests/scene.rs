@@ -683,6 +683,8 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.contains("SCENE.KEY=VALUE"), "{e}");
     let e = d.set("gimbal.sequence=ZZY").unwrap_err().0;
     assert!(e.contains("invalid Euler sequence"), "{e}");
+    let e = d.set("gimbal.sequence=ypr").unwrap_err().0;
+    assert!(e.contains("\"ypr\" (yaw, pitch, roll is ZYX: a sequence names axes, not angles)"), "{e}");
     let e = d.set("hopf.pole=[0,0,0,0]").unwrap_err().0;
     assert!(e.contains("hopf.pole"), "{e}");
     // numbers as a reader names them: a whole number, a range above 0

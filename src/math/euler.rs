@@ -81,9 +81,21 @@ pub struct EulerSequence {
 /// Why a sequence string was refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(
-    "invalid Euler sequence {0:?}: expected three letters from x, y, z with no two adjacent equal, all upper case (intrinsic, e.g. \"ZYX\") or all lower case (extrinsic, e.g. \"zyx\")"
+    "invalid Euler sequence {name:?}{hint}: expected three letters from x, y, z with no two adjacent equal, all upper case (intrinsic, e.g. \"ZYX\") or all lower case (extrinsic, e.g. \"zyx\")",
+    name = .0,
+    hint = sequence_hint(.0)
 )]
 pub struct InvalidSequence(pub String);
+
+/// What a sequence named by its angles (`ypr`, `rpy`) most likely meant, as " (…)",
+/// or "".
+fn sequence_hint(name: &str) -> &'static str {
+    match name.to_ascii_lowercase().as_str() {
+        "ypr" => " (yaw, pitch, roll is ZYX: a sequence names axes, not angles)",
+        "rpy" => " (roll, pitch, yaw about fixed axes, as ROS takes them, is xyz: a sequence names axes, not angles)",
+        _ => "",
+    }
+}
 
 impl std::str::FromStr for EulerSequence {
     type Err = InvalidSequence;

@@ -821,8 +821,9 @@ fn push_aligned(s: &mut String, rows: &[(String, String)]) {
 pub fn slides_listing(dir: &str) -> anyhow::Result<String> {
     let slides = lecture_slides(dir)?;
     let mut s = format!(
-        "Slides of {dir} ({}, in file-name order, 2 before 10: `versor view --scene {dir}` steps through them):\n",
-        slides.len()
+        "Slides of {dir} ({}, in file-name order, 2 before 10: `versor view --scene {}` steps through them):\n",
+        slides.len(),
+        crate::text::shell_word(dir)
     );
     let width = slides.iter().map(|(p, _)| p.chars().count()).max().unwrap_or(0);
     for (k, (path, doc)) in slides.iter().enumerate() {

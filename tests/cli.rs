@@ -973,3 +973,16 @@ fn digits_write_each_number_to_that_many_decimals() {
         "0 to 17",
     );
 }
+
+#[test]
+fn a_folder_of_slides_is_listed_with_a_command_that_opens_it_as_typed() {
+    let dir = common::scratch_dir("cli-slide-listing").join("my talk");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("01-link.toml"), "scene = \"hopf\"\ntitle = \"The link\"\n").unwrap();
+    let d = dir.to_str().unwrap();
+    let listed = versor::cli::slides_listing(d).unwrap();
+    // (a folder whose name has a space, quoted for the shell, so that a copy of it runs)
+    assert!(listed.contains(&format!("`versor view --scene '{d}'` steps through them")), "{listed}");
+    assert!(listed.contains("01-link.toml") && listed.contains("The link"), "{listed}");
+    std::fs::remove_dir_all(dir.parent().unwrap()).unwrap();
+}

@@ -984,5 +984,8 @@ fn a_folder_of_slides_is_listed_with_a_command_that_opens_it_as_typed() {
     // (a folder whose name has a space, quoted for the shell, so that a copy of it runs)
     assert!(listed.contains(&format!("`versor view --scene '{d}'` steps through them")), "{listed}");
     assert!(listed.contains("01-link.toml") && listed.contains("The link"), "{listed}");
+    // and loaded as one scene: the commands that take a folder, quoted as well
+    let e = versor::scene::SceneDoc::load(d).unwrap_err().0;
+    assert!(e.contains(&format!("`versor render --scene '{d}' -o DIR/` draws each")), "{e}");
     std::fs::remove_dir_all(dir.parent().unwrap()).unwrap();
 }

@@ -890,8 +890,9 @@ impl SceneDoc {
         }
         let path = Path::new(scene);
         if path.is_dir() {
+            let word = crate::text::shell_word(scene);
             return Err(err(format!(
-                "{scene}: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: `versor view --scene {scene}` shows them, `versor render --scene {scene} -o DIR/` draws each, `versor record --scene {scene} -o DIR/` records each)"
+                "{scene}: is a folder, not a scene file (TOML; a folder of them is a lecture's slides: `versor view --scene {word}` shows them, `versor render --scene {word} -o DIR/` draws each, `versor record --scene {word} -o DIR/` records each)"
             )));
         }
         // a file, or what reads as one: a pipe (`--scene <(…)`, /dev/stdin)

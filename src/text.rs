@@ -277,3 +277,44 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
     }
     std::borrow::Cow::Owned(out)
 }
+
+/// The one of `names` that `typed` most likely meant, if any: the same but for case
+/// and `_` or a space for `-` (`Nested_Tori`), the only name it begins (`belt` for
+/// `belt-trick`), or one within two edits of it (`hopff`, `cont` for `count`).
+///
+/// ```
+/// # use versor::text::meant;
+/// let names = ["hopf", "hopf-link", "belt-trick", "gimbal", "gimbal-lock-ypr"];
+/// assert_eq!(meant("Hopf_Link", names), Some("hopf-link"));
+/// assert_eq!(meant("belt", names), Some("belt-trick"));
+/// assert_eq!(meant("gimbal-lock", names), Some("gimbal-lock-ypr"));
+/// assert_eq!(meant("hopff", names), Some("hopf"));
+/// assert_eq!(meant("torus", names), None);
+/// assert_eq!(meant("hop", names), None, "two names begin with it");
+/// ```
+#[must_use]
+pub fn meant<'a>(typed: &str, names: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let plain = |s: &str| s.to_lowercase().replace(['_', ' '], "-");
+    let typed = plain(typed.trim());
+    if typed.is_empty() {
+        return None;
+    }
+    let names: Vec<&str> = names.into_iter().collect();
+    if let Some(same) = names.iter().find(|n| plain(n) == typed) {
+        return Some(same);
+    }
+    let begun: Vec<&str> = names.iter().copied().filter(|n| plain(n).starts_with(&typed)).collect();
+    match begun.as_slice() {
+        [one] => return Some(one),
+        [_, _, ..] => return None,
+        [] => {}
+    }
+    // (the nearest within two edits, and only if it is the one nearest)
+    let mut near: Vec<(usize, &str)> =
+        names.iter().map(|n| (strsim::levenshtein(&typed, &plain(n)), *n)).filter(|(d, _)| *d <= 2).collect();
+    near.sort_by_key(|(d, _)| *d);
+    match near.as_slice() {
+        [(d, n), rest @ ..] if rest.first().is_none_or(|(e, _)| e > d) && *d < typed.chars().count() => Some(n),
+        _ => None,
+    }
+}

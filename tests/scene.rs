@@ -679,6 +679,21 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.contains("spiral"), "{e}");
     let e = d.set("nope.x=1").unwrap_err().0;
     assert!(e.contains("unknown scene"), "{e}");
+    // a name mistyped: the one it most likely meant, where one is near
+    for (typed, meant) in [("hopff", "hopf"), ("belt", "belt-trick"), ("Nested_Tori", "nested-tori")] {
+        let e = SceneDoc::load(typed).unwrap_err().0;
+        assert!(e.contains(&format!("unknown scene {typed:?} (did you mean {meant}?)")), "{e}");
+    }
+    let e = SceneDoc::load("torus").unwrap_err().0;
+    assert!(!e.contains("did you mean"), "{e}");
+    let e = d.set("hopf.cont=5").unwrap_err().0;
+    assert!(e.contains("unknown key \"cont\" for hopf (did you mean hopf.count?)"), "{e}");
+    let e = d.set("hpf.count=5").unwrap_err().0;
+    assert!(e.contains("unknown scene \"hpf\" (did you mean hopf?)"), "{e}");
+    let e = d.set("hopf.pattern=Random").unwrap_err().0;
+    assert!(e.ends_with("`random`, `points` (did you mean random?)"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"hpof\"\n", "m.toml").unwrap_err().0;
+    assert!(e.starts_with("m.toml:1:9: unknown variant `hpof`") && e.ends_with("(did you mean hopf?)"), "{e}");
     let e = d.set("count=3").unwrap_err().0;
     assert!(e.contains("SCENE.KEY=VALUE"), "{e}");
     let e = d.set("gimbal.sequence=ZZY").unwrap_err().0;

@@ -629,7 +629,13 @@ where
             write!(f, "one of {}", names.join(", "))
         }
         fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<T, E> {
-            T::deserialize(serde::de::IntoDeserializer::into_deserializer(name))
+            T::deserialize(serde::de::IntoDeserializer::<E>::into_deserializer(name)).map_err(|e| {
+                match crate::text::meant(name, T::names()) {
+                    // (toml's message ends in a line end)
+                    Some(m) => E::custom(format!("{} (did you mean {m}?)", e.to_string().trim_end())),
+                    None => e,
+                }
+            })
         }
     }
     d.deserialize_any(Name(std::marker::PhantomData))
@@ -921,8 +927,10 @@ impl SceneDoc {
         }
         let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
         let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
+        let guess = crate::text::meant(scene, names.iter().chain(&presets).copied())
+            .map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
         Err(err(format!(
-            "unknown scene {scene:?} (and no such file): scenes are {}; presets are {}",
+            "unknown scene {scene:?}{guess} (and no such file): scenes are {}; presets are {}",
             names.join(", "),
             presets.join(", ")
         )))
@@ -1075,14 +1083,18 @@ impl SceneDoc {
         let mut whole = toml::Table::try_from(&base).map_err(|e| fail(e.to_string()))?;
         let Some(toml::Value::Table(section)) = whole.get_mut(table) else {
             let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
-            return Err(fail(format!("unknown scene {table:?}: expected one of {}", names.join(", "))));
+            let guess = crate::text::meant(table, names.iter().copied())
+                .map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
+            return Err(fail(format!("unknown scene {table:?}{guess}: expected one of {}", names.join(", "))));
         };
         // (a [camera] holds only the keys given: its own list names them all)
         let mut keys: Vec<&str> =
             if table == "camera" { CameraSpec::KEYS.to_vec() } else { section.keys().map(String::as_str).collect() };
         if !keys.contains(&field) {
             keys.sort_unstable();
-            return Err(fail(format!("unknown key {field:?} for {table}: expected one of {}", keys.join(", "))));
+            let guess = crate::text::meant(field, keys.iter().copied())
+                .map_or_else(String::new, |m| format!(" (did you mean {table}.{m}?)"));
+            return Err(fail(format!("unknown key {field:?} for {table}{guess}: expected one of {}", keys.join(", "))));
         }
         // `30,20,10` or `30 20 10`, bare, where the key holds a list: [30, 20, 10] (as
         // a shell takes it without quotes)

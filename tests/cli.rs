@@ -374,6 +374,8 @@ fn bad_input_names_the_row_or_flag() {
         ("QUAT", "(did you mean quat?)"),
         ("rotation_vector", "(did you mean rotvec?)"),
         ("DCM", "(did you mean matrix?)"),
+        ("matirx", "(did you mean matrix?)"),
+        ("rotvek", "(did you mean rotvec?)"),
         ("rodrigues", "(the classical Rodrigues parameters n tan(θ/2) are gibbs; OpenCV's Rodrigues vector is rotvec)"),
         ("euler", "(an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)"),
         ("euler:ypr", "invalid Euler sequence \"ypr\" (yaw, pitch, roll is ZYX: a sequence names axes, not angles)"),

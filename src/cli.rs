@@ -428,7 +428,11 @@ fn assignment(s: &str) -> Result<String, String> {
 }
 
 fn parse_theme(s: &str) -> Result<crate::render::Theme, String> {
-    crate::render::Theme::from_name(s).ok_or_else(|| format!("unknown theme {s:?}: expected dark or light"))
+    crate::render::Theme::from_name(s).ok_or_else(|| {
+        let guess =
+            crate::text::meant(s, ["dark", "light"]).map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
+        format!("unknown theme {s:?}{guess}: expected dark or light")
+    })
 }
 
 /// A side of a picture or window in pixels, within `lo..=hi`. A size written whole

@@ -863,6 +863,8 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--fps", "0.001", "--frames", "3", "-o", "x.gif"], "a GIF plays"),
         (&["render", "--scene", "hopf", "--transparent", "-o", "x.gif"], "--transparent: a GIF has no partial"),
         (&["render", "--scene", "hopf", "--samples", "3", "-o", p], "--samples 3: must be 4"),
+        (&["render", "--scene", "hopf", "--theme", "Dark", "-o", p], "unknown theme \"Dark\" (did you mean dark?)"),
+        (&["render", "--scene", "hopf", "--theme", "blue", "-o", p], "unknown theme \"blue\": expected dark or light"),
         (&["render", "--scene", "hopf", "--samples", "0", "-o", p], "--samples 0"),
         (&["render", "--scene", "hopf", "--time", "1e308", "-o", p], "--time 1e308"),
         (&["render", "--scene", "hopf", "--time", "nan", "-o", p], "--time NaN"),

@@ -1200,8 +1200,17 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
             "--camera {spec}: expected AZ,EL or AZ,EL,DIST (degrees, degrees in [-{max_el}, {max_el}], distance in [{near}, {far}])"
         ))
     };
-    let parts: Vec<f64> =
-        spec.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+    // (commas or spaces between the numbers, a degree sign after an angle: `30°, 20°`)
+    let plain = spec.replace('°', " ");
+    let parts: Vec<f64> = plain
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|p| !p.is_empty())
+        .map(str::parse::<f64>)
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    if plain.split(',').any(|p| p.trim().is_empty()) && plain.contains(',') {
+        return Err(bad()); // `30,,20`: a value left out
+    }
     let (az, el, dist) = match parts[..] {
         [a, e] => (a, e, None),
         [a, e, d] => (a, e, Some(d)),
@@ -1809,6 +1818,18 @@ fn write_output<T>(path: Option<&Path>, body: impl FnOnce(&mut dyn Write) -> any
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_camera_is_read_with_commas_spaces_or_degree_signs() {
+        for spec in ["30,20,8", "30 20 8", "30°, 20°, 8", " 30 , 20 , 8 "] {
+            assert_eq!(parse_orbit(spec).unwrap(), (30.0, 20.0, Some(8.0)), "{spec}");
+        }
+        assert_eq!(parse_orbit("-30,-20").unwrap(), (-30.0, -20.0, None));
+        // a value left out is not skipped, nor is a fourth taken
+        for spec in ["30,,20", "30,20,", "30;20", "30,20,8,1", "", "az=30,el=20"] {
+            assert!(parse_orbit(spec).is_err(), "{spec}");
+        }
+    }
 
     #[test]
     fn gif_delays_keep_the_rate_in_whole_hundredths() {

@@ -206,7 +206,7 @@ pub struct ViewArgs {
     pub camera: Option<String>,
     /// Open at this scene time, seconds (within ±1e9), paused: Space plays (as F12
     /// prints it, with `--camera`).
-    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECS", value_parser = seconds, allow_negative_numbers = true)]
     pub time: Option<f64>,
 }
 
@@ -242,7 +242,7 @@ pub struct RenderArgs {
     pub height: u32,
     /// Scene time of the (first) frame, seconds (within ±1e9; default: the scene file's
     /// `time_s`, else 0).
-    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECS", value_parser = seconds, allow_negative_numbers = true)]
     pub time: Option<f64>,
     /// Camera as `AZ,EL[,DIST]`: azimuth and elevation in degrees, distance in scene units.
     #[arg(long, value_name = "AZ,EL[,DIST]", allow_hyphen_values = true)]
@@ -252,7 +252,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "N", value_parser = whole::<u64, 0, { u64::MAX as i128 }>, allow_negative_numbers = true)]
     pub frames: Option<u64>,
     /// Frames per second of an animation.
-    #[arg(long, value_name = "F", default_value_t = 30.0, allow_negative_numbers = true)]
+    #[arg(long, value_name = "F", default_value_t = 30.0, value_parser = per_second, allow_negative_numbers = true)]
     pub fps: f64,
     /// Samples a pixel: 4 (multisample anti-aliasing) or 1 (jagged edges: a draft, in
     /// about a third of the time on a software rasterizer).
@@ -349,10 +349,10 @@ pub struct RecordArgs {
     #[arg(long, value_name = "N", default_value_t = 9876, requires = "serve", value_parser = whole::<u16, 0, 65535>, allow_negative_numbers = true)]
     pub port: u16,
     /// Length in seconds (default: the scene's natural period; a still scene is one frame).
-    #[arg(long, value_name = "SECS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECS", value_parser = seconds, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Frames per second.
-    #[arg(long, value_name = "N", default_value_t = 30.0, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value_t = 30.0, value_parser = per_second, allow_negative_numbers = true)]
     pub fps: f64,
 }
 
@@ -442,7 +442,9 @@ fn pixels(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
     if let Some((w, h)) = size {
         return Err(format!("one side in pixels: for {w}x{h}, --width {w} --height {h}"));
     }
-    in_range(s, lo.into(), hi.into(), "pixels")
+    // (`640px`: the unit the flag names anyway)
+    let t = s.trim();
+    in_range(t.strip_suffix("px").unwrap_or(t), lo.into(), hi.into(), "pixels")
 }
 
 /// A whole number within `lo..=hi`, as a `T` that holds that range (a flag's value
@@ -463,6 +465,28 @@ fn in_range<T: TryFrom<i128>>(s: &str, lo: i128, hi: i128, what: &str) -> Result
         Ok(n) => T::try_from(n).map_err(|_| format!("{n}: expected a whole number{unit}, {range}")),
         Err(_) => Err(format!("expected a whole number{unit}, {range}")),
     }
+}
+
+/// A number of seconds, as `2.5` or `2.5s` (its bounds are the command's to check and
+/// name).
+fn seconds(s: &str) -> Result<f64, String> {
+    let t = s.trim();
+    t.strip_suffix('s')
+        .unwrap_or(t)
+        .trim_end()
+        .parse()
+        .map_err(|_| "expected a number of seconds, as 2.5 (or 2.5s)".to_owned())
+}
+
+/// A number of frames a second, as `30` or `30fps` (its bounds are the command's to
+/// check and name).
+fn per_second(s: &str) -> Result<f64, String> {
+    let t = s.trim();
+    t.strip_suffix("fps")
+        .unwrap_or(t)
+        .trim_end()
+        .parse()
+        .map_err(|_| "expected a number of frames a second, as 30 (or 30fps)".to_owned())
 }
 
 fn image_side(s: &str) -> Result<u32, String> {
@@ -1818,6 +1842,18 @@ fn write_output<T>(path: Option<&Path>, body: impl FnOnce(&mut dyn Write) -> any
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn times_rates_and_sizes_may_carry_their_unit() {
+        assert_eq!((seconds("2.5"), seconds("2.5s"), seconds(" -1e3 s ")), (Ok(2.5), Ok(2.5), Ok(-1000.0)));
+        assert_eq!((per_second("12"), per_second("12fps")), (Ok(12.0), Ok(12.0)));
+        assert_eq!((image_side("640"), image_side("640px")), (Ok(640), Ok(640)));
+        for bad in ["1:30", "s", "2.5 min", "twelve"] {
+            assert!(seconds(bad).is_err() && per_second(bad).is_err(), "{bad}");
+        }
+        assert!(seconds("1:30").unwrap_err().contains("a number of seconds, as 2.5"));
+        assert!(image_side("640pt").is_err());
+    }
 
     #[test]
     fn a_camera_is_read_with_commas_spaces_or_degree_signs() {

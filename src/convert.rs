@@ -75,7 +75,7 @@ fn kind_hint(name: &str) -> String {
                 .to_owned();
         }
         "euler" => return " (an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)".to_owned(),
-        // (a typo of one of the names: `matirx`, `rotvek`)
+        // (another name with a `:`, as `quat:wxzy`: no guess)
         _ if plain.contains(':') => return String::new(),
         "ypr" | "yaw-pitch-roll" => {
             return " (yaw, pitch, roll is euler:ZYX: a sequence names axes, not angles)".to_owned();
@@ -84,6 +84,7 @@ fn kind_hint(name: &str) -> String {
             return " (roll, pitch, yaw about fixed axes, as ROS takes them, is euler:xyz: a sequence names axes, not angles)"
                 .to_owned();
         }
+        // a typo of one of the names: `matirx`, `rotvek`
         _ => match crate::text::meant(&plain, ["quat", "matrix", "axis-angle", "rotvec", "mrp", "gibbs"]) {
             Some(meant) => meant,
             None => return String::new(),

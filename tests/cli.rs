@@ -536,6 +536,10 @@ fn view_without_a_display_says_what_needs_none() {
             .unwrap();
         assert_user_error(&o, "cannot open a window");
         assert!(!stderr(&o).contains(".rs:") && !stderr(&o).contains("os error at"), "{}", stderr(&o));
+        if !display.is_empty() {
+            // (which display was asked for)
+            assert!(stderr(&o).contains(&format!("no display answers at DISPLAY={display} (")), "{}", stderr(&o));
+        }
     }
 }
 

@@ -1197,6 +1197,16 @@ fn window_error(e: &eframe::Error) -> String {
             Err(_) => "no graphics adapter can draw on this display".to_owned(),
         };
     }
+    // (a display named but not there: which one was asked for)
+    if let eframe::Error::WinitEventLoop(_) = e {
+        let named: Vec<String> = crate::process::DISPLAY_VARIABLES
+            .into_iter()
+            .filter_map(|v| std::env::var(v).ok().filter(|s| !s.is_empty()).map(|s| format!("{v}={s}")))
+            .collect();
+        if !named.is_empty() {
+            return format!("no display answers at {} ({e})", named.join(", "));
+        }
+    }
     e.to_string()
 }
 

@@ -467,26 +467,21 @@ fn in_range<T: TryFrom<i128>>(s: &str, lo: i128, hi: i128, what: &str) -> Result
     }
 }
 
-/// A number of seconds, as `2.5` or `2.5s` (its bounds are the command's to check and
-/// name).
-fn seconds(s: &str) -> Result<f64, String> {
+/// A number, with `unit` after it or not (`2.5s`, `12fps`), or `expected`, what goes
+/// there (its bounds are the command's to check and name).
+fn number_in(s: &str, unit: &str, expected: &str) -> Result<f64, String> {
     let t = s.trim();
-    t.strip_suffix('s')
-        .unwrap_or(t)
-        .trim_end()
-        .parse()
-        .map_err(|_| "expected a number of seconds, as 2.5 (or 2.5s)".to_owned())
+    t.strip_suffix(unit).unwrap_or(t).trim_end().parse().map_err(|_| expected.to_owned())
 }
 
-/// A number of frames a second, as `30` or `30fps` (its bounds are the command's to
-/// check and name).
+/// A number of seconds, as `2.5` or `2.5s`.
+fn seconds(s: &str) -> Result<f64, String> {
+    number_in(s, "s", "expected a number of seconds, as 2.5 (or 2.5s)")
+}
+
+/// A number of frames a second, as `30` or `30fps`.
 fn per_second(s: &str) -> Result<f64, String> {
-    let t = s.trim();
-    t.strip_suffix("fps")
-        .unwrap_or(t)
-        .trim_end()
-        .parse()
-        .map_err(|_| "expected a number of frames a second, as 30 (or 30fps)".to_owned())
+    number_in(s, "fps", "expected a number of frames a second, as 30 (or 30fps)")
 }
 
 fn image_side(s: &str) -> Result<u32, String> {

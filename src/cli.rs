@@ -685,6 +685,8 @@ fn stream_hint(e: &convert::StreamError) -> &'static str {
                 " (fields are separated by commas or spaces: `tr ';' ','` changes semicolons)"
             } else if t.contains('"') {
                 " (numbers are read without quotes: `tr -d '\"'` removes them)"
+            } else if t.contains(['[', ']', '(', ')']) {
+                " (numbers are read without brackets: `tr -d '[]()'` removes them)"
             } else if *row == 1 && t.starts_with(|c: char| c.is_alphabetic() || c == '_') {
                 // (a word, as a header names a column: not `0x1` or `1.2.3`)
                 " (a header row is read as a comment when it starts with #)"
@@ -753,7 +755,9 @@ fn warn_projected(what: &str, off: &str, most_off: f64) {
 /// `convert`'s VALUES, joined by spaces, as numbers, or the line that says why not.
 fn values_numbers(joined: &str) -> anyhow::Result<Vec<f64>> {
     let mut numbers = Vec::new();
-    convert::parse_numbers(joined, &mut numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
+    // (one rotation pasted from Python, numpy or a slide: `"[1, 0, 0, 0]"`, `(0.5, −0.5)`)
+    let plain = crate::text::plain_numbers(joined);
+    convert::parse_numbers(plain.trim(), &mut numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
     Ok(numbers)
 }
 

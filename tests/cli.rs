@@ -995,3 +995,31 @@ fn a_folder_of_slides_is_listed_with_a_command_that_opens_it_as_typed() {
     assert!(e.contains(&format!("`versor render --scene '{d}' -o DIR/` draws each")), "{e}");
     std::fs::remove_dir_all(dir.parent().unwrap()).unwrap();
 }
+
+#[test]
+fn one_rotation_pasted_from_python_numpy_or_a_slide_is_read() {
+    let z90 = |args: &[&str]| {
+        let o = versor(args, "");
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        numbers(&stdout(&o))
+    };
+    // 90° about z, as a list, a tuple, numpy's print, scipy's as_quat() (scalar last)
+    for (from, values) in [
+        ("quat", "[0.7071068, 0, 0, 0.7071068]"),
+        ("quat", "(0.7071068, 0, 0, 0.7071068)"),
+        ("quat", "[0.7071068 0.        0.        0.7071068]"),
+        ("quat:xyzw", "array([0., 0., 0.7071068, 0.7071068])"),
+    ] {
+        let r = z90(&["convert", "--from", from, "--to", "rotvec", values]);
+        assert!((r[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-6 && r[0].abs() < 1e-12, "{values}: {r:?}");
+    }
+    // a slide's degree signs and minus sign
+    let r = z90(&["convert", "--from", "euler:ZYX", "--to", "rotvec", "--degrees", "−90°", "0°", "0°"]);
+    assert!((r[2] + 90.0).abs() < 1e-9, "{r:?}");
+    // rows are data: brackets there are refused, with the tr that removes them
+    let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "[1. 0. 0. 0.]\n");
+    assert_user_error(
+        &o,
+        "row 1: \"[1.\" is not a number (numbers are read without brackets: `tr -d '[]()'` removes them)",
+    );
+}

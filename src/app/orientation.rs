@@ -147,7 +147,7 @@ impl Typed {
 }
 
 /// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
-/// slide, Python or MATLAB too (see [`plain_numbers`]). With the rotation, for a
+/// slide, Python or MATLAB too (see [`crate::text::plain_numbers`]). With the rotation, for a
 /// matrix further off orthogonal than its digits' rounding leaves a rotation
 /// ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it was read as
 /// the nearest rotation.
@@ -187,54 +187,11 @@ impl Typed {
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
     let mut values = Vec::new();
-    parse_numbers(plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
+    parse_numbers(crate::text::plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
     // (the axis-angle's angle in degrees and the rotation vector in radians, as the
     // readouts print them)
     let degrees = kind != Typed::Rotvec;
     Converter { from: kind.kind(), to: Kind::Quat, degrees }.read_noting(&values).map_err(|e| e.to_string())
-}
-
-/// `text` with what a pasted vector or matrix brings with it made plain: brackets
-/// and parentheses (a Python list, numpy's print, a tuple on a slide) and MATLAB's
-/// `;` between rows become spaces, and the minus sign U+2212 (as typeset slides and
-/// versor's own messages print it) becomes `-`. A name before the first bracket
-/// (`array(`, `q = (`), numpy's `dtype=…` after the numbers, and the readouts'
-/// units (`°`, a closing `rad`) are left out. Commas keep their meaning: between
-/// values, none left out.
-///
-/// ```
-/// # use versor::app::orientation::plain_numbers;
-/// assert_eq!(plain_numbers("(−0.5, 0.5)"), " -0.5, 0.5 ");
-/// assert_eq!(plain_numbers("[1 0; 0 1]"), " 1 0  0 1 ");
-/// // as a Python prompt prints scipy's `R.as_quat()` and a readout names its value
-/// assert_eq!(plain_numbers("array([0.5, 0.5], dtype=float32)").trim(), "0.5, 0.5");
-/// assert_eq!(plain_numbers("q = (+0.5, −0.5)").trim(), "+0.5, -0.5");
-/// // the axis-angle and rotation-vector readouts
-/// assert_eq!(plain_numbers("(+0.6, +0.8, 0), 39.13°").trim(), "+0.6, +0.8, 0 , 39.13");
-/// assert_eq!(plain_numbers("(0.1, 0.2, 0.3) rad").trim(), "0.1, 0.2, 0.3");
-/// ```
-#[must_use]
-pub fn plain_numbers(text: &str) -> String {
-    // a name before the first bracket: letters (and `.`, `=`, spaces), no digit
-    let text = match text.find(['[', '(']) {
-        Some(i) if text[..i].chars().any(char::is_alphabetic) && !text[..i].chars().any(|c| c.is_ascii_digit()) => {
-            &text[i..]
-        }
-        _ => text,
-    };
-    let text = match text.find("dtype") {
-        Some(k) => text[..k].trim_end().trim_end_matches(','),
-        None => text,
-    };
-    let text = text.trim_end();
-    let text = text.strip_suffix("rad").unwrap_or(text);
-    text.chars()
-        .map(|c| match c {
-            '[' | ']' | '(' | ')' | ';' | '°' => ' ',
-            '\u{2212}' => '-',
-            c => c,
-        })
-        .collect()
 }
 
 /// The Euler angles (degrees) of `q` in `seq`, and whether they were at lock, where

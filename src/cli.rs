@@ -624,7 +624,7 @@ fn run_convert(args: &ConvertArgs) -> anyhow::Result<()> {
     let converter = Converter { from: args.from, to, degrees: args.degrees };
     if !args.values.is_empty() {
         let joined = args.values.join(" ");
-        let numbers = values_numbers(&joined)?;
+        let numbers = values_numbers(&joined, args.degrees)?;
         let result = converter.convert(&numbers).map_err(|e| user_error(format!("VALUES: {e}")))?;
         let sep = if joined.contains(',') { b',' } else { b' ' };
         let mut line = Vec::new();
@@ -753,7 +753,14 @@ fn warn_projected(what: &str, off: &str, most_off: f64) {
 }
 
 /// `convert`'s VALUES, joined by spaces, as numbers, or the line that says why not.
-fn values_numbers(joined: &str) -> anyhow::Result<Vec<f64>> {
+fn values_numbers(joined: &str, degrees: bool) -> anyhow::Result<Vec<f64>> {
+    // (a degree sign without --degrees would be read as radians, a small angle silently)
+    if joined.contains('°') && !degrees {
+        return Err(user_error(format!(
+            "VALUES: {} has a degree sign: add --degrees (angles are radians without it)",
+            crate::text::short_text(joined.trim())
+        )));
+    }
     let mut numbers = Vec::new();
     // (one rotation pasted from Python, numpy or a slide: `"[1, 0, 0, 0]"`, `(0.5, −0.5)`)
     let plain = crate::text::plain_numbers(joined);
@@ -769,7 +776,7 @@ fn convert_to_all(args: &ConvertArgs) -> anyhow::Result<()> {
             "--to all: one rotation at a time, given as VALUES (a stream of rows takes one --to KIND)",
         ));
     }
-    let numbers = values_numbers(&args.values.join(" "))?;
+    let numbers = values_numbers(&args.values.join(" "), args.degrees)?;
     let kinds = Kind::all();
     let width = kinds.iter().map(|k| k.to_string().len()).max().unwrap_or(0);
     let mut text = Vec::new();

@@ -1016,6 +1016,9 @@ fn one_rotation_pasted_from_python_numpy_or_a_slide_is_read() {
     // a slide's degree signs and minus sign
     let r = z90(&["convert", "--from", "euler:ZYX", "--to", "rotvec", "--degrees", "−90°", "0°", "0°"]);
     assert!((r[2] + 90.0).abs() < 1e-9, "{r:?}");
+    // a degree sign without --degrees is not read as radians
+    let o = versor(&["convert", "--from", "euler:ZYX", "--to", "rotvec", "5°", "0", "0"], "");
+    assert_user_error(&o, "VALUES: 5° 0 0 has a degree sign: add --degrees (angles are radians without it)");
     // rows are data: brackets there are refused, with the tr that removes them
     let o = versor(&["convert", "--from", "quat", "--to", "rotvec"], "[1. 0. 0. 0.]\n");
     assert_user_error(

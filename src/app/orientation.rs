@@ -174,6 +174,8 @@ impl Typed {
 /// assert!(((2.0 * q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && off.unwrap() > 1e-6);
 /// // 90° about z as each other readout prints it: axis and angle in degrees, the
 /// // rotation vector in radians, MRP (tan 22.5°) and Gibbs vector (tan 45°)
+/// // a degree sign is the axis-angle's alone (a rotation vector is in radians)
+/// assert!(parse_rotation(Typed::Rotvec, "0 0 90°").unwrap_err().contains("takes radians"));
 /// let z90 = glam::DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
 /// for (kind, text) in [
 ///     (Typed::AxisAngle, "(0, 0, 1), 90°"),
@@ -186,6 +188,12 @@ impl Typed {
 /// }
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
+    // (only the axis-angle's angle is typed in degrees: a degree sign elsewhere, as in
+    // a rotation vector, would be taken for radians)
+    if text.contains('°') && kind != Typed::AxisAngle {
+        let unit = if kind == Typed::Rotvec { "radians, as its readout prints it" } else { "no unit" };
+        return Err(format!("a degree sign, but the {} takes {unit}", kind.label()));
+    }
     let mut values = Vec::new();
     parse_numbers(crate::text::plain_numbers(text).trim(), &mut values).map_err(|e| e.to_string())?;
     // (the axis-angle's angle in degrees and the rotation vector in radians, as the

@@ -1013,7 +1013,7 @@ impl eframe::App for VersorApp {
             }
             let (all, color) = (ui.ctx().content_rect(), panel_fill(self.theme));
             if self.viewport.is_some() {
-                let fill = viewport::PaintFill { color, hole: Some(picture) };
+                let fill = viewport::PaintFill { color, hole: picture };
                 ui.painter().set(fill_at, eframe::egui_wgpu::Callback::new_paint_callback(all, fill));
             } else {
                 ui.painter().set(fill_at, egui::Shape::rect_filled(all, 0.0, color));

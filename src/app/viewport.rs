@@ -136,7 +136,7 @@ pub struct PaintFill {
     /// The colour, as egui names it (sRGB-encoded, opaque).
     pub color: egui::Color32,
     /// Where not to fill, in points.
-    pub hole: Option<egui::Rect>,
+    pub hole: egui::Rect,
 }
 
 impl egui_wgpu::CallbackTrait for PaintFill {
@@ -171,12 +171,11 @@ impl egui_wgpu::CallbackTrait for PaintFill {
             |v: egui::epaint::ViewportInPixels| [v.left_px, v.top_px, v.left_px + v.width_px, v.top_px + v.height_px];
         let all = px(info.viewport_in_pixels());
         // rounded as egui rounds the picture's own viewport, so that the two meet
-        let hole = self
-            .hole
-            .map(|h| px(egui::epaint::ViewportInPixels::from_points(&h, info.pixels_per_point, info.screen_size_px)));
+        let hole =
+            px(egui::epaint::ViewportInPixels::from_points(&self.hole, info.pixels_per_point, info.screen_size_px));
         pass.set_pipeline(&f.pipeline);
         pass.set_bind_group(0, &f.bind, &[]);
-        for [x0, y0, x1, y1] in around(all, hole) {
+        for [x0, y0, x1, y1] in around(all, Some(hole)) {
             pass.set_viewport(x0 as f32, y0 as f32, (x1 - x0) as f32, (y1 - y0) as f32, 0.0, 1.0);
             pass.draw(0..3, 0..1);
         }

@@ -147,10 +147,10 @@ impl Typed {
 }
 
 /// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
-/// slide, Python or MATLAB too (see [`crate::text::plain_numbers`]). With the rotation, for a
-/// matrix further off orthogonal than its digits' rounding leaves a rotation
-/// ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it was read as
-/// the nearest rotation.
+/// slide, Python or MATLAB too (see [`crate::text::plain_numbers`]). With the
+/// rotation, for a matrix further off orthogonal than its digits' rounding leaves a
+/// rotation ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it was
+/// read as the nearest rotation. A degree sign is refused but in an axis-angle.
 ///
 /// ```
 /// # use versor::app::orientation::{parse_rotation, Typed};
@@ -174,8 +174,6 @@ impl Typed {
 /// assert!(((2.0 * q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && off.unwrap() > 1e-6);
 /// // 90° about z as each other readout prints it: axis and angle in degrees, the
 /// // rotation vector in radians, MRP (tan 22.5°) and Gibbs vector (tan 45°)
-/// // a degree sign is the axis-angle's alone (a rotation vector is in radians)
-/// assert!(parse_rotation(Typed::Rotvec, "0 0 90°").unwrap_err().contains("takes radians"));
 /// let z90 = glam::DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
 /// for (kind, text) in [
 ///     (Typed::AxisAngle, "(0, 0, 1), 90°"),
@@ -186,6 +184,8 @@ impl Typed {
 ///     let (q, _) = parse_rotation(kind, text).unwrap();
 ///     assert!(q.angle_between(z90) < 1e-7, "{kind:?}");
 /// }
+/// // a degree sign is the axis-angle's alone (a rotation vector is in radians)
+/// assert!(parse_rotation(Typed::Rotvec, "0 0 90°").unwrap_err().contains("takes radians"));
 /// ```
 pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
     // (only the axis-angle's angle is typed in degrees: a degree sign elsewhere, as in

@@ -44,23 +44,23 @@ pub struct Cli {
 /// ```
 #[must_use]
 pub fn usage_error(e: &clap::Error, args: &[impl AsRef<str>]) -> String {
-    let line = crate::text::one_line_usage_error(&e.render().to_string());
-    let Some(tip) = command_tip(e).or_else(|| set_apart_tip(e, args)) else { return line };
-    match line.strip_suffix("; try '--help'") {
-        Some(head) if head.ends_with(')') => format!("{}; {tip}); try '--help'", &head[..head.len() - 1]),
-        Some(head) => format!("{head} (tip: {tip}); try '--help'"),
-        None => line,
+    let rendered = e.render().to_string();
+    let tip = unknown_argument(e).and_then(|arg| command_tip(arg, &rendered).or_else(|| set_apart_tip(arg, args)));
+    crate::text::one_line_usage_error(&rendered, tip.as_slice())
+}
+
+/// The argument clap did not expect, for an error that is one.
+fn unknown_argument(e: &clap::Error) -> Option<&str> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    match (e.kind(), e.get(ContextKind::InvalidArg)) {
+        (ErrorKind::UnknownArgument, Some(ContextValue::String(arg))) => Some(arg),
+        _ => None,
     }
 }
 
 /// How to join a `--set` whose VALUE was given as the next argument (`--set hopf.count
-/// 100`, which clap finds as an unexpected `100`), as a tip.
-fn set_apart_tip(e: &clap::Error, args: &[impl AsRef<str>]) -> Option<String> {
-    use clap::error::{ContextKind, ContextValue, ErrorKind};
-    if e.kind() != ErrorKind::UnknownArgument {
-        return None;
-    }
-    let Some(ContextValue::String(stray)) = e.get(ContextKind::InvalidArg) else { return None };
+/// 100`, which clap finds as an unexpected `100`, `stray`), as a tip.
+fn set_apart_tip(stray: &str, args: &[impl AsRef<str>]) -> Option<String> {
     let args: Vec<&str> = args.iter().map(AsRef::as_ref).collect();
     args.windows(3).find_map(|w| {
         (w[0] == "--set" && !w[1].contains('=') && w[2] == stray)
@@ -68,20 +68,15 @@ fn set_apart_tip(e: &clap::Error, args: &[impl AsRef<str>]) -> Option<String> {
     })
 }
 
-/// Which commands take the option that clap found before any command, as a tip.
-fn command_tip(e: &clap::Error) -> Option<String> {
+/// Which commands take `arg`, the option clap found before any command (its
+/// `rendered` error's usage is the top level's), as a tip.
+fn command_tip(arg: &str, rendered: &str) -> Option<String> {
     use clap::CommandFactory;
-    use clap::error::{ContextKind, ContextValue, ErrorKind};
-    if e.kind() != ErrorKind::UnknownArgument {
-        return None;
-    }
-    let Some(ContextValue::String(arg)) = e.get(ContextKind::InvalidArg) else { return None };
-    let flag = arg.split_once('=').map_or(arg.as_str(), |(f, _)| f);
-    let top = Cli::command();
     // an option of a command, given after it, is the command's own error
-    if !e.render().to_string().contains("Usage: versor [COMMAND]") {
+    if !rendered.contains("Usage: versor [COMMAND]") {
         return None;
     }
+    let flag = arg.split_once('=').map_or(arg, |(f, _)| f);
     let matches = |a: &clap::Arg| match (flag.strip_prefix("--"), flag.strip_prefix('-')) {
         (Some(long), _) => a.get_long() == Some(long),
         (None, Some(short)) => short.chars().count() == 1 && short.chars().next() == a.get_short(),
@@ -89,7 +84,7 @@ fn command_tip(e: &clap::Error) -> Option<String> {
     };
     let mut takes_value = false;
     let mut names = Vec::new();
-    for c in top.get_subcommands() {
+    for c in Cli::command().get_subcommands() {
         if let Some(a) = c.get_arguments().find(|a| matches(a)) {
             takes_value |= a.get_action().takes_values();
             names.push(format!("`versor {}`", c.get_name()));
@@ -429,9 +424,7 @@ fn assignment(s: &str) -> Result<String, String> {
 
 fn parse_theme(s: &str) -> Result<crate::render::Theme, String> {
     crate::render::Theme::from_name(s).ok_or_else(|| {
-        let guess =
-            crate::text::meant(s, ["dark", "light"]).map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
-        format!("unknown theme {s:?}{guess}: expected dark or light")
+        format!("unknown theme {s:?}{}: expected dark or light", crate::text::did_you_mean(s, "", ["dark", "light"]))
     })
 }
 
@@ -1238,7 +1231,7 @@ fn parse_orbit(spec: &str) -> anyhow::Result<(f64, f64, Option<f64>)> {
         .map(str::parse::<f64>)
         .collect::<Result<_, _>>()
         .map_err(|_| bad())?;
-    if plain.split(',').any(|p| p.trim().is_empty()) && plain.contains(',') {
+    if plain.contains(',') && plain.split(',').any(|p| p.trim().is_empty()) {
         return Err(bad()); // `30,,20`: a value left out
     }
     let (az, el, dist) = match parts[..] {

@@ -61,7 +61,7 @@ pub enum KindError {
 /// What an unknown kind's name most likely meant, as " (…)", or "": another program's
 /// name for one of versor's, or an Euler sequence named by its angles.
 fn kind_hint(name: &str) -> String {
-    let plain = name.to_ascii_lowercase().replace(['_', ' '], "-");
+    let plain = crate::text::plain_name(name);
     let meant = match plain.as_str() {
         "quat" | "quaternion" | "q" | "wxyz" => "quat",
         "quat:xyzw" | "xyzw" => "quat:xyzw",
@@ -85,10 +85,7 @@ fn kind_hint(name: &str) -> String {
                 .to_owned();
         }
         // a typo of one of the names: `matirx`, `rotvek`
-        _ => match crate::text::meant(&plain, ["quat", "matrix", "axis-angle", "rotvec", "mrp", "gibbs"]) {
-            Some(meant) => meant,
-            None => return String::new(),
-        },
+        _ => return crate::text::did_you_mean(&plain, "", ["quat", "matrix", "axis-angle", "rotvec", "mrp", "gibbs"]),
     };
     format!(" (did you mean {meant}?)")
 }

@@ -188,34 +188,38 @@ pub fn without_source_locations(message: &str) -> String {
 
 /// A usage error as clap writes it (the error, its tips, a usage line, "For more
 /// information, try '--help'.", over several lines) as one line: the error and its
-/// tips, then where to read more, so that a mistyped flag reads like every other
-/// refusal versor prints.
+/// tips and `more_tips` of versor's own, then where to read more, so that a mistyped
+/// flag reads like every other refusal versor prints.
 ///
 /// ```
 /// # use versor::text::one_line_usage_error;
 /// let clap = "error: unexpected argument '--scnee' found\n\n  tip: a similar argument exists: '--scene'\n\n\
 ///             Usage: versor render --output <OUT> --scene <NAME|FILE>\n\nFor more information, try '--help'.\n";
 /// assert_eq!(
-///     one_line_usage_error(clap),
+///     one_line_usage_error(clap, &[]),
 ///     "error: unexpected argument '--scnee' found (tip: a similar argument exists: '--scene'); try '--help'"
+/// );
+/// assert_eq!(
+///     one_line_usage_error(clap, &["a second".to_owned()]),
+///     "error: unexpected argument '--scnee' found (tip: a similar argument exists: '--scene'; tip: a second); try '--help'"
 /// );
 /// let missing = "error: the following required arguments were not provided:\n  --output <OUT>\n\n\
 ///                Usage: versor render --output <OUT>\n\nFor more information, try '--help'.\n";
 /// assert_eq!(
-///     one_line_usage_error(missing),
+///     one_line_usage_error(missing, &[]),
 ///     "error: the following required arguments were not provided: --output <OUT>; try '--help'"
 /// );
 /// ```
 #[must_use]
-pub fn one_line_usage_error(text: &str) -> String {
+pub fn one_line_usage_error(text: &str, more_tips: &[String]) -> String {
     let mut out = String::new();
-    let mut tips = Vec::new();
+    let mut tips: Vec<String> = Vec::new();
     for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
         if line.starts_with("Usage:") || line.starts_with("For more information") {
             break;
         }
         if line.starts_with("tip:") {
-            tips.push(line);
+            tips.push(line.to_owned());
         } else if out.is_empty() {
             out.push_str(line);
         } else {
@@ -224,6 +228,7 @@ pub fn one_line_usage_error(text: &str) -> String {
             out.push_str(line);
         }
     }
+    tips.extend(more_tips.iter().map(|t| format!("tip: {t}")));
     if !tips.is_empty() {
         out.push_str(&format!(" ({})", tips.join("; ")));
     }
@@ -278,6 +283,18 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
     std::borrow::Cow::Owned(out)
 }
 
+/// `name` as [`meant`] compares names: lower case, `_` and spaces as `-`.
+///
+/// ```
+/// # use versor::text::plain_name;
+/// assert_eq!(plain_name("Nested_Tori"), "nested-tori");
+/// assert_eq!(plain_name("rotation vector"), "rotation-vector");
+/// ```
+#[must_use]
+pub fn plain_name(name: &str) -> String {
+    name.to_lowercase().replace(['_', ' '], "-")
+}
+
 /// The one of `names` that `typed` most likely meant, if any: the same but for case
 /// and `_` or a space for `-` (`Nested_Tori`), the only name it begins (`belt` for
 /// `belt-trick`), or one within two edits of it (`hopff`, `cont` for `count`).
@@ -294,16 +311,15 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
 /// ```
 #[must_use]
 pub fn meant<'a>(typed: &str, names: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let plain = |s: &str| s.to_lowercase().replace(['_', ' '], "-");
-    let typed = plain(typed.trim());
+    let typed = plain_name(typed.trim());
     if typed.is_empty() {
         return None;
     }
     let names: Vec<&str> = names.into_iter().collect();
-    if let Some(same) = names.iter().find(|n| plain(n) == typed) {
+    if let Some(same) = names.iter().find(|n| plain_name(n) == typed) {
         return Some(same);
     }
-    let begun: Vec<&str> = names.iter().copied().filter(|n| plain(n).starts_with(&typed)).collect();
+    let begun: Vec<&str> = names.iter().copied().filter(|n| plain_name(n).starts_with(&typed)).collect();
     match begun.as_slice() {
         [one] => return Some(one),
         [_, _, ..] => return None,
@@ -311,12 +327,27 @@ pub fn meant<'a>(typed: &str, names: impl IntoIterator<Item = &'a str>) -> Optio
     }
     // (the nearest within two edits, and only if it is the one nearest)
     let mut near: Vec<(usize, &str)> =
-        names.iter().map(|n| (strsim::levenshtein(&typed, &plain(n)), *n)).filter(|(d, _)| *d <= 2).collect();
+        names.iter().map(|n| (strsim::levenshtein(&typed, &plain_name(n)), *n)).filter(|(d, _)| *d <= 2).collect();
     near.sort_by_key(|(d, _)| *d);
     match near.as_slice() {
         [(d, n), rest @ ..] if rest.first().is_none_or(|(e, _)| e > d) && *d < typed.chars().count() => Some(n),
         _ => None,
     }
+}
+
+/// " (did you mean NAME?)" for the one of `names` that `typed` most likely meant
+/// ([`meant`]), the name after `prefix` (`hopf.` for a key), or "" where none is near:
+/// for the end of a message that refuses `typed`.
+///
+/// ```
+/// # use versor::text::did_you_mean;
+/// assert_eq!(did_you_mean("Dark", "", ["dark", "light"]), " (did you mean dark?)");
+/// assert_eq!(did_you_mean("cont", "hopf.", ["count", "seed"]), " (did you mean hopf.count?)");
+/// assert_eq!(did_you_mean("blue", "", ["dark", "light"]), "");
+/// ```
+#[must_use]
+pub fn did_you_mean<'a>(typed: &str, prefix: &str, names: impl IntoIterator<Item = &'a str>) -> String {
+    meant(typed, names).map_or_else(String::new, |m| format!(" (did you mean {prefix}{m}?)"))
 }
 
 /// `text` with what a pasted vector or matrix brings with it made plain: brackets

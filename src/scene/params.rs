@@ -630,10 +630,10 @@ where
         }
         fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<T, E> {
             T::deserialize(serde::de::IntoDeserializer::<E>::into_deserializer(name)).map_err(|e| {
-                match crate::text::meant(name, T::names()) {
+                match crate::text::did_you_mean(name, "", T::names()) {
+                    guess if guess.is_empty() => e,
                     // (toml's message ends in a line end)
-                    Some(m) => E::custom(format!("{} (did you mean {m}?)", e.to_string().trim_end())),
-                    None => e,
+                    guess => E::custom(format!("{}{guess}", e.to_string().trim_end())),
                 }
             })
         }
@@ -759,6 +759,11 @@ fn short_floats(message: &str) -> String {
     }
     out.push_str(rest);
     out
+}
+
+/// `text` read as one TOML value (`3`, `[1, 0, 0]`, `"random"`): what `--set` takes.
+fn toml_value(text: &str) -> Result<toml::Value, toml::de::Error> {
+    toml::from_str::<toml::Table>(&format!("v = {text}")).map(|mut t| t.remove("v").expect("parsed key"))
 }
 
 /// The most a scene file may hold: far beyond any (10,000 base points are under a
@@ -927,8 +932,7 @@ impl SceneDoc {
         }
         let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
         let presets: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
-        let guess = crate::text::meant(scene, names.iter().chain(&presets).copied())
-            .map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
+        let guess = crate::text::did_you_mean(scene, "", names.iter().chain(&presets).copied());
         Err(err(format!(
             "unknown scene {scene:?}{guess} (and no such file): scenes are {}; presets are {}",
             names.join(", "),
@@ -1066,14 +1070,15 @@ impl SceneDoc {
         let (table, field) =
             key.trim().split_once('.').ok_or_else(|| fail("expected SCENE.KEY=VALUE, e.g. hopf.count=100".into()))?;
         let value_text = value.trim();
-        let (value, bare): (toml::Value, bool) = match toml::from_str::<toml::Table>(&format!("v = {value_text}")) {
-            Ok(mut t) => (t.remove("v").expect("parsed key"), false),
+        // (None: a bare word, read below by what the key holds)
+        let typed = match toml_value(value_text) {
+            Ok(v) => Some(v),
             // an array, a table or a quoted string that does not parse is a typo, not a
             // bare word: say what is wrong with it, not that a string was not expected
             Err(e) if value_text.starts_with(['[', '{', '"', '\'']) => {
                 return Err(fail(format!("not a TOML value: {}", toml_message(&e))));
             }
-            Err(_) => (toml::Value::String(value_text.to_owned()), true),
+            Err(_) => None,
         };
         // a camera key is set on the scene's own camera where there is no [camera]
         let mut base = self.clone();
@@ -1083,8 +1088,7 @@ impl SceneDoc {
         let mut whole = toml::Table::try_from(&base).map_err(|e| fail(e.to_string()))?;
         let Some(toml::Value::Table(section)) = whole.get_mut(table) else {
             let names: Vec<&str> = SceneName::ALL.iter().map(|n| n.as_str()).collect();
-            let guess = crate::text::meant(table, names.iter().copied())
-                .map_or_else(String::new, |m| format!(" (did you mean {m}?)"));
+            let guess = crate::text::did_you_mean(table, "", names.iter().copied());
             return Err(fail(format!("unknown scene {table:?}{guess}: expected one of {}", names.join(", "))));
         };
         // (a [camera] holds only the keys given: its own list names them all)
@@ -1092,28 +1096,23 @@ impl SceneDoc {
             if table == "camera" { CameraSpec::KEYS.to_vec() } else { section.keys().map(String::as_str).collect() };
         if !keys.contains(&field) {
             keys.sort_unstable();
-            let guess = crate::text::meant(field, keys.iter().copied())
-                .map_or_else(String::new, |m| format!(" (did you mean {table}.{m}?)"));
+            let guess = crate::text::did_you_mean(field, &format!("{table}."), keys.iter().copied());
             return Err(fail(format!("unknown key {field:?} for {table}{guess}: expected one of {}", keys.join(", "))));
         }
-        // `30,20,10` or `30 20 10`, bare, where the key holds a list: [30, 20, 10] (as
-        // a shell takes it without quotes)
+        // a bare word is a string (`pattern=random`), but where the key holds a list,
+        // `30,20,10` or `30 20 10` is that list (as a shell passes it without quotes);
+        // (a [camera] holds only the keys given: its target, a list, may be absent)
         let holds_list =
             matches!(section.get(field), Some(toml::Value::Array(_))) || (table == "camera" && field == "target");
-        let value = match value {
-            toml::Value::String(text) if bare && holds_list => {
-                let items = if text.contains(',') {
-                    text.clone()
-                } else {
-                    text.split_whitespace().collect::<Vec<_>>().join(",")
-                };
-                match toml::from_str::<toml::Table>(&format!("v = [{items}]")) {
-                    Ok(mut t) => t.remove("v").expect("parsed key"),
-                    Err(_) => toml::Value::String(text),
-                }
-            }
-            v => v,
-        };
+        let value = typed.unwrap_or_else(|| {
+            let items = if value_text.contains(',') {
+                value_text.to_owned()
+            } else {
+                value_text.split_whitespace().collect::<Vec<_>>().join(",")
+            };
+            let list = if holds_list { toml_value(&format!("[{items}]")).ok() } else { None };
+            list.unwrap_or_else(|| toml::Value::String(value_text.to_owned()))
+        });
         // `1e4` where the key holds a whole number (TOML reads it as a float): 10000
         let value = match (section.get(field), value) {
             (Some(toml::Value::Integer(_)), toml::Value::Float(x)) if x.fract() == 0.0 && x.abs() < 2f64.powi(53) => {

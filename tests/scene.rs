@@ -454,6 +454,48 @@ fn double_cover_turns_q_into_minus_q() {
 }
 
 #[test]
+fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
+    let d = doc("double-cover", &["double-cover.axis=[1,0,0]"]);
+    let labels = |time: f64| -> Vec<scene::Label> {
+        let s = scene::build(&d, time);
+        s.layers
+            .iter()
+            .find_map(|l| match &l.content {
+                Content::Labels(ls) if l.view == "s3" && l.path == "labels" => Some(ls.clone()),
+                _ => None,
+            })
+            .expect("the inset's labels")
+    };
+    // turned 36° about x: q = (cos 18°, sin 18°, 0, 0), which projects from −1 to
+    // (sin 18° / (1 + cos 18°), 0, 0) = 0.158 x, and −q to −sin 18° / (1 − cos 18°)
+    // = −6.31 x, past the inset's edge (2.2 from its middle)
+    let at_36 = labels(d.double_cover.period_s / 20.0);
+    let q = at_36.iter().find(|l| l.text == "q").expect("q named where it is");
+    assert!((q.position.x - 0.1584).abs() < 1e-3 && q.position.y.abs() < 1e-9, "{:?}", q.position);
+    let minus = at_36.iter().find(|l| l.text.starts_with("−q")).expect("−q marked");
+    assert_eq!(minus.text, "−q at |x| = 6.3");
+    // marked on its way out, along −x, and inside the inset as the renderer's camera
+    // draws it (its own projection: glam's look-at and perspective), near its edge
+    let s = scene::build(&d, d.double_cover.period_s / 20.0);
+    let Some(Content::Points(marks)) = s.layer("s3", "off_view").map(|l| &l.content) else { panic!("no marks") };
+    assert_eq!(marks.len(), 1);
+    let mark = marks[0].position;
+    assert!(mark.x < -1.0 && mark.y.abs() < 1e-9 && mark.z.abs() < 1e-9, "{mark:?}");
+    assert!((minus.position - mark).truncate().length() < 1e-9, "the label stands on the mark");
+    let view = s.views.iter().find(|v| v.name == "s3").unwrap();
+    let clip = versor::render::Camera::for_view(view).view_proj(1.25) * mark.as_vec3().extend(1.0);
+    let ndc = clip.truncate() / clip.w;
+    assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
+    // at the start q = 1 and −q is the pole itself
+    let at_0 = labels(0.0);
+    assert!(at_0.iter().any(|l| l.text == "−q at ∞ (the pole)"), "{at_0:?}");
+    // turned 180°, q = i and −q = −i both project onto the unit sphere: both named there
+    let at_180 = labels(d.double_cover.period_s / 4.0);
+    let names: Vec<&str> = at_180.iter().map(|l| l.text.as_str()).collect();
+    assert_eq!(names, ["q", "−q"]);
+}
+
+#[test]
 fn the_belt_is_one_smooth_surface_shaded_with_its_own_normals() {
     let d = doc("double-cover", &[]);
     for time in [0.0, 1.3, d.double_cover.period_s * 0.3] {

@@ -33,7 +33,7 @@ impl Camera {
             elevation_rad.cos() * azimuth_rad.sin(),
             elevation_rad.sin(),
         );
-        Self { eye: target + dir * distance, target, fov_y_rad: 35f64.to_radians() }
+        Self { eye: target + dir * distance, target, fov_y_rad: crate::scene::VIEW_FOV_Y_DEG.to_radians() }
     }
 
     /// Azimuth, elevation (radians) and distance of the eye about the target.
@@ -48,7 +48,11 @@ impl Camera {
     #[must_use]
     pub fn for_view(view: &crate::scene::View) -> Self {
         let d = view.eye_direction.normalize();
-        Self { eye: view.target + d * view.eye_distance, target: view.target, fov_y_rad: 35f64.to_radians() }
+        Self {
+            eye: view.target + d * view.eye_distance,
+            target: view.target,
+            fov_y_rad: crate::scene::VIEW_FOV_Y_DEG.to_radians(),
+        }
     }
 
     /// The camera `view` asks for, moved to azimuth `azimuth_deg` and elevation

@@ -366,6 +366,10 @@ pub struct View {
     pub across: f64,
 }
 
+/// The vertical field of view, in degrees, that every view is drawn with (the
+/// renderer's cameras take it; a scene places what must stay in sight by it).
+pub const VIEW_FOV_Y_DEG: f64 = 35.0;
+
 /// How wide most scenes' main views are at most, in view heights ([`View::across`]):
 /// the gimbal rig 0.7 of its height, the nested tori 1.07.
 pub const CONTENT_ACROSS: f64 = 1.1;
@@ -750,20 +754,96 @@ const Q_COLOR: Color = Color::rgb(60, 190, 100);
 
 /// Adds `q` (green) and `−q` (magenta) in stereographic projection from −1 to the
 /// `s3` view, as points of `radius` labelled `label_lift` above them (`s3/q`,
-/// `s3/labels`); a point near the pole, out at infinity, is left out.
+/// `s3/labels`). One of the two is often far out: the nearer of ±q to the pole
+/// projects beyond the inset (|x| = |v| / (1 + w) grows without bound as w → −1).
+/// So a point off the view as it first stands ([`inset_reach`]) is marked where its
+/// direction from the origin nears the view's edge, by a smaller point (`s3/off_view`)
+/// labelled how far out it is (`−q at |x| = 6.3`), or `at ∞` at the pole or
+/// nearly: the view never promises ±q and shows one of them.
 fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, label_lift: f64) {
+    let view = scene.views.iter().find(|v| v.name == "s3").cloned();
     let mut points = Vec::new();
+    let mut marks = Vec::new();
     let mut labels = Vec::new();
     for (sign, color, name) in [(1.0, Q_COLOR, "q"), (-1.0, Color::rgb(220, 70, 190), "−q")] {
         let x = crate::math::s3::project(q * sign, crate::math::s3::DEFAULT_POLE);
-        if x.is_finite() && x.length() < 40.0 {
+        let out = x.length();
+        if out.is_finite() && out < MAX_CIRCLE_RADIUS {
             points.push(Point { position: x, color, radius });
-            labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
         }
+        // which way it went: the other point's opposite where this one is at the pole
+        let toward = if out.is_finite() && out > 0.0 {
+            x / out
+        } else {
+            -crate::math::s3::project(q * -sign, crate::math::s3::DEFAULT_POLE).normalize_or(DVec3::X)
+        };
+        // (in sight: within the view's edges, less its label's lift)
+        let in_sight = view.as_ref().map_or(f64::INFINITY, |v| inset_reach(v, toward, 0.95));
+        if out.is_finite() && out <= in_sight {
+            labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
+            continue;
+        }
+        let mark = toward * view.as_ref().map_or(out, |v| inset_reach(v, toward, 0.8));
+        marks.push(Point { position: mark, color, radius: radius * 0.6 });
+        let text = if out.is_finite() && out < 1e4 {
+            format!("{name} at |x| = {}", if out < 10.0 { format!("{out:.1}") } else { format!("{out:.0}") })
+        } else {
+            format!("{name} at ∞ (the pole)")
+        };
+        labels.push(Label::new(mark + DVec3::Z * label_lift, text, color));
     }
     scene.add("s3", "q", animated, Content::Points(points));
+    scene.add("s3", "off_view", animated, Content::Points(marks));
     scene.add("s3", "labels", animated, Content::Labels(labels));
 }
+
+/// How far from `view`'s target along the unit direction `toward` a point stays
+/// within the fraction `part` of the view's half-height up or down and of its
+/// half-width (taken as [`INSET_ASPECT`] half-heights) across, seen from where the
+/// view first stands, z up, with [`VIEW_FOV_Y_DEG`]. For each of the two screen
+/// axes `a` (right, up) it is the `t` at which `t |d·a| = part · limit · tan(fov/2)
+/// · (D − t d·e)`, with `e` the unit direction to the eye and `D` its distance (the
+/// point's offset over its depth), the nearer of the two; infinite where the
+/// direction never leaves that part (along the line of sight, or within its cone).
+///
+/// ```
+/// # use versor::scene::{inset_reach, View, VIEW_FOV_Y_DEG};
+/// # use glam::DVec3;
+/// let view = View {
+///     name: "s3",
+///     title: String::new(),
+///     eye_direction: DVec3::Y,
+///     eye_distance: 7.0,
+///     target: DVec3::ZERO,
+///     main: false,
+///     across: 1.1,
+/// };
+/// // square to the line of sight, straight up: `part` of the half-height at the target
+/// let t = inset_reach(&view, DVec3::Z, 0.8);
+/// assert!((t - 0.8 * 7.0 * (0.5 * VIEW_FOV_Y_DEG.to_radians()).tan()).abs() < 1e-12);
+/// assert!(inset_reach(&view, DVec3::X, 0.8) > t); // wider than high
+/// assert!(inset_reach(&view, DVec3::NEG_Y, 0.8).is_infinite()); // straight away from the eye
+/// ```
+#[must_use]
+pub fn inset_reach(view: &View, toward: DVec3, part: f64) -> f64 {
+    let e = view.eye_direction.normalize_or(DVec3::Y);
+    // the renderer's camera: z up, or y where it looks straight up or down
+    let world_up = if e.cross(DVec3::Z).length() < 1e-4 { DVec3::Y } else { DVec3::Z };
+    let right = world_up.cross(e).normalize();
+    let up = e.cross(right);
+    let k = part * (0.5 * VIEW_FOV_Y_DEG.to_radians()).tan();
+    let along = toward.dot(e);
+    [(right, INSET_ASPECT), (up, 1.0)]
+        .into_iter()
+        .map(|(axis, limit)| {
+            let denominator = toward.dot(axis).abs() + k * limit * along;
+            if denominator <= 1e-12 { f64::INFINITY } else { k * limit * view.eye_distance / denominator }
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The width of an inset in heights, at the least (the renderer's are 1.25 wide).
+pub const INSET_ASPECT: f64 = 1.2;
 
 /// Splits projected circles into the circles and the polylines clipped to the ball
 /// of radius `reach`.

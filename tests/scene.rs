@@ -322,6 +322,22 @@ fn gimbal_lock_is_flagged_exactly_where_it_belongs() {
             assert_eq!(flagged, locked, "{seq} middle {middle}");
             let dist = s.scalars.iter().find(|x| x.name == "lock/distance_deg").unwrap().value;
             assert!((dist - (middle - lock).abs()).abs() < 1e-9, "{seq}: distance {dist} at {middle}");
+            // the warning on the rig names the two axes that line up: the sequence's
+            // first and third letters, one letter twice in a proper sequence
+            let warning = s.layers.iter().find_map(|l| match &l.content {
+                Content::Labels(ls) => ls.iter().find(|x| x.text.starts_with("GIMBAL LOCK")).map(|x| x.text.clone()),
+                _ => None,
+            });
+            assert_eq!(warning.is_some(), (middle - lock).abs() <= 1.0 + 1e-9, "{seq} middle {middle}");
+            if let Some(w) = warning {
+                let letters: Vec<String> = seq.to_string().to_uppercase().chars().map(String::from).collect();
+                if seq.is_proper() {
+                    assert!(w.contains(&format!("(both {})", letters[0])), "{seq}: {w}");
+                } else {
+                    let named = |a: &str| w.contains(&format!(" {a} ")) || w.contains(&format!(" {a}:"));
+                    assert!(named(&letters[0]) && named(&letters[2]) && !named(&letters[1]), "{seq}: {w}");
+                }
+            }
         }
         // the rig's geometric distance agrees with the Euler definition in range
         let a = [0.4, if seq.is_proper() { 1.1 } else { 0.7 }, -0.2];

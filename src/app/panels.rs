@@ -517,11 +517,17 @@ fn lock_meter(ui: &mut egui::Ui, r: &Readouts, seq: EulerSequence) {
             Frame::Intrinsic => (&s[0..1], &s[2..3]),
             Frame::Extrinsic => (&s[2..3], &s[0..1]),
         };
+        // (a proper sequence, ZXZ and the like, has one letter for both)
+        let which = if outer == inner {
+            format!("outer and inner gimbal axes (both {outer})")
+        } else {
+            format!("outer ({outer}) and inner ({inner}) gimbal axes")
+        };
         ui.colored_label(
             WARNING,
             RichText::new(format!(
-                "GIMBAL LOCK: the outer ({outer}) and inner ({inner}) gimbal axes are aligned. Turning either \
-                 does the same thing, and no angle rate turns the body about the lost axis."
+                "GIMBAL LOCK: the {which} are aligned. Turning either does the same thing, and no angle rate \
+                 turns the body about the lost axis."
             ))
             .strong(),
         );

@@ -318,7 +318,12 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
     if locked {
         labels.push(Label::new(
             DVec3::new(0.0, 0.0, RING_RADII[0] + 0.5),
-            format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2]),
+            if axes[0] == axes[2] {
+                // a proper Euler sequence (ZXZ and the like): the two are one axis
+                format!("GIMBAL LOCK: the outer and inner axes (both {:?}) are aligned", axes[0])
+            } else {
+                format!("GIMBAL LOCK: the {:?} and {:?} axes are aligned", axes[0], axes[2])
+            },
             WARNING,
         ));
         // (the out-of-lock demonstration says what each of its steps shows instead)

@@ -503,6 +503,13 @@ fn parse_to(s: &str) -> Result<ConvertTo, String> {
 }
 
 fn parse_kind(s: &str) -> Result<Kind, String> {
+    let parts: Vec<&str> = s.split([',', ' ', '\t']).filter(|p| !p.is_empty()).collect();
+    if parts.len() > 1 && parts.iter().all(|p| *p == "all" || p.parse::<Kind>().is_ok()) {
+        return Err(format!(
+            "{} kinds: --from and --to take one each (`--to all` writes every kind of one rotation)",
+            parts.len()
+        ));
+    }
     s.parse().map_err(|e: convert::KindError| e.to_string())
 }
 

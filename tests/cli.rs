@@ -381,6 +381,9 @@ fn bad_input_names_the_row_or_flag() {
         ("euler:ypr", "invalid Euler sequence \"ypr\" (yaw, pitch, roll is ZYX: a sequence names axes, not angles)"),
         ("euler:RPY", "\"RPY\" (roll, pitch, yaw about fixed axes, as ROS takes them, is xyz"),
         ("ypr", "\"ypr\" (yaw, pitch, roll is euler:ZYX"),
+        // a list of kinds
+        ("quat,matrix", "2 kinds: --from and --to take one each (`--to all` writes every kind of one rotation)"),
+        ("euler:ZXY, euler:yxz", "2 kinds: --from and --to take one each"),
     ] {
         assert_user_error(&versor(&["convert", "--from", "quat", "--to", kind, "1", "0", "0", "0"], ""), says);
     }

@@ -509,6 +509,22 @@ fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
     let at_180 = labels(d.double_cover.period_s / 4.0);
     let names: Vec<&str> = at_180.iter().map(|l| l.text.as_str()).collect();
     assert_eq!(names, ["q", "−q"]);
+    // the rig's inset marks −q where q's fiber leaves it: a point of the fiber, the
+    // great circle of S³ through q and q k (so through −q), found again from its image
+    let d = doc("gimbal", &["gimbal.sequence=ZYX", "gimbal.angles_deg=[30, 10, 20]"]);
+    let s = scene::build(&d, 0.0);
+    let q = euler::from_euler("ZYX".parse().unwrap(), [30f64.to_radians(), 10f64.to_radians(), 20f64.to_radians()]);
+    assert!(s3::project(-q, s3::DEFAULT_POLE).length() > 5.0, "−q far out");
+    let Some(Content::Points(marks)) = s.layer("s3", "off_view").map(|l| &l.content) else { panic!("no marks") };
+    assert_eq!(marks.len(), 1);
+    let p = s3::unproject(marks[0].position, s3::DEFAULT_POLE);
+    let qk = q * DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0);
+    let off_plane = p - q * p.dot(q) - qk * p.dot(qk);
+    assert!(off_plane.length() < 1e-9, "the mark is off the fiber by {}", off_plane.length());
+    let view = s.views.iter().find(|v| v.name == "s3").unwrap();
+    let clip = versor::render::Camera::for_view(view).view_proj(1.25) * marks[0].position.as_vec3().extend(1.0);
+    let ndc = clip.truncate() / clip.w;
+    assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
 }
 
 #[test]

@@ -268,10 +268,11 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     // the same turn on S³: q(s) = exp(s n / 2) q₀ = q₀ cos(s/2) + (n q₀) sin(s/2), a
     // great circle, of which one turn of the body covers half (q₀ to −q₀)
     let nq0 = DQuat::from_xyzw(n.x, n.y, n.z, 0.0) * q0;
-    let circle = s3::project_circle(&s3::S3Circle::great(q0, nq0), s3::DEFAULT_POLE);
+    let path = s3::S3Circle::great(q0, nq0);
+    let circle = s3::project_circle(&path, s3::DEFAULT_POLE);
     add_projected(&mut scene, "s3", "path", false, &circle, Color::rgb(150, 150, 160), 0.015);
     sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(110));
-    add_plus_minus_q(&mut scene, q, true, 0.1, 0.28);
+    add_plus_minus_q(&mut scene, q, Some(&path), true, 0.1, 0.28);
 
     let deg = theta.to_degrees();
     // as the note reads: the turn, |φ|, and how far the added vectors are off

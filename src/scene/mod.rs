@@ -32,7 +32,7 @@ pub use hopf::{
 };
 pub use params::{SceneDoc, SceneName};
 
-use crate::math::s3::ProjectedCircle;
+use crate::math::s3::{ProjectedCircle, S3Circle};
 use glam::{DQuat, DVec3};
 
 /// Half-size of the region a 3D view shows: lines and huge circles are clipped to
@@ -755,12 +755,21 @@ const Q_COLOR: Color = Color::rgb(60, 190, 100);
 /// Adds `q` (green) and `−q` (magenta) in stereographic projection from −1 to the
 /// `s3` view, as points of `radius` labelled `label_lift` above them (`s3/q`,
 /// `s3/labels`). One of the two is often far out: the nearer of ±q to the pole
-/// projects beyond the inset (|x| = |v| / (1 + w) grows without bound as w → −1).
-/// So a point off the view as it first stands ([`inset_reach`]) is marked where its
-/// direction from the origin nears the view's edge, by a smaller point (`s3/off_view`)
-/// labelled how far out it is (`−q at |x| = 6.3`), or `at ∞` at the pole or
-/// nearly: the view never promises ±q and shows one of them.
-fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, label_lift: f64) {
+/// projects beyond the inset (|x| = |v| / (1 + w) grows without bound as w → −1, and
+/// |P(q)| |P(−q)| = 1, so the other is inside the unit ball). So a point off the
+/// view as it first stands ([`inset_reach`]) is marked by a smaller point
+/// (`s3/off_view`) labelled how far out it is (`−q at |x| = 6.3`, or `at ∞` at the
+/// pole or nearly): where `through`, a great circle of S³ through both (the fiber, the
+/// turn's path), leaves the view on its way there, or without one where its direction
+/// from the origin nears the view's edge. The view never promises ±q and shows one.
+fn add_plus_minus_q(
+    scene: &mut Scene,
+    q: DQuat,
+    through: Option<&S3Circle>,
+    animated: bool,
+    radius: f64,
+    label_lift: f64,
+) {
     let view = scene.views.iter().find(|v| v.name == "s3").cloned();
     let mut points = Vec::new();
     let mut marks = Vec::new();
@@ -777,13 +786,15 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, la
         } else {
             -crate::math::s3::project(q * -sign, crate::math::s3::DEFAULT_POLE).normalize_or(DVec3::X)
         };
+        let Some(view) = view.as_ref() else { continue };
         // (in sight: within the view's edges, less its label's lift)
-        let in_sight = view.as_ref().map_or(f64::INFINITY, |v| inset_reach(v, toward, 0.95));
-        if out.is_finite() && out <= in_sight {
+        if out.is_finite() && out <= inset_reach(view, toward, 0.95) {
             labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
             continue;
         }
-        let mark = toward * view.as_ref().map_or(out, |v| inset_reach(v, toward, 0.8));
+        let mark = through
+            .and_then(|c| leaves_view(view, c, q * -sign, q * sign))
+            .unwrap_or_else(|| toward * inset_reach(view, toward, 0.8));
         marks.push(Point { position: mark, color, radius: radius * 0.6 });
         let text = if out.is_finite() && out < 1e4 {
             format!("{name} at |x| = {}", if out < 10.0 { format!("{out:.1}") } else { format!("{out:.0}") })
@@ -795,6 +806,53 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, animated: bool, radius: f64, la
     scene.add("s3", "q", animated, Content::Points(points));
     scene.add("s3", "off_view", animated, Content::Points(marks));
     scene.add("s3", "labels", animated, Content::Labels(labels));
+}
+
+/// The last point of the great circle `c` of S³, projected from −1, that is within
+/// 0.8 of `view`'s edges ([`inset_reach`]) as it runs from `from` (in the view) towards
+/// `to`, the way round that stays in the view the longer; `None` where `c` does not
+/// pass through both (to 1e-9) or `from` is not in the view.
+fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<DVec3> {
+    let at = |p: DQuat| {
+        let d = p - c.center;
+        d.dot(c.v).atan2(d.dot(c.u))
+    };
+    let (t_from, t_to) = (at(from), at(to));
+    if (c.point(t_from) - from).length() > 1e-9 || (c.point(t_to) - to).length() > 1e-9 {
+        return None;
+    }
+    let in_view = |t: f64| {
+        let x = crate::math::s3::project(c.point(t), crate::math::s3::DEFAULT_POLE);
+        let out = x.length();
+        (out.is_finite() && (out == 0.0 || out <= inset_reach(view, x / out, 0.8))).then_some(x)
+    };
+    in_view(t_from)?;
+    // two degrees a step to the first point out of view, then halving the last step
+    // (to a two-thousandth of a degree): the run in view each way, as a turn
+    const STEP: f64 = std::f64::consts::PI / 90.0;
+    [1.0, -1.0]
+        .into_iter()
+        .map(|way: f64| {
+            let span = (way * (t_to - t_from)).rem_euclid(std::f64::consts::TAU);
+            let (mut inside, mut outside) = (0.0, span);
+            let mut s = STEP;
+            while s < span {
+                if in_view(t_from + way * s).is_none() {
+                    outside = s;
+                    break;
+                }
+                inside = s;
+                s += STEP;
+            }
+            for _ in 0..12 {
+                let mid = 0.5 * (inside + outside);
+                if in_view(t_from + way * mid).is_some() { inside = mid } else { outside = mid }
+            }
+            (inside, in_view(t_from + way * inside))
+        })
+        .filter_map(|(run, x)| Some((run, x?)))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, x)| x)
 }
 
 /// How far from `view`'s target along the unit direction `toward` a point stays

@@ -810,8 +810,9 @@ fn add_plus_minus_q(
 
 /// The last point of the great circle `c` of S³, projected from −1, that is within
 /// 0.8 of `view`'s edges ([`inset_reach`]) as it runs from `from` (in the view) towards
-/// `to`, the way round that stays in the view the longer; `None` where `c` does not
-/// pass through both (to 1e-9) or `from` is not in the view.
+/// `to`: the way round that keeps away from the pole (the other passes nearer it, out
+/// towards infinity and back); `None` where `c` does not pass through both (to 1e-9)
+/// or `from` is not in the view.
 fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<DVec3> {
     let at = |p: DQuat| {
         let d = p - c.center;
@@ -821,38 +822,43 @@ fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<DVec
     if (c.point(t_from) - from).length() > 1e-9 || (c.point(t_to) - to).length() > 1e-9 {
         return None;
     }
+    let image = |t: f64| crate::math::s3::project(c.point(t), crate::math::s3::DEFAULT_POLE);
     let in_view = |t: f64| {
-        let x = crate::math::s3::project(c.point(t), crate::math::s3::DEFAULT_POLE);
+        let x = image(t);
         let out = x.length();
         (out.is_finite() && (out == 0.0 || out <= inset_reach(view, x / out, 0.8))).then_some(x)
     };
     in_view(t_from)?;
     // two degrees a step to the first point out of view, then halving the last step
-    // (to a two-thousandth of a degree): the run in view each way, as a turn
+    // (to a two-thousandth of a degree)
     const STEP: f64 = std::f64::consts::PI / 90.0;
-    [1.0, -1.0]
-        .into_iter()
-        .map(|way: f64| {
-            let span = (way * (t_to - t_from)).rem_euclid(std::f64::consts::TAU);
-            let (mut inside, mut outside) = (0.0, span);
-            let mut s = STEP;
-            while s < span {
-                if in_view(t_from + way * s).is_none() {
-                    outside = s;
-                    break;
-                }
-                inside = s;
-                s += STEP;
+    let exit = |way: f64| {
+        let span = (way * (t_to - t_from)).rem_euclid(std::f64::consts::TAU);
+        let (mut inside, mut outside) = (0.0, span);
+        let mut s = STEP;
+        while s < span {
+            if in_view(t_from + way * s).is_none() {
+                outside = s;
+                break;
             }
-            for _ in 0..12 {
-                let mid = 0.5 * (inside + outside);
-                if in_view(t_from + way * mid).is_some() { inside = mid } else { outside = mid }
-            }
-            (inside, in_view(t_from + way * inside))
-        })
-        .filter_map(|(run, x)| Some((run, x?)))
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, x)| x)
+            inside = s;
+            s += STEP;
+        }
+        for _ in 0..12 {
+            let mid = 0.5 * (inside + outside);
+            if in_view(t_from + way * mid).is_some() { inside = mid } else { outside = mid }
+        }
+        in_view(t_from + way * inside)
+    };
+    // the way round that does not pass the circle's point nearest the pole (the other
+    // runs out towards infinity and back): the two ways are halves of the circle, and
+    // that point is in one of them; where it is `to` itself (at infinity: both halves
+    // alike) always the same way, which is the way a rig's fiber takes as q comes to
+    // the identity with q_z > 0, so that a demonstration resting there keeps its mark
+    let pole = crate::math::s3::DEFAULT_POLE - c.center;
+    let t_pole = pole.dot(c.v).atan2(pole.dot(c.u));
+    let ahead = |t: f64| (t - t_from).rem_euclid(std::f64::consts::TAU);
+    exit(if ahead(t_pole) <= ahead(t_to) + 1e-9 { -1.0 } else { 1.0 })
 }
 
 /// How far from `view`'s target along the unit direction `toward` a point stays

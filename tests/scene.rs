@@ -525,6 +525,27 @@ fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
     let clip = versor::render::Camera::for_view(view).view_proj(1.25) * marks[0].position.as_vec3().extend(1.0);
     let ndc = clip.truncate() / clip.w;
     assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
+    // and as the demonstrations play, the mark glides: no jump from one side of the
+    // inset to the other between frames (as one did when Euler vs slerp came to rest
+    // at the identity, −q at the pole)
+    for name in ["euler-vs-slerp", "gimbal-lock-ypr"] {
+        let d = doc(name, &[]);
+        let mark = |t: f64| match scene::build(&d, t).layer("s3", "off_view").map(|l| &l.content) {
+            Some(Content::Points(p)) => p.first().map(|p| p.position),
+            _ => None,
+        };
+        let frames = 800;
+        let mut last = None;
+        for k in 0..=frames {
+            let t = d.gimbal.period_s * f64::from(k) / f64::from(frames);
+            let now = mark(t);
+            if let (Some(a), Some(b)) = (last, now) {
+                let step: DVec3 = b - a;
+                assert!(step.length() < 0.3, "{name}: the mark jumped {:.2} at t = {t:.3}", step.length());
+            }
+            last = now;
+        }
+    }
 }
 
 #[test]

@@ -799,7 +799,11 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.contains("hopf.pole"), "{e}");
     // numbers as a reader names them: a whole number, a range above 0
     let e = d.set("hopf.count=2.5").unwrap_err().0;
-    assert!(e.contains("expected a whole number from 0 to 4294967295"), "{e}");
+    assert!(e.ends_with("floating point `2.5`, expected a whole number, 0 or more"), "{e}");
+    let e = d.set("hopf.count=-1").unwrap_err().0;
+    assert!(e.ends_with("integer `-1`, expected a whole number, 0 or more"), "{e}");
+    let e = d.set("hopf.count=5000000000").unwrap_err().0;
+    assert!(e.ends_with("integer `5000000000`, expected a whole number up to 4294967295"), "{e}");
     let e = d.set("hopf.tube_radius=2").unwrap_err().0;
     assert!(e.contains("hopf.tube_radius = 2 is outside (0, 1]"), "{e}");
     // a key of a few names given a number or a list: the names it could be
@@ -842,9 +846,9 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     // a number with a fraction where a whole number goes: as short as it was typed,
     // not the 329 characters of its decimals
     let e = d.set("hopf.per_ring=5e-324").unwrap_err().0;
-    assert!(e.ends_with("invalid type: floating point `5e-324`, expected a whole number from 0 to 4294967295"), "{e}");
+    assert!(e.ends_with("invalid type: floating point `5e-324`, expected a whole number, 0 or more"), "{e}");
     let e = d.set("hopf.count=2.5e-7").unwrap_err().0;
-    assert!(e.ends_with("floating point `2.5e-7`, expected a whole number from 0 to 4294967295"), "{e}");
+    assert!(e.ends_with("floating point `2.5e-7`, expected a whole number, 0 or more"), "{e}");
     // a bare list of numbers (as a shell passes `--set gimbal.angles_deg=30,20,10`)
     // where the key holds a list
     let mut g = SceneDoc::load("gimbal").unwrap();
@@ -885,7 +889,7 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert_eq!(e.gimbal.demo, versor::scene::params::GimbalDemo::OutOfLock);
     // a date where a number goes (toml reads it as a date-time)
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1979-05-27\n", "t.toml").unwrap_err().0;
-    assert_eq!(e, "t.toml:3:9: invalid type: date-time `1979-05-27`, expected a whole number from 0 to 4294967295");
+    assert_eq!(e, "t.toml:3:9: invalid type: date-time `1979-05-27`, expected a whole number, 0 or more");
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = { a = 1 }\n", "t.toml").unwrap_err().0;
     assert!(e.starts_with("t.toml:3:9: invalid type: map,"), "{e}");
     // a key or a table given twice: which

@@ -732,8 +732,15 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// with serde's names of number types said as a reader would say them.
 fn toml_message(e: &toml::de::Error) -> String {
     let line = e.message().lines().next().unwrap_or("invalid scene file").trim();
+    // (u32: above its range only a positive integer can be; a negative one, a fraction
+    // or a word is told what a count is, the key's own bound checked once it is one)
+    let u32_says = if line.contains("invalid value: integer `") && !line.contains("integer `-") {
+        "expected a whole number up to 4294967295"
+    } else {
+        "expected a whole number, 0 or more"
+    };
     let line = line
-        .replace("expected u32", "expected a whole number from 0 to 4294967295")
+        .replace("expected u32", u32_says)
         .replace("expected u64", "expected a whole number, 0 or more")
         .replace("expected f64", "expected a number");
     short_floats(&line)

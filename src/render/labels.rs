@@ -239,11 +239,15 @@ pub fn placed<'a>(
     }
     for (p, along) in out.iter_mut().zip(lines) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
-        if let Some((through, dir)) = along {
-            p.px = beside(p.px, through, dir, half, line * 0.25);
-        }
         let r = layout.rects[p.view];
         let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
+        if let Some((through, dir)) = along {
+            // on the anchor's side, or the other where that has no room across the view
+            // (pushed back inside, it would stand on its line: a mark near an inset's edge)
+            let [own, other] = sides(p.px, through, dir, half, line * 0.25);
+            let fits = |c: [f32; 2]| (left - 1e-3..=right + 1e-3).contains(&c[0]);
+            p.px = if fits(own) || !fits(other) { own } else { other };
+        }
         // (and within its height: in a short window the rig's lock warning, above the
         // rig, stood half off the top)
         let (top, bottom) = (r.y + half[1], (r.y + r.h - half[1]).max(r.y + half[1]));
@@ -519,17 +523,25 @@ fn clipped_length(a: [f32; 2], b: [f32; 2], lo: [f32; 2], hi: [f32; 2]) -> f32 {
 /// ```
 #[must_use]
 pub fn beside(anchor: [f32; 2], through: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [f32; 2] {
-    let mut n = [-dir[1], dir[0]];
+    sides(anchor, through, dir, half, gap)[0]
+}
+
+/// [`beside`]'s place, then the place as near on the line's other side (where the
+/// anchor's own side has no room).
+fn sides(anchor: [f32; 2], through: [f32; 2], dir: [f32; 2], half: [f32; 2], gap: f32) -> [[f32; 2]; 2] {
+    let n = [-dir[1], dir[0]];
     let off = offset(anchor, through, n);
     // the anchor's side; from on the line, right before up (a line at 45° goes to
     // the lower right)
     let flip = if off.abs() >= 0.5 { off < 0.0 } else { n[0] - 0.9 * n[1] < 0.0 };
-    if flip {
-        n = [-n[0], -n[1]];
-    }
-    let off = if off.abs() >= 0.5 { off.abs() } else { 0.0 };
-    let by = (reach(half, n) + gap - off).max(0.0);
-    [anchor[0] + n[0] * by, anchor[1] + n[1] * by]
+    // (the anchor's offset towards a side, none within half a pixel of the line)
+    let off = if off.abs() >= 0.5 { off } else { 0.0 };
+    let on = |n: [f32; 2], off: f32| {
+        let by = (reach(half, n) + gap - off).max(0.0);
+        [anchor[0] + n[0] * by, anchor[1] + n[1] * by]
+    };
+    let (n, off) = if flip { ([-n[0], -n[1]], -off) } else { (n, off) };
+    [on(n, off), on([-n[0], -n[1]], -off)]
 }
 
 /// How far `p` is from the line through `through` square to it, along its unit normal
@@ -712,6 +724,7 @@ mod tests {
         let ((w, h), line) = (PICTURE, LINE);
         let mut checked = 0;
         let mut outside = 0;
+        let mut across = 0;
         let a_to_b = |a: [f32; 2], b: [f32; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
         // the rig's angles beside their axles, and Euler vs slerp's two paths' names
         // beside their paths
@@ -728,11 +741,17 @@ mod tests {
                 let scene = build(&doc, t);
                 let layout = Layout::new(&scene.views, w, h);
                 let camera = Camera::for_view(&scene.views[0]);
-                let vp = layout.rects[0].view_proj(&camera);
                 for p in placed(&scene, &camera, &layout, width, line, &[], None) {
                     let Some(axle) = p.label.along else { continue };
-                    // the axle on the screen
-                    let project = |x| layout.rects[0].project(&vp, x).unwrap();
+                    // the axle on the screen, in the label's own view (an inset's seen
+                    // from where it stands)
+                    let rect = layout.rects[p.view];
+                    let vp = if p.view == 0 {
+                        rect.view_proj(&camera)
+                    } else {
+                        rect.view_proj(&Camera::for_view(&scene.views[p.view]))
+                    };
+                    let project = |x| rect.project(&vp, x).unwrap();
                     let (a, b) = (project(axle.point), project(axle.point + axle.direction));
                     let half = [width(&p.label.text) * 0.5, line * 0.5];
                     // every corner of the label's box on one side of it
@@ -740,11 +759,18 @@ mod tests {
                     let corners = [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
                         .map(|(sx, sy)| side(p.px[0] + sx * half[0], p.px[1] + sy * half[1]));
                     assert!(corners.iter().all(|&c| c == corners[0]), "{seq} t = {t}: {:?} on its line", p.label.text);
-                    // on the side its anchor is on, where that is off the line
+                    // on the side its anchor is on, where that is off the line, unless
+                    // that side has no room across its view (a mark near an inset's edge)
                     let anchor = project(p.label.position);
                     let from = ((b[0] - a[0]) * (anchor[1] - a[1]) - (b[1] - a[1]) * (anchor[0] - a[0])) / a_to_b(a, b);
-                    if from.abs() > 2.0 {
-                        assert_eq!(corners[0], from.signum(), "{seq} t = {t}: {:?} across its line", p.label.text);
+                    let room =
+                        |c: [f32; 2]| c[0] - half[0] >= rect.x - 1e-3 && c[0] + half[0] <= rect.x + rect.w + 1e-3;
+                    let dir = [(b[0] - a[0]) / a_to_b(a, b), (b[1] - a[1]) / a_to_b(a, b)];
+                    let own = beside(anchor, a, dir, [half[0] + line * 0.2, half[1]], line * 0.25);
+                    if from.abs() > 2.0 && corners[0] != from.signum() {
+                        assert!(!room(own) && p.view != 0, "{seq} t = {t}: {:?} across its line", p.label.text);
+                        across += 1;
+                    } else if from.abs() > 2.0 {
                         outside += 1;
                     }
                     checked += 1;
@@ -752,6 +778,8 @@ mod tests {
             }
         }
         assert!(checked >= 60 && outside >= 12, "{checked} labels checked, {outside} off their line");
+        // (−q's mark at the S³ inset's edge, its label over on the fiber's other side)
+        assert!(across > 0 && across < outside, "{across} labels moved over their line");
     }
 
     #[test]

@@ -792,16 +792,20 @@ fn add_plus_minus_q(
             labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
             continue;
         }
-        let mark = through
+        // (and the way the path runs there, which its label keeps clear of)
+        let (mark, running) = through
             .and_then(|c| leaves_view(view, c, q * -sign, q * sign))
-            .unwrap_or_else(|| toward * inset_reach(view, toward, 0.8));
+            .unwrap_or_else(|| (toward * inset_reach(view, toward, 0.8), toward));
         marks.push(Point { position: mark, color, radius: radius * 0.6 });
         let text = if out.is_finite() && out < 1e4 {
             format!("{name} at |x| = {}", if out < 10.0 { format!("{out:.1}") } else { format!("{out:.0}") })
         } else {
             format!("{name} at ∞ (the pole)")
         };
-        labels.push(Label::new(mark + DVec3::Z * label_lift, text, color));
+        labels.push(Label {
+            along: Some(Line { point: mark, direction: running }),
+            ..Label::new(mark + DVec3::Z * label_lift, text, color)
+        });
     }
     scene.add("s3", "q", animated, Content::Points(points));
     scene.add("s3", "off_view", animated, Content::Points(marks));
@@ -810,10 +814,10 @@ fn add_plus_minus_q(
 
 /// The last point of the great circle `c` of S³, projected from −1, that is within
 /// 0.8 of `view`'s edges ([`inset_reach`]) as it runs from `from` (in the view) towards
-/// `to`: the way round that keeps away from the pole (the other passes nearer it, out
-/// towards infinity and back); `None` where `c` does not pass through both (to 1e-9)
-/// or `from` is not in the view.
-fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<DVec3> {
+/// `to`, and the way its image runs there: the way round that keeps away from the pole
+/// (the other passes nearer it, out towards infinity and back); `None` where `c` does
+/// not pass through both (to 1e-9) or `from` is not in the view.
+fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<(DVec3, DVec3)> {
     let at = |p: DQuat| {
         let d = p - c.center;
         d.dot(c.v).atan2(d.dot(c.u))
@@ -848,7 +852,10 @@ fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<DVec
             let mid = 0.5 * (inside + outside);
             if in_view(t_from + way * mid).is_some() { inside = mid } else { outside = mid }
         }
-        in_view(t_from + way * inside)
+        // with the image's direction there (a tiny step on: a chord of the circle)
+        let at = in_view(t_from + way * inside)?;
+        let onward = image(t_from + way * (inside + 1e-4)) - at;
+        Some((at, onward.try_normalize().unwrap_or(at)))
     };
     // the way round that does not pass the circle's point nearest the pole (the other
     // runs out towards infinity and back): the two ways are halves of the circle, and

@@ -469,6 +469,15 @@ fn double_cover_turns_q_into_minus_q() {
     assert!((w(t * 0.999_999) - 1.0).abs() < 1e-9, "after 720°, q is back");
 }
 
+/// Asserts that `point` is inside the S³ inset as the renderer's camera draws it (its
+/// own projection: glam's look-at and perspective), near its edge.
+fn near_the_inset_edge(s: &Scene, point: DVec3) {
+    let view = s.views.iter().find(|v| v.name == "s3").unwrap();
+    let clip = versor::render::Camera::for_view(view).view_proj(1.25) * point.as_vec3().extend(1.0);
+    let ndc = clip.truncate() / clip.w;
+    assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
+}
+
 #[test]
 fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
     let d = doc("double-cover", &["double-cover.axis=[1,0,0]"]);
@@ -490,18 +499,14 @@ fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
     assert!((q.position.x - 0.1584).abs() < 1e-3 && q.position.y.abs() < 1e-9, "{:?}", q.position);
     let minus = at_36.iter().find(|l| l.text.starts_with("−q")).expect("−q marked");
     assert_eq!(minus.text, "−q at |x| = 6.3");
-    // marked on its way out, along −x, and inside the inset as the renderer's camera
-    // draws it (its own projection: glam's look-at and perspective), near its edge
+    // marked on its way out, along −x, inside the inset near its edge
     let s = scene::build(&d, d.double_cover.period_s / 20.0);
     let Some(Content::Points(marks)) = s.layer("s3", "off_view").map(|l| &l.content) else { panic!("no marks") };
     assert_eq!(marks.len(), 1);
     let mark = marks[0].position;
     assert!(mark.x < -1.0 && mark.y.abs() < 1e-9 && mark.z.abs() < 1e-9, "{mark:?}");
     assert!((minus.position - mark).truncate().length() < 1e-9, "the label stands on the mark");
-    let view = s.views.iter().find(|v| v.name == "s3").unwrap();
-    let clip = versor::render::Camera::for_view(view).view_proj(1.25) * mark.as_vec3().extend(1.0);
-    let ndc = clip.truncate() / clip.w;
-    assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
+    near_the_inset_edge(&s, mark);
     // at the start q = 1 and −q is the pole itself
     let at_0 = labels(0.0);
     assert!(at_0.iter().any(|l| l.text == "−q at ∞ (the pole)"), "{at_0:?}");
@@ -521,10 +526,7 @@ fn an_inset_marks_plus_or_minus_q_where_it_went_off_view() {
     let qk = q * DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0);
     let off_plane = p - q * p.dot(q) - qk * p.dot(qk);
     assert!(off_plane.length() < 1e-9, "the mark is off the fiber by {}", off_plane.length());
-    let view = s.views.iter().find(|v| v.name == "s3").unwrap();
-    let clip = versor::render::Camera::for_view(view).view_proj(1.25) * marks[0].position.as_vec3().extend(1.0);
-    let ndc = clip.truncate() / clip.w;
-    assert!(ndc.x.abs() < 0.9 && ndc.y.abs() < 0.9 && ndc.x.abs().max(ndc.y.abs()) > 0.6, "{ndc:?}");
+    near_the_inset_edge(&s, marks[0].position);
     // and as the demonstrations play, the mark glides: no jump from one side of the
     // inset to the other between frames (as one did when Euler vs slerp came to rest
     // at the identity, −q at the pole)

@@ -44,7 +44,7 @@ pub(super) fn build(p: &DoubleCoverParams, time_secs: f64) -> Scene {
     let projected = s3::project_circle(&path, s3::DEFAULT_POLE);
     add_projected(&mut scene, "s3", "path", false, &projected, Color::rgb(120, 120, 130), 0.015);
     sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(120));
-    add_plus_minus_q(&mut scene, q, Some(&path), true, 0.12, 0.3);
+    add_plus_minus_q(&mut scene, q, &path, true, 0.12, 0.3);
     let deg = theta.to_degrees();
     scene.scalar("turn/angle_deg", "turned", deg);
     // (in the colour of q's point on S³)

@@ -272,7 +272,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     let circle = s3::project_circle(&path, s3::DEFAULT_POLE);
     add_projected(&mut scene, "s3", "path", false, &circle, Color::rgb(150, 150, 160), 0.015);
     sphere_wire(&mut scene, "s3", "unit_sphere", Color::rgb(150, 150, 160).with_alpha(110));
-    add_plus_minus_q(&mut scene, q, Some(&path), true, 0.1, 0.28);
+    add_plus_minus_q(&mut scene, q, &path, true, 0.1, 0.28);
 
     let deg = theta.to_degrees();
     // as the note reads: the turn, |φ|, and how far the added vectors are off

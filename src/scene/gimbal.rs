@@ -458,7 +458,7 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
 /// ±q on S³ (stereographic), the fiber through q, and h(q) on S².
 fn add_linked_views(scene: &mut Scene, q: DQuat, anim: bool) {
     let through = hopf::fiber_through(q);
-    add_plus_minus_q(scene, q, Some(&through), anim, 0.09, 0.25);
+    add_plus_minus_q(scene, q, &through, anim, 0.09, 0.25);
     let fiber = s3::project_circle(&through, s3::DEFAULT_POLE);
     let fiber_color = super::base_point_color(hopf::hopf(q));
     add_projected(scene, "s3", "fiber", anim, &fiber, fiber_color, 0.03);

@@ -760,16 +760,10 @@ const Q_COLOR: Color = Color::rgb(60, 190, 100);
 /// view as it first stands ([`inset_reach`]) is marked by a smaller point
 /// (`s3/off_view`) labelled how far out it is (`−q at |x| = 6.3`, or `at ∞` at the
 /// pole or nearly): where `through`, a great circle of S³ through both (the fiber, the
-/// turn's path), leaves the view on its way there, or without one where its direction
-/// from the origin nears the view's edge. The view never promises ±q and shows one.
-fn add_plus_minus_q(
-    scene: &mut Scene,
-    q: DQuat,
-    through: Option<&S3Circle>,
-    animated: bool,
-    radius: f64,
-    label_lift: f64,
-) {
+/// turn's path), leaves the view on its way there, or, should it not pass through both,
+/// where its direction from the origin nears the view's edge. The view never promises
+/// ±q and shows one.
+fn add_plus_minus_q(scene: &mut Scene, q: DQuat, through: &S3Circle, animated: bool, radius: f64, label_lift: f64) {
     let view = scene.views.iter().find(|v| v.name == "s3").cloned();
     let mut points = Vec::new();
     let mut marks = Vec::new();
@@ -793,8 +787,7 @@ fn add_plus_minus_q(
             continue;
         }
         // (and the way the path runs there, which its label keeps clear of)
-        let (mark, running) = through
-            .and_then(|c| leaves_view(view, c, q * -sign, q * sign))
+        let (mark, running) = leaves_view(view, through, q * -sign, q * sign)
             .unwrap_or_else(|| (toward * inset_reach(view, toward, 0.8), toward));
         marks.push(Point { position: mark, color, radius: radius * 0.6 });
         let text = if out.is_finite() && out < 1e4 {

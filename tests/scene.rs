@@ -876,6 +876,23 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert_eq!(d.hopf.count, 10_000);
     d.set("hopf.seed=3e0").unwrap();
     assert_eq!(d.hopf.seed, 3);
+    // and in a scene file, as on the command line
+    let f = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1e3\nper_ring = 12.0\n", "w.toml").unwrap();
+    assert_eq!((f.hopf.count, f.hopf.per_ring), (1000, 12));
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1e10\n", "w.toml").unwrap_err().0;
+    assert_eq!(e, "w.toml:3:9: invalid value: floating point `1e10`, expected a whole number up to 4294967295");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = -2.0\n", "w.toml").unwrap_err().0;
+    assert_eq!(e, "w.toml:3:9: invalid value: floating point `-2`, expected a whole number, 0 or more");
+    let e = SceneDoc::from_toml("scene = \"s3-grid\"\n[s3-grid]\ndensity = 2.5\n", "w.toml").unwrap_err().0;
+    assert_eq!(e, "w.toml:3:11: invalid type: floating point `2.5`, expected a whole number, 0 or more");
+    // a seed up to what a TOML file can hold again (its integers are signed 64-bit)
+    d.set("hopf.seed=9223372036854775807").unwrap();
+    let e = d.set("hopf.seed=1e19").unwrap_err().0;
+    assert!(e.ends_with("floating point `1e19`, expected a whole number up to 9223372036854775807"), "{e}");
+    let mut saved = SceneDoc::from_toml(&d.to_scene_file("saved"), "saved.toml").unwrap();
+    assert_eq!(saved.hopf.seed, i64::MAX.unsigned_abs());
+    saved.set("hopf.count=2e5").unwrap();
+    assert_eq!(saved.hopf.count, 200_000);
     // scene files: line and column
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 3\nbogus = 1\n", "x.toml").unwrap_err().0;
     assert!(e.starts_with("x.toml:4:1:"), "{e}");

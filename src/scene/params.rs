@@ -109,15 +109,18 @@ pub struct HopfParams {
     #[serde(deserialize_with = "one_of")]
     pub pattern: HopfPattern,
     /// Number of fibers for `great-circle` and `random`.
+    #[serde(deserialize_with = "whole_u32")]
     pub count: u32,
     /// Latitudes (degrees) for `latitudes`.
     pub latitudes_deg: Vec<f64>,
     /// Fibers per latitude.
+    #[serde(deserialize_with = "whole_u32")]
     pub per_ring: u32,
     /// Base points for `points` (normalized; need not be unit).
     #[serde(deserialize_with = "lists_of_numbers")]
     pub points: Vec<[f64; 3]>,
     /// Seed for `random`.
+    #[serde(deserialize_with = "whole_u64")]
     pub seed: u64,
     /// Rotate S³ (base points about x) at this rate; 0 = still.
     pub spin_deg_per_s: f64,
@@ -125,6 +128,7 @@ pub struct HopfParams {
     #[serde(deserialize_with = "numbers")]
     pub pole: [f64; 4],
     /// Points per fiber in exports; 0 = adaptive (chord error < tube radius / 10).
+    #[serde(deserialize_with = "whole_u32")]
     pub samples: u32,
     /// Tube radius of the fibers.
     pub tube_radius: f64,
@@ -157,6 +161,7 @@ impl Default for HopfParams {
 #[serde(default, deny_unknown_fields)]
 pub struct GridParams {
     /// Coordinate values per family (circles per family = density²).
+    #[serde(deserialize_with = "whole_u32")]
     pub density: u32,
     /// Show parallels (red).
     pub parallels: bool,
@@ -327,6 +332,7 @@ pub struct GyroParams {
     /// Sample rate (Hz).
     pub rate_hz: f64,
     /// Seed of the noise.
+    #[serde(deserialize_with = "whole_u64")]
     pub seed: u64,
     /// Length of the run (seconds); the scene shows [0, t].
     pub duration_s: f64,
@@ -689,6 +695,69 @@ where
     Ok(Vec::<Point>::deserialize(d)?.into_iter().map(|p| p.0).collect())
 }
 
+/// serde's `deserialize_with` for a count: a whole number from 0 to `u32::MAX`,
+/// written as an integer or as a float with no fraction (TOML reads `1e4` as a float),
+/// so that a scene file takes what `--set` takes.
+fn whole_u32<'de, D>(d: D) -> Result<u32, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    // (within u32 by the visitor's bound)
+    d.deserialize_any(Whole(u64::from(u32::MAX))).map(|n| n as u32)
+}
+
+/// [`whole_u32`] for a seed: up to `i64::MAX`, the largest integer a TOML file holds,
+/// so that a scene with it can be saved again.
+fn whole_u64<'de, D>(d: D) -> Result<u64, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    d.deserialize_any(Whole(i64::MAX.unsigned_abs()))
+}
+
+/// A whole number from 0 to its field's largest; the message says which bound a number
+/// is past, as a reader would say it.
+struct Whole(u64);
+
+impl serde::de::Visitor<'_> for Whole {
+    type Value = u64;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a whole number, 0 or more")
+    }
+    fn visit_u64<E: serde::de::Error>(self, n: u64) -> Result<u64, E> {
+        if n <= self.0 {
+            Ok(n)
+        } else {
+            let most = format!("a whole number up to {}", self.0);
+            Err(E::invalid_value(serde::de::Unexpected::Unsigned(n), &most.as_str()))
+        }
+    }
+    fn visit_i64<E: serde::de::Error>(self, n: i64) -> Result<u64, E> {
+        match u64::try_from(n) {
+            Ok(n) => self.visit_u64(n),
+            Err(_) => Err(E::invalid_value(serde::de::Unexpected::Signed(n), &self)),
+        }
+    }
+    fn visit_f64<E: serde::de::Error>(self, x: f64) -> Result<u64, E> {
+        // (2^64 is the first float past u64::MAX; every float below it with no
+        // fraction is a whole number that a u64 holds exactly)
+        if x.fract() == 0.0 && (0.0..18_446_744_073_709_551_616.0).contains(&x) {
+            let n = x as u64;
+            if n <= self.0 {
+                return Ok(n);
+            }
+            let most = format!("a whole number up to {}", self.0);
+            return Err(E::invalid_value(serde::de::Unexpected::Float(x), &most.as_str()));
+        }
+        let unexpected = serde::de::Unexpected::Float(x);
+        if x.fract() == 0.0 {
+            Err(E::invalid_value(unexpected, &self))
+        } else {
+            Err(E::invalid_type(unexpected, &self))
+        }
+    }
+}
+
 /// A scene that could not be loaded or is out of bounds: one line naming the place.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]
@@ -732,17 +801,7 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// with serde's names of number types said as a reader would say them.
 fn toml_message(e: &toml::de::Error) -> String {
     let line = e.message().lines().next().unwrap_or("invalid scene file").trim();
-    // (u32: above its range only a positive integer can be; a negative one, a fraction
-    // or a word is told what a count is, the key's own bound checked once it is one)
-    let u32_says = if line.contains("invalid value: integer `") && !line.contains("integer `-") {
-        "expected a whole number up to 4294967295"
-    } else {
-        "expected a whole number, 0 or more"
-    };
-    let line = line
-        .replace("expected u32", u32_says)
-        .replace("expected u64", "expected a whole number, 0 or more")
-        .replace("expected f64", "expected a number");
+    let line = line.replace("expected f64", "expected a number");
     short_floats(&line)
 }
 
@@ -1120,13 +1179,6 @@ impl SceneDoc {
             let list = if holds_list { toml_value(&format!("[{items}]")).ok() } else { None };
             list.unwrap_or_else(|| toml::Value::String(value_text.to_owned()))
         });
-        // `1e4` where the key holds a whole number (TOML reads it as a float): 10000
-        let value = match (section.get(field), value) {
-            (Some(toml::Value::Integer(_)), toml::Value::Float(x)) if x.fract() == 0.0 && x.abs() < 2f64.powi(53) => {
-                toml::Value::Integer(x as i64)
-            }
-            (_, v) => v,
-        };
         section.insert(field.to_owned(), value);
         let doc: Self = whole.try_into().map_err(|e: toml::de::Error| fail(toml_message(&e)))?;
         doc.validate().map_err(|e| fail(e.0))?;

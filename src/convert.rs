@@ -208,8 +208,8 @@ pub enum ValueError {
     /// A zero quaternion.
     #[error("the quaternion is zero and cannot be normalized")]
     ZeroQuaternion,
-    /// A zero rotation axis.
-    #[error("the rotation axis is zero")]
+    /// A zero rotation axis with an angle that is not zero.
+    #[error("the rotation axis is zero (only a zero angle may go with it)")]
     ZeroAxis,
     /// A half-turn asked for as a Gibbs vector, which is infinite there.
     #[error("a half-turn (180°) has no Gibbs vector: n tan(θ/2) is infinite there (mrp and rotvec have one)")]
@@ -385,10 +385,14 @@ impl Converter {
             }
             Kind::AxisAngle => {
                 let n = quat::length(v3);
-                if n == 0.0 {
+                // (no turn about no axis: the identity, as a log may write it)
+                if n == 0.0 && v[3] == 0.0 {
+                    DQuat::IDENTITY
+                } else if n == 0.0 {
                     return Err(ValueError::ZeroAxis);
+                } else {
+                    quat::from_axis_angle(v3 / n, angle(v[3]))
                 }
-                quat::from_axis_angle(v3 / n, angle(v[3]))
             }
             Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
             Kind::Mrp => quat::from_mrp(v3),

@@ -274,7 +274,10 @@ fn axis_angle_a_rotation_vector_mrp_and_a_gibbs_vector_typed_set_the_angles() {
     h.run_steps(2);
     type_and_set(&mut h, "axis, angle (x y z, °)", "0 0 0 30", "Set");
     assert!(near(angles(&h), [90.0, 0.0, 90.0]), "{:?}", angles(&h));
-    assert_eq!(h.state().typed_message.as_deref(), Some("not a rotation: the rotation axis is zero"));
+    assert_eq!(
+        h.state().typed_message.as_deref(),
+        Some("not a rotation: the rotation axis is zero (only a zero angle may go with it)")
+    );
 }
 
 #[test]

@@ -390,8 +390,12 @@ fn bad_input_names_the_row_or_flag() {
     assert_user_error(&versor(&["convert", "--from", "bogus", "--to", "quat"], ""), "\"bogus\": expected quat");
     assert_user_error(
         &versor(&["convert", "--from", "axis-angle", "--to", "quat", "0", "0", "0", "1"], ""),
-        "axis is zero",
+        "axis is zero (only a zero angle may go with it)",
     );
+    // no turn about no axis is the identity, as a log may write it
+    let o = versor(&["convert", "--from", "axis-angle", "--to", "quat", "--degrees", "--", "0", "0", "0", "-0"], "");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "1.0 0.0 0.0 0.0\n");
     // clap's own usage errors: exit 2, one line naming the flag
     assert_user_error(&versor(&["convert", "--to", "quat"], ""), "not provided: --from <KIND>");
     assert_user_error(&versor(&["render", "--scnee", "hopf", "-o", "x.png"], ""), "similar argument exists: '--scene'");

@@ -170,10 +170,15 @@ pub struct Placed<'a> {
 /// just past the one it covers, if that keeps it in its view and clear; one still
 /// covering another takes the nearest clear place within six lines and two of its
 /// widths (in a small picture with large text, as the window's at a large UI scale,
-/// three lines were not always enough). With the `memory`
-/// of the frames before (an animation's, the window's), a label that names a line keeps
-/// its place or glides to a new one (see [`Memory`]); without it each picture is placed
-/// afresh, as a still is.
+/// three lines were not always enough). A label that names a point
+/// ([`Label::point_radius`]) stands just outside it instead, in the one of eight places
+/// round it (above, upper right, right, upper left, left, lower right, below, lower
+/// left, a tenth of a line's cost for each step down that order) that is clear of the
+/// labels before it, off the point, with the least length of the view's drawn lines
+/// under it; where none is clear, it is moved from above the point as other labels
+/// are. With the `memory` of the frames before (an animation's, the window's), a label
+/// that names a line or a point keeps its place or glides to a new one (see
+/// [`Memory`]); without it each picture is placed afresh, as a still is.
 #[must_use]
 pub fn placed<'a>(
     scene: &'a Scene,
@@ -189,13 +194,11 @@ pub fn placed<'a>(
     // its unit direction
     let mut lines: Vec<Option<([f32; 2], [f32; 2])>> = Vec::new();
     // each view's view-projection matrix, through its own camera
-    let vps: Vec<glam::Mat4> = scene
-        .views
-        .iter()
-        .zip(&layout.rects)
-        .enumerate()
-        .map(|(k, (view, r))| r.view_proj(&if k == 0 { *camera } else { Camera::for_view(view) }))
-        .collect();
+    let cams: Vec<Camera> =
+        scene.views.iter().enumerate().map(|(k, view)| if k == 0 { *camera } else { Camera::for_view(view) }).collect();
+    let vps: Vec<glam::Mat4> = cams.iter().zip(&layout.rects).map(|(c, r)| r.view_proj(c)).collect();
+    // each point's label's point, its radius on the screen in pixels
+    let mut points: Vec<Option<f32>> = Vec::new();
     for (k, (view, (r, vp))) in scene.views.iter().zip(layout.rects.iter().zip(&vps)).enumerate() {
         for layer in scene.layers.iter().filter(|l| l.view == view.name) {
             let Content::Labels(labels) = &layer.content else { continue };
@@ -208,6 +211,13 @@ pub fn placed<'a>(
                         let len = dx.hypot(dy);
                         (len > 1e-3).then(|| (a, [dx / len, dy / len]))
                     }));
+                    points.push(label.point_radius.map(|radius| {
+                        // (a sphere's outline is as wide as its radius square to the eye)
+                        let side = (label.position - cams[k].eye).cross(glam::DVec3::Z);
+                        let side = side.try_normalize().unwrap_or(glam::DVec3::X);
+                        r.project(vp, label.position + side * radius)
+                            .map_or(0.0, |edge| (edge[0] - px[0]).hypot(edge[1] - px[1]))
+                    }));
                     out.push(Placed { label, px, view: k });
                 }
             }
@@ -217,7 +227,10 @@ pub fn placed<'a>(
     // the screen (see `ink`)
     let inks: Vec<Vec<Ink>> = (0..scene.views.len())
         .map(|k| {
-            let wanted = out.iter().zip(&lines).any(|(p, l)| p.view == k && l.is_some());
+            let wanted = out
+                .iter()
+                .zip(lines.iter().zip(&points))
+                .any(|(p, (l, o))| p.view == k && (l.is_some() || o.is_some()));
             match (layout.rects.get(k), vps.get(k)) {
                 (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp),
                 _ => Vec::new(),
@@ -233,14 +246,17 @@ pub fn placed<'a>(
     if let Some(m) = memory.as_deref_mut() {
         let rects: Vec<[f32; 4]> = layout.rects.iter().map(|r| [r.x, r.y, r.w, r.h]).collect();
         if m.chosen_in.0 != scene.title || m.chosen_in.1 != rects {
-            *m = Memory { chosen: Default::default(), chosen_in: (scene.title.clone(), rects), gliding: false };
+            *m = Memory { chosen_in: (scene.title.clone(), rects), ..Memory::default() };
         }
         m.gliding = false;
     }
-    for (p, along) in out.iter_mut().zip(lines) {
+    for (p, (along, point)) in out.iter_mut().zip(lines.into_iter().zip(points)) {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
         let r = layout.rects[p.view];
         let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
+        // (where its anchor lands: what a glide is measured from, so that a label whose
+        // side of its line changes glides over rather than jumps)
+        let anchor = p.px;
         if let Some((through, dir)) = along {
             // on the anchor's side, or the other where that has no room across the view
             // (pushed back inside, it would stand on its line: a mark near an inset's edge)
@@ -307,21 +323,70 @@ pub fn placed<'a>(
             if let Some(((c, so), _)) = slid {
                 // from the frame before's place, a share of the way to this one (so
                 // that a move to another place is a glide, not a jump)
-                let target = [c[0] - p.px[0], c[1] - p.px[1]];
-                let shown = kept.map_or(target, |(_, was)| {
-                    let d = [target[0] - was[0], target[1] - was[1]];
-                    let far = d[0].hypot(d[1]);
-                    let by = (GLIDE * far).min(GLIDE_MAX * line) / far.max(1e-6);
-                    if far <= 0.5 { target } else { [was[0] + by * d[0], was[1] + by * d[1]] }
-                });
+                let target = [c[0] - anchor[0], c[1] - anchor[1]];
+                let shown = glide(target, kept.map(|k| k.1), line);
                 if let Some(m) = memory.as_deref_mut() {
                     m.chosen.insert(key, (so, shown));
+                    m.gliding |= shown != target;
+                }
+                p.px = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
+                taken.push((p.px, half));
+                continue;
+            }
+        }
+        // one that names a point stands just outside it, in the first of eight places
+        // round it (above first) that is clear of the others, with the fewest of the
+        // picture's lines under it: lifted above its point, "φ = log R" met the
+        // half-turn's label and was pushed up over the point of the vectors added
+        if let Some(radius) = point {
+            let gap = line * 0.15;
+            let d = std::f32::consts::FRAC_1_SQRT_2 * (radius + gap);
+            let (dx, dy) = (d + half[0], d + half[1]);
+            let (rx, ry) = (radius + gap + half[0], radius + gap + half[1]);
+            let places = [[0.0, -ry], [dx, -dy], [rx, 0.0], [-dx, -dy], [-rx, 0.0], [dx, dy], [0.0, ry], [-dx, dy]];
+            let key = (p.view, p.label.text.clone());
+            let kept = memory.as_deref().and_then(|m| m.points.get(&key).copied());
+            let before = kept.map(|k| k.0.0);
+            // (a place pushed back inside the view may stand on the point)
+            let on_point = |c: [f32; 2]| {
+                let gx = ((c[0] - p.px[0]).abs() - half[0]).max(0.0);
+                let gy = ((c[1] - p.px[1]).abs() - half[1]).max(0.0);
+                gx.hypot(gy) < radius
+            };
+            let candidates: Vec<(usize, [f32; 2])> = places
+                .iter()
+                .map(|o| [(p.px[0] + o[0]).clamp(left, right), (p.px[1] + o[1]).clamp(top, bottom)])
+                .enumerate()
+                .filter(|&(_, c)| clear(c) && !on_point(c))
+                .collect();
+            let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+            for (_, c) in &candidates {
+                (lo, hi) = (
+                    [lo[0].min(c[0] - half[0]), lo[1].min(c[1] - half[1])],
+                    [hi[0].max(c[0] + half[0]), hi[1].max(c[1] + half[1])],
+                );
+            }
+            let near: Vec<Ink> =
+                inks[p.view].iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect();
+            let cost = |&(k, c): &(usize, [f32; 2])| {
+                let (lo, hi) = ([c[0] - half[0], c[1] - half[1]], [c[0] + half[0], c[1] + half[1]]);
+                near.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
+                    + PLACE_COST * k as f32 * line
+                    - if before == Some(k as f32) { POINT_STAY * line } else { 0.0 }
+            };
+            if let Some((k, c)) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied() {
+                let target = [c[0] - p.px[0], c[1] - p.px[1]];
+                let shown = glide(target, kept.map(|k| k.1), line);
+                if let Some(m) = memory.as_deref_mut() {
+                    m.points.insert(key, ((k as f32, 0.0), shown));
                     m.gliding |= shown != target;
                 }
                 p.px = [(p.px[0] + shown[0]).clamp(left, right), (p.px[1] + shown[1]).clamp(top, bottom)];
                 taken.push((p.px, half));
                 continue;
             }
+            // (none clear: from above it, as a label of no point is moved)
+            p.px = [(p.px[0] + places[0][0]).clamp(left, right), (p.px[1] + places[0][1]).clamp(top, bottom)];
         }
         let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], (p.px[1] + k * line).clamp(top, bottom)]);
         // clear of the others and off its line; else clear of the others
@@ -355,18 +420,21 @@ pub fn placed<'a>(
     out
 }
 
-/// Where [`placed`] put each label that names a line on the frame before, for a
-/// sequence of frames (an animation, the window): such a label keeps its place
+/// Where [`placed`] put each label that names a line or a point on the frame before,
+/// for a sequence of frames (an animation, the window): such a label keeps its place
 /// along its line unless another is better by [`STAY`] lines' length of drawn line
-/// under it, and glides to a new one, [`GLIDE`] of the way a frame (at most
+/// under it (round its point, by three quarters of a line), and glides to a new one, [`GLIDE`] of the way a frame (at most
 /// [`GLIDE_MAX`] lines), rather than jumping there. Without it, an animated rig's
 /// labels jumped back and forth between places of about the same cost.
 #[derive(Debug, Clone, Default)]
 pub struct Memory {
     /// (view, the label's count among the view's labels that name a line) → the
-    /// place it chose, (slide, away) in lines, and its offset from its place beside
-    /// its line as shown, in pixels
+    /// place it chose, (slide, away) in lines, and its offset from its anchor as
+    /// shown, in pixels
     chosen: std::collections::HashMap<(usize, usize), Kept>,
+    /// (view, text) of a label that names a point → the place round it it chose (its
+    /// rank in the eight, 0) and its offset from the point as shown, in pixels
+    points: std::collections::HashMap<(usize, String), Kept>,
     /// The scene's title and the views' rectangles they were chosen in: in another
     /// scene or preset, or another shape of picture (a window resized), the labels
     /// start afresh rather than glide in from the places of other labels.
@@ -400,6 +468,27 @@ pub const GLIDE_MAX: f32 = 0.75;
 /// for a label that names a line to leave the place it had on the frame before (see
 /// [`Memory`]).
 pub const STAY: f32 = 2.0;
+
+/// What each place round a point after the first (above it) costs a label that names
+/// the point, in line heights of drawn line under it: ties go above, then to the right.
+const PLACE_COST: f32 = 0.1;
+
+/// [`STAY`] for a label that names a point: such a label is short (`q`), and a place
+/// round its point is a few lines long at most, so two lines of line under it kept
+/// `q` on its fiber, crossed twice, where the place beside it was clear.
+const POINT_STAY: f32 = 0.75;
+
+/// The offset to show a label at on this frame, on its way from `was` (the frame
+/// before's, if any) to `target`: [`GLIDE`] of the way, at most [`GLIDE_MAX`] lines of
+/// `line` pixels, the rest of it once within half a pixel.
+fn glide(target: [f32; 2], was: Option<[f32; 2]>, line: f32) -> [f32; 2] {
+    was.map_or(target, |was| {
+        let d = [target[0] - was[0], target[1] - was[1]];
+        let far = d[0].hypot(d[1]);
+        let by = (GLIDE * far).min(GLIDE_MAX * line) / far.max(1e-6);
+        if far <= 0.5 { target } else { [was[0] + by * d[0], was[1] + by * d[1]] }
+    })
+}
 
 /// How far, in line heights, a label that names a line may slide along it to keep
 /// off the picture's lines (see [`placed`]); the order breaks ties.
@@ -692,13 +781,16 @@ mod tests {
                     let (r, half) = (layout.rects[a.view], width(&a.label.text) * 0.5 + line * 0.2);
                     assert!(a.px[0] - half >= r.x - 1e-3 && a.px[0] + half <= r.x + r.w + 1e-3, "{:?}", a.label.text);
                     let at_edge = (a.px[0] - half - r.x).abs() < 1e-3 || (a.px[0] + half - r.x - r.w).abs() < 1e-3;
-                    // (one beside its line starts off its anchor: see the next test)
-                    let beside = a.label.along.is_some();
+                    // (one beside its line or its point starts off its anchor: see the
+                    // next tests)
+                    let beside = a.label.along.is_some() || a.label.point_radius.is_some();
                     assert!(a.px[0] == p.px[0] || at_edge || beside, "{:?} moved across", a.label.text);
                     // and down or up only by whole lines
                     let dy = (a.px[1] - p.px[1]) / line;
                     assert!(beside || dy == dy.round() && dy.abs() <= 3.0, "{:?}", a.label.text);
                     moved += usize::from(dy != 0.0 && !beside);
+                    // (a point's label that is not above or below it)
+                    moved += usize::from(a.label.point_radius.is_some() && a.px[0] != p.px[0]);
                     // and clear of every label before it, where three lines were enough
                     for b in &apart[..i] {
                         let apart_x = (a.px[0] - b.px[0]).abs() >= (width(&a.label.text) + width(&b.label.text)) * 0.5;
@@ -716,6 +808,77 @@ mod tests {
         }
         // (the exponential map's φ meets its half-turn's label)
         assert!(moved > 0, "no label met another");
+    }
+
+    #[test]
+    fn a_label_for_a_point_stands_just_outside_it_and_nearer_it_than_other_points() {
+        use crate::scene::{SceneName, build};
+        let ((w, h), line) = (PICTURE, LINE);
+        let mut line_turn = SceneDoc::new(SceneName::ExpMap);
+        line_turn.set("exp-map.start_deg=[0, 0, 0]").unwrap();
+        let docs = [
+            SceneDoc::new(SceneName::ExpMap),
+            line_turn,
+            SceneDoc::load("belt-trick").unwrap(),
+            SceneDoc::load("gimbal-lock-ypr").unwrap(),
+            SceneDoc::load("euler-vs-slerp").unwrap(),
+        ];
+        let (mut checked, mut nearer_another) = (0, Vec::new());
+        for doc in &docs {
+            for t in (0..24).map(|k| f64::from(k) * 0.5) {
+                let scene = build(doc, t);
+                let layout = Layout::new(&scene.views, w, h);
+                let camera = Camera::for_view(&scene.views[0]);
+                for p in placed(&scene, &camera, &layout, width, line, &[], None) {
+                    let Some(radius) = p.label.point_radius else { continue };
+                    let rect = layout.rects[p.view];
+                    let cam = if p.view == 0 { camera } else { Camera::for_view(&scene.views[p.view]) };
+                    let vp = rect.view_proj(&cam);
+                    // a point as a disc on the screen: its centre, and its radius as the
+                    // longest of its radii along the world's axes
+                    let disc = |at: glam::DVec3, r: f64| {
+                        let c = rect.project(&vp, at)?;
+                        let reach = [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z]
+                            .iter()
+                            .filter_map(|&u| rect.project(&vp, at + u * r))
+                            .map(|e| (e[0] - c[0]).hypot(e[1] - c[1]))
+                            .fold(0.0f32, f32::max);
+                        Some((c, reach))
+                    };
+                    // how far the text's box stands off a disc (below 0: on it)
+                    let half = [width(&p.label.text) * 0.5, line * 0.5];
+                    let off = |(c, r): ([f32; 2], f32)| {
+                        let gx = ((c[0] - p.px[0]).abs() - half[0]).max(0.0);
+                        let gy = ((c[1] - p.px[1]).abs() - half[1]).max(0.0);
+                        gx.hypot(gy) - r
+                    };
+                    let own = off(disc(p.label.position, radius).unwrap());
+                    let what = format!("{:?} t = {t}: {:?}", doc.scene, p.label.text);
+                    assert!(own > -1.0, "{what} on its point ({own} px)");
+                    assert!(own < line * 0.6, "{what} {own} px off its point");
+                    // the other points drawn in its view (not a surface drawn as one: the
+                    // exponential map's ball)
+                    let others = scene
+                        .layers
+                        .iter()
+                        .filter(|l| l.view == scene.views[p.view].name)
+                        .filter_map(|l| if let Content::Points(ps) = &l.content { Some(ps) } else { None })
+                        .flatten()
+                        .filter(|o| o.radius < 1.0 && (o.position - p.label.position).length() > 1e-9)
+                        .filter_map(|o| disc(o.position, o.radius));
+                    if let Some(nearer) = others.map(off).filter(|&d| d < own).reduce(f32::min) {
+                        nearer_another.push(format!("{what}: {own:.1} px off its point, {nearer:.1} off another"));
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked >= 200, "{checked} labels checked");
+        // (1 of 317; lifted 1.6 lines above their points, about as they were, 23, "φ =
+        // log R" on the point of the vectors added at 2.5 s, as the README's picture
+        // showed it, and the half-turns' labels over φ)
+        assert!(nearer_another.len() * 20 <= checked, "{} of {checked}: {nearer_another:#?}", nearer_another.len());
+        assert!(!nearer_another.iter().any(|m| m.starts_with("ExpMap t = 2.5: \"φ = log R\"")), "{nearer_another:#?}");
     }
 
     #[test]
@@ -832,24 +995,29 @@ mod tests {
         let (w, h) = PICTURE;
         for name in ["euler-vs-slerp", "gimbal-lock-ypr"] {
             let doc = SceneDoc::load(name).unwrap();
-            // how often a label that names a line moves 20 px or more in a frame of 30
-            // fps, against where its anchor moves, over ten seconds
+            // how often a label that names a line or a point moves 20 px or more in a
+            // frame of 30 fps, against where its anchor moves, over ten seconds
             let jumps = |mut memory: Option<Memory>| {
-                let (mut last, mut jumps, mut seen): (Vec<[f32; 2]>, usize, usize) = (Vec::new(), 0, 0);
+                // (each label's view and whether it names a line, and its offset)
+                let mut last: Vec<((usize, bool), [f32; 2])> = Vec::new();
+                let (mut jumps, mut seen) = (0, 0);
                 for f in 0..300 {
                     let scene = build(&doc, f64::from(f) / 30.0);
                     let layout = Layout::new(&scene.views, w, h);
                     let camera = Camera::for_view(&scene.views[0]);
                     let at = placed(&scene, &camera, &layout, width, 20.7, &[], memory.as_mut());
                     let anchors = placed(&scene, &camera, &layout, |_| 0.0, 0.0, &[], None);
+                    // (each with its view and kind: where ±q's point leaves the view its
+                    // label gives way to the mark's, which is another label)
                     let offsets: Vec<_> = at
                         .iter()
                         .zip(&anchors)
-                        .filter(|(a, _)| a.label.along.is_some())
-                        .map(|(a, b)| [a.px[0] - b.px[0], a.px[1] - b.px[1]])
+                        .filter(|(a, _)| a.label.along.is_some() || a.label.point_radius.is_some())
+                        .map(|(a, b)| ((a.view, a.label.along.is_some()), [a.px[0] - b.px[0], a.px[1] - b.px[1]]))
                         .collect();
-                    if offsets.len() == last.len() {
-                        for (o, l) in offsets.iter().zip(&last) {
+                    let same = offsets.len() == last.len() && offsets.iter().zip(&last).all(|(o, l)| o.0 == l.0);
+                    if same {
+                        for ((_, o), (_, l)) in offsets.iter().zip(&last) {
                             jumps += usize::from((o[0] - l[0]).hypot(o[1] - l[1]) >= 20.0);
                             seen += 1;
                         }
@@ -901,9 +1069,15 @@ mod tests {
             assert!(frames < 40 && first != fresh, "{name}: {frames} frames to come to rest");
             let (without, seen) = jumps(None);
             let (with, _) = jumps(Some(Memory::default()));
-            // (105 and 16 without, 3 and 0 with, of 1,495 and 897 label-frames; 3 and 0
-            // before labels slid at all)
-            assert!(seen >= 800 && with * 3 <= without, "{name}: {without} jumps without memory, {with} with");
+            // (137 and 34 without, none with, of 2,079 and 1,485 label-frames, ±q's labels
+            // among them; 9 and 2 with while a glide was measured from the label's place
+            // on its side of its line, not from its anchor: −q's mark's label, its line
+            // running down the screen, leapt over it as the line's tilt changed sides)
+            assert!(
+                seen >= 1000 && with * 400 <= seen,
+                "{name}: {without} jumps without memory, {with} with, of {seen}"
+            );
+            assert!(with * 3 <= without, "{name}: {without} jumps without memory, {with} with");
         }
     }
 

@@ -27,6 +27,9 @@ const PATH_COLOR: Color = Color::rgb(235, 150, 50);
 const NOW_COLOR: Color = Color::rgb(60, 190, 100);
 const NAIVE_COLOR: Color = Color::rgb(150, 150, 160);
 const SURFACE_COLOR: Color = Color::rgb(120, 170, 235);
+/// Radii of the half-turns' points and of φ's.
+const HALF_TURN_RADIUS: f64 = 0.09;
+const NOW_RADIUS: f64 = 0.11;
 
 /// The orientation `exp(s n) q₀` (world-frame turn by `s` about `n` after `q₀`).
 fn turned(n: DVec3, s: f64, q0: DQuat) -> DQuat {
@@ -155,8 +158,8 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         "half_turn",
         false,
         Content::Points(vec![
-            Point { position: enter, color: PATH_COLOR, radius: 0.09 },
-            Point { position: leave, color: PATH_COLOR, radius: 0.09 },
+            Point { position: enter, color: PATH_COLOR, radius: HALF_TURN_RADIUS },
+            Point { position: leave, color: PATH_COLOR, radius: HALF_TURN_RADIUS },
         ]),
     );
     // a start off the line along n: the path is a curve, and rotation vectors added
@@ -200,16 +203,16 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         "world",
         "now/point",
         true,
-        Content::Points(vec![Point { position: phi, color: NOW_COLOR, radius: 0.11 }]),
+        Content::Points(vec![Point { position: phi, color: NOW_COLOR, radius: NOW_RADIUS }]),
     );
     let lift = DVec3::Z * 0.35;
     let mut labels = vec![
-        Label::new(enter + lift, "a half-turn, π u", PATH_COLOR),
-        Label::new(leave + lift, "−π u, the same half-turn", PATH_COLOR),
+        Label::for_point(enter, HALF_TURN_RADIUS, "a half-turn, π u", PATH_COLOR),
+        Label::for_point(leave, HALF_TURN_RADIUS, "−π u, the same half-turn", PATH_COLOR),
     ];
     // φ's own label, but where it would sit on a half-turn's (the note says it then)
     if (phi - enter).length().min((phi - leave).length()) > 0.9 {
-        labels.push(Label::new(phi + lift, "φ = log R", NOW_COLOR));
+        labels.push(Label::for_point(phi, NOW_RADIUS, "φ = log R", NOW_COLOR));
     }
     if phi0.length() > 1e-9 {
         // beside the line of rotation vectors added, which starts there

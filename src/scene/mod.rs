@@ -284,6 +284,12 @@ pub struct Label {
     /// line running up the screen, above one running across, when the anchor is on
     /// it). `None`: the label is centred on its anchor.
     pub along: Option<Line>,
+    /// The radius of a point the label names, centred at `position` (scene units):
+    /// the picture sets the label just outside it, in whichever of eight places
+    /// round it is clear of the labels before it and has the least of the view's
+    /// lines under it, above it first. `None` (with no `along`): the label is
+    /// centred on its anchor.
+    pub point_radius: Option<f64>,
 }
 
 /// A straight line in the world frame: through `point`, along `direction` (any
@@ -306,7 +312,20 @@ impl Label {
     /// ```
     #[must_use]
     pub fn new(position: DVec3, text: impl Into<String>, color: Color) -> Self {
-        Self { position, text: text.into(), color, along: None }
+        Self { position, text: text.into(), color, along: None, point_radius: None }
+    }
+
+    /// A label that names the point of `radius` at `position`: it stands beside the
+    /// point, not on it (see [`Label::point_radius`]).
+    ///
+    /// ```
+    /// # use versor::scene::{Color, Label};
+    /// let l = Label::for_point(glam::DVec3::Z, 0.1, "q", Color::rgb(60, 200, 90));
+    /// assert_eq!((l.position, l.point_radius, l.along), (glam::DVec3::Z, Some(0.1), None));
+    /// ```
+    #[must_use]
+    pub fn for_point(position: DVec3, radius: f64, text: impl Into<String>, color: Color) -> Self {
+        Self { point_radius: Some(radius), ..Self::new(position, text, color) }
     }
 }
 
@@ -753,7 +772,7 @@ fn add_projected(
 const Q_COLOR: Color = Color::rgb(60, 190, 100);
 
 /// Adds `q` (green) and `−q` (magenta) in stereographic projection from −1 to the
-/// `s3` view, as points of `radius` labelled `label_lift` above them (`s3/q`,
+/// `s3` view, as points of `radius` labelled beside them (`s3/q`,
 /// `s3/labels`). One of the two is often far out: the nearer of ±q to the pole
 /// projects beyond the inset (|x| = |v| / (1 + w) grows without bound as w → −1, and
 /// |P(q)| |P(−q)| = 1, so the other is inside the unit ball). So a point off the
@@ -783,7 +802,7 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, through: &S3Circle, animated: b
         let Some(view) = view.as_ref() else { continue };
         // (in sight: within the view's edges, less its label's lift)
         if out.is_finite() && out <= inset_reach(view, toward, 0.95) {
-            labels.push(Label::new(x + DVec3::Z * label_lift, name, color));
+            labels.push(Label::for_point(x, radius, name, color));
             continue;
         }
         // (and the way the path runs there, which its label keeps clear of)

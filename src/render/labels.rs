@@ -211,13 +211,7 @@ pub fn placed<'a>(
                         let len = dx.hypot(dy);
                         (len > 1e-3).then(|| (a, [dx / len, dy / len]))
                     }));
-                    points.push(label.point_radius.map(|radius| {
-                        // (a sphere's outline is as wide as its radius square to the eye)
-                        let side = (label.position - cams[k].eye).cross(glam::DVec3::Z);
-                        let side = side.try_normalize().unwrap_or(glam::DVec3::X);
-                        r.project(vp, label.position + side * radius)
-                            .map_or(0.0, |edge| (edge[0] - px[0]).hypot(edge[1] - px[1]))
-                    }));
+                    points.push(label.point_radius.map(|radius| disc(r, vp, &cams[k], label.position, radius).1));
                     out.push(Placed { label, px, view: k });
                 }
             }
@@ -225,6 +219,26 @@ pub fn placed<'a>(
     }
     // the drawn lines of each view that has a label naming a line, as they run on
     // the screen (see `ink`)
+    // each view's points as discs on the screen, where it has a label that names one
+    // (which keeps off the others where it can)
+    let dots: Vec<Vec<([f32; 2], f32)>> = (0..scene.views.len())
+        .map(|k| {
+            let wanted = out.iter().zip(&points).any(|(p, o)| p.view == k && o.is_some());
+            match (layout.rects.get(k), vps.get(k), cams.get(k)) {
+                (Some(r), Some(vp), Some(cam)) if wanted => scene
+                    .layers
+                    .iter()
+                    .filter(|l| l.view == scene.views[k].name)
+                    .filter_map(|l| if let Content::Points(ps) = &l.content { Some(ps) } else { None })
+                    .flatten()
+                    .map(|o| disc(r, vp, cam, o.position, o.radius))
+                    // (not a surface drawn as a point: the exponential map's ball)
+                    .filter(|d| d.1 < r.h * 0.25)
+                    .collect(),
+                _ => Vec::new(),
+            }
+        })
+        .collect();
     let inks: Vec<Vec<Ink>> = (0..scene.views.len())
         .map(|k| {
             let wanted = out
@@ -353,12 +367,24 @@ pub fn placed<'a>(
                 let gy = ((c[1] - p.px[1]).abs() - half[1]).max(0.0);
                 gx.hypot(gy) < radius
             };
-            let candidates: Vec<(usize, [f32; 2])> = places
+            // (and off the view's other points, where a place is: the gyro's two noses
+            // start as one and part slowly)
+            let on_another = |c: [f32; 2]| {
+                dots[p.view].iter().any(|&(o, r)| {
+                    let gx = ((c[0] - o[0]).abs() - half[0]).max(0.0);
+                    let gy = ((c[1] - o[1]).abs() - half[1]).max(0.0);
+                    (o[0] - p.px[0]).hypot(o[1] - p.px[1]) > 0.5 && gx.hypot(gy) < r
+                })
+            };
+            let mut candidates: Vec<(usize, [f32; 2])> = places
                 .iter()
                 .map(|o| [(p.px[0] + o[0]).clamp(left, right), (p.px[1] + o[1]).clamp(top, bottom)])
                 .enumerate()
                 .filter(|&(_, c)| clear(c) && !on_point(c))
                 .collect();
+            if candidates.iter().any(|&(_, c)| !on_another(c)) {
+                candidates.retain(|&(_, c)| !on_another(c));
+            }
             let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
             for (_, c) in &candidates {
                 (lo, hi) = (
@@ -498,6 +524,15 @@ const SLIDES: [f32; 13] = [0.0, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0, 2.5,
 /// of two lines (36 px at 1280×720) is worth taking off a ring that crosses it (about
 /// 25 px of ring), not off a corner.
 const SLIDE_COST: f32 = 0.25;
+
+/// A sphere of `radius` at `at` as `view_proj` projects it into `r`: its centre and
+/// its radius on the screen, in pixels (its outline as wide as its radius square to
+/// the eye of `camera`); a centre behind the camera is far off the picture.
+fn disc(r: &super::ViewRect, view_proj: &glam::Mat4, camera: &Camera, at: glam::DVec3, radius: f64) -> ([f32; 2], f32) {
+    let Some(c) = r.project(view_proj, at) else { return ([f32::INFINITY; 2], 0.0) };
+    let side = (at - camera.eye).cross(glam::DVec3::Z).try_normalize().unwrap_or(glam::DVec3::X);
+    (c, r.project(view_proj, at + side * radius).map_or(0.0, |e| (e[0] - c[0]).hypot(e[1] - c[1])))
+}
 
 /// A piece of a drawn line on the screen: its ends in target pixels and how much it
 /// counts (its opacity).
@@ -822,6 +857,7 @@ mod tests {
             SceneDoc::load("belt-trick").unwrap(),
             SceneDoc::load("gimbal-lock-ypr").unwrap(),
             SceneDoc::load("euler-vs-slerp").unwrap(),
+            SceneDoc::load("gyro-drift").unwrap(),
         ];
         let (mut checked, mut nearer_another) = (0, Vec::new());
         for doc in &docs {
@@ -867,6 +903,7 @@ mod tests {
                         .filter(|o| o.radius < 1.0 && (o.position - p.label.position).length() > 1e-9)
                         .filter_map(|o| disc(o.position, o.radius));
                     if let Some(nearer) = others.map(off).filter(|&d| d < own).reduce(f32::min) {
+                        assert!(nearer > -1.0, "{what} on another point ({nearer:.1} px)");
                         nearer_another.push(format!("{what}: {own:.1} px off its point, {nearer:.1} off another"));
                     }
                     checked += 1;
@@ -874,9 +911,10 @@ mod tests {
             }
         }
         assert!(checked >= 200, "{checked} labels checked");
-        // (1 of 317; lifted 1.6 lines above their points, about as they were, 23, "φ =
-        // log R" on the point of the vectors added at 2.5 s, as the README's picture
-        // showed it, and the half-turns' labels over φ)
+        // (4 of 365, the gyro's noses as they part among them, and none on another
+        // point; lifted 1.6 lines above their points, about as they stood before, 44,
+        // 25 of them on another: "φ = log R" on the point of the vectors added at 2.5 s,
+        // as the README's picture showed it, and the half-turns' labels over φ)
         assert!(nearer_another.len() * 20 <= checked, "{} of {checked}: {nearer_another:#?}", nearer_another.len());
         assert!(!nearer_another.iter().any(|m| m.starts_with("ExpMap t = 2.5: \"φ = log R\"")), "{nearer_another:#?}");
     }

@@ -142,16 +142,16 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         scene.add("world", path, true, Content::Polylines(vec![line]));
     }
     let err = quat::angle_between(qt, qe).to_degrees();
-    // which body is which, at the noses (one above, one below: at the start they
-    // are one)
-    let lift = DVec3::Z * 0.22;
+    // which body is which, beside the noses (at the start they are one, and the
+    // second label takes another place round it)
+    const NOSE_RADIUS: f64 = 0.035;
     scene.add(
         "world",
         "noses",
         true,
         Content::Points(vec![
-            Point { position: qt * NOSE, color: TRUE_COLOR, radius: 0.035 },
-            Point { position: qe * NOSE, color: ESTIMATE_COLOR, radius: 0.035 },
+            Point { position: qt * NOSE, color: TRUE_COLOR, radius: NOSE_RADIUS },
+            Point { position: qe * NOSE, color: ESTIMATE_COLOR, radius: NOSE_RADIUS },
         ]),
     );
     scene.add(
@@ -159,8 +159,8 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         "labels",
         true,
         Content::Labels(vec![
-            Label::new(qt * NOSE + lift, "true", TRUE_COLOR),
-            Label::new(qe * NOSE - lift, format!("estimate, {err:.1}° off"), ESTIMATE_COLOR),
+            Label::for_point(qt * NOSE, NOSE_RADIUS, "true", TRUE_COLOR),
+            Label::for_point(qe * NOSE, NOSE_RADIUS, format!("estimate, {err:.1}° off"), ESTIMATE_COLOR),
         ]),
     );
     scene.scalar_colored("gyro/error_deg", "estimate off by", err, ESTIMATE_COLOR);

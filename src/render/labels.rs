@@ -353,7 +353,9 @@ pub fn placed<'a>(
         // picture's lines under it: lifted above its point, "φ = log R" met the
         // half-turn's label and was pushed up over the point of the vectors added
         if let Some(radius) = point {
-            let gap = line * 0.15;
+            // (a quarter line: egui centres a row whose descenders reach its foot, and a
+            // "q" at less stood on its point in the window)
+            let gap = line * 0.25;
             let d = std::f32::consts::FRAC_1_SQRT_2 * (radius + gap);
             let (dx, dy) = (d + half[0], d + half[1]);
             let (rx, ry) = (radius + gap + half[0], radius + gap + half[1]);

@@ -913,7 +913,7 @@ mod tests {
             }
         }
         assert!(checked >= 200, "{checked} labels checked");
-        // (4 of 365, the gyro's noses as they part among them, and none on another
+        // (5 of 365, the gyro's noses as they part among them, and none on another
         // point; lifted 1.6 lines above their points, about as they stood before, 44,
         // 25 of them on another: "φ = log R" on the point of the vectors added at 2.5 s,
         // as the README's picture showed it, and the half-turns' labels over φ)

@@ -217,8 +217,6 @@ pub fn placed<'a>(
             }
         }
     }
-    // the drawn lines of each view that has a label naming a line, as they run on
-    // the screen (see `ink`)
     // each view's points as discs on the screen, where it has a label that names one
     // (which keeps off the others where it can)
     let dots: Vec<Vec<([f32; 2], f32)>> = (0..scene.views.len())
@@ -239,6 +237,8 @@ pub fn placed<'a>(
             }
         })
         .collect();
+    // the drawn lines of each view that has a label naming a line or a point, as they
+    // run on the screen (see `ink`)
     let inks: Vec<Vec<Ink>> = (0..scene.views.len())
         .map(|k| {
             let wanted = out
@@ -363,24 +363,20 @@ pub fn placed<'a>(
             let key = (p.view, p.label.text.clone());
             let kept = memory.as_deref().and_then(|m| m.points.get(&key).copied());
             let before = kept.map(|k| k.0.0);
-            // (a place pushed back inside the view may stand on the point)
-            let on_point = |c: [f32; 2]| {
-                let gx = ((c[0] - p.px[0]).abs() - half[0]).max(0.0);
-                let gy = ((c[1] - p.px[1]).abs() - half[1]).max(0.0);
-                gx.hypot(gy) < radius
+            // (how far the box centred at `c` stands off the point `o`)
+            let off = |c: [f32; 2], o: [f32; 2]| {
+                (((c[0] - o[0]).abs() - half[0]).max(0.0)).hypot(((c[1] - o[1]).abs() - half[1]).max(0.0))
             };
+            // (a place pushed back inside the view may stand on the point)
+            let on_point = |c: [f32; 2]| off(c, anchor) < radius;
             // (and off the view's other points, where a place is: the gyro's two noses
             // start as one and part slowly)
             let on_another = |c: [f32; 2]| {
-                dots[p.view].iter().any(|&(o, r)| {
-                    let gx = ((c[0] - o[0]).abs() - half[0]).max(0.0);
-                    let gy = ((c[1] - o[1]).abs() - half[1]).max(0.0);
-                    (o[0] - p.px[0]).hypot(o[1] - p.px[1]) > 0.5 && gx.hypot(gy) < r
-                })
+                dots[p.view].iter().any(|&(o, r)| (o[0] - anchor[0]).hypot(o[1] - anchor[1]) > 0.5 && off(c, o) < r)
             };
             let mut candidates: Vec<(usize, [f32; 2])> = places
                 .iter()
-                .map(|o| [(p.px[0] + o[0]).clamp(left, right), (p.px[1] + o[1]).clamp(top, bottom)])
+                .map(|o| [(anchor[0] + o[0]).clamp(left, right), (anchor[1] + o[1]).clamp(top, bottom)])
                 .enumerate()
                 .filter(|&(_, c)| clear(c) && !on_point(c))
                 .collect();
@@ -403,18 +399,18 @@ pub fn placed<'a>(
                     - if before == Some(k as f32) { POINT_STAY * line } else { 0.0 }
             };
             if let Some((k, c)) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied() {
-                let target = [c[0] - p.px[0], c[1] - p.px[1]];
+                let target = [c[0] - anchor[0], c[1] - anchor[1]];
                 let shown = glide(target, kept.map(|k| k.1), line);
                 if let Some(m) = memory.as_deref_mut() {
                     m.points.insert(key, ((k as f32, 0.0), shown));
                     m.gliding |= shown != target;
                 }
-                p.px = [(p.px[0] + shown[0]).clamp(left, right), (p.px[1] + shown[1]).clamp(top, bottom)];
+                p.px = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
                 taken.push((p.px, half));
                 continue;
             }
             // (none clear: from above it, as a label of no point is moved)
-            p.px = [(p.px[0] + places[0][0]).clamp(left, right), (p.px[1] + places[0][1]).clamp(top, bottom)];
+            p.px = [(anchor[0] + places[0][0]).clamp(left, right), (anchor[1] + places[0][1]).clamp(top, bottom)];
         }
         let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], (p.px[1] + k * line).clamp(top, bottom)]);
         // clear of the others and off its line; else clear of the others
@@ -451,8 +447,9 @@ pub fn placed<'a>(
 /// Where [`placed`] put each label that names a line or a point on the frame before,
 /// for a sequence of frames (an animation, the window): such a label keeps its place
 /// along its line unless another is better by [`STAY`] lines' length of drawn line
-/// under it (round its point, by three quarters of a line), and glides to a new one, [`GLIDE`] of the way a frame (at most
-/// [`GLIDE_MAX`] lines), rather than jumping there. Without it, an animated rig's
+/// under it (round its point, by three quarters of a line), and glides to a new one,
+/// [`GLIDE`] of the way a frame (at most [`GLIDE_MAX`] lines), rather than jumping
+/// there. Without it, an animated rig's
 /// labels jumped back and forth between places of about the same cost.
 #[derive(Debug, Clone, Default)]
 pub struct Memory {

@@ -777,8 +777,8 @@ const Q_COLOR: Color = Color::rgb(60, 190, 100);
 /// projects beyond the inset (|x| = |v| / (1 + w) grows without bound as w → −1, and
 /// |P(q)| |P(−q)| = 1, so the other is inside the unit ball). So a point off the
 /// view as it first stands ([`inset_reach`]) is marked by a smaller point
-/// (`s3/off_view`) labelled how far out it is (`−q at |x| = 6.3`, or `at ∞` at the
-/// pole or nearly): where `through`, a great circle of S³ through both (the fiber, the
+/// (`s3/off_view`) labelled, `label_lift` above it, how far out it is (`−q at |x| =
+/// 6.3`, or `at ∞` at the pole or nearly): where `through`, a great circle of S³ through both (the fiber, the
 /// turn's path), leaves the view on its way there, or, should it not pass through both,
 /// where its direction from the origin nears the view's edge. The view never promises
 /// ±q and shows one.

@@ -257,6 +257,9 @@ pub fn placed<'a>(
     let mut taken = boxes.clone();
     // each view's labels that name a line, counted (what `memory` keeps their places by)
     let mut naming = vec![0usize; scene.views.len()];
+    // the places of the points' labels placed on this frame, which the memory keeps
+    // (so that it holds this frame's labels only, however long the window runs)
+    let mut point_places = std::collections::HashMap::new();
     if let Some(m) = memory.as_deref_mut() {
         let rects: Vec<[f32; 4]> = layout.rects.iter().map(|r| [r.x, r.y, r.w, r.h]).collect();
         if m.chosen_in.0 != scene.title || m.chosen_in.1 != rects {
@@ -360,7 +363,11 @@ pub fn placed<'a>(
             let (dx, dy) = (d + half[0], d + half[1]);
             let (rx, ry) = (radius + gap + half[0], radius + gap + half[1]);
             let places = [[0.0, -ry], [dx, -dy], [rx, 0.0], [-dx, -dy], [-rx, 0.0], [dx, dy], [0.0, ry], [-dx, dy]];
-            let key = (p.view, p.label.text.clone());
+            // (by its first word, which stays while a number after it changes, "estimate,
+            // 12.3° off", and how many before it in its view began so)
+            let word = p.label.text.split([' ', ',']).next().unwrap_or_default().to_owned();
+            let same = point_places.keys().filter(|(v, w, _): &&(usize, String, usize)| *v == p.view && *w == word);
+            let key = (p.view, word.clone(), same.count());
             let kept = memory.as_deref().and_then(|m| m.points.get(&key).copied());
             let before = kept.map(|k| k.0.0);
             // (how far the box centred at `c` stands off the point `o`)
@@ -402,9 +409,9 @@ pub fn placed<'a>(
                 let target = [c[0] - anchor[0], c[1] - anchor[1]];
                 let shown = glide(target, kept.map(|k| k.1), line);
                 if let Some(m) = memory.as_deref_mut() {
-                    m.points.insert(key, ((k as f32, 0.0), shown));
                     m.gliding |= shown != target;
                 }
+                point_places.insert(key, ((k as f32, 0.0), shown));
                 p.px = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
                 taken.push((p.px, half));
                 continue;
@@ -441,6 +448,9 @@ pub fn placed<'a>(
         p.px[1] = p.px[1].clamp(top, bottom);
         taken.push((p.px, half));
     }
+    if let Some(m) = memory {
+        m.points = point_places;
+    }
     out
 }
 
@@ -457,9 +467,11 @@ pub struct Memory {
     /// place it chose, (slide, away) in lines, and its offset from its anchor as
     /// shown, in pixels
     chosen: std::collections::HashMap<(usize, usize), Kept>,
-    /// (view, text) of a label that names a point → the place round it it chose (its
-    /// rank in the eight, 0) and its offset from the point as shown, in pixels
-    points: std::collections::HashMap<(usize, String), Kept>,
+    /// (view, the first word of a label that names a point, how many of the view's
+    /// such labels before it begin with it) → the place round its point it chose (its
+    /// rank in the eight, 0) and its offset from the point as shown, in pixels: the
+    /// last frame's labels only
+    points: std::collections::HashMap<(usize, String, usize), Kept>,
     /// The scene's title and the views' rectangles they were chosen in: in another
     /// scene or preset, or another shape of picture (a window resized), the labels
     /// start afresh rather than glide in from the places of other labels.
@@ -1116,6 +1128,36 @@ mod tests {
             );
             assert!(with * 3 <= without, "{name}: {without} jumps without memory, {with} with");
         }
+    }
+
+    #[test]
+    fn a_points_label_whose_number_changes_keeps_its_place_and_the_memory_stays_small() {
+        use crate::scene::build;
+        let (w, h) = PICTURE;
+        let doc = SceneDoc::load("gyro-drift").unwrap();
+        let mut memory = Memory::default();
+        let (mut last, mut jumps, mut most) = (None::<[f32; 2]>, 0, 0);
+        // ten seconds at 30 fps: "estimate, 12.3° off" is another text every frame
+        for f in 0..300 {
+            let scene = build(&doc, f64::from(f) / 30.0);
+            let layout = Layout::new(&scene.views, w, h);
+            let camera = Camera::for_view(&scene.views[0]);
+            let at = placed(&scene, &camera, &layout, width, 20.7, &[], Some(&mut memory));
+            let p = at.iter().find(|p| p.label.text.starts_with("estimate")).unwrap();
+            // (from its nose as the view sees it)
+            let rect = layout.rects[p.view];
+            let nose = rect.project(&rect.view_proj(&camera), p.label.position).unwrap();
+            let offset = [p.px[0] - nose[0], p.px[1] - nose[1]];
+            if let Some(l) = last {
+                jumps += usize::from((offset[0] - l[0]).hypot(offset[1] - l[1]) >= 20.0);
+            }
+            last = Some(offset);
+            most = most.max(memory.points.len());
+        }
+        // (keyed by the whole text, it was placed afresh each frame, 14 jumps, and the
+        // memory held a place for each text it had had)
+        assert_eq!(most, 2, "the memory held {most} points' places");
+        assert_eq!(jumps, 0, "the estimate's label jumped {jumps} times");
     }
 
     #[test]

@@ -881,6 +881,10 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert_eq!((f.hopf.count, f.hopf.per_ring), (1000, 12));
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1e10\n", "w.toml").unwrap_err().0;
     assert_eq!(e, "w.toml:3:9: invalid value: floating point `1e10`, expected a whole number up to 4294967295");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = 1e300\n", "w.toml").unwrap_err().0;
+    assert_eq!(e, "w.toml:3:9: invalid value: floating point `1e300`, expected a whole number up to 4294967295");
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = inf\n", "w.toml").unwrap_err().0;
+    assert_eq!(e, "w.toml:3:9: invalid type: floating point `inf`, expected a whole number, 0 or more");
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\ncount = -2.0\n", "w.toml").unwrap_err().0;
     assert_eq!(e, "w.toml:3:9: invalid value: floating point `-2`, expected a whole number, 0 or more");
     let e = SceneDoc::from_toml("scene = \"s3-grid\"\n[s3-grid]\ndensity = 2.5\n", "w.toml").unwrap_err().0;

@@ -741,19 +741,17 @@ impl serde::de::Visitor<'_> for Whole {
     fn visit_f64<E: serde::de::Error>(self, x: f64) -> Result<u64, E> {
         // (2^64 is the first float past u64::MAX; every float below it with no
         // fraction is a whole number that a u64 holds exactly)
-        if x.fract() == 0.0 && (0.0..18_446_744_073_709_551_616.0).contains(&x) {
-            let n = x as u64;
-            if n <= self.0 {
-                return Ok(n);
-            }
-            let most = format!("a whole number up to {}", self.0);
-            return Err(E::invalid_value(serde::de::Unexpected::Float(x), &most.as_str()));
-        }
         let unexpected = serde::de::Unexpected::Float(x);
-        if x.fract() == 0.0 {
-            Err(E::invalid_value(unexpected, &self))
-        } else {
-            Err(E::invalid_type(unexpected, &self))
+        if x.fract() != 0.0 || x.is_nan() {
+            // (a fraction, infinity or NaN)
+            return Err(E::invalid_type(unexpected, &self));
+        }
+        if x < 0.0 {
+            return Err(E::invalid_value(unexpected, &self));
+        }
+        match (x < 18_446_744_073_709_551_616.0).then_some(x as u64) {
+            Some(n) if n <= self.0 => Ok(n),
+            _ => Err(E::invalid_value(unexpected, &format!("a whole number up to {}", self.0).as_str())),
         }
     }
 }

@@ -175,7 +175,7 @@ impl egui_wgpu::CallbackTrait for PaintFill {
             px(egui::epaint::ViewportInPixels::from_points(&self.hole, info.pixels_per_point, info.screen_size_px));
         pass.set_pipeline(&f.pipeline);
         pass.set_bind_group(0, &f.bind, &[]);
-        for [x0, y0, x1, y1] in around(all, Some(hole)) {
+        for [x0, y0, x1, y1] in around(all, hole) {
             pass.set_viewport(x0 as f32, y0 as f32, (x1 - x0) as f32, (y1 - y0) as f32, 0.0, 1.0);
             pass.draw(0..3, 0..1);
         }
@@ -183,16 +183,16 @@ impl egui_wgpu::CallbackTrait for PaintFill {
 }
 
 /// The rectangles (`[x0, y0, x1, y1]`, ends excluded) that cover `all` but `hole`:
-/// the bands above and below it, and on its left and right between them. None is
-/// empty.
-fn around(all: [i32; 4], hole: Option<[i32; 4]>) -> Vec<[i32; 4]> {
+/// the bands above and below it, and on its left and right between them (all of it
+/// where the hole misses it). None is empty.
+fn around(all: [i32; 4], hole: [i32; 4]) -> Vec<[i32; 4]> {
     let [x0, y0, x1, y1] = all;
-    let Some([hx0, hy0, hx1, hy1]) = hole else { return if x0 < x1 && y0 < y1 { vec![all] } else { vec![] } };
+    let [hx0, hy0, hx1, hy1] = hole;
     // the hole within `all`
     let (hx0, hx1) = (hx0.clamp(x0, x1), hx1.clamp(x0, x1));
     let (hy0, hy1) = (hy0.clamp(y0, y1), hy1.clamp(y0, y1));
     if hx0 >= hx1 || hy0 >= hy1 {
-        return around(all, None);
+        return if x0 < x1 && y0 < y1 { vec![all] } else { vec![] };
     }
     [[x0, y0, x1, hy0], [x0, hy1, x1, y1], [x0, hy0, hx0, hy1], [hx1, hy0, x1, hy1]]
         .into_iter()
@@ -529,17 +529,19 @@ mod tests {
     #[test]
     fn the_fill_around_the_picture_covers_every_other_pixel_once() {
         let all = [0, 0, 40, 30];
-        for hole in [None, Some([10, 5, 30, 25]), Some([0, 2, 40, 30]), Some([-5, -5, 50, 50]), Some([50, 0, 60, 10])] {
+        // (an empty hole, and one wholly outside: all of it filled)
+        for hole in [[0, 0, 0, 0], [10, 5, 30, 25], [0, 2, 40, 30], [-5, -5, 50, 50], [50, 0, 60, 10]] {
             let parts = around(all, hole);
             for y in 0..30 {
                 for x in 0..40 {
                     let covering =
                         parts.iter().filter(|[a, b, c, d]| (*a..*c).contains(&x) && (*b..*d).contains(&y)).count();
-                    let in_hole = hole.is_some_and(|[a, b, c, d]| (a..c).contains(&x) && (b..d).contains(&y));
+                    let [a, b, c, d] = hole;
+                    let in_hole = (a..c).contains(&x) && (b..d).contains(&y);
                     assert_eq!(covering, usize::from(!in_hole), "pixel ({x}, {y}), hole {hole:?}: {parts:?}");
                 }
             }
         }
-        assert!(around([0, 0, 0, 10], None).is_empty());
+        assert!(around([0, 0, 0, 10], [0, 0, 0, 0]).is_empty());
     }
 }

@@ -320,20 +320,10 @@ pub fn placed<'a>(
                 .filter(|&(c, _)| clear(c) && off_line(c))
                 .collect();
             let padded = [half[0] + pad, half[1] + pad];
-            let within = |c: [f32; 2]| ([c[0] - padded[0], c[1] - padded[1]], [c[0] + padded[0], c[1] + padded[1]]);
-            // only the pieces of line that some candidate's box meets (a rig with its
-            // ghosts has thousands)
-            let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
-            for (c, _) in &candidates {
-                let (a, b) = within(*c);
-                (lo, hi) = ([lo[0].min(a[0]), lo[1].min(a[1])], [hi[0].max(b[0]), hi[1].max(b[1])]);
-            }
-            let near: Vec<Ink> =
-                inks[p.view].iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect();
+            // (a rig with its ghosts has thousands of pieces of line)
+            let near = inks_near(&inks[p.view], candidates.iter().map(|(c, _)| *c), padded);
             let cost = |(c, (s, o)): ([f32; 2], (f32, f32))| {
-                let (lo, hi) = within(c);
-                near.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
-                    + SLIDE_COST * s.hypot(o) * line
+                ink_under(&near, c, padded) + SLIDE_COST * s.hypot(o) * line
                     - if before == Some((s, o)) { STAY * line } else { 0.0 }
             };
             let slid = candidates.into_iter().map(|c| (c, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1));
@@ -390,19 +380,9 @@ pub fn placed<'a>(
             if candidates.iter().any(|&(_, c)| !on_another(c)) {
                 candidates.retain(|&(_, c)| !on_another(c));
             }
-            let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
-            for (_, c) in &candidates {
-                (lo, hi) = (
-                    [lo[0].min(c[0] - half[0]), lo[1].min(c[1] - half[1])],
-                    [hi[0].max(c[0] + half[0]), hi[1].max(c[1] + half[1])],
-                );
-            }
-            let near: Vec<Ink> =
-                inks[p.view].iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect();
+            let near = inks_near(&inks[p.view], candidates.iter().map(|(_, c)| *c), half);
             let cost = |&(k, c): &(usize, [f32; 2])| {
-                let (lo, hi) = ([c[0] - half[0], c[1] - half[1]], [c[0] + half[0], c[1] + half[1]]);
-                near.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum::<f32>()
-                    + PLACE_COST * k as f32 * line
+                ink_under(&near, c, half) + PLACE_COST * k as f32 * line
                     - if before == Some(k as f32) { POINT_STAY * line } else { 0.0 }
             };
             if let Some((k, c)) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied() {
@@ -459,8 +439,8 @@ pub fn placed<'a>(
 /// along its line unless another is better by [`STAY`] lines' length of drawn line
 /// under it (round its point, by three quarters of a line), and glides to a new one,
 /// [`GLIDE`] of the way a frame (at most [`GLIDE_MAX`] lines), rather than jumping
-/// there. Without it, an animated rig's
-/// labels jumped back and forth between places of about the same cost.
+/// there. Without it, an animated rig's labels jumped back and forth between places
+/// of about the same cost.
 #[derive(Debug, Clone, Default)]
 pub struct Memory {
     /// (view, the label's count among the view's labels that name a line) → the
@@ -616,6 +596,27 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
         }
     }
     out
+}
+
+/// The pieces of `inks` that meet the box of half extents `half` about some of
+/// `centres` (the places a label may take), so that each place is measured against
+/// those alone.
+fn inks_near(inks: &[Ink], centres: impl Iterator<Item = [f32; 2]>, half: [f32; 2]) -> Vec<Ink> {
+    let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+    for c in centres {
+        (lo, hi) = (
+            [lo[0].min(c[0] - half[0]), lo[1].min(c[1] - half[1])],
+            [hi[0].max(c[0] + half[0]), hi[1].max(c[1] + half[1])],
+        );
+    }
+    inks.iter().copied().filter(|&(a, b, _)| clipped_length(a, b, lo, hi) > 0.0).collect()
+}
+
+/// The length of `inks` inside the box of half extents `half` about `c`, each piece
+/// counted by its weight: how much of the picture's lines a label there would cover.
+fn ink_under(inks: &[Ink], c: [f32; 2], half: [f32; 2]) -> f32 {
+    let (lo, hi) = ([c[0] - half[0], c[1] - half[1]], [c[0] + half[0], c[1] + half[1]]);
+    inks.iter().map(|&(a, b, weight)| weight * clipped_length(a, b, lo, hi)).sum()
 }
 
 /// The length of the part of the segment from `a` to `b` inside the box from `lo` to

@@ -778,10 +778,10 @@ const Q_COLOR: Color = Color::rgb(60, 190, 100);
 /// |P(q)| |P(−q)| = 1, so the other is inside the unit ball). So a point off the
 /// view as it first stands ([`inset_reach`]) is marked by a smaller point
 /// (`s3/off_view`) labelled, `label_lift` above it, how far out it is (`−q at |x| =
-/// 6.3`, or `at ∞` at the pole or nearly): where `through`, a great circle of S³ through both (the fiber, the
-/// turn's path), leaves the view on its way there, or, should it not pass through both,
-/// where its direction from the origin nears the view's edge. The view never promises
-/// ±q and shows one.
+/// 6.3`, or `at ∞` at the pole or nearly): where `through`, a great circle of S³
+/// through both (the fiber, the turn's path), leaves the view on its way there, or,
+/// should it not pass through both, where its direction from the origin nears the
+/// view's edge. The view never promises ±q and shows one.
 fn add_plus_minus_q(scene: &mut Scene, q: DQuat, through: &S3Circle, animated: bool, radius: f64, label_lift: f64) {
     let view = scene.views.iter().find(|v| v.name == "s3").cloned();
     let mut points = Vec::new();
@@ -800,7 +800,7 @@ fn add_plus_minus_q(scene: &mut Scene, q: DQuat, through: &S3Circle, animated: b
             -crate::math::s3::project(q * -sign, crate::math::s3::DEFAULT_POLE).normalize_or(DVec3::X)
         };
         let Some(view) = view.as_ref() else { continue };
-        // (in sight: within the view's edges, less its label's lift)
+        // (in sight: within the view's edges, with room round it for its label)
         if out.is_finite() && out <= inset_reach(view, toward, 0.95) {
             labels.push(Label::for_point(x, radius, name, color));
             continue;
@@ -874,8 +874,7 @@ fn leaves_view(view: &View, c: &S3Circle, from: DQuat, to: DQuat) -> Option<(DVe
     // that point is in one of them; where it is `to` itself (at infinity: both halves
     // alike) always the same way, which is the way a rig's fiber takes as q comes to
     // the identity with q_z > 0, so that a demonstration resting there keeps its mark
-    let pole = crate::math::s3::DEFAULT_POLE - c.center;
-    let t_pole = pole.dot(c.v).atan2(pole.dot(c.u));
+    let t_pole = at(crate::math::s3::DEFAULT_POLE);
     let ahead = |t: f64| (t - t_from).rem_euclid(std::f64::consts::TAU);
     exit(if ahead(t_pole) <= ahead(t_to) + 1e-9 { -1.0 } else { 1.0 })
 }

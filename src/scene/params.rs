@@ -739,8 +739,6 @@ impl serde::de::Visitor<'_> for Whole {
         }
     }
     fn visit_f64<E: serde::de::Error>(self, x: f64) -> Result<u64, E> {
-        // (2^64 is the first float past u64::MAX; every float below it with no
-        // fraction is a whole number that a u64 holds exactly)
         let unexpected = serde::de::Unexpected::Float(x);
         if x.fract() != 0.0 || x.is_nan() {
             // (a fraction, infinity or NaN)
@@ -749,6 +747,8 @@ impl serde::de::Visitor<'_> for Whole {
         if x < 0.0 {
             return Err(E::invalid_value(unexpected, &self));
         }
+        // (2^64 is the first float past u64::MAX; every float below it with no
+        // fraction is a whole number that a u64 holds exactly)
         match (x < 18_446_744_073_709_551_616.0).then_some(x as u64) {
             Some(n) if n <= self.0 => Ok(n),
             _ => Err(E::invalid_value(unexpected, &format!("a whole number up to {}", self.0).as_str())),
@@ -1169,13 +1169,15 @@ impl SceneDoc {
         let holds_list =
             matches!(section.get(field), Some(toml::Value::Array(_))) || (table == "camera" && field == "target");
         let value = typed.unwrap_or_else(|| {
-            let items = if value_text.contains(',') {
-                value_text.to_owned()
-            } else {
-                value_text.split_whitespace().collect::<Vec<_>>().join(",")
-            };
-            let list = if holds_list { toml_value(&format!("[{items}]")).ok() } else { None };
-            list.unwrap_or_else(|| toml::Value::String(value_text.to_owned()))
+            let list = holds_list.then(|| {
+                let items = if value_text.contains(',') {
+                    value_text.to_owned()
+                } else {
+                    value_text.split_whitespace().collect::<Vec<_>>().join(",")
+                };
+                toml_value(&format!("[{items}]")).ok()
+            });
+            list.flatten().unwrap_or_else(|| toml::Value::String(value_text.to_owned()))
         });
         section.insert(field.to_owned(), value);
         let doc: Self = whole.try_into().map_err(|e: toml::de::Error| fail(toml_message(&e)))?;

@@ -1362,11 +1362,15 @@ fn monkey(h: &mut Harness<'_, VersorApp>, size: egui::Vec2, seed: u64, events: u
     }
 }
 
-/// How many rounds of fresh random events each monkey test plays: 1, or
-/// `VERSOR_MONKEY_ROUNDS` for a longer hunt than CI's (a failure's captured output names
-/// the scene and the round, whose seed follows from them).
-fn monkey_rounds() -> u64 {
-    std::env::var("VERSOR_MONKEY_ROUNDS").ok().and_then(|v| v.parse().ok()).unwrap_or(1)
+/// Which rounds of random events each monkey test plays: round 0 alone, or
+/// `VERSOR_MONKEY_ROUNDS` of them for a longer hunt than CI's, from round
+/// `VERSOR_MONKEY_FIRST` (0 unless set), so that a later hunt plays events an earlier
+/// one did not (a failure's captured output names the scene and the round, whose seed
+/// follows from them).
+fn monkey_rounds() -> std::ops::Range<u64> {
+    let var = |name: &str, default| std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default);
+    let first = var("VERSOR_MONKEY_FIRST", 0);
+    first..first.saturating_add(var("VERSOR_MONKEY_ROUNDS", 1))
 }
 
 #[test]
@@ -1378,7 +1382,7 @@ fn random_clicks_drags_keys_and_text_never_panic() {
         let opts = options(scene);
         let mut h = Harness::builder().with_size(SIZE).build_eframe(move |cc| VersorApp::new(cc, opts));
         h.run_steps(2);
-        for round in 0..monkey_rounds() {
+        for round in monkey_rounds() {
             eprintln!("{scene}, round {round}");
             monkey(&mut h, SIZE, 0x5eed + k as u64 + 1000 * round, 300);
         }
@@ -1394,7 +1398,7 @@ fn random_input_on_the_drawn_window_never_panics() {
     let mut h = gpu_harness(opts, SIZE);
     h.state_mut().set_rough_while_moving(true);
     h.run_steps(2);
-    for round in 0..monkey_rounds() {
+    for round in monkey_rounds() {
         eprintln!("nested-tori, round {round}");
         monkey(&mut h, SIZE, 0xd1ce + 1000 * round, 150);
     }
@@ -1410,7 +1414,7 @@ fn random_input_on_the_drawn_window_never_panics() {
     h.run_steps(2);
     // (spinning, it is drawn rough from the start)
     assert_eq!(h.state().rough_samples(), Some(1));
-    for round in 0..monkey_rounds() {
+    for round in monkey_rounds() {
         eprintln!("600 spinning fibers, round {round}");
         monkey(&mut h, small, 0xbead + 1000 * round, 60);
     }

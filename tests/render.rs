@@ -816,6 +816,46 @@ fn a_layer_that_shows_its_hidden_parts_shows_them_faintly_through_what_hides_the
 }
 
 #[test]
+fn base_points_on_the_far_side_of_s2_are_seen_dimmer_through_its_globe() {
+    let Some(gpu) = gpu() else { return };
+    let (w, h) = (960u32, 540u32);
+    let s = scene::build(&SceneDoc::load("nested-tori").unwrap(), 0.0);
+    let mut bare = s.clone();
+    bare.layers.retain(|l| l.path != "shell");
+    assert_eq!(bare.layers.len() + 1, s.layers.len(), "the S² view has one globe");
+    let cam = render::Camera::for_view(&s.views[0]);
+    let target = offscreen::Target::new(&gpu.device, w, h).unwrap();
+    let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
+    let (with, without) = (picture(&gpu, &target, &r, &s, &cam), picture(&gpu, &target, &r, &bare, &cam));
+    let k = s.views.iter().position(|v| v.name == "s2").unwrap();
+    let rect = render::Layout::new(&s.views, w, h).rects[k];
+    let s2_cam = render::Camera::for_view(&s.views[k]);
+    let vp = rect.view_proj(&s2_cam);
+    let eye = (s2_cam.eye - s2_cam.target).normalize();
+    let points = s.layers.iter().find(|l| l.view == "s2" && l.path == "base_points").unwrap();
+    let scene::Content::Points(points) = &points.content else { panic!("base points are points") };
+    // each point's centre pixel with the globe and without it, by which side it is on
+    let (mut near, mut far) = (Vec::new(), Vec::new());
+    for p in points {
+        let side = p.position.normalize().dot(eye);
+        let [x, y] = rect.project(&vp, p.position).unwrap();
+        let (a, b) = (with.get_pixel(x as u32, y as u32).0, without.get_pixel(x as u32, y as u32).0);
+        let change = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap();
+        if side > 0.3 {
+            near.push(change);
+        } else if side < -0.3 {
+            far.push(change);
+        }
+    }
+    assert!(near.len() >= 10 && far.len() >= 10, "{} near, {} far", near.len(), far.len());
+    // the near side in front of the globe, as drawn without it
+    assert!(near.iter().all(|&c| c <= 3), "near-side points changed: {near:?}");
+    // the far side through it (but where a near point stands in front of a far one)
+    let dimmed = far.iter().filter(|&&c| c >= 12).count();
+    assert!(dimmed * 5 >= far.len() * 4, "{dimmed} of {} far-side points seen through the globe: {far:?}", far.len());
+}
+
+#[test]
 fn a_target_too_small_for_the_insets_draws_without_them() {
     let Some(gpu) = gpu() else { return };
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);

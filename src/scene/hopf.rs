@@ -295,6 +295,19 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
     }
     scene.add("s2", "base_points", animated, Content::Points(points));
     sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
+    // a faint glass globe just inside the base points: those on its far side are seen
+    // through it, dimmer, those on the near side in front of it (many thousand points
+    // read as a speckle of both sides' colours otherwise)
+    scene.add(
+        "s2",
+        "shell",
+        false,
+        Content::Points(vec![Point {
+            position: DVec3::ZERO,
+            color: super::Color::rgb(150, 150, 160).with_alpha(70),
+            radius: 0.995,
+        }]),
+    );
     // any two fibers link once (−1 as versor orients them): counted, exactly, for the
     // first two (none where they are one fiber)
     if let [a, b, ..] = bases[..] {

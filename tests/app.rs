@@ -731,6 +731,46 @@ fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
 }
 
 #[test]
+fn the_labels_over_the_picture_keep_off_the_views_titles() {
+    // the belt trick's "q at |x| = 4.5" mark, at its inset's top edge, lay over the
+    // inset's title in the window at 5.69 s
+    let mut checked = 0;
+    for (scene, period) in [("belt-trick", 10.0), ("gimbal-lock-ypr", 10.0), ("euler-vs-slerp", 8.0), ("exp-map", 12.0)]
+    {
+        for size in [SIZE, egui::vec2(800.0, 600.0)] {
+            let opts = options(scene);
+            let mut h = Harness::builder().with_size(size).build_eframe(move |cc| VersorApp::new(cc, opts));
+            h.state_mut().playing = true;
+            h.run_steps(2);
+            // playing from moments across the cycle, a label's glide to a new place
+            // checked at every frame too
+            for frame in 0..16 * 12 {
+                if frame % 12 == 0 {
+                    h.state_mut().time = period * f64::from(frame / 12) / 16.0 + 0.09;
+                }
+                h.run_steps(1);
+                let text = h.state().overlay_text();
+                let n = h.state().scene().views.len();
+                let (titles, labels) = text.split_at(n.min(text.len()));
+                assert_eq!(titles.len(), n, "{scene}: a title a view");
+                for (label, at) in labels {
+                    for (title, t) in titles {
+                        // (rectangles that only touch are apart)
+                        assert!(
+                            !at.shrink(0.5).intersects(*t),
+                            "{scene} at {:.2} s in {size:?}: {label:?} at {at:?} over the title {title:?} at {t:?}",
+                            h.state().time
+                        );
+                    }
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 500, "{checked} labels");
+}
+
+#[test]
 fn a_still_scene_greys_its_play_controls_until_it_moves() {
     use egui_kittest::kittest::NodeT;
     let mut h = harness("nested-tori");

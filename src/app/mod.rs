@@ -290,6 +290,9 @@ pub struct VersorApp {
     /// Where the labels stood last frame, so that an animated rig's labels keep their
     /// places (a cell: they are drawn from `&self`).
     labels_memory: std::cell::RefCell<crate::render::labels::Memory>,
+    /// The views' titles and the labels the last frame wrote over the picture, and
+    /// where (see [`VersorApp::overlay_text`]).
+    overlay_text: std::cell::RefCell<Vec<(String, egui::Rect)>>,
 }
 
 impl VersorApp {
@@ -406,6 +409,7 @@ impl VersorApp {
             fitted: None,
             picture_px: (0, 0),
             labels_memory: std::cell::RefCell::default(),
+            overlay_text: std::cell::RefCell::default(),
             adapter: cc
                 .wgpu_render_state
                 .as_ref()
@@ -623,6 +627,14 @@ impl VersorApp {
     #[must_use]
     pub fn picture_draws(&self) -> (u64, u64, bool) {
         self.viewport.as_ref().map_or((0, 0, false), |v| (v.draws, v.rough_draws, v.showing_rough))
+    }
+
+    /// The views' titles and the scene's labels that the last frame wrote over the
+    /// picture, each with the rectangle it took, in window points: the titles first,
+    /// then the labels.
+    #[must_use]
+    pub fn overlay_text(&self) -> Vec<(String, egui::Rect)> {
+        self.overlay_text.borrow().clone()
     }
 
     /// Samples a pixel of the rough picture last drawn, if one was: one for scenes

@@ -825,7 +825,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let width = text_width(text);
         if width > room { egui::FontId::proportional((font.size * room / width).max(pt(8.0))) } else { font.clone() }
     };
-    let mut main_title = None;
+    let mut titles = Vec::new();
     for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
         let vr = view_rect(r);
         if k > 0 {
@@ -837,11 +837,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             (vr.left_top() + egui::vec2(pt(6.0), pt(4.0)), pt(12.0))
         };
         let title_font = fitting(&view.title, vr.width() - margin);
-        let at = halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
-        if k == 0 {
-            main_title = Some(at);
-        }
+        titles.push(halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain));
     }
+    let mut drawn: Vec<(String, egui::Rect)> =
+        scene.views.iter().zip(&titles).map(|(v, &at)| (v.title.clone(), at)).collect();
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
     let top = main.left_top() + egui::vec2(pt(8.0), pt(32.0));
@@ -869,13 +868,14 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     // (measured in the picture's pixels, as the labels are placed)
     let label_px = |t: &str| text_width(t) * ppp;
-    // (the card and the main view's title in the picture's pixels, which the labels
-    // keep off: in a short window the rig's lock warning, kept below the picture's
-    // top, lay over the title)
+    // (the card and the views' titles in the picture's pixels, which the labels keep
+    // off: in a short window the rig's lock warning, kept below the picture's top, lay
+    // over the main title, and the belt trick's "q at |x| = 4.5", at its inset's top
+    // edge, over the inset's)
     let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
     let avoid: Vec<[f32; 4]> = card
         .into_iter()
-        .chain(main_title)
+        .chain(titles)
         .map(|c| {
             let (a, b) = (to_pixels(c.min), to_pixels(c.max));
             [a.x, a.y, b.x, b.y]
@@ -886,7 +886,7 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     let line = font.size * 1.15 * ppp;
     for p in crate::render::labels::placed(scene, &camera, layout, label_px, line, avoid.as_slice(), Some(&mut memory))
     {
-        halo_text(
+        let at = halo_text(
             &painter,
             to_points(p.px),
             egui::Align2::CENTER_CENTER,
@@ -894,7 +894,9 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             &font,
             coloured(p.label.color),
         );
+        drawn.push((p.label.text.clone(), at));
     }
+    *app.overlay_text.borrow_mut() = drawn;
     // (a still window draws only on change: a label on its way needs the next frame)
     if memory.is_gliding() {
         ui.ctx().request_repaint();

@@ -289,6 +289,14 @@ pub fn placed<'a>(
             (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
         };
         let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t));
+        // where a label on its way to a new place would be shown, `shown` from its
+        // anchor: there, or at the place itself where the glide would pass over a title
+        // or the key (the belt trick's "q at |x|", its anchor racing along the inset's
+        // edge as q nears the pole, ran over its inset's title)
+        let via = |shown: [f32; 2], target: [f32; 2]| {
+            let at = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
+            if boxes.iter().any(|b| covers(at, b)) { target } else { shown }
+        };
         // off its own line, where it has one
         let off_line = |c: [f32; 2]| {
             along.is_none_or(|(through, dir)| {
@@ -331,7 +339,7 @@ pub fn placed<'a>(
                 // from the frame before's place, a share of the way to this one (so
                 // that a move to another place is a glide, not a jump)
                 let target = [c[0] - anchor[0], c[1] - anchor[1]];
-                let shown = glide(target, kept.map(|k| k.1), line);
+                let shown = via(glide(target, kept.map(|k| k.1), line), target);
                 if let Some(m) = memory.as_deref_mut() {
                     m.chosen.insert(key, (so, shown));
                     m.gliding |= shown != target;
@@ -387,7 +395,7 @@ pub fn placed<'a>(
             };
             if let Some((k, c)) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied() {
                 let target = [c[0] - anchor[0], c[1] - anchor[1]];
-                let shown = glide(target, kept.map(|k| k.1), line);
+                let shown = via(glide(target, kept.map(|k| k.1), line), target);
                 if let Some(m) = memory.as_deref_mut() {
                     m.gliding |= shown != target;
                 }
@@ -704,6 +712,55 @@ fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> 
     })
 }
 
+/// What [`draw`]'s labels keep off, `[x0, y0, x1, y1]` in pixels, for text `px` high
+/// that `width` measures in lines `height` tall: the card of the colour key (top left,
+/// so that the circles running through the corner do not cross it) and the insets'
+/// titles (the belt trick's "q at |x| = 4.5", at its inset's top edge, lay over "q(t)
+/// and −q(t) on S³" in the window).
+fn kept_clear(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Vec<[f32; 4]> {
+    let card = legend_card(scene, layout, px, &width);
+    card.into_iter().chain(inset_titles(scene, layout, px, &width, height).into_iter().map(|t| t.covers)).collect()
+}
+
+/// An inset's title as [`draw`] writes it.
+struct Title<'a> {
+    text: &'a str,
+    /// Its top-left corner, pixels.
+    at: (f32, f32),
+    /// Its size, pixels: smaller where the inset is too narrow for it (as the window
+    /// does).
+    px: f32,
+    /// The box it covers, `[x0, y0, x1, y1]`.
+    covers: [f32; 4],
+}
+
+/// The inset views' titles as [`draw`] writes them, for text `px` high that `width`
+/// measures in lines `height` tall.
+fn inset_titles<'a>(
+    scene: &'a Scene,
+    layout: &Layout,
+    px: f32,
+    width: impl Fn(&str) -> f32,
+    height: f32,
+) -> Vec<Title<'a>> {
+    scene
+        .views
+        .iter()
+        .zip(&layout.rects)
+        .skip(1)
+        .filter(|(_, r)| !r.is_empty())
+        .map(|(view, r)| {
+            let room = r.w - px * 0.8;
+            let fit = (room / (width(&view.title) * 0.9)).min(1.0);
+            let size = (px * 0.9 * fit).max(8.0);
+            let (x, y) = (r.x + px * 0.4, r.y + px * 0.3);
+            let scale = size / px;
+            let covers = [x, y, x + width(&view.title) * scale, y + height * scale];
+            Title { text: &view.title, at: (x, y), px: size, covers }
+        })
+        .collect()
+}
+
 /// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
 /// (bottom left) and the inset titles over `img`,
 /// laid out as [`Layout`] lays the views out on an image of its size, in `theme`'s
@@ -715,20 +772,14 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     let px = text_px(w, h);
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
-    for (view, r) in scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty()) {
-        // smaller where the inset is too narrow for it (as the window does)
-        let size = px * 0.9;
-        let room = r.w - px * 0.8;
-        let fit = (room / (width(&view.title) * 0.9)).min(1.0);
-        let style =
-            Style { px: (size * fit).max(8.0), centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-        draw_text(img, &font, &view.title, (r.x + px * 0.4, r.y + px * 0.3), style);
+    let titles = inset_titles(scene, &layout, px, width, scaled.ascent() - scaled.descent());
+    for t in &titles {
+        let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
+        draw_text(img, &font, t.text, t.at, style);
     }
     let main = layout.rects[0];
-    // the colour key, top left, on a card (so that the circles running through the
-    // corner do not cross it), which the labels keep off
-    let card = legend_card(scene, &layout, px, width);
-    for p in placed(scene, camera, &layout, width, px * 1.15, card.as_slice(), memory) {
+    let avoid = kept_clear(scene, &layout, px, width, scaled.ascent() - scaled.descent());
+    for p in placed(scene, camera, &layout, width, px * 1.15, &avoid, memory) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
@@ -747,7 +798,8 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
             draw_text(img, &font, line, (main.x + px * 0.7, bottom), style);
         }
     }
-    if let Some([x0, y0, x1, y1]) = card {
+    // the colour key on its card, top left
+    if let Some([x0, y0, x1, y1]) = legend_card(scene, &layout, px, width) {
         for y in (y0.max(0.0) as u32)..(y1.min(h as f32) as u32) {
             for x in (x0.max(0.0) as u32)..(x1.min(w as f32) as u32) {
                 let p = img.get_pixel_mut(x, y);
@@ -1192,6 +1244,48 @@ mod tests {
             }
         }
         assert!(checked > 0);
+    }
+
+    #[test]
+    fn labels_keep_off_the_insets_titles_while_they_move_too() {
+        use crate::scene::{SceneName, build};
+        let Ok(font) = FontRef::try_from_slice(FONT) else { panic!("the font loads") };
+        let mut checked = 0;
+        // the belt trick's "q at |x|" mark, at its inset's top edge, lay over "q(t)
+        // and −q(t) on S³" in the window, and glided over it as its anchor raced along
+        // the edge while q neared the pole
+        for (w, h) in [(320, 180), (993, 670), (1280, 720)] {
+            let px = text_px(w, h);
+            let scaled = font.as_scaled(PxScale::from(px));
+            let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
+            let height = scaled.ascent() - scaled.descent();
+            let line = px * 1.15;
+            for name in [SceneName::DoubleCover, SceneName::Gimbal, SceneName::ExpMap] {
+                let mut doc = SceneDoc::new(name);
+                doc.gimbal.demo = crate::scene::params::GimbalDemo::IntoLock;
+                let mut memory = Memory::default();
+                for frame in 0..240 {
+                    let t = f64::from(frame) / 24.0;
+                    let scene = build(&doc, t);
+                    let layout = Layout::new(&scene.views, w, h);
+                    let camera = Camera::for_view(&scene.views[0]);
+                    let avoid = kept_clear(&scene, &layout, px, width, height);
+                    let titles = inset_titles(&scene, &layout, px, width, height);
+                    for p in placed(&scene, &camera, &layout, width, line, &avoid, Some(&mut memory)) {
+                        let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
+                        for &Title { text: title, covers: [x0, y0, x1, y1], .. } in &titles {
+                            let off = p.px[0] + half[0] <= x0 + 1e-3
+                                || p.px[0] - half[0] >= x1 - 1e-3
+                                || p.px[1] + half[1] <= y0 + 1e-3
+                                || p.px[1] - half[1] >= y1 - 1e-3;
+                            assert!(off, "{name:?} at {w}x{h}, t = {t:.2}: {:?} over {title:?}", p.label.text);
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000, "{checked}");
     }
 
     #[test]

@@ -4,7 +4,7 @@ use super::params::{GimbalDemo, GimbalParams};
 use super::shapes::{AXIS_COLORS, aircraft, body_axes};
 use super::{
     Arrow, Circle, Color, Content, Label, Line, Point, Polyline, Scene, SceneName, View, add_plus_minus_q,
-    add_projected, main_view, s2_view, sphere_wire,
+    add_projected, main_view, s2_globe, s2_view, sphere_wire,
 };
 use crate::math::euler::{self, Axis, EulerSequence, Frame};
 use crate::math::{hopf, quat, s3};
@@ -471,5 +471,5 @@ fn add_linked_views(scene: &mut Scene, q: DQuat, anim: bool) {
         anim,
         Content::Arrows(vec![Arrow { origin: DVec3::ZERO, vector: dir, color: AXIS_COLORS[2], tube_radius: 0.015 }]),
     );
-    sphere_wire(scene, "s2", "sphere", Color::rgb(150, 150, 160).with_alpha(160));
+    s2_globe(scene);
 }

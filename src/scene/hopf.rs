@@ -2,8 +2,8 @@
 
 use super::params::{HopfParams, HopfPattern, unit_quat, unit3};
 use super::{
-    Content, Point, Scene, SceneName, base_point_color, clip_projected, color_from_lon_z, main_view, s2_view,
-    sphere_wire, split_projected,
+    Content, Point, Scene, SceneName, base_point_color, clip_projected, color_from_lon_z, main_view, s2_globe, s2_view,
+    split_projected,
 };
 use crate::math::{hopf, quat, s3};
 use glam::{DQuat, DVec3};
@@ -294,20 +294,7 @@ pub(super) fn build_from_bases(p: &HopfParams, time_secs: f64, kept: &HopfBases)
         scene.add("world", "fibers/lines", animated, Content::Polylines(lines));
     }
     scene.add("s2", "base_points", animated, Content::Points(points));
-    sphere_wire(&mut scene, "s2", "sphere", super::Color::rgb(150, 150, 160).with_alpha(160));
-    // a faint glass globe just inside the base points: those on its far side are seen
-    // through it, dimmer, those on the near side in front of it (many thousand points
-    // read as a speckle of both sides' colours otherwise)
-    scene.add(
-        "s2",
-        "shell",
-        false,
-        Content::Points(vec![Point {
-            position: DVec3::ZERO,
-            color: super::Color::rgb(150, 150, 160).with_alpha(70),
-            radius: 0.995,
-        }]),
-    );
+    s2_globe(&mut scene);
     // any two fibers link once (−1 as versor orients them): counted, exactly, for the
     // first two (none where they are one fiber)
     if let [a, b, ..] = bases[..] {

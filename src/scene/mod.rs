@@ -982,6 +982,17 @@ fn s2_view() -> View {
     }
 }
 
+/// The S² view's sphere: its wire frame and a faint glass globe just inside it, so
+/// that what lies on its far side is seen through it, dimmer, and what lies on the
+/// near side in front of it (many thousand base points read as a speckle of both
+/// sides' colours otherwise).
+fn s2_globe(scene: &mut Scene) {
+    let color = Color::rgb(150, 150, 160);
+    sphere_wire(scene, "s2", "sphere", color.with_alpha(160));
+    let globe = Point { position: DVec3::ZERO, color: color.with_alpha(70), radius: 0.995 };
+    scene.add("s2", "shell", false, Content::Points(vec![globe]));
+}
+
 /// The unit sphere as a light wire frame (latitude and longitude circles) for the S²
 /// view.
 fn sphere_wire(scene: &mut Scene, view: &'static str, path: &str, color: Color) {

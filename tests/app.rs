@@ -731,34 +731,45 @@ fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
 }
 
 #[test]
-fn the_labels_over_the_picture_keep_off_the_views_titles() {
+fn the_labels_over_the_picture_keep_off_the_views_titles_and_the_notes() {
+    use versor::app::Overlaid;
     // the belt trick's "q at |x| = 4.5" mark, at its inset's top edge, lay over the
-    // inset's title in the window at 5.69 s
+    // inset's title in the window at 5.69 s; the rig's roll label could stand on the
+    // notes in a small window
     let mut checked = 0;
-    for (scene, period) in [("belt-trick", 10.0), ("gimbal-lock-ypr", 10.0), ("euler-vs-slerp", 8.0), ("exp-map", 12.0)]
-    {
-        for size in [SIZE, egui::vec2(800.0, 600.0)] {
-            let opts = options(scene);
+    let presets = [
+        ("belt-trick", None, 10.0),
+        ("gimbal-lock-ypr", None, 10.0),
+        ("gimbal-lock-ypr", Some("gimbal.demo=out-of-lock"), 10.0),
+        ("euler-vs-slerp", None, 8.0),
+        ("exp-map", None, 12.0),
+    ];
+    for (scene, set, period) in presets {
+        for size in [SIZE, egui::vec2(800.0, 600.0), egui::vec2(640.0, 360.0)] {
+            let mut opts = options(scene);
+            if let (Some(doc), Some(set)) = (opts.doc.as_mut(), set) {
+                doc.set(set).unwrap();
+            }
             let mut h = Harness::builder().with_size(size).build_eframe(move |cc| VersorApp::new(cc, opts));
             h.state_mut().playing = true;
             h.run_steps(2);
             // playing from moments across the cycle, a label's glide to a new place
             // checked at every frame too
-            for frame in 0..16 * 12 {
-                if frame % 12 == 0 {
-                    h.state_mut().time = period * f64::from(frame / 12) / 16.0 + 0.09;
+            for frame in 0..12 * 8 {
+                if frame % 8 == 0 {
+                    h.state_mut().time = period * f64::from(frame / 8) / 12.0 + 0.09;
                 }
                 h.run_steps(1);
                 let text = h.state().overlay_text();
-                let n = h.state().scene().views.len();
-                let (titles, labels) = text.split_at(n.min(text.len()));
-                assert_eq!(titles.len(), n, "{scene}: a title a view");
-                for (label, at) in labels {
-                    for (title, t) in titles {
+                let titles = text.iter().filter(|t| t.0 == Overlaid::Title).count();
+                assert_eq!(titles, h.state().scene().views.len(), "{scene}: a title a view");
+                let written: Vec<_> = text.iter().filter(|t| t.0 != Overlaid::Label).collect();
+                for (_, label, at) in text.iter().filter(|t| t.0 == Overlaid::Label) {
+                    for (_, title, t) in &written {
                         // (rectangles that only touch are apart)
                         assert!(
                             !at.shrink(0.5).intersects(*t),
-                            "{scene} at {:.2} s in {size:?}: {label:?} at {at:?} over the title {title:?} at {t:?}",
+                            "{scene} at {:.2} s in {size:?}: {label:?} at {at:?} over {title:?} at {t:?}",
                             h.state().time
                         );
                     }

@@ -290,9 +290,22 @@ pub struct VersorApp {
     /// Where the labels stood last frame, so that an animated rig's labels keep their
     /// places (a cell: they are drawn from `&self`).
     labels_memory: std::cell::RefCell<crate::render::labels::Memory>,
-    /// The views' titles and the labels the last frame wrote over the picture, and
-    /// where (see [`VersorApp::overlay_text`]).
-    overlay_text: std::cell::RefCell<Vec<(String, egui::Rect)>>,
+    /// The texts the last frame wrote over the picture, and where (see
+    /// [`VersorApp::overlay_text`]).
+    overlay_text: std::cell::RefCell<Vec<(Overlaid, String, egui::Rect)>>,
+}
+
+/// What a text that the window writes over the picture is (see
+/// [`VersorApp::overlay_text`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Overlaid {
+    /// A view's title.
+    Title,
+    /// A line of the notes along the bottom (the hovered fiber's base point among
+    /// them).
+    Note,
+    /// One of the scene's labels.
+    Label,
 }
 
 impl VersorApp {
@@ -629,11 +642,11 @@ impl VersorApp {
         self.viewport.as_ref().map_or((0, 0, false), |v| (v.draws, v.rough_draws, v.showing_rough))
     }
 
-    /// The views' titles and the scene's labels that the last frame wrote over the
-    /// picture, each with the rectangle it took, in window points: the titles first,
-    /// then the labels.
+    /// The views' titles, the lines of notes and the scene's labels that the last
+    /// frame wrote over the picture, each with what it is and the rectangle it took,
+    /// in window points.
     #[must_use]
-    pub fn overlay_text(&self) -> Vec<(String, egui::Rect)> {
+    pub fn overlay_text(&self) -> Vec<(Overlaid, String, egui::Rect)> {
         self.overlay_text.borrow().clone()
     }
 

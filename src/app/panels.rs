@@ -1,8 +1,8 @@
 //! The panels: scene and presets (top), time (bottom), parameters, orientation,
 //! demonstrations and settings (left), and the labels drawn over the picture.
 
-use super::VersorApp;
 use super::orientation::{self, AXIS_ORDERS, Readouts, Typed};
+use super::{Overlaid, VersorApp};
 use crate::math::euler::{self, EulerSequence, Frame};
 use crate::render::Layout;
 use crate::scene::params::{GimbalDemo, HopfPattern, bounds};
@@ -839,8 +839,8 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let title_font = fitting(&view.title, vr.width() - margin);
         titles.push(halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain));
     }
-    let mut drawn: Vec<(String, egui::Rect)> =
-        scene.views.iter().zip(&titles).map(|(v, &at)| (v.title.clone(), at)).collect();
+    let mut drawn: Vec<(Overlaid, String, egui::Rect)> =
+        scene.views.iter().zip(&titles).map(|(v, &at)| (Overlaid::Title, v.title.clone(), at)).collect();
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
     let top = main.left_top() + egui::vec2(pt(8.0), pt(32.0));
@@ -866,16 +866,49 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             halo_text(&painter, at, egui::Align2::LEFT_TOP, text, &legend_font, coloured(*color));
         }
     }
+    // the hovered fiber's base point, then the scene's notes, up from the bottom left
+    let mut lines: Vec<String> = Vec::new();
+    if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
+        && let Some(b) = app.bases.points().get(k).copied()
+    {
+        lines.push(format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z));
+    }
+    lines.extend(scene.notes.iter().rev().cloned());
+    // (shrunk a little to fit, then wrapped, as `versor render` fits them)
+    let room = across - pt(24.0);
+    // (above the insets where they run along the bottom)
+    let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
+    let mut up = pt(10.0);
+    let mut notes = Vec::new();
+    for note in &lines {
+        let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
+        let line_font = egui::FontId::proportional(font.size * scale);
+        for line in wrapped.iter().rev() {
+            let at = halo_text(
+                &painter,
+                egui::pos2(rect.left() + pt(12.0), bottom - up),
+                egui::Align2::LEFT_BOTTOM,
+                line,
+                &line_font,
+                plain,
+            );
+            drawn.push((Overlaid::Note, line.clone(), at));
+            notes.push(at);
+            up += pt(20.0) * scale;
+        }
+    }
     // (measured in the picture's pixels, as the labels are placed)
     let label_px = |t: &str| text_width(t) * ppp;
-    // (the card and the views' titles in the picture's pixels, which the labels keep
-    // off: in a short window the rig's lock warning, kept below the picture's top, lay
-    // over the main title, and the belt trick's "q at |x| = 4.5", at its inset's top
-    // edge, over the inset's)
+    // (the card, the views' titles and the notes in the picture's pixels, which the
+    // labels keep off: in a short window the rig's lock warning, kept below the
+    // picture's top, lay over the main title, the belt trick's "q at |x| = 4.5", at its
+    // inset's top edge, over the inset's, and in a small one the rig's roll label on
+    // the notes)
     let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
     let avoid: Vec<[f32; 4]> = card
         .into_iter()
         .chain(titles)
+        .chain(notes)
         .map(|c| {
             let (a, b) = (to_pixels(c.min), to_pixels(c.max));
             [a.x, a.y, b.x, b.y]
@@ -894,39 +927,11 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             &font,
             coloured(p.label.color),
         );
-        drawn.push((p.label.text.clone(), at));
+        drawn.push((Overlaid::Label, p.label.text.clone(), at));
     }
     *app.overlay_text.borrow_mut() = drawn;
     // (a still window draws only on change: a label on its way needs the next frame)
     if memory.is_gliding() {
         ui.ctx().request_repaint();
-    }
-    // the hovered fiber's base point, then the scene's notes, up from the bottom left
-    let mut lines: Vec<String> = Vec::new();
-    if let (Some(k), SceneName::Hopf) = (app.hover, app.doc.scene)
-        && let Some(b) = app.bases.points().get(k).copied()
-    {
-        lines.push(format!("the fiber over p = ({:+.3}, {:+.3}, {:+.3})", b.x, b.y, b.z));
-    }
-    lines.extend(scene.notes.iter().rev().cloned());
-    // (shrunk a little to fit, then wrapped, as `versor render` fits them)
-    let room = across - pt(24.0);
-    // (above the insets where they run along the bottom)
-    let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
-    let mut up = pt(10.0);
-    for note in &lines {
-        let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
-        let line_font = egui::FontId::proportional(font.size * scale);
-        for line in wrapped.iter().rev() {
-            halo_text(
-                &painter,
-                egui::pos2(rect.left() + pt(12.0), bottom - up),
-                egui::Align2::LEFT_BOTTOM,
-                line,
-                &line_font,
-                plain,
-            );
-            up += pt(20.0) * scale;
-        }
     }
 }

@@ -714,35 +714,44 @@ fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> 
 
 /// What [`draw`]'s labels keep off, `[x0, y0, x1, y1]` in pixels, for text `px` high
 /// that `width` measures in lines `height` tall: the card of the colour key (top left,
-/// so that the circles running through the corner do not cross it) and the insets'
-/// titles (the belt trick's "q at |x| = 4.5", at its inset's top edge, lay over "q(t)
-/// and −q(t) on S³" in the window).
+/// so that the circles running through the corner do not cross it), the insets' titles
+/// (the belt trick's "q at |x| = 4.5", at its inset's top edge, lay over "q(t) and
+/// −q(t) on S³" in the window) and the notes along the bottom (in a small picture the
+/// rig's roll label stood on the two lines of the out-of-lock demonstration's note).
 fn kept_clear(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Vec<[f32; 4]> {
     let card = legend_card(scene, layout, px, &width);
-    card.into_iter().chain(inset_titles(scene, layout, px, &width, height).into_iter().map(|t| t.covers)).collect()
+    let written = inset_titles(scene, layout, px, &width, height)
+        .into_iter()
+        .chain(note_lines(scene, layout, px, &width, height));
+    card.into_iter().chain(written.map(|t| t.covers)).collect()
 }
 
-/// An inset's title as [`draw`] writes it.
-struct Title<'a> {
-    text: &'a str,
+/// A line of text that [`draw`] writes where no label may stand: an inset's title or
+/// a line of the scene's notes.
+struct Written {
+    text: String,
     /// Its top-left corner, pixels.
     at: (f32, f32),
-    /// Its size, pixels: smaller where the inset is too narrow for it (as the window
+    /// Its size, pixels: smaller where its room is too narrow for it (as the window
     /// does).
     px: f32,
     /// The box it covers, `[x0, y0, x1, y1]`.
     covers: [f32; 4],
 }
 
+impl Written {
+    /// `text` at `at`, `size` pixels high, for text `px` high that `width` measures in
+    /// lines `height` tall.
+    fn new(text: &str, at: (f32, f32), size: f32, (px, width, height): (f32, impl Fn(&str) -> f32, f32)) -> Self {
+        let scale = size / px;
+        let covers = [at.0, at.1, at.0 + width(text) * scale, at.1 + height * scale];
+        Self { text: text.to_owned(), at, px: size, covers }
+    }
+}
+
 /// The inset views' titles as [`draw`] writes them, for text `px` high that `width`
 /// measures in lines `height` tall.
-fn inset_titles<'a>(
-    scene: &'a Scene,
-    layout: &Layout,
-    px: f32,
-    width: impl Fn(&str) -> f32,
-    height: f32,
-) -> Vec<Title<'a>> {
+fn inset_titles(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Vec<Written> {
     scene
         .views
         .iter()
@@ -753,12 +762,31 @@ fn inset_titles<'a>(
             let room = r.w - px * 0.8;
             let fit = (room / (width(&view.title) * 0.9)).min(1.0);
             let size = (px * 0.9 * fit).max(8.0);
-            let (x, y) = (r.x + px * 0.4, r.y + px * 0.3);
-            let scale = size / px;
-            let covers = [x, y, x + width(&view.title) * scale, y + height * scale];
-            Title { text: &view.title, at: (x, y), px: size, covers }
+            Written::new(&view.title, (r.x + px * 0.4, r.y + px * 0.3), size, (px, &width, height))
         })
         .collect()
+}
+
+/// The lines of the scene's notes (what the picture is at this moment: the belt
+/// trick's turn and q, what gimbal lock leaves undetermined) as [`draw`] writes them,
+/// up from the bottom of the main view in the room left of the insets, smaller or
+/// wrapped where a line would not fit; for text `px` high that `width` measures in
+/// lines `height` tall.
+fn note_lines(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Vec<Written> {
+    let main = layout.rects[0];
+    let (room_w, room_h) = main.room();
+    let room = room_w - px * 1.4;
+    let mut bottom = main.y + room_h - px * 0.3;
+    let mut out = Vec::new();
+    for note in scene.notes.iter().rev() {
+        let (scale, lines) = fit_note(note, room, &width);
+        let size = px * scale;
+        for line in lines.iter().rev() {
+            bottom -= size * 1.3;
+            out.push(Written::new(line, (main.x + px * 0.7, bottom), size, (px, &width, height)));
+        }
+    }
+    out
 }
 
 /// Draws the scene's labels (placed by [`placed`]), its legend (top left), its notes
@@ -772,31 +800,21 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     let px = text_px(w, h);
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
-    let titles = inset_titles(scene, &layout, px, width, scaled.ascent() - scaled.descent());
-    for t in &titles {
+    let height = scaled.ascent() - scaled.descent();
+    // the insets' titles, then the labels clear of them, the key and the notes
+    for t in inset_titles(scene, &layout, px, width, height) {
         let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-        draw_text(img, &font, t.text, t.at, style);
+        draw_text(img, &font, &t.text, t.at, style);
     }
-    let main = layout.rects[0];
-    let avoid = kept_clear(scene, &layout, px, width, scaled.ascent() - scaled.descent());
+    let avoid = kept_clear(scene, &layout, px, width, height);
     for p in placed(scene, camera, &layout, width, px * 1.15, &avoid, memory) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
-    // the scene's notes (what the picture is at this moment: the belt trick's turn and
-    // q, what gimbal lock leaves undetermined) along the bottom of the main view, in
-    // the room left of the insets, smaller or wrapped where a line would not fit
-    let (room_w, room_h) = main.room();
-    let room = room_w - px * 1.4;
-    let mut bottom = main.y + room_h - px * 0.3;
-    for note in scene.notes.iter().rev() {
-        let (scale, lines) = fit_note(note, room, width);
-        let size = px * scale;
-        for line in lines.iter().rev() {
-            bottom -= size * 1.3;
-            let style = Style { px: size, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-            draw_text(img, &font, line, (main.x + px * 0.7, bottom), style);
-        }
+    // the scene's notes along the bottom
+    for t in note_lines(scene, &layout, px, width, height) {
+        let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
+        draw_text(img, &font, &t.text, t.at, style);
     }
     // the colour key on its card, top left
     if let Some([x0, y0, x1, y1]) = legend_card(scene, &layout, px, width) {
@@ -1247,22 +1265,30 @@ mod tests {
     }
 
     #[test]
-    fn labels_keep_off_the_insets_titles_while_they_move_too() {
+    fn labels_keep_off_the_insets_titles_and_the_notes_while_they_move_too() {
+        use crate::scene::params::GimbalDemo;
         use crate::scene::{SceneName, build};
         let Ok(font) = FontRef::try_from_slice(FONT) else { panic!("the font loads") };
         let mut checked = 0;
         // the belt trick's "q at |x|" mark, at its inset's top edge, lay over "q(t)
         // and −q(t) on S³" in the window, and glided over it as its anchor raced along
-        // the edge while q neared the pole
+        // the edge while q neared the pole; at 320x180 the rig's roll label stood on
+        // the out-of-lock demonstration's two lines of notes
         for (w, h) in [(320, 180), (993, 670), (1280, 720)] {
             let px = text_px(w, h);
             let scaled = font.as_scaled(PxScale::from(px));
             let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
             let height = scaled.ascent() - scaled.descent();
             let line = px * 1.15;
-            for name in [SceneName::DoubleCover, SceneName::Gimbal, SceneName::ExpMap] {
+            let scenes = [
+                (SceneName::DoubleCover, GimbalDemo::None),
+                (SceneName::Gimbal, GimbalDemo::IntoLock),
+                (SceneName::Gimbal, GimbalDemo::OutOfLock),
+                (SceneName::ExpMap, GimbalDemo::None),
+            ];
+            for (name, demo) in scenes {
                 let mut doc = SceneDoc::new(name);
-                doc.gimbal.demo = crate::scene::params::GimbalDemo::IntoLock;
+                doc.gimbal.demo = demo;
                 let mut memory = Memory::default();
                 for frame in 0..240 {
                     let t = f64::from(frame) / 24.0;
@@ -1270,15 +1296,22 @@ mod tests {
                     let layout = Layout::new(&scene.views, w, h);
                     let camera = Camera::for_view(&scene.views[0]);
                     let avoid = kept_clear(&scene, &layout, px, width, height);
-                    let titles = inset_titles(&scene, &layout, px, width, height);
+                    let written: Vec<Written> = inset_titles(&scene, &layout, px, width, height)
+                        .into_iter()
+                        .chain(note_lines(&scene, &layout, px, width, height))
+                        .collect();
                     for p in placed(&scene, &camera, &layout, width, line, &avoid, Some(&mut memory)) {
                         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
-                        for &Title { text: title, covers: [x0, y0, x1, y1], .. } in &titles {
+                        for Written { text, covers: [x0, y0, x1, y1], .. } in &written {
                             let off = p.px[0] + half[0] <= x0 + 1e-3
                                 || p.px[0] - half[0] >= x1 - 1e-3
                                 || p.px[1] + half[1] <= y0 + 1e-3
                                 || p.px[1] - half[1] >= y1 - 1e-3;
-                            assert!(off, "{name:?} at {w}x{h}, t = {t:.2}: {:?} over {title:?}", p.label.text);
+                            assert!(
+                                off,
+                                "{name:?} ({demo:?}) at {w}x{h}, t = {t:.2}: {:?} over {text:?}",
+                                p.label.text
+                            );
                         }
                         checked += 1;
                     }

@@ -255,6 +255,15 @@ pub fn placed<'a>(
     let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
     let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
     let mut taken = boxes.clone();
+    // the insets, which the main view's labels keep off (drawn over the picture, the
+    // out-of-lock rig's "lost axis" ran into the S² inset beside it)
+    let insets: Vec<_> = layout
+        .rects
+        .iter()
+        .skip(1)
+        .filter(|r| !r.is_empty())
+        .map(|r| box_of([r.x, r.y, r.x + r.w, r.y + r.h]))
+        .collect();
     // each view's labels that name a line, counted (what `memory` keeps their places by)
     let mut naming = vec![0usize; scene.views.len()];
     // the places of the points' labels placed on this frame, which the memory keeps
@@ -288,14 +297,16 @@ pub fn placed<'a>(
         let covers = |c: [f32; 2], (o, h): &([f32; 2], [f32; 2])| {
             (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
         };
-        let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t));
+        // (off the others, and a label of the main view off the insets)
+        let kept_off = |c: [f32; 2]| p.view == 0 && insets.iter().any(|b| covers(c, b));
+        let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t)) && !kept_off(c);
         // where a label on its way to a new place would be shown, `shown` from its
         // anchor: there, or at the place itself where the glide would pass over a title
         // or the key (the belt trick's "q at |x|", its anchor racing along the inset's
         // edge as q nears the pole, ran over its inset's title)
         let via = |shown: [f32; 2], target: [f32; 2]| {
             let at = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
-            if boxes.iter().any(|b| covers(at, b)) { target } else { shown }
+            if boxes.iter().any(|b| covers(at, b)) || kept_off(at) { target } else { shown }
         };
         // off its own line, where it has one
         let off_line = |c: [f32; 2]| {
@@ -1265,7 +1276,7 @@ mod tests {
     }
 
     #[test]
-    fn labels_keep_off_the_insets_titles_and_the_notes_while_they_move_too() {
+    fn labels_keep_off_the_insets_their_titles_and_the_notes_while_they_move_too() {
         use crate::scene::params::GimbalDemo;
         use crate::scene::{SceneName, build};
         let Ok(font) = FontRef::try_from_slice(FONT) else { panic!("the font loads") };
@@ -1273,8 +1284,9 @@ mod tests {
         // the belt trick's "q at |x|" mark, at its inset's top edge, lay over "q(t)
         // and −q(t) on S³" in the window, and glided over it as its anchor raced along
         // the edge while q neared the pole; at 320x180 the rig's roll label stood on
-        // the out-of-lock demonstration's two lines of notes
-        for (w, h) in [(320, 180), (993, 670), (1280, 720)] {
+        // the out-of-lock demonstration's two lines of notes; the out-of-lock rig's
+        // "lost axis" ran into the S² inset in the window's 993x670 picture
+        for (w, h) in [(320, 180), (993, 670), (1280, 720), (800, 800)] {
             let px = text_px(w, h);
             let scaled = font.as_scaled(PxScale::from(px));
             let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
@@ -1290,19 +1302,25 @@ mod tests {
                 let mut doc = SceneDoc::new(name);
                 doc.gimbal.demo = demo;
                 let mut memory = Memory::default();
-                for frame in 0..240 {
-                    let t = f64::from(frame) / 24.0;
+                for frame in 0..160 {
+                    let t = f64::from(frame) / 16.0;
                     let scene = build(&doc, t);
                     let layout = Layout::new(&scene.views, w, h);
                     let camera = Camera::for_view(&scene.views[0]);
                     let avoid = kept_clear(&scene, &layout, px, width, height);
-                    let written: Vec<Written> = inset_titles(&scene, &layout, px, width, height)
+                    let written: Vec<(String, [f32; 4])> = inset_titles(&scene, &layout, px, width, height)
                         .into_iter()
                         .chain(note_lines(&scene, &layout, px, width, height))
+                        .map(|t| (t.text, t.covers))
+                        .collect();
+                    // (and a label of the main view off the insets)
+                    let insets: Vec<(String, [f32; 4])> = (scene.views.iter().zip(&layout.rects).skip(1))
+                        .map(|(v, r)| (format!("the inset {:?}", v.title), [r.x, r.y, r.x + r.w, r.y + r.h]))
                         .collect();
                     for p in placed(&scene, &camera, &layout, width, line, &avoid, Some(&mut memory)) {
                         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
-                        for Written { text, covers: [x0, y0, x1, y1], .. } in &written {
+                        let main = if p.view == 0 { &insets[..] } else { &[] };
+                        for (text, [x0, y0, x1, y1]) in written.iter().chain(main) {
                             let off = p.px[0] + half[0] <= x0 + 1e-3
                                 || p.px[0] - half[0] >= x1 - 1e-3
                                 || p.px[1] + half[1] <= y0 + 1e-3

@@ -165,8 +165,9 @@ pub struct Placed<'a> {
 /// that would cover a label placed before it moves down or up by whole lines (at most
 /// three) to the nearest place where it covers none (and is off its own line, where a
 /// move allows), so that two labels meeting on the screen both stay legible. The
-/// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card) count as
-/// labels placed first; a label that no move of whole lines takes off them moves across,
+/// rectangles `avoid` (`[x0, y0, x1, y1]` in pixels: the colour key's card, the views'
+/// titles, the notes) count as labels placed first, and the insets' rectangles as such
+/// for the main view's labels; a label that no move of whole lines takes off them moves across,
 /// just past the one it covers, if that keeps it in its view and clear; one still
 /// covering another takes the nearest clear place within six lines and two of its
 /// widths (in a small picture with large text, as the window's at a large UI scale,

@@ -731,7 +731,7 @@ fn a_spinning_hopf_scene_keeps_its_base_points_from_frame_to_frame() {
 }
 
 #[test]
-fn the_labels_over_the_picture_keep_off_the_views_titles_and_the_notes() {
+fn the_labels_over_the_picture_keep_off_the_views_titles_the_notes_and_other_views() {
     use versor::app::Overlaid;
     // the belt trick's "q at |x| = 4.5" mark, at its inset's top edge, lay over the
     // inset's title in the window at 5.69 s; the rig's roll label could stand on the
@@ -745,7 +745,7 @@ fn the_labels_over_the_picture_keep_off_the_views_titles_and_the_notes() {
         ("exp-map", None, 12.0),
     ];
     for (scene, set, period) in presets {
-        for size in [SIZE, egui::vec2(800.0, 600.0), egui::vec2(640.0, 360.0)] {
+        for size in [SIZE, egui::vec2(900.0, 500.0), egui::vec2(640.0, 360.0)] {
             let mut opts = options(scene);
             if let (Some(doc), Some(set)) = (opts.doc.as_mut(), set) {
                 doc.set(set).unwrap();
@@ -763,15 +763,18 @@ fn the_labels_over_the_picture_keep_off_the_views_titles_and_the_notes() {
                 let text = h.state().overlay_text();
                 let titles = text.iter().filter(|t| t.0 == Overlaid::Title).count();
                 assert_eq!(titles, h.state().scene().views.len(), "{scene}: a title a view");
-                let written: Vec<_> = text.iter().filter(|t| t.0 != Overlaid::Label).collect();
+                let written: Vec<_> = text.iter().filter(|t| t.0 == Overlaid::Title || t.0 == Overlaid::Note).collect();
+                let insets: Vec<_> = text.iter().filter(|t| t.0 == Overlaid::Inset).collect();
                 for (_, label, at) in text.iter().filter(|t| t.0 == Overlaid::Label) {
+                    let when = format!("{scene} at {:.2} s in {size:?}: {label:?} at {at:?}", h.state().time);
                     for (_, title, t) in &written {
                         // (rectangles that only touch are apart)
-                        assert!(
-                            !at.shrink(0.5).intersects(*t),
-                            "{scene} at {:.2} s in {size:?}: {label:?} at {at:?} over {title:?} at {t:?}",
-                            h.state().time
-                        );
+                        assert!(!at.shrink(0.5).intersects(*t), "{when} over {title:?} at {t:?}");
+                    }
+                    // inside an inset (one of its own) or clear of it (one of the main view)
+                    for (_, inset, r) in &insets {
+                        let apart = !at.shrink(0.5).intersects(*r);
+                        assert!(apart || r.contains_rect(at.shrink(0.5)), "{when} across the inset {inset:?} at {r:?}");
                     }
                     checked += 1;
                 }

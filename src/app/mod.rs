@@ -306,6 +306,9 @@ pub enum Overlaid {
     Note,
     /// One of the scene's labels.
     Label,
+    /// An inset view's frame (its title the text), which holds that view's labels and
+    /// none of the main view's.
+    Inset,
 }
 
 impl VersorApp {
@@ -642,9 +645,9 @@ impl VersorApp {
         self.viewport.as_ref().map_or((0, 0, false), |v| (v.draws, v.rough_draws, v.showing_rough))
     }
 
-    /// The views' titles, the lines of notes and the scene's labels that the last
-    /// frame wrote over the picture, each with what it is and the rectangle it took,
-    /// in window points.
+    /// The views' titles, the lines of notes, the scene's labels and the insets' frames
+    /// that the last frame drew over the picture, each with what it is and the
+    /// rectangle it took, in window points.
     #[must_use]
     pub fn overlay_text(&self) -> Vec<(Overlaid, String, egui::Rect)> {
         self.overlay_text.borrow().clone()

@@ -841,6 +841,8 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     }
     let mut drawn: Vec<(Overlaid, String, egui::Rect)> =
         scene.views.iter().zip(&titles).map(|(v, &at)| (Overlaid::Title, v.title.clone(), at)).collect();
+    let insets = scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty());
+    drawn.extend(insets.map(|(v, r)| (Overlaid::Inset, v.title.clone(), view_rect(r))));
     // the legend under the main view's title
     let main = view_rect(&layout.rects[0]);
     let top = main.left_top() + egui::vec2(pt(8.0), pt(32.0));

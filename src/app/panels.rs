@@ -825,7 +825,9 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
         let width = text_width(text);
         if width > room { egui::FontId::proportional((font.size * room / width).max(pt(8.0))) } else { font.clone() }
     };
-    let mut titles = Vec::new();
+    // what is drawn over the picture, and where (the labels keep off the titles and
+    // notes among it)
+    let mut drawn: Vec<(Overlaid, String, egui::Rect)> = Vec::new();
     for (k, (view, r)) in scene.views.iter().zip(&layout.rects).enumerate() {
         let vr = view_rect(r);
         if k > 0 {
@@ -837,10 +839,9 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
             (vr.left_top() + egui::vec2(pt(6.0), pt(4.0)), pt(12.0))
         };
         let title_font = fitting(&view.title, vr.width() - margin);
-        titles.push(halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain));
+        let at = halo_text(&painter, title_at, egui::Align2::LEFT_TOP, &view.title, &title_font, plain);
+        drawn.push((Overlaid::Title, view.title.clone(), at));
     }
-    let mut drawn: Vec<(Overlaid, String, egui::Rect)> =
-        scene.views.iter().zip(&titles).map(|(v, &at)| (Overlaid::Title, v.title.clone(), at)).collect();
     let insets = scene.views.iter().zip(&layout.rects).skip(1).filter(|(_, r)| !r.is_empty());
     drawn.extend(insets.map(|(v, r)| (Overlaid::Inset, v.title.clone(), view_rect(r))));
     // the legend under the main view's title
@@ -881,7 +882,6 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     // (above the insets where they run along the bottom)
     let bottom = main.top() + main.height() * room_h / layout.rects[0].h.max(1.0);
     let mut up = pt(10.0);
-    let mut notes = Vec::new();
     for note in &lines {
         let (scale, wrapped) = crate::render::labels::fit_note(note, room, text_width);
         let line_font = egui::FontId::proportional(font.size * scale);
@@ -895,7 +895,6 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
                 plain,
             );
             drawn.push((Overlaid::Note, line.clone(), at));
-            notes.push(at);
             up += pt(20.0) * scale;
         }
     }
@@ -907,10 +906,10 @@ pub(super) fn overlay_labels(app: &VersorApp, ui: &egui::Ui, rect: egui::Rect, l
     // inset's top edge, over the inset's, and in a small one the rig's roll label on
     // the notes)
     let to_pixels = |p: egui::Pos2| (p - rect.min) * ppp;
+    let written = drawn.iter().filter(|(what, ..)| matches!(what, Overlaid::Title | Overlaid::Note));
     let avoid: Vec<[f32; 4]> = card
         .into_iter()
-        .chain(titles)
-        .chain(notes)
+        .chain(written.map(|&(_, _, at)| at))
         .map(|c| {
             let (a, b) = (to_pixels(c.min), to_pixels(c.max));
             [a.x, a.y, b.x, b.y]

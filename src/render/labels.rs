@@ -724,18 +724,36 @@ fn legend_card(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> 
     })
 }
 
-/// What [`draw`]'s labels keep off, `[x0, y0, x1, y1]` in pixels, for text `px` high
-/// that `width` measures in lines `height` tall: the card of the colour key (top left,
-/// so that the circles running through the corner do not cross it), the insets' titles
-/// (the belt trick's "q at |x| = 4.5", at its inset's top edge, lay over "q(t) and
-/// −q(t) on S³" in the window) and the notes along the bottom (in a small picture the
-/// rig's roll label stood on the two lines of the out-of-lock demonstration's note).
-fn kept_clear(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Vec<[f32; 4]> {
-    let card = legend_card(scene, layout, px, &width);
-    let written = inset_titles(scene, layout, px, &width, height)
-        .into_iter()
-        .chain(note_lines(scene, layout, px, &width, height));
-    card.into_iter().chain(written.map(|t| t.covers)).collect()
+/// The text [`draw`] writes over the picture besides the labels, laid out once for
+/// writing it and for the labels to keep off.
+struct Fixed {
+    /// The card of the colour key, `[x0, y0, x1, y1]` (see [`legend_card`]).
+    card: Option<[f32; 4]>,
+    /// The insets' titles.
+    titles: Vec<Written>,
+    /// The lines of the scene's notes along the bottom.
+    notes: Vec<Written>,
+}
+
+impl Fixed {
+    /// The key, titles and notes of `scene` laid out as `layout` lays out its views,
+    /// for text `px` high that `width` measures in lines `height` tall.
+    fn new(scene: &Scene, layout: &Layout, px: f32, width: impl Fn(&str) -> f32, height: f32) -> Self {
+        Self {
+            card: legend_card(scene, layout, px, &width),
+            titles: inset_titles(scene, layout, px, &width, height),
+            notes: note_lines(scene, layout, px, &width, height),
+        }
+    }
+
+    /// What the labels keep off, `[x0, y0, x1, y1]` in pixels: the key's card (top
+    /// left, so that the circles running through the corner do not cross it), the
+    /// insets' titles (the belt trick's "q at |x| = 4.5", at its inset's top edge, lay
+    /// over "q(t) and −q(t) on S³" in the window) and the notes (in a small picture the
+    /// rig's roll label stood on the two lines of the out-of-lock demonstration's note).
+    fn kept_clear(&self) -> Vec<[f32; 4]> {
+        self.card.into_iter().chain(self.titles.iter().chain(&self.notes).map(|t| t.covers)).collect()
+    }
 }
 
 /// A line of text that [`draw`] writes where no label may stand: an inset's title or
@@ -813,23 +831,23 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     let scaled = font.as_scaled(PxScale::from(px));
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
     let height = scaled.ascent() - scaled.descent();
+    let fixed = Fixed::new(scene, &layout, px, width, height);
     // the insets' titles, then the labels clear of them, the key and the notes
-    for t in inset_titles(scene, &layout, px, width, height) {
+    for t in &fixed.titles {
         let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
         draw_text(img, &font, &t.text, t.at, style);
     }
-    let avoid = kept_clear(scene, &layout, px, width, height);
-    for p in placed(scene, camera, &layout, width, px * 1.15, &avoid, memory) {
+    for p in placed(scene, camera, &layout, width, px * 1.15, &fixed.kept_clear(), memory) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
         draw_text(img, &font, &p.label.text, (p.px[0], p.px[1]), style);
     }
     // the scene's notes along the bottom
-    for t in note_lines(scene, &layout, px, width, height) {
+    for t in &fixed.notes {
         let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
         draw_text(img, &font, &t.text, t.at, style);
     }
     // the colour key on its card, top left
-    if let Some([x0, y0, x1, y1]) = legend_card(scene, &layout, px, width) {
+    if let Some([x0, y0, x1, y1]) = fixed.card {
         for y in (y0.max(0.0) as u32)..(y1.min(h as f32) as u32) {
             for x in (x0.max(0.0) as u32)..(x1.min(w as f32) as u32) {
                 let p = img.get_pixel_mut(x, y);
@@ -1308,12 +1326,10 @@ mod tests {
                     let scene = build(&doc, t);
                     let layout = Layout::new(&scene.views, w, h);
                     let camera = Camera::for_view(&scene.views[0]);
-                    let avoid = kept_clear(&scene, &layout, px, width, height);
-                    let written: Vec<(String, [f32; 4])> = inset_titles(&scene, &layout, px, width, height)
-                        .into_iter()
-                        .chain(note_lines(&scene, &layout, px, width, height))
-                        .map(|t| (t.text, t.covers))
-                        .collect();
+                    let fixed = Fixed::new(&scene, &layout, px, width, height);
+                    let avoid = fixed.kept_clear();
+                    let written: Vec<(String, [f32; 4])> =
+                        fixed.titles.into_iter().chain(fixed.notes).map(|t| (t.text, t.covers)).collect();
                     // (and a label of the main view off the insets)
                     let insets: Vec<(String, [f32; 4])> = (scene.views.iter().zip(&layout.rects).skip(1))
                         .map(|(v, r)| (format!("the inset {:?}", v.title), [r.x, r.y, r.x + r.w, r.y + r.h]))

@@ -9,10 +9,11 @@ struct Globals {
     light_dir: vec4<f32>,
     // xyz: direction towards the fill light (unit)
     fill_dir: vec4<f32>,
-    // y: sides of a segment cylinder (circles and spheres carry their own level of
-    // detail); z: the coverage of a billboard's disc at or below which a fragment
-    // is dropped (one sample a pixel: a half-covered one); w: the distance from the
-    // eye within which tubes and spheres are thinned (see `near_thinned`); x unused
+    // x: samples a pixel; y: sides of a segment cylinder (circles and spheres carry
+    // their own level of detail); z: the coverage of a billboard's disc at or below
+    // which a fragment is dropped (one sample a pixel: a half-covered one); w: the
+    // distance from the eye within which tubes and spheres are thinned (see
+    // `near_thinned`)
     segments: vec4<f32>,
     // background gradient, top and bottom (linear RGB)
     bg_top: vec4<f32>,

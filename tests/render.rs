@@ -202,24 +202,32 @@ fn golden_images_on_the_software_adapter() {
 }
 
 #[test]
-fn the_gl_backend_draws_the_golden_picture_too() {
-    // a scene of three views: wgpu's GL backend resolved only the last one once
+fn the_gl_backend_draws_the_golden_pictures_too() {
+    // a scene of three views (wgpu's GL backend resolved only the last one once),
+    // and one whose lines fade out at their reach (on GL by whole pixels, not
+    // samples: see shaders/segments.wgsl)
     let dir = common::scratch_dir("render-gl");
-    let png = dir.join("gl.png");
-    let o = Command::new(env!("CARGO_BIN_EXE_versor"))
-        .args(["render", "--scene", "gimbal-lock-ypr", "--time", "5", "--width", "320", "--height", "180", "-o"])
-        .arg(&png)
-        .env("WGPU_BACKEND", "gl")
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    if !o.status.success() {
-        assert!(std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_none(), "no GL adapter in CI: {err}");
-        eprintln!("skipping the GL backend: {err}");
-        return;
+    for (scene, time) in [("gimbal-lock-ypr", "5"), ("s3-grid", "0")] {
+        let png = dir.join(format!("{scene}.png"));
+        let o = Command::new(env!("CARGO_BIN_EXE_versor"))
+            .args(["render", "--scene", scene, "--time", time, "--width", "320", "--height", "180", "-o"])
+            .arg(&png)
+            .env("WGPU_BACKEND", "gl")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        if !o.status.success() {
+            assert!(std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_none(), "no GL adapter in CI: {err}");
+            eprintln!("skipping the GL backend: {err}");
+            return;
+        }
+        let want = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/data/golden/{scene}.png"));
+        compare(
+            &format!("{scene} on GL"),
+            &image::open(&png).unwrap().to_rgba8(),
+            &image::open(want).unwrap().to_rgba8(),
+        );
     }
-    let want = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/golden/gimbal-lock-ypr.png");
-    compare("gimbal-lock-ypr on GL", &image::open(&png).unwrap().to_rgba8(), &image::open(want).unwrap().to_rgba8());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -537,6 +545,7 @@ fn a_tube_passing_by_the_eye_stays_a_line_not_a_horn() {
         points: (0..=400).map(|k| DVec3::new(0.0, -9.8 + 0.125 * f64::from(k), -0.3)).collect(),
         color: white,
         tube_radius: 0.05,
+        fade: None,
     }]));
     let empty = only(scene::Content::Circles(Vec::new()));
     let target = offscreen::Target::with_samples(&gpu.device, w, h, offscreen::SAMPLES).unwrap();
@@ -643,6 +652,7 @@ fn a_straight_polyline_shows_no_joints() {
             points,
             color: scene::Color::rgb(90, 140, 240),
             tube_radius: radius,
+            fade: None,
         }]))
     };
     for samples in [offscreen::SAMPLES, 1] {
@@ -718,6 +728,79 @@ fn a_finely_bent_polyline_shows_no_beads_at_its_joints() {
     let (with_joints, without) = (beads(&a), beads(&b));
     // (10 and 8 here; 104 with the joints shaded as spheres)
     assert!(with_joints <= without + 20, "{with_joints} beads with joints, {without} without");
+}
+
+#[test]
+fn a_line_cut_at_its_reach_fades_out_into_the_background_before_it() {
+    let Some(native) = gpu() else { return };
+    // and on GL, where the fade leaves out whole pixels instead of samples
+    let gl = match Gpu::on(Some(wgpu::Backends::GL), false) {
+        Ok(g) => Some(g),
+        Err(e) if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() => panic!("no GL adapter in CI: {e}"),
+        Err(e) => {
+            eprintln!("skipping the fade on GL: {e}");
+            None
+        }
+    };
+    for gpu in std::iter::once(native).chain(gl) {
+        fades_out_at_its_reach(&gpu);
+    }
+}
+
+fn fades_out_at_its_reach(gpu: &Gpu) {
+    let backend = gpu.adapter.get_info().backend;
+    let (w, h) = (640u32, 360u32);
+    // a line along x through the origin, cut at |x| = 9 as `clip_projected` cuts a
+    // line at a view's reach, seen square on from 20 away: x = 1 unit is 15.6 px
+    let cam = render::Camera { eye: DVec3::new(0.0, -20.0, 0.0), target: DVec3::ZERO, fov_y_rad: 60f64.to_radians() };
+    let focal = f64::from(h) / 2.0 / (cam.fov_y_rad / 2.0).tan();
+    let cut = scene::clip_projected(
+        &versor::math::s3::ProjectedCircle::Line { point: DVec3::ZERO, direction: DVec3::X },
+        scene::Color::rgb(90, 200, 110),
+        0.12,
+        9.0,
+    );
+    let Some(Err(faded)) = cut else { panic!("a line is clipped to a polyline") };
+    let fade = faded.fade.expect("a clipped line fades");
+    let sharp = scene::Polyline { fade: None, ..faded.clone() };
+    let empty = only(scene::Content::Circles(Vec::new()));
+    for samples in [offscreen::SAMPLES, 1] {
+        let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();
+        let r = Renderer::new(&gpu.device, offscreen::FORMAT, samples);
+        let bg = picture(gpu, &target, &r, &empty, &cam);
+        let draw =
+            |l: &scene::Polyline| picture(gpu, &target, &r, &only(scene::Content::Polylines(vec![l.clone()])), &cam);
+        let (a, b) = (draw(&faded), draw(&sharp));
+        // the light a stretch of the line 0.4 long about x adds over the background
+        // (linear light, summed over the rows about it: the mean of the dithered
+        // samples over some 6 x 15 pixels)
+        let light = |img: &image::RgbaImage, x: f64| {
+            let cx = f64::from(w) / 2.0 + focal * x / 20.0;
+            let (x0, x1) = ((cx - focal * 0.2 / 20.0).round() as u32, (cx + focal * 0.2 / 20.0).round() as u32);
+            let mut sum = 0.0;
+            for px in x0..x1 {
+                for py in h / 2 - 7..h / 2 + 8 {
+                    let (p, q) = (img.get_pixel(px, py).0, bg.get_pixel(px, py).0);
+                    sum += (0..3).map(|k| linear(p[k]) - linear(q[k])).sum::<f64>();
+                }
+            }
+            sum
+        };
+        for x in [-8.6, -7.2, -6.0, -3.0, 0.0, 2.5, 5.0, 6.3, 7.2, 7.9, 8.6] {
+            let (got, full) = (light(&a, x), light(&b, x));
+            let want = fade.coverage_at(f64::abs(x));
+            assert!(full > 1.0, "{backend:?}, {samples} samples: the sharp line at x = {x} adds {full:.2}");
+            // the dither's error over a stretch: within 6 % of the line's light with
+            // four samples a pixel (3 % measured), 12 % with one (5 %) or on GL,
+            // which keeps whole pixels (9 %)
+            let tol = if samples == 1 || backend == wgpu::Backend::Gl { 0.12 } else { 0.06 };
+            assert!(
+                (got / full - want).abs() <= tol,
+                "{backend:?}, {samples} samples: at x = {x} the line has {:.2} of its light, want {want:.2}",
+                got / full
+            );
+        }
+    }
 }
 
 #[test]

@@ -116,6 +116,12 @@ pub fn describe(info: &wgpu::AdapterInfo) -> String {
 impl Gpu {
     /// Picks an adapter and opens a device. With `verbose`, says which on stderr.
     pub fn new(verbose: bool) -> Result<Self, RenderError> {
+        Self::on(backends_from_env()?, verbose)
+    }
+
+    /// As [`Gpu::new`], among the adapters of `backends` (`None`: what `new` tries
+    /// without `WGPU_BACKEND`, the native APIs and then GL).
+    pub fn on(backends: Option<wgpu::Backends>, verbose: bool) -> Result<Self, RenderError> {
         // Without WGPU_BACKEND, try the native APIs first and GL only if they have
         // nothing (probing GL without a display prints driver noise).
         let open = |backends: wgpu::Backends| {
@@ -126,7 +132,7 @@ impl Gpu {
             (instance, adapters)
         };
         let asked = std::env::var("WGPU_BACKEND").ok();
-        let (instance, adapters) = match backends_from_env()? {
+        let (instance, adapters) = match backends {
             Some(b) => open(b),
             None => {
                 let native = open(wgpu::Backends::PRIMARY);

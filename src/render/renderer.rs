@@ -409,6 +409,9 @@ struct SegmentRecord {
     a_r0: [f32; 4],
     b_r1: [f32; 4],
     color: u32,
+    // the distances from the origin between which it fades out (`scene::Fade`);
+    // [0, 0] for none
+    fade: [f32; 2],
 }
 
 #[repr(C)]
@@ -1047,6 +1050,9 @@ impl Renderer {
             bind_group_layouts: &[Some(&layout), Some(&circle_layout)],
             immediate_size: 0,
         });
+        // (a fading segment leaves out whole pixels on GL, whose shaders naga cannot
+        // give a sample mask, and samples elsewhere: see shaders/segments.wgsl)
+        let on_gl = device.adapter_info().backend == wgpu::Backend::Gl;
         let make = |name: &str,
                     pl: &wgpu::PipelineLayout,
                     buffers: &[wgpu::VertexBufferLayout<'_>],
@@ -1080,7 +1086,7 @@ impl Renderer {
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: &m,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(if name == "segments" && on_gl { "fs_pixels" } else { "fs_main" }),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
@@ -1112,10 +1118,10 @@ impl Renderer {
                 cache: None,
             })
         };
-        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32];
+        let segment_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Uint32, 3 => Float32x2];
         let sphere_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Uint32, 2 => Uint32, 3 => Float32, 4 => Float32, 5 => Float32x3];
         let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32];
-        let segment_buf = [instance_layout(36, &segment_attrs)];
+        let segment_buf = [instance_layout(44, &segment_attrs)];
         let sphere_buf = [instance_layout(44, &sphere_attrs)];
         let mesh_buf = [wgpu::VertexBufferLayout {
             array_stride: 28,
@@ -1543,11 +1549,13 @@ impl Renderer {
                         Content::Polylines(ls) => {
                             for l in ls {
                                 let s = slot(l.color);
+                                let fade = l.fade.map_or([0.0; 2], |f| [f.from_radius as f32, f.to_radius as f32]);
                                 for w in l.points.windows(2) {
                                     let record = |color| SegmentRecord {
                                         a_r0: f4(w[0], l.tube_radius),
                                         b_r1: f4(w[1], l.tube_radius),
                                         color,
+                                        fade,
                                     };
                                     segments[s].push(record(pack(l.color)));
                                     // (the joints' spheres not: blended twice over a
@@ -1557,6 +1565,11 @@ impl Renderer {
                                     }
                                 }
                                 for w in l.points.windows(3) {
+                                    // (none where it fades: a joint would show through
+                                    // the samples its segments leave out)
+                                    if l.fade.is_some_and(|f| w[1].length() > f.from_radius) {
+                                        continue;
+                                    }
                                     // the tube's direction at the joint: between its two segments'
                                     let axis = ((w[1] - w[0]).normalize_or_zero() + (w[2] - w[1]).normalize_or_zero())
                                         .normalize_or_zero();
@@ -1589,11 +1602,13 @@ impl Renderer {
                                     a_r0: f4(a.origin, a.tube_radius),
                                     b_r1: f4(neck, a.tube_radius),
                                     color: pack(a.color),
+                                    fade: [0.0; 2],
                                 });
                                 segments[s].push(SegmentRecord {
                                     a_r0: f4(neck, a.tube_radius * 2.6),
                                     b_r1: f4(a.origin + a.vector, 0.0),
                                     color: pack(a.color),
+                                    fade: [0.0; 2],
                                 });
                             }
                         }
@@ -1634,10 +1649,16 @@ impl Renderer {
                     light_dir: light.to_array(),
                     // the fill light, from the other side and a little above
                     fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
+                    // x: samples a pixel (a fading segment covers a share of them);
                     // z: the coverage of a billboard's disc at or below which a fragment
                     // is dropped (with one sample a pixel, a half-covered one)
                     // w: within this distance of the eye, tubes and spheres thin
-                    segments: [0.0, minor as f32, if self.samples == 1 { 0.5 } else { 0.0 }, thin_within as f32],
+                    segments: [
+                        self.samples as f32,
+                        minor as f32,
+                        if self.samples == 1 { 0.5 } else { 0.0 },
+                        thin_within as f32,
+                    ],
                     bg_top: top,
                     bg_bottom: bottom,
                 };

@@ -151,7 +151,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
         "world",
         "path",
         false,
-        Content::Polylines(vec![Polyline { points: path, color: PATH_COLOR, tube_radius: 0.028 }]),
+        Content::Polylines(vec![Polyline { points: path, color: PATH_COLOR, tube_radius: 0.028, fade: None }]),
     );
     scene.add(
         "world",
@@ -176,6 +176,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
                 points: vec![enter, leave],
                 color: PATH_COLOR.with_alpha(110),
                 tube_radius: 0.008,
+                fade: None,
             }]),
         );
     }
@@ -184,7 +185,12 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
             "world",
             "naive",
             false,
-            Content::Polylines(vec![Polyline { points: vec![a, b], color: NAIVE_COLOR, tube_radius: 0.02 }]),
+            Content::Polylines(vec![Polyline {
+                points: vec![a, b],
+                color: NAIVE_COLOR,
+                tube_radius: 0.02,
+                fade: None,
+            }]),
         );
     }
 

@@ -288,6 +288,7 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
             points: vec![-pivots[k].0 * pivots[k].1, pivots[k].0 * pivots[k].1],
             color: colors[k].with_alpha(200),
             tube_radius: if k == 0 { 0.03 } else { 0.022 },
+            fade: None,
         })
         .collect();
     scene.add("world", "rig/axles", anim, Content::Polylines(axles));
@@ -410,8 +411,8 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
         "interpolation/paths",
         false,
         Content::Polylines(vec![
-            Polyline { points: path(&euler_at), color: euler_color, tube_radius: 0.02 },
-            Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02 },
+            Polyline { points: path(&euler_at), color: euler_color, tube_radius: 0.02, fade: None },
+            Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02, fade: None },
         ]),
     );
     // each path named halfway along, a little outside it, where the two part most,

@@ -212,7 +212,49 @@ pub struct Polyline {
     pub color: Color,
     /// Tube radius.
     pub tube_radius: f64,
+    /// Where it fades out with distance from the origin: a line or huge circle cut
+    /// at a view's reach ([`clip_projected`]), which goes on to infinity, so that
+    /// its end does not read as an end. `None`: drawn whole.
+    pub fade: Option<Fade>,
 }
+
+/// How a [`Polyline`] fades with distance from the origin: seen whole out to
+/// `from_radius`, not at all from `to_radius` on, and between them covering a share
+/// `1 − smoothstep(from_radius, to_radius, |p|)` of each pixel at `p` (smoothstep
+/// being `3t² − 2t³` of `t = (|p| − from) / (to − from)` clamped to [0, 1]).
+/// Lengths in scene units; a fade with `to_radius <= from_radius` cuts at
+/// `from_radius`.
+///
+/// ```
+/// # use versor::scene::Fade;
+/// let f = Fade { from_radius: 5.0, to_radius: 9.0 };
+/// assert_eq!(f.coverage_at(4.0), 1.0);
+/// assert_eq!(f.coverage_at(7.0), 0.5);
+/// assert_eq!(f.coverage_at(9.5), 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fade {
+    /// Distance from the origin out to which it is drawn whole.
+    pub from_radius: f64,
+    /// Distance from the origin from which nothing of it is drawn.
+    pub to_radius: f64,
+}
+
+impl Fade {
+    /// The share of a pixel it covers at distance `r` from the origin (see [`Fade`]).
+    #[must_use]
+    pub fn coverage_at(&self, r: f64) -> f64 {
+        if self.to_radius <= self.from_radius {
+            return if r < self.from_radius { 1.0 } else { 0.0 };
+        }
+        let t = ((r - self.from_radius) / (self.to_radius - self.from_radius)).clamp(0.0, 1.0);
+        1.0 - t * t * (3.0 - 2.0 * t)
+    }
+}
+
+/// The share of a view's reach out to which a line cut there is seen whole; it fades
+/// from there to nothing at the reach ([`Fade`]).
+pub const FADE_FROM_REACH: f64 = 0.6;
 
 /// A point drawn as a sphere.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -679,7 +721,9 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
 /// moderate, otherwise (a line, or a huge circle) the part of it inside the ball of
 /// radius `reach` about the origin ([`VIEW_REACH`] for most views) as a
 /// [`Polyline`], an arc's points close enough that its chords stray from it by at
-/// most half the tube's radius. Returns `None` when nothing of it is in that ball.
+/// most half the tube's radius, fading out from [`FADE_FROM_REACH`] of `reach` to
+/// nothing at `reach` (it goes on to infinity; cut sharp, its end read as an end).
+/// Returns `None` when nothing of it is in that ball.
 ///
 /// ```
 /// # use versor::scene::{clip_projected, Color};
@@ -693,6 +737,7 @@ fn finish_doc(doc: &SceneDoc, scene: Scene) -> Scene {
 /// let Some(Err(chord)) = clip_projected(&line, grey, 0.02, 9.0) else { panic!("a line is clipped") };
 /// assert!(chord.points.iter().all(|p| p.length() <= 9.0 * 1.05 && (p.y - 1.0).abs() < 1e-12));
 /// assert!(chord.points.len() >= 2);
+/// assert_eq!(chord.fade.map(|f| f.to_radius), Some(9.0));
 /// // a line that passes outside the ball: nothing to draw
 /// let far = ProjectedCircle::Line { point: DVec3::new(0.0, 20.0, 0.0), direction: DVec3::X };
 /// assert!(clip_projected(&far, grey, 0.02, 9.0).is_none());
@@ -704,6 +749,7 @@ pub fn clip_projected(
     tube_radius: f64,
     reach: f64,
 ) -> Option<Result<Circle, Polyline>> {
+    let fade = Fade { from_radius: FADE_FROM_REACH * reach, to_radius: reach };
     match *pc {
         ProjectedCircle::Circle(c) if c.radius <= MAX_CIRCLE_RADIUS => {
             Some(Ok(Circle { center: c.center, normal: c.normal, radius: c.radius, color, tube_radius }))
@@ -734,7 +780,7 @@ pub fn clip_projected(
                 })
                 .filter(|p| p.length() <= reach * 1.05)
                 .collect::<Vec<_>>();
-            (points.len() >= 2).then_some(Err(Polyline { points, color, tube_radius }))
+            (points.len() >= 2).then_some(Err(Polyline { points, color, tube_radius, fade: Some(fade) }))
         }
         ProjectedCircle::Line { point, direction } => {
             // The chord of the line inside the ball of radius reach.
@@ -745,7 +791,7 @@ pub fn clip_projected(
             }
             let half = (reach * reach - d2).sqrt();
             let points = vec![closest - direction * half, closest + direction * half];
-            Some(Err(Polyline { points, color, tube_radius }))
+            Some(Err(Polyline { points, color, tube_radius, fade: Some(fade) }))
         }
     }
 }

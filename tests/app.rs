@@ -500,6 +500,17 @@ fn clicking_on_the_s2_view_adds_a_fiber_there() {
     let added = glam::DVec3::from_array(*p.points.last().unwrap());
     let eye = versor::render::Camera::for_view(&h.state().scene().views[1]).eye.normalize();
     assert!((added.length() - 1.0).abs() < 1e-9 && added.dot(eye) > 0.95, "{added}");
+    // F12's command names it to a millionth (clicked, it came to 16 digits), and
+    // the points it names are the fibers shown
+    let flags = h.state().render_flags();
+    let set = flags.split(' ').find_map(|w| w.strip_prefix("'hopf.points=")).expect(&flags);
+    let set = set.trim_end_matches('\'');
+    let digits = set.split([',', '[', ']']).filter(|x| !x.is_empty()).map(|x| x.split('.').nth(1).map_or(0, str::len));
+    assert!(digits.clone().all(|d| d <= 6) && digits.count() == 3 * (n + 1), "{set}");
+    let mut d = h.state().doc.clone();
+    d.set(&format!("hopf.points={set}")).unwrap();
+    let named = glam::DVec3::from_array(*d.hopf.points.last().unwrap());
+    assert!(named.distance(added) < 1e-6 && d.hopf.points.len() == n + 1, "{named} against {added}");
 }
 
 /// The hopf scene with `count` random fibers, the picture filling the window.

@@ -793,8 +793,9 @@ impl VersorApp {
         self.scene.views.first().is_some_and(|v| (self.orbit.target - v.target).length() > 1e-9)
     }
 
-    /// The scene shown as a scene file would give it: its parameters, the fibers lit
-    /// (those the scene names and the one under the pointer), the moment shown as
+    /// The scene shown as a scene file would give it: its parameters (the points of
+    /// the fibers and those lit to a millionth), the fibers lit (those the scene
+    /// names and the one under the pointer), the moment shown as
     /// `time_s` (of a scene that moves), and the camera as it is now as `[camera]`
     /// (its `target` where it was panned, or where the scene's file set one).
     #[must_use]
@@ -804,6 +805,8 @@ impl VersorApp {
             let round = |p: [f64; 3]| p.map(|x| (x * 1e6).round() / 1e6);
             doc.hopf.highlight.extend(self.lit_by_pointer().map(|b| b.to_array()));
             doc.hopf.highlight = doc.hopf.highlight.iter().map(|p| round(*p)).collect();
+            // (and the points clicked or dragged on S², which come to 16 digits)
+            doc.hopf.points = doc.hopf.points.iter().map(|p| round(*p)).collect();
         }
         let o = &self.orbit;
         let round = |x: f64, places: i32| (x * 10f64.powi(places)).round() / 10f64.powi(places);

@@ -633,6 +633,53 @@ fn hovering_one_of_thirty_thousand_fibers_lights_one_under_the_pointer() {
 }
 
 #[test]
+fn hovering_the_faint_end_of_a_fading_line_lights_nothing() {
+    // the fiber over the north pole, a line through the projection's pole, fades out
+    // towards its reach: where it is faint the pointer is on the background
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=\"points\"", "hopf.points=[[0, 0, 1]]"] {
+        h.state_mut().doc.set(s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    // from far enough out to see the line's ends
+    h.state_mut().orbit.zoom(1.0 / 6.0);
+    h.run_steps(3);
+    let app = h.state();
+    let p = &app.doc.hopf;
+    let pc = versor::math::hopf::projected_fiber(glam::DVec3::Z, versor::scene::params::unit_quat(p.pole));
+    let black = versor::scene::Color::rgb(0, 0, 0);
+    let Some(Err(line)) = versor::scene::clip_projected(&pc, black, p.tube_radius, versor::scene::hopf_fiber_reach(p))
+    else {
+        panic!("a line through the pole")
+    };
+    let fade = line.fade.expect("it fades");
+    let cam = app.orbit.to_camera();
+    let layout = versor::render::Layout::new(&app.scene().views, SIZE.x as u32, SIZE.y as u32);
+    let (r, vp) = (layout.rects[0], layout.rects[0].view_proj(&cam));
+    // points along it on the picture, well inside it, with their coverage
+    let along: Vec<([f32; 2], f64)> = (0..=2000)
+        .map(|k| line.points[0].lerp(line.points[1], f64::from(k) / 2000.0))
+        .filter_map(|x| Some((r.project(&vp, x)?, fade.coverage_at(x.length()))))
+        .filter(|(px, _)| px[0] > 20.0 && px[1] > 20.0 && px[0] < SIZE.x - 20.0 && px[1] < SIZE.y - 20.0)
+        .collect();
+    let faint = along.iter().filter(|(_, c)| *c < 0.15).min_by(|a, b| a.1.total_cmp(&b.1));
+    let bright = along.iter().find(|(_, c)| *c == 1.0);
+    let (Some(&(faint, cf)), Some(&(bright, _))) = (faint, bright) else {
+        panic!(
+            "the line's faint end and its bright middle on the picture: {} points, coverage {:?} to {:?}",
+            along.len(),
+            along.iter().map(|a| a.1).reduce(f64::min),
+            along.iter().map(|a| a.1).reduce(f64::max)
+        )
+    };
+    for (at, want) in [(bright, Some(0)), (faint, None), (bright, Some(0))] {
+        h.hover_at(egui::pos2(at[0], at[1]));
+        h.run_steps(2);
+        assert_eq!(h.state().hover, want, "the pointer at {at:?} (the line covers {cf:.2} of the faint end)");
+    }
+}
+
+#[test]
 fn hovering_the_fiber_through_the_pole_lights_it() {
     // the fiber over the north pole runs through the projection's pole: a line,
     // searched as its clipped polyline, beside a circle searched as a circle

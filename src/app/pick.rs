@@ -224,7 +224,8 @@ impl Cache {
                 let pc = hopf::projected_fiber(turn * *b, pole);
                 match scene::clip_projected(&pc, Color::rgb(0, 0, 0), p.tube_radius, reach) {
                     Some(Ok(c)) => Shape::Ring(Ring::new(&c, &fibers.view_proj, fibers.eye)),
-                    Some(Err(l)) => Shape::Path(l.points.into_iter().filter_map(|x| fibers.on_screen(x)).collect()),
+                    // (the part of a fading line that shows: its faint ends are no aim)
+                    Some(Err(l)) => Shape::Path(l.seen().into_iter().filter_map(|x| fibers.on_screen(x)).collect()),
                     None => Shape::Path(Vec::new()),
                 }
             })

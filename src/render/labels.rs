@@ -584,7 +584,8 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
             }
             Content::Polylines(lines) => {
                 for l in lines {
-                    run(&mut out, project, l.points.iter().copied(), l.color.0[3]);
+                    // (of a fading line, the part that shows)
+                    run(&mut out, project, l.seen().into_iter(), l.color.0[3]);
                 }
             }
             Content::Arrows(arrows) => {

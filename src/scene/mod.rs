@@ -218,6 +218,63 @@ pub struct Polyline {
     pub fade: Option<Fade>,
 }
 
+impl Polyline {
+    /// The part of it that shows at least half of each pixel (all of it where it does
+    /// not fade): its points out to the radius at which its [`Fade`] covers half, each
+    /// piece that crosses that sphere cut where it does. What a pointer can pick and a
+    /// label keeps off; the rest of a fading line is too faint to be one's aim.
+    ///
+    /// ```
+    /// # use versor::scene::{Color, Fade, Polyline};
+    /// # use glam::DVec3;
+    /// let line = Polyline {
+    ///     points: vec![DVec3::new(-9.0, 1.0, 0.0), DVec3::new(9.0, 1.0, 0.0)],
+    ///     color: Color::rgb(0, 0, 0),
+    ///     tube_radius: 0.02,
+    ///     fade: Some(Fade { from_radius: 5.0, to_radius: 9.0 }),
+    /// };
+    /// // half covered at |p| = 7: x = ±√48
+    /// let seen = line.seen();
+    /// assert_eq!(seen.len(), 2);
+    /// assert!((seen[0].length() - 7.0).abs() < 1e-12 && (seen[1].x - 48f64.sqrt()).abs() < 1e-12);
+    /// assert_eq!(Polyline { fade: None, ..line.clone() }.seen(), line.points);
+    /// ```
+    #[must_use]
+    pub fn seen(&self) -> Vec<DVec3> {
+        let Some(f) = self.fade else { return self.points.clone() };
+        let r = if f.to_radius > f.from_radius { 0.5 * (f.from_radius + f.to_radius) } else { f.from_radius };
+        let inside = |p: DVec3| p.length_squared() <= r * r;
+        let mut out: Vec<DVec3> = Vec::new();
+        let push = |p: DVec3, out: &mut Vec<DVec3>| {
+            if out.last() != Some(&p) {
+                out.push(p);
+            }
+        };
+        for w in self.points.windows(2) {
+            let (a, d) = (w[0], w[1] - w[0]);
+            // |a + t d|² = r²: t² d·d + 2t a·d + a·a − r² = 0
+            let (qa, qb, qc) = (d.length_squared(), a.dot(d), a.length_squared() - r * r);
+            let disc = qb * qb - qa * qc;
+            if qa == 0.0 || disc < 0.0 {
+                if inside(a) {
+                    push(a, &mut out);
+                }
+                continue;
+            }
+            let root = disc.sqrt();
+            let (t0, t1) = (((-qb - root) / qa).max(0.0), ((-qb + root) / qa).min(1.0));
+            if t0 <= t1 {
+                push(a + d * t0, &mut out);
+                push(a + d * t1, &mut out);
+            }
+        }
+        if self.points.len() == 1 && inside(self.points[0]) {
+            out.push(self.points[0]);
+        }
+        out
+    }
+}
+
 /// How a [`Polyline`] fades with distance from the origin: seen whole out to
 /// `from_radius`, not at all from `to_radius` on, and between them covering a share
 /// `1 − smoothstep(from_radius, to_radius, |p|)` of each pixel at `p` (smoothstep

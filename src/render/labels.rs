@@ -247,7 +247,7 @@ pub fn placed<'a>(
                 .zip(lines.iter().zip(&points))
                 .any(|(p, (l, o))| p.view == k && (l.is_some() || o.is_some()));
             match (layout.rects.get(k), vps.get(k)) {
-                (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp),
+                (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp, &cams[k]),
                 _ => Vec::new(),
             }
         })
@@ -553,11 +553,15 @@ type Ink = ([f32; 2], [f32; 2], f32);
 /// the edges of meshes at a quarter, since text over a filled surface reads and a
 /// mesh has edges everywhere, a point as a short stroke across its centre), projected
 /// through `view_proj` into the rectangle `r`; pieces with an end behind the camera
-/// are left out.
-fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> Vec<Ink> {
+/// are left out. A tube wider than 3 px on the screen (seen from `camera`) counts a
+/// third more for each pixel more, up to three times.
+fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4, camera: &Camera) -> Vec<Ink> {
     use glam::DVec3;
     let mut out = Vec::new();
     let project = |p: DVec3| r.project(view_proj, p);
+    // how much a tube of `radius` at `at` counts for its width: as one line up to 3 px
+    // across, as up to three where wider (text over a fat arrow hides more of it)
+    let wide = |at: DVec3, radius: f64| (2.0 * disc(r, view_proj, camera, at, radius).1 / 3.0).clamp(1.0, 3.0);
     // the pieces between consecutive projected points (each projected once), where
     // both ends are in front of the camera
     fn run(
@@ -565,12 +569,13 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
         project: impl Fn(DVec3) -> Option<[f32; 2]>,
         points: impl Iterator<Item = DVec3>,
         alpha: u8,
+        wide: f32,
     ) {
         let mut last = None;
         for p in points {
             let now = project(p);
             if let (Some(a), Some(b)) = (last, now) {
-                out.push((a, b, f32::from(alpha) / 255.0));
+                out.push((a, b, f32::from(alpha) / 255.0 * wide));
             }
             last = now;
         }
@@ -579,24 +584,26 @@ fn ink(scene: &Scene, k: usize, r: &super::ViewRect, view_proj: &glam::Mat4) -> 
         match &layer.content {
             Content::Circles(circles) => {
                 for c in circles {
-                    run(&mut out, project, c.sample(64).into_iter(), c.color.0[3]);
+                    run(&mut out, project, c.sample(64).into_iter(), c.color.0[3], wide(c.center, c.tube_radius));
                 }
             }
             Content::Polylines(lines) => {
                 for l in lines {
                     // (of a fading line, the part that shows)
-                    run(&mut out, project, l.seen().into_iter(), l.color.0[3]);
+                    let at = l.points.get(l.points.len() / 2).copied().unwrap_or_default();
+                    run(&mut out, project, l.seen().into_iter(), l.color.0[3], wide(at, l.tube_radius));
                 }
             }
             Content::Arrows(arrows) => {
                 for a in arrows {
-                    run(&mut out, project, [a.origin, a.origin + a.vector].into_iter(), a.color.0[3]);
+                    let wide = wide(a.origin + a.vector * 0.5, a.tube_radius);
+                    run(&mut out, project, [a.origin, a.origin + a.vector].into_iter(), a.color.0[3], wide);
                 }
             }
             Content::Points(points) => {
                 for p in points {
                     let across = DVec3::new(p.radius, 0.0, 0.0);
-                    run(&mut out, project, [p.position - across, p.position + across].into_iter(), p.color.0[3]);
+                    run(&mut out, project, [p.position - across, p.position + across].into_iter(), p.color.0[3], 1.0);
                 }
             }
             Content::Mesh(m) => {
@@ -1138,6 +1145,41 @@ mod tests {
         // finds a clear place)
         assert!(checked >= 500, "{checked} labels checked");
         assert!(on_a_ring.len() * 7 <= checked, "{} of {checked} on a ring: {on_a_ring:#?}", on_a_ring.len());
+    }
+
+    #[test]
+    fn a_points_label_keeps_off_the_fat_arrow_that_ends_at_it() {
+        use crate::scene::build;
+        let ((w, h), line) = (PICTURE, LINE);
+        // the exponential map's φ = log R, the point at the tip of the arrow φ, with
+        // thin lines (the axes, the turn's path, the grey line of φ₀ + t n) all round
+        // it; at 2.5 s the label stood over the arrow's shaft, which counted as one
+        // thin line where it is twice as wide
+        let scene = build(&SceneDoc::load("exp-map").unwrap(), 2.5);
+        let layout = Layout::new(&scene.views, w, h);
+        let camera = Camera::for_view(&scene.views[0]);
+        let r = layout.rects[0];
+        let vp = r.view_proj(&camera);
+        let arrow = scene
+            .layers
+            .iter()
+            .filter(|l| l.view == scene.views[0].name)
+            .find_map(|l| match &l.content {
+                Content::Arrows(a) if l.path.contains("now") => a.first().copied(),
+                _ => None,
+            })
+            .expect("the arrow φ");
+        let (a, b) = (r.project(&vp, arrow.origin).unwrap(), r.project(&vp, arrow.origin + arrow.vector).unwrap());
+        let labels = placed(&scene, &camera, &layout, width, line, &[], None);
+        let phi = labels.iter().find(|p| p.label.text.contains("log R") && p.view == 0).expect("its label");
+        let half = [width(&phi.label.text) * 0.5, line * 0.5];
+        let under = clipped_length(
+            a,
+            b,
+            [phi.px[0] - half[0], phi.px[1] - half[1]],
+            [phi.px[0] + half[0], phi.px[1] + half[1]],
+        );
+        assert!(under == 0.0, "{:?} at {:?} covers {under:.1} px of its arrow", phi.label.text, phi.px);
     }
 
     #[test]

@@ -1,7 +1,7 @@
 // Line segments as lit cylinders (or cones, for arrow heads): one record per
 // segment, end points with a radius at each end, colour, and the distances from
-// the origin between which it fades out (a line cut at a view's reach; [0, 0]
-// for none).
+// the origin between which it fades out (a line cut at a view's reach; f32's
+// largest, twice, for none).
 
 struct SegIn {
     @location(0) a_r0: vec4<f32>,
@@ -52,11 +52,9 @@ fn vs_main(@builtin(vertex_index) vi: u32, s: SegIn) -> SegOut {
 }
 
 // The share of a pixel a fading segment covers at distance `r` from the origin:
-// 1 − smoothstep(from, to, r) (`scene::Fade`); 1 where it does not fade.
+// 1 − smoothstep(from, to, r), or a cut at `from` where `to` is no farther
+// (`scene::Fade`); one that does not fade comes with both at f32's largest.
 fn fade_coverage(fade: vec2<f32>, r: f32) -> f32 {
-    if fade.y <= 0.0 {
-        return 1.0;
-    }
     if fade.y <= fade.x {
         return select(0.0, 1.0, r < fade.x);
     }

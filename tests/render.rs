@@ -800,6 +800,16 @@ fn fades_out_at_its_reach(gpu: &Gpu) {
                 got / full
             );
         }
+        // a fade with no room (`to_radius` no farther than `from_radius`) cuts there,
+        // at the origin too (nothing of it seen)
+        for at in [4.0, 0.0] {
+            let cut = scene::Fade { from_radius: at, to_radius: at };
+            let c = draw(&scene::Polyline { fade: Some(cut), ..faded.clone() });
+            for x in [-6.0, -3.0, 0.0, 3.0, 6.0] {
+                let (got, want) = (light(&c, x) / light(&b, x), cut.coverage_at(f64::abs(x)));
+                assert!((got - want).abs() < 1e-3, "{backend:?}, {samples} samples: cut at {at}, x = {x}: {got:.2}");
+            }
+        }
     }
 }
 

@@ -403,6 +403,9 @@ fn grid_range(lod: u32) -> (u32, u32) {
     unreachable!("circle_lod only returns the listed levels")
 }
 
+/// A segment's fade radii where it does not fade: seen whole out to any distance.
+const NO_FADE: [f32; 2] = [f32::MAX; 2];
+
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct SegmentRecord {
@@ -410,7 +413,7 @@ struct SegmentRecord {
     b_r1: [f32; 4],
     color: u32,
     // the distances from the origin between which it fades out (`scene::Fade`);
-    // [0, 0] for none
+    // `NO_FADE` for none
     fade: [f32; 2],
 }
 
@@ -1549,7 +1552,7 @@ impl Renderer {
                         Content::Polylines(ls) => {
                             for l in ls {
                                 let s = slot(l.color);
-                                let fade = l.fade.map_or([0.0; 2], |f| [f.from_radius as f32, f.to_radius as f32]);
+                                let fade = l.fade.map_or(NO_FADE, |f| [f.from_radius as f32, f.to_radius as f32]);
                                 for w in l.points.windows(2) {
                                     let record = |color| SegmentRecord {
                                         a_r0: f4(w[0], l.tube_radius),
@@ -1602,13 +1605,13 @@ impl Renderer {
                                     a_r0: f4(a.origin, a.tube_radius),
                                     b_r1: f4(neck, a.tube_radius),
                                     color: pack(a.color),
-                                    fade: [0.0; 2],
+                                    fade: NO_FADE,
                                 });
                                 segments[s].push(SegmentRecord {
                                     a_r0: f4(neck, a.tube_radius * 2.6),
                                     b_r1: f4(a.origin + a.vector, 0.0),
                                     color: pack(a.color),
-                                    fade: [0.0; 2],
+                                    fade: NO_FADE,
                                 });
                             }
                         }

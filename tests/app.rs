@@ -266,6 +266,8 @@ fn axis_angle_a_rotation_vector_mrp_and_a_gibbs_vector_typed_set_the_angles() {
         type_and_set(&mut h, kind, text, "Set");
         assert!(near(angles(&h), [90.0, 0.0, 90.0]), "{kind}: {:?}", angles(&h));
         assert!(h.state().typed_message.as_deref().unwrap_or("").contains("angles (90.00°, 0.00°, 90.00°)"));
+        // and the readouts give it every way, the Gibbs vector n tan 60° = (1, 1, 1)
+        assert!(h.query_by_label("(+1.0000, +1.0000, +1.0000)").is_some(), "{kind}: no Gibbs readout of (1, 1, 1)");
     }
     // a zero axis is refused, the angles kept
     h.get_by_label("typed as").click();
@@ -278,6 +280,10 @@ fn axis_angle_a_rotation_vector_mrp_and_a_gibbs_vector_typed_set_the_angles() {
         h.state().typed_message.as_deref(),
         Some("not a rotation: the rotation axis is zero (only a zero angle may go with it)")
     );
+    // a half-turn has no Gibbs vector, and its readout says so
+    type_and_set(&mut h, "axis, angle (x y z, °)", "0 0 1 180", "Set");
+    assert!(near(angles(&h), [180.0, 0.0, 0.0]), "{:?}", angles(&h));
+    h.get_by_label("none at a half-turn");
 }
 
 #[test]
@@ -1184,6 +1190,10 @@ fn the_light_background_setting_turns_the_window_light_and_f12_says_so() {
     };
     let dark = pale(&mut h);
     assert!(dark < 0.25, "dark theme: {:.0}% pale", dark * 100.0);
+    // (Settings is the last header, below the open Orientation panel's readouts:
+    // the demonstrations folded away bring it into view)
+    h.get_by_label("Demonstrations").click();
+    h.run_steps(2);
     h.get_by_label("Settings").click();
     h.run_steps(2);
     // (under the open Orientation panel, out of view: clicked as a screen reader does)

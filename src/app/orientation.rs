@@ -40,6 +40,8 @@ pub struct Readouts {
     pub rotvec: DVec3,
     /// Modified Rodrigues parameters n tan(θ/4).
     pub mrp: DVec3,
+    /// Gibbs vector n tan(θ/2) (`None` at a half-turn, where it is infinite).
+    pub gibbs: Option<DVec3>,
     /// Angle between the inner pivot and the outer axis (degrees): 0 at lock.
     pub lock_distance_deg: f64,
     /// Condition number of the Euler-rate matrix (∞ at lock).
@@ -66,6 +68,7 @@ impl Readouts {
             angle_deg: angle.to_degrees(),
             rotvec: quat::to_rotvec(q),
             mrp: quat::to_mrp(q),
+            gibbs: quat::to_gibbs(q),
             lock_distance_deg: crate::scene::gimbal_lock_distance(seq, rad).to_degrees(),
             condition: euler::rates_condition_number(seq, rad),
         }

@@ -546,6 +546,11 @@ fn readouts(ui: &mut egui::Ui, r: &Readouts) {
         ("axis, angle", format!("({}), {:.2}°", list(&r.axis.to_array(), ", "), r.angle_deg)),
         ("rotation vector", format!("({}) rad", list(&r.rotvec.to_array(), ", "))),
         ("MRP", format!("({})", list(&r.mrp.to_array(), ", "))),
+        // (infinite at a half-turn, and there the one readout that has no value)
+        (
+            "Gibbs vector",
+            r.gibbs.map_or("none at a half-turn".to_owned(), |g| format!("({})", list(&g.to_array(), ", "))),
+        ),
     ];
     name_value_rows(ui, "readouts", rows.map(|(name, value)| (name.to_owned(), value)));
 }

@@ -519,6 +519,18 @@ fn clicking_on_the_s2_view_adds_a_fiber_there() {
     assert!(named.distance(added) < 1e-6 && d.hopf.points.len() == n + 1, "{named} against {added}");
 }
 
+/// The hopf scene with the fibers over `points` (`hopf.points`), the picture filling
+/// the window.
+fn fibers_over(points: &str) -> Harness<'static, VersorApp> {
+    let mut h = harness("hopf");
+    for s in ["hopf.pattern=\"points\"".to_owned(), format!("hopf.points={points}")] {
+        h.state_mut().doc.set(&s).unwrap();
+    }
+    h.key_press(egui::Key::H);
+    h.run_steps(3);
+    h
+}
+
 /// The hopf scene with `count` random fibers, the picture filling the window.
 fn random_fibers(count: u32) -> Harness<'static, VersorApp> {
     let mut h = harness("hopf");
@@ -642,11 +654,7 @@ fn hovering_one_of_thirty_thousand_fibers_lights_one_under_the_pointer() {
 fn hovering_the_faint_end_of_a_fading_line_lights_nothing() {
     // the fiber over the north pole, a line through the projection's pole, fades out
     // towards its reach: where it is faint the pointer is on the background
-    let mut h = harness("hopf");
-    for s in ["hopf.pattern=\"points\"", "hopf.points=[[0, 0, 1]]"] {
-        h.state_mut().doc.set(s).unwrap();
-    }
-    h.key_press(egui::Key::H);
+    let mut h = fibers_over("[[0, 0, 1]]");
     // from far enough out to see the line's ends
     h.state_mut().orbit.zoom(1.0 / 6.0);
     h.run_steps(3);
@@ -689,12 +697,7 @@ fn hovering_the_faint_end_of_a_fading_line_lights_nothing() {
 fn hovering_the_fiber_through_the_pole_lights_it() {
     // the fiber over the north pole runs through the projection's pole: a line,
     // searched as its clipped polyline, beside a circle searched as a circle
-    let mut h = harness("hopf");
-    for s in ["hopf.pattern=\"points\"", "hopf.points=[[0, 0, 1], [1, 0, 0]]"] {
-        h.state_mut().doc.set(s).unwrap();
-    }
-    h.key_press(egui::Key::H);
-    h.run_steps(3);
+    let mut h = fibers_over("[[0, 0, 1], [1, 0, 0]]");
     let bases = versor::scene::hopf_base_points(&h.state().doc.hopf);
     let (line, circle) = (fiber_on_screen(&h, bases[0]), fiber_on_screen(&h, bases[1]));
     // a point of each well away from the other on the screen

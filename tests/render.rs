@@ -40,11 +40,17 @@ fn every_shader_parses_and_validates() {
 /// The adapter for golden tests, or `None` with a one-line reason. Where
 /// `VERSOR_REQUIRE_ADAPTER` is set (CI), no adapter is a failure, not a skip.
 fn gpu() -> Option<Gpu> {
-    match Gpu::new(false) {
+    or_skip(Gpu::new(false), "the golden images")
+}
+
+/// The device `opened`, or `None` with a line saying `what` is skipped and why; a
+/// failure where `VERSOR_REQUIRE_ADAPTER` is set.
+fn or_skip(opened: Result<Gpu, render::RenderError>, what: &str) -> Option<Gpu> {
+    match opened {
         Ok(g) => Some(g),
         Err(e) if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() => panic!("no adapter in CI: {e}"),
         Err(e) => {
-            eprintln!("skipping the golden images: {e}");
+            eprintln!("skipping {what}: {e}");
             None
         }
     }
@@ -734,14 +740,7 @@ fn a_finely_bent_polyline_shows_no_beads_at_its_joints() {
 fn a_line_cut_at_its_reach_fades_out_into_the_background_before_it() {
     let Some(native) = gpu() else { return };
     // and on GL, where the fade leaves out whole pixels instead of samples
-    let gl = match Gpu::on(Some(wgpu::Backends::GL), false) {
-        Ok(g) => Some(g),
-        Err(e) if std::env::var_os("VERSOR_REQUIRE_ADAPTER").is_some() => panic!("no GL adapter in CI: {e}"),
-        Err(e) => {
-            eprintln!("skipping the fade on GL: {e}");
-            None
-        }
-    };
+    let gl = or_skip(Gpu::on(Some(wgpu::Backends::GL), false), "the fade on GL");
     for gpu in std::iter::once(native).chain(gl) {
         fades_out_at_its_reach(&gpu);
     }

@@ -116,7 +116,11 @@ pub fn describe(info: &wgpu::AdapterInfo) -> String {
 impl Gpu {
     /// Picks an adapter and opens a device. With `verbose`, says which on stderr.
     pub fn new(verbose: bool) -> Result<Self, RenderError> {
-        Self::on(backends_from_env()?, verbose)
+        Self::on(backends_from_env()?, verbose).map_err(|e| match (e, std::env::var("WGPU_BACKEND")) {
+            // (none among the backends WGPU_BACKEND names: said of it)
+            (RenderError::NoAdapter, Ok(v)) => RenderError::NoBackend(v, "has no adapter on this machine"),
+            (e, _) => e,
+        })
     }
 
     /// As [`Gpu::new`], among the adapters of `backends` (`None`: what `new` tries
@@ -131,7 +135,6 @@ impl Gpu {
             let adapters = pollster::block_on(instance.enumerate_adapters(backends));
             (instance, adapters)
         };
-        let asked = std::env::var("WGPU_BACKEND").ok();
         let (instance, adapters) = match backends {
             Some(b) => open(b),
             None => {
@@ -139,12 +142,6 @@ impl Gpu {
                 if native.1.is_empty() { open(wgpu::Backends::GL) } else { native }
             }
         };
-        if adapters.is_empty() {
-            return Err(match asked {
-                Some(v) => RenderError::NoBackend(v, "has no adapter on this machine"),
-                None => RenderError::NoAdapter,
-            });
-        }
         let adapter = choose(adapters)?;
         if verbose {
             crate::say!("adapter: {}", describe(&adapter.get_info()));

@@ -840,10 +840,13 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     let width = |t: &str| t.chars().map(|c| scaled.h_advance(scaled.glyph_id(c))).sum::<f32>();
     let height = scaled.ascent() - scaled.descent();
     let fixed = Fixed::new(scene, &layout, px, width, height);
-    // the insets' titles, then the labels clear of them, the key and the notes
-    for t in &fixed.titles {
+    let write = |img: &mut image::RgbaImage, t: &Written| {
         let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
         draw_text(img, &font, &t.text, t.at, style);
+    };
+    // the insets' titles, then the labels clear of them, the key and the notes
+    for t in &fixed.titles {
+        write(img, t);
     }
     for p in placed(scene, camera, &layout, width, px * 1.15, &fixed.kept_clear(), memory) {
         let style = Style { px, centred: true, rgb: theme.text_rgb(p.label.color), halo: theme.halo_rgb() };
@@ -851,8 +854,7 @@ pub fn draw(img: &mut image::RgbaImage, scene: &Scene, camera: &Camera, theme: T
     }
     // the scene's notes along the bottom
     for t in &fixed.notes {
-        let style = Style { px: t.px, centred: false, rgb: theme.plain_text_rgb(), halo: theme.halo_rgb() };
-        draw_text(img, &font, &t.text, t.at, style);
+        write(img, t);
     }
     // the colour key on its card, top left
     if let Some([x0, y0, x1, y1]) = fixed.card {

@@ -791,6 +791,27 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(e.ends_with("`random`, `points` (did you mean random?)"), "{e}");
     let e = SceneDoc::from_toml("scene = \"hpof\"\n", "m.toml").unwrap_err().0;
     assert!(e.starts_with("m.toml:1:9: unknown variant `hpof`") && e.ends_with("(did you mean hopf?)"), "{e}");
+    // in a file too: a field mistyped (toml lists the fields and guesses none), in a
+    // table, at the top and in [camera]; a preset named as the scene
+    for (file, says) in [
+        ("[hopf]\ncont = 3\n", "m.toml:3:1: unknown field `cont`"),
+        ("[hopf]\ncont = 3\n", "`highlight` (did you mean count?)"),
+        ("titel = \"x\"\n", "(did you mean title?)"),
+        ("[hopff]\ncount = 3\n", "m.toml:2:2: unknown field `hopff`"),
+        ("[hopff]\ncount = 3\n", "(did you mean hopf?)"),
+        ("[camera]\ndistanse = 3\n", "(did you mean distance?)"),
+    ] {
+        let e = SceneDoc::from_toml(&format!("scene = \"hopf\"\n{file}"), "m.toml").unwrap_err().0;
+        assert!(e.contains(says), "{file}: {e}");
+    }
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\nsomething = 3\n", "m.toml").unwrap_err().0;
+    assert!(!e.contains("did you mean"), "{e}");
+    let e = SceneDoc::from_toml("scene = \"gimbal-lock-ypr\"\n", "m.toml").unwrap_err().0;
+    assert!(e.starts_with("m.toml:1:9: unknown variant `gimbal-lock-ypr`"), "{e}");
+    assert!(e.contains("(gimbal-lock-ypr is a preset, not a scene: its file, assets/gimbal-lock-ypr.toml, says `scene = \"gimbal\"`"), "{e}");
+    // (a preset's name as another key's value is no preset meant)
+    let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\npattern = \"hopf-link\"\n", "m.toml").unwrap_err().0;
+    assert!(!e.contains("is a preset"), "{e}");
     let e = d.set("count=3").unwrap_err().0;
     assert!(e.contains("SCENE.KEY=VALUE"), "{e}");
     let e = d.set("gimbal.sequence=ZZY").unwrap_err().0;

@@ -795,6 +795,29 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// What a scene file's error `message` (toml's) may add for its reader: the field
+/// an unknown one most likely meant, from those the message lists (toml names them,
+/// and guesses none), and where `scene =` (`at_scene`) names a preset, that a file
+/// names a scene, with the preset's own and where to read what the preset sets.
+fn file_hint(message: &str, at_scene: bool) -> String {
+    let quoted = |m: &str| -> Vec<String> { m.split('`').skip(1).step_by(2).map(str::to_owned).collect() };
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        let names = quoted(message);
+        let (typed, listed) = (rest.split('`').next().unwrap_or(""), names.get(1..).unwrap_or(&[]));
+        return crate::text::did_you_mean(typed, "", listed.iter().map(String::as_str));
+    }
+    if let Some(rest) = message.strip_prefix("unknown variant `").filter(|_| at_scene) {
+        let typed = rest.split('`').next().unwrap_or("");
+        if let Some(p) = PRESETS.iter().find(|p| p.name == typed) {
+            let scene = toml::from_str::<SceneDoc>(p.text).map_or("hopf", |d| d.scene.as_str());
+            return format!(
+                " ({typed} is a preset, not a scene: its file, assets/{typed}.toml, says `scene = \"{scene}\"`, and `versor scenes {typed}` lists what it sets)"
+            );
+        }
+    }
+    String::new()
+}
+
 /// The first line of a toml error message, without its own location prefix, and
 /// with serde's names of number types said as a reader would say them.
 fn toml_message(e: &toml::de::Error) -> String {
@@ -917,7 +940,7 @@ impl SceneDoc {
                 let (l, c) = line_col(text, span.start);
                 let mut message = toml_message(&e);
                 // (toml hands a date or time to serde as a map of one private key)
-                let value = text.get(span).unwrap_or("").trim();
+                let value = text.get(span.clone()).unwrap_or("").trim();
                 if value.parse::<toml::value::Datetime>().is_ok() {
                     message = message.replacen("invalid type: map", &format!("invalid type: date-time `{value}`"), 1);
                 }
@@ -930,6 +953,8 @@ impl SceneDoc {
                     message
                         .push_str(" (a scene file names its scene first, as `scene = \"hopf\"`: see `versor scenes`)");
                 }
+                let key = text.get(..span.start).and_then(|t| t.rsplit('\n').next()).unwrap_or("");
+                message.push_str(&file_hint(&message, key.trim_start().starts_with("scene")));
                 err(format!("{origin}:{l}:{c}: {message}"))
             }
             None => err(format!("{origin}: {}", toml_message(&e))),

@@ -75,6 +75,15 @@ fn kind_hint(name: &str) -> String {
                 .to_owned();
         }
         "euler" => return " (an Euler kind names its sequence: euler:ZYX intrinsic, euler:zyx extrinsic)".to_owned(),
+        // `Euler:ZYX`: the prefix in another case, the sequence kept as typed (its case
+        // is intrinsic or extrinsic)
+        _ if plain.starts_with("euler:") => {
+            return format!(" (did you mean euler:{}?)", name.split_once(':').map_or("", |(_, seq)| seq));
+        }
+        // `axis-angle:deg`: a unit asked of the name, which the flag says
+        _ if plain.ends_with(":deg") || plain.ends_with(":degrees") => {
+            return " (degrees are a flag: --degrees, for every angle in and out)".to_owned();
+        }
         // (another name with a `:`, as `quat:wxzy`: no guess)
         _ if plain.contains(':') => return String::new(),
         "ypr" | "yaw-pitch-roll" => {

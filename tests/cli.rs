@@ -381,6 +381,10 @@ fn bad_input_names_the_row_or_flag() {
         ("euler:ypr", "invalid Euler sequence \"ypr\" (yaw, pitch, roll is ZYX: a sequence names axes, not angles)"),
         ("euler:RPY", "\"RPY\" (roll, pitch, yaw about fixed axes, as ROS takes them, is xyz"),
         ("ypr", "\"ypr\" (yaw, pitch, roll is euler:ZYX"),
+        // the prefix in capitals: the sequence kept, its case its meaning
+        ("Euler:ZYX", "\"Euler:ZYX\" (did you mean euler:ZYX?)"),
+        ("EULER:zxz", "(did you mean euler:zxz?)"),
+        ("axis-angle:deg", "(degrees are a flag: --degrees, for every angle in and out)"),
         // a list of kinds
         ("quat,matrix", "2 kinds: --from and --to take one each (`--to all` writes every kind of one rotation)"),
         ("euler:ZXY, euler:yxz", "2 kinds: --from and --to take one each"),

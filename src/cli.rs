@@ -375,7 +375,8 @@ Examples:
   versor scenes                    # every scene, its parameters and their defaults; the presets
   versor scenes gimbal             # one scene's parameters
   versor scenes gimbal-lock-ypr    # the values a preset (or a scene file) starts from
-  versor scenes assets/            # a folder of scene files: the slides, in order";
+  versor scenes assets/            # a folder of scene files: the slides, in order
+  versor scenes hopf-link --toml > my-link.toml   # a scene file to start one's own from";
 
 /// Arguments of `versor scenes`.
 #[derive(Debug, clap::Args)]
@@ -385,6 +386,11 @@ pub struct ScenesArgs {
     /// files: its slides, in order.
     #[arg(value_name = "NAME|FILE|FOLDER")]
     pub scene: Option<String>,
+    /// Print the scene, preset or file as a scene file to start one's own from
+    /// (`versor scenes hopf-link --toml > my-link.toml`): a preset's own file, a scene's
+    /// every parameter at its default.
+    #[arg(long, requires = "scene")]
+    pub toml: bool,
 }
 
 /// Arguments of `versor convert`.
@@ -528,7 +534,13 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Some(Command::Scenes(args)) => {
             let text = match &args.scene {
                 None => scenes_listing(),
+                Some(dir) if crate::scene::SceneDoc::is_folder(dir) && args.toml => {
+                    return Err(user_error(format!(
+                        "--toml: {dir} is a folder; --toml prints one scene as a file (its slides are files already)"
+                    )));
+                }
                 Some(dir) if crate::scene::SceneDoc::is_folder(dir) => slides_listing(dir)?,
+                Some(scene) if args.toml => scene_file(scene)?,
                 Some(scene) => scene_listing(&crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?, scene),
             };
             // (print! panics on a full disk or a closed pipe; this says so)
@@ -825,6 +837,63 @@ pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
     }
     push_aligned(&mut s, &rows);
     s
+}
+
+/// `versor scenes SCENE --toml`: a scene file to start from. A preset's is its own
+/// file, comments and all; a scene's or a file's names every parameter (a scene's at
+/// its default) under a comment of what it does, so that each can be edited where it
+/// stands, and where it gives no `[camera]`, the scene's own, commented out.
+fn scene_file(scene: &str) -> anyhow::Result<String> {
+    use crate::scene::params::{CameraSpec, parameter_help};
+    if let Some(p) = crate::scene::params::PRESETS.iter().find(|p| p.name == scene) {
+        return Ok(p.text.to_owned());
+    }
+    let doc = crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?;
+    let name = doc.scene;
+    let header = match scene == name.as_str() {
+        true => format!("{}\n\nEvery parameter at its default; a key left out keeps it.", name.description()),
+        false => format!("from {scene}"),
+    };
+    let mut text = String::new();
+    let mut table = String::new();
+    for line in doc.to_scene_file(&header).lines() {
+        if let Some(t) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            table = t.to_owned();
+        }
+        let key = line.split_once(" = ").map(|(k, _)| k);
+        match key.and_then(|k| if table == name.as_str() { parameter_help(name, k) } else { None }) {
+            Some(help) => text.push_str(&format!("# {help}\n")),
+            None if table == "camera" => {
+                if let Some(help) = key.and_then(CameraSpec::help) {
+                    text.push_str(&format!("# {help}\n"));
+                }
+            }
+            None => {}
+        }
+        text.push_str(line.trim_end());
+        text.push('\n');
+    }
+    if doc.camera.is_none() {
+        let view = &crate::scene::build(&doc, doc.time_s.unwrap_or(0.0)).views[0];
+        let d = view.eye_direction.normalize_or_zero();
+        // (to a tenth of a degree and a hundredth of a unit, as F12's command says it)
+        let tenth = |x: f64, to: f64| short((x * to).round() / to);
+        let rows = [
+            ("azimuth_deg", tenth(d.y.atan2(d.x).to_degrees(), 10.0)),
+            ("elevation_deg", tenth(d.z.clamp(-1.0, 1.0).asin().to_degrees(), 10.0)),
+            ("distance", tenth(view.eye_distance, 100.0)),
+        ];
+        text.push_str(
+            "\n# where the main view is seen from: the scene's own, which a key left out keeps\n# [camera]\n",
+        );
+        let width = rows.iter().map(|(k, v)| k.len() + v.len()).max().unwrap_or(0) + 3;
+        for (k, v) in rows {
+            let help = CameraSpec::help(k).unwrap_or_default();
+            let help = help.trim_start_matches("where the main view is seen from: ");
+            text.push_str(&format!("# {:<width$}  # {help}\n", format!("{k} = {v}")));
+        }
+    }
+    Ok(text)
 }
 
 /// Each of `doc`'s parameters as `SCENE.KEY = VALUE`, with its help.

@@ -522,6 +522,50 @@ fn scenes_with_a_name_lists_what_that_scene_preset_or_file_starts_from() {
 }
 
 #[test]
+fn scenes_toml_prints_a_scene_file_that_loads_as_what_it_was_made_from() {
+    use versor::scene::{SceneDoc, SceneName, params::PRESETS};
+    // a preset: its own file, byte for byte, comments and all
+    for p in PRESETS {
+        let file = std::fs::read_to_string(format!("assets/{}.toml", p.name)).unwrap();
+        assert_eq!(stdout(&versor(&["scenes", p.name, "--toml"], "")), file, "{}", p.name);
+    }
+    for name in SceneName::ALL {
+        let text = stdout(&versor(&["scenes", name.as_str(), "--toml"], ""));
+        // loads as the scene at its defaults
+        let own = SceneDoc::load(name.as_str()).unwrap();
+        assert_eq!(SceneDoc::from_toml(&text, "out.toml").unwrap(), own, "{name}:\n{text}");
+        // every parameter written out, each under a comment that says what it does
+        let lines: Vec<&str> = text.lines().collect();
+        let keys: Vec<usize> =
+            (1..lines.len()).filter(|&i| !lines[i].starts_with('#') && lines[i].contains(" = ")).skip(1).collect();
+        assert_eq!(keys.len(), own.parameters().len(), "{name}:\n{text}");
+        assert!(keys.iter().all(|&i| lines[i - 1].starts_with("# ")), "{name}:\n{text}");
+        // the [camera] commented out is the scene's own: uncommented, the same view
+        let camera = text.split("# [camera]\n").nth(1).expect("a commented [camera]");
+        let uncommented: String =
+            camera.lines().map(|l| format!("{}\n", l.trim_start_matches("# ").split(" #").next().unwrap())).collect();
+        let placed = SceneDoc::from_toml(&format!("{text}[camera]\n{uncommented}"), "out.toml").unwrap();
+        let (a, b) = (&versor::scene::build(&own, 0.0).views[0], &versor::scene::build(&placed, 0.0).views[0]);
+        let off_deg = a.eye_direction.normalize().angle_between(b.eye_direction.normalize()).to_degrees();
+        assert!(off_deg < 0.1 && (a.eye_distance - b.eye_distance).abs() <= 0.005, "{name}: {off_deg}°\n{uncommented}");
+    }
+    // a file: what it sets, loading as it does, its camera kept
+    let dir = common::scratch_dir("scenes-toml");
+    let f = dir.join("mine.toml");
+    std::fs::write(&f, "scene = \"hopf\"\ntitle = \"Mine\"\n[hopf]\ncount = 7\n[camera]\ndistance = 20\n").unwrap();
+    let text = stdout(&versor(&["scenes", f.to_str().unwrap(), "--toml"], ""));
+    let mine = SceneDoc::load(f.to_str().unwrap()).unwrap();
+    assert_eq!(SceneDoc::from_toml(&text, "out.toml").unwrap(), mine, "{text}");
+    assert!(text.contains("# how far the main view stands") && !text.contains("# [camera]"), "{text}");
+    // what cannot be one file: refused, and so is a file that does not load
+    assert_user_error(&versor(&["scenes", dir.to_str().unwrap(), "--toml"], ""), "--toml prints one scene as a file");
+    std::fs::write(&f, "scene = \"hopf\"\n[hopf]\ncont = 7\n").unwrap();
+    assert_user_error(&versor(&["scenes", f.to_str().unwrap(), "--toml"], ""), "mine.toml:3:1: unknown field `cont`");
+    assert_user_error(&versor(&["scenes", "--toml"], ""), "required");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn view_without_a_display_says_what_needs_none() {
     // (and with no command at all, the same)
     for args in [&["view", "--scene", "hopf"][..], &[]] {

@@ -808,7 +808,7 @@ fn parameters_refuse_bad_input_with_the_place_named() {
     assert!(!e.contains("did you mean"), "{e}");
     let e = SceneDoc::from_toml("scene = \"gimbal-lock-ypr\"\n", "m.toml").unwrap_err().0;
     assert!(e.starts_with("m.toml:1:9: unknown variant `gimbal-lock-ypr`"), "{e}");
-    assert!(e.contains("(gimbal-lock-ypr is a preset, not a scene: its file, assets/gimbal-lock-ypr.toml, says `scene = \"gimbal\"`"), "{e}");
+    assert!(e.contains("(gimbal-lock-ypr is a preset, not a scene: its file says `scene = \"gimbal\"`, and `versor scenes gimbal-lock-ypr --toml` prints"), "{e}");
     // (a preset's name as another key's value is no preset meant)
     let e = SceneDoc::from_toml("scene = \"hopf\"\n[hopf]\npattern = \"hopf-link\"\n", "m.toml").unwrap_err().0;
     assert!(!e.contains("is a preset"), "{e}");

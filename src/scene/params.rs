@@ -798,7 +798,7 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// What a scene file's error `message` (toml's) may add for its reader: the field
 /// an unknown one most likely meant, from those the message lists (toml names them,
 /// and guesses none), and where `scene =` (`at_scene`) names a preset, that a file
-/// names a scene, with the preset's own and where to read what the preset sets.
+/// names a scene, with the preset's own and how to have the preset's file.
 fn file_hint(message: &str, at_scene: bool) -> String {
     let quoted = |m: &str| -> Vec<String> { m.split('`').skip(1).step_by(2).map(str::to_owned).collect() };
     if let Some(rest) = message.strip_prefix("unknown field `") {
@@ -811,7 +811,7 @@ fn file_hint(message: &str, at_scene: bool) -> String {
         if let Some(p) = PRESETS.iter().find(|p| p.name == typed) {
             let scene = toml::from_str::<SceneDoc>(p.text).map_or("hopf", |d| d.scene.as_str());
             return format!(
-                " ({typed} is a preset, not a scene: its file, assets/{typed}.toml, says `scene = \"{scene}\"`, and `versor scenes {typed}` lists what it sets)"
+                " ({typed} is a preset, not a scene: its file says `scene = \"{scene}\"`, and `versor scenes {typed} --toml` prints that file to start from)"
             );
         }
     }

@@ -854,9 +854,15 @@ fn scene_file(scene: &str) -> anyhow::Result<String> {
         true => format!("{}\n\nEvery parameter at its default; a key left out keeps it.", name.description()),
         false => format!("from {scene}"),
     };
-    let mut text = String::new();
+    let file = doc.to_scene_file(&header);
+    // (the tables come after the top level's keys, whose strings may hold lines that
+    // read as a table or a key: only what follows the first table's header is read
+    // for keys; the tables' values are numbers, lists and names, one a line)
+    let header_at = |table: &str| file.rfind(&format!("\n[{table}]\n")).map(|i| i + 1);
+    let at = [header_at(name.as_str()), header_at("camera")].into_iter().flatten().min().unwrap_or(file.len());
+    let mut text = file[..at].to_owned();
     let mut table = String::new();
-    for line in doc.to_scene_file(&header).lines() {
+    for line in file[at..].lines() {
         if let Some(t) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
             table = t.to_owned();
         }

@@ -552,7 +552,10 @@ fn scenes_toml_prints_a_scene_file_that_loads_as_what_it_was_made_from() {
     // a file: what it sets, loading as it does, its camera kept
     let dir = common::scratch_dir("scenes-toml");
     let f = dir.join("mine.toml");
-    std::fs::write(&f, "scene = \"hopf\"\ntitle = \"Mine\"\n[hopf]\ncount = 7\n[camera]\ndistance = 20\n").unwrap();
+    // (its description holding lines that read as a table and a key, which stay as they are)
+    let description = "description = \"\"\"\nall\n[hopf]\ncount = 3\n\"\"\"\n";
+    let file = format!("scene = \"hopf\"\ntitle = \"Mine\"\n{description}[hopf]\ncount = 7\n[camera]\ndistance = 20\n");
+    std::fs::write(&f, file).unwrap();
     let text = stdout(&versor(&["scenes", f.to_str().unwrap(), "--toml"], ""));
     let mine = SceneDoc::load(f.to_str().unwrap()).unwrap();
     assert_eq!(SceneDoc::from_toml(&text, "out.toml").unwrap(), mine, "{text}");

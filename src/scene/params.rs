@@ -1382,7 +1382,7 @@ impl SceneDoc {
                 file.insert(key.to_owned(), v.clone());
             }
         }
-        let mut text: String = header.lines().map(|l| format!("# {l}\n")).collect();
+        let mut text: String = header.lines().map(|l| format!("{}\n", format!("# {l}").trim_end())).collect();
         text.push_str(&toml::to_string(&file).unwrap_or_default());
         text
     }

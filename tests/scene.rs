@@ -1248,3 +1248,44 @@ fn the_exp_map_traces_the_turn_through_the_ball() {
         }
     }
 }
+
+/// A preset's file edited at random, a few characters put in, taken out or changed
+/// (among them what ends a string or a table, and characters of several bytes):
+/// it loads, or is refused with one line that names the file and, where toml or a
+/// bound can say it, the line and column, never a panic; what loads is a scene of
+/// the kind its file names, which builds.
+#[test]
+fn a_preset_file_mistyped_at_random_loads_or_is_refused_with_its_place() {
+    use proptest::prelude::*;
+    use versor::scene::params::PRESETS;
+    const TYPED: &[char] =
+        &['"', '\'', '[', ']', '{', '}', '=', ',', '.', '-', '#', '\n', ' ', '0', '9', 'e', 'x', 'é', '∞', '\u{2212}'];
+    let edit = (0..10_000usize, 0..3u8, prop::sample::select(TYPED));
+    let config = ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() };
+    proptest!(config, |(which in 0..PRESETS.len(), edits in prop::collection::vec(edit, 1..4))| {
+        let mut text: Vec<char> = PRESETS[which].text.chars().collect();
+        for (at, kind, c) in edits {
+            let at = at % (text.len() + 1);
+            match kind {
+                0 => text.insert(at, c),
+                1 if at < text.len() => { text.remove(at); }
+                _ if at < text.len() => text[at] = c,
+                _ => text.push(c),
+            }
+        }
+        let text: String = text.into_iter().collect();
+        match SceneDoc::from_toml(&text, "m.toml") {
+            Ok(doc) => {
+                // (a count typed larger builds for long: the kind is what is checked here)
+                let name = doc.scene.as_str();
+                prop_assert!(text.contains(&format!("\"{name}\"")) || text.contains(&format!("'{name}'")), "{text}");
+                if doc.parameters().iter().all(|(k, v)| k != "count" || v.parse::<u32>().is_ok_and(|n| n <= 5000)) {
+                    prop_assert!(!scene::build(&doc, 0.5).views.is_empty());
+                }
+            }
+            Err(e) => {
+                prop_assert!(e.0.starts_with("m.toml:") && !e.0.contains('\n'), "{text}\n{}", e.0);
+            }
+        }
+    });
+}

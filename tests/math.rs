@@ -1238,4 +1238,53 @@ mod props {
             prop_assert!(Se3::exp(m.log()).abs_diff_eq(&m, 1e-11));
         }
     }
+
+    proptest! {
+        // (cheap, and most rows are refused: enough cases that some hundreds convert)
+        #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+
+        /// A row of what a person might type or paste, for any pair of kinds, in
+        /// degrees or not, to any number of places: converted to finite numbers, as
+        /// many as the kind writes, or refused naming row 1; never a panic.
+        #[test]
+        fn any_typed_row_converts_to_finite_numbers_or_is_refused(
+            // (as many as the kinds take, mostly: 3, 4 and 9)
+            tokens in prop::sample::select(&[0usize, 2, 3, 3, 3, 4, 4, 4, 5, 9, 9, 10][..]).prop_flat_map(|n| {
+                prop::collection::vec(prop_oneof![12 => prop::sample::select(NUMBERS), 1 => prop::sample::select(JUNK)], n)
+            }),
+            sep in prop::sample::select(&[" ", ",", ", ", "\t", ";"][..]),
+            from in 0..31usize, to in 0..31usize, degrees: bool, places in prop::option::of(0..18usize),
+        ) {
+            use versor::convert::{Converter, Kind, convert_stream};
+            let kinds = Kind::all();
+            let converter = Converter { from: kinds[from], to: kinds[to], degrees };
+            let row = tokens.join(sep);
+            let mut out = Vec::new();
+            match convert_stream(format!("{row}\n").as_bytes(), &mut out, &converter, places) {
+                Ok(summary) => {
+                    let text = String::from_utf8(out).unwrap();
+                    let line = text.lines().next().unwrap_or("");
+                    if summary.rows == 1 {
+                        let numbers: Vec<f64> = line.split([' ', ',']).filter(|w| !w.is_empty())
+                            .map(|w| w.parse().unwrap_or(f64::NAN)).collect();
+                        prop_assert_eq!(numbers.len(), kinds[to].arity(), "{} -> {:?}", row, line);
+                        prop_assert!(numbers.iter().all(|x| x.is_finite()), "{} -> {:?}", row, line);
+                    } else {
+                        // (a blank row or a comment passes through as it is)
+                        prop_assert_eq!(summary.rows, 0);
+                        prop_assert_eq!(line.trim(), row.trim());
+                    }
+                }
+                Err(e) => prop_assert!(e.to_string().starts_with("row 1: "), "{}: {}", row, e),
+            }
+        }
+    }
+
+    /// Numbers a row of `convert` may hold: small, huge, tiny and not finite.
+    const NUMBERS: &[&str] =
+        &["0", "1", "-1", "0.5", "-0.25", "3.14159", "90", "+2", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf"];
+    /// What else it may hold: words, and what a paste brings (a Unicode minus, a
+    /// full-width digit, a comment, brackets).
+    const JUNK: &[&str] =
+        &["abc", "", "1e", "--1", "0x10", "\u{2212}1", "\u{ff11}", "#", "[", "]", "(0.5", "°", "1_000"];
 }

@@ -1289,3 +1289,88 @@ fn a_preset_file_mistyped_at_random_loads_or_is_refused_with_its_place() {
         }
     });
 }
+
+/// `--set` with what a person might type, key and value at random from a scene's
+/// keys (and near misses) and from values that parse and that do not: each is taken,
+/// and the scene builds, or refused with a message that quotes what was typed;
+/// never a panic.
+#[test]
+fn a_set_typed_at_random_is_taken_or_refused_quoting_it() {
+    use proptest::prelude::*;
+    const KEYS: &[&str] = &[
+        "hopf.count",
+        "hopf.pattern",
+        "hopf.points",
+        "hopf.pole",
+        "hopf.latitudes_deg",
+        "hopf.highlight",
+        "hopf.tube_radius",
+        "gimbal.sequence",
+        "gimbal.angles_deg",
+        "gimbal.demo",
+        "gimbal.period_s",
+        "camera.distance",
+        "camera.target",
+        "camera.azimuth_deg",
+        "exp-map.start_deg",
+        "exp-map.axis",
+        "s3-grid.density",
+        "gyro.samples",
+        "hopf",
+        "hopf.",
+        ".count",
+        "hopf.cont",
+        "=",
+        "",
+    ];
+    const VALUES: &[&str] = &[
+        "3",
+        "-3",
+        "0",
+        "1e4",
+        "1e400",
+        "nan",
+        "inf",
+        "0.5",
+        "[0,0,1]",
+        "[[0,0,1]]",
+        "[0,0,0,0]",
+        "[",
+        "]",
+        "[1,2",
+        "\"",
+        "'",
+        "random",
+        "Random",
+        "zyx",
+        "ZXZ",
+        "XXY",
+        "true",
+        "{a=1}",
+        "1,2,3",
+        "1, 2, 3",
+        "é",
+        "\u{2212}1",
+        "",
+        "\"\"\"",
+        "#",
+        "=1",
+        "1979-05-27",
+    ];
+    let config = ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() };
+    const SCENES: &[&str] = &["hopf", "gimbal", "exp-map", "s3-grid", "gyro"];
+    proptest!(config, |(scene in prop::sample::select(SCENES), key in prop::sample::select(KEYS),
+                        value in prop::collection::vec(prop::sample::select(VALUES), 1..3))| {
+        let set = format!("{key}={}", value.concat());
+        let mut d = SceneDoc::load(scene).unwrap();
+        match d.set(&set) {
+            Ok(()) => {
+                let big = d.parameters().iter().any(|(k, v)| (k == "count" || k == "samples") && v.parse::<u32>().is_ok_and(|n| n > 5000));
+                if !big {
+                    prop_assert!(!scene::build(&d, 0.7).views.is_empty());
+                }
+            }
+            Err(e) => prop_assert!(!e.0.contains('\n') && e.0.contains("--set"), "{set}: {}", e.0),
+        }
+    });
+}

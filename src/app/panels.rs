@@ -269,7 +269,7 @@ fn parameters(app: &mut VersorApp, ui: &mut egui::Ui) {
             egui::ComboBox::from_label("pattern").selected_text(format!("{:?}", h.pattern)).show_ui(ui, |ui| {
                 for (p, name) in [
                     (HopfPattern::Latitudes, "latitudes (nested tori)"),
-                    (HopfPattern::GreatCircle, "great circle (a Hopf band)"),
+                    (HopfPattern::GreatCircle, "great circle (a Clifford torus)"),
                     (HopfPattern::Random, "random"),
                     (HopfPattern::Points, "points (click on S²)"),
                 ] {

@@ -93,7 +93,8 @@ impl fmt::Display for SceneName {
 pub enum HopfPattern {
     /// `per_ring` points on each latitude in `latitudes_deg`: nested tori.
     Latitudes,
-    /// `count` points on one great circle of S² (tilted): a Hopf band.
+    /// `count` points on one great circle of S² (tilted 35° from the equator): their
+    /// fibers lie on a Clifford torus, the one over that circle.
     GreatCircle,
     /// `count` uniformly random points (seeded).
     Random,

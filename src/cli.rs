@@ -964,8 +964,9 @@ pub fn scenes_listing() -> String {
          `time_s` (the moment shown: the window opens on it paused, render draws it unless --time),\n\
          a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
          [camera] azimuth_deg = …, elevation_deg = …, distance = …, target = [x, y, z] (a key left out\n\
-         keeps the scene's own; the presets in assets/ are examples). --set camera.distance=20 and the\n\
-         like change it too.\n",
+         keeps the scene's own). --set camera.distance=20 and the like change it too. The presets\n\
+         are examples: `versor scenes hopf-link --toml > mine.toml` writes one to start from, and\n\
+         `versor scenes hopf --toml` a scene with every parameter.\n",
     );
     s
 }

@@ -718,6 +718,36 @@ fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
         warn_projected("the matrix is", "=", off);
     }
     warn_radians(args, numbers);
+    warn_imprecise(args, numbers);
+}
+
+/// The finest step, in radians, of an angle that [`warn_imprecise`] lets pass: the
+/// conversions are good to about 1e-15 rad, and an angle whose float has coarser
+/// steps than this is further off than rounding in any readout.
+const ANGLE_STEP_RAD: f64 = 1e-9;
+
+/// Says, for one rotation given as VALUES, that an angle is so large that its float
+/// holds it only to a coarse step (1e17° is a multiple of 16°), so that the rotation
+/// it names is known to no better than that: the value was most likely a slip.
+fn warn_imprecise(args: &ConvertArgs, v: &[f64]) {
+    let most = match args.from {
+        Kind::Euler(_) => v.iter().map(|a| a.abs()).fold(0.0, f64::max),
+        Kind::AxisAngle => v[3].abs(),
+        Kind::Rotvec => crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2])),
+        _ => return,
+    };
+    // (the gap to the next float up: a power of two, 2⁻⁵² of the number's own)
+    let step = most.next_up() - most;
+    let in_radians = if args.degrees { step.to_radians() } else { step };
+    if !(in_radians > ANGLE_STEP_RAD && most.is_finite()) {
+        return;
+    }
+    let unit = if args.degrees { "°" } else { " rad" };
+    crate::say!(
+        "warning: an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer",
+        crate::text::rounded_number(most),
+        crate::text::rounded_number(step)
+    );
 }
 
 /// Says, for one rotation given as VALUES in radians with an angle over a whole turn

@@ -268,6 +268,38 @@ fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians()
 }
 
 #[test]
+fn one_rotation_s_angle_too_large_to_hold_its_turn_is_said_to_be_imprecise() {
+    // 1e17 is a multiple of 16 (2⁵⁶ ≤ 1e17 < 2⁵⁷: steps of 2⁴), in degrees or radians
+    let warned = |args: &[&str]| {
+        let o = versor(args, "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        stderr(&o)
+    };
+    let e = warned(&["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees", "1e17", "0", "0"]);
+    assert_eq!(
+        e,
+        "warning: an angle of 1e17° is held by its float only to steps of 16°, so the rotation it names is not known any closer\n"
+    );
+    let e = warned(&["convert", "--from", "rotvec", "--to", "quat", "0", "1e17", "0"]);
+    assert!(e.contains("an angle of 1e17 rad is held by its float only to steps of 16 rad"), "{e}");
+    let e = warned(&["convert", "--from", "axis-angle", "--to", "quat", "--degrees", "0", "0", "1", "-1e300"]);
+    assert!(e.contains("an angle of 1e300° is held"), "{e}");
+    // steps of 2⁻²³° ≈ 1.2e-7° = 2.1e-9 rad: past the 1e-9 rad the readouts hold
+    assert!(
+        warned(&["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees", "1e9", "0", "0"])
+            .contains("1.19209e-7°")
+    );
+    // many turns that a float still holds to a hair: nothing
+    for values in [["1e6", "0", "0"], ["720", "-3600", "1e8"]] {
+        let mut args = vec!["convert", "--from", "euler:ZYX", "--to", "quat", "--degrees"];
+        args.extend(values);
+        assert_eq!(warned(&args), "", "{values:?}");
+    }
+    // (a quaternion or a matrix holds no angle)
+    assert_eq!(warned(&["convert", "--from", "quat", "--to", "rotvec", "1e17", "1", "0", "0"]), "");
+}
+
+#[test]
 fn a_matrix_to_four_decimals_is_read_as_the_nearest_rotation_and_said_so() {
     // R_z(45°) to four decimals is 0.99998 R_z(45°), whose nearest rotation is R_z(45°):
     // q = (cos 22.5°, 0, 0, sin 22.5°) to the last digit or so

@@ -913,11 +913,11 @@ fn scene_file(scene: &str) -> anyhow::Result<String> {
         let view = &crate::scene::build(&doc, doc.time_s.unwrap_or(0.0)).views[0];
         let d = view.eye_direction.normalize_or_zero();
         // (to a tenth of a degree and a hundredth of a unit, as F12's command says it)
-        let tenth = |x: f64, to: f64| short((x * to).round() / to);
+        let rounded = |x: f64, steps_a_unit: f64| short((x * steps_a_unit).round() / steps_a_unit);
         let rows = [
-            ("azimuth_deg", tenth(d.y.atan2(d.x).to_degrees(), 10.0)),
-            ("elevation_deg", tenth(d.z.clamp(-1.0, 1.0).asin().to_degrees(), 10.0)),
-            ("distance", tenth(view.eye_distance, 100.0)),
+            ("azimuth_deg", rounded(d.y.atan2(d.x).to_degrees(), 10.0)),
+            ("elevation_deg", rounded(d.z.clamp(-1.0, 1.0).asin().to_degrees(), 10.0)),
+            ("distance", rounded(view.eye_distance, 100.0)),
         ];
         text.push_str(
             "\n# where the main view is seen from: the scene's own, which a key left out keeps\n# [camera]\n",

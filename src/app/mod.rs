@@ -12,7 +12,9 @@ mod viewport;
 
 pub use keys::KEYS;
 pub use orbit::OrbitCamera;
-pub use viewport::{ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM, SMOOTH_ROUGH_DETAIL};
+pub use viewport::{
+    ROUGH_DETAIL, ROUGH_ONE_SAMPLE_FROM, ROUGH_SCALE_MAX, ROUGH_SCALE_MIN, RoughPace, SMOOTH_ROUGH_DETAIL,
+};
 
 use crate::render::Theme;
 use crate::scene::{self, Scene, SceneDoc};
@@ -950,8 +952,15 @@ impl VersorApp {
         ms.sort_by(f64::total_cmp);
         let mean = ms.iter().sum::<f64>() / ms.len() as f64;
         let adapter = &self.adapter;
+        // (the rough picture's size each way, as a share of the picture's: half, or
+        // down to a third for a big scene whose frames ran slow)
+        let scales = match self.viewport.as_ref().and_then(|v| v.rough_scales) {
+            Some((a, b)) if (b - a).abs() < 0.005 => format!(" at {a:.2} of the size"),
+            Some((a, b)) => format!(" at {a:.2} to {b:.2} of the size"),
+            None => String::new(),
+        };
         crate::say!(
-            "frames: {} ({} drawn in full, {} rough), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
+            "frames: {} ({} drawn in full, {} rough{scales}), frame time mean {mean:.2} ms ({:.1} fps), median {:.2} ms, p95 {:.2} ms, {} circles, picture {}x{} px ({adapter})",
             ms.len(),
             self.viewport.as_ref().map_or(0, |v| v.draws),
             self.viewport.as_ref().map_or(0, |v| v.rough_draws),

@@ -191,8 +191,9 @@ fn side_panel_rows(app: &mut VersorApp, ui: &mut egui::Ui) {
             }
             if let Some(vp) = &mut app.viewport {
                 ui.checkbox(&mut vp.rough_while_moving, "rough picture while it moves").on_hover_text(
-                    "half the pixels each way while the picture keeps changing, the full picture once it \
-                     holds still; on by default on a software renderer",
+                    "half the pixels each way while the picture keeps changing (down to a third for a big \
+                     scene whose frames run slower than 30 a second), the full picture once it holds still; on \
+                     by default on a software renderer",
                 );
             }
             let mut light = app.theme == crate::render::Theme::Light;

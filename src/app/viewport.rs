@@ -335,6 +335,87 @@ pub const ROUGH_DETAIL: f64 = 0.5;
 /// rates within the noise).
 pub const SMOOTH_ROUGH_DETAIL: f64 = 2.0;
 
+/// The most of the window's pixels, each way, that a big scene's rough picture takes
+/// (a smaller scene's always takes this).
+pub const ROUGH_SCALE_MAX: f64 = 0.5;
+/// The fewest: a third each way, where a big scene's rough frames keep taking longer
+/// than [`RoughPace::SLOW_MS`].
+pub const ROUGH_SCALE_MIN: f64 = 1.0 / 3.0;
+
+/// How much of the window's pixels a big scene's rough picture takes, from how long
+/// its frames take: a step smaller when they keep running slower than 30 a second,
+/// a step back towards [`ROUGH_SCALE_MAX`] when they keep running quicker than
+/// about 42. Only while the picture moves frame after frame; between the two rates,
+/// and through a pause, the size is kept, so it does not flicker. (A software
+/// rasterizer's speed swings by the hour: 10,000 spinning fibers ran at 31–37 fps at
+/// half the pixels and 41–46 at 0.4 of them in one sitting.)
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoughPace {
+    scale: f64,
+    // the last rough frame's time, the mean interval since the last step (ms), and
+    // the frames it is over
+    last: Option<std::time::Instant>,
+    mean_ms: f64,
+    frames: u32,
+}
+
+impl Default for RoughPace {
+    fn default() -> Self {
+        Self { scale: ROUGH_SCALE_MAX, last: None, mean_ms: 0.0, frames: 0 }
+    }
+}
+
+impl RoughPace {
+    /// A frame interval over this keeps the rough picture stepping smaller.
+    pub const SLOW_MS: f64 = 1000.0 / 30.0;
+    /// One under this steps it back towards [`ROUGH_SCALE_MAX`].
+    pub const QUICK_MS: f64 = 24.0;
+    /// Frames over which the interval is taken before a step, and after one.
+    pub const FRAMES_A_STEP: u32 = 8;
+    /// The factor of a step.
+    pub const STEP: f64 = 0.9;
+    /// A gap between rough frames longer than this is a pause, not a slow frame.
+    pub const PAUSE_MS: f64 = 250.0;
+
+    /// The scale each way, in [[`ROUGH_SCALE_MIN`], [`ROUGH_SCALE_MAX`]].
+    #[must_use]
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    /// Notes a rough frame drawn at `now`, and steps the scale where the last
+    /// [`Self::FRAMES_A_STEP`] intervals' mean calls for it.
+    pub fn frame_at(&mut self, now: std::time::Instant) {
+        let since = self.last.replace(now).map(|t| now.duration_since(t).as_secs_f64() * 1000.0);
+        let Some(ms) = since.filter(|ms| *ms < Self::PAUSE_MS) else {
+            // (the first frame of a motion, or the first after a pause: no interval)
+            self.frames = 0;
+            return;
+        };
+        self.mean_ms = (self.mean_ms * f64::from(self.frames) + ms) / f64::from(self.frames + 1);
+        self.frames += 1;
+        if self.frames < Self::FRAMES_A_STEP {
+            return;
+        }
+        let scale = if self.mean_ms > Self::SLOW_MS {
+            (self.scale * Self::STEP).max(ROUGH_SCALE_MIN)
+        } else if self.mean_ms < Self::QUICK_MS {
+            (self.scale / Self::STEP).min(ROUGH_SCALE_MAX)
+        } else {
+            self.scale
+        };
+        self.scale = scale;
+        self.frames = 0;
+    }
+
+    /// The rough picture's size for a window picture of `size` pixels.
+    #[must_use]
+    pub fn size_for(&self, size: (u32, u32)) -> (u32, u32) {
+        let at = |n: u32| ((f64::from(n) * self.scale).ceil() as u32).max(1);
+        (at(size.0), at(size.1))
+    }
+}
+
 /// The renderers, their targets and the paint callbacks showing them.
 pub struct Viewport {
     renderer: Renderer,
@@ -345,7 +426,7 @@ pub struct Viewport {
     // one never draws rough)
     renderer_one_sample: Option<Renderer>,
     full: Option<Shown>,
-    // half the size each way
+    // half the size each way, or less (`rough_pace`)
     rough: Option<Shown>,
     // the full picture under way while the rough one is shown
     pending: Option<Pending>,
@@ -365,6 +446,10 @@ pub struct Viewport {
     pub rough_draws: u64,
     // the level of detail the rough picture was last drawn at
     rough_detail: Option<f64>,
+    /// How much of the window's pixels a big scene's rough picture takes.
+    pub rough_pace: RoughPace,
+    /// The smallest and largest scale a rough picture was drawn at, each way.
+    pub rough_scales: Option<(f64, f64)>,
 }
 
 impl Viewport {
@@ -392,6 +477,8 @@ impl Viewport {
             draws: 0,
             rough_draws: 0,
             rough_detail: None,
+            rough_pace: RoughPace::default(),
+            rough_scales: None,
         }
     }
 
@@ -415,7 +502,16 @@ impl Viewport {
         let full_ok = self.full.as_ref().is_some_and(|f| f.drawn == Some(want));
         if self.rough_while_moving && moving && !full_ok {
             self.pending = None;
-            let renderer = if scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM {
+            let big = scene.circle_count() >= ROUGH_ONE_SAMPLE_FROM;
+            // (a big scene's at the pace's scale; a small one's, sharp at little
+            // cost, always at half)
+            let rough_size = if big {
+                self.rough_pace.frame_at(std::time::Instant::now());
+                self.rough_pace.size_for(size)
+            } else {
+                RoughPace::default().size_for(size)
+            };
+            let renderer = if big {
                 let theme = self.renderer.theme;
                 self.renderer_one_sample.get_or_insert_with(|| {
                     // thin fibers and small points splatted (see `Renderer::splatting`)
@@ -427,10 +523,13 @@ impl Viewport {
             } else {
                 &self.renderer_smooth_rough
             };
-            let shown = Shown::ensure(&mut self.rough, rs, (size.0.div_ceil(2), size.1.div_ceil(2)), renderer.samples)?;
+            let shown = Shown::ensure(&mut self.rough, rs, rough_size, renderer.samples)?;
             if shown.show(rs, renderer, scene, camera, want) {
                 self.rough_draws += 1;
                 self.rough_detail = Some(renderer.detail);
+                let scale = f64::from(rough_size.0) / f64::from(size.0.max(1));
+                self.rough_scales =
+                    Some(self.rough_scales.map_or((scale, scale), |(a, b)| (a.min(scale), b.max(scale))));
             }
             self.showing_rough = true;
             return Ok(shown.paint(size));
@@ -524,7 +623,49 @@ impl Viewport {
 
 #[cfg(test)]
 mod tests {
-    use super::around;
+    use super::{ROUGH_SCALE_MAX, ROUGH_SCALE_MIN, RoughPace, around};
+    use std::time::{Duration, Instant};
+
+    /// `pace` after `frames` rough frames `ms` apart from `at`, and the time of the last.
+    fn frames(pace: &mut RoughPace, at: Instant, frames: u32, ms: u64) -> Instant {
+        let mut t = at;
+        for _ in 0..frames {
+            t += Duration::from_millis(ms);
+            pace.frame_at(t);
+        }
+        t
+    }
+
+    #[test]
+    fn the_rough_picture_steps_smaller_while_its_frames_run_slow_and_back_while_quick() {
+        let mut pace = RoughPace::default();
+        assert_eq!(pace.size_for((1280, 720)), (640, 360));
+        // 25 fps: a step of 0.9 every eight intervals (the first frame has none)
+        let t = frames(&mut pace, Instant::now(), 8, 40);
+        assert_eq!(pace.scale(), ROUGH_SCALE_MAX, "seven intervals are not yet eight");
+        let t = frames(&mut pace, t, 1, 40);
+        assert!((pace.scale() - 0.45).abs() < 1e-12, "{}", pace.scale());
+        // on down to a third, and no further
+        let t = frames(&mut pace, t, 80, 40);
+        assert_eq!(pace.scale(), ROUGH_SCALE_MIN);
+        assert_eq!(pace.size_for((1280, 720)), (427, 240));
+        // between 30 and about 42 fps the size stays
+        let t = frames(&mut pace, t, 80, 28);
+        assert_eq!(pace.scale(), ROUGH_SCALE_MIN);
+        // quicker: back up to half, and no further
+        let t = frames(&mut pace, t, 8, 15);
+        assert!((pace.scale() - ROUGH_SCALE_MIN / 0.9).abs() < 1e-12, "{}", pace.scale());
+        let t = frames(&mut pace, t, 80, 15);
+        assert_eq!(pace.scale(), ROUGH_SCALE_MAX);
+        // a pause is no slow frame, and starts the count again: seven slow intervals,
+        // a second's pause, seven more: no step
+        let t = frames(&mut pace, t, 7, 40);
+        let t = frames(&mut pace, t, 1, 1000);
+        frames(&mut pace, t, 7, 40);
+        assert_eq!(pace.scale(), ROUGH_SCALE_MAX);
+        // (a picture of a pixel stays a pixel)
+        assert_eq!(RoughPace::default().size_for((1, 1)), (1, 1));
+    }
 
     #[test]
     fn the_fill_around_the_picture_covers_every_other_pixel_once() {

@@ -721,6 +721,19 @@ fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
     warn_imprecise(args, numbers);
 }
 
+/// The largest angle among one rotation's VALUES of `kind`, in the unit typed: an
+/// Euler angle's size, the axis-angle's angle, a rotation vector's length (by
+/// `quat::length`: Σx² overflows past 1e154, which is still an angle); `None` for a
+/// kind that holds no angle.
+fn largest_angle(kind: Kind, v: &[f64]) -> Option<f64> {
+    match kind {
+        Kind::Euler(_) => Some(v.iter().map(|a| a.abs()).fold(0.0, f64::max)),
+        Kind::AxisAngle => Some(v[3].abs()),
+        Kind::Rotvec => Some(crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2]))),
+        _ => None,
+    }
+}
+
 /// The finest step, in radians, of an angle that [`warn_imprecise`] lets pass: the
 /// conversions are good to about 1e-15 rad, and an angle whose float has coarser
 /// steps than this is further off than rounding in any readout.
@@ -730,12 +743,7 @@ const ANGLE_STEP_RAD: f64 = 1e-9;
 /// holds it only to a coarse step (1e17° is a multiple of 16°), so that the rotation
 /// it names is known to no better than that: the value was most likely a slip.
 fn warn_imprecise(args: &ConvertArgs, v: &[f64]) {
-    let most = match args.from {
-        Kind::Euler(_) => v.iter().map(|a| a.abs()).fold(0.0, f64::max),
-        Kind::AxisAngle => v[3].abs(),
-        Kind::Rotvec => crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2])),
-        _ => return,
-    };
+    let Some(most) = largest_angle(args.from, v) else { return };
     // (the gap to the next float up: a power of two, 2⁻⁵² of the number's own)
     let step = most.next_up() - most;
     let in_radians = if args.degrees { step.to_radians() } else { step };
@@ -758,15 +766,9 @@ fn warn_radians(args: &ConvertArgs, v: &[f64]) {
     if args.degrees {
         return;
     }
-    // the largest angle, and how it is written: as typed, or (a rotation vector's
-    // length, computed) to six digits
-    let (most, shown): (f64, fn(f64) -> String) = match args.from {
-        Kind::Euler(_) => (v.iter().map(|a| a.abs()).fold(0.0, f64::max), short),
-        Kind::AxisAngle => (v[3].abs(), short),
-        // (by `quat::length`: Σx² overflows past 1e154 rad, which is still a warning)
-        Kind::Rotvec => (crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2])), crate::text::rounded_number),
-        _ => return,
-    };
+    let Some(most) = largest_angle(args.from, v) else { return };
+    // as typed, or (a rotation vector's length, computed) to six digits
+    let shown: fn(f64) -> String = if args.from == Kind::Rotvec { crate::text::rounded_number } else { short };
     if !(most > std::f64::consts::TAU && most.is_finite()) {
         return;
     }

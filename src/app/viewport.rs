@@ -352,16 +352,16 @@ pub const ROUGH_SCALE_MIN: f64 = 1.0 / 3.0;
 #[derive(Debug, Clone, PartialEq)]
 pub struct RoughPace {
     scale: f64,
-    // the last rough frame's time, the mean interval since the last step (ms), and
-    // the frames it is over
+    // the last rough frame's time, and the intervals since the last step: their sum
+    // (ms) and how many
     last: Option<std::time::Instant>,
-    mean_ms: f64,
+    total_ms: f64,
     frames: u32,
 }
 
 impl Default for RoughPace {
     fn default() -> Self {
-        Self { scale: ROUGH_SCALE_MAX, last: None, mean_ms: 0.0, frames: 0 }
+        Self { scale: ROUGH_SCALE_MAX, last: None, total_ms: 0.0, frames: 0 }
     }
 }
 
@@ -389,23 +389,21 @@ impl RoughPace {
         let since = self.last.replace(now).map(|t| now.duration_since(t).as_secs_f64() * 1000.0);
         let Some(ms) = since.filter(|ms| *ms < Self::PAUSE_MS) else {
             // (the first frame of a motion, or the first after a pause: no interval)
-            self.frames = 0;
+            (self.total_ms, self.frames) = (0.0, 0);
             return;
         };
-        self.mean_ms = (self.mean_ms * f64::from(self.frames) + ms) / f64::from(self.frames + 1);
+        self.total_ms += ms;
         self.frames += 1;
         if self.frames < Self::FRAMES_A_STEP {
             return;
         }
-        let scale = if self.mean_ms > Self::SLOW_MS {
-            (self.scale * Self::STEP).max(ROUGH_SCALE_MIN)
-        } else if self.mean_ms < Self::QUICK_MS {
-            (self.scale / Self::STEP).min(ROUGH_SCALE_MAX)
-        } else {
-            self.scale
-        };
-        self.scale = scale;
-        self.frames = 0;
+        let mean_ms = self.total_ms / f64::from(self.frames);
+        if mean_ms > Self::SLOW_MS {
+            self.scale = (self.scale * Self::STEP).max(ROUGH_SCALE_MIN);
+        } else if mean_ms < Self::QUICK_MS {
+            self.scale = (self.scale / Self::STEP).min(ROUGH_SCALE_MAX);
+        }
+        (self.total_ms, self.frames) = (0.0, 0);
     }
 
     /// The rough picture's size for a window picture of `size` pixels.

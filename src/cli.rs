@@ -721,35 +721,12 @@ fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
     warn_imprecise(args, numbers);
 }
 
-/// The largest angle among one rotation's VALUES of `kind`, in the unit typed: an
-/// Euler angle's size, the axis-angle's angle, a rotation vector's length (by
-/// `quat::length`: Σx² overflows past 1e154, which is still an angle); `None` for a
-/// kind that holds no angle.
-fn largest_angle(kind: Kind, v: &[f64]) -> Option<f64> {
-    match kind {
-        Kind::Euler(_) => Some(v.iter().map(|a| a.abs()).fold(0.0, f64::max)),
-        Kind::AxisAngle => Some(v[3].abs()),
-        Kind::Rotvec => Some(crate::math::quat::length(glam::DVec3::new(v[0], v[1], v[2]))),
-        _ => None,
-    }
-}
-
-/// The finest step, in radians, of an angle that [`warn_imprecise`] lets pass: the
-/// conversions are good to about 1e-15 rad, and an angle whose float has coarser
-/// steps than this is further off than rounding in any readout.
-const ANGLE_STEP_RAD: f64 = 1e-9;
-
 /// Says, for one rotation given as VALUES, that an angle is so large that its float
 /// holds it only to a coarse step (1e17° is a multiple of 16°), so that the rotation
 /// it names is known to no better than that: the value was most likely a slip.
 fn warn_imprecise(args: &ConvertArgs, v: &[f64]) {
-    let Some(most) = largest_angle(args.from, v) else { return };
-    // (the gap to the next float up: a power of two, 2⁻⁵² of the number's own)
-    let step = most.next_up() - most;
-    let in_radians = if args.degrees { step.to_radians() } else { step };
-    if !(in_radians > ANGLE_STEP_RAD && most.is_finite()) {
-        return;
-    }
+    let Some(most) = args.from.largest_angle(v) else { return };
+    let Some(step) = convert::coarse_angle_step(most, args.degrees) else { return };
     let unit = if args.degrees { "°" } else { " rad" };
     crate::say!(
         "warning: an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer",
@@ -766,7 +743,7 @@ fn warn_radians(args: &ConvertArgs, v: &[f64]) {
     if args.degrees {
         return;
     }
-    let Some(most) = largest_angle(args.from, v) else { return };
+    let Some(most) = args.from.largest_angle(v) else { return };
     // as typed, or (a rotation vector's length, computed) to six digits
     let shown: fn(f64) -> String = if args.from == Kind::Rotvec { crate::text::rounded_number } else { short };
     if !(most > std::f64::consts::TAU && most.is_finite()) {

@@ -181,6 +181,56 @@ impl Kind {
             Self::Rotvec | Self::Mrp | Self::Gibbs | Self::Euler(_) => 3,
         }
     }
+
+    /// The largest angle among one rotation's `values` in this representation, in the
+    /// unit they were typed in: an Euler angle's size, the axis-angle's angle, a
+    /// rotation vector's length (by [`quat::length`]: Σx² overflows past 1e154, which
+    /// is still an angle); `None` for a kind that holds no angle. `values` has
+    /// [`Kind::arity`] numbers.
+    ///
+    /// ```
+    /// # use versor::convert::Kind;
+    /// let rotvec: Kind = "rotvec".parse().unwrap();
+    /// assert_eq!(rotvec.largest_angle(&[3.0, 0.0, -4.0]), Some(5.0));
+    /// assert_eq!("euler:ZYX".parse::<Kind>().unwrap().largest_angle(&[10.0, -80.0, 5.0]), Some(80.0));
+    /// assert_eq!(Kind::Quat.largest_angle(&[1.0, 0.0, 0.0, 0.0]), None);
+    /// ```
+    #[must_use]
+    pub fn largest_angle(&self, values: &[f64]) -> Option<f64> {
+        match self {
+            Self::Euler(_) => Some(values.iter().map(|a| a.abs()).fold(0.0, f64::max)),
+            Self::AxisAngle => Some(values[3].abs()),
+            Self::Rotvec => Some(quat::length(DVec3::new(values[0], values[1], values[2]))),
+            _ => None,
+        }
+    }
+}
+
+/// The finest step, in radians, of an angle that [`coarse_angle_step`] lets pass:
+/// the conversions are good to about 1e-15 rad, and an angle whose float has coarser
+/// steps than this is further off than rounding in any readout.
+pub const ANGLE_STEP_RAD: f64 = 1e-9;
+
+/// The step between `angle` (a finite number of degrees, or of radians when
+/// `degrees` is false) and the next float up, in the same unit, where it is coarser
+/// than [`ANGLE_STEP_RAD`]: the rotation such an angle names is known no closer than
+/// that, and so the value was most likely a slip. `None` where the float holds it
+/// finely enough (from 2²³ rad, 2²⁸° on, it does not).
+///
+/// ```
+/// # use versor::convert::coarse_angle_step;
+/// assert_eq!(coarse_angle_step(1e17, true), Some(16.0));
+/// assert_eq!(coarse_angle_step(1e6, true), None);
+/// assert_eq!(coarse_angle_step(1e7, false), Some(2f64.powi(-29)));
+/// assert_eq!(coarse_angle_step(f64::INFINITY, false), None);
+/// ```
+#[must_use]
+pub fn coarse_angle_step(angle: f64, degrees: bool) -> Option<f64> {
+    let angle = angle.abs();
+    // (the gap to the next float up: a power of two, 2⁻⁵² of the number's own)
+    let step = angle.next_up() - angle;
+    let in_radians = if degrees { step.to_radians() } else { step };
+    (in_radians > ANGLE_STEP_RAD && angle.is_finite()).then_some(step)
 }
 
 /// What is wrong with one rotation's numbers.
@@ -239,6 +289,15 @@ fn kind_name(kind: Kind) -> &'static str {
         Kind::Gibbs => "gibbs",
         Kind::Euler(_) => "euler angles",
     }
+}
+
+/// `degrees` in radians, reduced modulo 720° first: `%` on floats is exact, and the
+/// product with π/180 is not, so that a large angle keeps its exact part of a turn
+/// (1e17°, 280° past a whole number of turns, came out 284.4° through
+/// `1e17f64.to_radians()`). 720° rather than 360°, so that the quaternion's sign is the
+/// same as from the angle itself: its half-angle turns once in 720°.
+fn radians_from_degrees(degrees: f64) -> f64 {
+    (degrees % 720.0).to_radians()
 }
 
 /// Converts rotations between two representations.
@@ -378,7 +437,7 @@ impl Converter {
         if let Some(i) = v.iter().position(|x| !x.is_finite()) {
             return Err(ValueError::NonFinite { index: i + 1 });
         }
-        let angle = |a: f64| if self.degrees { a.to_radians() } else { a };
+        let angle = |a: f64| if self.degrees { radians_from_degrees(a) } else { a };
         let v3 = DVec3::new(v[0], v[1], v[2]);
         // (the matrix's distance from orthogonal, as its projection measured it)
         let mut off = None;

@@ -284,6 +284,14 @@ fn axis_angle_a_rotation_vector_mrp_and_a_gibbs_vector_typed_set_the_angles() {
     type_and_set(&mut h, "axis, angle (x y z, °)", "0 0 1 180", "Set");
     assert!(near(angles(&h), [180.0, 0.0, 0.0]), "{:?}", angles(&h));
     h.get_by_label("none at a half-turn");
+    assert!(h.state().typed_message.as_deref().is_some_and(|m| m.starts_with("angles (")));
+    // an angle too large for its float to hold to a billionth of a radian is taken and
+    // said to be a slip: 1e17° is a multiple of 16° (2⁵⁶ ≤ 1e17 < 2⁵⁷), and 280° past a
+    // whole number of turns (1e17 ≡ 0 mod 40, ≡ 1 mod 9)
+    type_and_set(&mut h, "axis, angle (x y z, °)", "0 0 1 1e17", "Set");
+    assert!(near(angles(&h), [-80.0, 0.0, 0.0]), "{:?}", angles(&h));
+    let message = h.state().typed_message.clone().unwrap_or_default();
+    assert!(message.starts_with("an angle of 1e17° is held by its float only to steps of 16°"), "{message}");
 }
 
 #[test]

@@ -268,6 +268,22 @@ fn one_rotation_s_angles_over_a_turn_in_radians_are_said_to_be_read_as_radians()
 }
 
 #[test]
+fn an_angle_in_degrees_over_many_turns_keeps_its_exact_part_of_a_turn() {
+    // 10¹⁷ ≡ 280 (mod 360) and 10¹⁷ + 720·k the same rotation: by number theory
+    // (10¹⁷ ≡ 0 mod 40 and ≡ 1 mod 9), not by the float's arithmetic
+    let yaw = |args: &[&str]| -> f64 {
+        let o = versor(args, "");
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o).split_whitespace().next().and_then(|t| t.parse().ok()).unwrap()
+    };
+    let a = yaw(&["convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--degrees", "1e17", "0", "0"]);
+    assert!((a + 80.0).abs() < 1e-12, "{a}");
+    // 1000000.5° = 2777 turns + 280.5°, and about −z the same as −79.5° about z
+    let a = yaw(&["convert", "--from", "axis-angle", "--to", "euler:ZYX", "--degrees", "0", "0", "-1", "1000000.5"]);
+    assert!((a - 79.5).abs() < 1e-12, "{a}");
+}
+
+#[test]
 fn one_rotation_s_angle_too_large_to_hold_its_turn_is_said_to_be_imprecise() {
     // 1e17 is a multiple of 16 (2⁵⁶ ≤ 1e17 < 2⁵⁷: steps of 2⁴), in degrees or radians
     let warned = |args: &[&str]| {

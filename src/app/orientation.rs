@@ -149,32 +149,46 @@ impl Typed {
     }
 }
 
+/// A rotation typed into the window, and what its numbers said of it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TypedRotation {
+    /// The rotation, a unit quaternion.
+    pub q: DQuat,
+    /// For a matrix further off orthogonal than its digits' rounding leaves a
+    /// rotation ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it
+    /// was read as the nearest rotation.
+    pub matrix_off: Option<f64>,
+    /// For an angle so large that its float holds it only to a coarse step
+    /// ([`crate::convert::coarse_angle_step`]): the angle and that step, in the unit
+    /// it was typed in (degrees for an axis-angle, radians for a rotation vector).
+    pub coarse_angle: Option<(f64, f64)>,
+}
+
 /// Parses a typed rotation: numbers separated by spaces or commas, as pasted from a
-/// slide, Python or MATLAB too (see [`crate::text::plain_numbers`]). With the
-/// rotation, for a matrix further off orthogonal than its digits' rounding leaves a
-/// rotation ([`crate::convert::MATRIX_ROUNDING`]), how far (max |MᵀM − I|): it was
-/// read as the nearest rotation. A degree sign is refused but in an axis-angle.
+/// slide, Python or MATLAB too (see [`crate::text::plain_numbers`]), with what the
+/// window should say of them ([`TypedRotation`]). A degree sign is refused but in an
+/// axis-angle.
 ///
 /// ```
 /// # use versor::app::orientation::{parse_rotation, Typed};
-/// let (q, _) = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap();
+/// let q = parse_rotation(Typed::Quat, "0.7071068, 0, 0, 0.7071068").unwrap().q;
 /// assert!((q.z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
 /// // the same as scipy's `as_quat()` prints it, scalar last
-/// let (xyzw, _) = parse_rotation(Typed::QuatXyzw, "array([0., 0., 0.7071068, 0.7071068])").unwrap();
+/// let xyzw = parse_rotation(Typed::QuatXyzw, "array([0., 0., 0.7071068, 0.7071068])").unwrap().q;
 /// assert_eq!(xyzw, q);
 /// assert!(parse_rotation(Typed::Matrix, "1 0 0 0 1 0 0 0 2").is_err());
 /// // numpy's nested lists and MATLAB's rows: R_x(90°)
 /// let numpy = parse_rotation(Typed::Matrix, "[[1., 0., 0.], [0., 0., -1.], [0., 1., 0.]]").unwrap();
 /// let matlab = parse_rotation(Typed::Matrix, "[1 0 0; 0 0 -1; 0 1 0]").unwrap();
-/// assert!((numpy.0.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
-/// assert_eq!(numpy.1, None, "orthogonal to its digits");
+/// assert!((numpy.q.x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12 && numpy == matlab);
+/// assert_eq!(numpy.matrix_off, None, "orthogonal to its digits");
 /// // the same as a Python prompt prints scipy's `as_matrix()`, pasted into one line
 /// let prompt = "array([[ 1.,  0.,  0.],        [ 0.,  0., -1.],        [ 0.,  1.,  0.]])";
 /// assert_eq!(parse_rotation(Typed::Matrix, prompt).unwrap(), numpy);
 /// // to four decimals, as MATLAB's `format short` prints R_x(30°): read as the nearest
 /// // rotation, R_x(30.00073°) (as scipy's `Rotation.from_matrix` reads it too)
-/// let (q, off) = parse_rotation(Typed::Matrix, "[1 0 0; 0 0.8660 -0.5000; 0 0.5000 0.8660]").unwrap();
-/// assert!(((2.0 * q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && off.unwrap() > 1e-6);
+/// let r = parse_rotation(Typed::Matrix, "[1 0 0; 0 0.8660 -0.5000; 0 0.5000 0.8660]").unwrap();
+/// assert!(((2.0 * r.q.x.asin()).to_degrees() - 30.00072778).abs() < 1e-7 && r.matrix_off.unwrap() > 1e-6);
 /// // 90° about z as each other readout prints it: axis and angle in degrees, the
 /// // rotation vector in radians, MRP (tan 22.5°) and Gibbs vector (tan 45°)
 /// let z90 = glam::DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2);
@@ -184,13 +198,15 @@ impl Typed {
 ///     (Typed::Mrp, "(0, 0, 0.41421356)"),
 ///     (Typed::Gibbs, "0 0 1"),
 /// ] {
-///     let (q, _) = parse_rotation(kind, text).unwrap();
-///     assert!(q.angle_between(z90) < 1e-7, "{kind:?}");
+///     let r = parse_rotation(kind, text).unwrap();
+///     assert!(r.q.angle_between(z90) < 1e-7 && r.coarse_angle.is_none(), "{kind:?}");
 /// }
 /// // a degree sign is the axis-angle's alone (a rotation vector is in radians)
 /// assert!(parse_rotation(Typed::Rotvec, "0 0 90°").unwrap_err().contains("takes radians"));
+/// // 1e17° is a multiple of 16°: the turn it names is known to no better
+/// assert_eq!(parse_rotation(Typed::AxisAngle, "0 0 1 1e17").unwrap().coarse_angle, Some((1e17, 16.0)));
 /// ```
-pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), String> {
+pub fn parse_rotation(kind: Typed, text: &str) -> Result<TypedRotation, String> {
     // (only the axis-angle's angle is typed in degrees: a degree sign elsewhere, as in
     // a rotation vector, would be taken for radians)
     if text.contains('°') && kind != Typed::AxisAngle {
@@ -202,7 +218,12 @@ pub fn parse_rotation(kind: Typed, text: &str) -> Result<(DQuat, Option<f64>), S
     // (the axis-angle's angle in degrees and the rotation vector in radians, as the
     // readouts print them)
     let degrees = kind != Typed::Rotvec;
-    Converter { from: kind.kind(), to: Kind::Quat, degrees }.read_noting(&values).map_err(|e| e.to_string())
+    let from = kind.kind();
+    let (q, matrix_off) =
+        Converter { from, to: Kind::Quat, degrees }.read_noting(&values).map_err(|e| e.to_string())?;
+    let coarse_angle =
+        from.largest_angle(&values).and_then(|a| Some((a, crate::convert::coarse_angle_step(a, degrees)?)));
+    Ok(TypedRotation { q, matrix_off, coarse_angle })
 }
 
 /// The Euler angles (degrees) of `q` in `seq`, and whether they were at lock, where

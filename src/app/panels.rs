@@ -649,8 +649,8 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
     });
     if let Some((kind, text)) = apply {
         app.typed_message = Some(match orientation::parse_rotation(kind, &text) {
-            Ok((q, matrix_off)) => {
-                let (angles, lock) = orientation::angles_of(seq, q);
+            Ok(typed) => {
+                let (angles, lock) = orientation::angles_of(seq, typed.q);
                 app.doc.gimbal.angles_deg = angles;
                 app.doc.gimbal.demo = GimbalDemo::None;
                 let range = if seq.is_proper() { "[0°, 180°]" } else { "[−90°, 90°]" };
@@ -668,10 +668,22 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                     )
                 };
                 // (a matrix to four decimals, as a readout or a paper prints one)
-                match matrix_off {
+                let said = match typed.matrix_off {
                     Some(off) => format!(
                         "the matrix is {off:.1e} off orthogonal (max |M^T M − I|): read as the nearest rotation; {said}"
                     ),
+                    None => said,
+                };
+                // (an angle typed a slip too large, as convert warns of it)
+                match typed.coarse_angle {
+                    Some((angle, step)) => {
+                        let unit = if kind == Typed::Rotvec { " rad" } else { "°" };
+                        format!(
+                            "an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer; {said}",
+                            crate::text::rounded_number(angle),
+                            crate::text::rounded_number(step)
+                        )
+                    }
                     None => said,
                 }
             }

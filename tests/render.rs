@@ -547,12 +547,11 @@ fn a_tube_passing_by_the_eye_stays_a_line_not_a_horn() {
         color: white,
         tube_radius: 0.05,
     }]));
-    let line = only(scene::Content::Polylines(vec![scene::Polyline {
-        points: (0..=400).map(|k| DVec3::new(0.0, -9.8 + 0.125 * f64::from(k), -0.3)).collect(),
-        color: white,
-        tube_radius: 0.05,
-        fade: None,
-    }]));
+    let line = only(scene::Content::Polylines(vec![scene::Polyline::new(
+        (0..=400).map(|k| DVec3::new(0.0, -9.8 + 0.125 * f64::from(k), -0.3)).collect(),
+        white,
+        0.05,
+    )]));
     let empty = only(scene::Content::Circles(Vec::new()));
     let target = offscreen::Target::with_samples(&gpu.device, w, h, offscreen::SAMPLES).unwrap();
     let r = Renderer::new(&gpu.device, offscreen::FORMAT, offscreen::SAMPLES);
@@ -654,12 +653,7 @@ fn a_straight_polyline_shows_no_joints() {
         // (its ends, open cylinders, out of the picture)
         let (a, b) = (DVec3::new(-9.0, 2.25, -3.4), DVec3::new(9.0, -2.25, 3.4));
         let points = (0..n).map(|i| a.lerp(b, i as f64 / (n - 1) as f64)).collect();
-        only(scene::Content::Polylines(vec![scene::Polyline {
-            points,
-            color: scene::Color::rgb(90, 140, 240),
-            tube_radius: radius,
-            fade: None,
-        }]))
+        only(scene::Content::Polylines(vec![scene::Polyline::new(points, scene::Color::rgb(90, 140, 240), radius)]))
     };
     for samples in [offscreen::SAMPLES, 1] {
         let target = offscreen::Target::with_samples(&gpu.device, w, h, samples).unwrap();

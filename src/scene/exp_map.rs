@@ -147,12 +147,7 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
     // the path of the turn, and where it crosses the surface
     let path = log_path(n, q0);
     let (enter, leave) = (path[0], path[path.len() - 1]);
-    scene.add(
-        "world",
-        "path",
-        false,
-        Content::Polylines(vec![Polyline { points: path, color: PATH_COLOR, tube_radius: 0.028, fade: None }]),
-    );
+    scene.add("world", "path", false, Content::Polylines(vec![Polyline::new(path, PATH_COLOR, 0.028)]));
     scene.add(
         "world",
         "half_turn",
@@ -172,26 +167,11 @@ pub(super) fn build(p: &ExpMapParams, time_secs: f64) -> Scene {
             "world",
             "half_turn/diameter",
             false,
-            Content::Polylines(vec![Polyline {
-                points: vec![enter, leave],
-                color: PATH_COLOR.with_alpha(110),
-                tube_radius: 0.008,
-                fade: None,
-            }]),
+            Content::Polylines(vec![Polyline::new(vec![enter, leave], PATH_COLOR.with_alpha(110), 0.008)]),
         );
     }
     if let Some((a, b)) = chord(phi0, n).filter(|_| added_differs) {
-        scene.add(
-            "world",
-            "naive",
-            false,
-            Content::Polylines(vec![Polyline {
-                points: vec![a, b],
-                color: NAIVE_COLOR,
-                tube_radius: 0.02,
-                fade: None,
-            }]),
-        );
+        scene.add("world", "naive", false, Content::Polylines(vec![Polyline::new(vec![a, b], NAIVE_COLOR, 0.02)]));
     }
 
     // now

@@ -284,11 +284,12 @@ pub(super) fn build(p: &GimbalParams, time_secs: f64) -> Scene {
         (r12 * unit(axes[2]), RING_RADII[1]),
     ];
     let axles = (0..3)
-        .map(|k| Polyline {
-            points: vec![-pivots[k].0 * pivots[k].1, pivots[k].0 * pivots[k].1],
-            color: colors[k].with_alpha(200),
-            tube_radius: if k == 0 { 0.03 } else { 0.022 },
-            fade: None,
+        .map(|k| {
+            Polyline::new(
+                vec![-pivots[k].0 * pivots[k].1, pivots[k].0 * pivots[k].1],
+                colors[k].with_alpha(200),
+                if k == 0 { 0.03 } else { 0.022 },
+            )
         })
         .collect();
     scene.add("world", "rig/axles", anim, Content::Polylines(axles));
@@ -411,8 +412,8 @@ fn add_interpolation(scene: &mut Scene, p: &GimbalParams, seq: EulerSequence, ti
         "interpolation/paths",
         false,
         Content::Polylines(vec![
-            Polyline { points: path(&euler_at), color: euler_color, tube_radius: 0.02, fade: None },
-            Polyline { points: path(&slerp_at), color: slerp_color, tube_radius: 0.02, fade: None },
+            Polyline::new(path(&euler_at), euler_color, 0.02),
+            Polyline::new(path(&slerp_at), slerp_color, 0.02),
         ]),
     );
     // each path named halfway along, a little outside it, where the two part most,

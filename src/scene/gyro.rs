@@ -138,7 +138,7 @@ pub(super) fn build_from_run(p: &GyroParams, time_secs: f64, run: &GyroRun) -> S
         ("truth/trail", &run.trails.0, run.truth, TRUE_COLOR),
         ("estimate/trail", &run.trails.1, run.est, ESTIMATE_COLOR),
     ] {
-        let line = Polyline { points: trail(points, now), color, tube_radius: 0.012, fade: None };
+        let line = Polyline::new(trail(points, now), color, 0.012);
         scene.add("world", path, true, Content::Polylines(vec![line]));
     }
     let err = quat::angle_between(qt, qe).to_degrees();

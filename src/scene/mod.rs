@@ -219,6 +219,20 @@ pub struct Polyline {
 }
 
 impl Polyline {
+    /// A polyline through `points` in `color`, drawn whole as a tube of `tube_radius`
+    /// (scene units): one that does not fade.
+    ///
+    /// ```
+    /// # use versor::scene::{Color, Polyline};
+    /// # use glam::DVec3;
+    /// let axle = Polyline::new(vec![-DVec3::Z, DVec3::Z], Color::rgb(200, 200, 200), 0.02);
+    /// assert!(axle.fade.is_none() && axle.seen() == axle.points);
+    /// ```
+    #[must_use]
+    pub fn new(points: Vec<DVec3>, color: Color, tube_radius: f64) -> Self {
+        Self { points, color, tube_radius, fade: None }
+    }
+
     /// The part of it that shows at least half of each pixel (all of it where it does
     /// not fade): its points out to the radius at which its [`Fade`] covers half, each
     /// piece that crosses that sphere cut where it does. What a pointer can pick and a

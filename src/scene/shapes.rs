@@ -113,7 +113,7 @@ pub fn body_axes(rotation: DQuat, origin: DVec3, len: f64, tube_radius: f64) -> 
 #[must_use]
 pub fn floor_grid(half_x: u32, half_y: u32, z: f64) -> Vec<Polyline> {
     let (hx, hy) = (f64::from(half_x), f64::from(half_y));
-    let line = |a: DVec3, b: DVec3| Polyline { points: vec![a, b], color: FLOOR_COLOR, tube_radius: 0.008, fade: None };
+    let line = |a: DVec3, b: DVec3| Polyline::new(vec![a, b], FLOOR_COLOR, 0.008);
     let across = (-i64::from(half_x)..=i64::from(half_x))
         .map(|k| k as f64)
         .map(|x| line(DVec3::new(x, -hy, z), DVec3::new(x, hy, z)));

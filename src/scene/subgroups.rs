@@ -134,12 +134,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             false,
             Content::Mesh(base.build(base_color, DQuat::IDENTITY, j.origin)),
         );
-        let rod = |from: DVec3, to: DVec3, tube_radius| Polyline {
-            points: vec![from, to],
-            color: AXLE_COLOR,
-            tube_radius,
-            fade: None,
-        };
+        let rod = |from: DVec3, to: DVec3, tube_radius| Polyline::new(vec![from, to], AXLE_COLOR, tube_radius);
         let post = |from, to| rod(from, to, 0.05);
         match (i, j.axis) {
             // a rail held at both ends above its base, clear of the slider
@@ -172,7 +167,7 @@ pub(super) fn build(p: &SubgroupParams, time_secs: f64) -> Scene {
             slots(3) + Se3::from_helical(DVec3::ZERO, z, p.pitch, t).transform_point(tip)
         })
         .collect();
-    axles.push(Polyline { points: helix, color: AXIS_COLORS[2].with_alpha(200), tube_radius: 0.015, fade: None });
+    axles.push(Polyline::new(helix, AXIS_COLORS[2].with_alpha(200), 0.015));
     scene.add("world", "axes", false, Content::Polylines(axles));
     scene.add("world", "floor", false, Content::Polylines(floor_grid(7, 5, FLOOR)));
     scene.add("world", "joints/ball", false, Content::Points(balls));

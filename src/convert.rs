@@ -291,7 +291,8 @@ fn kind_name(kind: Kind) -> &'static str {
     }
 }
 
-/// `degrees` in radians, reduced modulo 720° first: `%` on floats is exact, and the
+/// `degrees` in radians, reduced modulo 720° first (Euler angles, the axis-angle's
+/// angle, a rotation vector's length): `%` on floats is exact, and the
 /// product with π/180 is not, so that a large angle keeps its exact part of a turn
 /// (1e17°, 280° past a whole number of turns, came out 284.4° through
 /// `1e17f64.to_radians()`). 720° rather than 360°, so that the quaternion's sign is the
@@ -462,7 +463,13 @@ impl Converter {
                     quat::from_axis_angle(v3 / n, angle(v[3]))
                 }
             }
-            Kind::Rotvec => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
+            Kind::Rotvec => match quat::length(v3) {
+                // (many turns in degrees: its length reduced, as an angle is)
+                n if self.degrees && n >= 720.0 && n.is_finite() => {
+                    quat::from_axis_angle(v3 / n, radians_from_degrees(n))
+                }
+                _ => quat::from_rotvec(if self.degrees { v3 * 1f64.to_radians() } else { v3 }),
+            },
             Kind::Mrp => quat::from_mrp(v3),
             Kind::Gibbs => quat::from_gibbs(v3),
             Kind::Euler(seq) => euler::from_euler(seq, [angle(v[0]), angle(v[1]), angle(v[2])]),

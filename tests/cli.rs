@@ -281,6 +281,11 @@ fn an_angle_in_degrees_over_many_turns_keeps_its_exact_part_of_a_turn() {
     // 1000000.5° = 2777 turns + 280.5°, and about −z the same as −79.5° about z
     let a = yaw(&["convert", "--from", "axis-angle", "--to", "euler:ZYX", "--degrees", "0", "0", "-1", "1000000.5"]);
     assert!((a - 79.5).abs() < 1e-12, "{a}");
+    // a rotation vector's length too: (0, −600000, −800000)° is 1000000° (2777 turns and
+    // 280°) about −(0, 0.6, 0.8), so 80° about (0, 0.6, 0.8)
+    let o = versor(&["convert", "--from", "rotvec", "--to", "axis-angle", "--degrees", "0", "-600000", "-800000"], "");
+    let v: Vec<f64> = stdout(&o).split_whitespace().map(|t| t.parse().unwrap()).collect();
+    assert!((v[3] - 80.0).abs() < 1e-12 && (v[1] - 0.6).abs() < 1e-15 && (v[2] - 0.8).abs() < 1e-15, "{v:?}");
 }
 
 #[test]

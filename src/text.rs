@@ -296,8 +296,9 @@ pub fn plain_name(name: &str) -> String {
 }
 
 /// The one of `names` that `typed` most likely meant, if any: the same but for case
-/// and `_` or a space for `-` (`Nested_Tori`), the only name it begins (`belt` for
-/// `belt-trick`), or one within two edits of it (`hopff`, `cont` for `count`).
+/// and `_` or a space for `-` (`Nested_Tori`), the only name it begins, two letters
+/// or more of it (`belt` for `belt-trick`), or one within two edits of it (`hopff`,
+/// `cont` for `count`).
 ///
 /// ```
 /// # use versor::text::meant;
@@ -308,6 +309,7 @@ pub fn plain_name(name: &str) -> String {
 /// assert_eq!(meant("hopff", names), Some("hopf"));
 /// assert_eq!(meant("torus", names), None);
 /// assert_eq!(meant("hop", names), None, "two names begin with it");
+/// assert_eq!(meant("b", names), None, "one letter is no guess");
 /// ```
 #[must_use]
 pub fn meant<'a>(typed: &str, names: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
@@ -319,11 +321,13 @@ pub fn meant<'a>(typed: &str, names: impl IntoIterator<Item = &'a str>) -> Optio
     if let Some(same) = names.iter().find(|n| plain_name(n) == typed) {
         return Some(same);
     }
+    // (one letter begins too much to be a guess: `R`, which may be a matrix, is no
+    // rotation vector)
     let begun: Vec<&str> = names.iter().copied().filter(|n| plain_name(n).starts_with(&typed)).collect();
     match begun.as_slice() {
-        [one] => return Some(one),
+        [one] if typed.chars().count() > 1 => return Some(one),
         [_, _, ..] => return None,
-        [] => {}
+        [_] | [] => {}
     }
     // (the nearest within two edits, and only if it is the one nearest)
     let mut near: Vec<(usize, &str)> =

@@ -185,8 +185,8 @@ impl Kind {
     /// The largest angle among one rotation's `values` in this representation, in the
     /// unit they were typed in: an Euler angle's size, the axis-angle's angle, a
     /// rotation vector's length (by [`quat::length`]: Σx² overflows past 1e154, which
-    /// is still an angle); `None` for a kind that holds no angle. `values` has
-    /// [`Kind::arity`] numbers.
+    /// is still an angle); `None` for a kind that holds no angle, or for fewer
+    /// numbers than the kind's [`Kind::arity`].
     ///
     /// ```
     /// # use versor::convert::Kind;
@@ -194,13 +194,14 @@ impl Kind {
     /// assert_eq!(rotvec.largest_angle(&[3.0, 0.0, -4.0]), Some(5.0));
     /// assert_eq!("euler:ZYX".parse::<Kind>().unwrap().largest_angle(&[10.0, -80.0, 5.0]), Some(80.0));
     /// assert_eq!(Kind::Quat.largest_angle(&[1.0, 0.0, 0.0, 0.0]), None);
+    /// assert_eq!(Kind::AxisAngle.largest_angle(&[0.0, 0.0, 1.0]), None, "an angle short");
     /// ```
     #[must_use]
     pub fn largest_angle(&self, values: &[f64]) -> Option<f64> {
-        match self {
-            Self::Euler(_) => Some(values.iter().map(|a| a.abs()).fold(0.0, f64::max)),
-            Self::AxisAngle => Some(values[3].abs()),
-            Self::Rotvec => Some(quat::length(DVec3::new(values[0], values[1], values[2]))),
+        match (self, values) {
+            (Self::Euler(_), [a, b, c, ..]) => Some(a.abs().max(b.abs()).max(c.abs())),
+            (Self::AxisAngle, [_, _, _, angle, ..]) => Some(angle.abs()),
+            (Self::Rotvec, [x, y, z, ..]) => Some(quat::length(DVec3::new(*x, *y, *z))),
             _ => None,
         }
     }

@@ -722,6 +722,15 @@ mod tests {
     use proptest::prelude::*;
 
     proptest! {
+        // (its failures kept beside the other property tests' in tests/, not in a
+        // folder of their own at the top)
+        #![proptest_config(ProptestConfig {
+            failure_persistence: Some(Box::new(proptest::test_runner::FileFailurePersistence::Direct(
+                "tests/convert.proptest-regressions",
+            ))),
+            ..ProptestConfig::default()
+        })]
+
         // the one-pass ASCII reader against splitting into fields and tokens: the
         // same numbers, or the same error, for rows of numbers, commas and spaces
         #[test]

@@ -9,16 +9,17 @@
 pub mod camera;
 pub mod gpu;
 pub mod labels;
+mod layout;
 pub mod offscreen;
 mod renderer;
 pub mod theme;
 
 pub use camera::Camera;
 pub use gpu::Gpu;
+pub use layout::{Layout, ViewRect};
 pub use renderer::{
-    BILLBOARD, BILLBOARD_MAX_PX, Frame, Layout, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer,
-    SPLAT_MAX_DOT_PX, SPLAT_MAX_POINTS, SPLAT_MAX_TUBE_PX, ViewRect, circle_lod, full_target_pipeline,
-    resolves_by_shader, uniform_layout,
+    BILLBOARD, BILLBOARD_MAX_PX, Frame, RIBBON, RIBBON_FOLD_HIDDEN_PX, RIBBON_MAX_TUBE_PX, Renderer, SPLAT_MAX_DOT_PX,
+    SPLAT_MAX_POINTS, SPLAT_MAX_TUBE_PX, circle_lod, full_target_pipeline, resolves_by_shader, uniform_layout,
 };
 pub use theme::Theme;
 

@@ -11,7 +11,9 @@ use rayon::prelude::*;
 use wgpu::util::DeviceExt;
 
 mod cpu_splat;
+mod records;
 use cpu_splat::splat_keys_on_cpu;
+use records::{Sight, ViewRecords};
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -580,6 +582,45 @@ impl Frame {
     }
 }
 
+/// The draws of a frame's `views` in drawing order, as (view, draw, triangles): each
+/// view's background (but the main view's where the resolve `composited` it), then
+/// per variant its mesh, circles, segments and spheres, the splats among the opaque
+/// things, before anything blends.
+fn draw_list(views: &[ViewBuffers], composited: bool) -> Vec<(usize, Draw, u64)> {
+    let mut draws = Vec::new();
+    for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
+        if !(composited && k == 0) {
+            draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
+        }
+        for variant in 0..VARIANTS {
+            if let Some((_, n)) = &v.mesh[variant] {
+                draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
+            }
+            if v.circles[variant].is_some() {
+                for &(start, end, lod) in &v.circle_draws[variant] {
+                    let per = u64::from(grid_range(lod).1 / 3);
+                    draws.push((k, Draw::Circles(variant, start, end, lod), per * u64::from(end - start)));
+                }
+            }
+            if let Some((_, n)) = &v.segments[variant] {
+                for start in (0..*n).step_by(PER_DRAW) {
+                    let end = (start + PER_DRAW as u32).min(*n);
+                    let tris = u64::from(v.per_segment / 3) * u64::from(end - start);
+                    draws.push((k, Draw::Segments(variant, start, end), tris));
+                }
+            }
+            for &(start, end, lod) in &v.sphere_draws[variant] {
+                let per = u64::from(sphere_vertices(lod) / 3);
+                draws.push((k, Draw::Spheres(variant, start, end, lod), per * u64::from(end - start)));
+            }
+            if variant == 0 && v.splat.is_some() {
+                draws.push((k, Draw::Splat, 1));
+            }
+        }
+    }
+    draws
+}
+
 /// The order of `list` by level of detail and, within a level, near to far (or far
 /// to near when `translucent`, for correct blending), as indices into it; and its
 /// runs of one level in that order, at most [`PER_DRAW`] long, as (start, end, lod),
@@ -1112,6 +1153,7 @@ impl Renderer {
     #[must_use]
     pub fn prepare(&self, device: &wgpu::Device, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Frame {
         let layout = Layout::new(&scene.views, width, height);
+        let limits = device.limits();
         // the views on the cores side by side (the 100k fibers of the main view and
         // their 100k base points in the S² inset are independent)
         let made: Vec<(ViewBuffers, usize, Option<SplatUpload>)> = scene
@@ -1121,350 +1163,16 @@ impl Renderer {
             .map(|(k, view)| {
                 let rect = layout.rects[k];
                 let cam = if k == 0 { *camera } else { Camera::for_view(view) };
-                let mut circles: [Vec<CircleRecord>; VARIANTS] = Default::default();
-                let mut segments: [Vec<SegmentRecord>; VARIANTS] = Default::default();
-                let mut spheres: [Vec<SphereRecord>; VARIANTS] = Default::default();
-                let mut mesh: [Vec<MeshVertex>; VARIANTS] = Default::default();
-                let slot = |c: Color| usize::from(c.0[3] < 255);
-                // every colour through the theme
-                let pack = |c: Color| pack(self.theme.color(c));
-                let pack_hidden = |c: Color| {
-                    let mut t = self.theme.color(c);
-                    t.0[3] = HIDDEN_ALPHA;
-                    pack(t)
-                };
-                // pixels per scene unit at the distance of a thing at `center` of `radius`
-                // (for the levels of detail only)
-                // (and as the picture has it: for splatting, and for the levels of detail
-                // with `detail` times its pixels across)
-                let focal_true = f64::from(rect.h * rect.zoom) * 0.5 / (0.5 * cam.fov_y_rad).tan();
-                let focal_px = focal_true * self.detail;
-                let vp = rect.view_proj(&cam);
-                // splatting: the depth buffer's value at clip w is a + b / w (clip z is
-                // affine in clip w along every line of sight); where the camera gives
-                // none (an eye on its target), or the view's keys would not fit in one
-                // storage buffer, nothing is splatted
+                // (nothing splatted where the view's keys would not fit in one storage
+                // buffer, nor in a view with no room, which draws nothing: its keys
+                // would be an empty buffer)
                 let keys_bytes = u64::from(rect.w.ceil() as u32) * u64::from(rect.h.ceil() as u32) * 4;
-                let limits = device.limits();
-                // (nor in a view with no room, which draws nothing: its keys would be
-                // an empty buffer)
                 let keys_fit = !rect.is_empty()
                     && keys_bytes <= limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
-                let splat_depth = self.splat.as_ref().filter(|_| keys_fit).and_then(|_| {
-                    let forward = (cam.target - cam.eye).normalize_or_zero();
-                    let clip = |d: f64| vp * (cam.eye + forward * d).as_vec3().extend(1.0);
-                    let (c1, c2) = (clip(1.0), clip(2.0));
-                    let a = (c2.z - c1.z) / (c2.w - c1.w);
-                    let b = c1.z - a * c1.w;
-                    (a.is_finite() && b.is_finite()).then_some((a, b))
-                });
-                // within this distance of the eye tubes and spheres thin (see
-                // `near_thinned` in common.wgsl): half the camera's from its target
-                let thin_within = 0.5 * (cam.eye - cam.target).length();
-                let near_plane = f64::from(cam.near_plane());
-                // the points a thin opaque circle takes as a splat, or `None` for a tube:
-                // its tube at most SPLAT_MAX_TUBE_PX where nearest (thinned as the tube
-                // shader thins it, see `near_thinned`), and at most SPLAT_MAX_POINTS for
-                // its radius in pixels where nearest
-                let splat_points = |c: &crate::scene::Circle| -> Option<u32> {
-                    splat_depth?;
-                    let dist = (c.center - cam.eye).length();
-                    let nearest = dist - c.radius;
-                    let tube_px = c.tube_radius * focal_true / nearest.max(thin_within).max(1e-9);
-                    let radius_px = c.radius * focal_true / nearest.max(near_plane);
-                    let points = splat_points_for(radius_px).ceil();
-                    (c.radius > 0.0 && tube_px <= SPLAT_MAX_TUBE_PX && points <= f64::from(SPLAT_MAX_POINTS))
-                        .then(|| (points as u32).max(8))
-                };
-                // a small opaque point splatted as a disc, or `None` for a sphere: its
-                // record a circle of radius 0 whose level of detail holds the disc's
-                // radius r in pixels (as f32 bits) and whose points are the side of the
-                // square of pixels it covers (a pixel whose centre is within r of the
-                // disc's is at most ⌊r + ½⌋ from the one that centre is in, either way)
-                let splat_dot = |p: &crate::scene::Point| -> Option<CircleRecord> {
-                    splat_depth?;
-                    let dist = (p.position - cam.eye).length();
-                    // (thinned as the sphere shader thins it)
-                    let px = p.radius * focal_true / dist.max(thin_within).max(1e-9);
-                    (p.radius > 0.0 && dist - p.radius > near_plane && px <= SPLAT_MAX_DOT_PX).then(|| CircleRecord {
-                        center_radius: f4(p.position, 0.0),
-                        normal_tube: f4(DVec3::Z, p.radius),
-                        color: pack(p.color),
-                        lod: (px as f32).to_bits(),
-                        pad: [0, 2 * (px + 0.5).floor() as u32 + 1],
-                    })
-                };
-                let mut splats: Vec<CircleRecord> = Vec::new();
-                let px_per_unit = |center: DVec3, radius: f64| {
-                    let dist = (center - cam.eye).length().max(radius).max(1e-6);
-                    focal_px / dist
-                };
-                let sphere = |center: DVec3, radius: f64, color: Color, lift: f32, axis: DVec3| {
-                    let px = radius * px_per_unit(center, radius);
-                    let (rings, segs) =
-                        if self.impostors && px < BILLBOARD_MAX_PX { BILLBOARD } else { sphere_lod(px) };
-                    SphereRecord {
-                        center_radius: f4(center, radius),
-                        color: pack(color),
-                        lod: rings | segs << 16,
-                        radius_px: px as f32,
-                        lift,
-                        axis: f3(axis),
-                    }
-                };
-                for layer in scene.layers.iter().filter(|l| l.view == view.name) {
-                    match &layer.content {
-                        Content::Circles(cs) => {
-                            let record = |c: &crate::scene::Circle| {
-                                let dist = (c.center - cam.eye).length();
-                                let px = focal_px / dist.max(c.radius).max(1e-6);
-                                // (seen edge-on, 0, a circle is never a ribbon)
-                                let cos_view = match dist {
-                                    _ if !self.impostors => 0.0,
-                                    d if d > 0.0 => c.normal.dot(c.center - cam.eye).abs() / d,
-                                    _ => 1.0,
-                                };
-                                let (major, minor) = circle_lod(c.radius * px, c.tube_radius * px, cos_view);
-                                // the distance of its nearest point, for the draw order
-                                // (pad, unread by the shader)
-                                let near = (dist - c.radius) as f32;
-                                CircleRecord {
-                                    center_radius: f4(c.center, c.radius),
-                                    normal_tube: f4(c.normal, c.tube_radius),
-                                    color: pack(c.color),
-                                    lod: major | (minor << 16),
-                                    pad: [near.to_bits(), 0],
-                                }
-                            };
-                            circles[0].reserve(cs.len());
-                            for c in cs {
-                                if slot(c.color) == 0
-                                    && !layer.show_hidden
-                                    && let Some(points) = splat_points(c)
-                                {
-                                    let r = record(c);
-                                    splats.push(CircleRecord { pad: [r.pad[0], points], ..r });
-                                    continue;
-                                }
-                                circles[slot(c.color)].push(record(c));
-                                if layer.show_hidden {
-                                    circles[2].push(CircleRecord { color: pack_hidden(c.color), ..record(c) });
-                                }
-                            }
-                        }
-                        Content::Polylines(ls) => {
-                            for l in ls {
-                                let s = slot(l.color);
-                                let fade = l.fade.map_or(NO_FADE, |f| [f.from_radius as f32, f.to_radius as f32]);
-                                for w in l.points.windows(2) {
-                                    let record = |color| SegmentRecord {
-                                        a_r0: f4(w[0], l.tube_radius),
-                                        b_r1: f4(w[1], l.tube_radius),
-                                        color,
-                                        fade,
-                                    };
-                                    segments[s].push(record(pack(l.color)));
-                                    // (the joints' spheres not: blended twice over a
-                                    // segment's end, each would show as a bead)
-                                    if layer.show_hidden {
-                                        segments[2].push(record(pack_hidden(l.color)));
-                                    }
-                                }
-                                for w in l.points.windows(3) {
-                                    // (none where it fades: a joint would show through
-                                    // the samples its segments leave out)
-                                    if l.fade.is_some_and(|f| w[1].length() > f.from_radius) {
-                                        continue;
-                                    }
-                                    // the tube's direction at the joint: between its two segments'
-                                    let axis = ((w[1] - w[0]).normalize_or_zero() + (w[2] - w[1]).normalize_or_zero())
-                                        .normalize_or_zero();
-                                    spheres[s].push(sphere(w[1], l.tube_radius * JOINT_RADIUS, l.color, -1.0, axis));
-                                }
-                            }
-                        }
-                        Content::Points(ps) => {
-                            spheres[0].reserve(ps.len());
-                            for p in ps {
-                                if slot(p.color) == 0
-                                    && let Some(dot) = splat_dot(p)
-                                {
-                                    splats.push(dot);
-                                    continue;
-                                }
-                                spheres[slot(p.color)].push(sphere(p.position, p.radius, p.color, 1.0, DVec3::ZERO));
-                            }
-                        }
-                        Content::Arrows(arrows) => {
-                            for a in arrows {
-                                let len = a.vector.length();
-                                if len == 0.0 {
-                                    continue;
-                                }
-                                let head = (len * 0.25).min(a.tube_radius * 9.0);
-                                let neck = a.origin + a.vector * ((len - head) / len);
-                                let s = slot(a.color);
-                                segments[s].push(SegmentRecord {
-                                    a_r0: f4(a.origin, a.tube_radius),
-                                    b_r1: f4(neck, a.tube_radius),
-                                    color: pack(a.color),
-                                    fade: NO_FADE,
-                                });
-                                segments[s].push(SegmentRecord {
-                                    a_r0: f4(neck, a.tube_radius * 2.6),
-                                    b_r1: f4(a.origin + a.vector, 0.0),
-                                    color: pack(a.color),
-                                    fade: NO_FADE,
-                                });
-                            }
-                        }
-                        Content::Mesh(m) => {
-                            let (pos, nrm) = (m.world_positions(), m.world_normals());
-                            let s = slot(m.color);
-                            for t in &m.triangles {
-                                for &i in t {
-                                    let i = i as usize;
-                                    mesh[s].push(MeshVertex {
-                                        position: f3(pos[i]),
-                                        normal: f3(nrm[i]),
-                                        color: pack(m.color),
-                                    });
-                                }
-                            }
-                        }
-                        Content::Labels(_) => {} // text is drawn by the caller's overlay
-                    }
-                }
-                // (a splatted point is a circle of radius 0)
-                let n =
-                    circles[0].len() + circles[1].len() + splats.iter().filter(|c| c.center_radius[3] > 0.0).count();
-                // one draw per run of a level of detail, near to far
-                let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
-                // per variant (opaque, translucent, hidden parts): (order, runs), the
-                // last two far to near, for blending
-                let circle_order =
-                    [0, 1, 2].map(|t| lod_runs(&circles[t], t >= 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
-                let sphere_order =
-                    [0, 1, 2].map(|t| lod_runs(&spheres[t], t >= 1, |c| c.lod, |c| near(c.center_radius)));
-                let minor = SEGMENT_SIDES;
-                let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
-                let (top, bottom) = self.view_background(k);
-                let globals = Globals {
-                    view_proj: vp.to_cols_array_2d(),
-                    eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
-                    light_dir: light.to_array(),
-                    // the fill light, from the other side and a little above
-                    fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
-                    // x: samples a pixel (a fading segment covers a share of them);
-                    // z: the coverage of a billboard's disc at or below which a fragment
-                    // is dropped (with one sample a pixel, a half-covered one)
-                    // w: within this distance of the eye, tubes and spheres thin
-                    segments: [
-                        self.samples as f32,
-                        minor as f32,
-                        if self.samples == 1 { 0.5 } else { 0.0 },
-                        thin_within as f32,
-                    ],
-                    bg_top: top,
-                    bg_bottom: bottom,
-                };
-                let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("globals"),
-                    contents: bytemuck::bytes_of(&globals),
-                    usage: wgpu::BufferUsages::UNIFORM,
-                });
-                let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("globals"),
-                    layout: &self.layout,
-                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
-                });
-                fn upload<T: Pod>(device: &wgpu::Device, data: &[T]) -> Option<(wgpu::Buffer, u32)> {
-                    (!data.is_empty()).then(|| {
-                        let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("instances"),
-                            contents: bytemuck::cast_slice(data),
-                            usage: wgpu::BufferUsages::VERTEX,
-                        });
-                        (b, data.len() as u32)
-                    })
-                }
-                (
-                    ViewBuffers {
-                        rect,
-                        bind,
-                        circles: [0, 1, 2].map(|k| {
-                            let order = &circle_order[k].0;
-                            upload_in_order(device, "circles", &circles[k], order, wgpu::BufferUsages::STORAGE).map(
-                                |buf| {
-                                    device.create_bind_group(&wgpu::BindGroupDescriptor {
-                                        label: Some("circles"),
-                                        layout: &self.circle_layout,
-                                        entries: &[wgpu::BindGroupEntry {
-                                            binding: 0,
-                                            resource: buf.as_entire_binding(),
-                                        }],
-                                    })
-                                },
-                            )
-                        }),
-                        segments: [0, 1, 2].map(|k| upload(device, &segments[k])),
-                        spheres: [0, 1, 2].map(|k| {
-                            let order = &sphere_order[k].0;
-                            upload_in_order(device, "spheres", &spheres[k], order, wgpu::BufferUsages::VERTEX)
-                                .map(|b| (b, order.len() as u32))
-                        }),
-                        circle_draws: circle_order.map(|o| o.1),
-                        sphere_draws: sphere_order.map(|o| o.1),
-                        mesh: [0, 1, 2].map(|k| upload(device, &mesh[k])),
-                        per_segment: minor * 6,
-                        splat: None,
-                    },
-                    n,
-                    splat_depth.filter(|_| !splats.is_empty()).map(|(a, b)| {
-                        // the keys' depth steps from the near plane to the farthest point
-                        let far = splats
-                            .iter()
-                            .map(|c| {
-                                let [x, y, z, r] = c.center_radius;
-                                (glam::Vec3::new(x, y, z) - cam.eye.as_vec3()).length() + r
-                            })
-                            .fold(near_plane as f32, f32::max);
-                        let count = splats.len() as u32;
-                        // (the keys a pixel of the view's rectangle)
-                        let (w, h) = (rect.w.ceil() as u32, rect.h.ceil() as u32);
-                        let view = SplatView {
-                            world_from_clip: vp.inverse().to_cols_array_2d(),
-                            rect: [rect.x, rect.y, rect.w, rect.h],
-                            depth: [near_plane as f32, far, a, b],
-                            // (index + 1 up to the count: its bits)
-                            bits_width: [u32::BITS - count.leading_zeros(), w, h, 0],
-                        };
-                        let buf = |label, contents: &[u8], usage| {
-                            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                                label: Some(label),
-                                contents,
-                                usage,
-                            })
-                        };
-                        let key_usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
-                        let keys = if self.is_splatting_on_cpu() {
-                            buf("splat keys", bytemuck::cast_slice(&splat_keys_on_cpu(&splats, vp, &view)), key_usage)
-                        } else {
-                            device.create_buffer(&wgpu::BufferDescriptor {
-                                label: Some("splat keys"),
-                                size: u64::from(w) * u64::from(h) * 4,
-                                usage: key_usage,
-                                mapped_at_creation: false,
-                            })
-                        };
-                        SplatUpload {
-                            records: buf("splats", bytemuck::cast_slice(&splats), wgpu::BufferUsages::STORAGE),
-                            view: buf("splat view", bytemuck::bytes_of(&view), wgpu::BufferUsages::UNIFORM),
-                            count,
-                            keys,
-                        }
-                    }),
-                )
+                let sight = Sight::new(cam, rect, self.detail, self.splat.is_some() && keys_fit);
+                let layers = scene.layers.iter().filter(|l| l.view == view.name);
+                let records = ViewRecords::collect(layers, &sight, &self.theme, self.impostors);
+                self.upload_view(device, k, &sight, &records)
             })
             .collect();
         let circle_count = made.iter().map(|m| m.1).sum();
@@ -1507,39 +1215,120 @@ impl Renderer {
                 usage: wgpu::BufferUsages::UNIFORM,
             })
         });
-        let mut draws = Vec::new();
-        for (k, v) in views.iter().enumerate().filter(|(_, v)| !v.rect.is_empty()) {
-            if !(composited && k == 0) {
-                draws.push((k, Draw::Background { on_clear: draws.is_empty() }, 1));
-            }
-            for variant in 0..VARIANTS {
-                if let Some((_, n)) = &v.mesh[variant] {
-                    draws.push((k, Draw::Mesh(variant), u64::from(*n / 3)));
-                }
-                if v.circles[variant].is_some() {
-                    for &(start, end, lod) in &v.circle_draws[variant] {
-                        let per = u64::from(grid_range(lod).1 / 3);
-                        draws.push((k, Draw::Circles(variant, start, end, lod), per * u64::from(end - start)));
-                    }
-                }
-                if let Some((_, n)) = &v.segments[variant] {
-                    for start in (0..*n).step_by(PER_DRAW) {
-                        let end = (start + PER_DRAW as u32).min(*n);
-                        let tris = u64::from(v.per_segment / 3) * u64::from(end - start);
-                        draws.push((k, Draw::Segments(variant, start, end), tris));
-                    }
-                }
-                for &(start, end, lod) in &v.sphere_draws[variant] {
-                    let per = u64::from(sphere_vertices(lod) / 3);
-                    draws.push((k, Draw::Spheres(variant, start, end, lod), per * u64::from(end - start)));
-                }
-                // the splatted circles among the opaque things, before anything blends
-                if variant == 0 && v.splat.is_some() {
-                    draws.push((k, Draw::Splat, 1));
-                }
-            }
-        }
+        let draws = draw_list(&views, composited);
         Frame { views, draws, backdrop, circle_count, splat_count }
+    }
+
+    /// Uploads view `k`'s `records`, seen through `sight`: its buffers, the circles
+    /// it draws and its splats before their bind groups are made.
+    fn upload_view(
+        &self,
+        device: &wgpu::Device,
+        k: usize,
+        sight: &Sight,
+        records: &ViewRecords,
+    ) -> (ViewBuffers, usize, Option<SplatUpload>) {
+        let cam = &sight.cam;
+        // one draw per run of a level of detail, near to far
+        let near = |c: [f32; 4]| (glam::Vec3::new(c[0], c[1], c[2]) - cam.eye.as_vec3()).length() - c[3];
+        // per variant (opaque, translucent, hidden parts): (order, runs), the last two
+        // far to near, for blending
+        let circle_order =
+            [0, 1, 2].map(|t| lod_runs(&records.circles[t], t >= 1, |c| c.lod, |c| f32::from_bits(c.pad[0])));
+        let sphere_order =
+            [0, 1, 2].map(|t| lod_runs(&records.spheres[t], t >= 1, |c| c.lod, |c| near(c.center_radius)));
+        let minor = SEGMENT_SIDES;
+        let light = Vec4::new(0.35, -0.45, 0.82, 0.0).normalize();
+        let (top, bottom) = self.view_background(k);
+        let globals = Globals {
+            view_proj: sight.view_proj.to_cols_array_2d(),
+            eye: [cam.eye.x as f32, cam.eye.y as f32, cam.eye.z as f32, 1.0],
+            light_dir: light.to_array(),
+            // the fill light, from the other side and a little above
+            fill_dir: Vec4::new(-light.x, -light.y, 0.3, 0.0).normalize().to_array(),
+            // x: samples a pixel (a fading segment covers a share of them);
+            // z: the coverage of a billboard's disc at or below which a fragment
+            // is dropped (with one sample a pixel, a half-covered one)
+            // w: within this distance of the eye, tubes and spheres thin
+            segments: [
+                self.samples as f32,
+                minor as f32,
+                if self.samples == 1 { 0.5 } else { 0.0 },
+                sight.thin_within as f32,
+            ],
+            bg_top: top,
+            bg_bottom: bottom,
+        };
+        let ubuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("globals"),
+            contents: bytemuck::bytes_of(&globals),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &self.layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: ubuf.as_entire_binding() }],
+        });
+        fn upload<T: Pod>(device: &wgpu::Device, data: &[T]) -> Option<(wgpu::Buffer, u32)> {
+            (!data.is_empty()).then(|| {
+                let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("instances"),
+                    contents: bytemuck::cast_slice(data),
+                    usage: wgpu::BufferUsages::VERTEX,
+                });
+                (b, data.len() as u32)
+            })
+        }
+        let buffers = ViewBuffers {
+            rect: sight.rect,
+            bind,
+            circles: [0, 1, 2].map(|k| {
+                let order = &circle_order[k].0;
+                upload_in_order(device, "circles", &records.circles[k], order, wgpu::BufferUsages::STORAGE).map(|buf| {
+                    device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("circles"),
+                        layout: &self.circle_layout,
+                        entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
+                    })
+                })
+            }),
+            segments: [0, 1, 2].map(|k| upload(device, &records.segments[k])),
+            spheres: [0, 1, 2].map(|k| {
+                let order = &sphere_order[k].0;
+                upload_in_order(device, "spheres", &records.spheres[k], order, wgpu::BufferUsages::VERTEX)
+                    .map(|b| (b, order.len() as u32))
+            }),
+            circle_draws: circle_order.map(|o| o.1),
+            sphere_draws: sphere_order.map(|o| o.1),
+            mesh: [0, 1, 2].map(|k| upload(device, &records.mesh[k])),
+            per_segment: minor * 6,
+            splat: None,
+        };
+        let splats = sight.splat_view(&records.splats).map(|view| {
+            let buf = |label, contents: &[u8], usage| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+            };
+            let key_usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+            let keys = if self.is_splatting_on_cpu() {
+                let keys = splat_keys_on_cpu(&records.splats, sight.view_proj, &view);
+                buf("splat keys", bytemuck::cast_slice(&keys), key_usage)
+            } else {
+                let [_, w, h, _] = view.bits_width;
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("splat keys"),
+                    size: u64::from(w) * u64::from(h) * 4,
+                    usage: key_usage,
+                    mapped_at_creation: false,
+                })
+            };
+            SplatUpload {
+                records: buf("splats", bytemuck::cast_slice(&records.splats), wgpu::BufferUsages::STORAGE),
+                view: buf("splat view", bytemuck::bytes_of(&view), wgpu::BufferUsages::UNIFORM),
+                count: records.splats.len() as u32,
+                keys,
+            }
+        });
+        (buffers, records.circle_count(), splats)
     }
 
     /// Records the draws `part` of `frame` (one of [`Frame::passes`]) into a render

@@ -299,70 +299,16 @@ pub(super) fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
     let frames_of = crate::scene::Frames::new(&doc);
     let first = frames_of.at(time);
     let camera = parse_camera(args.camera.as_deref(), &first.views[0])?;
-    let text = args.output.to_string_lossy();
-    let extension = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-    // (a folder named as a picture, `-o out.png` where out.png is a folder, is refused
-    // as one rather than filled with frames)
-    let picture = matches!(extension.as_deref(), Some("png" | "gif"));
-    let out = if text == "-" {
-        // (checked before any GPU work)
-        refuse_terminal_stdout("versor render ... -o - | display", "-o OUT.png")?;
-        RenderOutput::Stdout
-    } else if text.ends_with('/') || (args.output.is_dir() && !picture) {
-        RenderOutput::Dir(args.output.clone(), ())
-    } else {
-        match extension.as_deref() {
-            Some("png") => RenderOutput::Png(args.output.clone(), ()),
-            Some("gif") => RenderOutput::Gif(args.output.clone(), ()),
-            // (a name with no extension is most likely a folder meant for frames)
-            None => {
-                return Err(user_error(format!(
-                    "-o {text}: expected OUT.png, OUT.gif or DIR/ (numbered PNGs in a new folder: -o {text}/)"
-                )));
-            }
-            Some(_) => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),
-        }
-    };
-    let frames = match (&out, args.frames) {
-        (_, Some(0)) => return Err(user_error("--frames 0: must be at least 1")),
-        (RenderOutput::Png(..), Some(n)) if n > 1 => {
-            return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
-        }
-        (RenderOutput::Stdout, Some(n)) if n > 1 => {
-            return Err(user_error(format!(
-                "--frames {n} to standard output: one PNG goes there; use -o OUT.gif or -o DIR/ for an animation"
-            )));
-        }
-        (RenderOutput::Png(..) | RenderOutput::Stdout, _) => 1,
-        (_, Some(n)) => n,
-        (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
-    };
-    if frames > MAX_FRAMES {
-        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
-    }
+    let out = render_output(args)?;
+    let frames = frame_count(args, &out, &first)?;
     check_fps(args.fps)?;
     check_samples(args.samples)?;
     if matches!(out, RenderOutput::Gif(..)) {
         check_gif(args, false)?;
     }
     // check the destination before any GPU work
-    let out = match out {
-        RenderOutput::Stdout => RenderOutput::Stdout,
-        RenderOutput::Png(p, ()) => {
-            let f = AtomicFile::create(&p)?;
-            RenderOutput::Png(p, f)
-        }
-        RenderOutput::Gif(p, ()) => {
-            let f = AtomicFile::create(&p)?;
-            RenderOutput::Gif(p, f)
-        }
-        RenderOutput::Dir(d, ()) => {
-            let f = new_folder(&d, Some("NAME.png"))?;
-            RenderOutput::Dir(d, f)
-        }
-    };
+    let out = out.opened()?;
     let drawing = Drawing::new(args)?;
-    let (gpu, target) = (&drawing.gpu, &drawing.target);
     let (w, h) = (args.width, args.height);
     let bar = progress_bar(frames, "frames");
     // the labels' places from frame to frame (see `labels::Memory`)
@@ -374,30 +320,7 @@ pub(super) fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
         drawing.picture(&scene, &camera, &memory)
     };
     if let Some(n) = args.bench {
-        let (mut times, mut triangles) = (Vec::new(), 0);
-        for _ in 0..n.max(1) {
-            let t0 = std::time::Instant::now();
-            // render's two halves, to keep the frame's triangle count
-            triangles = target.draw(&gpu.device, &gpu.queue, &drawing.renderer, &first, &camera);
-            let pixels = target.read(&gpu.device, &gpu.queue);
-            drawing.check_device()?;
-            pixels?;
-            times.push(t0.elapsed().as_secs_f64() * 1e3);
-        }
-        times.sort_by(f64::total_cmp);
-        let mean = times.iter().sum::<f64>() / times.len() as f64;
-        crate::say!(
-            "frame time over {} at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
-            count(times.len() as u64, "frame"),
-            times[times.len() / 2],
-            times[0],
-            first.circle_count(),
-            triangles,
-            crate::render::gpu::describe(&gpu.adapter.get_info())
-        );
-        if let Some(rss) = crate::process::memory_mib("VmHWM") {
-            crate::say!("peak resident memory: {rss:.0} MiB");
-        }
+        bench(&drawing, &first, &camera, n, (w, h))?;
     }
     // an animation's frame, counted on the progress bar
     let counted = |i: u64| -> anyhow::Result<image::RgbaImage> {
@@ -442,6 +365,118 @@ pub(super) fn run_render(args: &RenderArgs) -> anyhow::Result<()> {
             bar.finish_and_clear();
             crate::say!("wrote {} to {} ({w}x{h}, {} fps)", count(frames, "frame"), d.display(), short(args.fps));
         }
+    }
+    Ok(())
+}
+
+/// What `-o` names: standard output, a PNG, a GIF or a folder of frames (refused
+/// where it names none of them).
+fn render_output(args: &RenderArgs) -> anyhow::Result<RenderOutput> {
+    let text = args.output.to_string_lossy();
+    let extension = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    // (a folder named as a picture, `-o out.png` where out.png is a folder, is refused
+    // as one rather than filled with frames)
+    let picture = matches!(extension.as_deref(), Some("png" | "gif"));
+    Ok(if text == "-" {
+        // (checked before any GPU work)
+        refuse_terminal_stdout("versor render ... -o - | display", "-o OUT.png")?;
+        RenderOutput::Stdout
+    } else if text.ends_with('/') || (args.output.is_dir() && !picture) {
+        RenderOutput::Dir(args.output.clone(), ())
+    } else {
+        match extension.as_deref() {
+            Some("png") => RenderOutput::Png(args.output.clone(), ()),
+            Some("gif") => RenderOutput::Gif(args.output.clone(), ()),
+            // (a name with no extension is most likely a folder meant for frames)
+            None => {
+                return Err(user_error(format!(
+                    "-o {text}: expected OUT.png, OUT.gif or DIR/ (numbered PNGs in a new folder: -o {text}/)"
+                )));
+            }
+            Some(_) => return Err(user_error(format!("-o {text}: expected OUT.png, OUT.gif or DIR/"))),
+        }
+    })
+}
+
+/// The frames to draw to `out`: one for a PNG, `--frames` for an animation, or an
+/// animated scene's period at `--fps` (one frame for a still one).
+fn frame_count(args: &RenderArgs, out: &RenderOutput, first: &crate::scene::Scene) -> anyhow::Result<u64> {
+    let frames = match (out, args.frames) {
+        (_, Some(0)) => return Err(user_error("--frames 0: must be at least 1")),
+        (RenderOutput::Png(..), Some(n)) if n > 1 => {
+            return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
+        }
+        (RenderOutput::Stdout, Some(n)) if n > 1 => {
+            return Err(user_error(format!(
+                "--frames {n} to standard output: one PNG goes there; use -o OUT.gif or -o DIR/ for an animation"
+            )));
+        }
+        (RenderOutput::Png(..) | RenderOutput::Stdout, _) => 1,
+        (_, Some(n)) => n,
+        (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
+    };
+    if frames > MAX_FRAMES {
+        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
+    }
+    Ok(frames)
+}
+
+impl RenderOutput {
+    /// The destination opened: a temporary file beside the picture or the GIF, or a
+    /// new folder's, renamed into place once written whole (refused here, before any
+    /// GPU work, where it cannot be made).
+    fn opened(self) -> anyhow::Result<RenderOutput<AtomicFile>> {
+        Ok(match self {
+            RenderOutput::Stdout => RenderOutput::Stdout,
+            RenderOutput::Png(p, ()) => {
+                let f = AtomicFile::create(&p)?;
+                RenderOutput::Png(p, f)
+            }
+            RenderOutput::Gif(p, ()) => {
+                let f = AtomicFile::create(&p)?;
+                RenderOutput::Gif(p, f)
+            }
+            RenderOutput::Dir(d, ()) => {
+                let f = new_folder(&d, Some("NAME.png"))?;
+                RenderOutput::Dir(d, f)
+            }
+        })
+    }
+}
+
+/// `--bench N`: draws `first` N times and says the frame times (the records prepared,
+/// drawn and read back), its circles and triangles, the adapter and the peak memory.
+fn bench(
+    drawing: &Drawing,
+    first: &crate::scene::Scene,
+    camera: &crate::render::Camera,
+    n: u32,
+    (w, h): (u32, u32),
+) -> anyhow::Result<()> {
+    let (gpu, target) = (&drawing.gpu, &drawing.target);
+    let (mut times, mut triangles) = (Vec::new(), 0);
+    for _ in 0..n.max(1) {
+        let t0 = std::time::Instant::now();
+        // render's two halves, to keep the frame's triangle count
+        triangles = target.draw(&gpu.device, &gpu.queue, &drawing.renderer, first, camera);
+        let pixels = target.read(&gpu.device, &gpu.queue);
+        drawing.check_device()?;
+        pixels?;
+        times.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    let mean = times.iter().sum::<f64>() / times.len() as f64;
+    crate::say!(
+        "frame time over {} at {w}x{h}: mean {mean:.2} ms, median {:.2} ms, min {:.2} ms ({} circles, {} triangles) on {}",
+        count(times.len() as u64, "frame"),
+        times[times.len() / 2],
+        times[0],
+        first.circle_count(),
+        triangles,
+        crate::render::gpu::describe(&gpu.adapter.get_info())
+    );
+    if let Some(rss) = crate::process::memory_mib("VmHWM") {
+        crate::say!("peak resident memory: {rss:.0} MiB");
     }
     Ok(())
 }

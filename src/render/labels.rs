@@ -190,75 +190,19 @@ pub fn placed<'a>(
     avoid: &[[f32; 4]],
     mut memory: Option<&mut Memory>,
 ) -> Vec<Placed<'a>> {
-    let mut out = Vec::new();
-    // each label's line (`Label::along`) as it runs on the screen: a point on it and
-    // its unit direction
-    let mut lines: Vec<Option<([f32; 2], [f32; 2])>> = Vec::new();
-    // each view's view-projection matrix, through its own camera
+    // each view's camera and view-projection matrix
     let cams: Vec<Camera> =
         scene.views.iter().enumerate().map(|(k, view)| if k == 0 { *camera } else { Camera::for_view(view) }).collect();
     let vps: Vec<glam::Mat4> = cams.iter().zip(&layout.rects).map(|(c, r)| r.view_proj(c)).collect();
-    // each point's label's point, its radius on the screen in pixels
-    let mut points: Vec<Option<f32>> = Vec::new();
-    for (k, (view, (r, vp))) in scene.views.iter().zip(layout.rects.iter().zip(&vps)).enumerate() {
-        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
-            let Content::Labels(labels) = &layer.content else { continue };
-            for label in labels {
-                if let Some(px) = r.project(vp, label.position).filter(|px| r.contains(*px)) {
-                    lines.push(label.along.and_then(|line| {
-                        let a = r.project(vp, line.point)?;
-                        let b = r.project(vp, line.point + line.direction.normalize_or_zero() * 0.1)?;
-                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-                        let len = dx.hypot(dy);
-                        (len > 1e-3).then(|| (a, [dx / len, dy / len]))
-                    }));
-                    points.push(label.point_radius.map(|radius| disc(r, vp, &cams[k], label.position, radius).1));
-                    out.push(Placed { label, px, view: k });
-                }
-            }
-        }
-    }
-    // each view's points as discs on the screen, where it has a label that names one
-    // (which keeps off the others where it can)
-    let dots: Vec<Vec<([f32; 2], f32)>> = (0..scene.views.len())
-        .map(|k| {
-            let wanted = out.iter().zip(&points).any(|(p, o)| p.view == k && o.is_some());
-            match (layout.rects.get(k), vps.get(k), cams.get(k)) {
-                (Some(r), Some(vp), Some(cam)) if wanted => scene
-                    .layers
-                    .iter()
-                    .filter(|l| l.view == scene.views[k].name)
-                    .filter_map(|l| if let Content::Points(ps) = &l.content { Some(ps) } else { None })
-                    .flatten()
-                    .map(|o| disc(r, vp, cam, o.position, o.radius))
-                    // (not a surface drawn as a point: the exponential map's ball)
-                    .filter(|d| d.1 < r.h * 0.25)
-                    .collect(),
-                _ => Vec::new(),
-            }
-        })
-        .collect();
-    // the drawn lines of each view that has a label naming a line or a point, as they
-    // run on the screen (see `ink`)
-    let inks: Vec<Vec<Ink>> = (0..scene.views.len())
-        .map(|k| {
-            let wanted = out
-                .iter()
-                .zip(lines.iter().zip(&points))
-                .any(|(p, (l, o))| p.view == k && (l.is_some() || o.is_some()));
-            match (layout.rects.get(k), vps.get(k)) {
-                (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp, &cams[k]),
-                _ => Vec::new(),
-            }
-        })
-        .collect();
-    // (centre, half extents) of the labels placed so far, the avoided ones first
-    let box_of = |[x0, y0, x1, y1]: [f32; 4]| ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5]);
-    let boxes: Vec<_> = avoid.iter().copied().map(box_of).collect();
+    let found = found(scene, layout, &cams, &vps);
+    let dots = point_discs(scene, layout, &cams, &vps, &found);
+    let inks = line_inks(scene, layout, &cams, &vps, &found);
+    // the labels placed so far, the avoided boxes first
+    let boxes: Vec<Boxed> = avoid.iter().copied().map(box_of).collect();
     let mut taken = boxes.clone();
     // the insets, which the main view's labels keep off (drawn over the picture, the
     // out-of-lock rig's "lost axis" ran into the S² inset beside it)
-    let insets: Vec<_> = layout
+    let insets: Vec<Boxed> = layout
         .rects
         .iter()
         .skip(1)
@@ -277,181 +221,376 @@ pub fn placed<'a>(
         }
         m.gliding = false;
     }
-    for (p, (along, point)) in out.iter_mut().zip(lines.into_iter().zip(points)) {
+    let mut out = Vec::with_capacity(found.len());
+    for Found { placed: mut p, along, point } in found {
         let half = [width(&p.label.text) * 0.5 + line * 0.2, line * 0.5];
-        let r = layout.rects[p.view];
-        let (left, right) = (r.x + half[0], (r.x + r.w - half[0]).max(r.x + half[0]));
-        // (where its anchor lands: what a glide is measured from, so that a label whose
-        // side of its line changes glides over rather than jumps)
-        let anchor = p.px;
+        let room = Room::new(&layout.rects[p.view], p.px, half, p.view == 0, along, (&boxes, &insets, &taken));
+        let mut px = p.px;
         if let Some((through, dir)) = along {
             // on the anchor's side, or the other where that has no room across the view
             // (pushed back inside, it would stand on its line: a mark near an inset's edge)
-            let [own, other] = sides(p.px, through, dir, half, line * 0.25);
-            let fits = |c: [f32; 2]| (left - 1e-3..=right + 1e-3).contains(&c[0]);
-            p.px = if fits(own) || !fits(other) { own } else { other };
+            let [own, other] = sides(px, through, dir, half, line * 0.25);
+            let fits = |c: [f32; 2]| (room.left - 1e-3..=room.right + 1e-3).contains(&c[0]);
+            px = if fits(own) || !fits(other) { own } else { other };
         }
-        // (and within its height: in a short window the rig's lock warning, above the
-        // rig, stood half off the top)
-        let (top, bottom) = (r.y + half[1], (r.y + r.h - half[1]).max(r.y + half[1]));
-        p.px[0] = p.px[0].clamp(left, right);
-        let covers = |c: [f32; 2], (o, h): &([f32; 2], [f32; 2])| {
-            (c[0] - o[0]).abs() < half[0] + h[0] && (c[1] - o[1]).abs() < half[1] + h[1]
-        };
-        // (off the others, and a label of the main view off the insets)
-        let kept_off = |c: [f32; 2]| p.view == 0 && insets.iter().any(|b| covers(c, b));
-        let clear = |c: [f32; 2]| !taken.iter().any(|t| covers(c, t)) && !kept_off(c);
-        // where a label on its way to a new place would be shown, `shown` from its
-        // anchor: there, or at the place itself where the glide would pass over a title
-        // or the key (the belt trick's "q at |x|", its anchor racing along the inset's
-        // edge as q nears the pole, ran over its inset's title)
-        let via = |shown: [f32; 2], target: [f32; 2]| {
-            let at = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
-            if boxes.iter().any(|b| covers(at, b)) || kept_off(at) { target } else { shown }
-        };
-        // off its own line, where it has one
-        let off_line = |c: [f32; 2]| {
-            along.is_none_or(|(through, dir)| {
-                let n = [-dir[1], dir[0]];
-                offset(c, through, n).abs() >= reach(half, n)
-            })
-        };
+        px[0] = px[0].clamp(room.left, room.right);
         // one that names a line slides along it (which keeps it beside the line and
-        // says the same) to where the fewest of the picture's lines run under it,
-        // a few lines' height at most: the rig's "pitch" stood on the yaw ring, Euler
-        // vs slerp's "Euler angles" across the pitch axle
+        // says the same) to where the fewest of the picture's lines run under it
         if let Some((through, dir)) = along {
-            let pad = line * 0.35;
-            // (and away from the line, by up to a line and a half: square to it, on
-            // the side `beside` put it)
-            let n = [-dir[1], dir[0]];
-            let away = if offset(p.px, through, n) < 0.0 { [-n[0], -n[1]] } else { n };
             let key = (p.view, naming[p.view]);
             naming[p.view] += 1;
             let kept = memory.as_deref().and_then(|m| m.chosen.get(&key).copied());
-            let before = kept.map(|k| k.0);
-            let candidates: Vec<([f32; 2], (f32, f32))> = [0.0, 0.5, 1.0, 1.5]
-                .into_iter()
-                .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
-                .map(|(s, o)| {
-                    let c = [p.px[0] + (s * dir[0] + o * away[0]) * line, p.px[1] + (s * dir[1] + o * away[1]) * line];
-                    ([c[0].clamp(left, right), c[1].clamp(top, bottom)], (s, o))
-                })
-                .filter(|&(c, _)| clear(c) && off_line(c))
-                .collect();
-            let padded = [half[0] + pad, half[1] + pad];
-            // (a rig with its ghosts has thousands of pieces of line)
-            let near = inks_near(&inks[p.view], candidates.iter().map(|(c, _)| *c), padded);
-            let cost = |(c, (s, o)): ([f32; 2], (f32, f32))| {
-                ink_under(&near, c, padded) + SLIDE_COST * s.hypot(o) * line
-                    - if before == Some((s, o)) { STAY * line } else { 0.0 }
-            };
-            let slid = candidates.into_iter().map(|c| (c, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some(((c, so), _)) = slid {
-                // from the frame before's place, a share of the way to this one (so
-                // that a move to another place is a glide, not a jump)
-                let target = [c[0] - anchor[0], c[1] - anchor[1]];
-                let shown = via(glide(target, kept.map(|k| k.1), line), target);
+            if let Some((so, target)) = room.slid(px, (through, dir), kept.map(|k| k.0), line, &inks[p.view]) {
+                let shown = room.via(glide(target, kept.map(|k| k.1), line), target);
                 if let Some(m) = memory.as_deref_mut() {
                     m.chosen.insert(key, (so, shown));
                     m.gliding |= shown != target;
                 }
-                p.px = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
+                p.px = room.at(shown);
                 taken.push((p.px, half));
+                out.push(p);
                 continue;
             }
         }
-        // one that names a point stands just outside it, in the first of eight places
-        // round it (above first) that is clear of the others, with the fewest of the
-        // picture's lines under it: lifted above its point, "φ = log R" met the
-        // half-turn's label and was pushed up over the point of the vectors added
+        // one that names a point stands just outside it, round it
         if let Some(radius) = point {
-            // (a quarter line: egui centres a row whose descenders reach its foot, and a
-            // "q" at less stood on its point in the window)
-            let gap = line * 0.25;
-            let d = std::f32::consts::FRAC_1_SQRT_2 * (radius + gap);
-            let (dx, dy) = (d + half[0], d + half[1]);
-            let (rx, ry) = (radius + gap + half[0], radius + gap + half[1]);
-            let places = [[0.0, -ry], [dx, -dy], [rx, 0.0], [-dx, -dy], [-rx, 0.0], [dx, dy], [0.0, ry], [-dx, dy]];
-            // (by its first word, which stays while a number after it changes, "estimate,
-            // 12.3° off", and how many before it in its view began so)
+            // (kept by its first word, which stays while a number after it changes,
+            // "estimate, 12.3° off", and how many before it in its view began so)
             let word = p.label.text.split([' ', ',']).next().unwrap_or_default().to_owned();
             let same = point_places.keys().filter(|(v, w, _): &&(usize, String, usize)| *v == p.view && *w == word);
             let key = (p.view, word.clone(), same.count());
             let kept = memory.as_deref().and_then(|m| m.points.get(&key).copied());
-            let before = kept.map(|k| k.0.0);
-            // (how far the box centred at `c` stands off the point `o`)
-            let off = |c: [f32; 2], o: [f32; 2]| {
-                (((c[0] - o[0]).abs() - half[0]).max(0.0)).hypot(((c[1] - o[1]).abs() - half[1]).max(0.0))
-            };
-            // (a place pushed back inside the view may stand on the point)
-            let on_point = |c: [f32; 2]| off(c, anchor) < radius;
-            // (and off the view's other points, where a place is: the gyro's two noses
-            // start as one and part slowly)
-            let on_another = |c: [f32; 2]| {
-                dots[p.view].iter().any(|&(o, r)| (o[0] - anchor[0]).hypot(o[1] - anchor[1]) > 0.5 && off(c, o) < r)
-            };
-            let mut candidates: Vec<(usize, [f32; 2])> = places
-                .iter()
-                .map(|o| [(anchor[0] + o[0]).clamp(left, right), (anchor[1] + o[1]).clamp(top, bottom)])
-                .enumerate()
-                .filter(|&(_, c)| clear(c) && !on_point(c))
-                .collect();
-            if candidates.iter().any(|&(_, c)| !on_another(c)) {
-                candidates.retain(|&(_, c)| !on_another(c));
-            }
-            let near = inks_near(&inks[p.view], candidates.iter().map(|(_, c)| *c), half);
-            let cost = |&(k, c): &(usize, [f32; 2])| {
-                ink_under(&near, c, half) + PLACE_COST * k as f32 * line
-                    - if before == Some(k as f32) { POINT_STAY * line } else { 0.0 }
-            };
-            if let Some((k, c)) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied() {
-                let target = [c[0] - anchor[0], c[1] - anchor[1]];
-                let shown = via(glide(target, kept.map(|k| k.1), line), target);
-                if let Some(m) = memory.as_deref_mut() {
-                    m.gliding |= shown != target;
+            let round = room.round_point(radius, kept.map(|k| k.0.0), line, &inks[p.view], &dots[p.view]);
+            match round {
+                Ok((k, target)) => {
+                    let shown = room.via(glide(target, kept.map(|k| k.1), line), target);
+                    if let Some(m) = memory.as_deref_mut() {
+                        m.gliding |= shown != target;
+                    }
+                    point_places.insert(key, ((k as f32, 0.0), shown));
+                    p.px = room.at(shown);
+                    taken.push((p.px, half));
+                    out.push(p);
+                    continue;
                 }
-                point_places.insert(key, ((k as f32, 0.0), shown));
-                p.px = [(anchor[0] + shown[0]).clamp(left, right), (anchor[1] + shown[1]).clamp(top, bottom)];
-                taken.push((p.px, half));
-                continue;
+                // (none clear: from above it, as a label of no point is moved)
+                Err(above) => px = room.at(above),
             }
-            // (none clear: from above it, as a label of no point is moved)
-            p.px = [(anchor[0] + places[0][0]).clamp(left, right), (anchor[1] + places[0][1]).clamp(top, bottom)];
         }
-        let moves = [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [p.px[0], (p.px[1] + k * line).clamp(top, bottom)]);
-        // clear of the others and off its line; else clear of the others
-        let down_or_up =
-            moves.into_iter().find(|&c| clear(c) && off_line(c)).or_else(|| moves.into_iter().find(|&c| clear(c)));
-        // just past an avoided box it covers, on its nearer side
-        let across = || {
-            boxes.iter().filter(|b| covers(p.px, b)).find_map(|(o, h)| {
-                let mut sides = [o[0] + h[0] + half[0], o[0] - h[0] - half[0]].map(|x| [x, p.px[1]]);
-                sides.sort_by(|a, b| (a[0] - p.px[0]).abs().total_cmp(&(b[0] - p.px[0]).abs()));
-                sides.into_iter().find(|&c| (left..=right).contains(&c[0]) && clear(c))
-            })
-        };
-        // failing those, the nearest clear place within six lines up or down and two
-        // of its widths across (in a small picture with large text, the exponential
-        // map's "φ = log R" found the colour key above it, the half-turn's label below
-        // and the "y" a third of a pixel into the last line down, and lay over them)
-        let farther = || {
-            let mut places: Vec<[f32; 2]> = (-6..=6)
-                .flat_map(|k| (-4..=4).map(move |j| (j as f32 * half[0], k as f32 * line)))
-                .map(|(dx, dy)| [(p.px[0] + dx).clamp(left, right), (p.px[1] + dy).clamp(top, bottom)])
-                .collect();
-            let from = |c: &[f32; 2]| (c[0] - p.px[0]).hypot(c[1] - p.px[1]);
-            places.sort_by(|a, b| from(a).total_cmp(&from(b)));
-            places.into_iter().find(|&c| clear(c))
-        };
-        p.px = down_or_up.or_else(across).or_else(farther).unwrap_or(p.px);
-        p.px[1] = p.px[1].clamp(top, bottom);
+        p.px = room.moved_clear(px, line);
         taken.push((p.px, half));
+        out.push(p);
     }
     if let Some(m) = memory {
         m.points = point_places;
     }
     out
+}
+
+/// A box on the screen: its centre and half extents, in pixels.
+type Boxed = ([f32; 2], [f32; 2]);
+
+/// The box `[x0, y0, x1, y1]`.
+fn box_of([x0, y0, x1, y1]: [f32; 4]) -> Boxed {
+    ([(x0 + x1) * 0.5, (y0 + y1) * 0.5], [(x1 - x0) * 0.5, (y1 - y0) * 0.5])
+}
+
+/// A label found in its view, before [`placed`] moves it.
+struct Found<'a> {
+    /// The label at its anchor.
+    placed: Placed<'a>,
+    /// The line it names (`Label::along`) as it runs on the screen: a point on it and
+    /// its unit direction.
+    along: Option<([f32; 2], [f32; 2])>,
+    /// The radius on the screen, in pixels, of the point it names.
+    point: Option<f32>,
+}
+
+/// The labels of `scene` whose anchor lands inside its view, each view seen through
+/// its camera in `cams` and its matrix in `vps`, in the scene's order.
+fn found<'a>(scene: &'a Scene, layout: &Layout, cams: &[Camera], vps: &[glam::Mat4]) -> Vec<Found<'a>> {
+    let mut out = Vec::new();
+    for (k, (view, (r, vp))) in scene.views.iter().zip(layout.rects.iter().zip(vps)).enumerate() {
+        for layer in scene.layers.iter().filter(|l| l.view == view.name) {
+            let Content::Labels(labels) = &layer.content else { continue };
+            for label in labels {
+                let Some(px) = r.project(vp, label.position).filter(|px| r.contains(*px)) else { continue };
+                let along = label.along.and_then(|line| {
+                    let a = r.project(vp, line.point)?;
+                    let b = r.project(vp, line.point + line.direction.normalize_or_zero() * 0.1)?;
+                    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                    let len = dx.hypot(dy);
+                    (len > 1e-3).then(|| (a, [dx / len, dy / len]))
+                });
+                let point = label.point_radius.map(|radius| disc(r, vp, &cams[k], label.position, radius).1);
+                out.push(Found { placed: Placed { label, px, view: k }, along, point });
+            }
+        }
+    }
+    out
+}
+
+/// Each view's points as discs on the screen, where it has a label that names one
+/// (which keeps off the others where it can).
+fn point_discs(
+    scene: &Scene,
+    layout: &Layout,
+    cams: &[Camera],
+    vps: &[glam::Mat4],
+    found: &[Found<'_>],
+) -> Vec<Vec<([f32; 2], f32)>> {
+    (0..scene.views.len())
+        .map(|k| {
+            let wanted = found.iter().any(|f| f.placed.view == k && f.point.is_some());
+            match (layout.rects.get(k), vps.get(k), cams.get(k)) {
+                (Some(r), Some(vp), Some(cam)) if wanted => scene
+                    .layers
+                    .iter()
+                    .filter(|l| l.view == scene.views[k].name)
+                    .filter_map(|l| if let Content::Points(ps) = &l.content { Some(ps) } else { None })
+                    .flatten()
+                    .map(|o| disc(r, vp, cam, o.position, o.radius))
+                    // (not a surface drawn as a point: the exponential map's ball)
+                    .filter(|d| d.1 < r.h * 0.25)
+                    .collect(),
+                _ => Vec::new(),
+            }
+        })
+        .collect()
+}
+
+/// The drawn lines of each view that has a label naming a line or a point, as they
+/// run on the screen (see [`ink`]).
+fn line_inks(
+    scene: &Scene,
+    layout: &Layout,
+    cams: &[Camera],
+    vps: &[glam::Mat4],
+    found: &[Found<'_>],
+) -> Vec<Vec<Ink>> {
+    (0..scene.views.len())
+        .map(|k| {
+            let wanted = found.iter().any(|f| f.placed.view == k && (f.along.is_some() || f.point.is_some()));
+            match (layout.rects.get(k), vps.get(k)) {
+                (Some(r), Some(vp)) if wanted => ink(scene, k, r, vp, &cams[k]),
+                _ => Vec::new(),
+            }
+        })
+        .collect()
+}
+
+/// Where one label of half extents `half` may go: inside its view (`left` to `right`
+/// and `top` to `bottom`, its centre's range), clear of the boxes taken before it and,
+/// in the main view, of the insets.
+struct Room<'b> {
+    half: [f32; 2],
+    left: f32,
+    right: f32,
+    top: f32,
+    bottom: f32,
+    /// Where its anchor lands: what a glide is measured from, so that a label whose
+    /// side of its line changes glides over rather than jumps.
+    anchor: [f32; 2],
+    /// Whether it is a label of the main view, which keeps off the insets.
+    main: bool,
+    /// The line it names, as in [`Found`].
+    along: Option<([f32; 2], [f32; 2])>,
+    /// The avoided boxes (the key, the titles, the notes).
+    boxes: &'b [Boxed],
+    insets: &'b [Boxed],
+    /// The avoided boxes and the labels placed before it.
+    taken: &'b [Boxed],
+}
+
+impl<'b> Room<'b> {
+    fn new(
+        r: &super::ViewRect,
+        anchor: [f32; 2],
+        half: [f32; 2],
+        main: bool,
+        along: Option<([f32; 2], [f32; 2])>,
+        (boxes, insets, taken): (&'b [Boxed], &'b [Boxed], &'b [Boxed]),
+    ) -> Self {
+        Room {
+            half,
+            left: r.x + half[0],
+            right: (r.x + r.w - half[0]).max(r.x + half[0]),
+            // (and within its height: in a short window the rig's lock warning, above
+            // the rig, stood half off the top)
+            top: r.y + half[1],
+            bottom: (r.y + r.h - half[1]).max(r.y + half[1]),
+            anchor,
+            main,
+            along,
+            boxes,
+            insets,
+            taken,
+        }
+    }
+
+    /// `c` moved inside the view.
+    fn clamp(&self, c: [f32; 2]) -> [f32; 2] {
+        [c[0].clamp(self.left, self.right), c[1].clamp(self.top, self.bottom)]
+    }
+
+    /// The place at `offset` from the anchor, moved inside the view.
+    fn at(&self, offset: [f32; 2]) -> [f32; 2] {
+        self.clamp([self.anchor[0] + offset[0], self.anchor[1] + offset[1]])
+    }
+
+    /// Whether the label centred at `c` overlaps the box `(o, h)`.
+    fn covers(&self, c: [f32; 2], (o, h): &Boxed) -> bool {
+        (c[0] - o[0]).abs() < self.half[0] + h[0] && (c[1] - o[1]).abs() < self.half[1] + h[1]
+    }
+
+    /// Whether at `c` a label of the main view would cover an inset.
+    fn kept_off(&self, c: [f32; 2]) -> bool {
+        self.main && self.insets.iter().any(|b| self.covers(c, b))
+    }
+
+    /// Whether `c` is clear of the others (and a label of the main view off the insets).
+    fn clear(&self, c: [f32; 2]) -> bool {
+        !self.taken.iter().any(|t| self.covers(c, t)) && !self.kept_off(c)
+    }
+
+    /// Whether at `c` it is off its own line, where it has one.
+    fn off_line(&self, c: [f32; 2]) -> bool {
+        self.along.is_none_or(|(through, dir)| {
+            let n = [-dir[1], dir[0]];
+            offset(c, through, n).abs() >= reach(self.half, n)
+        })
+    }
+
+    /// Where a label on its way to a new place would be shown, `shown` from its anchor:
+    /// there, or at the place `target` itself where the glide would pass over a title
+    /// or the key (the belt trick's "q at |x|", its anchor racing along the inset's
+    /// edge as q nears the pole, ran over its inset's title).
+    fn via(&self, shown: [f32; 2], target: [f32; 2]) -> [f32; 2] {
+        let at = self.at(shown);
+        if self.boxes.iter().any(|b| self.covers(at, b)) || self.kept_off(at) { target } else { shown }
+    }
+
+    /// A label beside its line at `px`, slid along the line `(through, dir)` by up to
+    /// three lines and away from it by up to one and a half (square to it, on the
+    /// side it stands) to the clear place off the line with the fewest of the picture's
+    /// `inks` under it, a few lines' height at most (the rig's "pitch" stood on the yaw
+    /// ring, Euler vs slerp's "Euler angles" across the pitch axle): its (slide, away)
+    /// and its offset from the anchor, or `None` where no such place is clear. `before`
+    /// is the (slide, away) it took on the frame before, which it keeps unless another
+    /// place is better by [`STAY`] lines.
+    fn slid(
+        &self,
+        px: [f32; 2],
+        (through, dir): ([f32; 2], [f32; 2]),
+        before: Option<(f32, f32)>,
+        line: f32,
+        inks: &[Ink],
+    ) -> Option<((f32, f32), [f32; 2])> {
+        let pad = line * 0.35;
+        let n = [-dir[1], dir[0]];
+        let away = if offset(px, through, n) < 0.0 { [-n[0], -n[1]] } else { n };
+        let candidates: Vec<([f32; 2], (f32, f32))> = [0.0, 0.5, 1.0, 1.5]
+            .into_iter()
+            .flat_map(|o| SLIDES.iter().map(move |&s| (s, o)))
+            .map(|(s, o)| {
+                let c = [px[0] + (s * dir[0] + o * away[0]) * line, px[1] + (s * dir[1] + o * away[1]) * line];
+                (self.clamp(c), (s, o))
+            })
+            .filter(|&(c, _)| self.clear(c) && self.off_line(c))
+            .collect();
+        let padded = [self.half[0] + pad, self.half[1] + pad];
+        // (a rig with its ghosts has thousands of pieces of line)
+        let near = inks_near(inks, candidates.iter().map(|(c, _)| *c), padded);
+        let cost = |(c, (s, o)): ([f32; 2], (f32, f32))| {
+            ink_under(&near, c, padded) + SLIDE_COST * s.hypot(o) * line
+                - if before == Some((s, o)) { STAY * line } else { 0.0 }
+        };
+        let ((c, so), _) = candidates.into_iter().map(|c| (c, cost(c))).min_by(|a, b| a.1.total_cmp(&b.1))?;
+        Some((so, [c[0] - self.anchor[0], c[1] - self.anchor[1]]))
+    }
+
+    /// A label of a point of `radius` pixels at its anchor, just outside it, in the
+    /// first of eight places round it (above first) that is clear of the others, off
+    /// the view's other points `dots` where one is, with the fewest of the picture's
+    /// `inks` under it (lifted above its point, "φ = log R" met the half-turn's label
+    /// and was pushed up over the point of the vectors added): the place's rank and its
+    /// offset from the point, or, where none is clear, `Err` with the offset of the
+    /// place above it. `before` is the rank it took on the frame before, which it keeps
+    /// unless another is better by [`POINT_STAY`] lines.
+    fn round_point(
+        &self,
+        radius: f32,
+        before: Option<f32>,
+        line: f32,
+        inks: &[Ink],
+        dots: &[([f32; 2], f32)],
+    ) -> Result<(usize, [f32; 2]), [f32; 2]> {
+        let (half, anchor) = (self.half, self.anchor);
+        // (a quarter line: egui centres a row whose descenders reach its foot, and a
+        // "q" at less stood on its point in the window)
+        let gap = line * 0.25;
+        let d = std::f32::consts::FRAC_1_SQRT_2 * (radius + gap);
+        let (dx, dy) = (d + half[0], d + half[1]);
+        let (rx, ry) = (radius + gap + half[0], radius + gap + half[1]);
+        let places = [[0.0, -ry], [dx, -dy], [rx, 0.0], [-dx, -dy], [-rx, 0.0], [dx, dy], [0.0, ry], [-dx, dy]];
+        // (how far the box centred at `c` stands off the point `o`)
+        let off = |c: [f32; 2], o: [f32; 2]| {
+            (((c[0] - o[0]).abs() - half[0]).max(0.0)).hypot(((c[1] - o[1]).abs() - half[1]).max(0.0))
+        };
+        // (a place pushed back inside the view may stand on the point)
+        let on_point = |c: [f32; 2]| off(c, anchor) < radius;
+        // (and off the view's other points, where a place is: the gyro's two noses
+        // start as one and part slowly)
+        let on_another =
+            |c: [f32; 2]| dots.iter().any(|&(o, r)| (o[0] - anchor[0]).hypot(o[1] - anchor[1]) > 0.5 && off(c, o) < r);
+        let mut candidates: Vec<(usize, [f32; 2])> =
+            places.iter().map(|&o| self.at(o)).enumerate().filter(|&(_, c)| self.clear(c) && !on_point(c)).collect();
+        if candidates.iter().any(|&(_, c)| !on_another(c)) {
+            candidates.retain(|&(_, c)| !on_another(c));
+        }
+        let near = inks_near(inks, candidates.iter().map(|(_, c)| *c), half);
+        let cost = |&(k, c): &(usize, [f32; 2])| {
+            ink_under(&near, c, half) + PLACE_COST * k as f32 * line
+                - if before == Some(k as f32) { POINT_STAY * line } else { 0.0 }
+        };
+        let (k, c) = candidates.iter().min_by(|a, b| cost(a).total_cmp(&cost(b))).copied().ok_or(places[0])?;
+        Ok((k, [c[0] - anchor[0], c[1] - anchor[1]]))
+    }
+
+    /// A label at `px` moved, where it covers another, down or up by whole lines (at
+    /// most three) to the nearest place clear of the others and off its line, else
+    /// clear of the others; failing that, just past an avoided box it covers, on its
+    /// nearer side; failing that, to the nearest clear place within six lines up or
+    /// down and two of its widths across (in a small picture with large text, the
+    /// exponential map's "φ = log R" found the colour key above it, the half-turn's
+    /// label below and the "y" a third of a pixel into the last line down, and lay
+    /// over them); and where none is clear, left where it is.
+    fn moved_clear(&self, px: [f32; 2], line: f32) -> [f32; 2] {
+        let moves =
+            [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0].map(|k| [px[0], (px[1] + k * line).clamp(self.top, self.bottom)]);
+        let down_or_up = moves
+            .into_iter()
+            .find(|&c| self.clear(c) && self.off_line(c))
+            .or_else(|| moves.into_iter().find(|&c| self.clear(c)));
+        let across = || {
+            self.boxes.iter().filter(|b| self.covers(px, b)).find_map(|(o, h)| {
+                let mut sides = [o[0] + h[0] + self.half[0], o[0] - h[0] - self.half[0]].map(|x| [x, px[1]]);
+                sides.sort_by(|a, b| (a[0] - px[0]).abs().total_cmp(&(b[0] - px[0]).abs()));
+                sides.into_iter().find(|&c| (self.left..=self.right).contains(&c[0]) && self.clear(c))
+            })
+        };
+        let farther = || {
+            let mut places: Vec<[f32; 2]> = (-6..=6)
+                .flat_map(|k| (-4..=4).map(move |j| (j as f32 * self.half[0], k as f32 * line)))
+                .map(|(dx, dy)| self.clamp([px[0] + dx, px[1] + dy]))
+                .collect();
+            let from = |c: &[f32; 2]| (c[0] - px[0]).hypot(c[1] - px[1]);
+            places.sort_by(|a, b| from(a).total_cmp(&from(b)));
+            places.into_iter().find(|&c| self.clear(c))
+        };
+        let c = down_or_up.or_else(across).or_else(farther).unwrap_or(px);
+        [c[0], c[1].clamp(self.top, self.bottom)]
+    }
 }
 
 /// Where [`placed`] put each label that names a line or a point on the frame before,

@@ -7,6 +7,7 @@ Converts the same 1,000,000-row CSV of rotation matrices to ZYX Euler angles wit
 and writing files, and prints the times and the ratio.
 
     cargo build --release
+    pip install numpy scipy
     python3 benches/compare_convert.py [--rows N] [--versor target/release/versor]
 """
 import argparse
@@ -15,10 +16,7 @@ import subprocess
 import sys
 import tempfile
 
-import numpy as np
-from scipy.spatial.transform import Rotation
-
-from comparing import best_of, command, write_peer
+from comparing import best_of, command, require, write_peer
 
 PEER = r"""
 import sys
@@ -36,6 +34,11 @@ def main():
     ap.add_argument("--versor", default="target/release/versor")
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
+    require(args.versor, ["numpy", "scipy"], "pip install numpy scipy")
+    # (here, not at the top, so that a missing one is said in one line)
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
     with tempfile.TemporaryDirectory() as d:
         src = os.path.join(d, "matrices.csv")
         m = Rotation.random(args.rows, random_state=1).as_matrix().reshape(-1, 9)

@@ -15,7 +15,7 @@ import os
 import sys
 import tempfile
 
-from comparing import best_of, command, write_peer
+from comparing import best_of, command, require, write_peer
 
 PEER = r"""
 import sys
@@ -71,6 +71,7 @@ def main():
     ap.add_argument("--fps", type=float, default=30.0)
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
+    require(args.versor, ["numpy", "rerun"], "pip install rerun-sdk==0.36.3 numpy")
     with tempfile.TemporaryDirectory() as d:
         peer = write_peer(d, PEER)
         ours, theirs = os.path.join(d, "versor.rrd"), os.path.join(d, "python.rrd")

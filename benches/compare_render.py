@@ -16,7 +16,7 @@ import os
 import sys
 import tempfile
 
-from comparing import best_of, command, write_peer
+from comparing import best_of, command, require, write_peer
 
 PEER = r"""
 import sys
@@ -67,6 +67,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--samples", default="4", help="versor's --samples (4, or 1 for a draft)")
     args = ap.parse_args()
+    require(args.versor, ["numpy", "matplotlib"], "pip install matplotlib numpy")
     with tempfile.TemporaryDirectory() as d:
         peer = write_peer(d, PEER)
         vcmd = [args.versor, "render", "--scene", "hopf", "--set", "hopf.pattern=random",

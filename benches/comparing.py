@@ -1,8 +1,27 @@
 """Shared by the compare_*.py benchmarks: whole-process timing and the peer script
 each one runs against versor."""
+import importlib.util
 import os
 import subprocess
+import sys
 import time
+
+
+def require(versor, modules, install):
+    """Stops with one line and exit code 2, before anything is timed, where the versor
+    binary is not built or a module the peer imports is not installed (`install`
+    says how to get them)."""
+    if not os.access(versor, os.X_OK):
+        refuse(f"{versor}: not built; run `cargo build --release` first (or pass --versor PATH)")
+    missing = [m for m in modules if importlib.util.find_spec(m) is None]
+    if missing:
+        refuse(f"the peer needs {', '.join(missing)}, not installed here: {install}")
+
+
+def refuse(line):
+    """One line on stderr, exit code 2."""
+    print(line, file=sys.stderr)
+    sys.exit(2)
 
 
 def best_of(n, f):

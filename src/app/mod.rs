@@ -84,6 +84,10 @@ pub enum AppError {
     /// The screenshot asked for cannot be taken (the window is too large to read back).
     #[error("{0}")]
     ScreenshotTooLarge(String),
+    /// Ctrl-C or SIGTERM closed the window, as its close button would: the settings
+    /// saved, `--frame-stats` printed.
+    #[error("the window closed, its settings saved")]
+    Interrupted,
 }
 
 /// What persists between runs.
@@ -272,6 +276,8 @@ pub struct VersorApp {
     screenshot_rx: Option<mpsc::Receiver<Arc<egui::ColorImage>>>,
     // why a scripted run failed, handed to `run` (shared: eframe owns the app)
     exit_error: Arc<Mutex<Option<AppError>>>,
+    /// Whether the window was told to close on Ctrl-C or SIGTERM.
+    closing: bool,
     pick_cache: pick::Cache,
     /// Width / height of the picture last shown.
     aspect: f64,
@@ -421,6 +427,7 @@ impl VersorApp {
             stats,
             screenshot_rx: None,
             exit_error: Arc::default(),
+            closing: false,
             pick_cache: pick::Cache::default(),
             aspect: 16.0 / 9.0,
             fit_pending: true,
@@ -944,6 +951,14 @@ impl VersorApp {
         }
     }
 
+    /// Closes the window once Ctrl-C or SIGTERM has arrived (see [`run`]).
+    fn close_on_interrupt(&mut self, ctx: &egui::Context) {
+        if crate::output::interrupted() && !self.closing {
+            self.closing = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
     fn print_stats(&self) {
         let mut ms = self.stats.frame_ms.clone();
         if ms.is_empty() {
@@ -993,6 +1008,7 @@ fn save_png_atomically(path: &std::path::Path, img: &image::RgbaImage) -> Result
 impl eframe::App for VersorApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        self.close_on_interrupt(&ctx);
         if self.frames == 0 {
             if self.options.fullscreen {
                 ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(true));
@@ -1297,10 +1313,15 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
     let screenshot = options.screenshot.clone();
     let exit_error: Arc<Mutex<Option<AppError>>> = Arc::default();
     let shared = exit_error.clone();
+    // Ctrl-C in the terminal a lecturer started it from closes the window as its close
+    // button does, so that the settings of this run are kept (killed, the last half
+    // minute's were lost); a second one kills it
+    crate::output::stop_on_interrupt();
     let result = eframe::run_native(
         APP_ID,
         native,
         Box::new(move |cc| {
+            wake_on_interrupt(cc.egui_ctx.clone());
             let mut app = VersorApp::new(cc, options);
             app.exit_error = shared;
             Ok(Box::new(app))
@@ -1310,12 +1331,27 @@ pub fn run(options: ViewOptions) -> Result<(), AppError> {
     if let Some(e) = lock(&exit_error).take() {
         return Err(e);
     }
+    if crate::output::interrupted() {
+        return Err(AppError::Interrupted);
+    }
     if let Some(p) = screenshot
         && !p.is_file()
     {
         return Err(AppError::Screenshot(format!("{}: the window closed before a screenshot was taken", p.display())));
     }
     Ok(())
+}
+
+/// Asks `ctx` for a frame once Ctrl-C or SIGTERM has arrived, so that a still window,
+/// which draws only on an event, sees it at once and closes (see
+/// [`VersorApp::close_on_interrupt`]).
+fn wake_on_interrupt(ctx: egui::Context) {
+    let _ = std::thread::Builder::new().name("versor-interrupt".into()).spawn(move || {
+        while !crate::output::interrupted() {
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+        ctx.request_repaint();
+    });
 }
 
 /// The value behind `m`, even if a thread panicked holding it (it is a plain option).

@@ -641,6 +641,7 @@ fn run_view(args: &ViewArgs) -> anyhow::Result<()> {
     crate::app::run(options).map_err(|e| match e {
         crate::app::AppError::NoWindow(_) | crate::app::AppError::ScreenshotTooLarge(_) => user_error(e.to_string()),
         crate::app::AppError::Screenshot(_) | crate::app::AppError::Settings(_) => anyhow::Error::from(e),
+        crate::app::AppError::Interrupted => Interrupted(e.to_string().into()).into(),
     })
 }
 

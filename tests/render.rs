@@ -974,6 +974,8 @@ fn render_refuses_bad_input_without_leaving_a_file() {
         (&["render", "--scene", "hopf", "--frames", "-3", "-o", "x.gif"], "-3: expected a whole number, 0 or more"),
         (&["render", "--scene", "hopf", "--frames", "0", "-o", p], "--frames 0"),
         (&["render", "--scene", "hopf", "--frames", "5", "-o", p], "OUT.gif"),
+        (&["render", "--scene", "hopf", "--frames", "5", "-o", "-"], "to standard output: one PNG goes there"),
+        (&["render", "--scene", "hopf", "--frames", "100001", "-o", "x.gif"], "--frames 100001: above the bound of"),
         (&["render", "--scene", "hopf", "--camera", "10", "-o", p], "--camera"),
         (&["render", "--scene", "hopf", "--camera", "10,95,3", "-o", p], "the elevation 95 is outside [-90, 90]"),
         (

@@ -190,13 +190,7 @@ fn render_slides(args: &RenderArgs, dir: &str) -> anyhow::Result<()> {
             "-o {text}: a folder of slides is drawn to a folder of pictures, one a slide: -o DIR/"
         )));
     }
-    let frames = args.frames.unwrap_or(1);
-    if frames == 0 {
-        return Err(user_error("--frames 0: must be at least 1"));
-    }
-    if frames > MAX_FRAMES {
-        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
-    }
+    let frames = check_frames(args.frames.unwrap_or(1))?;
     if frames > 1 {
         check_fps(args.fps)?;
         check_gif(args, true)?;
@@ -402,7 +396,8 @@ fn render_output(args: &RenderArgs) -> anyhow::Result<RenderOutput> {
 /// animated scene's period at `--fps` (one frame for a still one).
 fn frame_count(args: &RenderArgs, out: &RenderOutput, first: &crate::scene::Scene) -> anyhow::Result<u64> {
     let frames = match (out, args.frames) {
-        (_, Some(0)) => return Err(user_error("--frames 0: must be at least 1")),
+        // (refused below, before anything else is said of it)
+        (_, Some(0)) => 0,
         (RenderOutput::Png(..), Some(n)) if n > 1 => {
             return Err(user_error(format!("--frames {n} with a .png: use -o OUT.gif or -o DIR/ for an animation")));
         }
@@ -415,10 +410,16 @@ fn frame_count(args: &RenderArgs, out: &RenderOutput, first: &crate::scene::Scen
         (_, Some(n)) => n,
         (_, None) => timing(args.fps, None, if first.animated { first.period_secs } else { 0.0 })?.frames(),
     };
-    if frames > MAX_FRAMES {
-        return Err(user_error(format!("--frames {frames}: above the bound of {MAX_FRAMES}")));
+    check_frames(frames)
+}
+
+/// `frames`, if at least one and at most [`MAX_FRAMES`].
+fn check_frames(frames: u64) -> anyhow::Result<u64> {
+    match frames {
+        0 => Err(user_error("--frames 0: must be at least 1")),
+        n if n > MAX_FRAMES => Err(user_error(format!("--frames {n}: above the bound of {MAX_FRAMES}"))),
+        n => Ok(n),
     }
-    Ok(frames)
 }
 
 impl RenderOutput {

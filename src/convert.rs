@@ -234,6 +234,27 @@ pub fn coarse_angle_step(angle: f64, degrees: bool) -> Option<f64> {
     (in_radians > ANGLE_STEP_RAD && angle.is_finite()).then_some(step)
 }
 
+/// What to say of an `angle` whose float holds it only to `step` (both as
+/// [`coarse_angle_step`] takes and gives them, in degrees where `degrees`, else in
+/// radians): `versor convert` warns of it, and the window says it of a typed rotation.
+///
+/// ```
+/// # use versor::convert::coarse_angle_note;
+/// assert_eq!(
+///     coarse_angle_note(1e17, 16.0, true),
+///     "an angle of 1e17° is held by its float only to steps of 16°, so the rotation it names is not known any closer"
+/// );
+/// ```
+#[must_use]
+pub fn coarse_angle_note(angle: f64, step: f64, degrees: bool) -> String {
+    let unit = if degrees { "°" } else { " rad" };
+    format!(
+        "an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer",
+        crate::text::rounded_number(angle),
+        crate::text::rounded_number(step)
+    )
+}
+
 /// What is wrong with one rotation's numbers.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ValueError {

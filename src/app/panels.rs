@@ -677,12 +677,8 @@ fn typed_rotation(app: &mut VersorApp, ui: &mut egui::Ui, seq: EulerSequence) {
                 // (an angle typed a slip too large, as convert warns of it)
                 match typed.coarse_angle {
                     Some((angle, step)) => {
-                        let unit = if kind == Typed::Rotvec { " rad" } else { "°" };
-                        format!(
-                            "an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer; {said}",
-                            crate::text::rounded_number(angle),
-                            crate::text::rounded_number(step)
-                        )
+                        let note = crate::convert::coarse_angle_note(angle, step, kind != Typed::Rotvec);
+                        format!("{note}; {said}")
                     }
                     None => said,
                 }

@@ -102,12 +102,7 @@ fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
 fn warn_imprecise(args: &ConvertArgs, v: &[f64]) {
     let Some(most) = args.from.largest_angle(v) else { return };
     let Some(step) = convert::coarse_angle_step(most, args.degrees) else { return };
-    let unit = if args.degrees { "°" } else { " rad" };
-    crate::say!(
-        "warning: an angle of {}{unit} is held by its float only to steps of {}{unit}, so the rotation it names is not known any closer",
-        crate::text::rounded_number(most),
-        crate::text::rounded_number(step)
-    );
+    crate::say!("warning: {}", convert::coarse_angle_note(most, step, args.degrees));
 }
 
 /// Says, for one rotation given as VALUES in radians with an angle over a whole turn

@@ -5,6 +5,10 @@
 // no blending, no filtering, no colour conversion — a software rasterizer paid
 // 30 ms a 1280×720 frame for egui's blended, filtered, dithered image); `fs_smooth`
 // samples bilinearly (the rough picture, half the size each way, while moving).
+//
+// `fs_main` samples its texel with a nearest sampler at the texel's centre rather
+// than loading it by index: the same texel, and Mesa's software rasterizer takes
+// a sampled read quicker (a still 1280×720 frame 7.9 → 6.4 ms, two cores).
 
 struct PictureOut {
     @builtin(position) pos: vec4<f32>,
@@ -14,6 +18,7 @@ struct PictureOut {
 
 @group(0) @binding(0) var picture: texture_2d<f32>;
 @group(0) @binding(1) var smooth_sampler: sampler;
+@group(0) @binding(2) var nearest_sampler: sampler;
 
 @vertex
 fn vs_main(@builtin(vertex_index) vi: u32) -> PictureOut {
@@ -27,10 +32,9 @@ fn vs_main(@builtin(vertex_index) vi: u32) -> PictureOut {
 
 @fragment
 fn fs_main(in: PictureOut) -> @location(0) vec4<f32> {
-    let size = textureDimensions(picture);
-    // uv · size is the texel's centre (k + ½) here, so its floor is the texel
-    let texel = min(vec2<u32>(in.uv * vec2<f32>(size)), size - vec2<u32>(1u));
-    return vec4<f32>(textureLoad(picture, texel, 0).rgb, 1.0);
+    // the viewport is the picture's size, so uv · size is texel k's centre, k + ½,
+    // at pixel k: the nearest texel is k
+    return vec4<f32>(textureSample(picture, nearest_sampler, in.uv).rgb, 1.0);
 }
 
 @fragment

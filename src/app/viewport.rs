@@ -24,7 +24,9 @@ struct Drawn {
 /// egui's callback resources for [`PaintPicture`].
 struct PicturePipelines {
     layout: wgpu::BindGroupLayout,
+    // bilinear (`fs_smooth`) and nearest (`fs_main`)
     sampler: wgpu::Sampler,
+    nearest: wgpu::Sampler,
     // texel for pixel; sampled bilinearly (the rough picture)
     exact: wgpu::RenderPipeline,
     smooth: wgpu::RenderPipeline,
@@ -51,6 +53,12 @@ impl PicturePipelines {
                     ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
                     count: None,
                 },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
             ],
         });
         let module = shader_module(device, "picture");
@@ -62,7 +70,9 @@ impl PicturePipelines {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        Self { exact: pipeline("fs_main"), smooth: pipeline("fs_smooth"), layout, sampler }
+        // (the default filters are nearest)
+        let nearest = device.create_sampler(&wgpu::SamplerDescriptor { label: Some("picture"), ..Default::default() });
+        Self { exact: pipeline("fs_main"), smooth: pipeline("fs_smooth"), layout, sampler, nearest }
     }
 }
 
@@ -252,6 +262,7 @@ impl Shown {
                 entries: &[
                     wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
                     wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&p.sampler) },
+                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&p.nearest) },
                 ],
             });
             *slot = Some(Self { target, gamma, bind, drawn: None });

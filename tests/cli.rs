@@ -622,6 +622,35 @@ fn scenes_toml_prints_a_scene_file_that_loads_as_what_it_was_made_from() {
 }
 
 #[test]
+fn scenes_takes_sets_as_render_does_in_its_listing_and_its_file() {
+    use versor::scene::{SceneDoc, params::HopfPattern};
+    // a scene with two set: the file has them, says so, and loads as render loads them
+    let sets = ["--set", "hopf.pattern=random", "--set", "hopf.count=100000"];
+    let text = stdout(&versor(&[&["scenes", "hopf"][..], &sets, &["--toml"]].concat(), ""));
+    let doc = SceneDoc::from_toml(&text, "out.toml").unwrap();
+    assert_eq!((doc.hopf.pattern, doc.hopf.count), (HopfPattern::Random, 100_000), "{text}");
+    assert_eq!(doc, SceneDoc::load_with("hopf", &["hopf.pattern=random".into(), "hopf.count=100000".into()]).unwrap());
+    assert!(text.contains("#   --set hopf.pattern=random --set hopf.count=100000\n"), "{text}");
+    // its commented camera is that of the scene as set: 16 · ∛(count / 1000) away (README)
+    let distance = 16.0 * (100_000.0f64 / 1000.0).cbrt();
+    assert!(text.contains(&format!("# distance = {:.2} ", distance)), "{distance}\n{text}");
+    // a preset with one set: no longer its own file, but all of it kept and the set
+    let text = stdout(&versor(&["scenes", "hopf-link", "--set", "hopf.tube_radius=0.1", "--toml"], ""));
+    let (mine, own) = (SceneDoc::from_toml(&text, "out.toml").unwrap(), SceneDoc::load("hopf-link").unwrap());
+    assert_eq!(mine.hopf.tube_radius, 0.1, "{text}");
+    assert_eq!(SceneDoc { hopf: own.hopf.clone(), ..mine.clone() }, own, "{text}");
+    assert!(text.starts_with("# from hopf-link --set hopf.tube_radius=0.1\n"), "{text}");
+    // the listing
+    let listing = stdout(&versor(&["scenes", "hopf-link", "--set", "hopf.tube_radius=0.1"], ""));
+    assert!(listing.contains("hopf.tube_radius = 0.1 "), "{listing}");
+    // refused as render refuses them, in one line
+    assert_user_error(&versor(&["scenes", "assets/", "--set", "hopf.count=3"], ""), "with a folder of slides");
+    assert_user_error(&versor(&["scenes", "gimbal", "--set", "hopf.count=3"], ""), "a parameter of the hopf scene");
+    assert_user_error(&versor(&["scenes", "hopf", "--set", "hopf.cont=3", "--toml"], ""), "cont");
+    assert_user_error(&versor(&["scenes", "--set", "hopf.count=3"], ""), "required");
+}
+
+#[test]
 fn view_without_a_display_says_what_needs_none() {
     // (and with no command at all, the same)
     for args in [&["view", "--scene", "hopf"][..], &[]] {

@@ -392,7 +392,9 @@ Examples:
   versor scenes gimbal             # one scene's parameters
   versor scenes gimbal-lock-ypr    # the values a preset (or a scene file) starts from
   versor scenes assets/            # a folder of scene files: the slides, in order
-  versor scenes hopf-link --toml > my-link.toml   # a scene file to start one's own from";
+  versor scenes hopf-link --toml > my-link.toml   # a scene file to start one's own from
+  versor scenes hopf --set hopf.pattern=random --set hopf.count=1000 --toml > many.toml
+                                   # the same, with parameters set as render and record set them";
 
 /// Arguments of `versor scenes`.
 #[derive(Debug, clap::Args)]
@@ -407,6 +409,10 @@ pub struct ScenesArgs {
     /// every parameter at its default.
     #[arg(long, requires = "scene")]
     pub toml: bool,
+    /// Set a parameter first, as `versor render` and `versor record` do, e.g. `--set
+    /// hopf.count=1000` (repeatable; VALUE is TOML): the listing or the file has it.
+    #[arg(long = "set", value_name = "SCENE.KEY=VALUE", value_parser = assignment, requires = "scene")]
+    pub sets: Vec<String>,
 }
 
 /// Arguments of `versor convert`.
@@ -555,9 +561,15 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                         "--toml: {dir} is a folder; --toml prints one scene as a file (its slides are files already)"
                     )));
                 }
-                Some(dir) if crate::scene::SceneDoc::is_folder(dir) => slides_listing(dir)?,
-                Some(scene) if args.toml => scene_file(scene)?,
-                Some(scene) => scene_listing(&crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?, scene),
+                Some(dir) if crate::scene::SceneDoc::is_folder(dir) => {
+                    refuse_sets_with_folder(&args.sets)?;
+                    slides_listing(dir)?
+                }
+                Some(scene) if args.toml => scene_file(scene, &args.sets)?,
+                Some(scene) => scene_listing(
+                    &crate::scene::SceneDoc::load_with(scene, &args.sets).map_err(|e| user_error(e.0))?,
+                    scene,
+                ),
             };
             // (print! panics on a full disk or a closed pipe; this says so)
             let mut out = io::stdout().lock();

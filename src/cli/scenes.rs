@@ -29,20 +29,28 @@ pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
     s
 }
 
-/// `versor scenes SCENE --toml`: a scene file to start from. A preset's is its own
-/// file, comments and all; a scene's or a file's names every parameter (a scene's at
-/// its default) under a comment of what it does, so that each can be edited where it
-/// stands, and where it gives no `[camera]`, the scene's own, commented out.
-pub(super) fn scene_file(scene: &str) -> anyhow::Result<String> {
+/// `versor scenes SCENE --toml [--set ...]`: a scene file to start from. A preset's
+/// is its own file, comments and all (unless `sets` change it); a scene's or a file's
+/// names every parameter (a scene's at its default, but those `sets` set) under a
+/// comment of what it does, so that each can be edited where it stands, and where it
+/// gives no `[camera]`, the scene's own, commented out.
+pub(super) fn scene_file(scene: &str, sets: &[String]) -> anyhow::Result<String> {
     use crate::scene::params::{CameraSpec, parameter_help};
-    if let Some(p) = crate::scene::params::PRESETS.iter().find(|p| p.name == scene) {
+    if let Some(p) = crate::scene::params::PRESETS.iter().find(|p| p.name == scene && sets.is_empty()) {
         return Ok(p.text.to_owned());
     }
-    let doc = crate::scene::SceneDoc::load(scene).map_err(|e| user_error(e.0))?;
+    let doc = crate::scene::SceneDoc::load_with(scene, sets).map_err(|e| user_error(e.0))?;
     let name = doc.scene;
-    let header = match scene == name.as_str() {
-        true => format!("{}\n\nEvery parameter at its default; a key left out keeps it.", name.description()),
-        false => format!("from {scene}"),
+    // the sets as typed, so that the file says what made it
+    let with = sets.iter().map(|s| format!(" --set {}", crate::text::shell_word(s))).collect::<String>();
+    let header = match (scene == name.as_str(), sets.is_empty()) {
+        (true, true) => format!("{}\n\nEvery parameter at its default; a key left out keeps it.", name.description()),
+        (true, false) => format!(
+            "{}\n\nEvery parameter at its default but those set by\n  {}\n(a key left out keeps its default).",
+            name.description(),
+            with.trim_start()
+        ),
+        (false, _) => format!("from {scene}{with}"),
     };
     let file = doc.to_scene_file(&header);
     // (the tables come after the top level's keys, whose strings may hold lines that
@@ -155,8 +163,9 @@ pub fn scenes_listing() -> String {
          a [NAME] table of the parameters above, and optionally where the main view is seen from:\n\
          [camera] azimuth_deg = …, elevation_deg = …, distance = …, target = [x, y, z] (a key left out\n\
          keeps the scene's own). --set camera.distance=20 and the like change it too. The presets\n\
-         are examples: `versor scenes hopf-link --toml > mine.toml` writes one to start from, and\n\
-         `versor scenes hopf --toml` a scene with every parameter.\n",
+         are examples: `versor scenes hopf-link --toml > mine.toml` writes one to start from,\n\
+         `versor scenes hopf --toml` a scene with every parameter, and --set (as render takes it)\n\
+         sets some first: `versor scenes hopf --set hopf.count=1000 --toml`.\n",
     );
     s
 }

@@ -643,6 +643,12 @@ fn scenes_takes_sets_as_render_does_in_its_listing_and_its_file() {
     // the listing
     let listing = stdout(&versor(&["scenes", "hopf-link", "--set", "hopf.tube_radius=0.1"], ""));
     assert!(listing.contains("hopf.tube_radius = 0.1 "), "{listing}");
+    // a file on standard input, named so
+    let piped = "scene = \"hopf\"\n[hopf]\ncount = 7\n";
+    let listing = stdout(&versor(&["scenes", "-", "--set", "hopf.tube_radius=0.2"], piped));
+    assert!(listing.starts_with("standard input (scene hopf)\n") && listing.contains("hopf.count = 7 "), "{listing}");
+    let text = stdout(&versor(&["scenes", "-", "--set", "hopf.tube_radius=0.2", "--toml"], piped));
+    assert!(text.starts_with("# from standard input --set hopf.tube_radius=0.2\n"), "{text}");
     // refused as render refuses them, in one line
     assert_user_error(&versor(&["scenes", "assets/", "--set", "hopf.count=3"], ""), "with a folder of slides");
     assert_user_error(&versor(&["scenes", "gimbal", "--set", "hopf.count=3"], ""), "a parameter of the hopf scene");

@@ -9,6 +9,7 @@ use super::*;
 #[must_use]
 pub fn scene_listing(doc: &crate::scene::SceneDoc, source: &str) -> String {
     let name = doc.scene;
+    let source = read_from(source);
     let mut s = if source == name.as_str() {
         format!("{name}\n  {}\n", name.description())
     } else {
@@ -50,7 +51,7 @@ pub(super) fn scene_file(scene: &str, sets: &[String]) -> anyhow::Result<String>
             name.description(),
             with.trim_start()
         ),
-        (false, _) => format!("from {scene}{with}"),
+        (false, _) => format!("from {}{with}", read_from(scene)),
     };
     let file = doc.to_scene_file(&header);
     // (the tables come after the top level's keys, whose strings may hold lines that
@@ -98,6 +99,11 @@ pub(super) fn scene_file(scene: &str, sets: &[String]) -> anyhow::Result<String>
         }
     }
     Ok(text)
+}
+
+/// What `--scene` read, in words: `-` is standard input.
+fn read_from(scene: &str) -> &str {
+    if scene == "-" { "standard input" } else { scene }
 }
 
 /// Each of `doc`'s parameters as `SCENE.KEY = VALUE`, with its help.

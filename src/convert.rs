@@ -205,6 +205,22 @@ impl Kind {
             _ => None,
         }
     }
+
+    /// Where one rotation's `values` hold an angle whose float is coarser than
+    /// [`ANGLE_STEP_RAD`]: that angle ([`Kind::largest_angle`]) and its step
+    /// ([`coarse_angle_step`]), in the unit it was typed in (degrees where `degrees`).
+    /// What `versor convert` warns of and the window says of a typed rotation.
+    ///
+    /// ```
+    /// # use versor::convert::Kind;
+    /// assert_eq!(Kind::AxisAngle.coarse_angle(&[0.0, 0.0, 1.0, 1e17], true), Some((1e17, 16.0)));
+    /// assert_eq!(Kind::AxisAngle.coarse_angle(&[0.0, 0.0, 1.0, 90.0], true), None);
+    /// ```
+    #[must_use]
+    pub fn coarse_angle(&self, values: &[f64], degrees: bool) -> Option<(f64, f64)> {
+        let angle = self.largest_angle(values)?;
+        Some((angle, coarse_angle_step(angle, degrees)?))
+    }
 }
 
 /// The finest step, in radians, of an angle that [`coarse_angle_step`] lets pass:

@@ -159,7 +159,7 @@ pub struct TypedRotation {
     /// was read as the nearest rotation.
     pub matrix_off: Option<f64>,
     /// For an angle so large that its float holds it only to a coarse step
-    /// ([`crate::convert::coarse_angle_step`]): the angle and that step, in the unit
+    /// ([`crate::convert::Kind::coarse_angle`]): the angle and that step, in the unit
     /// it was typed in (degrees for an axis-angle, radians for a rotation vector).
     pub coarse_angle: Option<(f64, f64)>,
 }
@@ -221,9 +221,7 @@ pub fn parse_rotation(kind: Typed, text: &str) -> Result<TypedRotation, String> 
     let from = kind.kind();
     let (q, matrix_off) =
         Converter { from, to: Kind::Quat, degrees }.read_noting(&values).map_err(|e| e.to_string())?;
-    let coarse_angle =
-        from.largest_angle(&values).and_then(|a| Some((a, crate::convert::coarse_angle_step(a, degrees)?)));
-    Ok(TypedRotation { q, matrix_off, coarse_angle })
+    Ok(TypedRotation { q, matrix_off, coarse_angle: from.coarse_angle(&values, degrees) })
 }
 
 /// The Euler angles (degrees) of `q` in `seq`, and whether they were at lock, where

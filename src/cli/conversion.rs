@@ -100,8 +100,7 @@ fn warn_values(args: &ConvertArgs, numbers: &[f64], matrix_off: Option<f64>) {
 /// holds it only to a coarse step (1e17° is a multiple of 16°), so that the rotation
 /// it names is known to no better than that: the value was most likely a slip.
 fn warn_imprecise(args: &ConvertArgs, v: &[f64]) {
-    let Some(most) = args.from.largest_angle(v) else { return };
-    let Some(step) = convert::coarse_angle_step(most, args.degrees) else { return };
+    let Some((most, step)) = args.from.coarse_angle(v, args.degrees) else { return };
     crate::say!("warning: {}", convert::coarse_angle_note(most, step, args.degrees));
 }
 
